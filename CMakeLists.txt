@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.22)
+project(renderlab VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+
+option(RLAB_BUILD_APP "Build the renderlab executable (needs GLFW, Dear ImGui, EGL/GL)" ON)
+option(RLAB_BUILD_TESTS "Build the doctest suites" ON)
+option(RLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(RLAB_WITH_EMBREE "Build the Embree comparison into renderlab bench (optional)" OFF)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+add_library(rlab_warnings INTERFACE)
+target_compile_options(rlab_warnings INTERFACE -Wall -Wextra -Wpedantic)
+if(RLAB_SANITIZE)
+  target_compile_options(rlab_warnings INTERFACE -fsanitize=address,undefined -fno-omit-frame-pointer
+                                                 -fno-sanitize-recover=undefined)
+  target_link_options(rlab_warnings INTERFACE -fsanitize=address,undefined)
+endif()
+
+find_package(glm REQUIRED)
+find_package(TinyGLTF REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(OpenMP REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
+add_subdirectory(core)
+if(RLAB_BUILD_APP)
+  add_subdirectory(app)
+endif()
+if(RLAB_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+  add_subdirectory(labs)
+endif()

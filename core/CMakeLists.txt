@@ -1,0 +1,8 @@
+# core: plain C++ with GLM. No OpenGL, GLFW or ImGui here.
+file(GLOB_RECURSE RLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_library(rlab_core STATIC ${RLAB_CORE_SOURCES})
+target_include_directories(rlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rlab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+target_link_libraries(rlab_core
+  PUBLIC glm::glm OpenMP::OpenMP_CXX rlab_warnings
+  PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::STB)

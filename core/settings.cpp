@@ -1,0 +1,97 @@
+#include "settings.h"
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+namespace rlab {
+
+namespace {
+
+template <class E, size_t N>
+using NameTable = std::array<std::pair<E, const char*>, N>;
+
+constexpr NameTable<ShadingModel, 3> kShadingNames{{{ShadingModel::flat_color, "flat"},
+                                                    {ShadingModel::lambert, "lambert"},
+                                                    {ShadingModel::blinn_phong, "blinn-phong"}}};
+constexpr NameTable<NormalMode, 3> kNormalNames{
+    {{NormalMode::flat, "flat"}, {NormalMode::vertex, "vertex"}, {NormalMode::pixel, "pixel"}}};
+constexpr NameTable<InsideTest, 2> kInsideNames{
+    {{InsideTest::edge_function, "edge"}, {InsideTest::barycentric, "barycentric"}}};
+constexpr NameTable<DepthFormat, 4> kDepthNames{{{DepthFormat::float32, "float32"},
+                                                 {DepthFormat::unorm24, "unorm24"},
+                                                 {DepthFormat::unorm16, "unorm16"},
+                                                 {DepthFormat::float32_reversed, "reversed"}}};
+constexpr NameTable<Interpolation, 2> kInterpNames{
+    {{Interpolation::perspective, "perspective"}, {Interpolation::affine, "affine"}}};
+
+template <class E, size_t N>
+const char* name_of(const NameTable<E, N>& table, E value) {
+  for (auto& [v, name] : table)
+    if (v == value) return name;
+  return "?";
+}
+
+template <class E, size_t N>
+Expected<E> parse(const NameTable<E, N>& table, const std::string& s, const char* what) {
+  std::string allowed;
+  for (auto& [v, name] : table) {
+    if (s == name) return v;
+    allowed += (allowed.empty() ? "" : "|") + std::string(name);
+  }
+  return make_error(std::string(what) + ": unknown value '" + s + "' (expected " + allowed + ")");
+}
+
+bool finite_non_negative(Vec3 v) { return is_finite(v) && v.x >= 0 && v.y >= 0 && v.z >= 0; }
+
+}  // namespace
+
+const char* to_string(ShadingModel v) { return name_of(kShadingNames, v); }
+const char* to_string(NormalMode v) { return name_of(kNormalNames, v); }
+const char* to_string(InsideTest v) { return name_of(kInsideNames, v); }
+const char* to_string(DepthFormat v) { return name_of(kDepthNames, v); }
+const char* to_string(Interpolation v) { return name_of(kInterpNames, v); }
+Expected<ShadingModel> parse_shading_model(const std::string& s) {
+  return parse(kShadingNames, s, "--shading");
+}
+Expected<NormalMode> parse_normal_mode(const std::string& s) {
+  return parse(kNormalNames, s, "--normals");
+}
+Expected<InsideTest> parse_inside_test(const std::string& s) {
+  return parse(kInsideNames, s, "--inside");
+}
+Expected<DepthFormat> parse_depth_format(const std::string& s) {
+  return parse(kDepthNames, s, "--depth");
+}
+Expected<Interpolation> parse_interpolation(const std::string& s) {
+  return parse(kInterpNames, s, "--interp");
+}
+
+bool depth_is_reversed(DepthFormat f) { return f == DepthFormat::float32_reversed; }
+
+Status validate(const RenderSettings& s) {
+  auto range = [](const char* name, int v, int lo, int hi) -> Status {
+    if (v < lo || v > hi)
+      return make_error(std::string(name) + ": " + std::to_string(v) + " is out of range [" +
+                        std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return ok_status();
+  };
+  if (auto st = range("--width", s.width, 1, kMaxResolution); !st) return st;
+  if (auto st = range("--height", s.height, 1, kMaxResolution); !st) return st;
+  if (auto st = range("--threads", s.threads, 0, kMaxThreads); !st) return st;
+  if (s.shininess && !(std::isfinite(*s.shininess) && *s.shininess >= 0 && *s.shininess <= 1e6f))
+    return make_error("--shininess: must be a finite number in [0, 1e6]");
+  if (s.specular && !finite_non_negative(*s.specular))
+    return make_error("--specular: must be three finite non-negative numbers");
+  if (s.diffuse && !finite_non_negative(*s.diffuse))
+    return make_error("--diffuse: must be three finite non-negative numbers");
+  if (s.ambient_color && !finite_non_negative(*s.ambient_color))
+    return make_error("--ambient: must be three finite non-negative numbers");
+  if (s.near_plane && !(std::isfinite(*s.near_plane) && *s.near_plane > 0))
+    return make_error("--near: must be a finite number > 0");
+  if (s.far_plane && !(std::isfinite(*s.far_plane) && *s.far_plane > 0))
+    return make_error("--far: must be a finite number > 0");
+  return ok_status();
+}
+
+}  // namespace rlab

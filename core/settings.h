@@ -1,0 +1,66 @@
+// Every user-visible render setting, with its default, in one struct. The app binds its
+// widgets to these fields, the CLI parses flags into them (settings_io), render.json
+// records them. Nothing else carries state between frames.
+#pragma once
+
+#include "expected.h"
+#include "image.h"
+#include "math.h"
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rlab {
+
+enum class ShadingModel { flat_color, lambert, blinn_phong };
+enum class NormalMode { flat, vertex, pixel };  // flat, Gouraud (per vertex), per pixel
+enum class InsideTest { edge_function, barycentric };  // barycentric = the lecture's formula
+enum class DepthFormat { float32, unorm24, unorm16, float32_reversed };
+enum class Interpolation { perspective, affine };
+
+struct RenderSettings {
+  std::string algorithm = "zbuffer";
+  int width = 960;
+  int height = 540;
+
+  ShadingModel shading = ShadingModel::blinn_phong;
+  bool ambient = true;  // add L_a
+  NormalMode normals = NormalMode::pixel;
+  InsideTest inside = InsideTest::edge_function;
+  DepthFormat depth = DepthFormat::float32;
+  Interpolation interpolation = Interpolation::perspective;
+  bool cull_backfaces = false;
+
+  // Overrides of the scene's own values (unset: keep the scene's).
+  std::optional<float> shininess;       // x for every material
+  std::optional<Vec3> specular;         // s for every material
+  std::optional<Vec3> diffuse;          // d for every material
+  std::optional<Vec3> ambient_color;    // L_a
+  std::optional<float> near_plane;
+  std::optional<float> far_plane;
+
+  int threads = 0;  // 0: every core. Output is identical for any value.
+};
+
+inline constexpr int kMaxResolution = kMaxImageSide;  // per side
+inline constexpr int kMaxThreads = 256;
+
+// Name <-> enum, for flags, render.json and the app's combo boxes.
+const char* to_string(ShadingModel v);
+const char* to_string(NormalMode v);
+const char* to_string(InsideTest v);
+const char* to_string(DepthFormat v);
+const char* to_string(Interpolation v);
+Expected<ShadingModel> parse_shading_model(const std::string& s);
+Expected<NormalMode> parse_normal_mode(const std::string& s);
+Expected<InsideTest> parse_inside_test(const std::string& s);
+Expected<DepthFormat> parse_depth_format(const std::string& s);
+Expected<Interpolation> parse_interpolation(const std::string& s);
+
+bool depth_is_reversed(DepthFormat f);
+
+// Range checks on every field; the message names the setting and the allowed range.
+Status validate(const RenderSettings& settings);
+
+}  // namespace rlab
