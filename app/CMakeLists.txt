@@ -5,10 +5,12 @@ find_package(glfw3 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
+add_subdirectory(gl)
 file(GLOB_RECURSE RLAB_APP_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER RLAB_APP_SOURCES EXCLUDE REGEX "/gl/")
 add_executable(renderlab ${RLAB_APP_SOURCES})
 target_include_directories(renderlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # GL entry points come straight from libOpenGL (glvnd exports the 4.5 core API).
 target_compile_definitions(renderlab PRIVATE GL_GLEXT_PROTOTYPES)
-target_link_libraries(renderlab PRIVATE rlab_core nlohmann_json::nlohmann_json
+target_link_libraries(renderlab PRIVATE rlab_core rlab_gl nlohmann_json::nlohmann_json
   glfw PkgConfig::IMGUI ${STB_LINK_LIBRARIES} OpenGL::OpenGL OpenGL::EGL)

@@ -2,7 +2,7 @@ file(GLOB RLAB_APP_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/te
 foreach(src ${RLAB_APP_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE rlab_test_main)
+  target_link_libraries(${name} PRIVATE rlab_test_main rlab_gl)
   add_dependencies(${name} renderlab)
   add_test(NAME ${name} COMMAND ${name} --no-intro)
   set_tests_properties(${name} PROPERTIES LABELS "app" TIMEOUT 900)

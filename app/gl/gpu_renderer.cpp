@@ -1,0 +1,2 @@
+// Placeholder, replaced by the GPU reference renderer.
+namespace rlab::gl {}
