@@ -40,7 +40,10 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
   const AlgorithmInfo* algo = find_algorithm(settings.algorithm);
   if (!algo) {
     std::string names;
-    for (const AlgorithmInfo& a : algorithms()) names += (names.empty() ? "" : "|") + std::string(a.name);
+    for (const AlgorithmInfo& a : algorithms()) {
+      if (!names.empty()) names += '|';
+      names += a.name;
+    }
     return make_error("--algo: unknown algorithm '" + settings.algorithm + "' (expected " + names + ")");
   }
   return algo->render(scene, c, settings);

@@ -37,7 +37,8 @@ Expected<E> parse(const NameTable<E, N>& table, const std::string& s, const char
   std::string allowed;
   for (auto& [v, name] : table) {
     if (s == name) return v;
-    allowed += (allowed.empty() ? "" : "|") + std::string(name);
+    if (!allowed.empty()) allowed += '|';
+    allowed += name;
   }
   return make_error(std::string(what) + ": unknown value '" + s + "' (expected " + allowed + ")");
 }

@@ -1,0 +1,216 @@
+// Rasterization of screen triangles: bounding box, inside test at pixel centres (Pineda's
+// edge functions with the top-left rule, or the lecture's barycentric formula), depth
+// interpolated in screen space, depth test (lecture 8, "Depth-Buffer Algorithm"), and
+// perspective-correct barycentrics (Heckbert and Moreton 1991, "Interpolation for polygon
+// texture mapping and shading").
+//
+// Parallel scheme: the screen is cut into bands of kBandRows rows; each triangle is binned
+// into the bands its bounding box touches, in draw order; bands are rasterized in
+// parallel, each drawing its triangles in order. Every pixel therefore sees the same
+// sequence of fragments for any thread count.
+#include "barycentric.h"
+#include "pipeline.h"
+
+#include <omp.h>
+
+#include <chrono>
+
+namespace rlab::raster {
+
+namespace {
+
+constexpr int kBandRows = 16;
+
+// Depth values as stored. Unorm formats store round(d * (2^bits - 1)) (OpenGL's
+// conversion), kept as an integer-valued float: exact up to 2^24.
+template <DepthFormat F>
+struct DepthStore {
+  static constexpr bool kReversed = F == DepthFormat::float32_reversed;
+  static constexpr float kScale = F == DepthFormat::unorm24   ? 16777215.0f
+                                  : F == DepthFormat::unorm16 ? 65535.0f
+                                                              : 1.0f;
+  static constexpr float kClear = kReversed ? 0.0f : kScale;
+  static float quantize(float d) {
+    if constexpr (F == DepthFormat::unorm24 || F == DepthFormat::unorm16)
+      return std::nearbyint(d * kScale);
+    else
+      return d;
+  }
+  static bool closer(float a, float b) { return kReversed ? a > b : a < b; }
+};
+
+struct BandCounters {
+  uint64_t tested = 0, inside = 0, passed = 0, failed = 0;
+};
+
+struct Target {
+  int width;
+  float* depth;
+  uint32_t* ids;
+  Vec2* bary;
+  uint32_t* writes;
+};
+
+template <InsideTest Inside, DepthFormat Format, DepthTest Test>
+void draw_rows(const ScreenTriangle& t, int y0, int y1, bool perspective, Target& target,
+               BandCounters& k) {
+  using Store = DepthStore<Format>;
+  // Edge i runs from vertex i+1 to vertex i+2, so E_i is proportional to the barycentric
+  // weight of vertex i: lambda_i = E_i / area2.
+  int64_t ax[3], ay[3], dx[3], dy[3], bias[3];
+  for (int i = 0; i < 3; ++i) {
+    int a = (i + 1) % 3, b = (i + 2) % 3;
+    ax[i] = t.x[a];
+    ay[i] = t.y[a];
+    dx[i] = int64_t(t.x[b]) - t.x[a];
+    dy[i] = int64_t(t.y[b]) - t.y[a];
+    bias[i] = is_top_left_edge(t.x[a], t.y[a], t.x[b], t.y[b]) ? 0 : -1;
+  }
+  const float inv_area = 1.0f / float(t.area2);
+  const Vec2 p1{float(t.x[0]) / kSubpixelScale, float(t.y[0]) / kSubpixelScale};
+  const Vec2 p2{float(t.x[1]) / kSubpixelScale, float(t.y[1]) / kSubpixelScale};
+  const Vec2 p3{float(t.x[2]) / kSubpixelScale, float(t.y[2]) / kSubpixelScale};
+  const int64_t px0 = int64_t(t.min_x) * kSubpixelScale + kSubpixelScale / 2;
+
+  for (int y = y0; y <= y1; ++y) {
+    const int64_t py = int64_t(y) * kSubpixelScale + kSubpixelScale / 2;
+    int64_t e[3];
+    for (int i = 0; i < 3; ++i) e[i] = dx[i] * (py - ay[i]) - dy[i] * (px0 - ax[i]);
+    const size_t row = size_t(y) * size_t(target.width);
+    // E_i(x + 1, y) = E_i(x, y) - dy_i * 256: one pixel step in 24.8 units.
+    const int64_t sx0 = dy[0] * kSubpixelScale, sx1 = dy[1] * kSubpixelScale,
+                  sx2 = dy[2] * kSubpixelScale;
+    for (int x = t.min_x; x <= t.max_x; ++x, e[0] -= sx0, e[1] -= sx1, e[2] -= sx2) {
+      k.tested++;
+      Vec3 lambda;
+      if constexpr (Inside == InsideTest::edge_function) {
+        if (((e[0] + bias[0]) | (e[1] + bias[1]) | (e[2] + bias[2])) < 0) continue;
+        lambda = Vec3(float(e[0]), float(e[1]), float(e[2])) * inv_area;
+      } else {
+        lambda = barycentric_lecture({float(x) + 0.5f, float(y) + 0.5f}, p1, p2, p3);
+        if (!(lambda.x >= 0.0f && lambda.y >= 0.0f && lambda.z >= 0.0f)) continue;
+      }
+      k.inside++;
+      float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
+      if (!(z >= 0.0f && z <= 1.0f)) continue;  // outside [near, far]: the far-plane clip, per pixel
+      float q = Store::quantize(z);
+      const size_t i = row + size_t(x);
+      if constexpr (Test == DepthTest::less) {
+        if (!Store::closer(q, target.depth[i])) {
+          k.failed++;
+          continue;
+        }
+      }
+      k.passed++;
+      target.depth[i] = q;
+      target.ids[i] = t.id;
+      if (target.writes) target.writes[i]++;
+      Vec3 w = lambda;
+      if (perspective) {
+        w *= Vec3(t.inv_w[0], t.inv_w[1], t.inv_w[2]);
+        w /= (w.x + w.y + w.z);
+      }
+      Vec3 b = w.x * t.bary[0] + w.y * t.bary[1] + w.z * t.bary[2];
+      target.bary[i] = {b.y, b.z};
+    }
+  }
+}
+
+using DrawFunction = void (*)(const ScreenTriangle&, int, int, bool, Target&, BandCounters&);
+
+template <InsideTest Inside, DepthTest Test>
+DrawFunction pick_format(DepthFormat f) {
+  switch (f) {
+    case DepthFormat::unorm24: return draw_rows<Inside, DepthFormat::unorm24, Test>;
+    case DepthFormat::unorm16: return draw_rows<Inside, DepthFormat::unorm16, Test>;
+    case DepthFormat::float32_reversed: return draw_rows<Inside, DepthFormat::float32_reversed, Test>;
+    default: return draw_rows<Inside, DepthFormat::float32, Test>;
+  }
+}
+
+// One function pointer per frame (not per pixel) picks the instantiation.
+DrawFunction pick(const RasterOptions& o) {
+  bool edge = o.inside == InsideTest::edge_function;
+  if (o.depth_test == DepthTest::less)
+    return edge ? pick_format<InsideTest::edge_function, DepthTest::less>(o.depth)
+                : pick_format<InsideTest::barycentric, DepthTest::less>(o.depth);
+  return edge ? pick_format<InsideTest::edge_function, DepthTest::always>(o.depth)
+              : pick_format<InsideTest::barycentric, DepthTest::always>(o.depth);
+}
+
+float clear_value(DepthFormat f) {
+  switch (f) {
+    case DepthFormat::unorm24: return DepthStore<DepthFormat::unorm24>::kClear;
+    case DepthFormat::unorm16: return DepthStore<DepthFormat::unorm16>::kClear;
+    case DepthFormat::float32_reversed: return 0.0f;
+    default: return 1.0f;
+  }
+}
+
+float depth_scale(DepthFormat f) {
+  return f == DepthFormat::unorm24 ? 16777215.0f : f == DepthFormat::unorm16 ? 65535.0f : 1.0f;
+}
+
+}  // namespace
+
+void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Frame& frame) {
+  auto t0 = std::chrono::steady_clock::now();
+  const int w = geometry.width, h = geometry.height;
+  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  frame.width = w;
+  frame.height = h;
+  frame.depth = DepthImage(w, h, clear_value(options.depth));
+  frame.depth_clear = depth_is_reversed(options.depth) ? 0.0f : 1.0f;
+  frame.ids = IdImage(w, h, kBackgroundId);
+  frame.bary = Image<Vec2>(w, h, Vec2(0.0f));
+  if (options.writes) *options.writes = Image<uint32_t>(w, h, 0u);
+
+  // Bin triangles into bands, in draw order.
+  const int band_count = (h + kBandRows - 1) / kBandRows;
+  std::vector<std::vector<uint32_t>> bands(static_cast<size_t>(band_count));
+  auto bin = [&](uint32_t index) {
+    const ScreenTriangle& t = geometry.triangles[index];
+    for (int b = t.min_y / kBandRows; b <= t.max_y / kBandRows; ++b) bands[size_t(b)].push_back(index);
+  };
+  if (options.order) {
+    for (uint32_t index : *options.order) bin(index);
+  } else {
+    for (uint32_t i = 0; i < uint32_t(geometry.triangles.size()); ++i) bin(i);
+  }
+
+  const DrawFunction draw = pick(options);
+  const bool perspective = options.interpolation == Interpolation::perspective;
+  std::vector<BandCounters> counters(static_cast<size_t>(band_count));
+  Target target{w, frame.depth.pixels.data(), frame.ids.pixels.data(), frame.bary.pixels.data(),
+                options.writes ? options.writes->pixels.data() : nullptr};
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int b = 0; b < band_count; ++b) {
+    Target local = target;
+    const int band_y0 = b * kBandRows, band_y1 = std::min(h - 1, band_y0 + kBandRows - 1);
+    for (uint32_t index : bands[size_t(b)]) {
+      const ScreenTriangle& t = geometry.triangles[index];
+      draw(t, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
+           counters[size_t(b)]);
+    }
+  }
+
+  // Decode the stored depth to [0, 1].
+  const float scale = depth_scale(options.depth);
+  if (scale != 1.0f)
+    for (float& d : frame.depth.pixels) d /= scale;
+
+  Counters& k = frame.counters;
+  k = geometry.counters;
+  for (const BandCounters& c : counters) {
+    k.pixels_tested += c.tested;
+    k.pixels_inside += c.inside;
+    k.depth_passed += c.passed;
+    k.depth_failed += c.failed;
+  }
+  frame.times.vertex_ms = geometry.vertex_ms;
+  frame.times.setup_ms = geometry.setup_ms;
+  frame.times.raster_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace rlab::raster

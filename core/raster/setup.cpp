@@ -1,0 +1,197 @@
+// Vertex stage and triangle setup: model/world -> clip (camera.h), back-face culling,
+// clipping against the near plane and the guard band, perspective divide, viewport and
+// snapping to the 24.8 sub-pixel grid (pipeline.h gives the numeric contract).
+#include "clip.h"
+#include "pipeline.h"
+
+#include <omp.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+namespace rlab::raster {
+
+namespace {
+
+int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+int64_t ceil_div(int64_t a, int64_t b) { return -floor_div(-a, b); }
+
+struct SetupContext {
+  int width, height;
+  float near_plane;
+  DepthConvention depth;
+  bool cull;
+  float guard_x, guard_y;  // guard band half-extent in NDC units
+};
+
+struct Chunk {
+  std::vector<ScreenTriangle> triangles;
+  Counters counters;
+};
+
+// Emits the screen triangle (a, b, c) of scene triangle id, or counts why it was dropped.
+void emit(const SetupContext& ctx, const ClipVertex& a, const ClipVertex& b,
+          const ClipVertex& c, uint32_t id, Chunk& out) {
+  const ClipVertex* v[3] = {&a, &b, &c};
+  ScreenTriangle t;
+  for (int i = 0; i < 3; ++i) {
+    const Vec4& p = v[i]->clip;
+    float inv_w = 1.0f / p.w;
+    Vec2 win = ndc_to_window({p.x * inv_w, p.y * inv_w}, ctx.width, ctx.height);
+    t.x[i] = int32_t(std::lround(win.x * float(kSubpixelScale)));
+    t.y[i] = int32_t(std::lround(win.y * float(kSubpixelScale)));
+    t.z[i] = window_depth(p.z, p.w, ctx.depth);
+    t.inv_w[i] = inv_w;
+    t.bary[i] = v[i]->bary;
+  }
+  int64_t area2 = int64_t(t.x[1] - t.x[0]) * int64_t(t.y[2] - t.y[0]) -
+                  int64_t(t.x[2] - t.x[0]) * int64_t(t.y[1] - t.y[0]);
+  if (area2 == 0) {
+    out.counters.triangles_degenerate++;
+    return;
+  }
+  // Window y points down, so positive area is clockwise on screen = counter-clockwise in NDC.
+  t.front_facing = area2 > 0;
+  if (ctx.cull && !t.front_facing) {
+    out.counters.triangles_culled++;
+    return;
+  }
+  if (area2 < 0) {  // make every triangle positive so one inside test serves both faces
+    std::swap(t.x[1], t.x[2]);
+    std::swap(t.y[1], t.y[2]);
+    std::swap(t.z[1], t.z[2]);
+    std::swap(t.inv_w[1], t.inv_w[2]);
+    std::swap(t.bary[1], t.bary[2]);
+    area2 = -area2;
+  }
+  t.area2 = area2;
+  t.id = id;
+  // Pixel x is covered only if its centre x * 256 + 128 lies within [min, max].
+  int32_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}), hi_x = std::max({t.x[0], t.x[1], t.x[2]});
+  int32_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}), hi_y = std::max({t.y[0], t.y[1], t.y[2]});
+  const int64_t half = kSubpixelScale / 2;
+  t.min_x = int32_t(std::max<int64_t>(0, ceil_div(lo_x - half, kSubpixelScale)));
+  t.max_x = int32_t(std::min<int64_t>(ctx.width - 1, floor_div(hi_x - half, kSubpixelScale)));
+  t.min_y = int32_t(std::max<int64_t>(0, ceil_div(lo_y - half, kSubpixelScale)));
+  t.max_y = int32_t(std::min<int64_t>(ctx.height - 1, floor_div(hi_y - half, kSubpixelScale)));
+  out.counters.triangles_rasterized++;
+  if (t.min_x > t.max_x || t.min_y > t.max_y) return;  // covers no pixel centre
+  out.triangles.push_back(t);
+}
+
+void setup_triangle(const SetupContext& ctx, const Vec4* clip, glm::uvec3 tri, uint32_t id,
+                    Chunk& out) {
+  ClipVertex v[3] = {{clip[tri.x], {1, 0, 0}}, {clip[tri.y], {0, 1, 0}}, {clip[tri.z], {0, 0, 1}}};
+  // Planes of the view volume as dot(plane, clip) + offset >= 0. The first five clip:
+  // near (w >= n) and the guard band (|x| <= guard_x w, |y| <= guard_y w). Left, right,
+  // bottom, top and far only reject triangles entirely outside them; the screen bounding
+  // box and the per-pixel depth range do the rest.
+  struct Plane {
+    Vec4 normal;
+    float offset;
+  };
+  const Plane clip_planes[5] = {{{0, 0, 0, 1}, -ctx.near_plane},
+                                {{-1, 0, 0, ctx.guard_x}, 0},
+                                {{1, 0, 0, ctx.guard_x}, 0},
+                                {{0, -1, 0, ctx.guard_y}, 0},
+                                {{0, 1, 0, ctx.guard_y}, 0}};
+  const Plane reject_planes[6] = {{{1, 0, 0, 1}, 0},  {{-1, 0, 0, 1}, 0}, {{0, 1, 0, 1}, 0},
+                                  {{0, -1, 0, 1}, 0}, {{0, 0, 0, 1}, -ctx.near_plane},
+                                  ctx.depth == DepthConvention::standard ? Plane{{0, 0, -1, 1}, 0}  // z <= w
+                                                                          : Plane{{0, 0, 1, 0}, 0}};  // z >= 0
+  auto outside = [](const Plane& p, const ClipVertex& cv) {
+    return glm::dot(p.normal, cv.clip) + p.offset < 0;
+  };
+  for (const Plane& plane : reject_planes) {
+    if (outside(plane, v[0]) && outside(plane, v[1]) && outside(plane, v[2])) {
+      out.counters.triangles_outside++;
+      return;
+    }
+  }
+  bool needs_clip = false;
+  for (const Plane& plane : clip_planes)
+    needs_clip |= outside(plane, v[0]) || outside(plane, v[1]) || outside(plane, v[2]);
+  if (!needs_clip) {
+    emit(ctx, v[0], v[1], v[2], id, out);
+    return;
+  }
+  out.counters.triangles_clipped++;
+  ClipVertex poly[kMaxClipVertices], tmp[kMaxClipVertices];
+  int n = 3;
+  std::copy(v, v + 3, poly);
+  for (int i = 0; i < 5 && n > 0; ++i) {
+    n = clip_polygon(poly, n, clip_planes[i].normal, clip_planes[i].offset, tmp);
+    std::copy(tmp, tmp + n, poly);
+  }
+  if (n < 3) {
+    out.counters.triangles_outside++;
+    return;
+  }
+  for (int i = 1; i + 1 < n; ++i) emit(ctx, poly[0], poly[i], poly[i + 1], id, out);
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+}  // namespace
+
+ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camera,
+                                 const RenderSettings& settings) {
+  ScreenGeometry geometry;
+  geometry.width = settings.width;
+  geometry.height = settings.height;
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  DepthConvention convention =
+      depth_is_reversed(settings.depth) ? DepthConvention::reversed : DepthConvention::standard;
+  float aspect = float(settings.width) / float(settings.height);
+  Mat4 view_projection = projection_matrix(camera, aspect, convention) * view_matrix(camera);
+
+  // Vertex stage.
+  auto t0 = std::chrono::steady_clock::now();
+  std::vector<Vec4> clip(world.positions.size());
+  const int64_t vertex_count = int64_t(world.positions.size());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int64_t i = 0; i < vertex_count; ++i) clip[size_t(i)] = view_projection * Vec4(world.positions[size_t(i)], 1.0f);
+  geometry.vertex_ms = ms_since(t0);
+
+  // Triangle setup in fixed chunks, concatenated in order (deterministic for any thread count).
+  t0 = std::chrono::steady_clock::now();
+  SetupContext ctx{settings.width,
+                   settings.height,
+                   camera.near_plane,
+                   convention,
+                   settings.cull_backfaces,
+                   2.0f * kGuardBandPixels / float(settings.width) - 1.0f,
+                   2.0f * kGuardBandPixels / float(settings.height) - 1.0f};
+  const int64_t triangle_count = int64_t(world.triangles.size());
+  constexpr int64_t kChunkSize = 4096;
+  const int64_t chunk_count = (triangle_count + kChunkSize - 1) / kChunkSize;
+  std::vector<Chunk> chunks(static_cast<size_t>(chunk_count));
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int64_t c = 0; c < chunk_count; ++c) {
+    Chunk& chunk = chunks[size_t(c)];
+    int64_t end = std::min(triangle_count, (c + 1) * kChunkSize);
+    chunk.triangles.reserve(size_t(end - c * kChunkSize));
+    for (int64_t t = c * kChunkSize; t < end; ++t)
+      setup_triangle(ctx, clip.data(), world.triangles[size_t(t)], uint32_t(t), chunk);
+  }
+  size_t total = 0;
+  for (const Chunk& c : chunks) total += c.triangles.size();
+  geometry.triangles.reserve(total);
+  Counters& k = geometry.counters;
+  k.triangles_in = uint64_t(triangle_count);
+  for (const Chunk& c : chunks) {
+    geometry.triangles.insert(geometry.triangles.end(), c.triangles.begin(), c.triangles.end());
+    k.triangles_culled += c.counters.triangles_culled;
+    k.triangles_degenerate += c.counters.triangles_degenerate;
+    k.triangles_outside += c.counters.triangles_outside;
+    k.triangles_clipped += c.counters.triangles_clipped;
+    k.triangles_rasterized += c.counters.triangles_rasterized;
+  }
+  geometry.setup_ms = ms_since(t0);
+  return geometry;
+}
+
+}  // namespace rlab::raster

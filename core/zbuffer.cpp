@@ -1,0 +1,32 @@
+// The lecture's depth-buffer algorithm (Catmull 1974, "A subdivision algorithm for
+// computer display of curved surfaces"; lecture 8, "Depth-Buffer Algorithm" and the
+// object-order pseudo-code): every triangle, every pixel of its bounding box, written
+// when inside and z < depthBuff(x, y). Visibility first, then one shading per pixel.
+#include "zbuffer.h"
+
+#include "raster/pipeline.h"
+#include "shade_pass.h"
+
+#include <chrono>
+
+namespace rlab {
+
+Expected<Frame> render_zbuffer(const Scene& scene, const Camera& camera,
+                               const RenderSettings& settings) {
+  auto t0 = std::chrono::steady_clock::now();
+  WorldGeometry world = flatten(scene);
+  raster::ScreenGeometry geometry = raster::project_triangles(world, camera, settings);
+  raster::RasterOptions options;
+  options.inside = settings.inside;
+  options.depth = settings.depth;
+  options.interpolation = settings.interpolation;
+  options.threads = settings.threads;
+  Frame frame;
+  raster::rasterize(geometry, options, frame);
+  shade_frame(scene, world, camera, settings, frame);
+  frame.times.total_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return frame;
+}
+
+}  // namespace rlab
