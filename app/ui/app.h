@@ -1,0 +1,24 @@
+// The interactive lab window (GLFW + Dear ImGui + OpenGL 3.3 core).
+#pragma once
+
+#include "camera.h"
+#include "settings.h"
+
+#include <optional>
+#include <string>
+
+namespace rlab::ui {
+
+struct AppLaunch {
+  std::string scene;              // built-in name or a .gltf/.glb/.obj path
+  RenderSettings settings;        // initial settings (flags of `renderlab render` apply)
+  std::optional<Camera> camera;   // from --camera render.json
+  std::string screenshot;         // --screenshot FILE: write the window to FILE (PNG) ...
+  int quit_after_frames = -1;     // --quit-after-frames N: ... and quit after N frames
+};
+
+// Runs the window until it is closed. Returns the process exit code. With no display, prints
+// one line saying so (naming `renderlab render` as the headless alternative) and returns 1.
+int run_app(const AppLaunch& launch);
+
+}  // namespace rlab::ui
