@@ -52,6 +52,7 @@ const char* to_string(NormalMode v) { return name_of(kNormalNames, v); }
 const char* to_string(InsideTest v) { return name_of(kInsideNames, v); }
 const char* to_string(DepthFormat v) { return name_of(kDepthNames, v); }
 const char* to_string(Interpolation v) { return name_of(kInterpNames, v); }
+const char* to_string(IntersectTest v) { return name_of(kIntersectNames, v); }
 Expected<ShadingModel> parse_shading_model(const std::string& s) {
   return parse(kShadingNames, s, "--shading");
 }
@@ -66,6 +67,9 @@ Expected<DepthFormat> parse_depth_format(const std::string& s) {
 }
 Expected<Interpolation> parse_interpolation(const std::string& s) {
   return parse(kInterpNames, s, "--interp");
+}
+Expected<IntersectTest> parse_intersect_test(const std::string& s) {
+  return parse(kIntersectNames, s, "--intersect");
 }
 
 bool depth_is_reversed(DepthFormat f) { return f == DepthFormat::float32_reversed; }

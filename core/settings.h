@@ -18,6 +18,7 @@ enum class NormalMode { flat, vertex, pixel };  // flat, Gouraud (per vertex), p
 enum class InsideTest { edge_function, barycentric };  // barycentric = the lecture's formula
 enum class DepthFormat { float32, unorm24, unorm16, float32_reversed };
 enum class Interpolation { perspective, affine };
+enum class IntersectTest { moller, watertight };  // ray casters: Moller-Trumbore or Woop et al. 2013
 
 struct RenderSettings {
   std::string algorithm = "zbuffer";
@@ -31,6 +32,8 @@ struct RenderSettings {
   DepthFormat depth = DepthFormat::float32;
   Interpolation interpolation = Interpolation::perspective;
   bool cull_backfaces = false;
+  IntersectTest intersect = IntersectTest::watertight;  // ray casters only
+  bool shadows = false;  // ray casters only: shadow rays toward every light
 
   // Overrides of the scene's own values (unset: keep the scene's).
   std::optional<float> shininess;       // x for every material
@@ -52,11 +55,13 @@ const char* to_string(NormalMode v);
 const char* to_string(InsideTest v);
 const char* to_string(DepthFormat v);
 const char* to_string(Interpolation v);
+const char* to_string(IntersectTest v);
 Expected<ShadingModel> parse_shading_model(const std::string& s);
 Expected<NormalMode> parse_normal_mode(const std::string& s);
 Expected<InsideTest> parse_inside_test(const std::string& s);
 Expected<DepthFormat> parse_depth_format(const std::string& s);
 Expected<Interpolation> parse_interpolation(const std::string& s);
+Expected<IntersectTest> parse_intersect_test(const std::string& s);
 
 bool depth_is_reversed(DepthFormat f);
 
