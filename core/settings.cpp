@@ -24,6 +24,8 @@ constexpr NameTable<DepthFormat, 4> kDepthNames{{{DepthFormat::float32, "float32
                                                  {DepthFormat::float32_reversed, "reversed"}}};
 constexpr NameTable<Interpolation, 2> kInterpNames{
     {{Interpolation::perspective, "perspective"}, {Interpolation::affine, "affine"}}};
+constexpr NameTable<IntersectTest, 2> kIntersectNames{
+    {{IntersectTest::moller, "moller"}, {IntersectTest::watertight, "watertight"}}};
 
 template <class E, size_t N>
 const char* name_of(const NameTable<E, N>& table, E value) {
