@@ -14,7 +14,7 @@
 //  - Scene::name is the file name (no folder); every error is one line starting with the
 //    path as given, e.g. "models/bunny.obj: face 12 has vertex index 99 > 50 vertices".
 //  - A scene without materials gets one default Material{} named "default"; a scene
-//    without lights gets kDefaultLightRig (see scene_io.cpp); ambient and background keep
+//    without lights gets default_light_rig(); ambient and background keep
 //    the Scene defaults.
 //
 // glTF material -> Blinn-Phong (no exact equivalent exists; this mapping is chosen so the
