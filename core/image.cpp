@@ -50,36 +50,34 @@ Status write_file_atomic(const std::string& path, const void* data, size_t size)
 }
 
 static void append_bytes(void* context, void* data, int size) {
-  auto* out = static_cast<std::vector<uint8_t>*>(context);
+  auto* out = static_cast<Bytes*>(context);
   auto* bytes = static_cast<uint8_t*>(data);
   out->insert(out->end(), bytes, bytes + size);
 }
 
-Status write_png_rgb8(const std::string& path, int width, int height,
-                      const std::vector<uint8_t>& rgb) {
+Expected<Bytes> encode_png_rgb8(int width, int height, const std::vector<uint8_t>& rgb) {
   if (width <= 0 || height <= 0 || rgb.size() != size_t(width) * size_t(height) * 3)
-    return make_error(path + ": image is empty or its size does not match");
-  std::vector<uint8_t> encoded;
+    return make_error("PNG: image is empty or its size does not match");
+  Bytes encoded;
   if (!stbi_write_png_to_func(append_bytes, &encoded, width, height, 3, rgb.data(), width * 3))
-    return make_error(path + ": PNG encoding failed");
-  return write_file_atomic(path, encoded.data(), encoded.size());
+    return make_error("PNG: encoding failed");
+  return encoded;
 }
 
-Status write_png_srgb(const std::string& path, const ColorImage& image) {
+Expected<Bytes> encode_png_srgb(const ColorImage& image) {
   std::vector<uint8_t> rgb(image.pixels.size() * 3);
   for (size_t i = 0; i < image.pixels.size(); ++i) {
     rgb[3 * i + 0] = encode_srgb8(image.pixels[i].x);
     rgb[3 * i + 1] = encode_srgb8(image.pixels[i].y);
     rgb[3 * i + 2] = encode_srgb8(image.pixels[i].z);
   }
-  return write_png_rgb8(path, image.width, image.height, rgb);
+  return encode_png_rgb8(image.width, image.height, rgb);
 }
 
-Status write_pfm(const std::string& path, const DepthImage& image) {
-  if (image.empty()) return make_error(path + ": depth image is empty");
+Bytes encode_pfm(const DepthImage& image) {
   std::string header = "Pf\n" + std::to_string(image.width) + " " +
                        std::to_string(image.height) + "\n-1.0\n";
-  std::vector<char> bytes(header.begin(), header.end());
+  Bytes bytes(header.begin(), header.end());
   size_t row_bytes = size_t(image.width) * sizeof(float);
   size_t offset = bytes.size();
   bytes.resize(offset + row_bytes * size_t(image.height));
@@ -87,6 +85,62 @@ Status write_pfm(const std::string& path, const DepthImage& image) {
   for (int y = 0; y < image.height; ++y)
     std::memcpy(bytes.data() + offset + size_t(image.height - 1 - y) * row_bytes,
                 &image.at(0, y), row_bytes);
+  return bytes;
+}
+
+Bytes encode_u32(const IdImage& image) {
+  Bytes bytes(image.pixels.size() * sizeof(uint32_t));
+  std::memcpy(bytes.data(), image.pixels.data(), bytes.size());
+  return bytes;
+}
+
+Status write_files_atomic(const std::vector<FileContent>& files) {
+  std::vector<std::string> written;
+  auto undo = [&] {
+    for (const std::string& tmp : written) std::remove(tmp.c_str());
+  };
+  for (const FileContent& f : files) {
+    std::string tmp = f.path + ".tmp";
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      undo();
+      return make_error(f.path + ": cannot open for writing");
+    }
+    written.push_back(tmp);
+    out.write(reinterpret_cast<const char*>(f.bytes.data()), std::streamsize(f.bytes.size()));
+    out.flush();
+    if (!out) {
+      undo();
+      return make_error(f.path + ": write failed (disk full?)");
+    }
+  }
+  for (const FileContent& f : files) {
+    std::error_code ec;
+    std::filesystem::rename(f.path + ".tmp", f.path, ec);
+    if (ec) {
+      undo();
+      return make_error(f.path + ": cannot rename into place: " + ec.message());
+    }
+  }
+  return ok_status();
+}
+
+Status write_png_rgb8(const std::string& path, int width, int height,
+                      const std::vector<uint8_t>& rgb) {
+  auto bytes = encode_png_rgb8(width, height, rgb);
+  if (!bytes) return make_error(path + ": " + bytes.error());
+  return write_file_atomic(path, bytes->data(), bytes->size());
+}
+
+Status write_png_srgb(const std::string& path, const ColorImage& image) {
+  auto bytes = encode_png_srgb(image);
+  if (!bytes) return make_error(path + ": " + bytes.error());
+  return write_file_atomic(path, bytes->data(), bytes->size());
+}
+
+Status write_pfm(const std::string& path, const DepthImage& image) {
+  if (image.empty()) return make_error(path + ": depth image is empty");
+  Bytes bytes = encode_pfm(image);
   return write_file_atomic(path, bytes.data(), bytes.size());
 }
 
@@ -112,7 +166,8 @@ Expected<DepthImage> read_pfm(const std::string& path) {
 }
 
 Status write_u32(const std::string& path, const IdImage& image) {
-  return write_file_atomic(path, image.pixels.data(), image.pixels.size() * sizeof(uint32_t));
+  Bytes bytes = encode_u32(image);
+  return write_file_atomic(path, bytes.data(), bytes.size());
 }
 
 Expected<IdImage> read_u32(const std::string& path, int width, int height) {

@@ -57,4 +57,19 @@ Expected<std::vector<uint8_t>> read_png_rgb8(const std::string& path, int* width
 // Writes bytes to path through path + ".tmp" and a rename.
 Status write_file_atomic(const std::string& path, const void* data, size_t size);
 
+// In-memory encodings, so a caller can write several files all-or-nothing.
+using Bytes = std::vector<uint8_t>;
+Expected<Bytes> encode_png_rgb8(int width, int height, const std::vector<uint8_t>& rgb);
+Expected<Bytes> encode_png_srgb(const ColorImage& image);
+Bytes encode_pfm(const DepthImage& image);
+Bytes encode_u32(const IdImage& image);
+
+struct FileContent {
+  std::string path;
+  Bytes bytes;
+};
+// Writes every file to a temporary name first, then renames them all into place; on any
+// failure removes what it wrote, so either all files appear or none is changed.
+Status write_files_atomic(const std::vector<FileContent>& files);
+
 }  // namespace rlab

@@ -1,0 +1,28 @@
+#include "bench.h"
+
+#include <algorithm>
+
+namespace rlab::bench {
+
+int bench_zbuffer_vs_gl(const std::vector<std::string>& args);  // bench_zbuffer.cpp
+int bench_default_scene(const std::vector<std::string>& args);  // bench_zbuffer.cpp
+
+const std::vector<BenchCase>& bench_cases() {
+  // One line per case, in listing order.
+  static const std::vector<BenchCase> kCases = {
+      {"zbuffer-vs-gl", "core z-buffer vs Mesa llvmpipe (EGL) on one mesh, same camera, per-pixel Blinn-Phong",
+       bench_zbuffer_vs_gl},
+      {"default-scene", "the default scene at 960x540 with the z-buffer: FPS against the 90 FPS VR rate",
+       bench_default_scene},
+  };
+  return kCases;
+}
+
+double median(std::vector<double> samples) {
+  if (samples.empty()) return 0.0;
+  std::sort(samples.begin(), samples.end());
+  size_t n = samples.size();
+  return n % 2 ? samples[n / 2] : 0.5 * (samples[n / 2 - 1] + samples[n / 2]);
+}
+
+}  // namespace rlab::bench

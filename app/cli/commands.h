@@ -1,0 +1,17 @@
+// The subcommands of the renderlab executable.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace rlab::cli {
+
+int run_render(const std::vector<std::string>& args);  // renderlab render
+int run_scenes(const std::vector<std::string>& args);  // renderlab scenes
+int run_bench(const std::vector<std::string>& args);   // renderlab bench
+int run_window(const std::vector<std::string>& args);  // renderlab (no subcommand)
+
+// One line on stderr, "renderlab: error: ...".
+void print_error(const std::string& message);
+
+}  // namespace rlab::cli

@@ -1,0 +1,60 @@
+// `renderlab scenes`, `renderlab bench` and the window launcher.
+#include "commands.h"
+#include "options.h"
+#include "render_json.h"
+
+#include <bench/bench.h>
+#include <builtin_scenes.h>
+#include <ui/app.h>
+
+#include <algorithm>
+#include <cstdio>
+
+namespace rlab::cli {
+
+int run_scenes(const std::vector<std::string>& args) {
+  if (!args.empty()) {
+    print_error("scenes: takes no arguments");
+    return 2;
+  }
+  for (const BuiltinSceneInfo& s : builtin_scenes())
+    std::printf("%-12s %s%s\n", s.name, s.description,
+                std::string(s.name) == kDefaultSceneName ? " (default)" : "");
+  return 0;
+}
+
+int run_bench(const std::vector<std::string>& args) {
+  if (args.empty() || args[0] == "--help" || args[0] == "-h") {
+    std::printf("usage: renderlab bench CASE [options]   (CASE --help for its options)\n\ncases:\n");
+    for (const bench::BenchCase& c : bench::bench_cases()) std::printf("  %-20s %s\n", c.name, c.description);
+    return args.empty() ? 2 : 0;
+  }
+  for (const bench::BenchCase& c : bench::bench_cases())
+    if (args[0] == c.name) return c.run(std::vector<std::string>(args.begin() + 1, args.end()));
+  print_error("bench: unknown case '" + args[0] + "' (renderlab bench lists them)");
+  return 2;
+}
+
+int run_window(const std::vector<std::string>& args) {
+  auto options = parse_options(args, true);
+  if (!options) {
+    print_error(options.error());
+    return 2;
+  }
+  ui::AppLaunch launch;
+  launch.scene = options->scene;
+  launch.settings = options->settings;
+  launch.screenshot = options->screenshot;
+  launch.quit_after_frames = options->quit_after_frames;
+  if (!options->camera_file.empty()) {
+    auto camera = read_camera_file(options->camera_file);
+    if (!camera) {
+      print_error(camera.error());
+      return 1;
+    }
+    launch.camera = *camera;
+  }
+  return ui::run_app(launch);
+}
+
+}  // namespace rlab::cli

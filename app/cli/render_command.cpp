@@ -1,0 +1,132 @@
+// `renderlab render`: a headless render to files (colour, depth, ids, render.json).
+#include "commands.h"
+#include "options.h"
+#include "render_json.h"
+#include "scene_source.h"
+
+#include "gl/gpu_renderer.h"
+
+#include <bench/bench.h>
+#include <depth_view.h>
+#include <render.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+namespace rlab::cli {
+
+void print_error(const std::string& message) {
+  std::fprintf(stderr, "renderlab: error: %s\n", message.c_str());
+}
+
+namespace {
+
+Expected<Frame> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o) {
+  if (o.settings.algorithm == "gl") return gl::render_headless(scene, camera, o.settings, o.frames);
+  std::vector<double> totals;
+  Expected<Frame> frame = make_error("no frame");
+  for (int i = 0; i < o.frames; ++i) {
+    frame = render(scene, camera, o.settings);
+    if (!frame) return frame;
+    totals.push_back(frame->times.total_ms);
+  }
+  frame->times.total_ms = bench::median(totals);
+  return frame;
+}
+
+}  // namespace
+
+int run_render(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::printf("usage: renderlab render [options]\n\nRenders a scene headless and writes "
+                  "DIR/color.png, DIR/depth.pfm, DIR/depth.png,\nDIR/ids.u32 and DIR/render.json.\n\n"
+                  "options:\n%s",
+                  flags_help(false).c_str());
+      return 0;
+    }
+  auto options = parse_options(args, false);
+  if (!options) {
+    print_error(options.error());
+    return 2;
+  }
+  RenderOptions& o = *options;
+  if (o.settings.algorithm != "gl" && !find_algorithm(o.settings.algorithm)) {
+    std::string names = "gl";
+    for (const AlgorithmInfo& a : algorithms()) names += std::string("|") + a.name;
+    print_error("--algo: unknown algorithm '" + o.settings.algorithm + "' (expected " + names + ")");
+    return 2;
+  }
+  std::vector<std::string> warnings;
+  auto scene = load_scene(o.scene, &warnings);
+  for (const std::string& w : warnings) std::fprintf(stderr, "renderlab: warning: %s\n", w.c_str());
+  if (!scene) {
+    print_error(scene.error());
+    return 1;
+  }
+  Camera camera = scene_camera(*scene);
+  if (!o.camera_file.empty()) {
+    auto c = read_camera_file(o.camera_file);
+    if (!c) {
+      print_error(c.error());
+      return 1;
+    }
+    camera = *c;
+  }
+  auto frame = render_frames(*scene, camera, o);
+  if (!frame) {
+    print_error(frame.error());
+    return 1;
+  }
+  Camera used = effective_camera(camera, o.settings);
+
+  // Encode everything, then write all files or none.
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec || !fs::is_directory(o.out_dir)) {
+    print_error(o.out_dir + ": cannot create the output folder");
+    return 1;
+  }
+  auto color_png = encode_png_srgb(frame->color);
+  auto depth_png = encode_png_srgb(visualize_depth(*frame, used, {}));
+  if (!color_png || !depth_png) {
+    print_error(color_png ? depth_png.error() : color_png.error());
+    return 1;
+  }
+  nlohmann::json j;
+  j["renderlab"] = "render";
+  j["scene"] = o.scene.empty() ? scene->name : o.scene;
+  j["settings"] = settings_json(o.settings);
+  j["width"] = o.settings.width;
+  j["height"] = o.settings.height;
+  j["frames"] = o.frames;
+  j["camera"] = camera_json(used, o.settings);
+  j["median_frame_ms"] = frame->times.total_ms;
+  nlohmann::json fj = frame_json(*frame);
+  j["times_ms"] = fj["times_ms"];
+  j["counters"] = fj["counters"];
+  j["extra"] = fj["extra"];
+  j["depth_clear"] = frame->depth_clear;
+  j["command"] = command_line(j["scene"].get<std::string>(), o.settings);
+  std::string json_text = j.dump(2) + "\n";
+  fs::path dir(o.out_dir);
+  std::vector<FileContent> files = {
+      {(dir / "color.png").string(), std::move(*color_png)},
+      {(dir / "depth.pfm").string(), encode_pfm(frame->depth)},
+      {(dir / "depth.png").string(), std::move(*depth_png)},
+      {(dir / "ids.u32").string(), encode_u32(frame->ids)},
+      {(dir / "render.json").string(), Bytes(json_text.begin(), json_text.end())}};
+  if (Status st = write_files_atomic(files); !st) {
+    print_error(st.error());
+    return 1;
+  }
+  std::printf("%s\n", (dir / "color.png").string().c_str());
+  std::fprintf(stderr, "renderlab: %s %dx%d, %s, median %.2f ms over %d frame(s); wrote %s/{color.png,depth.pfm,depth.png,ids.u32,render.json}\n",
+               j["scene"].get<std::string>().c_str(), o.settings.width, o.settings.height,
+               o.settings.algorithm.c_str(), frame->times.total_ms, o.frames, o.out_dir.c_str());
+  return 0;
+}
+
+}  // namespace rlab::cli

@@ -1,0 +1,24 @@
+// render.json: every setting, the image size, the camera (its parameters and its view and
+// projection matrices, 16 numbers each, column-major as GLM stores them), timings and
+// counters. `--camera render.json` reads the camera block back, so a render can be repeated.
+#pragma once
+
+#include "camera.h"
+#include "expected.h"
+#include "frame.h"
+#include "settings.h"
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+
+namespace rlab::cli {
+
+nlohmann::json settings_json(const RenderSettings& settings);
+nlohmann::json camera_json(const Camera& camera, const RenderSettings& settings);
+nlohmann::json frame_json(const Frame& frame);  // timings, counters, extra
+
+// Reads the "camera" block of a render.json (or a bare camera object).
+Expected<Camera> read_camera_file(const std::string& path);
+
+}  // namespace rlab::cli

@@ -1,0 +1,44 @@
+// renderlab: the interactive rendering lab. No subcommand opens the window.
+#include "cli/commands.h"
+
+#include <render.h>
+
+#include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+void print_help() {
+  std::printf(
+      "renderlab: an interactive rendering lab (visibility, rasterization, ray casting, shading)\n\n"
+      "usage:\n"
+      "  renderlab [options]            open the lab window on a scene (default: the showcase)\n"
+      "  renderlab render [options]     render headless to files (see renderlab render --help)\n"
+      "  renderlab scenes               list the built-in scenes\n"
+      "  renderlab bench [CASE] [...]   run a benchmark (renderlab bench lists the cases)\n\n"
+      "algorithms (--algo):\n");
+  for (const rlab::AlgorithmInfo& a : rlab::algorithms()) std::printf("  %-16s %s\n", a.name, a.description);
+  std::printf("  %-16s %s\n", "gl", "the GPU reference: OpenGL (Mesa), the same formulas in GLSL");
+  std::printf("\nrun `renderlab render --help` for every render option.\n");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> args(argv + 1, argv + argc);
+  if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
+    print_help();
+    return 0;
+  }
+  if (!args.empty() && args[0].rfind("-", 0) != 0) {
+    std::string command = args[0];
+    std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (command == "render") return rlab::cli::run_render(rest);
+    if (command == "scenes") return rlab::cli::run_scenes(rest);
+    if (command == "bench") return rlab::cli::run_bench(rest);
+    rlab::cli::print_error("'" + command + "' is not a command (render, scenes, bench; see --help)");
+    return 2;
+  }
+  return rlab::cli::run_window(args);
+}
