@@ -4,6 +4,7 @@
 
 #include "camera.h"
 #include "frame.h"
+#include "scene.h"
 
 namespace rlab {
 

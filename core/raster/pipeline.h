@@ -46,6 +46,13 @@ struct ScreenGeometry {
   double vertex_ms = 0, setup_ms = 0;
 };
 
+// Snaps one triangle given in window coordinates (pixels, row 0 at the top) and sets up its
+// bounding box, orientation and area. Returns false when its snapped area is zero. Vertices
+// are reordered to positive area; front_facing records the original winding.
+bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float inv_w[3],
+                           const Vec3 bary[3], uint32_t id, int width, int height,
+                           ScreenTriangle& out);
+
 // Vertex stage and triangle setup for every triangle of `world`.
 ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camera,
                                  const RenderSettings& settings);

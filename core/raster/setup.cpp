@@ -34,47 +34,25 @@ struct Chunk {
 void emit(const SetupContext& ctx, const ClipVertex& a, const ClipVertex& b,
           const ClipVertex& c, uint32_t id, Chunk& out) {
   const ClipVertex* v[3] = {&a, &b, &c};
-  ScreenTriangle t;
+  Vec2 window[3];
+  float z[3], inv_w[3];
+  Vec3 bary[3];
   for (int i = 0; i < 3; ++i) {
     const Vec4& p = v[i]->clip;
-    float inv_w = 1.0f / p.w;
-    Vec2 win = ndc_to_window({p.x * inv_w, p.y * inv_w}, ctx.width, ctx.height);
-    t.x[i] = int32_t(std::lround(win.x * float(kSubpixelScale)));
-    t.y[i] = int32_t(std::lround(win.y * float(kSubpixelScale)));
-    t.z[i] = window_depth(p.z, p.w, ctx.depth);
-    t.inv_w[i] = inv_w;
-    t.bary[i] = v[i]->bary;
+    inv_w[i] = 1.0f / p.w;
+    window[i] = ndc_to_window({p.x * inv_w[i], p.y * inv_w[i]}, ctx.width, ctx.height);
+    z[i] = window_depth(p.z, p.w, ctx.depth);
+    bary[i] = v[i]->bary;
   }
-  int64_t area2 = int64_t(t.x[1] - t.x[0]) * int64_t(t.y[2] - t.y[0]) -
-                  int64_t(t.x[2] - t.x[0]) * int64_t(t.y[1] - t.y[0]);
-  if (area2 == 0) {
+  ScreenTriangle t;
+  if (!setup_screen_triangle(window, z, inv_w, bary, id, ctx.width, ctx.height, t)) {
     out.counters.triangles_degenerate++;
     return;
   }
-  // Window y points down, so positive area is clockwise on screen = counter-clockwise in NDC.
-  t.front_facing = area2 > 0;
   if (ctx.cull && !t.front_facing) {
     out.counters.triangles_culled++;
     return;
   }
-  if (area2 < 0) {  // make every triangle positive so one inside test serves both faces
-    std::swap(t.x[1], t.x[2]);
-    std::swap(t.y[1], t.y[2]);
-    std::swap(t.z[1], t.z[2]);
-    std::swap(t.inv_w[1], t.inv_w[2]);
-    std::swap(t.bary[1], t.bary[2]);
-    area2 = -area2;
-  }
-  t.area2 = area2;
-  t.id = id;
-  // Pixel x is covered only if its centre x * 256 + 128 lies within [min, max].
-  int32_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}), hi_x = std::max({t.x[0], t.x[1], t.x[2]});
-  int32_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}), hi_y = std::max({t.y[0], t.y[1], t.y[2]});
-  const int64_t half = kSubpixelScale / 2;
-  t.min_x = int32_t(std::max<int64_t>(0, ceil_div(lo_x - half, kSubpixelScale)));
-  t.max_x = int32_t(std::min<int64_t>(ctx.width - 1, floor_div(hi_x - half, kSubpixelScale)));
-  t.min_y = int32_t(std::max<int64_t>(0, ceil_div(lo_y - half, kSubpixelScale)));
-  t.max_y = int32_t(std::min<int64_t>(ctx.height - 1, floor_div(hi_y - half, kSubpixelScale)));
   out.counters.triangles_rasterized++;
   if (t.min_x > t.max_x || t.min_y > t.max_y) return;  // covers no pixel centre
   out.triangles.push_back(t);
@@ -136,6 +114,42 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 }  // namespace
+
+bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float inv_w[3],
+                           const Vec3 bary[3], uint32_t id, int width, int height,
+                           ScreenTriangle& t) {
+  for (int i = 0; i < 3; ++i) {
+    t.x[i] = int32_t(std::lround(window[i].x * float(kSubpixelScale)));
+    t.y[i] = int32_t(std::lround(window[i].y * float(kSubpixelScale)));
+    t.z[i] = z[i];
+    t.inv_w[i] = inv_w[i];
+    t.bary[i] = bary[i];
+  }
+  int64_t area2 = int64_t(t.x[1] - t.x[0]) * int64_t(t.y[2] - t.y[0]) -
+                  int64_t(t.x[2] - t.x[0]) * int64_t(t.y[1] - t.y[0]);
+  if (area2 == 0) return false;
+  // Window y points down, so positive area is clockwise on screen = counter-clockwise in NDC.
+  t.front_facing = area2 > 0;
+  if (area2 < 0) {  // make every triangle positive so one inside test serves both faces
+    std::swap(t.x[1], t.x[2]);
+    std::swap(t.y[1], t.y[2]);
+    std::swap(t.z[1], t.z[2]);
+    std::swap(t.inv_w[1], t.inv_w[2]);
+    std::swap(t.bary[1], t.bary[2]);
+    area2 = -area2;
+  }
+  t.area2 = area2;
+  t.id = id;
+  // Pixel x is covered only if its centre x * 256 + 128 lies within [min, max].
+  int32_t lo_x = std::min({t.x[0], t.x[1], t.x[2]}), hi_x = std::max({t.x[0], t.x[1], t.x[2]});
+  int32_t lo_y = std::min({t.y[0], t.y[1], t.y[2]}), hi_y = std::max({t.y[0], t.y[1], t.y[2]});
+  const int64_t half = kSubpixelScale / 2;
+  t.min_x = int32_t(std::max<int64_t>(0, ceil_div(lo_x - half, kSubpixelScale)));
+  t.max_x = int32_t(std::min<int64_t>(width - 1, floor_div(hi_x - half, kSubpixelScale)));
+  t.min_y = int32_t(std::max<int64_t>(0, ceil_div(lo_y - half, kSubpixelScale)));
+  t.max_y = int32_t(std::min<int64_t>(height - 1, floor_div(hi_y - half, kSubpixelScale)));
+  return true;
+}
 
 ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camera,
                                  const RenderSettings& settings) {
