@@ -17,13 +17,12 @@
 #include <tiny_gltf.h>
 #include <tiny_obj_loader.h>
 
-#include <glm/gtc/quaternion.hpp>
-
 #include <algorithm>
 #include <array>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <glm/gtc/quaternion.hpp>
 #include <limits>
 #include <map>
 #include <optional>
@@ -165,27 +164,43 @@ bool defer_image(tinygltf::Image* image, const int, std::string*, std::string*, 
 
 const char* mode_name(int mode) {
   switch (mode) {
-    case TINYGLTF_MODE_POINTS: return "points";
-    case TINYGLTF_MODE_LINE: return "lines";
-    case TINYGLTF_MODE_LINE_LOOP: return "line loop";
-    case TINYGLTF_MODE_LINE_STRIP: return "line strip";
-    case TINYGLTF_MODE_TRIANGLE_STRIP: return "triangle strip";
-    case TINYGLTF_MODE_TRIANGLE_FAN: return "triangle fan";
-    default: return "an unknown primitive mode";
+    case TINYGLTF_MODE_POINTS:
+      return "points";
+    case TINYGLTF_MODE_LINE:
+      return "lines";
+    case TINYGLTF_MODE_LINE_LOOP:
+      return "line loop";
+    case TINYGLTF_MODE_LINE_STRIP:
+      return "line strip";
+    case TINYGLTF_MODE_TRIANGLE_STRIP:
+      return "triangle strip";
+    case TINYGLTF_MODE_TRIANGLE_FAN:
+      return "triangle fan";
+    default:
+      return "an unknown primitive mode";
   }
 }
 
 std::string component_name(int type) {
   switch (type) {
-    case TINYGLTF_COMPONENT_TYPE_BYTE: return "byte";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return "unsigned byte";
-    case TINYGLTF_COMPONENT_TYPE_SHORT: return "short";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return "unsigned short";
-    case TINYGLTF_COMPONENT_TYPE_INT: return "int";
-    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT: return "unsigned int";
-    case TINYGLTF_COMPONENT_TYPE_FLOAT: return "float";
-    case TINYGLTF_COMPONENT_TYPE_DOUBLE: return "double";
-    default: return "component type " + std::to_string(type);
+    case TINYGLTF_COMPONENT_TYPE_BYTE:
+      return "byte";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE:
+      return "unsigned byte";
+    case TINYGLTF_COMPONENT_TYPE_SHORT:
+      return "short";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT:
+      return "unsigned short";
+    case TINYGLTF_COMPONENT_TYPE_INT:
+      return "int";
+    case TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT:
+      return "unsigned int";
+    case TINYGLTF_COMPONENT_TYPE_FLOAT:
+      return "float";
+    case TINYGLTF_COMPONENT_TYPE_DOUBLE:
+      return "double";
+    default:
+      return "component type " + std::to_string(type);
   }
 }
 
@@ -229,7 +244,8 @@ struct GltfLoader {
     if (a.sparse.isSparse) return fail(name + " is a sparse accessor, which is not supported");
     int comp_size = tinygltf::GetComponentSizeInBytes(uint32_t(a.componentType));
     int comps = tinygltf::GetNumComponentsInType(uint32_t(a.type));
-    if (comp_size <= 0) return fail(name + " has unsupported component type " + std::to_string(a.componentType));
+    if (comp_size <= 0)
+      return fail(name + " has unsupported component type " + std::to_string(a.componentType));
     if (comps <= 0) return fail(name + " has unsupported type " + std::to_string(a.type));
     if (a.bufferView < 0 || size_t(a.bufferView) >= model.bufferViews.size())
       return fail(name + " has no valid bufferView");
@@ -255,9 +271,9 @@ struct GltfLoader {
       bool fits = a.byteOffset <= bv.byteLength && elem <= bv.byteLength - a.byteOffset &&
                   a.count - 1 <= (bv.byteLength - a.byteOffset - elem) / stride;
       if (!fits)
-        return fail(name + ": " + std::to_string(a.count) + " elements of " +
-                    std::to_string(elem) + " bytes (stride " + std::to_string(stride) +
-                    ", offset " + std::to_string(a.byteOffset) + ") do not fit in bufferView " +
+        return fail(name + ": " + std::to_string(a.count) + " elements of " + std::to_string(elem) +
+                    " bytes (stride " + std::to_string(stride) + ", offset " +
+                    std::to_string(a.byteOffset) + ") do not fit in bufferView " +
                     std::to_string(a.bufferView) + " of " + std::to_string(bv.byteLength) +
                     " bytes (truncated buffer?)");
     }
@@ -295,9 +311,10 @@ struct GltfLoader {
     auto v = view(index, what);
     if (!v) return Error{v.error()};
     int t = v->component_type;
-    bool ok_type = t == TINYGLTF_COMPONENT_TYPE_FLOAT ||
-                   ((t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
-                     t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) && v->normalized);
+    bool ok_type =
+        t == TINYGLTF_COMPONENT_TYPE_FLOAT || ((t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE ||
+                                                t == TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT) &&
+                                               v->normalized);
     if (!ok_type || v->components != 2)
       return fail(what + " must be VEC2 of float or normalized unsigned byte/short (it is " +
                   std::string(v->normalized ? "normalized " : "") + component_name(t) + " x" +
@@ -324,8 +341,8 @@ struct GltfLoader {
     if (!v) return Error{v.error()};
     int t = v->component_type;
     if (v->components != 1 ||
-        (t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE && t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT &&
-         t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
+        (t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE &&
+         t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT && t != TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT))
       return fail(what + " must be SCALAR unsigned byte/short/int (it is " + component_name(t) +
                   " x" + std::to_string(v->components) + ")");
     std::vector<uint32_t> out(v->count);
@@ -355,8 +372,9 @@ struct GltfLoader {
     if (slot != -2) return slot;
     slot = -1;
     const tinygltf::Image& img = model.images[size_t(source)];
-    std::string label = img.uri.empty() ? (img.name.empty() ? "image " + std::to_string(source) : img.name)
-                                        : img.uri.substr(0, std::min<size_t>(img.uri.size(), 64));
+    std::string label = img.uri.empty()
+                            ? (img.name.empty() ? "image " + std::to_string(source) : img.name)
+                            : img.uri.substr(0, std::min<size_t>(img.uri.size(), 64));
     const unsigned char* bytes = img.image.data();
     size_t size = img.image.size();
     if (img.bufferView >= 0) {
@@ -366,7 +384,8 @@ struct GltfLoader {
         const tinygltf::BufferView& bv = model.bufferViews[size_t(img.bufferView)];
         if (bv.buffer >= 0 && size_t(bv.buffer) < model.buffers.size()) {
           const tinygltf::Buffer& buf = model.buffers[size_t(bv.buffer)];
-          if (bv.byteOffset <= buf.data.size() && bv.byteLength <= buf.data.size() - bv.byteOffset) {
+          if (bv.byteOffset <= buf.data.size() &&
+              bv.byteLength <= buf.data.size() - bv.byteOffset) {
             bytes = buf.data.data() + bv.byteOffset;
             size = bv.byteLength;
           }
@@ -486,11 +505,10 @@ struct GltfLoader {
       for (size_t i = 0; i < mesh.indices.size(); ++i)
         if (mesh.indices[i] >= n)
           return fail(where + ": index " + std::to_string(i) + " is " +
-                      std::to_string(mesh.indices[i]) + ", but there are only " + std::to_string(n) +
-                      " vertices");
+                      std::to_string(mesh.indices[i]) + ", but there are only " +
+                      std::to_string(n) + " vertices");
     } else {
-      if (n > std::numeric_limits<uint32_t>::max())
-        return fail(where + ": too many vertices");
+      if (n > std::numeric_limits<uint32_t>::max()) return fail(where + ": too many vertices");
       mesh.indices.resize(n);
       for (size_t i = 0; i < n; ++i) mesh.indices[i] = uint32_t(i);
     }
@@ -544,10 +562,11 @@ struct GltfLoader {
       return fail("the node hierarchy is deeper than " + std::to_string(kMaxNodeDepth));
     if (++visits > kMaxNodeVisits) return fail("too many node instances");
     const tinygltf::Node& node = model.nodes[size_t(node_index)];
-    std::string where = "node " + std::to_string(node_index) +
-                        (node.name.empty() ? "" : " '" + node.name + "'");
+    std::string where =
+        "node " + std::to_string(node_index) + (node.name.empty() ? "" : " '" + node.name + "'");
     if (!node.matrix.empty() && node.matrix.size() != 16)
-      return fail(where + ": matrix has " + std::to_string(node.matrix.size()) + " entries, not 16");
+      return fail(where + ": matrix has " + std::to_string(node.matrix.size()) +
+                  " entries, not 16");
     if ((!node.translation.empty() && node.translation.size() != 3) ||
         (!node.rotation.empty() && node.rotation.size() != 4) ||
         (!node.scale.empty() && node.scale.size() != 3))
@@ -556,7 +575,8 @@ struct GltfLoader {
 
     if (node.mesh >= 0) {
       if (size_t(node.mesh) >= model.meshes.size())
-        return fail(where + " refers to mesh " + std::to_string(node.mesh) + ", which does not exist");
+        return fail(where + " refers to mesh " + std::to_string(node.mesh) +
+                    ", which does not exist");
       if (node.skin >= 0 && !warned_skin) {
         warned_skin = true;
         warn(where + ": skinning is ignored (the mesh is loaded in its bind pose)");
@@ -621,8 +641,10 @@ struct GltfLoader {
     bool ok = true;
     for (int c = 0; c < 3; ++c) {
       float len = glm::length(r[c]);
-      if (!(len > 0.0f) || !std::isfinite(len)) ok = false;
-      else r[c] /= len;
+      if (!(len > 0.0f) || !std::isfinite(len))
+        ok = false;
+      else
+        r[c] /= len;
     }
     cam.orientation = ok ? glm::normalize(glm::quat_cast(r)) : Quat(1, 0, 0, 0);
     float yfov = float(pc.yfov);
@@ -655,9 +677,11 @@ struct GltfLoader {
     float radius = bounds.empty() ? 1.0f : std::max(0.5f * glm::length(bounds.extent()), 1e-3f);
     for (const auto& [index, m] : light_nodes) {
       const tinygltf::Light& gl = model.lights[size_t(index)];
-      std::string name = "light " + std::to_string(index) + (gl.name.empty() ? "" : " '" + gl.name + "'");
+      std::string name =
+          "light " + std::to_string(index) + (gl.name.empty() ? "" : " '" + gl.name + "'");
       Vec3 color(1.0f);
-      if (gl.color.size() >= 3) color = Vec3(float(gl.color[0]), float(gl.color[1]), float(gl.color[2]));
+      if (gl.color.size() >= 3)
+        color = Vec3(float(gl.color[0]), float(gl.color[1]), float(gl.color[2]));
       Vec3 power = color * float(gl.intensity);
       Light light;
       if (gl.type == "directional") {
@@ -706,8 +730,7 @@ Status check_glb(const std::string& path, const std::vector<unsigned char>& b) {
   if (length > b.size())
     return make_error(path + ": truncated .glb: the header says " + std::to_string(length) +
                       " bytes, the file has " + std::to_string(b.size()));
-  if (length < 20)
-    return make_error(path + ": truncated .glb: no JSON chunk");
+  if (length < 20) return make_error(path + ": truncated .glb: no JSON chunk");
   uint64_t json_len = u32(12);
   if (u32(16) != 0x4E4F534Au) return make_error(path + ": the first .glb chunk is not JSON");
   if (json_len == 0 || 20 + json_len > length)
@@ -824,8 +847,9 @@ Status load_obj(const std::string& path, Scene& scene, std::vector<std::string>*
   std::string mtl_dir = folder.empty() ? std::string() : folder.string() + "/";
   // triangulate = false: we triangulate (and check every index) ourselves, since
   // tinyobjloader silently drops quads with bad indices and keeps bad triangles.
-  bool ok = tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str(),
-                             mtl_dir.c_str(), /*triangulate=*/false, /*default_vcols_fallback=*/false);
+  bool ok =
+      tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str(), mtl_dir.c_str(),
+                       /*triangulate=*/false, /*default_vcols_fallback=*/false);
   if (!ok) {
     std::string why = one_line(err);
     return make_error(path + ": " + (why.empty() ? "cannot parse OBJ" : why));
@@ -903,18 +927,22 @@ Status load_obj(const std::string& path, Scene& scene, std::vector<std::string>*
       const tinyobj::index_t* idx = sm.indices.data() + offset;
       offset += count;
       for (size_t k = 0; k < count; ++k) {
-        auto bad = [&](const char* what, int index, long long n) {
-          std::string shown = index >= 0 ? std::to_string(index + 1) : "out-of-range relative index";
-          return make_error(path + ": face " + std::to_string(face_number) + " has " + what +
-                            " index " + shown + " but the file has " + std::to_string(n) +
-                            " " + what + (n == 1 ? "" : "s"));
+        // tinyobjloader has made indices 0-based (relative ones resolved): report 1-based.
+        auto bad = [&](const char* what, const char* plural, int index, long long n) {
+          std::string has =
+              index >= 0 ? std::string(" has ") + what + " index " + std::to_string(index + 1)
+                         : std::string(" has a ") + what + " index outside 1.." + std::to_string(n);
+          return make_error(path + ": face " + std::to_string(face_number) + has +
+                            ", but the file has " + std::to_string(n) + " " +
+                            (n == 1 ? what : plural));
         };
-        if (idx[k].vertex_index < 0 || idx[k].vertex_index >= nv)
-          return bad("vertex", idx[k].vertex_index, nv);
-        if (idx[k].texcoord_index >= nt) return bad("texture coordinate", idx[k].texcoord_index, nt);
-        if (idx[k].normal_index >= nn) return bad("normal", idx[k].normal_index, nn);
-        if (idx[k].texcoord_index < -1) return bad("texture coordinate", -1, nt);
-        if (idx[k].normal_index < -1) return bad("normal", -1, nn);
+        const tinyobj::index_t& i = idx[k];
+        if (i.vertex_index < 0 || i.vertex_index >= nv)
+          return bad("vertex", "vertices", i.vertex_index, nv);
+        if (i.texcoord_index < -1 || i.texcoord_index >= nt)
+          return bad("texture coordinate", "texture coordinates", i.texcoord_index, nt);
+        if (i.normal_index < -1 || i.normal_index >= nn)
+          return bad("normal", "normals", i.normal_index, nn);
       }
       if (count < 3) continue;
       int mat = f < sm.material_ids.size() ? sm.material_ids[f] : -1;

@@ -47,11 +47,11 @@
 // map_Kd -> a texture read with read_image_linear, relative to the OBJ's folder.
 #pragma once
 
-#include "expected.h"
-#include "scene.h"
-
 #include <string>
 #include <vector>
+
+#include "expected.h"
+#include "scene.h"
 
 namespace rlab {
 
