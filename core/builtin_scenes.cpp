@@ -59,6 +59,10 @@ constexpr float kSweepSpacing = 2.0f;  // centre to centre along X
 constexpr Vec3 kSweepDiffuse{0.5f};
 constexpr Vec3 kSweepSpecular{0.6f};
 
+// The floor under the row: from z = +8 (below the camera's view) to z = -32.
+constexpr Vec2 kFloorSize{24.0f, 40.0f};
+constexpr float kFloorCenterZ = -12.0f;
+
 // A row of spheres x = 4 ... 1000 resting on y = 0, centred on x = 0.
 void add_shininess_row(Scene& s, float z) {
   Mesh sphere = make_uv_sphere(kSweepRadius, 64, 32);
@@ -85,10 +89,10 @@ Scene scene_shading() {
   s.name = "shading";
   add_shininess_row(s, 0.0f);
   int floor = add_material(s, "floor", Vec3(0.35f));
-  add_mesh(s, make_plane({24.0f, 16.0f}), "floor", floor);
+  add_mesh(s, make_plane(kFloorSize), "floor", floor, translation({0.0f, 0.0f, kFloorCenterZ}));
   add_rgb_lights(s);
   s.ambient = Vec3(0.04f);
-  s.camera = look_at({0.0f, 3.0f, 10.0f}, {0.0f, 0.7f, 0.0f}, {0, 1, 0}, 38.0f, 1.0f, 30.0f);
+  s.camera = look_at({0.0f, 3.0f, 10.0f}, {0.0f, 0.7f, 0.0f}, {0, 1, 0}, 38.0f, 1.0f, 50.0f);
   return s;
 }
 
@@ -223,7 +227,7 @@ Scene scene_dense() {
   s.lights.push_back(directional_light({0.6f, -0.8f, 0.5f}, {0.14f, 0.18f, 0.28f}));
   s.ambient = Vec3(0.03f, 0.035f, 0.05f);
   s.background = Vec3(0.3f, 0.42f, 0.6f);
-  s.camera = look_at({0.0f, 24.0f, 36.0f}, {0.0f, -1.0f, 1.0f}, {0, 1, 0}, 45.0f, 10.0f, 90.0f);
+  s.camera = look_at({0.0f, 26.0f, 44.0f}, {0.0f, -2.0f, 0.0f}, {0, 1, 0}, 45.0f, 20.0f, 90.0f);
   return s;
 }
 
@@ -237,18 +241,20 @@ Scene scene_showcase() {
   add_shininess_row(s, 0.0f);
   s.textures.push_back(make_checkerboard(256, 8, Vec3(0.55f), Vec3(0.12f)));
   int floor = add_material(s, "checker floor", Vec3(1.0f), Vec3(0.0f), 32.0f, 0);
-  add_mesh(s, make_plane({24.0f, 16.0f}, {3.0f, 2.0f}), "checker floor", floor);  // 1 m squares
+  // 8 squares per tile, kFloorSize / 8 tiles: 1 m squares.
+  add_mesh(s, make_plane(kFloorSize, kFloorSize / 8.0f), "checker floor", floor,
+           translation({0.0f, 0.0f, kFloorCenterZ}));
   int cube = add_material(s, "cube", {0.85f, 0.8f, 0.7f}, Vec3(0.3f), 48.0f);
   int bar = add_material(s, "bar", {0.2f, 0.75f, 0.7f}, Vec3(0.3f), 48.0f);
-  const Vec3 kPairCenter{0.0f, 1.0f, -4.0f};
+  const Vec3 kPairCenter{0.0f, 1.0f, -5.0f};
   add_mesh(s, make_box(Vec3(2.0f)), "cube", cube, translation(kPairCenter));
-  Mat4 bar_model = translation(kPairCenter + Vec3(0.0f, 0.4f, 0.0f)) *
+  Mat4 bar_model = translation(kPairCenter + Vec3(0.0f, 0.5f, 0.0f)) *
                    glm::rotate(Mat4(1.0f), glm::radians(30.0f), Vec3(0, 1, 0)) *
                    glm::rotate(Mat4(1.0f), glm::radians(25.0f), Vec3(0, 0, 1));
-  add_mesh(s, make_box({3.6f, 0.5f, 0.5f}), "bar", bar, bar_model);
+  add_mesh(s, make_box({4.4f, 0.5f, 0.5f}), "bar", bar, bar_model);
   add_rgb_lights(s);
   s.ambient = Vec3(0.05f);
-  s.camera = look_at({0.0f, 3.4f, 10.5f}, {0.0f, 0.8f, -1.0f}, {0, 1, 0}, 40.0f, 1.0f, 30.0f);
+  s.camera = look_at({0.0f, 3.4f, 10.5f}, {0.0f, 0.8f, -1.0f}, {0, 1, 0}, 40.0f, 1.0f, 50.0f);
   return s;
 }
 

@@ -36,7 +36,7 @@ inline constexpr float kZfightFar = 1600.0f;
 // checker: the floor texture and how often it repeats per side of the floor.
 inline constexpr int kCheckerTextureSize = 256;
 inline constexpr int kCheckerTextureSquares = 8;  // per side of the texture
-inline constexpr float kCheckerUvRepeat = 50.0f;  // 400 squares per side of the floor
+inline constexpr float kCheckerUvRepeat = 50.0f;  // tiles along the 400 m floor: 1 m squares
 // dense: terrain grid and seed.
 inline constexpr int kDenseCells = 256;  // 2 * 256^2 = 131072 triangles
 inline constexpr uint32_t kDenseSeed = 20240917u;

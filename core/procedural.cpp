@@ -156,14 +156,16 @@ Mesh make_box(Vec3 size) {
 float fbm_noise(float x, float z, uint32_t seed, int octaves) {
   // Octaves 0-1 are plain value noise (the broad landforms); the higher ones are folded
   // into ridges (1 - 2|n|), which gives sharp crests and valleys for the lights to catch.
+  // kGain < 0.5 keeps the fine octaves from turning the relief into spikes.
   constexpr int kFirstRidgedOctave = 2;
+  constexpr float kGain = 0.42f;
   float sum = 0.0f, norm = 0.0f, amplitude = 1.0f, frequency = 1.0f;
   for (int o = 0; o < octaves; ++o) {
     float n = value_noise(x * frequency, z * frequency, seed + uint32_t(o) * 1013u);
     if (o >= kFirstRidgedOctave) n = 1.0f - 2.0f * std::abs(n);
     sum += amplitude * n;
     norm += amplitude;
-    amplitude *= 0.5f;
+    amplitude *= kGain;
     frequency *= 2.0f;
   }
   return norm > 0.0f ? sum / norm : 0.0f;

@@ -45,7 +45,7 @@ Mesh make_box(Vec3 size);
 // Height field y = height * fbm(x, z) over a size x size square centred at the origin,
 // cells x cells quads (2 cells^2 triangles), area-weighted vertex normals, uv in [0,1]^2.
 // fbm is `octaves` of value noise (lattice values from an integer hash of the lattice
-// point, octave and seed; quintic interpolation), lacunarity 2, gain 0.5, with a ridge
+// point, octave and seed; quintic interpolation), lacunarity 2, gain 0.42, with a ridge
 // fold on the upper octaves so the slopes give the shading something to show.
 Mesh make_noise_terrain(int cells, float size, float height, uint32_t seed, int octaves = 7);
 
