@@ -26,6 +26,9 @@ constexpr NameTable<Interpolation, 2> kInterpNames{
     {{Interpolation::perspective, "perspective"}, {Interpolation::affine, "affine"}}};
 constexpr NameTable<IntersectTest, 2> kIntersectNames{
     {{IntersectTest::moller, "moller"}, {IntersectTest::watertight, "watertight"}}};
+constexpr NameTable<PainterSort, 3> kPainterSortNames{{{PainterSort::farthest, "far"},
+                                                       {PainterSort::nearest, "near"},
+                                                       {PainterSort::centroid, "centroid"}}};
 
 template <class E, size_t N>
 const char* name_of(const NameTable<E, N>& table, E value) {
@@ -55,6 +58,7 @@ const char* to_string(InsideTest v) { return name_of(kInsideNames, v); }
 const char* to_string(DepthFormat v) { return name_of(kDepthNames, v); }
 const char* to_string(Interpolation v) { return name_of(kInterpNames, v); }
 const char* to_string(IntersectTest v) { return name_of(kIntersectNames, v); }
+const char* to_string(PainterSort v) { return name_of(kPainterSortNames, v); }
 Expected<ShadingModel> parse_shading_model(const std::string& s) {
   return parse(kShadingNames, s, "--shading");
 }
@@ -72,6 +76,9 @@ Expected<Interpolation> parse_interpolation(const std::string& s) {
 }
 Expected<IntersectTest> parse_intersect_test(const std::string& s) {
   return parse(kIntersectNames, s, "--intersect");
+}
+Expected<PainterSort> parse_painter_sort(const std::string& s) {
+  return parse(kPainterSortNames, s, "--sort");
 }
 
 bool depth_is_reversed(DepthFormat f) { return f == DepthFormat::float32_reversed; }

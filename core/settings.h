@@ -19,6 +19,7 @@ enum class InsideTest { edge_function, barycentric };  // barycentric = the lect
 enum class DepthFormat { float32, unorm24, unorm16, float32_reversed };
 enum class Interpolation { perspective, affine };
 enum class IntersectTest { moller, watertight };  // ray casters: Moller-Trumbore or Woop et al. 2013
+enum class PainterSort { farthest, nearest, centroid };  // painter's sort key: --sort far|near|centroid
 
 struct RenderSettings {
   std::string algorithm = "zbuffer";
@@ -34,6 +35,7 @@ struct RenderSettings {
   bool cull_backfaces = false;
   IntersectTest intersect = IntersectTest::watertight;  // ray casters only
   bool shadows = false;  // ray casters only: shadow rays toward every light
+  PainterSort painter_sort = PainterSort::farthest;  // painter only: camera-space depth of the farthest / nearest vertex or the centroid
 
   // Overrides of the scene's own values (unset: keep the scene's).
   std::optional<float> shininess;       // x for every material
@@ -56,12 +58,14 @@ const char* to_string(InsideTest v);
 const char* to_string(DepthFormat v);
 const char* to_string(Interpolation v);
 const char* to_string(IntersectTest v);
+const char* to_string(PainterSort v);
 Expected<ShadingModel> parse_shading_model(const std::string& s);
 Expected<NormalMode> parse_normal_mode(const std::string& s);
 Expected<InsideTest> parse_inside_test(const std::string& s);
 Expected<DepthFormat> parse_depth_format(const std::string& s);
 Expected<Interpolation> parse_interpolation(const std::string& s);
 Expected<IntersectTest> parse_intersect_test(const std::string& s);
+Expected<PainterSort> parse_painter_sort(const std::string& s);
 
 bool depth_is_reversed(DepthFormat f);
 
