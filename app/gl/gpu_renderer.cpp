@@ -1,2 +1,504 @@
-// Placeholder, replaced by the GPU reference renderer.
-namespace rlab::gl {}
+// GPU reference renderer (see gpu_renderer.h for the conventions it shares with core).
+// Sources: OpenGL 4.5 core specification (sec. 13.6 coordinate transformations and
+// glClipControl, 14.6.1 polygon facing, 17.4.3 clearing, 18.2 glReadPixels).
+#include "gpu_renderer.h"
+
+#include "headless_context.h"
+#include "render.h"
+#include "shaders.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstring>
+#include <limits>
+
+namespace rlab::gl {
+
+namespace {
+
+// One expanded vertex, 44 bytes (shaders.cpp lists the attributes).
+struct Vertex {
+  float position[3];
+  float normal[3];
+  float uv[2];
+  float face_normal[3];
+};
+static_assert(sizeof(Vertex) == 44);
+
+size_t program_index(NormalVariant n, Interpolation i) {
+  return size_t(n) * 2 + (i == Interpolation::affine ? 1 : 0);
+}
+
+Expected<GLuint> compile_shader(GLenum type, const std::string& source, const char* what) {
+  GLuint shader = glCreateShader(type);
+  const char* text = source.c_str();
+  glShaderSource(shader, 1, &text, nullptr);
+  glCompileShader(shader);
+  GLint ok = 0;
+  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
+  if (!ok) {
+    GLint length = 0;
+    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
+    std::string log(size_t(std::max(length, 1)), '\0');
+    glGetShaderInfoLog(shader, length, nullptr, log.data());
+    glDeleteShader(shader);
+    return make_error(std::string("GPU renderer: ") + what + " shader does not compile: " + log.c_str());
+  }
+  return shader;
+}
+
+Expected<GLuint> link_program(NormalVariant normals, Interpolation interpolation) {
+  auto vs = compile_shader(GL_VERTEX_SHADER, vertex_shader_source(normals, interpolation), "vertex");
+  if (!vs) return make_error(vs.error());
+  auto fs = compile_shader(GL_FRAGMENT_SHADER, fragment_shader_source(normals, interpolation), "fragment");
+  if (!fs) {
+    glDeleteShader(*vs);
+    return make_error(fs.error());
+  }
+  GLuint program = glCreateProgram();
+  glAttachShader(program, *vs);
+  glAttachShader(program, *fs);
+  glBindFragDataLocation(program, 0, "o_color");
+  glBindFragDataLocation(program, 1, "o_id");
+  glBindFragDataLocation(program, 2, "o_bary");
+  glLinkProgram(program);
+  glDeleteShader(*vs);
+  glDeleteShader(*fs);
+  GLint ok = 0;
+  glGetProgramiv(program, GL_LINK_STATUS, &ok);
+  if (!ok) {
+    GLint length = 0;
+    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
+    std::string log(size_t(std::max(length, 1)), '\0');
+    glGetProgramInfoLog(program, length, nullptr, log.data());
+    glDeleteProgram(program);
+    return make_error(std::string("GPU renderer: shader program does not link: ") + log.c_str());
+  }
+  return program;
+}
+
+NormalVariant normal_variant(const RenderSettings& s) {
+  if (s.shading == ShadingModel::flat_color) return NormalVariant::pixel;  // normals unused
+  switch (s.normals) {
+    case NormalMode::flat: return NormalVariant::flat;
+    case NormalMode::vertex: return NormalVariant::gouraud;
+    default: return NormalVariant::pixel;
+  }
+}
+
+GLenum depth_internal_format(DepthFormat f) {
+  switch (f) {
+    case DepthFormat::unorm24: return GL_DEPTH_COMPONENT24;
+    case DepthFormat::unorm16: return GL_DEPTH_COMPONENT16;
+    default: return GL_DEPTH_COMPONENT32F;
+  }
+}
+
+GLuint make_target(GLenum internal_format, GLenum format, GLenum type, int w, int h) {
+  GLuint tex = 0;
+  glGenTextures(1, &tex);
+  glBindTexture(GL_TEXTURE_2D, tex);
+  glTexImage2D(GL_TEXTURE_2D, 0, GLint(internal_format), w, h, 0, format, type, nullptr);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  return tex;
+}
+
+Status check_camera(const Camera& c) {
+  if (!(c.near_plane > 0 && c.far_plane > c.near_plane && std::isfinite(c.far_plane)))
+    return make_error("camera: near " + std::to_string(c.near_plane) + " and far " +
+                      std::to_string(c.far_plane) + " must satisfy 0 < near < far");
+  if (!(c.fov_y_degrees > 0.0f && c.fov_y_degrees < 180.0f))
+    return make_error("camera: vertical field of view " + std::to_string(c.fov_y_degrees) +
+                      " must be in (0, 180) degrees");
+  if (!is_finite(c.position)) return make_error("camera: position is NaN or infinite");
+  return ok_status();
+}
+
+// Rows of a bottom-up GL readback reversed in place so row 0 is the top.
+template <class T>
+void flip_rows(std::vector<T>& pixels, int width, int height) {
+  for (int y = 0; y < height / 2; ++y)
+    std::swap_ranges(pixels.begin() + ptrdiff_t(y) * width, pixels.begin() + ptrdiff_t(y + 1) * width,
+                     pixels.begin() + ptrdiff_t(height - 1 - y) * width);
+}
+
+}  // namespace
+
+Expected<std::unique_ptr<GpuRenderer>> GpuRenderer::create(GpuOptions options) {
+  if (!glGetString(GL_VERSION)) return make_error("GPU renderer: no current OpenGL context");
+  int version = gl_version();
+  if (version < 33)
+    return make_error("GPU renderer: needs OpenGL 3.3 core, the context has " +
+                      std::to_string(version / 10) + "." + std::to_string(version % 10));
+  std::unique_ptr<GpuRenderer> r(new GpuRenderer());
+  r->has_clip_control_ = version >= 45;
+  r->upper_left_ = options.upper_left_origin && r->has_clip_control_;
+  if (Status st = r->compile_programs(); !st) return make_error(st.error());
+  glGenVertexArrays(1, &r->vao_);
+  glGenQueries(1, &r->samples_query_);
+  if (std::string e = take_gl_errors("GPU renderer: create"); !e.empty()) return make_error(e);
+  return r;
+}
+
+GpuRenderer::~GpuRenderer() {
+  release_targets();
+  for (GLuint p : programs_)
+    if (p) glDeleteProgram(p);
+  if (!textures_.empty()) glDeleteTextures(GLsizei(textures_.size()), textures_.data());
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+  if (samples_query_) glDeleteQueries(1, &samples_query_);
+}
+
+Status GpuRenderer::compile_programs() {
+  for (NormalVariant n : {NormalVariant::flat, NormalVariant::gouraud, NormalVariant::pixel})
+    for (Interpolation i : {Interpolation::perspective, Interpolation::affine}) {
+      auto program = link_program(n, i);
+      if (!program) return make_error(program.error());
+      programs_[program_index(n, i)] = *program;
+    }
+  return ok_status();
+}
+
+void GpuRenderer::release_targets() {
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  GLuint tex[] = {color_tex_, id_tex_, bary_tex_, depth_tex_};
+  for (GLuint t : tex)
+    if (t) glDeleteTextures(1, &t);
+  fbo_ = color_tex_ = id_tex_ = bary_tex_ = depth_tex_ = 0;
+  target_width_ = target_height_ = 0;
+}
+
+Status GpuRenderer::set_scene(const Scene& scene) {
+  if (Status st = validate(scene); !st) return st;
+  if (scene.lights.size() > size_t(kMaxLights))
+    return make_error((scene.name.empty() ? std::string("scene") : scene.name) + ": " +
+                      std::to_string(scene.lights.size()) + " lights, the GPU renderer supports at most " +
+                      std::to_string(kMaxLights));
+  const WorldGeometry world = flatten(scene);
+  const size_t n = world.triangles.size();
+  if (n * 3 > size_t(std::numeric_limits<GLint>::max()))
+    return make_error("scene: " + std::to_string(n) + " triangles are too many for one vertex buffer");
+
+  // Expand to three vertices per triangle with the triangle's geometric normal
+  // Ng = normalize((p1 - p0) x (p2 - p0)), (0, 0, 1) when degenerate, as core/shade_pass.cpp.
+  std::vector<Vertex> vertices(n * 3);
+  for (size_t t = 0; t < n; ++t) {
+    const glm::uvec3 tri = world.triangles[t];
+    const Vec3 p0 = world.positions[tri.x], p1 = world.positions[tri.y], p2 = world.positions[tri.z];
+    Vec3 ng = glm::cross(p1 - p0, p2 - p0);
+    float len = glm::length(ng);
+    ng = len > 0.0f ? ng / len : Vec3(0, 0, 1);
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t i = tri[k];
+      Vertex& v = vertices[t * 3 + size_t(k)];
+      std::memcpy(v.position, &world.positions[i], sizeof v.position);
+      std::memcpy(v.normal, &world.normals[i], sizeof v.normal);
+      std::memcpy(v.uv, &world.uvs[i], sizeof v.uv);
+      std::memcpy(v.face_normal, &ng, sizeof v.face_normal);
+    }
+  }
+
+  // One draw per run of consecutive triangles with the same material.
+  draws_.clear();
+  for (size_t t = 0; t < n;) {
+    size_t end = t + 1;
+    while (end < n && world.triangle_material[end] == world.triangle_material[t]) ++end;
+    draws_.push_back({GLint(t * 3), GLsizei((end - t) * 3), uint32_t(t), world.triangle_material[t]});
+    t = end;
+  }
+
+  // Upload the vertices.
+  glBindVertexArray(vao_);
+  if (!vbo_) glGenBuffers(1, &vbo_);
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
+  const GLsizei stride = sizeof(Vertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, normal)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, uv)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, face_normal)));
+  glBindVertexArray(0);
+
+  // Upload the textures: RGB32F, linear, image row 0 first (uv (0, 0) = top-left, as
+  // core/texture.h); sampled with texelFetch, so filtering state is irrelevant.
+  if (!textures_.empty()) glDeleteTextures(GLsizei(textures_.size()), textures_.data());
+  textures_.assign(scene.textures.size(), 0);
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  for (size_t i = 0; i < scene.textures.size(); ++i) {
+    const ColorImage& img = scene.textures[i].texels;
+    if (img.width > max_size || img.height > max_size)
+      return make_error("texture '" + scene.textures[i].name + "': " + std::to_string(img.width) + "x" +
+                        std::to_string(img.height) + " exceeds GL_MAX_TEXTURE_SIZE " + std::to_string(max_size));
+    glGenTextures(1, &textures_[i]);
+    glBindTexture(GL_TEXTURE_2D, textures_[i]);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, img.width, img.height, 0, GL_RGB, GL_FLOAT, img.pixels.data());
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+  }
+  glBindTexture(GL_TEXTURE_2D, 0);
+
+  scene_ = Scene{};
+  scene_.name = scene.name;
+  scene_.materials = scene.materials;
+  scene_.lights = scene.lights;
+  scene_.ambient = scene.ambient;
+  scene_.background = scene.background;
+  triangle_count_ = n;
+  has_scene_ = true;
+  if (std::string e = take_gl_errors("GPU renderer: uploading the scene"); !e.empty()) return make_error(e);
+  return ok_status();
+}
+
+Status GpuRenderer::ensure_targets(int width, int height, DepthFormat depth) {
+  GLint max_size = 0, max_viewport[2] = {0, 0};
+  glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
+  glGetIntegerv(GL_MAX_VIEWPORT_DIMS, max_viewport);
+  max_size = std::min({max_size, max_viewport[0], max_viewport[1]});
+  if (width > max_size || height > max_size)
+    return make_error("--width/--height: " + std::to_string(width) + "x" + std::to_string(height) +
+                      " exceeds the GPU's limit of " + std::to_string(max_size) + " per side");
+  if (fbo_ && width == target_width_ && height == target_height_ && depth == target_depth_)
+    return ok_status();
+  release_targets();
+  color_tex_ = make_target(GL_RGBA32F, GL_RGBA, GL_FLOAT, width, height);
+  id_tex_ = make_target(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, width, height);
+  bary_tex_ = make_target(GL_RG32F, GL_RG, GL_FLOAT, width, height);
+  depth_tex_ = make_target(depth_internal_format(depth), GL_DEPTH_COMPONENT, GL_FLOAT, width, height);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_tex_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, id_tex_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, bary_tex_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_tex_, 0);
+  const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
+  glDrawBuffers(3, buffers);
+  GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (std::string e = take_gl_errors("GPU renderer: creating the render targets"); !e.empty()) {
+    release_targets();
+    return make_error(e + " (" + std::to_string(width) + "x" + std::to_string(height) + ")");
+  }
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    release_targets();
+    return make_error("GPU renderer: framebuffer incomplete (status 0x" + std::to_string(status) + ")");
+  }
+  target_width_ = width;
+  target_height_ = height;
+  target_depth_ = depth;
+  return ok_status();
+}
+
+Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings) {
+  const bool reversed = depth_is_reversed(settings.depth);
+  if (reversed && !has_clip_control_)
+    return make_error("--depth reversed: the GPU renderer needs OpenGL 4.5 (glClipControl)");
+
+  // Fixed state: the window origin and depth range, facing, culling, depth test.
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, settings.width, settings.height);
+  if (has_clip_control_)
+    glClipControl(upper_left_ ? GL_UPPER_LEFT : GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_STENCIL_TEST);
+  glDisable(GL_MULTISAMPLE);
+  glDisable(GL_DEPTH_CLAMP);
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  glDepthRange(0.0, 1.0);
+  glFrontFace(GL_CCW);  // counter-clockwise in NDC = front (glClipControl keeps this)
+  if (settings.cull_backfaces) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(reversed ? GL_GREATER : GL_LESS);
+  glProvokingVertex(GL_FIRST_VERTEX_CONVENTION);
+
+  // Clear: background colour, background id, (0, 0) barycentrics, far depth.
+  const float background[4] = {scene_.background.x, scene_.background.y, scene_.background.z, 1.0f};
+  const GLuint background_id[4] = {kBackgroundId, 0, 0, 0};
+  const float zero[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, background);
+  glClearBufferuiv(GL_COLOR, 1, background_id);
+  glClearBufferfv(GL_COLOR, 2, zero);
+  const float clear_depth = reversed ? 0.0f : 1.0f;
+  glClearBufferfv(GL_DEPTH, 0, &clear_depth);
+
+  // Per-frame uniforms.
+  const Camera cam = effective_camera(camera, settings);
+  const float aspect = float(settings.width) / float(settings.height);
+  const Mat4 view_projection =
+      projection_matrix(cam, aspect, reversed ? DepthConvention::reversed : DepthConvention::standard) *
+      view_matrix(cam);
+  GLuint program = programs_[program_index(normal_variant(settings), settings.interpolation)];
+  glUseProgram(program);
+  auto loc = [program](const char* name) { return glGetUniformLocation(program, name); };
+  glUniformMatrix4fv(loc("u_view_projection"), 1, GL_FALSE, &view_projection[0][0]);
+  glUniform3fv(loc("u_eye"), 1, &cam.position.x);
+  glUniform1i(loc("u_model"), int(settings.shading));
+  glUniform1i(loc("u_use_ambient"), settings.ambient ? 1 : 0);
+  const Vec3 ambient = settings.ambient_color.value_or(scene_.ambient);
+  glUniform3fv(loc("u_ambient"), 1, &ambient.x);
+  std::vector<Vec4> light(scene_.lights.size());
+  std::vector<Vec3> intensity(scene_.lights.size());
+  for (size_t i = 0; i < scene_.lights.size(); ++i) {
+    const Light& l = scene_.lights[i];
+    // Directional: shading.h's -normalize(direction), computed here with the same glm call.
+    light[i] = l.type == LightType::directional ? Vec4(-glm::normalize(l.direction), 1.0f)
+                                                : Vec4(l.position, 0.0f);
+    intensity[i] = l.intensity;
+  }
+  glUniform1i(loc("u_light_count"), GLint(light.size()));
+  if (!light.empty()) {
+    glUniform4fv(loc("u_light"), GLsizei(light.size()), &light[0].x);
+    glUniform3fv(loc("u_light_intensity"), GLsizei(intensity.size()), &intensity[0].x);
+  }
+  glUniform1i(loc("u_texture"), 0);
+  const GLint loc_diffuse = loc("u_diffuse"), loc_specular = loc("u_specular"),
+              loc_shininess = loc("u_shininess"), loc_has_texture = loc("u_has_texture"),
+              loc_id_base = loc("u_id_base");
+
+  // Draw the material runs in scene triangle order.
+  glActiveTexture(GL_TEXTURE0);
+  glBindVertexArray(vao_);
+  for (const Draw& d : draws_) {
+    const Material& m = scene_.materials[d.material];
+    const Vec3 diffuse = settings.diffuse.value_or(m.diffuse);
+    const Vec3 specular = settings.specular.value_or(m.specular);
+    glUniform3fv(loc_diffuse, 1, &diffuse.x);
+    glUniform3fv(loc_specular, 1, &specular.x);
+    glUniform1f(loc_shininess, settings.shininess.value_or(m.shininess));
+    glUniform1i(loc_has_texture, m.diffuse_texture >= 0 ? 1 : 0);
+    glBindTexture(GL_TEXTURE_2D, m.diffuse_texture >= 0 ? textures_[size_t(m.diffuse_texture)] : 0);
+    glUniform1ui(loc_id_base, d.first_triangle);
+    glDrawArrays(GL_TRIANGLES, d.first_vertex, d.vertex_count);
+  }
+  glBindVertexArray(0);
+  glBindTexture(GL_TEXTURE_2D, 0);
+  glUseProgram(0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (has_clip_control_) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // GL's default back
+  glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
+  glDisable(GL_CULL_FACE);
+  glDepthFunc(GL_LESS);
+  if (std::string e = take_gl_errors("GPU renderer: draw"); !e.empty()) return make_error(e);
+  return ok_status();
+}
+
+Status GpuRenderer::render_to_textures(const Camera& camera, const RenderSettings& settings) {
+  if (!has_scene_) return make_error("GPU renderer: no scene (call set_scene first)");
+  if (Status st = validate(settings); !st) return st;
+  if (Status st = check_camera(effective_camera(camera, settings)); !st) return st;
+  if (Status st = ensure_targets(settings.width, settings.height, settings.depth); !st) return st;
+  return draw(camera, settings);
+}
+
+Expected<Frame> GpuRenderer::render(const Camera& camera, const RenderSettings& settings, int frames) {
+  frames = std::max(frames, 1);
+  // Warm-up: the first draw with a new state makes llvmpipe JIT-compile its shaders and
+  // allocate its tiles; it is not timed. Its GL_SAMPLES_PASSED gives depth_passed.
+  glBeginQuery(GL_SAMPLES_PASSED, samples_query_);
+  Status st = render_to_textures(camera, settings);
+  glEndQuery(GL_SAMPLES_PASSED);
+  if (!st) return make_error(st.error());
+  GLuint samples = 0;
+  glGetQueryObjectuiv(samples_query_, GL_QUERY_RESULT, &samples);
+
+  // Timed frames: glFinish before (nothing queued) and after (all work done), median.
+  std::vector<double> times;
+  times.reserve(size_t(frames));
+  for (int f = 0; f < frames; ++f) {
+    glFinish();
+    auto t0 = std::chrono::steady_clock::now();
+    if (Status s = draw(camera, settings); !s) return make_error(s.error());
+    glFinish();
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::vector<double> sorted = times;
+  std::sort(sorted.begin(), sorted.end());
+  const size_t m = sorted.size();
+  const double median = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
+
+  // Read back. Rows come bottom-up with the lower-left origin and are flipped.
+  const int w = settings.width, h = settings.height;
+  Frame frame;
+  frame.width = w;
+  frame.height = h;
+  frame.color = ColorImage(w, h);
+  frame.depth = DepthImage(w, h);
+  frame.ids = IdImage(w, h);
+  frame.bary = Image<Vec2>(w, h);
+  const bool reversed = depth_is_reversed(settings.depth);
+  frame.depth_clear = reversed ? 0.0f : 1.0f;
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w, h, GL_RGB, GL_FLOAT, frame.color.pixels.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, frame.ids.pixels.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT2);
+  glReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, frame.bary.pixels.data());
+  // Depth: float formats as float; unorm formats as integers, decoded code / (2^bits - 1)
+  // exactly as core/raster/rasterize.cpp does (GL returns unorm24 as code << 8 | code >> 16).
+  if (settings.depth == DepthFormat::unorm24 || settings.depth == DepthFormat::unorm16) {
+    std::vector<uint32_t> codes(size_t(w) * size_t(h));
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, codes.data());
+    const bool d24 = settings.depth == DepthFormat::unorm24;
+    const float scale = d24 ? 16777215.0f : 65535.0f;
+    for (size_t i = 0; i < codes.size(); ++i)
+      frame.depth.pixels[i] = float(d24 ? codes[i] >> 8 : codes[i] >> 16) / scale;
+  } else {
+    glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, frame.depth.pixels.data());
+  }
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  if (std::string e = take_gl_errors("GPU renderer: readback"); !e.empty()) return make_error(e);
+  if (!upper_left_) {
+    flip_rows(frame.color.pixels, w, h);
+    flip_rows(frame.depth.pixels, w, h);
+    flip_rows(frame.ids.pixels, w, h);
+    flip_rows(frame.bary.pixels, w, h);
+  }
+
+  frame.counters.triangles_in = triangle_count_;
+  frame.counters.depth_passed = samples;
+  frame.times.total_ms = median;
+  frame.extra["gl_frames"] = double(frames);
+  frame.extra["gl_min_ms"] = sorted.front();
+  return frame;
+}
+
+Expected<Frame> render_headless(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                                int frames) {
+  if (Status st = validate(settings); !st) return make_error(st.error());
+  if (Status st = validate(scene); !st) return make_error(st.error());
+  if (Status st = check_camera(effective_camera(camera, settings)); !st) return make_error(st.error());
+  auto context = HeadlessContext::create();
+  if (!context) return make_error(context.error());
+  Expected<Frame> frame = make_error("");
+  {
+    auto renderer = GpuRenderer::create();
+    if (!renderer) return make_error(renderer.error());
+    if (Status st = (*renderer)->set_scene(scene); !st) return make_error(st.error());
+    frame = (*renderer)->render(camera, settings, frames);
+  }  // the renderer goes before its context
+  return frame;
+}
+
+}  // namespace rlab::gl

@@ -1,0 +1,181 @@
+#include "shaders.h"
+
+namespace rlab::gl {
+
+namespace {
+
+// Vertex layout (gpu_renderer.cpp): triangles expanded to 3 vertices each, 44 bytes:
+// position (world, 3 floats), vertex normal (unit, 3), uv (2), Ng = normalize((p1 - p0) x
+// (p2 - p0)) of the vertex's triangle (3). The first vertex is the provoking vertex
+// (glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)), so flat varyings come from p0.
+const char* kCommon = R"GLSL(
+uniform vec3 u_eye;                 // camera position, world
+uniform int u_model;                // 0 flat colour, 1 Lambert, 2 Blinn-Phong
+uniform int u_use_ambient;
+uniform vec3 u_ambient;             // L_a
+uniform int u_light_count;
+uniform vec4 u_light[MAX_LIGHTS];   // xyz: point position, or unit direction to the light; w: 1 directional
+uniform vec3 u_light_intensity[MAX_LIGHTS];
+uniform float u_shininess;          // x
+
+// shading.h direction_to_light (the directional case is precomputed on the CPU).
+vec3 direction_to_light(int k, vec3 p) {
+  if (u_light[k].w > 0.5) return u_light[k].xyz;
+  vec3 to = u_light[k].xyz - p;
+  float len2 = dot(to, to);
+  return len2 > 0.0 ? to / sqrt(len2) : vec3(0.0);
+}
+vec3 halfway_vector(vec3 l, vec3 v) {
+  vec3 h = l + v;
+  float len2 = dot(h, h);
+  return len2 > 0.0 ? h / sqrt(len2) : vec3(0.0);
+}
+// max(0, n . b)^x, with C's pow(0, 0) = 1 (GLSL leaves pow(0, 0) undefined).
+float blinn_phong_factor(vec3 n, vec3 b, float x) {
+  float c = max(0.0, dot(n, b));
+  return x == 0.0 ? 1.0 : pow(c, x);
+}
+// The light sums sum_i I_i max(0, n . l_i) and sum_i I_i max(0, n . b_i)^x.
+void light_sums(vec3 p, vec3 n, vec3 v, out vec3 diffuse, out vec3 specular) {
+  diffuse = vec3(0.0);
+  specular = vec3(0.0);
+  for (int k = 0; k < u_light_count; ++k) {
+    vec3 l = direction_to_light(k, p);
+    diffuse += u_light_intensity[k] * max(0.0, dot(n, l));
+    if (u_model == 2) specular += u_light_intensity[k] * blinn_phong_factor(n, halfway_vector(l, v), u_shininess);
+  }
+}
+vec3 safe_normalize(vec3 v) { return v / sqrt(dot(v, v)); }
+)GLSL";
+
+const char* kVertex = R"GLSL(
+layout(location = 0) in vec3 a_position;
+layout(location = 1) in vec3 a_normal;
+layout(location = 2) in vec2 a_uv;
+layout(location = 3) in vec3 a_face_normal;
+uniform mat4 u_view_projection;     // projection_matrix * view_matrix, as core/raster/setup.cpp
+
+INTERP out vec3 v_position;
+INTERP out vec3 v_normal;
+INTERP out vec2 v_uv;
+INTERP out vec3 v_bary;             // (1,0,0), (0,1,0), (0,0,1) at the triangle's vertices
+flat out vec3 v_face_normal;
+flat out int v_back;                // dot(Ng, eye - p0) < 0: seen from behind
+#ifdef GOURAUD
+INTERP out vec3 v_diffuse[2];       // [0] for n, [1] for -n
+INTERP out vec3 v_specular[2];
+#endif
+
+void main() {
+  gl_Position = u_view_projection * vec4(a_position, 1.0);
+  int corner = gl_VertexID % 3;
+  v_bary = vec3(corner == 0 ? 1.0 : 0.0, corner == 1 ? 1.0 : 0.0, corner == 2 ? 1.0 : 0.0);
+  v_position = a_position;
+  v_normal = a_normal;
+  v_uv = a_uv;
+  v_face_normal = a_face_normal;
+  v_back = dot(a_face_normal, u_eye - a_position) < 0.0 ? 1 : 0;
+#ifdef GOURAUD
+  vec3 v = safe_normalize(u_eye - a_position);
+  light_sums(a_position, a_normal, v, v_diffuse[0], v_specular[0]);
+  light_sums(a_position, -a_normal, v, v_diffuse[1], v_specular[1]);
+#endif
+}
+)GLSL";
+
+const char* kFragment = R"GLSL(
+INTERP in vec3 v_position;
+INTERP in vec3 v_normal;
+INTERP in vec2 v_uv;
+INTERP in vec3 v_bary;
+flat in vec3 v_face_normal;
+flat in int v_back;
+#ifdef GOURAUD
+INTERP in vec3 v_diffuse[2];
+INTERP in vec3 v_specular[2];
+#endif
+
+uniform vec3 u_diffuse;             // d after overrides
+uniform vec3 u_specular;            // s after overrides
+uniform int u_has_texture;
+uniform sampler2D u_texture;        // RGB32F, linear, row 0 = image row 0 (uv (0,0) = top-left)
+uniform uint u_id_base;             // scene triangle id of this draw's first triangle
+
+layout(location = 0) out vec4 o_color;  // linear RGB
+layout(location = 1) out uint o_id;
+layout(location = 2) out vec2 o_bary;   // (b1, b2)
+
+// core/texture.h wrap_index with Wrap::repeat, without GLSL's undefined negative %.
+int wrap_repeat(int i, int n) {
+  int m = i - n * int(floor(float(i) / float(n)));
+  if (m < 0) m += n;
+  if (m >= n) m -= n;
+  return m;
+}
+vec3 lerp(vec3 a, vec3 b, float t) { return a * (1.0 - t) + b * t; }  // glm::mix
+// core/texture.h sample_bilinear: texel (i, j) centred at ((i + 0.5) / W, (j + 0.5) / H).
+vec3 sample_bilinear(vec2 uv) {
+  ivec2 size = textureSize(u_texture, 0);
+  float x = uv.x * float(size.x) - 0.5, y = uv.y * float(size.y) - 0.5;
+  float fx = floor(x), fy = floor(y);
+  float ax = x - fx, ay = y - fy;
+  int x0 = int(fx), y0 = int(fy);
+  int i0 = wrap_repeat(x0, size.x), i1 = wrap_repeat(x0 + 1, size.x);
+  int j0 = wrap_repeat(y0, size.y), j1 = wrap_repeat(y0 + 1, size.y);
+  vec3 top = lerp(texelFetch(u_texture, ivec2(i0, j0), 0).rgb, texelFetch(u_texture, ivec2(i1, j0), 0).rgb, ax);
+  vec3 bottom = lerp(texelFetch(u_texture, ivec2(i0, j1), 0).rgb, texelFetch(u_texture, ivec2(i1, j1), 0).rgb, ax);
+  return lerp(top, bottom, ay);
+}
+
+void main() {
+  vec3 d = u_has_texture != 0 ? u_diffuse * sample_bilinear(v_uv) : u_diffuse;
+  vec3 color = u_use_ambient != 0 ? u_ambient : vec3(0.0);
+  if (u_model == 0) {
+    color += d;
+  } else {
+#ifdef GOURAUD
+    int side = v_back;
+    color += d * v_diffuse[side] + u_specular * v_specular[side];
+#else
+#ifdef FLAT_NORMALS
+    vec3 n = v_face_normal;
+#else
+    float nl = length(v_normal);
+    vec3 n = nl > 0.0 ? v_normal / nl : v_face_normal;
+#endif
+    if (v_back != 0) n = -n;
+    vec3 v = safe_normalize(u_eye - v_position);
+    // shading.h shade(): per light, d I max(0, n.l) + s I max(0, n.b)^x, in core's order.
+    for (int k = 0; k < u_light_count; ++k) {
+      vec3 l = direction_to_light(k, v_position);
+      color += d * u_light_intensity[k] * max(0.0, dot(n, l));
+      if (u_model == 2)
+        color += u_specular * u_light_intensity[k] * blinn_phong_factor(n, halfway_vector(l, v), u_shininess);
+    }
+#endif
+  }
+  o_color = vec4(color, 1.0);
+  o_id = u_id_base + uint(gl_PrimitiveID);
+  o_bary = v_bary.yz;
+}
+)GLSL";
+
+std::string header(NormalVariant normals, Interpolation interpolation) {
+  std::string h = "#version 330 core\n#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
+  h += interpolation == Interpolation::affine ? "#define INTERP noperspective\n" : "#define INTERP smooth\n";
+  if (normals == NormalVariant::gouraud) h += "#define GOURAUD 1\n";
+  if (normals == NormalVariant::flat) h += "#define FLAT_NORMALS 1\n";
+  return h;
+}
+
+}  // namespace
+
+std::string vertex_shader_source(NormalVariant normals, Interpolation interpolation) {
+  return header(normals, interpolation) + kCommon + kVertex;
+}
+
+std::string fragment_shader_source(NormalVariant normals, Interpolation interpolation) {
+  return header(normals, interpolation) + kCommon + kFragment;
+}
+
+}  // namespace rlab::gl

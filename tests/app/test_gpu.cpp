@@ -1,0 +1,630 @@
+// The GPU reference renderer (app/gl) against core's z-buffer: the same scene, camera and
+// settings must give the same coverage and triangle ids (up to pixels the two fill rules /
+// snapping decide differently), the same colour within 2/255 after sRGB encoding where
+// both see the same triangle, and the same depth within a tolerance (see kDepthTolerance).
+// Skipped with a message when no EGL context can be created.
+#include "test_support.h"
+
+#include "gl/gpu_renderer.h"
+#include "gl/headless_context.h"
+
+#include "builtin_scenes.h"
+#include "procedural.h"
+#include "render.h"
+#include "scene_io.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
+#include <sstream>
+
+namespace {
+
+using namespace rlab;
+
+// One context and renderer for the whole suite (contexts are cheap, shader compiles less so).
+struct Gpu {
+  std::unique_ptr<gl::HeadlessContext> context;
+  std::unique_ptr<gl::GpuRenderer> renderer;
+  std::string error;
+};
+
+Gpu& gpu() {
+  static Gpu g = [] {
+    Gpu r;
+    auto ctx = gl::HeadlessContext::create();
+    if (!ctx) {
+      r.error = ctx.error();
+      return r;
+    }
+    r.context = std::move(*ctx);
+    auto renderer = gl::GpuRenderer::create();
+    if (!renderer) {
+      r.error = renderer.error();
+      return r;
+    }
+    r.renderer = std::move(*renderer);
+    return r;
+  }();
+  return g;
+}
+
+bool gpu_available() {
+  if (!gpu().renderer) MESSAGE("skipped: no GPU context: " << gpu().error);
+  return gpu().renderer != nullptr;
+}
+
+// Per-pixel agreement of a GPU frame with a CPU frame.
+struct Agreement {
+  size_t pixels = 0;
+  size_t covered = 0;          // covered in the CPU frame
+  size_t coverage_diff = 0;    // covered in one frame only
+  size_t id_diff = 0;          // covered in both, different triangles
+  size_t same = 0;             // covered in both by the same triangle
+  int color_max = 0;           // largest sRGB 8-bit code difference, any channel, on `stable`
+  size_t stable = 0;           // `same` pixels whose colour is well conditioned (see compare)
+  int sensitive_color_max = 0;   // the same on the other `same` pixels
+  size_t sensitive_over = 0;     // of those, how many differ by more than 2 codes
+  size_t skipped_affine_clipped = 0;  // affine + near-clipped: GL and core define it differently
+  int background_color_max = 0;  // on pixels background in both
+  double depth_max = 0;        // largest |d_gpu - d_cpu| on `same`
+  double depth_ratio = 0;      // largest |d_gpu - d_cpu| / depth tolerance on `same`
+  double bary_max = 0;         // largest barycentric difference on `same`
+  double bary_ratio = 0;       // largest barycentric difference / bary tolerance
+
+  double mismatch_fraction() const {
+    return covered ? double(coverage_diff + id_diff) / double(covered) : double(coverage_diff);
+  }
+  std::string str() const {
+    std::ostringstream s;
+    s << "covered " << covered << "/" << pixels << ", coverage diff " << coverage_diff << ", id diff "
+      << id_diff << " (" << 100.0 * mismatch_fraction() << "% of covered); colour max " << color_max
+      << "/255 on " << stable << " stable px, " << sensitive_color_max << "/255 on " << (same - stable)
+      << " sensitive px (" << sensitive_over << " > 2); background max " << background_color_max
+      << "; depth max " << depth_max << " (" << depth_ratio << " x tolerance); bary max " << bary_max
+      << " (" << bary_ratio << " x tolerance)";
+    if (skipped_affine_clipped) s << "; " << skipped_affine_clipped << " px affine+clipped not compared";
+    return s.str();
+  }
+};
+
+// The analytic projection of one scene triangle (in double): for a pixel, the barycentrics
+// (perspective-correct by 2D homogeneous rasterization, Olano and Greer 1997, valid for
+// vertices behind the eye too; or screen-space affine), the window depth, and uv.
+struct AnalyticTriangle {
+  glm::dmat3 inv_m;         // inverse of the columns (x_i, y_i, w_i) of the clip vertices
+  glm::dvec4 clip[3];
+  glm::dvec2 uv[3];
+  glm::dmat3 inv_screen;    // inverse of the columns (x_i / w_i, y_i / w_i, 1), affine mode
+  bool clipped = false;     // some vertex has w < near: core and GL clip it
+  int texture = -1;
+};
+
+struct Analytic {
+  const Scene* scene;
+  WorldGeometry world;
+  glm::dmat4 view_projection;
+  int width, height;
+  bool reversed, affine;
+  float near_plane;
+
+  AnalyticTriangle triangle(uint32_t id) const {
+    AnalyticTriangle t;
+    glm::uvec3 tri = world.triangles[id];
+    glm::dmat3 m, s;
+    for (int i = 0; i < 3; ++i) {
+      t.clip[i] = view_projection * glm::dvec4(glm::dvec3(world.positions[tri[i]]), 1.0);
+      t.uv[i] = glm::dvec2(world.uvs[tri[i]]);
+      m[i] = glm::dvec3(t.clip[i].x, t.clip[i].y, t.clip[i].w);
+      s[i] = glm::dvec3(t.clip[i].x / t.clip[i].w, t.clip[i].y / t.clip[i].w, 1.0);
+      t.clipped |= t.clip[i].w < double(near_plane);
+    }
+    t.inv_m = glm::inverse(m);
+    t.inv_screen = glm::inverse(s);
+    t.texture = scene->materials[world.triangle_material[id]].diffuse_texture;
+    return t;
+  }
+  // Barycentrics and window depth at window point (x, y) (row 0 at the top, continuous).
+  void eval(const AnalyticTriangle& t, double x, double y, glm::dvec3& b, double& d) const {
+    glm::dvec3 ndc(2.0 * x / width - 1.0, 1.0 - 2.0 * y / height, 1.0);
+    glm::dvec3 q = t.inv_m * ndc;
+    glm::dvec3 persp = q / (q.x + q.y + q.z);
+    double z = 0, w = 0;
+    for (int i = 0; i < 3; ++i) z += persp[i] * t.clip[i].z, w += persp[i] * t.clip[i].w;
+    d = reversed ? z / w : 0.5 * z / w + 0.5;
+    b = affine ? t.inv_screen * ndc : persp;
+  }
+};
+
+Analytic make_analytic(const Scene& scene, const Camera& camera, const RenderSettings& s) {
+  Analytic a;
+  a.scene = &scene;
+  a.world = flatten(scene);
+  Camera c = effective_camera(camera, s);
+  a.reversed = depth_is_reversed(s.depth);
+  a.affine = s.interpolation == Interpolation::affine;
+  a.width = s.width;
+  a.height = s.height;
+  a.near_plane = c.near_plane;
+  a.view_projection = glm::dmat4(projection_matrix(c, float(s.width) / float(s.height),
+                                                   a.reversed ? DepthConvention::reversed : DepthConvention::standard) *
+                                 view_matrix(c));
+  return a;
+}
+
+// Tolerances. Both renderers snap window coordinates to the same 1/256-pixel grid, but
+// round independently (core: lround of its float window position; llvmpipe: its own float
+// viewport transform), so a vertex may land one step (1/256 px) apart in x and in y. A
+// plane through the three vertices then moves by at most (|f_x| + |f_y|) / 256 at a point
+// inside the triangle (its barycentric weights sum to 1), for f the depth or a barycentric
+// coordinate, with f_x, f_y its screen derivatives (here by central differences of the
+// analytic function, in double). On top: float rounding, 8 ulp of 1 for depth (both
+// evaluate d in float: ~2^-24 per operation) and 2e-5 for barycentrics (a handful of float
+// operations on values <= 1, plus the perspective division); and one code of the unorm
+// formats (both round d (2^bits - 1) to nearest, so a d near a code boundary may round
+// either way).
+// Colour is compared strictly (<= 2 codes) where it is well conditioned: the barycentric
+// tolerance is below 1e-3 (the triangle spans more than ~4 pixels, so a 1/256-pixel
+// shift cannot move the interpolated normal or position by more than 0.1%) and, if
+// textured, the texture is not minified (uv footprint below one texel per pixel, where
+// a shift of a few hundredths of a pixel cannot jump to an unrelated texel). The other
+// pixels ("sensitive") must stay within 2 codes except for fewer than 0.1% of them.
+Agreement compare(const Frame& cpu, const Frame& gpu, const Scene& scene, const Camera& camera,
+                  const RenderSettings& settings) {
+  REQUIRE(cpu.width == gpu.width);
+  REQUIRE(cpu.height == gpu.height);
+  const Analytic an = make_analytic(scene, camera, settings);
+  const double code = settings.depth == DepthFormat::unorm24   ? 1.0 / 16777215.0
+                      : settings.depth == DepthFormat::unorm16 ? 1.0 / 65535.0
+                                                               : 0.0;
+  Agreement a;
+  a.pixels = size_t(cpu.width) * size_t(cpu.height);
+  uint32_t cached_id = kBackgroundId;
+  AnalyticTriangle tri;
+  for (int y = 0; y < cpu.height; ++y) {
+    for (int x = 0; x < cpu.width; ++x) {
+      uint32_t ic = cpu.ids.at(x, y), ig = gpu.ids.at(x, y);
+      bool cc = ic != kBackgroundId, cg = ig != kBackgroundId;
+      a.covered += cc;
+      int diff = 0;
+      for (int c = 0; c < 3; ++c)
+        diff = std::max(diff, std::abs(int(encode_srgb8(cpu.color.at(x, y)[c])) -
+                                       int(encode_srgb8(gpu.color.at(x, y)[c]))));
+      if (!cc && !cg) {
+        a.background_color_max = std::max(a.background_color_max, diff);
+        continue;
+      }
+      if (cc != cg) {
+        a.coverage_diff++;
+        continue;
+      }
+      if (ic != ig) {
+        a.id_diff++;
+        continue;
+      }
+      a.same++;
+      if (ic != cached_id) {
+        tri = an.triangle(ic);
+        cached_id = ic;
+      }
+      // Analytic derivatives at the pixel centre.
+      const double px = x + 0.5, py = y + 0.5;
+      glm::dvec3 bl, br, bu, bd;
+      double dl, dr, du, dd;
+      an.eval(tri, px - 1, py, bl, dl);
+      an.eval(tri, px + 1, py, br, dr);
+      an.eval(tri, px, py - 1, bu, du);
+      an.eval(tri, px, py + 1, bd, dd);
+      const double depth_tol =
+          8.0 * std::ldexp(1.0, -24) + 0.5 * (std::abs(dr - dl) + std::abs(dd - du)) / 256.0 + code;
+      const glm::dvec3 bgrad = 0.5 * (glm::abs(br - bl) + glm::abs(bd - bu));
+      const double bary_tol = 2e-5 + std::max(bgrad.y, bgrad.z) / 256.0;
+
+      const double ddiff = std::abs(double(cpu.depth.at(x, y)) - gpu.depth.at(x, y));
+      a.depth_max = std::max(a.depth_max, ddiff);
+      a.depth_ratio = std::max(a.depth_ratio, ddiff / depth_tol);
+      if (an.affine && tri.clipped) {
+        a.skipped_affine_clipped++;
+        continue;
+      }
+      Vec2 db = glm::abs(cpu.bary.at(x, y) - gpu.bary.at(x, y));
+      double bdiff = std::max(db.x, db.y);
+      a.bary_max = std::max(a.bary_max, bdiff);
+      a.bary_ratio = std::max(a.bary_ratio, bdiff / bary_tol);
+
+      bool minified = false;
+      if (tri.texture >= 0) {
+        const ColorImage& tex = scene.textures[size_t(tri.texture)].texels;
+        auto uv_at = [&](const glm::dvec3& b) { return b.x * tri.uv[0] + b.y * tri.uv[1] + b.z * tri.uv[2]; };
+        glm::dvec2 ux = 0.5 * (uv_at(br) - uv_at(bl)), uy = 0.5 * (uv_at(bd) - uv_at(bu));
+        double footprint = std::max(std::abs(ux.x) * tex.width + std::abs(ux.y) * tex.height,
+                                    std::abs(uy.x) * tex.width + std::abs(uy.y) * tex.height);
+        minified = footprint > 1.0;
+      }
+      if (bary_tol < 1e-3 && !minified) {
+        a.stable++;
+        a.color_max = std::max(a.color_max, diff);
+      } else {
+        a.sensitive_color_max = std::max(a.sensitive_color_max, diff);
+        a.sensitive_over += diff > 2;
+      }
+    }
+  }
+  return a;
+}
+
+struct Run {
+  Frame cpu, gpu;
+  Agreement agreement;
+};
+
+Run run_both(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+  Run r;
+  RenderSettings cpu_settings = settings;
+  cpu_settings.algorithm = "zbuffer";
+  auto cpu = rlab::render(scene, camera, cpu_settings);
+  REQUIRE_MESSAGE(cpu.ok(), (cpu.ok() ? "" : cpu.error()));
+  Status st = gpu().renderer->set_scene(scene);
+  REQUIRE_MESSAGE(st.ok(), (st.ok() ? "" : st.error()));
+  auto g = gpu().renderer->render(camera, settings);
+  REQUIRE_MESSAGE(g.ok(), (g.ok() ? "" : g.error()));
+  r.cpu = std::move(*cpu);
+  r.gpu = std::move(*g);
+  r.agreement = compare(r.cpu, r.gpu, scene, camera, settings);
+  return r;
+}
+
+// The acceptance bounds of the suite, checked on every comparison.
+void check_agreement(const Agreement& a, const std::string& what) {
+  INFO(what << ": " << a.str());
+  MESSAGE(what << ": " << a.str());
+  CHECK(a.mismatch_fraction() < 0.001);
+  CHECK(a.color_max <= 2);
+  CHECK(double(a.sensitive_over) <= 0.001 * double(a.same));
+  CHECK(a.background_color_max == 0);
+  CHECK(a.depth_ratio <= 1.0);
+  CHECK(a.bary_ratio <= 1.0);
+}
+
+std::string describe(const RenderSettings& s) {
+  return std::string(to_string(s.shading)) + "/" + to_string(s.normals) + "/" + to_string(s.depth) + "/" +
+         to_string(s.interpolation) + (s.cull_backfaces ? "/cull" : "") + " " + std::to_string(s.width) + "x" +
+         std::to_string(s.height);
+}
+
+// Every combination of the settings the GPU path implements, a few at a time.
+std::vector<RenderSettings> settings_matrix(int width, int height) {
+  std::vector<RenderSettings> all;
+  RenderSettings base;
+  base.width = width;
+  base.height = height;
+  for (ShadingModel m : {ShadingModel::blinn_phong, ShadingModel::lambert, ShadingModel::flat_color})
+    for (NormalMode n : {NormalMode::pixel, NormalMode::vertex, NormalMode::flat}) {
+      if (m == ShadingModel::flat_color && n != NormalMode::pixel) continue;
+      RenderSettings s = base;
+      s.shading = m;
+      s.normals = n;
+      all.push_back(s);
+    }
+  for (DepthFormat d : {DepthFormat::unorm24, DepthFormat::unorm16, DepthFormat::float32_reversed}) {
+    RenderSettings s = base;
+    s.depth = d;
+    all.push_back(s);
+  }
+  RenderSettings s = base;
+  s.interpolation = Interpolation::affine;
+  all.push_back(s);
+  s = base;
+  s.ambient = false;
+  s.shininess = 8.0f;
+  s.specular = Vec3(0.5f);
+  s.diffuse = Vec3(0.3f, 0.6f, 0.9f);
+  all.push_back(s);
+  return all;
+}
+
+Scene lit_scene(const std::string& name) {
+  Scene s;
+  s.name = name;
+  Material m;
+  m.diffuse = {0.7f, 0.5f, 0.3f};
+  m.specular = Vec3(0.4f);
+  m.shininess = 24.0f;
+  s.materials.push_back(m);
+  Light key;
+  key.type = LightType::point;
+  key.position = {2.0f, 3.0f, 4.0f};
+  key.intensity = Vec3(0.7f);
+  Light fill;
+  fill.type = LightType::directional;
+  fill.direction = {-0.3f, -0.2f, -1.0f};
+  fill.intensity = {0.2f, 0.25f, 0.3f};
+  s.lights = {key, fill};
+  s.ambient = Vec3(0.05f);
+  return s;
+}
+
+}  // namespace
+
+TEST_CASE("gl headless context and renderer creation") {
+  if (!gpu_available()) return;
+  MESSAGE("GL_RENDERER: " << gpu().context->renderer_string() << ", GL_VERSION: " << gpu().context->version_string());
+  CHECK(gpu().context->version() >= 33);
+  CHECK(gpu().renderer->upper_left_origin() == (gpu().context->version() >= 45));
+}
+
+TEST_CASE("gl errors: no scene, too many lights, bad settings") {
+  if (!gpu_available()) return;
+  auto fresh = gl::GpuRenderer::create();
+  REQUIRE(fresh.ok());
+  RenderSettings s;
+  s.width = 16;
+  s.height = 16;
+  auto f = (*fresh)->render(Camera{}, s);
+  REQUIRE(!f.ok());
+  CHECK(f.error().find("no scene") != std::string::npos);
+
+  Scene scene = lit_scene("many-lights");
+  scene.meshes.push_back(make_triangle({-1, -1, 0}, {1, -1, 0}, {0, 1, 0}));
+  scene.lights.assign(gl::kMaxLights + 1, Light{});
+  Status st = (*fresh)->set_scene(scene);
+  REQUIRE(!st.ok());
+  CHECK(st.error().find("lights") != std::string::npos);
+
+  scene.lights.resize(1);
+  REQUIRE((*fresh)->set_scene(scene).ok());
+  s.width = 0;
+  f = (*fresh)->render(Camera{}, s);
+  REQUIRE(!f.ok());
+  CHECK(f.error().find("--width") != std::string::npos);
+}
+
+TEST_CASE("gl one triangle: hand-computed coverage, id, depth, colour") {
+  if (!gpu_available()) return;
+  // Camera at the origin looking down -Z, 90 degree fov, square image: the plane z = -1
+  // maps x, y in [-1, 1] onto the image. A triangle there covering the lower-left half
+  // (below the diagonal from top-left to bottom-right) in flat-colour shading.
+  Scene scene = lit_scene("triangle");
+  scene.ambient = Vec3(0.0f);
+  scene.materials[0].diffuse = Vec3(0.5f);
+  scene.meshes.push_back(make_triangle({-2, -2, -1}, {2, -2, -1}, {-2, 2, -1}));
+  Camera cam = look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0f, 0.5f, 10.0f);
+  RenderSettings s;
+  s.width = 64;
+  s.height = 64;
+  s.shading = ShadingModel::flat_color;
+  REQUIRE(gpu().renderer->set_scene(scene).ok());
+  auto f = gpu().renderer->render(cam, s);
+  REQUIRE(f.ok());
+  // The hypotenuse x + y = 0 (NDC) runs through the centres of pixels (i, i) (row 0 at the
+  // top): x_ndc + y_ndc = (x - y) / 32. It is the triangle's upper-right edge, neither a top
+  // nor a left edge, so the top-left rule leaves those pixels out: covered iff x < y.
+  // Window depth of z_eye = -1: d = f (w - n) / (w (f - n)) = 10 * 0.5 / 9.5.
+  const float d = 10.0f * 0.5f / 9.5f;
+  int wrong = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      bool inside = x < y;
+      uint32_t id = f->ids.at(x, y);
+      wrong += inside != (id == 0u);
+      if (inside) {
+        CHECK(f->depth.at(x, y) == doctest::Approx(d).epsilon(1e-6));
+        CHECK(f->color.at(x, y).x == doctest::Approx(0.5f));
+      } else {
+        CHECK(id == kBackgroundId);
+        CHECK(f->depth.at(x, y) == 1.0f);
+        CHECK(f->color.at(x, y).x == doctest::Approx(scene.background.x));
+      }
+    }
+  CHECK(wrong == 0);
+  CHECK(f->depth_clear == 1.0f);
+  CHECK(f->counters.triangles_in == 1);
+  CHECK(f->counters.depth_passed == 64u * 63u / 2u);
+
+  // Reversed-Z: the same pixels, d = n (f - w) / (w (f - n)) = 0.5 * 9 / 9.5, clear 0.
+  s.depth = DepthFormat::float32_reversed;
+  f = gpu().renderer->render(cam, s);
+  REQUIRE(f.ok());
+  CHECK(f->depth_clear == 0.0f);
+  CHECK(f->depth.at(5, 40) == doctest::Approx(0.5f * 9.0f / 9.5f).epsilon(1e-6));
+  CHECK(f->depth.at(40, 5) == 0.0f);
+
+  // Back-face culling keeps the counter-clockwise (front) triangle ...
+  s.depth = DepthFormat::float32;
+  s.cull_backfaces = true;
+  f = gpu().renderer->render(cam, s);
+  REQUIRE(f.ok());
+  CHECK(std::count(f->ids.pixels.begin(), f->ids.pixels.end(), 0u) == 64 * 63 / 2);
+  // ... and removes it seen from behind. Without culling it is drawn: mirrored, so the
+  // diagonal is now its upper-left edge, a left edge, and its 64 pixels are included.
+  Camera behind = look_at({0, 0, -2}, {0, 0, -1}, {0, 1, 0}, 90.0f, 0.5f, 10.0f);
+  s.depth = DepthFormat::float32;
+  s.cull_backfaces = true;
+  f = gpu().renderer->render(behind, s);
+  REQUIRE(f.ok());
+  CHECK(std::count(f->ids.pixels.begin(), f->ids.pixels.end(), kBackgroundId) == 64 * 64);
+  s.cull_backfaces = false;
+  f = gpu().renderer->render(behind, s);
+  REQUIRE(f.ok());
+  CHECK(std::count(f->ids.pixels.begin(), f->ids.pixels.end(), 0u) == 64 * 65 / 2);
+}
+
+TEST_CASE("gl vs zbuffer: two triangles tiling the screen (shared diagonal through pixel centres)") {
+  if (!gpu_available()) return;
+  // A square image and a quad exactly filling the view: the diagonal runs through every
+  // pixel centre on it, where only the top-left rule decides which triangle owns it.
+  Scene scene = lit_scene("tiles");
+  scene.meshes.push_back(make_quad({-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}));
+  Camera cam = look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0f, 0.1f, 10.0f);
+  for (int size : {64, 255, 256}) {
+    RenderSettings s;
+    s.width = size;
+    s.height = size;
+    Run r = run_both(scene, cam, s);
+    check_agreement(r.agreement, "tiles " + describe(s));
+    CHECK(r.agreement.coverage_diff == 0);
+    CHECK(r.agreement.id_diff == 0);
+    CHECK(r.agreement.covered == size_t(size) * size_t(size));
+  }
+}
+
+TEST_CASE("gl vs zbuffer: quad, sphere, settings matrix") {
+  if (!gpu_available()) return;
+  Scene quad = lit_scene("quad");
+  quad.meshes.push_back(make_quad({-1.2f, -0.8f, 0}, {1.1f, -0.9f, 0.2f}, {1.0f, 0.9f, 0.1f}, {-1.1f, 0.7f, -0.1f}));
+  Scene sphere = lit_scene("sphere");
+  sphere.meshes.push_back(make_uv_sphere(1.0f, 48, 24));
+  Camera cam = look_at({0.4f, 0.3f, 3.2f}, {0, 0, 0}, {0, 1, 0}, 45.0f, 0.5f, 20.0f);
+  for (const Scene* scene : {&quad, &sphere})
+    for (const RenderSettings& s : settings_matrix(320, 180)) {
+      Run r = run_both(*scene, cam, s);
+      check_agreement(r.agreement, scene->name + " " + describe(s));
+    }
+  // Inside the sphere: every pixel sees a back face (two-sided lighting, flipped normals).
+  Camera inside = look_at({0, 0, 0.2f}, {0.3f, 0.1f, -1}, {0, 1, 0}, 70.0f, 0.05f, 10.0f);
+  RenderSettings s;
+  s.width = 200;
+  s.height = 150;
+  for (NormalMode n : {NormalMode::pixel, NormalMode::vertex, NormalMode::flat}) {
+    s.normals = n;
+    Run r = run_both(sphere, inside, s);
+    check_agreement(r.agreement, "inside sphere " + describe(s));
+    CHECK(r.agreement.covered == size_t(s.width) * size_t(s.height));
+  }
+}
+
+TEST_CASE("gl vs zbuffer: near-plane clipping and textures") {
+  if (!gpu_available()) return;
+  // A long textured floor from under the camera to far away: crosses the near plane
+  // (clipped) and repeats the checker many times (bilinear + repeat).
+  Scene floor = lit_scene("floor");
+  Mesh plane = make_plane({40.0f, 40.0f}, {20.0f, 20.0f}, 4);
+  floor.meshes.push_back(plane);
+  floor.textures.push_back(make_checkerboard(64, 8, Vec3(0.9f), Vec3(0.1f, 0.2f, 0.6f)));
+  floor.materials[0].diffuse_texture = 0;
+  floor.materials[0].diffuse = Vec3(1.0f);
+  // Eye 0.05 above the floor, below the near rectangle's half height (0.1 tan 30 = 0.058),
+  // so the floor crosses the near plane inside the view: its triangles are clipped.
+  Camera cam = look_at({0.3f, 0.05f, 0.2f}, {0.0f, 0.05f, -5.0f}, {0, 1, 0}, 60.0f, 0.1f, 50.0f);
+  for (Interpolation interp : {Interpolation::perspective, Interpolation::affine}) {
+    RenderSettings s;
+    s.width = 320;
+    s.height = 200;
+    s.interpolation = interp;
+    Run r = run_both(floor, cam, s);
+    // Affine interpolation of a near-clipped triangle is defined differently: core
+    // interpolates affinely over each clipped sub-triangle from clip-space-interpolated
+    // vertex values; GL computes noperspective values at the new vertices so that they are
+    // affine over the unclipped triangle's window projection. compare() skips and counts
+    // those pixels.
+    check_agreement(r.agreement, "textured floor " + describe(s));
+    CHECK(r.cpu.counters.triangles_clipped > 0);
+  }
+}
+
+TEST_CASE("gl vs zbuffer: built-in scenes") {
+  if (!gpu_available()) return;
+  for (const BuiltinSceneInfo& info : builtin_scenes()) {
+    auto scene = make_builtin_scene(info.name);
+    REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
+    Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
+    RenderSettings s;
+    s.width = 480;
+    s.height = 270;
+    if (std::string(info.name) == "zfight") {
+      // Two floors 1e-4 of the eye height apart: with standard float depth both renderers
+      // z-fight (the lab's point), each in its own float rounding, so ids disagree on many
+      // pixels; report it, and check agreement with reversed-Z, which resolves the gap.
+      Run r = run_both(*scene, cam, s);
+      MESSAGE("builtin zfight " << describe(s) << " (z-fighting, not checked): " << r.agreement.str());
+      s.depth = DepthFormat::float32_reversed;
+    }
+    Run r = run_both(*scene, cam, s);
+    check_agreement(r.agreement, std::string("builtin ") + info.name + " " + describe(s));
+  }
+}
+
+TEST_CASE("gl vs zbuffer: back-face culling") {
+  if (!gpu_available()) return;
+  // The GPU culls what GL calls back faces (clockwise in NDC; the hand-computed case above
+  // checks that the front triangle survives). Core must cull the same triangles.
+  Scene sphere = lit_scene("sphere");
+  sphere.meshes.push_back(make_uv_sphere(1.0f, 48, 24));
+  Scene quad = lit_scene("quad");
+  quad.meshes.push_back(make_quad({-1, -1, 0}, {1, -1, 0}, {1, 1, 0}, {-1, 1, 0}));
+  Camera cam = look_at({0.4f, 0.3f, 3.2f}, {0, 0, 0}, {0, 1, 0}, 45.0f, 0.5f, 20.0f);
+  RenderSettings s;
+  s.width = 320;
+  s.height = 180;
+  s.cull_backfaces = true;
+  for (const Scene* scene : {&quad, &sphere}) {
+    Run r = run_both(*scene, cam, s);
+    CHECK(r.gpu.ids.at(160, 90) != kBackgroundId);  // the front of the quad / sphere
+    check_agreement(r.agreement, scene->name + " " + describe(s));
+  }
+}
+
+TEST_CASE("gl vs zbuffer: shared models") {
+  if (!gpu_available() || !test::shared_models_available()) return;
+  for (const char* file : {"stanford-bunny.obj", "spot.obj", "suzanne.glb", "cow.obj", "fandisk.obj"}) {
+    std::string path = test::shared_model(file);
+    if (!std::filesystem::exists(path)) {
+      MESSAGE("skipped: " << path << " is absent");
+      continue;
+    }
+    auto scene = load_scene_file(path);
+    REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
+    Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
+    for (const RenderSettings& s : {settings_matrix(640, 360)[0], settings_matrix(640, 360)[1],
+                                    settings_matrix(640, 360)[8]}) {
+      Run r = run_both(*scene, cam, s);
+      check_agreement(r.agreement, std::string(file) + " " + describe(s));
+    }
+  }
+}
+
+TEST_CASE("gl bench: stanford bunny 1280x720 per-pixel Blinn-Phong, median frame time") {
+  if (!gpu_available() || !test::shared_models_available()) return;
+  std::string path = test::shared_model("stanford-bunny.obj");
+  if (!std::filesystem::exists(path)) return;
+  auto scene = load_scene_file(path);
+  REQUIRE(scene.ok());
+  Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
+  RenderSettings s;
+  s.width = 1280;
+  s.height = 720;
+  s.shading = ShadingModel::blinn_phong;
+  s.normals = NormalMode::pixel;
+  REQUIRE(gpu().renderer->set_scene(*scene).ok());
+  auto f = gpu().renderer->render(cam, s, 15);
+  REQUIRE(f.ok());
+  CHECK(f->times.total_ms > 0);
+  CHECK(f->extra.at("gl_min_ms") <= f->times.total_ms);
+  auto cpu = rlab::render(*scene, cam, s);
+  REQUIRE(cpu.ok());
+  MESSAGE("bunny 1280x720 blinn-phong/pixel: llvmpipe median " << f->times.total_ms << " ms (min "
+          << f->extra.at("gl_min_ms") << " ms, 15 frames), core zbuffer one frame " << cpu->times.total_ms
+          << " ms; " << gpu().context->renderer_string());
+}
+
+TEST_CASE("gl render_headless one-shot") {
+  if (!gpu_available()) return;
+  Scene scene = lit_scene("one-shot");
+  scene.meshes.push_back(make_uv_sphere(1.0f, 16, 8));
+  Camera cam = look_at({0, 0, 4}, {0, 0, 0});
+  RenderSettings s;
+  s.width = 96;
+  s.height = 64;
+  auto f = gl::render_headless(scene, cam, s);
+  // The suite's own context is current on this thread; render_headless makes another one
+  // current, so restore ours for the following cases.
+  REQUIRE(gpu().context->make_current().ok());
+  REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+  CHECK(f->width == 96);
+  CHECK(f->ids.at(48, 32) != kBackgroundId);
+  CHECK(f->ids.at(0, 0) == kBackgroundId);
+  s.far_plane = -1.0f;
+  auto bad = gl::render_headless(scene, cam, s);
+  CHECK(!bad.ok());
+}
