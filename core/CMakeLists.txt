@@ -1,5 +1,10 @@
 # core: plain C++ with GLM. No OpenGL, GLFW or ImGui here.
 file(GLOB_RECURSE RLAB_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+# Development aid: leave out sources matching a regex (e.g. a module someone is mid-edit on).
+set(RLAB_CORE_EXCLUDE "" CACHE STRING "regex of core sources to leave out of the build")
+if(RLAB_CORE_EXCLUDE)
+  list(FILTER RLAB_CORE_SOURCES EXCLUDE REGEX "${RLAB_CORE_EXCLUDE}")
+endif()
 add_library(rlab_core STATIC ${RLAB_CORE_SOURCES})
 target_include_directories(rlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rlab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)

@@ -29,7 +29,7 @@ inline constexpr float kGuardBandPixels = 32768.0f;
 // One triangle on screen, ready to rasterize. A scene triangle cut by the near plane
 // becomes up to several ScreenTriangles with the same id.
 struct ScreenTriangle {
-  int32_t x[3], y[3];  // 24.8 fixed-point window coordinates, counter-clockwise on screen
+  int32_t x[3], y[3];  // 24.8 fixed-point window coordinates, ordered so that area2 > 0
   float z[3];          // window depth at each vertex (affine in screen space)
   float inv_w[3];      // 1 / w_clip, for perspective-correct interpolation
   Vec3 bary[3];        // barycentrics of each vertex in the original scene triangle

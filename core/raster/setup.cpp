@@ -128,8 +128,8 @@ bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float i
   int64_t area2 = int64_t(t.x[1] - t.x[0]) * int64_t(t.y[2] - t.y[0]) -
                   int64_t(t.x[2] - t.x[0]) * int64_t(t.y[1] - t.y[0]);
   if (area2 == 0) return false;
-  // Window y points down, so positive area is clockwise on screen = counter-clockwise in NDC.
-  t.front_facing = area2 > 0;
+  // Window y points down, so a triangle counter-clockwise in NDC (front) has negative area2.
+  t.front_facing = area2 < 0;
   if (area2 < 0) {  // make every triangle positive so one inside test serves both faces
     std::swap(t.x[1], t.x[2]);
     std::swap(t.y[1], t.y[2]);

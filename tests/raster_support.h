@@ -1,0 +1,45 @@
+// Building small scenes and screen triangles for the rasterizer suites.
+#pragma once
+
+#include <raster/pipeline.h>
+#include <render.h>
+#include <scene.h>
+
+#include <array>
+#include <vector>
+
+namespace rlab::test {
+
+// A scene of world-space triangles (one mesh, one grey Lambert material, one white
+// directional light straight from the camera side).
+inline Scene triangle_scene(const std::vector<Vec3>& corners) {
+  Scene scene;
+  scene.name = "test";
+  Mesh mesh;
+  mesh.positions = corners;
+  for (uint32_t i = 0; i < corners.size(); ++i) mesh.indices.push_back(i);
+  compute_vertex_normals(mesh);
+  scene.meshes.push_back(mesh);
+  scene.materials.push_back(Material{});
+  scene.lights.push_back({LightType::directional, {}, {0, 0, -1}, Vec3(1.0f)});
+  return scene;
+}
+
+// Screen triangles given directly in window coordinates (pixels), depth z each.
+inline raster::ScreenGeometry window_triangles(const std::vector<std::array<Vec2, 3>>& tris,
+                                               int width, int height, float z = 0.5f) {
+  raster::ScreenGeometry g;
+  g.width = width;
+  g.height = height;
+  for (uint32_t i = 0; i < tris.size(); ++i) {
+    const float zs[3] = {z, z, z}, inv_w[3] = {1, 1, 1};
+    const Vec3 bary[3] = {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}};
+    raster::ScreenTriangle t;
+    if (raster::setup_screen_triangle(tris[i].data(), zs, inv_w, bary, i, width, height, t) &&
+        t.min_x <= t.max_x && t.min_y <= t.max_y)
+      g.triangles.push_back(t);
+  }
+  return g;
+}
+
+}  // namespace rlab::test

@@ -1,0 +1,77 @@
+// The lecture's shading formulas against hand-computed values.
+#include "raster_support.h"
+#include "test_support.h"
+
+#include <shading.h>
+
+using namespace rlab;
+
+TEST_CASE("lab03.1 Lambert: d I max(0, n.l), clamped below the horizon") {
+  CHECK(lambert_factor({0, 0, 1}, {0, 0, 1}) == doctest::Approx(1.0f));
+  CHECK(lambert_factor({0, 0, 1}, {0, 0.6f, 0.8f}) == doctest::Approx(0.8f));
+  CHECK(lambert_factor({0, 0, 1}, {0, 0.6f, -0.8f}) == 0.0f);  // n.l < 0 clamps to 0
+}
+
+TEST_CASE("lab03.2-3 Blinn-Phong: halfway vector and max(0, n.b)^x") {
+  Vec3 b = halfway_vector({0, 0.6f, 0.8f}, {0, 0, 1});
+  // l + v = (0, 0.6, 1.8), |l + v| = sqrt(3.6) = 1.897367
+  CHECK(b.y == doctest::Approx(0.6 / 1.8973666));
+  CHECK(b.z == doctest::Approx(1.8 / 1.8973666));
+  CHECK(blinn_phong_factor({0, 0, 1}, b, 10.0f) == doctest::Approx(std::pow(1.8 / 1.8973666, 10.0)));
+  CHECK(blinn_phong_factor({0, 0, 1}, b, 1000.0f) < 1e-20f);  // very shiny: a tiny highlight
+  CHECK(halfway_vector({0, 0, 1}, {0, 0, -1}) == Vec3(0.0f));  // l = -v: no halfway vector
+}
+
+TEST_CASE("lab03.4 the full sum over lights with ambient") {
+  Light lights[2] = {{LightType::directional, {}, {0, 0, -1}, {1.0f, 0.5f, 0.25f}},
+                     {LightType::point, {0, 3, 4}, {}, {0.2f, 0.2f, 0.2f}}};
+  ShadingSetup setup{ShadingModel::blinn_phong, true, Vec3(0.1f, 0.2f, 0.3f), lights, 2};
+  Vec3 p{0, 0, 0}, n{0, 0, 1}, v{0, 0, 1}, d{0.5f, 0.5f, 0.5f}, s{0.25f, 0.25f, 0.25f};
+  float x = 8;
+  // Light 0: l = (0,0,1), n.l = 1, b = (0,0,1), n.b = 1.
+  // Light 1: l = (0, 0.6, 0.8), n.l = 0.8, n.b = 1.8 / sqrt(3.6).
+  double nb = 1.8 / std::sqrt(3.6);
+  Vec3 expected = Vec3(0.1f, 0.2f, 0.3f) + d * lights[0].intensity * 1.0f + s * lights[0].intensity * 1.0f +
+                  d * lights[1].intensity * 0.8f + s * lights[1].intensity * float(std::pow(nb, 8.0));
+  Vec3 got = shade(setup, p, n, v, d, s, x);
+  CHECK(got.x == doctest::Approx(expected.x));
+  CHECK(got.y == doctest::Approx(expected.y));
+  CHECK(got.z == doctest::Approx(expected.z));
+  setup.model = ShadingModel::lambert;
+  CHECK(shade(setup, p, n, v, d, s, x).x == doctest::Approx(0.1f + 0.5f * 1.0f + 0.5f * 0.2f * 0.8f));
+  setup.use_ambient = false;
+  CHECK(shade(setup, p, n, v, d, s, x).x == doctest::Approx(0.5f * 1.0f + 0.5f * 0.2f * 0.8f));
+  setup.model = ShadingModel::flat_color;
+  CHECK(shade(setup, p, n, v, d, s, x) == d);
+  // A light below the surface adds no diffuse (the lecture's specular term is not gated).
+  Light below{LightType::directional, {}, {0, 0, 1}, Vec3(1.0f)};
+  ShadingSetup under{ShadingModel::lambert, false, Vec3(0.0f), &below, 1};
+  CHECK(shade(under, p, n, v, d, s, x) == Vec3(0.0f));
+}
+
+TEST_CASE("shade pass: a triangle facing a directional light has the analytic colour") {
+  Scene scene = test::triangle_scene({{-10, -10, 0}, {10, -10, 0}, {0, 10, 0}});
+  scene.lights = {{LightType::directional, {}, glm::normalize(Vec3(0, -0.6f, -0.8f)), Vec3(1.0f, 0.8f, 0.6f)}};
+  scene.materials[0].diffuse = {0.5f, 0.4f, 0.3f};
+  scene.ambient = Vec3(0.05f);
+  Camera camera = look_at({0, 0, 5}, {0, 0, 0});
+  RenderSettings s;
+  s.width = 16;
+  s.height = 16;
+  s.shading = ShadingModel::lambert;
+  for (NormalMode mode : {NormalMode::flat, NormalMode::vertex, NormalMode::pixel}) {
+    s.normals = mode;
+    auto frame = render(scene, camera, s);
+    REQUIRE(frame);
+    Vec3 c = frame->color.at(8, 8);
+    CAPTURE(to_string(mode));
+    CHECK(c.x == doctest::Approx(0.05f + 0.5f * 1.0f * 0.8f));
+    CHECK(c.y == doctest::Approx(0.05f + 0.4f * 0.8f * 0.8f));
+    CHECK(c.z == doctest::Approx(0.05f + 0.3f * 0.6f * 0.8f));
+  }
+  // Seen from behind, the normal flips toward the viewer (two-sided lighting): the light
+  // is then on the far side and only ambient remains.
+  auto back = render(scene, look_at({0, 0, -5}, {0, 0, 0}), s);
+  REQUIRE(back);
+  CHECK(back->color.at(8, 8).x == doctest::Approx(0.05f));
+}
