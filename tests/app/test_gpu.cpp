@@ -11,6 +11,7 @@
 #include "builtin_scenes.h"
 #include "procedural.h"
 #include "render.h"
+#include "shade_pass.h"
 #include "scene_io.h"
 
 #include <algorithm>
@@ -72,6 +73,11 @@ struct Agreement {
   double depth_ratio = 0;      // largest |d_gpu - d_cpu| / depth tolerance on `same`
   double bary_max = 0;         // largest barycentric difference on `same`
   double bary_ratio = 0;       // largest barycentric difference / bary tolerance
+  int shade_max = 0;           // GPU colour vs core's shade_frame at the GPU's own (id, bary),
+                               // on `same` pixels except minified texture (GL interpolates uv
+                               // as its own varying, core as sum b_i uv_i: the float rounding
+                               // of the two, times a minified texture's frequency, can cross a
+                               // texel edge)
 
   double mismatch_fraction() const {
     return covered ? double(coverage_diff + id_diff) / double(covered) : double(coverage_diff);
@@ -83,7 +89,7 @@ struct Agreement {
       << "/255 on " << stable << " stable px, " << sensitive_color_max << "/255 on " << (same - stable)
       << " sensitive px (" << sensitive_over << " > 2); background max " << background_color_max
       << "; depth max " << depth_max << " (" << depth_ratio << " x tolerance); bary max " << bary_max
-      << " (" << bary_ratio << " x tolerance)";
+      << " (" << bary_ratio << " x tolerance); same-point shading max " << shade_max << "/255";
     if (skipped_affine_clipped) s << "; " << skipped_affine_clipped << " px affine+clipped not compared";
     return s.str();
   }
@@ -169,8 +175,9 @@ Analytic make_analytic(const Scene& scene, const Camera& camera, const RenderSet
 // shift cannot move the interpolated normal or position by more than 0.1%) and, if
 // textured, the texture is not minified (uv footprint below one texel per pixel, where
 // a shift of a few hundredths of a pixel cannot jump to an unrelated texel). The other
-// pixels ("sensitive") must stay within 2 codes except for fewer than 0.1% of them.
-Agreement compare(const Frame& cpu, const Frame& gpu, const Scene& scene, const Camera& camera,
+// pixels ("sensitive") are reported; see check_agreement.
+Agreement compare(const Frame& cpu, const Frame& gpu, const Frame& same_point, const Scene& scene,
+                  const Camera& camera,
                   const RenderSettings& settings) {
   REQUIRE(cpu.width == gpu.width);
   REQUIRE(cpu.height == gpu.height);
@@ -242,6 +249,11 @@ Agreement compare(const Frame& cpu, const Frame& gpu, const Scene& scene, const 
                                     std::abs(uy.x) * tex.width + std::abs(uy.y) * tex.height);
         minified = footprint > 1.0;
       }
+      int shade_diff = 0;
+      for (int c = 0; c < 3; ++c)
+        shade_diff = std::max(shade_diff, std::abs(int(encode_srgb8(same_point.color.at(x, y)[c])) -
+                                                   int(encode_srgb8(gpu.color.at(x, y)[c]))));
+      if (!minified) a.shade_max = std::max(a.shade_max, shade_diff);
       if (bary_tol < 1e-3 && !minified) {
         a.stable++;
         a.color_max = std::max(a.color_max, diff);
@@ -271,7 +283,11 @@ Run run_both(const Scene& scene, const Camera& camera, const RenderSettings& set
   REQUIRE_MESSAGE(g.ok(), (g.ok() ? "" : g.error()));
   r.cpu = std::move(*cpu);
   r.gpu = std::move(*g);
-  r.agreement = compare(r.cpu, r.gpu, scene, camera, settings);
+  // Shading alone: core's shade pass at the GPU's visible points (its ids and barycentrics)
+  // must give the GPU's colour (compare() checks it where the colour is well conditioned).
+  Frame same_point = r.gpu;
+  shade_frame(scene, flatten(scene), effective_camera(camera, settings), settings, same_point);
+  r.agreement = compare(r.cpu, r.gpu, same_point, scene, camera, settings);
   return r;
 }
 
@@ -281,7 +297,12 @@ void check_agreement(const Agreement& a, const std::string& what) {
   MESSAGE(what << ": " << a.str());
   CHECK(a.mismatch_fraction() < 0.001);
   CHECK(a.color_max <= 2);
-  CHECK(double(a.sensitive_over) <= 0.001 * double(a.same));
+  CHECK(a.shade_max <= 2);
+  // Sensitive pixels (sub-pixel triangles, minified or high-contrast textures) may differ
+  // more: a barycentric difference within tolerance moves uv by up to ~0.05 texel on the
+  // test floors, a full black-to-white step on a checker edge. A gross error (a flipped
+  // texture, a wrong normal) would change most of them; 2% catches it.
+  CHECK(double(a.sensitive_over) <= 0.02 * double(a.same));
   CHECK(a.background_color_max == 0);
   CHECK(a.depth_ratio <= 1.0);
   CHECK(a.bary_ratio <= 1.0);
