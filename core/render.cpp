@@ -1,5 +1,9 @@
 #include "render.h"
 
+#include "painter/bsp.h"
+#include "painter/newell.h"
+#include "painter/painter.h"
+#include "raycast/raycast.h"
 #include "zbuffer.h"
 
 namespace rlab {
@@ -9,6 +13,12 @@ const std::vector<AlgorithmInfo>& algorithms() {
   static const std::vector<AlgorithmInfo> kAlgorithms = {
       {"zbuffer", "object order: rasterize every triangle, keep the nearest per pixel (depth buffer)",
        render_zbuffer},
+      {"painter", "object order: sort by depth (--sort far|near|centroid), paint back to front, no depth buffer", render_painter},
+      {"painter-newell", "object order: Newell-Newell-Sancha depth sort with overlap tests, splitting where no order exists", render_painter_newell},
+      {"painter-bsp", "object order: BSP tree (Fuchs-Kedem-Naylor 1980) walked back to front from the eye, spanning triangles split", render_painter_bsp},
+      {"raycast", "image order: a ray per pixel tested against every triangle (brute force)", render_raycast},
+      {"raycast-bvh", "image order: rays through a bounding volume hierarchy (binned SAH)", render_raycast_bvh},
+      {"raycast-kd", "image order: rays through a kd-tree (axis-aligned BSP, SAH)", render_raycast_kd},
   };
   return kAlgorithms;
 }

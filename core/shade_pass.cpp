@@ -113,7 +113,8 @@ SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const
 }
 
 void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& camera,
-                 const RenderSettings& settings, Frame& frame) {
+                 const RenderSettings& settings, Frame& frame,
+                 const Image<uint32_t>* visible_lights) {
   auto t0 = std::chrono::steady_clock::now();
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   const ShadingSetup setup = shading_setup(scene, settings);
@@ -143,6 +144,24 @@ void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& c
         Vec3 specular = w.x * a.specular[side] + w.y * b.specular[side] + w.z * c.specular[side];
         color = (setup.use_ambient ? setup.ambient : Vec3(0.0f)) + sp.diffuse * diffuse +
                 sp.specular * specular;
+      } else if (uint32_t mask = visible_lights ? visible_lights->at(x, y) : ~0u; mask != ~0u) {
+        // Shadowed by some light: shade with the occluded lights' intensity set to zero.
+        Light lights[32];
+        ShadingSetup lit = setup;
+        lit.light_count = std::min(setup.light_count, 32);
+        for (int k = 0; k < lit.light_count; ++k) {
+          lights[k] = setup.lights[k];
+          if (!((mask >> k) & 1u)) lights[k].intensity = Vec3(0.0f);
+        }
+        lit.lights = lights;
+        color = shade(lit, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular, sp.shininess);
+        if (setup.light_count > 32 && setup.model != ShadingModel::flat_color) {  // lights 32 and up have no bit: visible
+          ShadingSetup rest = setup;
+          rest.use_ambient = false;
+          rest.lights = setup.lights + 32;
+          rest.light_count = setup.light_count - 32;
+          color += shade(rest, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular, sp.shininess);
+        }
       } else {
         color = shade(setup, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular, sp.shininess);
       }

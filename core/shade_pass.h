@@ -28,7 +28,12 @@ SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const
 ShadingSetup shading_setup(const Scene& scene, const RenderSettings& settings);
 
 // Fills frame.color from frame.ids and frame.bary (background where id is kBackgroundId).
+// visible_lights (ray casters' shadow rays): when given, bit k of a pixel's value is set
+// when light k (k < 32) is visible from its point; an occluded light adds nothing there.
+// Lights 32 and up count as visible. Gouraud shading sums the lights at the vertices, so
+// it ignores the mask.
 void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& camera,
-                 const RenderSettings& settings, Frame& frame);
+                 const RenderSettings& settings, Frame& frame,
+                 const Image<uint32_t>* visible_lights = nullptr);
 
 }  // namespace rlab

@@ -1,0 +1,89 @@
+// Bounding volume hierarchy over triangles: binned SAH build, flattened compact nodes,
+// nearest-child-first traversal with early exit, closest hit and any hit.
+//
+// Sources: Goldsmith, Salmon 1987 and MacDonald, Booth 1990 (the surface area heuristic);
+// Wald 2007, "On fast construction of SAH-based bounding volume hierarchies" (binning);
+// Ize 2013, "Robust BVH ray traversal", JCGT 2(2) (the conservative slab test);
+// madmann91/bvh and pbrt-v4 sec. 7.3 (flattened layout).
+//
+// Memory layout (bytes_per_triangle() reports it; the target is <= 64):
+//   BvhNode   32 bytes: lo (12) | first (4) | hi (12) | count (4).
+//             Leaf: count > 0 triangles starting at `first` in the reordered arrays.
+//             Inner: count == 0, children at `first` and `first + 1` (allocated in pairs,
+//             so one index serves both).
+//   triangles 36 bytes per triangle (p0, p1, p2), reordered so each leaf is contiguous.
+//   ids        4 bytes per triangle: the scene triangle id of each reordered triangle.
+//
+// Robustness: the slab test multiplies the far distance by 1 + 2 gamma(3) (Ize 2013), so
+// a ray that hits a triangle never misses a box around it through rounding; a watertight
+// triangle test therefore stays watertight inside the BVH. Degenerate input (all
+// centroids at one point, zero-area or coincident triangles, flat scenes) is split at the
+// object median when the SAH cannot separate it, so leaves stay small and the build ends.
+#pragma once
+
+#include "intersect.h"
+
+#include <vector>
+
+namespace rlab::rc {
+
+struct BvhNode {
+  Vec3 lo;
+  uint32_t first;
+  Vec3 hi;
+  uint32_t count;
+};
+static_assert(sizeof(BvhNode) == 32);
+
+struct BvhBuildOptions {
+  int bins = 16;                 // SAH candidates per axis
+  float traversal_cost = 1.0f;   // C_t, relative to one triangle test (C_i = 1)
+  int max_leaf = 8;              // leaves never hold more (the object median enforces it)
+  int threads = 0;               // 0: every core; the tree is the same for any value
+};
+
+struct Bvh {
+  std::vector<BvhNode> nodes;  // nodes[0] is the root
+  std::vector<TrianglePoints> triangles;
+  std::vector<uint32_t> ids;
+  int depth = 0;
+  double build_ms = 0;
+  size_t bytes() const {
+    return nodes.size() * sizeof(BvhNode) + triangles.size() * sizeof(TrianglePoints) +
+           ids.size() * sizeof(uint32_t);
+  }
+  double bytes_per_triangle() const { return ids.empty() ? 0.0 : double(bytes()) / double(ids.size()); }
+};
+
+// Builds over triangles[i] with id i.
+Bvh build_bvh(const std::vector<TrianglePoints>& triangles, const BvhBuildOptions& options = {});
+
+// What one ray touched, for the ray inspector (only filled when a record is passed).
+struct RayRecord {
+  std::vector<uint32_t> nodes;      // node indices whose box was tested, in order
+  std::vector<uint32_t> triangles;  // scene triangle ids tested, in order
+};
+
+// Closest hit in [ray.tmin, ray.tmax] (the tie rule of ray.h); hit.triangle is a scene id.
+template <IntersectTest Test>
+Hit bvh_closest(const Bvh& bvh, const RayData& ray, RayStats& stats, RayRecord* record = nullptr);
+
+// Any hit in [ray.tmin, ray.tmax]: true as soon as one triangle is hit (shadow rays).
+template <IntersectTest Test>
+bool bvh_any(const Bvh& bvh, const RayData& ray, RayStats& stats);
+
+// Slab test of Ize 2013 on a box; returns the entry distance or +inf when missed.
+inline float ray_box(const RayData& r, const Vec3& lo, const Vec3& hi, float tmax) {
+  // 1 + 2 gamma(3), gamma(n) = n eps / (1 - n eps), eps = 2^-24.
+  constexpr float kRobust = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
+  float t0x = (lo.x - r.origin.x) * r.inv_dir.x, t1x = (hi.x - r.origin.x) * r.inv_dir.x;
+  float t0y = (lo.y - r.origin.y) * r.inv_dir.y, t1y = (hi.y - r.origin.y) * r.inv_dir.y;
+  float t0z = (lo.z - r.origin.z) * r.inv_dir.z, t1z = (hi.z - r.origin.z) * r.inv_dir.z;
+  float tn = std::max(std::max(std::min(t0x, t1x), std::min(t0y, t1y)),
+                      std::max(std::min(t0z, t1z), r.tmin));
+  float tf = std::min(std::min(std::max(t0x, t1x), std::max(t0y, t1y)),
+                      std::min(std::max(t0z, t1z), tmax));
+  return tn <= tf * kRobust ? tn : kInfinity;
+}
+
+}  // namespace rlab::rc
