@@ -11,6 +11,9 @@
 
 namespace rlab {
 
+// Triangle id of a pixel where nothing was drawn.
+inline constexpr uint32_t kBackgroundId = 0xFFFFFFFFu;
+
 // Counters of the object-order pipeline; other algorithms fill what applies and add their
 // own to Frame::extra.
 struct Counters {

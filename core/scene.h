@@ -5,6 +5,7 @@
 
 #include "camera.h"
 #include "expected.h"
+#include "frame.h"
 #include "image.h"
 #include "math.h"
 
@@ -68,8 +69,6 @@ struct WorldGeometry {
   std::vector<uint32_t> triangle_material;
   Aabb bounds;
 };
-
-inline constexpr uint32_t kBackgroundId = 0xFFFFFFFFu;
 
 size_t triangle_count(const Scene& scene);
 

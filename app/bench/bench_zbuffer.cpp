@@ -6,6 +6,7 @@
 #include "cli/options.h"
 #include "cli/scene_source.h"
 #include "gl/gpu_renderer.h"
+#include "gl/headless_context.h"
 
 #include <render.h>
 

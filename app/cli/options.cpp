@@ -26,7 +26,7 @@ Expected<float> parse_float(const std::string& flag, const std::string& text) {
 }
 
 Expected<Vec3> parse_vec3(const std::string& flag, const std::string& text) {
-  Vec3 v;
+  Vec3 v(0.0f);
   std::stringstream ss(text);
   std::string part;
   int n = 0;
