@@ -15,6 +15,9 @@ struct AppLaunch {
   std::optional<Camera> camera;   // from --camera render.json
   std::string screenshot;         // --screenshot FILE: write the window to FILE (PNG) ...
   int quit_after_frames = -1;     // --quit-after-frames N: ... and quit after N frames
+                                  // (then waits, up to 60 s, until every view shows the
+                                  // current settings, draws once more, saves and quits)
+  bool turntable = false;         // --turntable: orbit the camera continuously (FPS demo)
 };
 
 // Runs the window until it is closed. Returns the process exit code. With no display, prints

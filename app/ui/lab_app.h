@@ -1,0 +1,200 @@
+// The lab window's state and its frame loop (see docs/app.md for what the user sees).
+//
+// Data flow per UI frame:
+//   1. poll GLFW events (mouse, keys, dropped files)
+//   2. if a render input changed (scene, camera, settings, a slot's algorithm) bump the
+//      generation; give every CPU slot whose request is older a job (the worker keeps only
+//      the newest), render the GPU slot on this thread (it owns the GL context)
+//   3. take finished CPU frames, rebuild the textures of what changed (colour, depth map,
+//      difference)
+//   4. build the ImGui panels (controls, views, inspector, stats) and draw them
+// Two view slots, A and B, each show one algorithm (a CPU one or "gl"); the views are
+// A colour, A depth, B colour, B depth and |A - B|.
+#pragma once
+
+#include "app.h"
+#include "gl_texture.h"
+#include "orbit_camera.h"
+#include "render_worker.h"
+#include "view_image.h"
+
+#include <array>
+#include <chrono>
+#include <deque>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <vector>
+
+struct GLFWwindow;
+
+namespace rlab::gl {
+class GpuRenderer;
+}
+
+namespace rlab::ui {
+
+inline constexpr const char* kGpuAlgorithm = "gl";
+
+enum class ViewKind { a_color, a_depth, b_color, b_depth, diff };
+inline constexpr const char* kViewKindNames[] = {"A framebuffer", "A depth buffer", "B framebuffer",
+                                                 "B depth buffer", "difference |A-B|"};
+enum class Layout { single, side_by_side, grid };
+
+struct Slot {
+  const char* label = "A";
+  std::string algorithm = "zbuffer";
+  std::unique_ptr<RenderWorker> worker;  // CPU slots
+  uint64_t requested = 0;                // generation last submitted (CPU) or rendered (GPU)
+  // The last finished frame and the job it came from.
+  std::shared_ptr<const Frame> frame;
+  RenderJob job;
+  uint64_t shown = 0;  // generation of `frame` (or of the error)
+  std::string error;
+  double wall_ms = 0;
+  uint64_t finished = 0;
+  std::deque<float> fps_history;  // 1000 / total_ms of each finished frame
+  // Textures and their CPU copies (for per-view PNG screenshots).
+  GlTexture color_tex, depth_tex;
+  Rgb8Image color_img, depth_img;
+  bool textures_dirty = false;
+  DepthStats depth_stats;
+  float depth_lo = 0, depth_hi = 1;
+
+  bool is_gpu() const { return algorithm == kGpuAlgorithm; }
+  Camera camera() const;  // effective camera of the shown frame
+};
+
+class LabApp {
+ public:
+  LabApp(GLFWwindow* window, const AppLaunch& launch);
+  ~LabApp();
+  // Loads the launch scene; the error names the scene.
+  Status init();
+  int run();
+
+  void on_drop(int count, const char** paths);
+
+ private:
+  // lab_app.cpp: scene, camera, scheduling, loop.
+  Status load_scene(const std::string& name_or_path, bool initial);
+  void open_from_ui(const std::string& path);
+  void set_scene(std::shared_ptr<const Scene> scene, const std::string& name);
+  void apply_light_edits();
+  void reset_camera();
+  void ensure_orbit();
+  void detect_changes();
+  void schedule_renders();
+  void render_gpu();
+  void collect_results();
+  void accept_result(Slot& slot, RenderResult result);
+  void update_textures();
+  bool up_to_date() const;
+  RenderSettings slot_settings(const Slot& slot) const;
+  RenderSettings render_settings() const;  // settings_ with the resolution scale applied
+  void handle_shortcuts();
+  bool write_window_png(const std::string& path);
+  void set_status(const std::string& message, bool error = false);
+  std::string save_path(const std::string& stem) const;
+  void copy_command_line();
+  void print_summary();
+
+  // lab_panels.cpp: the controls column.
+  void draw_controls();
+  void draw_scene_section();
+  void draw_render_section();
+  void draw_material_section();
+  void draw_lights_section();
+  void draw_view_section();
+  void draw_export_section();
+  void draw_help_section();
+
+  // lab_views.cpp: the views, zoom/pan and the pixel inspector.
+  void draw_views();
+  void draw_view_panel(int index, float x, float y, float w, float h);
+  void draw_inspector();
+  void inspect_slot(const Slot& slot, int x, int y);
+  bool save_view_png(ViewKind kind);
+  const GlTexture* view_texture(ViewKind kind, const Slot** slot, std::string* missing) const;
+
+  // lab_stats.cpp
+  void draw_stats();
+  void draw_slot_stats(const Slot& slot);
+  void draw_fps_plot(const char* label, const std::deque<float>& history, float height);
+
+  GLFWwindow* window_;
+  AppLaunch launch_;
+
+  // Scene.
+  std::shared_ptr<const Scene> scene_;
+  std::shared_ptr<const WorldGeometry> world_;
+  std::string scene_name_;  // built-in name or the path as opened (for the command line)
+  uint64_t scene_version_ = 0;
+  bool lights_edited_ = false;
+  std::vector<Light> lights_;  // edited copy of scene_->lights
+  std::string scene_error_;
+  std::vector<std::string> scene_warnings_;
+  std::string path_box_;
+  bool focus_path_box_ = false;
+  std::mutex drop_mutex_;
+  std::vector<std::string> dropped_;
+
+  // Settings and camera.
+  RenderSettings settings_;  // width/height are the base resolution (before the scale)
+  float resolution_scale_ = 1.0f;
+  Camera camera_;
+  Camera initial_camera_;
+  Orbit orbit_;
+  bool orbit_active_ = false;
+  bool turntable_ = false;
+
+  // Change detection.
+  uint64_t generation_ = 1;
+  uint64_t prev_scene_version_ = 0;
+  RenderSettings prev_settings_;
+  Camera prev_camera_;
+  std::string prev_algorithms_;
+  float prev_scale_ = 0;
+
+  // Slots and the GPU renderer.
+  std::array<Slot, 2> slots_;
+  std::unique_ptr<gl::GpuRenderer> gpu_;
+  std::string gpu_error_;
+  uint64_t gpu_scene_version_ = 0;
+
+  // Views.
+  Layout layout_ = Layout::grid;
+  std::array<ViewKind, 4> panels_{ViewKind::a_color, ViewKind::a_depth, ViewKind::b_color,
+                                  ViewKind::b_depth};
+  DepthViewOptions depth_options_;
+  DepthViewOptions prev_depth_options_;
+  float zoom_ = 0;  // screen pixels per image pixel; 0 = fit
+  Vec2 center_{0};  // image coordinates at the centre of every view
+  bool hover_valid_ = false;
+  int hover_x_ = 0, hover_y_ = 0;
+  bool pin_valid_ = false;  // a clicked pixel stays in the inspector
+  int pin_x_ = 0, pin_y_ = 0;
+  // Difference view.
+  float diff_amplify_ = 16.0f;
+  int diff_tolerance_ = 2;
+  bool diff_mark_ids_ = true;
+  DiffResult diff_;
+  GlTexture diff_tex_;
+  bool diff_dirty_ = true;
+
+  // Stats and exit.
+  std::deque<float> ui_fps_history_;
+  std::chrono::steady_clock::time_point last_frame_time_;
+  std::chrono::steady_clock::time_point start_time_;
+  int frames_ = 0;
+  bool quit_requested_ = false;
+  std::chrono::steady_clock::time_point quit_time_;
+  std::string status_;
+  bool status_error_ = false;
+  std::string command_line_;
+  std::string save_dir_ = ".";
+  int save_counter_ = 0;
+  float ui_scale_ = 1.0f;
+};
+
+}  // namespace rlab::ui

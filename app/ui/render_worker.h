@@ -1,0 +1,65 @@
+// CPU rendering off the UI thread. One worker thread per CPU view slot renders the newest
+// job it was given; jobs submitted while it renders replace each other (only the newest
+// waits), so a changed setting supersedes every stale request. core's render() cannot be
+// interrupted, so the render in flight finishes; the UI keeps showing the last finished
+// frame and marks it stale until a frame of the current generation arrives.
+#pragma once
+
+#include "camera.h"
+#include "frame.h"
+#include "scene.h"
+#include "settings.h"
+
+#include <condition_variable>
+#include <cstdint>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+namespace rlab::ui {
+
+struct RenderJob {
+  uint64_t generation = 0;  // the UI's counter of render-relevant changes
+  std::shared_ptr<const Scene> scene;
+  std::shared_ptr<const WorldGeometry> world;  // flatten(*scene), for the inspector
+  Camera camera;            // before near/far overrides
+  RenderSettings settings;  // settings.algorithm names the CPU algorithm
+};
+
+struct RenderResult {
+  RenderJob job;
+  std::shared_ptr<const Frame> frame;  // null on error
+  std::string error;
+  double wall_ms = 0;  // render() call as seen by the worker (validation + algorithm)
+};
+
+class RenderWorker {
+ public:
+  RenderWorker();
+  ~RenderWorker();
+  RenderWorker(const RenderWorker&) = delete;
+  RenderWorker& operator=(const RenderWorker&) = delete;
+
+  // Replaces any job still waiting; the worker starts it when the current render ends.
+  void submit(RenderJob job);
+  // The newest result finished since the last call, if any.
+  std::optional<RenderResult> take_result();
+  bool busy() const;  // a job waits or renders
+  uint64_t frames_finished() const;
+
+ private:
+  void run();
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::optional<RenderJob> pending_;
+  std::optional<RenderResult> result_;
+  bool rendering_ = false;
+  bool stop_ = false;
+  uint64_t finished_ = 0;
+  std::thread thread_;
+};
+
+}  // namespace rlab::ui
