@@ -3,7 +3,7 @@
 // snapping decide differently), the same colour within 2/255 after sRGB encoding where
 // both see the same triangle, and the same depth within a tolerance (see kDepthTolerance).
 // Skipped with a message when no EGL context can be created.
-#include "test_support.h"
+#include "../test_support.h"
 
 #include "gl/gpu_renderer.h"
 #include "gl/headless_context.h"
