@@ -1,0 +1,34 @@
+// The painter's algorithm (lecture 8, "Painter's Algorithm"): sort the triangles by depth
+// and draw them from the farthest to the nearest with no depth buffer, closer ones
+// painting over farther ones. Wrong wherever no depth order exists (depth_cycles.h) and,
+// with a single sort key per triangle, often where one does.
+#pragma once
+
+#include "expected.h"
+#include "frame.h"
+#include "painter_frame.h"
+#include "scene.h"
+#include "settings.h"
+
+#include <vector>
+
+namespace rlab::painter {
+
+// Sort key of each scene triangle: the camera-space depth w = (p - eye) . forward of its
+// farthest vertex, nearest vertex or centroid (the whole triangle, before near clipping).
+std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort);
+
+// The scene's screen triangles and their order by decreasing key (ties in id order).
+PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
+                         const RenderSettings& settings);
+
+}  // namespace rlab::painter
+
+namespace rlab {
+
+// --algo painter. Frame::extra: sort_ms, draw_ms, triangles_drawn, overdraw_ratio,
+// wrong_pixels, equal_depth_pixels, edge_pixels, cycles, ... (painter_frame.h,
+// depth_cycles.h); Frame::maps: overdraw, cycles.
+Expected<Frame> render_painter(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+
+}  // namespace rlab

@@ -1,0 +1,421 @@
+// Painter's algorithm, depth cycles, Newell-Newell-Sancha and the BSP tree, against ground
+// truth: the z-buffer on the same scene and camera, hand-built cycles, areas, orders.
+#include "test_support.h"
+
+#include <builtin_scenes.h>
+#include <painter/bsp.h>
+#include <painter/depth_cycles.h>
+#include <painter/depth_order.h>
+#include <painter/newell.h>
+#include <painter/painter.h>
+#include <painter/pieces.h>
+#include <procedural.h>
+#include <render.h>
+#include <scene_io.h>
+
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+
+using namespace rlab;
+using namespace rlab::painter;
+
+namespace {
+
+// A scene of bare triangles (one mesh each), a light and a camera looking down -Z.
+Scene triangle_scene(const std::vector<std::array<Vec3, 3>>& tris, Camera camera) {
+  Scene s;
+  s.name = "test";
+  s.materials.push_back(Material{});
+  for (auto& t : tris) s.meshes.push_back(make_triangle(t[0], t[1], t[2]));
+  Light l;
+  l.type = LightType::directional;
+  l.direction = {0, 0, -1};
+  s.lights.push_back(l);
+  s.camera = camera;
+  return s;
+}
+
+// Random triangle soup in the box [-1, 1]^3, edge lengths up to `size` (fixed seed).
+Scene random_soup(uint32_t seed, int count, float size) {
+  uint64_t state = seed * 0x9E3779B97F4A7C15ull + 1;
+  auto uniform = [&]() {
+    state = state * 6364136223846793005ull + 1442695040888963407ull;
+    return float(double(state >> 11) / double(1ull << 53));
+  };
+  auto in = [&](float lo, float hi) { return lo + (hi - lo) * uniform(); };
+  std::vector<std::array<Vec3, 3>> tris;
+  for (int i = 0; i < count; ++i) {
+    Vec3 c(in(-1, 1), in(-1, 1), in(-1, 1));
+    std::array<Vec3, 3> t;
+    for (auto& v : t) v = c + size * Vec3(in(-0.5f, 0.5f), in(-0.5f, 0.5f), in(-0.5f, 0.5f));
+    tris.push_back(t);
+  }
+  return triangle_scene(tris, look_at({0.3f, 0.4f, 4.0f}, {0, 0, 0}, {0, 1, 0}, 45.0f, 0.5f, 10.0f));
+}
+
+RenderSettings settings_for(const std::string& algo, int w = 320, int h = 180) {
+  RenderSettings s;
+  s.algorithm = algo;
+  s.width = w;
+  s.height = h;
+  return s;
+}
+
+Frame render_ok(const Scene& scene, const RenderSettings& settings) {
+  Expected<Frame> f = render(scene, *scene.camera, settings);
+  REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+  return std::move(*f);
+}
+
+// Hand-built cycle: three sticks, each lying over the next at its tip (as the lecture's
+// figure), never touching in 3D.
+Scene hand_cycle() {
+  std::vector<std::array<Vec3, 3>> tris;
+  for (int k = 0; k < 3; ++k) {
+    float a0 = glm::radians(90.0f + 120.0f * float(k)), a1 = glm::radians(90.0f + 120.0f * float(k + 1));
+    Vec2 from(std::cos(a0), std::sin(a0)), to(std::cos(a1), std::sin(a1));
+    Vec2 dir = glm::normalize(to - from), side(-dir.y, dir.x);
+    Vec2 base = from - 0.5f * dir, tip = to + 0.5f * dir;
+    tris.push_back({Vec3(base - 0.3f * side, -0.5f), Vec3(base + 0.3f * side, -0.5f), Vec3(tip, 0.5f)});
+  }
+  return triangle_scene(tris, look_at({0, 0, 4.5f}, {0, 0, 0}, {0, 1, 0}, 45.0f, 1.0f, 10.0f));
+}
+
+// Hand-built interpenetration: B pierces A.
+Scene hand_intersect() {
+  return triangle_scene({{Vec3(-1.5f, -1, 0), Vec3(1.5f, -1, 0), Vec3(0, 1.4f, 0)},
+                         {Vec3(-1.2f, 1.2f, -1.2f), Vec3(0, -1.3f, 1.2f), Vec3(1.2f, 1.2f, -1.2f)}},
+                        look_at({1.4f, 1.0f, 5.0f}, {0, 0, 0}, {0, 1, 0}, 45.0f, 1.0f, 10.0f));
+}
+
+std::vector<std::pair<std::string, Scene>> failure_scenes() {
+  std::vector<std::pair<std::string, Scene>> out{{"hand cycle", hand_cycle()}, {"hand intersect", hand_intersect()}};
+  for (const char* name : {"cycle", "intersect"}) {
+    Expected<Scene> s = make_builtin_scene(name);
+    if (s) out.push_back({name, std::move(*s)});
+    else MESSAGE("built-in scene " << name << " absent: " << s.error());
+  }
+  return out;
+}
+
+void check_exact(const std::string& label, const Frame& f) {
+  INFO(label);
+  INFO("covered " << f.extra.at("covered_pixels") << ", equal depth " << f.extra.at("equal_depth_pixels")
+                  << ", edge " << f.extra.at("edge_pixels") << ", crossing " << f.extra.at("crossing_pixels"));
+  CHECK(f.extra.at("covered_pixels") > 0);
+  CHECK(f.extra.at("wrong_pixels") == 0);
+  // Pixels moved by a split vertex's sub-pixel snapping: a sliver of 1/512 px along the
+  // split edges, never more than 0.1% of the covered pixels.
+  CHECK(f.extra.at("edge_pixels") <= 1e-3 * f.extra.at("covered_pixels"));
+  CHECK(f.extra.at("crossing_pixels") <= 1e-3 * f.extra.at("covered_pixels"));
+}
+
+}  // namespace
+
+TEST_CASE("painter: sort_descending is a stable radix sort on floats") {
+  std::vector<float> keys{1.0f, -2.0f, 3.5f, 1.0f, 0.0f, -0.0f, -7.25f, 3.5f, 1e30f, -1e-30f};
+  std::vector<uint32_t> order = sort_descending(keys);
+  REQUIRE(order.size() == keys.size());
+  for (size_t i = 1; i < order.size(); ++i) {
+    CHECK(keys[order[i - 1]] >= keys[order[i]]);
+    if (keys[order[i - 1]] == keys[order[i]] && std::signbit(keys[order[i - 1]]) == std::signbit(keys[order[i]]))
+      CHECK(order[i - 1] < order[i]);
+  }
+  CHECK(order.front() == 8);
+  CHECK(order.back() == 6);
+}
+
+TEST_CASE("painter: naive painter fails on every depth cycle and interpenetration, every sort key") {
+  for (auto& [name, scene] : failure_scenes()) {
+    for (PainterSort sort : {PainterSort::farthest, PainterSort::nearest, PainterSort::centroid}) {
+      RenderSettings s = settings_for("painter");
+      s.painter_sort = sort;
+      Frame f = render_ok(scene, s);
+      INFO(name << " sort " << to_string(sort));
+      CHECK(f.extra.at("wrong_pixels") > 0);
+      CHECK(f.extra.at("cycles") == 1);
+      CHECK(f.maps.count("cycles") == 1);
+      CHECK(f.maps.count("overdraw") == 1);
+    }
+  }
+}
+
+TEST_CASE("painter: the cycle detector finds the three sticks and the piercing pair") {
+  for (auto& [name, scene] : failure_scenes()) {
+    WorldGeometry world = flatten(scene);
+    RenderSettings s = settings_for("painter");
+    raster::ScreenGeometry g = raster::project_triangles(world, *scene.camera, s);
+    CycleReport r = find_depth_cycles(g, 0);
+    INFO(name);
+    REQUIRE(r.cycles.size() == 1);
+    const bool pierce = name.find("intersect") != std::string::npos;
+    CHECK(r.cycles[0].triangles.size() == (pierce ? 2u : 3u));
+    CHECK(r.cycles[0].cycle.size() == (pierce ? 2u : 3u));
+    CHECK(r.interpenetrating.size() == (pierce ? 1u : 0u));
+    CHECK(r.triangles_in_cycles == r.cycles[0].triangles.size());
+    // The witness cycle: each triangle behind the next where they overlap.
+    const auto& c = r.cycles[0].cycle;
+    for (size_t i = 0; i < c.size(); ++i) {
+      Overlap o = compare_overlap(projected(g.triangles[c[i]]), projected(g.triangles[c[(i + 1) % c.size()]]));
+      CHECK((o == Overlap::a_behind_b || o == Overlap::crossing));
+    }
+    // The mask marks exactly the pixels the cycle's triangles cover.
+    DepthImage mask = cycle_mask(g, r, s);
+    Frame z;
+    raster::rasterize(g, {}, z);
+    for (size_t i = 0; i < mask.pixels.size(); ++i) CHECK(mask.pixels[i] == (z.ids.pixels[i] == kBackgroundId ? 0.0f : 1.0f));
+  }
+}
+
+TEST_CASE("painter: no cycle in a scene that has a depth order") {
+  // Three stacked parallel quads: an order exists; the naive painter gets it right.
+  Scene s = triangle_scene({{Vec3(-1, -1, -1), Vec3(1, -1, -1), Vec3(0, 1, -1)},
+                            {Vec3(-1, -0.5f, 0), Vec3(1, -0.5f, 0), Vec3(0, 1.5f, 0)},
+                            {Vec3(-1, -1.5f, 1), Vec3(1, -1.5f, 1), Vec3(0, 0.5f, 1)}},
+                           look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 45.0f, 1.0f, 10.0f));
+  Frame f = render_ok(s, settings_for("painter"));
+  CHECK(f.extra.at("cycles") == 0);
+  CHECK(f.extra.at("wrong_pixels") == 0);
+  CHECK(f.extra.at("overlapping_pairs") == 3);
+  // Overdraw: the map sums to the pixels written and the ratio is above 1 (they overlap).
+  double sum = 0;
+  for (float v : f.maps.at("overdraw").pixels) sum += v;
+  CHECK(sum == double(f.counters.depth_passed));
+  CHECK(f.extra.at("overdraw_ratio") > 1.0);
+}
+
+TEST_CASE("painter: bsp and newell have zero wrong pixels on cycles and interpenetration") {
+  for (auto& [name, scene] : failure_scenes())
+    for (const char* algo : {"painter-bsp", "painter-newell"}) {
+      Frame f = render_ok(scene, settings_for(algo, 640, 360));
+      check_exact(name + " " + algo, f);
+      CHECK(f.extra.at("cycles") == 1);  // the scene still has its cycle: the painter split it
+    }
+}
+
+TEST_CASE("painter: bsp and newell match the z-buffer on random soups") {
+  for (uint32_t seed : {1u, 2u, 3u, 4u, 5u}) {
+    Scene scene = random_soup(seed, seed == 5 ? 2000 : 300, seed == 5 ? 0.3f : 0.8f);
+    for (const char* algo : {"painter-bsp", "painter-newell"}) {
+      Frame f = render_ok(scene, settings_for(algo));
+      check_exact("seed " + std::to_string(seed) + " " + algo, f);
+    }
+    Frame naive = render_ok(scene, settings_for("painter"));
+    CHECK(naive.extra.at("cycles") > 0);  // dense soups are full of cycles
+    CHECK(naive.extra.at("wrong_pixels") > 0);
+  }
+}
+
+TEST_CASE("painter: bsp back-to-front traversal is a valid order on random soups") {
+  for (uint32_t seed : {11u, 12u, 13u}) {
+    Scene scene = random_soup(seed, 200, 0.8f);
+    WorldGeometry world = flatten(scene);
+    for (BspSplitter splitter : {BspSplitter::heuristic, BspSplitter::random}) {
+      BspOptions o;
+      o.splitter = splitter;
+      Expected<BspTree> tree = build_bsp(world, o);
+      REQUIRE(tree.ok());
+      std::vector<uint32_t> order = back_to_front(*tree, scene.camera->position);
+      REQUIRE(order.size() == tree->pieces.size());
+      // Project the pieces (ids are piece indices here) and check every overlapping pair.
+      RenderSettings s = settings_for("painter-bsp");
+      std::vector<ProjectedTriangle> tris;
+      std::vector<uint32_t> position_of_piece(order.size());
+      for (uint32_t k = 0; k < order.size(); ++k) position_of_piece[order[k]] = k;
+      PieceGeometry g = project_pieces(tree->pieces, *scene.camera, s);
+      std::vector<uint32_t> position;
+      for (uint32_t k = 0; k < tree->pieces.size(); ++k)
+        for (uint32_t i = g.first[k]; i < g.first[k + 1]; ++i) {
+          tris.push_back(projected(g.screen.triangles[i]));
+          position.push_back(position_of_piece[k]);
+        }
+      std::vector<OverlapPair> pairs = overlapping_pairs(tris, s.width, s.height, 0);
+      CHECK(pairs.size() > 100);
+      CHECK(order_violations(pairs, position) == 0);
+      int shown = 0;
+      for (auto& pr : pairs) {
+        bool bad = pr.relation == Overlap::crossing || (pr.relation == Overlap::a_behind_b && position[pr.a] > position[pr.b]) || (pr.relation == Overlap::b_behind_a && position[pr.b] > position[pr.a]);
+        if (!bad || shown++ > 3) continue;
+        const auto& A = tris[pr.a]; const auto& B = tris[pr.b];
+        MESSAGE("rel " << int(pr.relation) << " A " << A.x[0] << "," << A.y[0] << "," << A.inv_w[0] << " " << A.x[1] << "," << A.y[1] << "," << A.inv_w[1] << " " << A.x[2] << "," << A.y[2] << "," << A.inv_w[2]
+          << " | B " << B.x[0] << "," << B.y[0] << "," << B.inv_w[0] << " " << B.x[1] << "," << B.y[1] << "," << B.inv_w[1] << " " << B.x[2] << "," << B.y[2] << "," << B.inv_w[2] << " pos " << position[pr.a] << " " << position[pr.b]);
+      }
+      // The unsplit soup has violations in any order: its cycles need the splits.
+      CHECK(tree->split_triangles > 0);
+    }
+  }
+}
+
+TEST_CASE("painter: split pieces cover exactly their source triangle") {
+  Scene scene = random_soup(21, 400, 0.9f);
+  WorldGeometry world = flatten(scene);
+  Expected<BspTree> tree = build_bsp(world);
+  REQUIRE(tree.ok());
+  std::vector<double> area(world.triangles.size(), 0.0);
+  for (const Piece& p : tree->pieces) {
+    area[p.source] += piece_area(p);
+    // Each corner is where its barycentrics say, inside the source triangle.
+    const glm::uvec3 t = world.triangles[p.source];
+    for (int i = 0; i < 3; ++i) {
+      Vec3 b = p.bary[i];
+      CHECK(b.x >= -1e-5f);
+      CHECK(b.y >= -1e-5f);
+      CHECK(b.z >= -1e-5f);
+      CHECK(std::abs(b.x + b.y + b.z - 1.0f) < 1e-5f);
+      Vec3 q = b.x * world.positions[t.x] + b.y * world.positions[t.y] + b.z * world.positions[t.z];
+      CHECK(glm::length(q - p.p[i]) < 1e-5f);
+    }
+    // Same winding as the source.
+    Vec3 n_src = glm::cross(world.positions[t.y] - world.positions[t.x], world.positions[t.z] - world.positions[t.x]);
+    Vec3 n = glm::cross(p.p[1] - p.p[0], p.p[2] - p.p[0]);
+    if (glm::length(n) > 1e-6f) CHECK(glm::dot(n, n_src) > 0.0f);
+  }
+  size_t split = 0;
+  for (size_t t = 0; t < world.triangles.size(); ++t) {
+    Piece src = pieces_from_world(world)[t];
+    CHECK(std::abs(area[t] - piece_area(src)) <= 1e-5 * piece_area(src) + 1e-9);
+  }
+  for (const Piece& p : tree->pieces) split += p.source == 0;
+  CHECK(tree->split_triangles > 0);
+
+  // One cut by hand: a right triangle cut by x = 0.25 gives a triangle of area
+  // 0.25 * 0.25 / 2 on the left... of its hypotenuse: here the unit right triangle
+  // (0,0) (1,0) (0,1) cut at x = 0.5: left part area 0.375, right part 0.125.
+  Piece unit{{Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)}, {Vec3(1, 0, 0), Vec3(0, 1, 0), Vec3(0, 0, 1)}, 0};
+  std::vector<Piece> f, b;
+  CHECK(split_piece(unit, Plane{{1, 0, 0}, 0.5}, 1e-9, f, b) == 3);
+  double af = 0, ab = 0;
+  for (auto& p : f) af += piece_area(p);
+  for (auto& p : b) ab += piece_area(p);
+  CHECK(af == doctest::Approx(0.125));
+  CHECK(ab == doctest::Approx(0.375));
+  // Through a vertex: two triangles of equal area.
+  f.clear();
+  b.clear();
+  CHECK(split_piece(unit, Plane{glm::normalize(glm::dvec3(1, -1, 0)), 0.0}, 1e-9, f, b) == 2);
+  REQUIRE(f.size() == 1);
+  REQUIRE(b.size() == 1);
+  CHECK(piece_area(f[0]) == doctest::Approx(0.25));
+  CHECK(piece_area(b[0]) == doctest::Approx(0.25));
+}
+
+TEST_CASE("painter: bsp heuristic vs random splitter, and the traversal visits every piece once") {
+  Scene scene = random_soup(31, 1500, 0.25f);
+  WorldGeometry world = flatten(scene);
+  BspOptions h, r;
+  r.splitter = BspSplitter::random;
+  Expected<BspTree> th = build_bsp(world, h), tr = build_bsp(world, r);
+  REQUIRE(th.ok());
+  REQUIRE(tr.ok());
+  MESSAGE("heuristic: " << th->pieces.size() << " pieces, depth " << th->depth << "; random: "
+                        << tr->pieces.size() << " pieces, depth " << tr->depth);
+  CHECK(th->pieces.size() <= tr->pieces.size());
+  for (const BspTree* t : {&*th, &*tr}) {
+    std::vector<uint32_t> order = back_to_front(*t, {0, 0, 4});
+    std::vector<int> seen(t->pieces.size(), 0);
+    for (uint32_t k : order) seen[k]++;
+    for (int v : seen) CHECK(v == 1);
+  }
+  // A convex surface: every triangle plane leaves all others on one side. The axis-plane
+  // candidates keep the tree shallow (a pure autopartition would have depth n).
+  Scene sphere;
+  sphere.materials.push_back(Material{});
+  sphere.meshes.push_back(make_uv_sphere(1.0f, 64, 32));
+  WorldGeometry ws = flatten(sphere);
+  Expected<BspTree> ts = build_bsp(ws);
+  REQUIRE(ts.ok());
+  CHECK(ts->depth < 200);
+}
+
+TEST_CASE("painter: guards name the limit") {
+  WorldGeometry world;
+  world.positions = {Vec3(0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  world.triangles.assign(kMaxBspTriangles + 1, glm::uvec3(0, 1, 2));
+  world.triangle_material.assign(world.triangles.size(), 0);
+  Expected<BspTree> t = build_bsp(world);
+  REQUIRE(!t.ok());
+  CHECK(t.error().find("2,097,152") != std::string::npos);
+  CHECK(t.error().find("kMaxBspTriangles") != std::string::npos);
+
+  WorldGeometry soup = flatten(random_soup(41, 500, 0.8f));
+  BspOptions o;
+  o.max_pieces = 600;
+  Expected<BspTree> small = build_bsp(soup, o);
+  REQUIRE(!small.ok());
+  CHECK(small.error().find("600") != std::string::npos);
+  CHECK(small.error().find("kMaxBspPieces") != std::string::npos);
+}
+
+TEST_CASE("painter: degenerate, sliver, coplanar and near-plane triangles never crash") {
+  std::vector<std::array<Vec3, 3>> tris{
+      {Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(0, 0, 0)},           // a point
+      {Vec3(-1, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0)},          // collinear
+      {Vec3(-1, -1, 0.1f), Vec3(1, 1, 0.1f), Vec3(1, 1.00001f, 0.1f)},  // sliver
+      {Vec3(-1, -1, -0.2f), Vec3(1, -1, -0.2f), Vec3(0, 1, -0.2f)},     // coplanar pair,
+      {Vec3(-0.5f, -1, -0.2f), Vec3(1.5f, -1, -0.2f), Vec3(0.5f, 1, -0.2f)},  // overlapping
+      {Vec3(-1, -1, -0.2f), Vec3(1, -1, -0.2f), Vec3(0, 1, -0.2f)},     // an exact duplicate
+      {Vec3(-3, -2, 3.5f), Vec3(3, -2, 3.5f), Vec3(0, -1.2f, -2)},  // crosses the near plane
+      {Vec3(-3, -1, 6), Vec3(3, -1, 6), Vec3(0, 1, 5.5f)},      // behind the eye
+      {Vec3(0.4f, 0.3f, 4.0f), Vec3(0.6f, 0.3f, 4.0f), Vec3(0.5f, 0.5f, 4.0f)},  // at the near plane
+  };
+  Scene scene = triangle_scene(tris, look_at({0, 0, 5}, {0, 0, 0}, {0, 1, 0}, 60.0f, 1.0f, 20.0f));
+  for (const char* algo : {"painter", "painter-bsp", "painter-newell"})
+    for (bool cull : {false, true}) {
+      RenderSettings s = settings_for(algo);
+      s.cull_backfaces = cull;
+      Frame f = render_ok(scene, s);
+      INFO(std::string(algo) << " cull " << cull);
+      if (std::string(algo) != "painter") {
+        CHECK(f.extra.at("wrong_pixels") == 0);
+        CHECK(f.extra.at("equal_depth_pixels") > 0);  // the coplanar overlap and the duplicate
+      }
+    }
+  // Only degenerate triangles: a single leaf.
+  WorldGeometry w = flatten(triangle_scene({tris[0], tris[1]}, Camera{}));
+  Expected<BspTree> t = build_bsp(w);
+  REQUIRE(t.ok());
+  CHECK(t->nodes.size() == 1);
+  CHECK(t->pieces.size() == 2);
+  // Empty scene.
+  Expected<BspTree> e = build_bsp(WorldGeometry{});
+  REQUIRE(e.ok());
+  CHECK(back_to_front(*e, Vec3(0)).empty());
+}
+
+TEST_CASE("painter: output does not depend on the thread count") {
+  Scene scene = random_soup(51, 400, 0.6f);
+  for (const char* algo : {"painter", "painter-bsp", "painter-newell"}) {
+    RenderSettings a = settings_for(algo), b = settings_for(algo);
+    a.threads = 1;
+    b.threads = 2;
+    Frame fa = render_ok(scene, a), fb = render_ok(scene, b);
+    CHECK(fa.ids.pixels == fb.ids.pixels);
+    CHECK(fa.depth.pixels == fb.depth.pixels);
+    CHECK(fa.extra.at("cycles") == fb.extra.at("cycles"));
+  }
+}
+
+TEST_CASE("painter: shared models match the z-buffer with bsp and newell") {
+  if (!test::shared_models_available()) return;
+  for (const char* file : {"spot.obj", "cow.obj", "fandisk.obj", "stanford-bunny.obj"}) {
+    std::string path = test::shared_model(file);
+    if (!std::filesystem::exists(path)) {
+      MESSAGE("skipped: " << path << " is absent");
+      continue;
+    }
+    Expected<Scene> scene = load_scene_file(path);
+    REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
+    Camera camera = scene->camera ? *scene->camera : framing_camera(*scene);
+    for (const char* algo : {"painter-bsp", "painter-newell", "painter"}) {
+      RenderSettings s = settings_for(algo, 640, 360);
+      Expected<Frame> f = render(*scene, camera, s);
+      REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+      MESSAGE(std::string(file) << " " << algo << ": wrong " << f->extra.at("wrong_pixels") << ", equal depth "
+                   << f->extra.at("equal_depth_pixels") << ", edge " << f->extra.at("edge_pixels")
+                   << " of " << f->extra.at("covered_pixels") << ", cycles " << f->extra.at("cycles"));
+      if (std::string(algo) != "painter") check_exact(std::string(file) + " " + algo, *f);
+    }
+  }
+}
