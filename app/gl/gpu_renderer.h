@@ -115,7 +115,10 @@ class GpuRenderer {
 };
 
 // One-shot headless render (EGL context + renderer + scene), used by
-// `renderlab render --algo gl`. Validates scene, settings and camera like rlab::render.
+// `renderlab render --algo gl` and `renderlab bench`. Validates scene, settings and camera
+// like rlab::render. It makes its own context current and leaves no context current on
+// return: a caller with a context of its own (the app's window) makes it current again.
+// times.total_ms is the median of `frames` timed frames (see GpuRenderer::render).
 Expected<Frame> render_headless(const Scene& scene, const Camera& camera,
                                 const RenderSettings& settings, int frames = 1);
 
