@@ -96,6 +96,16 @@ Status validate(const Scene& scene) {
   return ok_status();
 }
 
+size_t count_degenerate_triangles(const Scene& scene) {
+  size_t n = 0;
+  for (const Mesh& m : scene.meshes)
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3) {
+      Vec3 a = m.positions[m.indices[t]], b = m.positions[m.indices[t + 1]], c = m.positions[m.indices[t + 2]];
+      n += glm::cross(b - a, c - a) == Vec3(0.0f);
+    }
+  return n;
+}
+
 WorldGeometry flatten(const Scene& scene) {
   WorldGeometry world;
   size_t vertex_total = 0, triangle_total = 0;

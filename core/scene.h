@@ -79,6 +79,10 @@ void compute_vertex_normals(Mesh& mesh);
 // range, a multiple of three indices, valid material and texture references.
 Status validate(const Scene& scene);
 
+// Triangles with zero area in model space (repeated or collinear vertices). They are valid
+// input (every algorithm skips them) but worth a warning.
+size_t count_degenerate_triangles(const Scene& scene);
+
 // Applies each mesh's model matrix (normals by the inverse transpose). The scene must
 // pass validate().
 WorldGeometry flatten(const Scene& scene);

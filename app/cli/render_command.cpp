@@ -65,6 +65,9 @@ int run_render(const std::vector<std::string>& args) {
     print_error(scene.error());
     return 1;
   }
+  if (size_t degenerate = count_degenerate_triangles(*scene))
+    std::fprintf(stderr, "renderlab: warning: %s: %zu degenerate (zero-area) triangle(s), skipped\n",
+                 scene->name.c_str(), degenerate);
   Camera camera = scene_camera(*scene);
   if (!o.camera_file.empty()) {
     auto c = read_camera_file(o.camera_file);

@@ -1,0 +1,176 @@
+// `renderlab render` end to end: the files it writes and their formats, repeating a render
+// from its render.json, determinism across --threads, and every kind of bad input.
+#include "../test_support.h"
+#include "cli_support.h"
+
+#include <image.h>
+
+#include <nlohmann/json.hpp>
+
+#include <unistd.h>
+
+#include <fstream>
+
+using namespace rlab;
+namespace fs = std::filesystem;
+
+namespace {
+
+nlohmann::json read_json(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) { std::ofstream(p, std::ios::binary) << text; }
+
+}  // namespace
+
+TEST_CASE("render writes color.png, depth.pfm, depth.png, ids.u32 and render.json") {
+  auto dir = test::temp_dir("cli_outputs");
+  auto r = test::run_renderlab("render --scene cycle --width 160 --height 90 --frames 3 --out " + dir.string());
+  REQUIRE(r.exit_code == 0);
+  CHECK(r.out == (dir / "color.png").string() + "\n");  // prints the PNG's path
+  int w = 0, h = 0;
+  auto png = read_png_rgb8((dir / "color.png").string(), &w, &h);
+  REQUIRE(png);
+  CHECK(w == 160);
+  CHECK(h == 90);
+  auto depth = read_pfm((dir / "depth.pfm").string());
+  REQUIRE(depth);
+  CHECK(depth->width == 160);
+  auto ids = read_u32((dir / "ids.u32").string(), 160, 90);
+  REQUIRE(ids);
+  CHECK(fs::file_size(dir / "ids.u32") == 160 * 90 * 4);
+  // Ids and depth agree: background exactly where depth is the clear value 1.
+  int covered = 0;
+  for (size_t i = 0; i < ids->pixels.size(); ++i) {
+    bool background = ids->pixels[i] == 0xFFFFFFFFu;
+    covered += !background;
+    CHECK(background == (depth->pixels[i] == 1.0f));
+    if (!background) CHECK(ids->pixels[i] < 3);  // the cycle scene has three triangles
+  }
+  CHECK(covered > 500);
+  auto j = read_json(dir / "render.json");
+  CHECK(j["width"] == 160);
+  CHECK(j["height"] == 90);
+  CHECK(j["frames"] == 3);
+  CHECK(j["settings"]["algorithm"] == "zbuffer");
+  CHECK(j["camera"]["view_matrix"].size() == 16);
+  CHECK(j["camera"]["projection_matrix"].size() == 16);
+  CHECK(j["median_frame_ms"].get<double>() > 0);
+  CHECK(j["counters"]["triangles_in"] == 3);
+  CHECK(j["counters"]["depth_passed"].get<uint64_t>() >= uint64_t(covered));
+  // Projection matrix column-major: element [2][3] (column 2, row 3) is -1 for OpenGL's.
+  CHECK(j["camera"]["projection_matrix"][11].get<double>() == -1.0);
+  CHECK(fs::exists(dir / "depth.png"));
+}
+
+TEST_CASE("--camera repeats a render exactly from its render.json") {
+  auto a = test::temp_dir("cli_camera_a"), b = test::temp_dir("cli_camera_b");
+  REQUIRE(test::run_renderlab("render --scene shading --width 200 --height 120 --out " + a.string()).exit_code == 0);
+  REQUIRE(test::run_renderlab("render --scene shading --width 200 --height 120 --camera " +
+                              (a / "render.json").string() + " --out " + b.string())
+              .exit_code == 0);
+  CHECK(slurp(a / "ids.u32") == slurp(b / "ids.u32"));
+  CHECK(slurp(a / "depth.pfm") == slurp(b / "depth.pfm"));
+  CHECK(slurp(a / "color.png") == slurp(b / "color.png"));
+}
+
+TEST_CASE("the same files for any --threads") {
+  auto a = test::temp_dir("cli_threads_1"), b = test::temp_dir("cli_threads_2");
+  REQUIRE(test::run_renderlab("render --scene showcase --width 320 --height 180 --threads 1 --out " + a.string()).exit_code == 0);
+  REQUIRE(test::run_renderlab("render --scene showcase --width 320 --height 180 --threads 2 --out " + b.string()).exit_code == 0);
+  for (const char* f : {"color.png", "depth.pfm", "depth.png", "ids.u32"}) {
+    CAPTURE(f);
+    CHECK(slurp(a / f) == slurp(b / f));
+  }
+}
+
+TEST_CASE("bad input: one line naming the input, non-zero exit, no output files") {
+  auto dir = test::temp_dir("cli_bad");
+  write_text(dir / "nan.gltf",  // the third vertex's x is a NaN
+             R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAADAfwAAgD8AAAAA"}],)"
+             R"("bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)"
+             R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})");
+  write_text(dir / "range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
+  write_text(dir / "malformed.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ oops");
+  write_text(dir / "points.gltf",
+             R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAAAAAAAAgD8AAAAA"}],)"
+             R"("bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)"
+             R"("meshes":[{"primitives":[{"attributes":{"POSITION":0},"mode":0}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})");
+  // A .glb header that promises more bytes than the file has.
+  std::string glb = "glTF";
+  uint32_t header[2] = {2, 4096};
+  glb.append(reinterpret_cast<const char*>(header), 8);
+  glb += std::string(20, '\0');
+  write_text(dir / "truncated.glb", glb);
+  struct Case {
+    std::string args, must_name;
+    int exit_code;
+  } cases[] = {
+      {"--scene " + (dir / "missing.obj").string(), "missing.obj", 1},
+      {"--scene " + (dir / "truncated.glb").string(), "truncated.glb", 1},
+      {"--scene " + (dir / "malformed.gltf").string(), "malformed.gltf", 1},
+      {"--scene " + (dir / "points.gltf").string(), "points.gltf", 1},
+      {"--scene " + (dir / "nan.gltf").string(), "nan.gltf", 1},
+      {"--scene " + (dir / "range.obj").string(), "range.obj", 1},
+      {"--scene nosuchscene", "nosuchscene", 1},
+      {"--width 0", "--width", 2},
+      {"--width -5", "--width", 2},
+      {"--height 100000", "--height", 2},
+      {"--width abc", "--width", 2},
+      {"--frobnicate", "--frobnicate", 2},
+      {"--algo nosuchalgo", "nosuchalgo", 2},
+      {"--shading glossy", "--shading", 2},
+      {"--frames 0", "--frames", 2},
+      {"--threads 100000", "--threads", 2},
+      {"--ambient 1,2", "--ambient", 2},
+      {"--width", "--width", 2},
+      {"--camera " + (dir / "nocamera.json").string(), "nocamera.json", 1},
+  };
+  for (const Case& c : cases) {
+    auto out = dir / "out";
+    fs::remove_all(out);
+    auto r = test::run_renderlab("render " + c.args + " --out " + out.string());
+    CAPTURE(c.args);
+    CAPTURE(r.err);
+    CHECK(r.exit_code == c.exit_code);
+    CHECK(test::line_count(r.err) == 1);
+    CHECK(r.err.find("renderlab: error: ") == 0);
+    CHECK(r.err.find(c.must_name) != std::string::npos);
+    CHECK(!fs::exists(out));  // nothing written, not even the folder
+  }
+}
+
+TEST_CASE("degenerate triangles are skipped with a warning, not an error") {
+  auto dir = test::temp_dir("cli_degenerate");
+  write_text(dir / "degenerate.obj",
+             "v -1 -1 0\nv 1 -1 0\nv 0 1 0\nv 2 2 0\nv 3 3 0\nv 4 4 0\nf 1 2 3\nf 4 5 6\n");
+  auto r = test::run_renderlab("render --scene " + (dir / "degenerate.obj").string() + " --width 64 --height 64 --out " +
+                               (dir / "out").string());
+  CHECK(r.exit_code == 0);
+  CHECK(r.err.find("degenerate") != std::string::npos);
+  CHECK(fs::exists(dir / "out" / "color.png"));
+}
+
+TEST_CASE("help and scenes list every flag and scene") {
+  auto help = test::run_renderlab("render --help");
+  CHECK(help.exit_code == 0);
+  for (const char* flag : {"--scene", "--algo", "--shading", "--shininess", "--ambient", "--width", "--height",
+                           "--camera", "--frames", "--threads", "--out", "--depth", "--inside", "--normals", "--interp"})
+    CHECK(help.out.find(flag) != std::string::npos);
+  auto scenes = test::run_renderlab("scenes");
+  CHECK(scenes.exit_code == 0);
+  for (const char* s : {"shading", "cycle", "intersect", "zfight", "checker", "dense", "showcase"})
+    CHECK(scenes.out.find(s) != std::string::npos);
+  auto top = test::run_renderlab("--help");
+  CHECK(top.out.find("zbuffer") != std::string::npos);
+  CHECK(test::run_renderlab("frobnicate").exit_code == 2);
+}
