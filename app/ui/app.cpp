@@ -24,6 +24,13 @@ void on_drop(GLFWwindow* window, int count, const char** paths) {
   if (auto* app = static_cast<LabApp*>(glfwGetWindowUserPointer(window))) app->on_drop(count, paths);
 }
 
+void on_key(GLFWwindow* window, int key, int scancode, int action, int mods) {
+  if (auto* app = static_cast<LabApp*>(glfwGetWindowUserPointer(window)))
+    app->on_key_event(key, scancode, action, mods);
+  else
+    ImGui_ImplGlfw_KeyCallback(window, key, scancode, action, mods);
+}
+
 int no_display(const std::string& why) {
   std::fprintf(stderr,
                "renderlab: no display (%s): the lab window cannot open; render headless with "
@@ -72,6 +79,7 @@ int run_app(const AppLaunch& launch) {
     LabApp app(window, launch);
     glfwSetWindowUserPointer(window, &app);
     glfwSetDropCallback(window, on_drop);
+    glfwSetKeyCallback(window, on_key);  // replaces ImGui's, which on_key calls first
     if (Status st = app.init(); !st) {
       std::fprintf(stderr, "renderlab: error: %s\n", st.error().c_str());
       code = 1;
@@ -79,6 +87,7 @@ int run_app(const AppLaunch& launch) {
       code = app.run();
     }
     glfwSetDropCallback(window, nullptr);
+    glfwSetKeyCallback(window, ImGui_ImplGlfw_KeyCallback);
     glfwSetWindowUserPointer(window, nullptr);
   }
   ImGui_ImplOpenGL3_Shutdown();

@@ -378,31 +378,55 @@ void LabApp::print_summary() {
 // ---------------------------------------------------------------------------------------
 // Keys (when no text field has the keyboard)
 
-void LabApp::handle_shortcuts() {
-  ImGuiIO& io = ImGui::GetIO();
-  const bool ctrl = io.KeyCtrl;
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_O, false)) focus_path_box_ = true;
-  if (ctrl && ImGui::IsKeyPressed(GLFW_KEY_Q, false)) quit_requested_ = true;
-  if (io.WantCaptureKeyboard || io.WantTextInput) return;
-  auto pressed = [](int key) { return ImGui::IsKeyPressed(key, false); };
-  if (ctrl) {
-    if (pressed(GLFW_KEY_C)) copy_command_line();
+void LabApp::on_key_event(int key, int scancode, int action, int mods) {
+  auto seen = std::find(pressed_this_frame_.begin(), pressed_this_frame_.end(), key);
+  if (action == GLFW_RELEASE && seen != pressed_this_frame_.end()) {
+    deferred_releases_.push_back({key, scancode, mods});
     return;
   }
-  if (pressed(GLFW_KEY_1)) layout_ = Layout::single;
-  if (pressed(GLFW_KEY_2)) layout_ = Layout::side_by_side;
-  if (pressed(GLFW_KEY_3)) layout_ = Layout::grid;
-  if (pressed(GLFW_KEY_S)) settings_.shading = ShadingModel((int(settings_.shading) + 1) % 3);
-  if (pressed(GLFW_KEY_N)) settings_.normals = NormalMode((int(settings_.normals) + 1) % 3);
-  if (pressed(GLFW_KEY_I)) settings_.inside = InsideTest((int(settings_.inside) + 1) % 2);
-  if (pressed(GLFW_KEY_A)) settings_.ambient = !settings_.ambient;
-  if (pressed(GLFW_KEY_B)) settings_.cull_backfaces = !settings_.cull_backfaces;
-  if (pressed(GLFW_KEY_L)) depth_options_.linear = !depth_options_.linear;
-  if (pressed(GLFW_KEY_M)) depth_options_.map = ColorMap((int(depth_options_.map) + 1) % 4);
-  if (pressed(GLFW_KEY_T)) turntable_ = !turntable_;
-  if (pressed(GLFW_KEY_R)) reset_camera();
-  if (pressed(GLFW_KEY_F)) zoom_ = 0;
-  if (pressed(GLFW_KEY_F12)) write_window_png(save_path("renderlab-window"));
+  ImGui_ImplGlfw_KeyCallback(window_, key, scancode, action, mods);
+  if (action == GLFW_PRESS) pressed_this_frame_.push_back(key);
+  if (action == GLFW_PRESS || action == GLFW_REPEAT) keys_.push_back({key, mods});
+}
+
+void LabApp::flush_deferred_releases() {
+  pressed_this_frame_.clear();
+  std::vector<KeyRelease> releases;
+  releases.swap(deferred_releases_);
+  for (const KeyRelease& r : releases) ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
+}
+
+void LabApp::handle_shortcuts() {
+  ImGuiIO& io = ImGui::GetIO();
+  std::vector<KeyPress> keys;
+  keys.swap(keys_);
+  for (const KeyPress& k : keys) {
+    const bool ctrl = (k.mods & GLFW_MOD_CONTROL) != 0;
+    if (ctrl && k.key == GLFW_KEY_O) focus_path_box_ = true;
+    if (ctrl && k.key == GLFW_KEY_Q) quit_requested_ = true;
+    if (io.WantTextInput || (k.mods & (GLFW_MOD_ALT | GLFW_MOD_SUPER))) continue;
+    if (ctrl) {
+      if (k.key == GLFW_KEY_C) copy_command_line();
+      continue;
+    }
+    switch (k.key) {
+      case GLFW_KEY_1: layout_ = Layout::single; break;
+      case GLFW_KEY_2: layout_ = Layout::side_by_side; break;
+      case GLFW_KEY_3: layout_ = Layout::grid; break;
+      case GLFW_KEY_S: settings_.shading = ShadingModel((int(settings_.shading) + 1) % 3); break;
+      case GLFW_KEY_N: settings_.normals = NormalMode((int(settings_.normals) + 1) % 3); break;
+      case GLFW_KEY_I: settings_.inside = InsideTest((int(settings_.inside) + 1) % 2); break;
+      case GLFW_KEY_A: settings_.ambient = !settings_.ambient; break;
+      case GLFW_KEY_B: settings_.cull_backfaces = !settings_.cull_backfaces; break;
+      case GLFW_KEY_L: depth_options_.linear = !depth_options_.linear; break;
+      case GLFW_KEY_M: depth_options_.map = ColorMap((int(depth_options_.map) + 1) % 4); break;
+      case GLFW_KEY_T: turntable_ = !turntable_; break;
+      case GLFW_KEY_R: reset_camera(); break;
+      case GLFW_KEY_F: zoom_ = 0; break;
+      case GLFW_KEY_F12: write_window_png(save_path("renderlab-window")); break;
+      default: break;
+    }
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -447,6 +471,7 @@ int LabApp::run() {
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
+    flush_deferred_releases();
     ImGui::GetIO().FontGlobalScale = ui_scale_;
     handle_shortcuts();
     draw_controls();

@@ -74,6 +74,11 @@ class LabApp {
   int run();
 
   void on_drop(int count, const char** paths);
+  // Every GLFW key event. Dear ImGui 1.86 polls key state once per frame, so a press and
+  // release arriving within one frame (xdotool, a fast tap on a slow frame) would be lost:
+  // such a release is held back until after the next NewFrame(), and presses are queued
+  // for the app's own shortcuts.
+  void on_key_event(int key, int scancode, int action, int mods);
 
  private:
   // lab_app.cpp: scene, camera, scheduling, loop.
@@ -138,6 +143,16 @@ class LabApp {
   bool focus_path_box_ = false;
   std::mutex drop_mutex_;
   std::vector<std::string> dropped_;
+  struct KeyPress {
+    int key, mods;
+  };
+  std::vector<KeyPress> keys_;
+  std::vector<int> pressed_this_frame_;
+  struct KeyRelease {
+    int key, scancode, mods;
+  };
+  std::vector<KeyRelease> deferred_releases_;
+  void flush_deferred_releases();
 
   // Settings and camera.
   RenderSettings settings_;  // width/height are the base resolution (before the scale)

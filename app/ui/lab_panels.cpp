@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace rlab::ui {
 
@@ -148,7 +149,9 @@ void LabApp::draw_scene_section() {
     ImGui::PopTextWrapPos();
   }
 
-  ImGui::Text("camera: drag = orbit, right-drag = pan, wheel = dolly");
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextColored(kDimColor, "camera: drag a view = orbit, right-drag = pan, wheel = dolly");
+  ImGui::PopTextWrapPos();
   if (ImGui::Button("Reset camera (R)")) reset_camera();
   ImGui::SameLine();
   ImGui::Checkbox("turntable (T)", &turntable_);
@@ -215,10 +218,10 @@ void LabApp::draw_render_section() {
   ImGui::EndDisabled();
   help_marker("tick to override the scene camera's plane; window depth d = f (w - n) / (w (f - n))");
 
-  ImGui::SliderFloat("resolution scale", &resolution_scale_, 0.1f, 2.0f, "%.2f");
   RenderSettings rs = render_settings();
-  ImGui::SameLine();
-  ImGui::TextColored(kDimColor, "%dx%d", rs.width, rs.height);
+  char scale_text[48];
+  std::snprintf(scale_text, sizeof scale_text, "%.2f -> %dx%d", double(resolution_scale_), rs.width, rs.height);
+  ImGui::SliderFloat("resolution scale", &resolution_scale_, 0.1f, 2.0f, scale_text);
   if (ImGui::Button("960x540")) {
     settings_.width = 960;
     settings_.height = 540;
@@ -369,7 +372,9 @@ void LabApp::draw_view_section() {
     std::snprintf(label, sizeof label, "%g:1", double(z));
     if (ImGui::SmallButton(label)) zoom_ = z;
   }
-  ImGui::TextColored(kDimColor, "Ctrl+wheel: zoom (x2 steps), middle-drag: pan image");
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextColored(kDimColor, "Ctrl+wheel: zoom in x2 steps; middle- or Shift-drag: pan the image");
+  ImGui::PopTextWrapPos();
 
   ImGui::Separator();
   ImGui::TextUnformatted("depth view");
