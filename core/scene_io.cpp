@@ -748,13 +748,48 @@ Status check_glb(const std::string& path, const std::vector<unsigned char>& b) {
   return ok_status();
 }
 
+// tinygltf (nlohmann json + its own Value conversion) recurses once per nesting level: a
+// file nested a few thousand levels deep overflows the stack. glTF needs about 10 levels.
+constexpr int kMaxJsonDepth = 256;
+
+Status check_json_depth(const std::string& path, const unsigned char* text, size_t size) {
+  int depth = 0;
+  bool in_string = false, escaped = false;
+  for (size_t i = 0; i < size; ++i) {
+    unsigned char c = text[i];
+    if (in_string) {
+      if (escaped)
+        escaped = false;
+      else if (c == '\\')
+        escaped = true;
+      else if (c == '"')
+        in_string = false;
+    } else if (c == '"') {
+      in_string = true;
+    } else if (c == '[' || c == '{') {
+      if (++depth > kMaxJsonDepth)
+        return make_error(path + ": JSON nested deeper than " + std::to_string(kMaxJsonDepth) +
+                          " levels");
+    } else if (c == ']' || c == '}') {
+      --depth;
+    }
+  }
+  return ok_status();
+}
+
 Status load_gltf(const std::string& path, bool binary, Scene& scene,
                  std::vector<std::string>* warnings) {
   auto bytes = read_file_bytes(path);
   if (!bytes) return Error{bytes.error()};
   if (bytes->empty()) return make_error(path + ": empty file");
-  if (binary)
+  if (binary) {
     if (Status s = check_glb(path, *bytes); !s) return s;
+    uint32_t json_len;
+    std::memcpy(&json_len, bytes->data() + 12, 4);
+    if (Status s = check_json_depth(path, bytes->data() + 20, json_len); !s) return s;
+  } else {
+    if (Status s = check_json_depth(path, bytes->data(), bytes->size()); !s) return s;
+  }
 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(defer_image, nullptr);

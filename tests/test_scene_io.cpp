@@ -620,6 +620,14 @@ TEST_CASE("scene_io bad input: glTF files") {
     write_text(dir / "binary.gltf", std::string("\x01\x02\x03\xff garbage", 12));
     load_error(dir / "binary.gltf");
   }
+  SUBCASE("JSON nested deep enough to overflow a recursive parser") {
+    std::string deep = R"({"asset": {"version": "2.0"}, "extras": )" + std::string(100000, '[') +
+                       std::string(100000, ']') + "}";
+    write_text(dir / "deep.gltf", deep);
+    CHECK(contains(load_error(dir / "deep.gltf"), "nested"));
+    write_bytes(dir / "deep.glb", make_glb(deep, {}));
+    CHECK(contains(load_error(dir / "deep.glb"), "nested"));
+  }
   SUBCASE("buffer file missing") {
     write_text(dir / "nobuffer.gltf", two_node_gltf("missing.bin", buf.size()));
     load_error(dir / "nobuffer.gltf");
