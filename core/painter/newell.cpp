@@ -217,12 +217,17 @@ PainterPlan plan_newell(const WorldGeometry& world, const Camera& camera, const 
     remove(p);
   }
 
-  std::vector<Piece> pieces(items.size());
-  for (size_t i = 0; i < items.size(); ++i) pieces[i] = items[i].piece;
+  // Project only what is drawn (split items are gone), in draw order.
+  std::vector<Piece> pieces(drawn.size());
+  std::vector<uint32_t> identity(drawn.size());
+  for (size_t k = 0; k < drawn.size(); ++k) {
+    pieces[k] = items[drawn[k]].piece;
+    identity[k] = uint32_t(k);
+  }
   const double order_ms = ms_since(t0);
   PieceGeometry geometry = project_pieces(pieces, camera, settings);
   PainterPlan plan;
-  plan.order = screen_order(geometry, drawn);
+  plan.order = screen_order(geometry, identity);
   plan.geometry = std::move(geometry.screen);
   plan.extra["newell_ms"] = order_ms;
   plan.extra["newell_moves"] = double(moves);

@@ -85,7 +85,8 @@ Frame draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<ui
   return frame;
 }
 
-ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::ScreenGeometry& original,
+ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::ScreenGeometry& painted,
+                                       const raster::ScreenGeometry& original,
                                        const RenderSettings& settings) {
   auto t0 = std::chrono::steady_clock::now();
   Frame z;
@@ -96,6 +97,17 @@ ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::Scree
   std::vector<uint32_t> first(size_t(max_id) + 1, 0);
   for (const raster::ScreenTriangle& t : original.triangles) first[t.id + 1]++;
   for (size_t i = 0; i < max_id; ++i) first[i + 1] += first[i];
+
+  // The painted screen triangles (pieces) of each scene id, grouped by id.
+  std::vector<uint32_t> painted_first(size_t(max_id) + 1, 0), painted_index(painted.triangles.size());
+  for (const raster::ScreenTriangle& t : painted.triangles)
+    if (t.id < max_id) painted_first[t.id + 1]++;
+  for (size_t i = 0; i < max_id; ++i) painted_first[i + 1] += painted_first[i];
+  {
+    std::vector<uint32_t> fill(painted_first.begin(), painted_first.end() - 1);
+    for (uint32_t i = 0; i < uint32_t(painted.triangles.size()); ++i)
+      if (painted.triangles[i].id < max_id) painted_index[fill[painted.triangles[i].id]++] = i;
+  }
 
   ZbufferComparison c;
   const int w = z.width, h = z.height;
@@ -118,8 +130,13 @@ ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::Scree
           if (depth_at(original.triangles[k], x, y, settings.depth, d)) pk = k;
       for (uint32_t k = first[zid]; k < first[zid + 1] && zk < 0; ++k)
         if (depth_at(original.triangles[k], x, y, settings.depth, dz)) zk = k;
-      if (pk < 0) {
-        edge++;
+      // Does the z-buffer's triangle reach this pixel in the painter's own pieces?
+      bool z_painted = false;
+      float unused = 0;
+      for (uint32_t k = painted_first[zid]; k < painted_first[zid + 1] && !z_painted; ++k)
+        z_painted = depth_at(painted.triangles[painted_index[k]], x, y, settings.depth, unused);
+      if (pk < 0 || !z_painted) {
+        edge++;  // a piece's edge spilled over the pixel centre, or a crack between pieces
       } else if (d == z.depth.pixels[i]) {
         equal++;
       } else if (zk < 0) {
@@ -162,7 +179,7 @@ Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, c
   frame.times.total_ms = plan.plan_ms + frame.times.raster_ms + frame.times.shade_ms;
   for (auto& [key, value] : plan.extra) frame.extra[key] = value;
   if (analyze) {
-    add_comparison(compare_with_zbuffer(frame, original, settings), frame);
+    add_comparison(compare_with_zbuffer(frame, plan.geometry, original, settings), frame);
     add_cycle_report(original, find_depth_cycles(original, settings.threads), settings, frame);
   }
   return frame;

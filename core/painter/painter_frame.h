@@ -14,9 +14,11 @@
 //                      nearness 1/w equal within kNearnessTolerance (coplanar triangles,
 //                      whose interpolated depths differ only by rounding). A tie no order
 //                      can break; the z-buffer keeps the first drawn, a painter the last.
-//   edge_pixels        the painter's triangle does not cover the pixel centre at all in
-//                      the z-buffer's rasterization: a split piece's edge moved by snapping
-//                      its new vertex to the 24.8 grid (pieces.h), never an order error
+//   edge_pixels        coverage, not order: the painter's triangle does not cover the pixel
+//                      centre in the z-buffer's rasterization (a piece's edge spilled over
+//                      it), or none of the pieces of the z-buffer's triangle covers it (a
+//                      crack at a T-junction between pieces): split vertices are rounded to
+//                      float and snapped to the 24.8 grid (pieces.h)
 //   crossing_pixels    the pixel centre lies within kSnapTolerancePixels (1/128 px) of the
 //                      screen line where the two triangles' planes cross: no snapped
 //                      geometry can decide which is in front there (depth_order.h)
@@ -48,8 +50,10 @@ struct ZbufferComparison {
 
 // Rasterizes `original` (the scene's own screen triangles, in id order, as
 // project_triangles gives them) with the depth test and classifies every pixel where
-// the painter frame and the z-buffer both cover but show different triangles.
-ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::ScreenGeometry& original,
+// the painter frame and the z-buffer both cover but show different triangles. `painted`
+// is what the painter drew (its pieces, ids remapped).
+ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::ScreenGeometry& painted,
+                                       const raster::ScreenGeometry& original,
                                        const RenderSettings& settings);
 
 void add_comparison(const ZbufferComparison& c, Frame& frame);
