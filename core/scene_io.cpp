@@ -41,6 +41,13 @@ constexpr size_t kMaxNodeVisits = size_t(1) << 20;
 constexpr float kMinShininess = 1.0f;
 constexpr float kMaxShininess = 1000.0f;
 
+// Messages are one line: names from the file (mesh, material, image) may hold any byte.
+std::string printable(std::string s) {
+  for (char& c : s)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  return s;
+}
+
 std::string lower(std::string s) {
   for (char& c : s) c = char(std::tolower(static_cast<unsigned char>(c)));
   return s;
@@ -1039,7 +1046,9 @@ std::vector<Light> default_light_rig() {
   return {key, fill, rim};
 }
 
-Expected<Scene> load_scene_file(const std::string& path, std::vector<std::string>* warnings) {
+namespace {
+
+Expected<Scene> load_scene_file_impl(const std::string& path, std::vector<std::string>* warnings) {
   std::error_code ec;
   fs::path p(path);
   if (path.empty()) return make_error("(empty path): no file name given");
@@ -1077,6 +1086,18 @@ Expected<Scene> load_scene_file(const std::string& path, std::vector<std::string
     if (message.rfind(prefix, 0) == 0) message = path + ": " + message.substr(prefix.size());
     return make_error(message);
   }
+  return scene;
+}
+
+}  // namespace
+
+Expected<Scene> load_scene_file(const std::string& path, std::vector<std::string>* warnings) {
+  size_t first_warning = warnings ? warnings->size() : 0;
+  Expected<Scene> scene = load_scene_file_impl(path, warnings);
+  if (warnings)
+    for (size_t i = first_warning; i < warnings->size(); ++i)
+      (*warnings)[i] = printable(std::move((*warnings)[i]));
+  if (!scene) return make_error(printable(scene.error()));
   return scene;
 }
 

@@ -666,6 +666,11 @@ TEST_CASE("scene_io bad input: glTF files") {
     std::memcpy(b.data.data() + 16, &nan, 4);  // vertex 1, y
     write_text(dir / "nan.gltf", two_node_gltf(data_uri(b.data), b.data.size()));
     CHECK(contains(load_error(dir / "nan.gltf"), "NaN"));
+    // A mesh name with a line break in it still gives a one-line message.
+    std::string json = two_node_gltf(data_uri(b.data), b.data.size());
+    json.replace(json.find(R"("name": "tri")"), 13, R"("name": "tri\nangle")");
+    write_text(dir / "nan_name.gltf", json);
+    CHECK(contains(load_error(dir / "nan_name.gltf"), "tri angle"));
   }
   SUBCASE("unsupported features: lines, sparse, component types, extensions") {
     write_text(dir / "lines.gltf", two_node_gltf(data_uri(buf), buf.size(), "", ", \"mode\": 1"));
