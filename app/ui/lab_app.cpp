@@ -361,9 +361,14 @@ void LabApp::copy_command_line() {
 
 void LabApp::print_summary() {
   double seconds = std::chrono::duration<double>(Clock::now() - start_time_).count();
-  std::printf("renderlab app: %d frames in %.2f s (%.1f FPS UI loop), scene '%s', %dx%d\n", frames_,
-              seconds, frames_ / std::max(seconds, 1e-9), scene_name_.c_str(),
-              render_settings().width, render_settings().height);
+  // The recent rate: the mean frame time of the last (up to) 240 frames.
+  double recent = 0;
+  for (float fps : ui_fps_history_) recent += 1.0 / std::max(1e-6, double(fps));
+  recent = ui_fps_history_.empty() ? 0.0 : double(ui_fps_history_.size()) / recent;
+  std::printf("renderlab app: %d frames in %.2f s (%.1f FPS UI loop overall, %.1f FPS over the last %zu), "
+              "scene '%s', %dx%d\n",
+              frames_, seconds, frames_ / std::max(seconds, 1e-9), recent, ui_fps_history_.size(),
+              scene_name_.c_str(), render_settings().width, render_settings().height);
   for (const Slot& slot : slots_) {
     std::printf("renderlab app: slot %s %s: %llu frames finished", slot.label, slot.algorithm.c_str(),
                 static_cast<unsigned long long>(slot.finished));
@@ -389,11 +394,15 @@ void LabApp::on_key_event(int key, int scancode, int action, int mods) {
   if (action == GLFW_PRESS || action == GLFW_REPEAT) keys_.push_back({key, mods});
 }
 
-void LabApp::flush_deferred_releases() {
+void LabApp::before_new_frame() {
+  for (const KeyRelease& r : ready_releases_)
+    ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
+  ready_releases_.clear();
+}
+
+void LabApp::after_new_frame() {
   pressed_this_frame_.clear();
-  std::vector<KeyRelease> releases;
-  releases.swap(deferred_releases_);
-  for (const KeyRelease& r : releases) ImGui_ImplGlfw_KeyCallback(window_, r.key, r.scancode, GLFW_RELEASE, r.mods);
+  ready_releases_.swap(deferred_releases_);
 }
 
 void LabApp::handle_shortcuts() {
@@ -434,6 +443,7 @@ void LabApp::handle_shortcuts() {
 
 int LabApp::run() {
   bool final_frame = false;
+  start_time_ = last_frame_time_ = Clock::now();
   while (!glfwWindowShouldClose(window_) || quit_requested_) {
     glfwPollEvents();
     if (glfwWindowShouldClose(window_) && !quit_requested_) break;
@@ -468,10 +478,11 @@ int LabApp::run() {
       if (up_to_date() || waited > kQuitWaitSeconds) final_frame = true;
     }
 
+    before_new_frame();
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    flush_deferred_releases();
+    after_new_frame();
     ImGui::GetIO().FontGlobalScale = ui_scale_;
     handle_shortcuts();
     draw_controls();

@@ -76,8 +76,9 @@ class LabApp {
   void on_drop(int count, const char** paths);
   // Every GLFW key event. Dear ImGui 1.86 polls key state once per frame, so a press and
   // release arriving within one frame (xdotool, a fast tap on a slow frame) would be lost:
-  // such a release is held back until after the next NewFrame(), and presses are queued
-  // for the app's own shortcuts.
+  // such a release is held back and handed to ImGui just before the following NewFrame()
+  // (never mid-frame: ImGui asserts that modifier state stays put within a frame), and
+  // presses are queued for the app's own shortcuts.
   void on_key_event(int key, int scancode, int action, int mods);
 
  private:
@@ -151,8 +152,10 @@ class LabApp {
   struct KeyRelease {
     int key, scancode, mods;
   };
-  std::vector<KeyRelease> deferred_releases_;
-  void flush_deferred_releases();
+  std::vector<KeyRelease> deferred_releases_;  // from this frame's events
+  std::vector<KeyRelease> ready_releases_;     // their press has been seen by NewFrame()
+  void before_new_frame();
+  void after_new_frame();
 
   // Settings and camera.
   RenderSettings settings_;  // width/height are the base resolution (before the scale)

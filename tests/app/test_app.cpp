@@ -1,0 +1,225 @@
+// The lab window in a real X server (Xvfb through xvfb-run), driven by real input events
+// (xdotool, XTEST). Every check reads the pixels of the window screenshot that
+// `renderlab --screenshot FILE` writes once every view shows the current settings.
+//
+// Window layout the checks rely on (app/ui: 1600x900 window, controls column 370 px on
+// the left, inspector/stats column 380 px on the right, the 2x2 view grid in between):
+//   A framebuffer  x 374..794,  y 4..448      A depth buffer  x 798..1218, y 4..448
+//   B framebuffer  x 374..794,  y 452..896    B depth buffer  x 798..1218, y 452..896
+#include "../test_support.h"
+
+#include "image.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <set>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+bool have_tool(const std::string& tool) {
+  return std::system(("command -v " + tool + " >/dev/null 2>&1").c_str()) == 0;
+}
+
+std::string renderlab() { return std::string(RLAB_BIN_DIR) + "/renderlab"; }
+
+struct Shot {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgb;
+  const uint8_t* at(int x, int y) const { return &rgb[(size_t(y) * size_t(width) + size_t(x)) * 3]; }
+};
+
+Shot load_shot(const fs::path& path) {
+  Shot s;
+  auto rgb = rlab::read_png_rgb8(path.string(), &s.width, &s.height);
+  REQUIRE_MESSAGE(rgb.ok(), (rgb.ok() ? "" : rgb.error()));
+  s.rgb = std::move(rgb).value();
+  return s;
+}
+
+struct Rect {
+  int x0, y0, x1, y1;
+};
+// Inside the panel frames, below each panel's header row.
+constexpr Rect kAColor{380, 40, 790, 444};
+constexpr Rect kADepth{804, 40, 1214, 444};
+constexpr Rect kControls{0, 0, 368, 900};
+
+struct RegionStats {
+  uint64_t pixels = 0;
+  uint64_t not_panel_bg = 0;  // differs from the view background (18, 18, 20)
+  uint64_t colourful = 0;     // max - min channel > 40
+  size_t distinct = 0;        // distinct colours (quantised to 5 bits per channel)
+  double luma_stddev = 0;
+};
+
+RegionStats region_stats(const Shot& s, Rect r) {
+  RegionStats st;
+  std::set<uint32_t> colours;
+  double sum = 0, sum2 = 0;
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const uint8_t* p = s.at(x, y);
+      ++st.pixels;
+      if (std::abs(p[0] - 18) + std::abs(p[1] - 18) + std::abs(p[2] - 20) > 6) ++st.not_panel_bg;
+      int hi = std::max({p[0], p[1], p[2]}), lo = std::min({p[0], p[1], p[2]});
+      if (hi - lo > 40) ++st.colourful;
+      colours.insert(uint32_t(p[0] >> 3) << 10 | uint32_t(p[1] >> 3) << 5 | uint32_t(p[2] >> 3));
+      double l = 0.299 * p[0] + 0.587 * p[1] + 0.114 * p[2];
+      sum += l;
+      sum2 += l * l;
+    }
+  st.distinct = colours.size();
+  double n = double(st.pixels), mean = sum / n;
+  st.luma_stddev = std::sqrt(std::max(0.0, sum2 / n - mean * mean));
+  return st;
+}
+
+double mean_abs_diff(const Shot& a, const Shot& b, Rect r) {
+  double total = 0;
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x)
+      for (int c = 0; c < 3; ++c) total += std::abs(int(a.at(x, y)[c]) - int(b.at(x, y)[c]));
+  return total / (double(r.x1 - r.x0) * double(r.y1 - r.y0) * 3.0);
+}
+
+// Pixels of the UI's error red (ImVec4(1, 0.35, 0.35)) text.
+uint64_t error_red_pixels(const Shot& s, Rect r) {
+  uint64_t n = 0;
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const uint8_t* p = s.at(x, y);
+      if (p[0] > 190 && p[1] < 140 && p[2] < 140 && p[0] - p[1] > 90) ++n;
+    }
+  return n;
+}
+
+std::string read_text(const fs::path& p) {
+  std::ifstream f(p);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+// Runs `script` (sh) inside one Xvfb server; returns its exit code, output in out.
+int run_in_xvfb(const fs::path& dir, const std::string& script, std::string* out) {
+  fs::path sh = dir / "run.sh", log = dir / "run.log";
+  std::ofstream(sh) << "set -e\nexport RL=\"" << renderlab() << "\"\ncd \"" << dir.string() << "\"\n" << script;
+  std::string cmd = "xvfb-run -a -s \"-screen 0 1600x900x24\" sh \"" + sh.string() + "\" > \"" +
+                    log.string() + "\" 2>&1";
+  int code = std::system(cmd.c_str());
+  *out = read_text(log);
+  return code;
+}
+
+// Starts the app in the background, waits for its window, points at the A view (X has no
+// window manager here: keys go to the window under the pointer), sends `keys`
+// (xdotool commands), then Ctrl+Q: the app waits for the views to catch up and writes FILE.
+std::string interactive_run(const std::string& file, const std::string& keys) {
+  return "timeout 180 \"$RL\" --scene showcase --screenshot " + file + " > " + file + ".log 2>&1 &\n" +
+         "PID=$!\n"
+         "timeout 60 xdotool search --sync --onlyvisible --name '^renderlab$' > /dev/null\n"
+         "sleep 1\n"
+         "xdotool mousemove 585 240\n" +
+         keys +
+         "sleep 0.5\n"
+         "xdotool key ctrl+q\n"
+         "wait $PID\n";
+}
+
+}  // namespace
+
+TEST_CASE("app: the window shows the scene, reacts to a key, and keeps the scene on a bad file") {
+  if (!have_tool("xvfb-run")) {
+    MESSAGE("skipped: xvfb-run is absent (apt-get install xvfb xdotool)");
+    return;
+  }
+  const bool input = have_tool("xdotool");
+  if (!input) MESSAGE("xdotool is absent (apt-get install xdotool): only the screenshot is checked");
+  fs::path dir = rlab::test::temp_dir("app_window");
+  {
+    std::ofstream bad(dir / "bad.obj");
+    bad << "v 0 0 0\nv 1 0 0\nf 1 2 99\n";  // index 99 of 2 vertices
+  }
+
+  std::string script =
+      "timeout 180 \"$RL\" --scene showcase --screenshot start.png --quit-after-frames 5 > start.log 2>&1\n";
+  if (input) {
+    // 's' cycles the shading model: blinn-phong -> flat.
+    script += interactive_run("key.png", "xdotool key s\n");
+    // Ctrl+O focuses the path box; type the bad file and press Enter. (The pauses let a
+    // slow frame loop, e.g. llvmpipe on a busy machine, focus the box before the typing.)
+    script += interactive_run("bad.png", "xdotool key ctrl+o\nsleep 2\nxdotool type --delay 40 \"" +
+                                             (dir / "bad.obj").string() + "\"\nsleep 1\nxdotool key Return\n");
+  }
+  std::string out;
+  int code = run_in_xvfb(dir, script, &out);
+  INFO("xvfb-run output:\n" << out << "\nstart.log:\n" << read_text(dir / "start.log"));
+  REQUIRE(code == 0);
+
+  // 1. The start screenshot: the framebuffer view shows a shaded, colourful scene, the
+  //    depth view a depth map (many levels, not uniform).
+  REQUIRE(fs::exists(dir / "start.png"));
+  Shot start = load_shot(dir / "start.png");
+  REQUIRE(start.width == 1600);
+  REQUIRE(start.height == 900);
+  RegionStats colour = region_stats(start, kAColor);
+  RegionStats depth = region_stats(start, kADepth);
+  MESSAGE("A framebuffer: " << colour.not_panel_bg << "/" << colour.pixels << " image pixels, "
+                            << colour.colourful << " colourful, " << colour.distinct << " colours");
+  MESSAGE("A depth: " << depth.distinct << " colours, luma stddev " << depth.luma_stddev);
+  // A 960x540 image fitted to a 410-px-wide panel covers about 56% of the region.
+  CHECK(colour.not_panel_bg > colour.pixels * 45 / 100);
+  CHECK(colour.colourful > 2000);  // the coloured lights on the spheres
+  CHECK(colour.distinct > 200);
+  CHECK(depth.not_panel_bg > depth.pixels * 45 / 100);
+  CHECK(depth.distinct > 100);
+  CHECK(depth.luma_stddev > 20.0);
+  CHECK(error_red_pixels(start, kControls) == 0);
+  std::string start_log = read_text(dir / "start.log");
+  CHECK(start_log.find("scene 'showcase'") != std::string::npos);
+
+  if (!input) return;
+
+  // 2. After the key: the framebuffer changed (flat colour), the depth buffer did not.
+  REQUIRE(fs::exists(dir / "key.png"));
+  Shot key = load_shot(dir / "key.png");
+  double colour_change = mean_abs_diff(start, key, kAColor);
+  double depth_change = mean_abs_diff(start, key, kADepth);
+  MESSAGE("after 's': framebuffer mean |diff| " << colour_change << ", depth " << depth_change);
+  CHECK(colour_change > 3.0);
+  CHECK(depth_change < 0.5);
+  CHECK(region_stats(key, kAColor).colourful < colour.colourful / 2);  // flat: no coloured highlights
+
+  // 3. The bad file: the error is shown in the controls, the scene is still the showcase.
+  REQUIRE(fs::exists(dir / "bad.png"));
+  Shot bad = load_shot(dir / "bad.png");
+  uint64_t red = error_red_pixels(bad, kControls);
+  MESSAGE("bad file: " << red << " error-red pixels in the controls");
+  CHECK(red > 100);
+  CHECK(mean_abs_diff(start, bad, kAColor) < 1.0);
+  CHECK(mean_abs_diff(start, bad, kADepth) < 0.5);
+  std::string bad_log = read_text(dir / "bad.png.log");
+  INFO("bad.png.log:\n" << bad_log);
+  CHECK(bad_log.find("bad.obj: face 1") != std::string::npos);
+  CHECK(bad_log.find("scene 'showcase'") != std::string::npos);
+}
+
+TEST_CASE("app: without a display it says so in one line and names the headless command") {
+  fs::path dir = rlab::test::temp_dir("app_nodisplay");
+  std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY \"" + renderlab() + "\" > /dev/null 2> \"" +
+                    (dir / "err.txt").string() + "\"";
+  int code = std::system(cmd.c_str());
+  std::string err = read_text(dir / "err.txt");
+  INFO("stderr: " << err);
+  CHECK(code != 0);
+  CHECK(err.find("no display") != std::string::npos);
+  CHECK(err.find("renderlab render") != std::string::npos);
+  CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+}
