@@ -6,6 +6,7 @@ namespace rlab::bench {
 
 int bench_zbuffer_vs_gl(const std::vector<std::string>& args);  // bench_zbuffer.cpp
 int bench_default_scene(const std::vector<std::string>& args);  // bench_zbuffer.cpp
+int bench_painter(const std::vector<std::string>& args);        // bench_painter.cpp
 
 const std::vector<BenchCase>& bench_cases() {
   // One line per case, in listing order.
@@ -14,6 +15,7 @@ const std::vector<BenchCase>& bench_cases() {
        bench_zbuffer_vs_gl},
       {"default-scene", "the default scene at 960x540 with the z-buffer: FPS against the 90 FPS VR rate",
        bench_default_scene},
+      {"painter", "painters vs z-buffer: BSP build/splits, draw times, wrong pixels on a mesh; sweep 1k..1M triangles", bench_painter},
   };
   return kCases;
 }

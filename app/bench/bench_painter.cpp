@@ -1,0 +1,275 @@
+// Painter benchmarks (issue 4): on one mesh (default the Stanford bunny, 69,451 triangles)
+// at 1280x720, the BSP build with its split count, the back-to-front draw against the
+// z-buffer's frame, the naive painter's sort + draw, Newell-Newell-Sancha, and the wrong
+// pixels of each against the z-buffer; then a sweep over procedural meshes of growing size
+// (clusters of interpenetrating UV spheres, 1k to 1M triangles): BSP build time and pieces
+// per triangle (heuristic and random splitter), and the frame time of every painter and the
+// z-buffer. Medians of --frames runs, algorithms interleaved within a round so all see the
+// same machine load. CSV files go to --out.
+#include "bench.h"
+
+#include "cli/options.h"
+#include "cli/scene_source.h"
+
+#include <painter/bsp.h>
+#include <painter/newell.h>
+#include <painter/painter.h>
+#include <procedural.h>
+#include <render.h>
+#include <zbuffer.h>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace rlab::bench {
+
+namespace {
+
+struct PainterArgs {
+  std::string scene = "../shared/models/stanford-bunny.obj";
+  std::string out = "bench-out/painter";
+  int width = 1280, height = 720, frames = 5, threads = 0;
+  std::vector<int> sizes = {1000, 4000, 16000, 64000, 256000, 1000000};
+  int newell_max = 300000;  // Newell is O(n * depth overlaps): skip above this size
+  bool sweep = true;
+};
+
+Expected<PainterArgs> parse_args(const std::vector<std::string>& args) {
+  PainterArgs a;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& f = args[i];
+    if (f == "--no-sweep") {
+      a.sweep = false;
+      continue;
+    }
+    if (i + 1 >= args.size()) return make_error(f + ": unknown option or missing value");
+    const std::string& v = args[++i];
+    if (f == "--scene") a.scene = v;
+    else if (f == "--out") a.out = v;
+    else if (f == "--sizes") {
+      a.sizes.clear();
+      std::stringstream ss(v);
+      std::string item;
+      while (std::getline(ss, item, ',')) {
+        auto n = cli::parse_int(f, item);
+        if (!n) return make_error(n.error());
+        if (*n < 8 || *n > 2000000) return make_error("--sizes: " + item + " is out of range [8, 2000000]");
+        a.sizes.push_back(*n);
+      }
+    } else {
+      auto n = cli::parse_int(f, v);
+      if (!n) return make_error(n.error());
+      if (f == "--width") a.width = *n;
+      else if (f == "--height") a.height = *n;
+      else if (f == "--frames") a.frames = *n;
+      else if (f == "--threads") a.threads = *n;
+      else if (f == "--newell-max") a.newell_max = *n;
+      else return make_error(f + ": unknown option");
+    }
+  }
+  if (a.width < 1 || a.height < 1 || a.width > kMaxResolution || a.height > kMaxResolution)
+    return make_error("--width/--height: out of range [1, 16384]");
+  if (a.frames < 1 || a.frames > 1000) return make_error("--frames: out of range [1, 1000]");
+  return a;
+}
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// Eight interpenetrating UV spheres with about n triangles in all (deterministic layout).
+Scene sphere_cluster(int n) {
+  Scene s;
+  s.name = "spheres-" + std::to_string(n);
+  s.materials.push_back(Material{});
+  const int per = std::max(8, n / 8);
+  const int bands = std::max(2, int(std::lround(std::sqrt(per / 4.0))) + 1);  // 4 (bands-1)^2 triangles
+  for (int k = 0; k < 8; ++k) {
+    Mesh m = make_uv_sphere(0.55f, 2 * (bands - 1), bands);
+    float a = 0.785f * float(k);
+    m.model = glm::translate(Mat4(1.0f), Vec3(0.6f * std::cos(a), 0.35f * std::sin(1.7f * a), 0.6f * std::sin(a)));
+    s.meshes.push_back(std::move(m));
+  }
+  Light l;
+  l.type = LightType::directional;
+  l.direction = glm::normalize(Vec3(-0.3f, -0.6f, -1.0f));
+  s.lights.push_back(l);
+  s.camera = look_at({0.4f, 0.8f, 3.6f}, {0, 0, 0}, {0, 1, 0}, 45.0f, 0.5f, 10.0f);
+  return s;
+}
+
+struct Timing {
+  std::vector<double> zbuffer, painter, sort, newell, bsp_frame, bsp_build;
+};
+
+// One round of every algorithm on the scene; appends frame times.
+bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& base, bool newell,
+               bool build_bsp_each_round, painter::BspTree* tree, Timing& t, std::string& error) {
+  RenderSettings s = base;
+  WorldGeometry world = flatten(scene);
+  raster::ScreenGeometry none;
+  // z-buffer: the whole frame (flatten, vertex stage, raster, shade).
+  auto z = render_zbuffer(scene, camera, s);
+  if (!z) return error = z.error(), false;
+  t.zbuffer.push_back(z->times.total_ms);
+  // Naive painter: flatten + vertex stage + sort + draw (no depth test) + shade.
+  auto t0 = std::chrono::steady_clock::now();
+  WorldGeometry w = flatten(scene);
+  painter::PainterPlan plan = painter::plan_painter(w, camera, s);
+  double sort_ms = plan.extra["sort_ms"];
+  Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
+  t.painter.push_back(ms_since(t0));
+  t.sort.push_back(sort_ms);
+  // Newell.
+  if (newell) {
+    t0 = std::chrono::steady_clock::now();
+    painter::PainterPlan np = painter::plan_newell(w, camera, s);
+    Frame nf = painter::finish_painter(std::move(np), none, scene, w, camera, s, false);
+    t.newell.push_back(ms_since(t0));
+  }
+  // BSP: the tree is built once per scene (it does not depend on the view); the frame is
+  // walk + projection of the pieces + draw + shade.
+  if (build_bsp_each_round || tree->nodes.empty()) {
+    auto built = painter::build_bsp(w);
+    if (!built) return error = built.error(), false;
+    *tree = std::move(*built);
+    t.bsp_build.push_back(tree->build_ms);
+  }
+  t0 = std::chrono::steady_clock::now();
+  std::vector<uint32_t> pieces = painter::back_to_front(*tree, camera.position);
+  painter::PieceGeometry g = painter::project_pieces(tree->pieces, camera, s);
+  painter::PainterPlan bp;
+  bp.order = painter::screen_order(g, pieces);
+  bp.geometry = std::move(g.screen);
+  Frame bf = painter::finish_painter(std::move(bp), none, scene, w, camera, s, false);
+  t.bsp_frame.push_back(ms_since(t0));
+  return true;
+}
+
+}  // namespace
+
+int bench_painter(const std::vector<std::string>& raw) {
+  if (!raw.empty() && (raw[0] == "--help" || raw[0] == "-h")) {
+    std::printf(
+        "usage: renderlab bench painter [--scene FILE|NAME] [--width W] [--height H] [--frames N]\n"
+        "       [--threads N] [--out DIR] [--sizes 1000,4000,...] [--newell-max N] [--no-sweep]\n"
+        "defaults: ../shared/models/stanford-bunny.obj, 1280x720, 5 frames, out bench-out/painter,\n"
+        "          sweep 1000..1000000 triangles (eight interpenetrating spheres)\n");
+    return 0;
+  }
+  auto args = parse_args(raw);
+  if (!args) {
+    std::fprintf(stderr, "renderlab: error: %s\n", args.error().c_str());
+    return 2;
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(args->out, ec);
+  if (ec) {
+    std::fprintf(stderr, "renderlab: error: --out %s: %s\n", args->out.c_str(), ec.message().c_str());
+    return 1;
+  }
+  RenderSettings settings;
+  settings.width = args->width;
+  settings.height = args->height;
+  settings.threads = args->threads;
+
+  // Part 1: the mesh.
+  auto scene = cli::load_scene(args->scene, nullptr);
+  if (!scene) {
+    std::fprintf(stderr, "renderlab: error: %s\n", scene.error().c_str());
+    return 1;
+  }
+  Camera camera = cli::scene_camera(*scene);
+  Timing t;
+  painter::BspTree tree;
+  std::string error;
+  for (int i = 0; i < args->frames; ++i)
+    if (!run_round(*scene, camera, settings, true, true, &tree, t, error)) {
+      std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
+      return 1;
+    }
+  // Accuracy, once per algorithm, through the public entry point.
+  std::ofstream csv(args->out + "/bench_painter_mesh.csv");
+  csv << "algorithm,triangles,width,height,frame_ms,sort_or_build_ms,triangles_drawn,overdraw_ratio,"
+         "wrong_pixels,equal_depth_pixels,crossing_pixels,edge_pixels,covered_pixels,cycles\n";
+  std::printf("scene %s (%zu triangles) at %dx%d, medians of %d frames\n", args->scene.c_str(),
+              triangle_count(*scene), args->width, args->height, args->frames);
+  std::printf("%-15s %10s %12s %10s %10s %8s %8s %8s %8s\n", "algorithm", "frame ms", "sort/build", "drawn",
+              "overdraw", "wrong", "equal", "cross", "edge");
+  struct Row {
+    const char* algo;
+    double frame, prep;
+  } rows[] = {{"zbuffer", median(t.zbuffer), 0},
+              {"painter", median(t.painter), median(t.sort)},
+              {"painter-newell", median(t.newell), 0},
+              {"painter-bsp", median(t.bsp_frame), median(t.bsp_build)}};
+  for (const Row& r : rows) {
+    RenderSettings s = settings;
+    s.algorithm = r.algo;
+    auto f = render(*scene, camera, s);
+    if (!f) {
+      std::fprintf(stderr, "renderlab: error: %s\n", f.error().c_str());
+      return 1;
+    }
+    auto x = [&](const char* key) { return f->extra.count(key) ? f->extra.at(key) : 0.0; };
+    double prep = r.prep > 0 ? r.prep : x("newell_ms");
+    double drawn = std::string(r.algo) == "zbuffer" ? double(f->counters.triangles_rasterized) : x("triangles_drawn");
+    std::printf("%-15s %10.2f %12.2f %10.0f %10.3f %8.0f %8.0f %8.0f %8.0f\n", r.algo, r.frame, prep, drawn,
+                x("overdraw_ratio"), x("wrong_pixels"), x("equal_depth_pixels"), x("crossing_pixels"), x("edge_pixels"));
+    csv << r.algo << ',' << triangle_count(*scene) << ',' << args->width << ',' << args->height << ',' << r.frame
+        << ',' << prep << ',' << drawn << ',' << x("overdraw_ratio") << ',' << x("wrong_pixels") << ','
+        << x("equal_depth_pixels") << ',' << x("crossing_pixels") << ',' << x("edge_pixels") << ','
+        << x("covered_pixels") << ',' << x("cycles") << '\n';
+    if (std::string(r.algo) == "painter-bsp")
+      std::printf("bsp: %.0f nodes, depth %.0f, %.0f of %zu triangles split (%.0f cuts) into %.0f pieces (%.3f per triangle)\n",
+                  x("bsp_nodes"), x("bsp_depth"), x("bsp_split_triangles"), triangle_count(*scene), x("bsp_splits"),
+                  x("bsp_pieces"), x("pieces_per_triangle"));
+  }
+  std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.2f (target <= 1)\n",
+              median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer));
+  if (!args->sweep) return 0;
+
+  // Part 2: the sweep.
+  std::ofstream sweep(args->out + "/bench_painter_sweep.csv");
+  sweep << "triangles,bsp_build_ms,bsp_pieces_per_triangle,bsp_depth,random_build_ms,random_pieces_per_triangle,"
+           "random_depth,zbuffer_ms,painter_ms,painter_bsp_ms,painter_newell_ms\n";
+  std::printf("\n%10s %10s %8s %6s %10s %8s %6s %9s %9s %9s %9s\n", "triangles", "bsp build", "pieces/t", "depth",
+              "rnd build", "pieces/t", "depth", "zbuffer", "painter", "bsp", "newell");
+  for (int n : args->sizes) {
+    Scene s = sphere_cluster(n);
+    WorldGeometry w = flatten(s);
+    painter::BspOptions ro;
+    ro.splitter = painter::BspSplitter::random;
+    auto rnd = painter::build_bsp(w, ro);
+    Timing st;
+    painter::BspTree tr;
+    bool newell = int(w.triangles.size()) <= args->newell_max;
+    int frames = n >= 500000 ? std::min(args->frames, 3) : args->frames;
+    for (int i = 0; i < frames; ++i)
+      if (!run_round(s, *s.camera, settings, newell, i == 0, &tr, st, error)) {
+        std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
+        return 1;
+      }
+    double ppt = double(tr.pieces.size()) / double(w.triangles.size());
+    double rppt = rnd ? double(rnd->pieces.size()) / double(w.triangles.size()) : 0.0;
+    std::printf("%10zu %10.1f %8.3f %6d %10.1f %8.3f %6d %9.2f %9.2f %9.2f %9.2f%s\n", w.triangles.size(),
+                median(st.bsp_build), ppt, tr.depth, rnd ? rnd->build_ms : 0.0, rppt, rnd ? rnd->depth : 0,
+                median(st.zbuffer), median(st.painter), median(st.bsp_frame), newell ? median(st.newell) : 0.0,
+                rnd ? "" : "  (random splitter: over the piece limit)");
+    sweep << w.triangles.size() << ',' << median(st.bsp_build) << ',' << ppt << ',' << tr.depth << ','
+          << (rnd ? rnd->build_ms : 0.0) << ',' << rppt << ',' << (rnd ? rnd->depth : 0) << ','
+          << median(st.zbuffer) << ',' << median(st.painter) << ',' << median(st.bsp_frame) << ','
+          << (newell ? median(st.newell) : 0.0) << '\n';
+    sweep.flush();
+  }
+  std::printf("CSV: %s/bench_painter_mesh.csv, %s/bench_painter_sweep.csv\n", args->out.c_str(), args->out.c_str());
+  return 0;
+}
+
+}  // namespace rlab::bench
