@@ -3,6 +3,8 @@
 
 #include <render.h>
 
+#include <malloc.h>
+
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -26,6 +28,11 @@ void print_help() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Keep freed memory in the process: a frame's buffers (tens of MB) are then reused by the
+  // next frame instead of being unmapped and faulted in again, which cost as much as the
+  // render itself (measured: 180 -> 42 ms CPU per bunny frame at 1280x720).
+  mallopt(M_MMAP_THRESHOLD, 256 << 20);
+  mallopt(M_TRIM_THRESHOLD, 512 << 20);
   std::vector<std::string> args(argv + 1, argv + argc);
   if (!args.empty() && (args[0] == "--help" || args[0] == "-h" || args[0] == "help")) {
     print_help();

@@ -119,8 +119,8 @@ bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float i
                            const Vec3 bary[3], uint32_t id, int width, int height,
                            ScreenTriangle& t) {
   for (int i = 0; i < 3; ++i) {
-    t.x[i] = int32_t(std::lround(window[i].x * float(kSubpixelScale)));
-    t.y[i] = int32_t(std::lround(window[i].y * float(kSubpixelScale)));
+    t.x[i] = int32_t(std::lrint(window[i].x * float(kSubpixelScale)));  // nearest, ties to even
+    t.y[i] = int32_t(std::lrint(window[i].y * float(kSubpixelScale)));
     t.z[i] = z[i];
     t.inv_w[i] = inv_w[i];
     t.bary[i] = bary[i];
