@@ -85,6 +85,9 @@ Status validate(const Scene& scene) {
     if (scene.textures[i].texels.empty())
       return make_error(where + ": texture " + std::to_string(i) + " '" +
                         scene.textures[i].name + "' is empty");
+  if (scene.lights.size() > kMaxLights)
+    return make_error(where + ": " + std::to_string(scene.lights.size()) + " lights, at most " +
+                      std::to_string(kMaxLights) + " are supported");
   for (size_t i = 0; i < scene.lights.size(); ++i) {
     const Light& l = scene.lights[i];
     if (!is_finite(l.position) || !is_finite(l.direction) || !is_finite(l.intensity))

@@ -47,6 +47,9 @@ struct Light {
   Vec3 intensity{1.0f};               // I: spectral intensity (RGB), no distance falloff
 };
 
+// Lights per scene: a shadow mask holds one bit per light, the GPU a uniform array.
+inline constexpr size_t kMaxLights = 32;
+
 struct Scene {
   std::string name;
   std::vector<Mesh> meshes;

@@ -35,12 +35,9 @@ MaterialParams material_params(const Scene& scene, const RenderSettings& setting
           mat.diffuse_texture >= 0 ? &scene.textures[size_t(mat.diffuse_texture)].texels : nullptr};
 }
 
-// Per-vertex light sums for Gouraud shading: [0] with the vertex normal, [1] with -normal.
-struct VertexLight {
-  Vec3 diffuse[2];
-  Vec3 specular[2];
-};
+using VertexLight = ShadeContext::VertexLight;
 
+// Per-vertex light sums for Gouraud shading: [0] with the vertex normal, [1] with -normal.
 std::vector<VertexLight> vertex_lighting(const Scene& scene, const WorldGeometry& world,
                                          const Camera& camera, const RenderSettings& settings,
                                          const ShadingSetup& setup, int threads) {
@@ -112,17 +109,41 @@ SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const
   return sp;
 }
 
+ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const Camera& camera,
+                           const RenderSettings& settings)
+    : scene_(scene),
+      world_(world),
+      camera_(camera),
+      settings_(settings),
+      setup_(shading_setup(scene, settings)),
+      gouraud_(settings.normals == NormalMode::vertex && settings.shading != ShadingModel::flat_color) {
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  if (gouraud_) vertex_light_ = vertex_lighting(scene, world, camera, settings, setup_, threads);
+}
+
+Vec3 ShadeContext::shade(uint32_t triangle, Vec2 bary, uint32_t light_mask) const {
+  SurfacePoint sp = surface_point(scene_, world_, camera_, settings_, triangle, bary);
+  if (!gouraud_)
+    return rlab::shade(setup_, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular,
+                       sp.shininess, light_mask);
+  const glm::uvec3 tri = world_.triangles[triangle];
+  const Vec3 w{1.0f - bary.x - bary.y, bary.x, bary.y};
+  const Vec3 p0 = world_.positions[tri.x];
+  int side = glm::dot(glm::cross(world_.positions[tri.y] - p0, world_.positions[tri.z] - p0),
+                      camera_.position - p0) < 0.0f;
+  const VertexLight &a = vertex_light_[tri.x], &b = vertex_light_[tri.y], &c = vertex_light_[tri.z];
+  Vec3 diffuse = w.x * a.diffuse[side] + w.y * b.diffuse[side] + w.z * c.diffuse[side];
+  Vec3 specular = w.x * a.specular[side] + w.y * b.specular[side] + w.z * c.specular[side];
+  return (setup_.use_ambient ? setup_.ambient : Vec3(0.0f)) + sp.diffuse * diffuse +
+         sp.specular * specular;
+}
+
 void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& camera,
                  const RenderSettings& settings, Frame& frame,
                  const Image<uint32_t>* visible_lights) {
   auto t0 = std::chrono::steady_clock::now();
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
-  const ShadingSetup setup = shading_setup(scene, settings);
-  const bool gouraud = settings.normals == NormalMode::vertex &&
-                       settings.shading != ShadingModel::flat_color;
-  std::vector<VertexLight> vertex_light;
-  if (gouraud) vertex_light = vertex_lighting(scene, world, camera, settings, setup, threads);
-
+  const ShadeContext context(scene, world, camera, settings);
   frame.color = ColorImage(frame.width, frame.height, scene.background);
   const int height = frame.height, width = frame.width;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 8)
@@ -130,42 +151,8 @@ void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& c
     for (int x = 0; x < width; ++x) {
       uint32_t id = frame.ids.at(x, y);
       if (id == kBackgroundId) continue;
-      Vec2 bary = frame.bary.at(x, y);
-      SurfacePoint sp = surface_point(scene, world, camera, settings, id, bary);
-      Vec3 color;
-      if (gouraud) {
-        const glm::uvec3 tri = world.triangles[id];
-        const Vec3 w{1.0f - bary.x - bary.y, bary.x, bary.y};
-        const Vec3 p0 = world.positions[tri.x];
-        int side = glm::dot(glm::cross(world.positions[tri.y] - p0, world.positions[tri.z] - p0),
-                            camera.position - p0) < 0.0f;
-        const VertexLight &a = vertex_light[tri.x], &b = vertex_light[tri.y], &c = vertex_light[tri.z];
-        Vec3 diffuse = w.x * a.diffuse[side] + w.y * b.diffuse[side] + w.z * c.diffuse[side];
-        Vec3 specular = w.x * a.specular[side] + w.y * b.specular[side] + w.z * c.specular[side];
-        color = (setup.use_ambient ? setup.ambient : Vec3(0.0f)) + sp.diffuse * diffuse +
-                sp.specular * specular;
-      } else if (uint32_t mask = visible_lights ? visible_lights->at(x, y) : ~0u; mask != ~0u) {
-        // Shadowed by some light: shade with the occluded lights' intensity set to zero.
-        Light lights[32];
-        ShadingSetup lit = setup;
-        lit.light_count = std::min(setup.light_count, 32);
-        for (int k = 0; k < lit.light_count; ++k) {
-          lights[k] = setup.lights[k];
-          if (!((mask >> k) & 1u)) lights[k].intensity = Vec3(0.0f);
-        }
-        lit.lights = lights;
-        color = shade(lit, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular, sp.shininess);
-        if (setup.light_count > 32 && setup.model != ShadingModel::flat_color) {  // lights 32 and up have no bit: visible
-          ShadingSetup rest = setup;
-          rest.use_ambient = false;
-          rest.lights = setup.lights + 32;
-          rest.light_count = setup.light_count - 32;
-          color += shade(rest, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular, sp.shininess);
-        }
-      } else {
-        color = shade(setup, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular, sp.shininess);
-      }
-      frame.color.at(x, y) = color;
+      uint32_t mask = visible_lights ? visible_lights->at(x, y) : ~0u;
+      frame.color.at(x, y) = context.shade(id, frame.bary.at(x, y), mask);
     }
   }
   frame.times.shade_ms =

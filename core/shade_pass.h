@@ -27,11 +27,36 @@ SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const
 
 ShadingSetup shading_setup(const Scene& scene, const RenderSettings& settings);
 
+// Everything the shading of one frame needs, resolved once per frame (per-vertex light sums
+// for Gouraud shading included), so shading a sample is a pure function of (triangle, bary).
+class ShadeContext {
+ public:
+  ShadeContext(const Scene& scene, const WorldGeometry& world, const Camera& camera,
+               const RenderSettings& settings);
+  // The colour of the point at barycentrics bary = (b1, b2) on triangle. Bit k of
+  // light_mask clear: light k is occluded there (Gouraud shading sums the lights at the
+  // vertices and ignores the mask).
+  Vec3 shade(uint32_t triangle, Vec2 bary, uint32_t light_mask = ~0u) const;
+  Vec3 background() const { return scene_.background; }
+
+  struct VertexLight {  // [0] with the vertex normal, [1] with its negation
+    Vec3 diffuse[2];
+    Vec3 specular[2];
+  };
+
+ private:
+  const Scene& scene_;
+  const WorldGeometry& world_;
+  const Camera& camera_;
+  const RenderSettings& settings_;
+  ShadingSetup setup_;
+  bool gouraud_;
+  std::vector<VertexLight> vertex_light_;
+};
+
 // Fills frame.color from frame.ids and frame.bary (background where id is kBackgroundId).
 // visible_lights (ray casters' shadow rays): when given, bit k of a pixel's value is set
-// when light k (k < 32) is visible from its point; an occluded light adds nothing there.
-// Lights 32 and up count as visible. Gouraud shading sums the lights at the vertices, so
-// it ignores the mask.
+// when light k is visible from its point (scenes have at most kMaxLights = 32 lights).
 void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& camera,
                  const RenderSettings& settings, Frame& frame,
                  const Image<uint32_t>* visible_lights = nullptr);

@@ -60,11 +60,14 @@ struct LightTerms {
 };
 
 // LAB03.4 the full model at one point: p (world), n (unit normal facing the viewer),
-// v (unit direction to the eye), material d, s, x.
-inline Vec3 shade(const ShadingSetup& setup, Vec3 p, Vec3 n, Vec3 v, Vec3 d, Vec3 s, float x) {
+// v (unit direction to the eye), material d, s, x. Bit i of light_mask clear: light i is
+// occluded (a shadow ray found something) and adds nothing.
+inline Vec3 shade(const ShadingSetup& setup, Vec3 p, Vec3 n, Vec3 v, Vec3 d, Vec3 s, float x,
+                  uint32_t light_mask = ~0u) {
   Vec3 color = setup.use_ambient ? setup.ambient : Vec3(0.0f);
   if (setup.model == ShadingModel::flat_color) return color + d;
   for (int i = 0; i < setup.light_count; ++i) {
+    if (!((light_mask >> i) & 1u)) continue;
     const Light& light = setup.lights[i];
     Vec3 l = direction_to_light(light, p);
     color += d * light.intensity * lambert_factor(n, l);

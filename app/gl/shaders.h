@@ -5,13 +5,14 @@
 // algorithms and the other way round.
 #pragma once
 
+#include "scene.h"
 #include "settings.h"
 
 #include <string>
 
 namespace rlab::gl {
 
-inline constexpr int kMaxLights = 32;  // uniform arrays; set_scene() errors above this
+inline constexpr int kMaxLights = int(rlab::kMaxLights);  // uniform arrays (core/scene.h); set_scene() errors above this
 
 // Shader variants: how normals are formed (flat, per-vertex Gouraud sums, per-pixel) and
 // whether varyings are interpolated perspective-correctly or affinely (noperspective).
