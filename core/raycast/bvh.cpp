@@ -200,6 +200,7 @@ bool traverse(const Bvh& bvh, const RayData& ray, Hit& best, RayStats& stats, Ra
   };
   Entry stack[kStackSize];
   int sp = 0;
+  if (bvh.ids.empty()) return false;  // (an empty box passes the slab test: lo = inf, hi = -inf)
   const BvhNode* nodes = bvh.nodes.data();
   stats.node_tests++;
   if (record) record->nodes.push_back(0);

@@ -72,18 +72,37 @@ Hit bvh_closest(const Bvh& bvh, const RayData& ray, RayStats& stats, RayRecord* 
 template <IntersectTest Test>
 bool bvh_any(const Bvh& bvh, const RayData& ray, RayStats& stats);
 
-// Slab test of Ize 2013 on a box; returns the entry distance or +inf when missed.
-inline float ray_box(const RayData& r, const Vec3& lo, const Vec3& hi, float tmax) {
-  // 1 + 2 gamma(3), gamma(n) = n eps / (1 - n eps), eps = 2^-24.
+// Slab test of Ize 2013 on a box: clips [tn, tf] (in: the ray's range) to the box; the
+// far distance is multiplied by 1 + 2 gamma(3) so rounding never loses a hit on the
+// boundary. An axis the ray is parallel to (d_i = 0, e.g. a ray along an axis-aligned
+// edge) keeps the whole range when lo_i <= o_i <= hi_i, boundary included.
+inline bool ray_box_interval(const RayData& r, const Vec3& lo, const Vec3& hi, float& tn, float& tf) {
   constexpr float kRobust = 1.0f + 2.0f * (3.0f * 0x1p-24f) / (1.0f - 3.0f * 0x1p-24f);
-  float t0x = (lo.x - r.origin.x) * r.inv_dir.x, t1x = (hi.x - r.origin.x) * r.inv_dir.x;
-  float t0y = (lo.y - r.origin.y) * r.inv_dir.y, t1y = (hi.y - r.origin.y) * r.inv_dir.y;
-  float t0z = (lo.z - r.origin.z) * r.inv_dir.z, t1z = (hi.z - r.origin.z) * r.inv_dir.z;
-  float tn = std::max(std::max(std::min(t0x, t1x), std::min(t0y, t1y)),
-                      std::max(std::min(t0z, t1z), r.tmin));
-  float tf = std::min(std::min(std::max(t0x, t1x), std::max(t0y, t1y)),
-                      std::min(std::max(t0z, t1z), tmax));
-  return tn <= tf * kRobust ? tn : kInfinity;
+  if (!r.parallel) [[likely]] {
+    float t0x = (lo.x - r.origin.x) * r.inv_dir.x, t1x = (hi.x - r.origin.x) * r.inv_dir.x;
+    float t0y = (lo.y - r.origin.y) * r.inv_dir.y, t1y = (hi.y - r.origin.y) * r.inv_dir.y;
+    float t0z = (lo.z - r.origin.z) * r.inv_dir.z, t1z = (hi.z - r.origin.z) * r.inv_dir.z;
+    tn = std::max(std::max(std::min(t0x, t1x), std::min(t0y, t1y)), std::max(std::min(t0z, t1z), tn));
+    tf = std::min(std::min(std::max(t0x, t1x), std::max(t0y, t1y)), std::min(std::max(t0z, t1z), tf));
+  } else {
+    for (int a = 0; a < 3; ++a) {
+      if (r.inv_dir[a] == 0.0f) {
+        if (!(r.origin[a] >= lo[a] && r.origin[a] <= hi[a])) return false;
+        continue;
+      }
+      float t0 = (lo[a] - r.origin[a]) * r.inv_dir[a], t1 = (hi[a] - r.origin[a]) * r.inv_dir[a];
+      tn = std::max(tn, std::min(t0, t1));
+      tf = std::min(tf, std::max(t0, t1));
+    }
+  }
+  tf *= kRobust;
+  return tn <= tf;
+}
+
+// Entry distance of the box within [r.tmin, tmax], or +inf when missed.
+inline float ray_box(const RayData& r, const Vec3& lo, const Vec3& hi, float tmax) {
+  float tn = r.tmin, tf = tmax;
+  return ray_box_interval(r, lo, hi, tn, tf) ? tn : kInfinity;
 }
 
 }  // namespace rlab::rc

@@ -132,14 +132,9 @@ bool kd_traverse(const KdTree& tree, const RayData& ray, Hit& best, RayStats& st
   // Clip the ray to the root box (conservatively, as the BVH does).
   const Aabb& b = tree.bounds;
   float tmin = ray.tmin, tmax = best.t;
-  for (int a = 0; a < 3; ++a) {
-    float t0 = (b.lo[a] - ray.origin[a]) * ray.inv_dir[a], t1 = (b.hi[a] - ray.origin[a]) * ray.inv_dir[a];
-    tmin = std::max(tmin, std::min(t0, t1));
-    tmax = std::min(tmax, std::max(t0, t1));
-  }
+  if (!ray_box_interval(ray, b.lo, b.hi, tmin, tmax)) return false;
   tmin -= std::fabs(tmin) * (kPruneMargin - 1.0f);
   tmax += std::fabs(tmax) * (kPruneMargin - 1.0f);
-  if (!(tmin <= tmax)) return false;
   struct Todo {
     uint32_t node;
     float tmin, tmax;
@@ -158,12 +153,13 @@ bool kd_traverse(const KdTree& tree, const RayData& ray, Hit& best, RayStats& st
         // widened plane distance lies inside [tmin, tmax].
         const int a = n.axis();
         const float o = ray.origin[a], split = n.split;
-        const float tplane = (split - o) * ray.inv_dir[a];
+        // (Parallel to the plane: inv_dir = 0, the ray stays on the origin's side.)
+        const float tplane = ray.inv_dir[a] == 0.0f ? -1.0f : (split - o) * ray.inv_dir[a];
         const float margin = std::fabs(tplane) * (kPruneMargin - 1.0f);
         const bool below_first = o < split || (o == split && ray.direction[a] <= 0.0f);
         const uint32_t first = below_first ? node + 1 : n.above();
         const uint32_t second = below_first ? n.above() : node + 1;
-        if (o == split && ray.direction[a] == 0.0f) {
+        if (o == split && ray.inv_dir[a] == 0.0f) {
           // The ray lies in the plane: both cells hold it.
           todo[sp++] = {second, tmin, tmax};
           node = first;

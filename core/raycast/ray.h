@@ -47,7 +47,8 @@ inline bool closer(float t, uint32_t id, const Hit& best) {
 
 struct RayData {
   Vec3 origin, direction;
-  Vec3 inv_dir;  // 1 / d, with zero components replaced by +-1e-30 (finite, sign kept)
+  Vec3 inv_dir;  // 1 / d where |d_i| >= 1e-30; 0 on the other (parallel) axes
+  bool parallel;  // some |d_i| < 1e-30: the slab tests take the exact parallel branch
   int kx, ky, kz;  // watertight: kz = dominant axis; kx, ky keep the winding
   float sx, sy, sz;  // watertight shear: sx = dx/dz, sy = dy/dz, sz = 1/dz (permuted axes)
   float tmin, tmax;
@@ -59,10 +60,12 @@ inline RayData make_ray_data(const Ray& r) {
   rd.direction = r.direction;
   rd.tmin = r.tmin;
   rd.tmax = r.tmax;
+  rd.parallel = false;
   for (int i = 0; i < 3; ++i) {
     float d = r.direction[i];
-    float safe = std::fabs(d) < 1e-30f ? std::copysign(1e-30f, d) : d;
-    rd.inv_dir[i] = 1.0f / safe;
+    bool par = std::fabs(d) < 1e-30f;  // 0 (or a denormal): 1/d would be inf and 0 * inf NaN
+    rd.parallel |= par;
+    rd.inv_dir[i] = par ? 0.0f : 1.0f / d;
   }
   // Dominant axis kz; swap kx and ky when d_kz < 0 so the triangle winding is preserved.
   Vec3 a = glm::abs(r.direction);
