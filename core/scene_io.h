@@ -12,7 +12,8 @@
 //    OBJ's v-up coordinates are flipped to v' = 1 - v on load.
 //  - Missing normals are computed area-weighted (compute_vertex_normals), per mesh.
 //  - Scene::name is the file name (no folder); every error is one line starting with the
-//    path as given, e.g. "models/bunny.obj: face 12 has vertex index 99 > 50 vertices".
+//    path as given, e.g.
+//    "models/bunny.obj: face 12 has vertex index 99, but the file has 50 vertices".
 //  - A scene without materials gets one default Material{} named "default"; a scene
 //    without lights gets default_light_rig(); ambient and background keep
 //    the Scene defaults.
