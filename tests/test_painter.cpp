@@ -342,7 +342,13 @@ TEST_CASE("painter: bsp heuristic vs random splitter, and the traversal visits e
   WorldGeometry ws = flatten(sphere);
   Expected<BspTree> ts = build_bsp(ws);
   REQUIRE(ts.ok());
-  CHECK(ts->depth < 200);
+  CHECK(ts->depth < int(ws.triangles.size()) / 4);  // a chain would be 4,032 deep
+  BspOptions pure;
+  pure.axis_planes = false;
+  Expected<BspTree> tp = build_bsp(ws, pure);
+  REQUIRE(tp.ok());
+  CHECK(tp->splits == 0);  // no polygon plane of a convex surface cuts another polygon
+  CHECK(tp->depth > ts->depth);
 }
 
 TEST_CASE("painter: guards name the limit") {

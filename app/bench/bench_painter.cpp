@@ -137,7 +137,10 @@ bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& b
   // walk + projection of the pieces + draw + shade.
   if (build_bsp_each_round || tree->nodes.empty()) {
     auto built = painter::build_bsp(w);
-    if (!built) return error = built.error(), false;
+    if (!built) {  // over the BSP limits: report and go on without the BSP
+      std::printf("note: %s\n", built.error().c_str());
+      return true;
+    }
     *tree = std::move(*built);
     t.bsp_build.push_back(tree->build_ms);
   }

@@ -115,7 +115,7 @@ Expected<BspTree> build_bsp(const WorldGeometry& world, const BspOptions& option
       sample.clear();
       const size_t start = rng.below(set.size());
       for (size_t k = 0; k < m; ++k) sample.push_back(set[(start + k * set.size() / m) % set.size()]);
-      if (set.size() >= 8) {
+      if (options.axis_planes && set.size() >= 8) {
         for (int axis = 0; axis < 3; ++axis) {
           std::vector<float> c(sample.size());
           for (size_t k = 0; k < sample.size(); ++k) {

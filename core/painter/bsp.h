@@ -11,7 +11,8 @@
 //   generator, plus the three axis-aligned planes through the median centroid of the
 //   sample), take the lowest cost = split_weight * splits + |front - back|, both counted
 //   on a sample of at most kSample triangles of the node (so a level costs O(n), not
-//   O(n * candidates)). The split weight (default 4) trades extra pieces against depth.
+//   O(n * candidates)). The split weight (default 16) trades extra pieces against depth:
+//   on the bunny, weight 4 gives 4.2 pieces per triangle at depth 34, 16 gives 2.8 at 175.
 //   The axis-aligned candidates are an addition to FKN's polygon planes: on a convex
 //   surface every polygon plane has all other polygons on one side, so a pure
 //   autopartition degenerates into a chain of depth n (O(n^2) build).
@@ -40,9 +41,10 @@ enum class BspSplitter { heuristic, random };
 
 struct BspOptions {
   BspSplitter splitter = BspSplitter::heuristic;
-  double split_weight = 4.0;
+  double split_weight = 16.0;
   int candidates = 12;  // triangle planes tried per node (heuristic)
   int sample = 256;     // triangles each candidate is scored on
+  bool axis_planes = true;  // add the three axis-aligned candidates (heuristic)
   uint32_t seed = 1980u;
   size_t max_pieces = kMaxBspPieces;
 };
