@@ -14,3 +14,10 @@ target_include_directories(renderlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(renderlab PRIVATE GL_GLEXT_PROTOTYPES)
 target_link_libraries(renderlab PRIVATE rlab_core rlab_gl nlohmann_json::nlohmann_json
   glfw PkgConfig::IMGUI ${STB_LINK_LIBRARIES} OpenGL::OpenGL OpenGL::EGL)
+
+# Optional: Embree 3 in `renderlab bench raycast` (Debian libembree-dev); never needed to build or test.
+if(RLAB_WITH_EMBREE)
+  find_package(embree 3 REQUIRED)
+  target_link_libraries(renderlab PRIVATE embree)
+  target_compile_definitions(renderlab PRIVATE RLAB_HAVE_EMBREE)
+endif()

@@ -37,7 +37,9 @@ static_assert(sizeof(BvhNode) == 32);
 
 struct BvhBuildOptions {
   int bins = 16;                 // SAH candidates per axis
-  float traversal_cost = 1.0f;   // C_t, relative to one triangle test (C_i = 1)
+  // C_t relative to one triangle test (C_i = 1). 3 (not 1) makes leaves of ~2-4 triangles:
+  // on the bunny 54.6 instead of 74.5 bytes per triangle, and no slower (fewer nodes to visit).
+  float traversal_cost = 3.0f;
   int max_leaf = 8;              // leaves never hold more (the object median enforces it)
   int threads = 0;               // 0: every core; the tree is the same for any value
 };

@@ -66,10 +66,11 @@ struct KdBuilder {
         }
       }
     }
-    // Leaf when no plane pays off (pbrt's rule: allow a few bad refinements in a row).
+    // Leaf when no plane pays off. (pbrt allows a few unprofitable splits in a row; with
+    // C_t = C_i each of them doubles the straddling references, so none is allowed here.)
     const float leaf_cost = float(n);
-    if (best_cost > leaf_cost) ++bad;
-    if (best_axis < 0 || (best_cost > 4.0f * leaf_cost && n < 16) || bad >= 3) return make_leaf(node, ids);
+    if (best_cost >= leaf_cost) ++bad;
+    if (best_axis < 0 || bad >= 1) return make_leaf(node, ids);
 
     // Classify: below when the box starts below the plane, above when it ends above it,
     // both when it straddles; a triangle lying in the plane goes below.

@@ -1,0 +1,290 @@
+// Ray casting benchmark: primary rays on a mesh (default: the Stanford bunny) at 1280x720
+// through core's BVH and kd-tree, and, when built with RLAB_WITH_EMBREE, through Embree 3's
+// rtcIntersect1 on the same rays in the same run (rounds interleaved so both sides see the
+// same machine load). Reports rays/s, build times, bytes per triangle, and with --sweep the
+// time per frame of brute force, BVH and kd-tree against the triangle count (1k..1M).
+#include "bench.h"
+
+#include <builtin_scenes.h>
+#include <procedural.h>
+#include <raycast/raycast.h>
+#include <render.h>
+#include <scene_io.h>
+
+#include <omp.h>
+
+#ifdef RLAB_HAVE_EMBREE
+#include <embree3/rtcore.h>
+#endif
+
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+
+namespace rlab::bench {
+
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+struct Options {
+  std::string scene = "../shared/models/stanford-bunny.obj";
+  int width = 1280, height = 720, rounds = 5, threads = 0;
+  std::string sweep_csv;  // --sweep FILE: the triangle-count sweep, written as CSV
+  int sweep_width = 640, sweep_height = 360;
+};
+
+std::vector<rc::Ray> make_rays(const Camera& camera, int w, int h) {
+  const rc::PrimaryRays pr = rc::primary_rays(camera, w, h);
+  std::vector<rc::Ray> rays(size_t(w) * size_t(h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) rays[size_t(y) * size_t(w) + size_t(x)] = rc::primary_ray(pr, float(x) + 0.5f, float(y) + 0.5f);
+  return rays;
+}
+
+// Milliseconds to trace every ray (OpenMP over rows of 64 rays); ids out.
+template <class F>
+double trace_all(const std::vector<rc::Ray>& rays, std::vector<uint32_t>& ids, int threads, size_t stride, F&& f) {
+  const int64_t chunks = int64_t((rays.size() + 63) / 64);
+  ids.assign(rays.size(), kBackgroundId);
+  auto t0 = Clock::now();
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
+  for (int64_t c = 0; c < chunks; ++c) {
+    if (stride > 1 && size_t(c) % stride != 0) continue;
+    size_t end = std::min(rays.size(), size_t(c + 1) * 64);
+    for (size_t i = size_t(c) * 64; i < end; ++i) ids[i] = f(rays[i]);
+  }
+  return ms_since(t0);
+}
+
+#ifdef RLAB_HAVE_EMBREE
+struct Embree {
+  RTCDevice device = nullptr;
+  RTCScene scene = nullptr;
+  double build_ms = 0;
+  Embree(const std::vector<rc::TrianglePoints>& tris, RTCBuildQuality quality) {
+    device = rtcNewDevice(nullptr);
+    auto t0 = Clock::now();
+    scene = rtcNewScene(device);
+    rtcSetSceneBuildQuality(scene, quality);
+    RTCGeometry geom = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+    rtcSetGeometryBuildQuality(geom, quality);
+    float* v = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                           3 * sizeof(float), tris.size() * 3));
+    unsigned* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                   3 * sizeof(unsigned), tris.size()));
+    for (size_t i = 0; i < tris.size(); ++i) {
+      const Vec3 p[3] = {tris[i].p0, tris[i].p1, tris[i].p2};
+      for (int k = 0; k < 3; ++k) {
+        v[9 * i + 3 * size_t(k) + 0] = p[k].x;
+        v[9 * i + 3 * size_t(k) + 1] = p[k].y;
+        v[9 * i + 3 * size_t(k) + 2] = p[k].z;
+        idx[3 * i + size_t(k)] = unsigned(3 * i + size_t(k));
+      }
+    }
+    rtcCommitGeometry(geom);
+    rtcAttachGeometry(scene, geom);
+    rtcReleaseGeometry(geom);
+    rtcCommitScene(scene);
+    build_ms = ms_since(t0);
+  }
+  ~Embree() {
+    rtcReleaseScene(scene);
+    rtcReleaseDevice(device);
+  }
+  uint32_t intersect(const rc::Ray& r, RTCIntersectContext& ctx) const {
+    RTCRayHit rh;
+    rh.ray.org_x = r.origin.x;
+    rh.ray.org_y = r.origin.y;
+    rh.ray.org_z = r.origin.z;
+    rh.ray.dir_x = r.direction.x;
+    rh.ray.dir_y = r.direction.y;
+    rh.ray.dir_z = r.direction.z;
+    rh.ray.tnear = r.tmin;
+    rh.ray.tfar = r.tmax;
+    rh.ray.mask = ~0u;
+    rh.ray.flags = 0;
+    rh.ray.time = 0;
+    rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    rtcIntersect1(scene, &ctx, &rh);
+    return rh.hit.geomID == RTC_INVALID_GEOMETRY_ID ? kBackgroundId : rh.hit.primID;
+  }
+};
+#endif
+
+Expected<Options> parse(const std::vector<std::string>& args) {
+  Options o;
+  for (size_t i = 0; i < args.size(); ++i) {
+    const std::string& f = args[i];
+    if (i + 1 >= args.size()) return make_error("bench raycast: " + f + ": unknown option or missing value");
+    const std::string& v = args[++i];
+    try {
+      if (f == "--scene") o.scene = v;
+      else if (f == "--sweep") o.sweep_csv = v;
+      else if (f == "--width") o.width = std::stoi(v);
+      else if (f == "--height") o.height = std::stoi(v);
+      else if (f == "--rounds") o.rounds = std::stoi(v);
+      else if (f == "--threads") o.threads = std::stoi(v);
+      else return make_error("bench raycast: unknown option " + f +
+                             " (--scene FILE|NAME --width --height --rounds --threads --sweep CSV)");
+    } catch (...) {
+      return make_error("bench raycast: " + f + ": '" + v + "' is not a number");
+    }
+  }
+  if (o.width < 1 || o.height < 1 || o.rounds < 1) return make_error("bench raycast: sizes and rounds must be >= 1");
+  return o;
+}
+
+// The sweep: uv spheres from 1k to 1M triangles seen whole, time per frame of each caster.
+int sweep(const Options& o, int threads) {
+  std::FILE* csv = std::fopen(o.sweep_csv.c_str(), "w");
+  if (!csv) {
+    std::fprintf(stderr, "bench raycast: cannot write %s\n", o.sweep_csv.c_str());
+    return 1;
+  }
+  std::fprintf(csv, "triangles,brute_ms,brute_sampled,bvh_ms,kd_ms,bvh_build_ms,kd_build_ms\n");
+  std::printf("\nsweep at %dx%d (uv spheres; brute force sampled on big meshes and scaled):\n", o.sweep_width, o.sweep_height);
+  std::printf("%10s %12s %10s %10s %12s %12s\n", "triangles", "brute ms", "bvh ms", "kd ms", "bvh build", "kd build");
+  for (int segments : {32, 64, 128, 256, 512, 1024}) {
+    Mesh m = make_uv_sphere(1.0f, segments, segments / 2 + 1);
+    Scene s;
+    s.materials.push_back(Material{});
+    s.meshes.push_back(m);
+    const auto tris = rc::triangle_points(flatten(s));
+    Camera cam = look_at({0.4f, 0.5f, 3.2f}, {0, 0, 0});
+    const auto rays = make_rays(cam, o.sweep_width, o.sweep_height);
+    std::vector<uint32_t> ids;
+    rc::Bvh bvh = rc::build_bvh(tris);
+    rc::KdTree kd = rc::build_kdtree(tris);
+    double bvh_ms = 1e30, kd_ms = 1e30;
+    for (int r = 0; r < 3; ++r) {
+      bvh_ms = std::min(bvh_ms, trace_all(rays, ids, threads, 1, [&](const rc::Ray& ray) {
+        rc::RayStats st;
+        return rc::bvh_closest<IntersectTest::watertight>(bvh, rc::make_ray_data(ray), st).triangle;
+      }));
+      kd_ms = std::min(kd_ms, trace_all(rays, ids, threads, 1, [&](const rc::Ray& ray) {
+        rc::RayStats st;
+        return rc::kd_closest<IntersectTest::watertight>(kd, rc::make_ray_data(ray), st).triangle;
+      }));
+    }
+    // Brute force: every ray below 20k triangles; above, one chunk of 64 rays in `stride`
+    // (spread over the image), scaled back up: the cap keeps the 1M case to seconds.
+    const size_t stride = tris.size() <= 20000 ? 1 : std::max<size_t>(1, tris.size() / 4000);
+    double brute_ms = trace_all(rays, ids, threads, stride, [&](const rc::Ray& ray) {
+      rc::RayStats st;
+      return rc::brute_closest<IntersectTest::watertight>(tris, rc::make_ray_data(ray), st).triangle;
+    }) * double(stride);
+    std::printf("%10zu %12.1f%s %10.2f %10.2f %12.1f %12.1f\n", tris.size(), brute_ms, stride > 1 ? "*" : " ", bvh_ms,
+                kd_ms, bvh.build_ms, kd.build_ms);
+    std::fprintf(csv, "%zu,%.3f,%d,%.3f,%.3f,%.3f,%.3f\n", tris.size(), brute_ms, stride > 1 ? 1 : 0, bvh_ms, kd_ms,
+                 bvh.build_ms, kd.build_ms);
+  }
+  std::printf("(* brute force sampled: 1 ray chunk in N, time x N)\n");
+  std::fclose(csv);
+  return 0;
+}
+
+}  // namespace
+
+int bench_raycast(const std::vector<std::string>& args) {
+  auto opt = parse(args);
+  if (!opt) {
+    std::fprintf(stderr, "%s\n", opt.error().c_str());
+    return 2;
+  }
+  const Options& o = *opt;
+  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  Expected<Scene> scene = o.scene.find('.') != std::string::npos ? load_scene_file(o.scene) : make_builtin_scene(o.scene);
+  if (!scene) {
+    std::fprintf(stderr, "bench raycast: %s\n", scene.error().c_str());
+    return 1;
+  }
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  const auto tris = rc::triangle_points(flatten(*scene));
+  const auto rays = make_rays(camera, o.width, o.height);
+  std::printf("bench raycast: %s, %zu triangles, %dx%d = %zu primary rays, %d threads, %d rounds (median)\n",
+              o.scene.c_str(), tris.size(), o.width, o.height, rays.size(), threads, o.rounds);
+
+  // Builds.
+  std::vector<double> bvh_build, kd_build;
+  rc::Bvh bvh;
+  rc::KdTree kd;
+  rc::BvhBuildOptions bo;
+  bo.threads = threads;
+  for (int r = 0; r < o.rounds; ++r) {
+    bvh = rc::build_bvh(tris, bo);
+    bvh_build.push_back(bvh.build_ms);
+    kd = rc::build_kdtree(tris);
+    kd_build.push_back(kd.build_ms);
+  }
+#ifdef RLAB_HAVE_EMBREE
+  std::vector<double> embree_hq_build, embree_build;
+  for (int r = 0; r < o.rounds; ++r) {
+    Embree hq(tris, RTC_BUILD_QUALITY_HIGH);
+    embree_hq_build.push_back(hq.build_ms);
+    Embree mq(tris, RTC_BUILD_QUALITY_MEDIUM);
+    embree_build.push_back(mq.build_ms);
+  }
+  Embree embree(tris, RTC_BUILD_QUALITY_HIGH);
+#endif
+
+  // Traversal, rounds interleaved.
+  std::vector<double> bvh_ms, bvh_moller_ms, kd_ms, embree_ms;
+  std::vector<uint32_t> ids_bvh, ids_kd, ids_embree, scratch;
+  for (int r = 0; r < o.rounds; ++r) {
+    bvh_ms.push_back(trace_all(rays, ids_bvh, threads, 1, [&](const rc::Ray& ray) {
+      rc::RayStats st;
+      return rc::bvh_closest<IntersectTest::watertight>(bvh, rc::make_ray_data(ray), st).triangle;
+    }));
+    bvh_moller_ms.push_back(trace_all(rays, scratch, threads, 1, [&](const rc::Ray& ray) {
+      rc::RayStats st;
+      return rc::bvh_closest<IntersectTest::moller>(bvh, rc::make_ray_data(ray), st).triangle;
+    }));
+    kd_ms.push_back(trace_all(rays, ids_kd, threads, 1, [&](const rc::Ray& ray) {
+      rc::RayStats st;
+      return rc::kd_closest<IntersectTest::watertight>(kd, rc::make_ray_data(ray), st).triangle;
+    }));
+#ifdef RLAB_HAVE_EMBREE
+    embree_ms.push_back(trace_all(rays, ids_embree, threads, 1, [&](const rc::Ray& ray) {
+      RTCIntersectContext ctx;
+      rtcInitIntersectContext(&ctx);
+      return embree.intersect(ray, ctx);
+    }));
+#endif
+  }
+  size_t hits = 0, kd_same = 0;
+  for (size_t i = 0; i < rays.size(); ++i) {
+    hits += ids_bvh[i] != kBackgroundId;
+    kd_same += ids_kd[i] == ids_bvh[i];
+  }
+  const double mrays = double(rays.size()) / 1e3;  // rays per ms / 1e3 = Mrays/s
+  std::printf("hits: %zu of %zu rays (%.1f%%); kd-tree ids equal to BVH ids: %zu\n", hits, rays.size(),
+              100.0 * double(hits) / double(rays.size()), kd_same);
+  std::printf("%-34s %10s %12s %14s\n", "", "build ms", "trace ms", "Mrays/s");
+  std::printf("%-34s %10.2f %12.2f %14.2f\n", "core BVH (watertight)", median(bvh_build), median(bvh_ms), mrays / median(bvh_ms));
+  std::printf("%-34s %10s %12.2f %14.2f\n", "core BVH (Moller-Trumbore)", "", median(bvh_moller_ms), mrays / median(bvh_moller_ms));
+  std::printf("%-34s %10.2f %12.2f %14.2f\n", "core kd-tree (watertight)", median(kd_build), median(kd_ms), mrays / median(kd_ms));
+  std::printf("BVH: %zu nodes, depth %d, %.1f bytes/triangle; kd-tree: %zu nodes, depth %d, %.2f refs/triangle, %.1f bytes/triangle\n",
+              bvh.nodes.size(), bvh.depth, bvh.bytes_per_triangle(), kd.nodes.size(), kd.depth,
+              double(kd.refs.size()) / double(std::max<size_t>(1, tris.size())), kd.bytes_per_triangle());
+#ifdef RLAB_HAVE_EMBREE
+  size_t embree_same = 0;
+  for (size_t i = 0; i < rays.size(); ++i) embree_same += ids_embree[i] == ids_bvh[i];
+  std::printf("%-34s %10.2f %12.2f %14.2f\n", "Embree 3 rtcIntersect1 (high q.)", median(embree_hq_build), median(embree_ms),
+              mrays / median(embree_ms));
+  std::printf("%-34s %10.2f\n", "Embree 3 build (medium quality)", median(embree_build));
+  std::printf("ratios: BVH rays/s = %.2fx Embree's (target >= 0.5); BVH build = %.2fx Embree's high-quality build (target <= 2)\n",
+              median(embree_ms) / median(bvh_ms), median(bvh_build) / median(embree_hq_build));
+  std::printf("Embree ids equal to BVH ids: %zu of %zu (%.4f%%)\n", embree_same, rays.size(),
+              100.0 * double(embree_same) / double(rays.size()));
+#else
+  std::printf("Embree: not built in (configure with -DRLAB_WITH_EMBREE=ON)\n");
+#endif
+  if (!o.sweep_csv.empty()) return sweep(o, threads);
+  return 0;
+}
+
+}  // namespace rlab::bench
