@@ -4,6 +4,7 @@
 #include "painter/newell.h"
 #include "painter/painter.h"
 #include "raycast/raycast.h"
+#include "sampling.h"
 #include "zbuffer.h"
 
 namespace rlab {
@@ -56,6 +57,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
     }
     return make_error("--algo: unknown algorithm '" + settings.algorithm + "' (expected " + names + ")");
   }
+  if (settings.aa != AntiAliasing::none) return render_supersampled(algo->render, scene, c, settings);
   return algo->render(scene, c, settings);
 }
 

@@ -29,6 +29,11 @@ constexpr NameTable<IntersectTest, 2> kIntersectNames{
 constexpr NameTable<PainterSort, 3> kPainterSortNames{{{PainterSort::farthest, "far"},
                                                        {PainterSort::nearest, "near"},
                                                        {PainterSort::centroid, "centroid"}}};
+constexpr NameTable<AntiAliasing, 5> kAntiAliasingNames{{{AntiAliasing::none, "none"},
+                                                         {AntiAliasing::grid, "grid"},
+                                                         {AntiAliasing::rotated, "rotated"},
+                                                         {AntiAliasing::jittered, "jittered"},
+                                                         {AntiAliasing::msaa, "msaa"}}};
 
 template <class E, size_t N>
 const char* name_of(const NameTable<E, N>& table, E value) {
@@ -59,6 +64,7 @@ const char* to_string(DepthFormat v) { return name_of(kDepthNames, v); }
 const char* to_string(Interpolation v) { return name_of(kInterpNames, v); }
 const char* to_string(IntersectTest v) { return name_of(kIntersectNames, v); }
 const char* to_string(PainterSort v) { return name_of(kPainterSortNames, v); }
+const char* to_string(AntiAliasing v) { return name_of(kAntiAliasingNames, v); }
 Expected<ShadingModel> parse_shading_model(const std::string& s) {
   return parse(kShadingNames, s, "--shading");
 }
@@ -77,6 +83,9 @@ Expected<Interpolation> parse_interpolation(const std::string& s) {
 Expected<IntersectTest> parse_intersect_test(const std::string& s) {
   return parse(kIntersectNames, s, "--intersect");
 }
+Expected<AntiAliasing> parse_anti_aliasing(const std::string& s) {
+  return parse(kAntiAliasingNames, s, "--aa");
+}
 Expected<PainterSort> parse_painter_sort(const std::string& s) {
   return parse(kPainterSortNames, s, "--sort");
 }
@@ -93,6 +102,18 @@ Status validate(const RenderSettings& s) {
   if (auto st = range("--width", s.width, 1, kMaxResolution); !st) return st;
   if (auto st = range("--height", s.height, 1, kMaxResolution); !st) return st;
   if (auto st = range("--threads", s.threads, 0, kMaxThreads); !st) return st;
+  if (auto st = range("--samples", s.samples, 1, kMaxSamples); !st) return st;
+  int root = int(std::lround(std::sqrt(double(s.samples))));
+  bool square = root * root == s.samples;
+  if (s.aa == AntiAliasing::none && s.samples != 1)
+    return make_error("--samples: " + std::to_string(s.samples) + " needs an --aa pattern (grid|rotated|jittered|msaa)");
+  if ((s.aa == AntiAliasing::grid || s.aa == AntiAliasing::jittered) && !square)
+    return make_error("--samples: " + std::to_string(s.samples) + " is not a square number (1, 4, 9, 16, 64, 256) as --aa " +
+                      to_string(s.aa) + " needs");
+  if (s.aa == AntiAliasing::rotated && s.samples != 4)
+    return make_error("--samples: the rotated grid has exactly 4 samples");
+  if (s.aa == AntiAliasing::msaa && !square && s.samples != 4)
+    return make_error("--samples: msaa takes 4 (rotated grid) or a square number");
   if (s.shininess && !(std::isfinite(*s.shininess) && *s.shininess >= 0 && *s.shininess <= 1e6f))
     return make_error("--shininess: must be a finite number in [0, 1e6]");
   if (s.specular && !finite_non_negative(*s.specular))

@@ -20,6 +20,10 @@ enum class DepthFormat { float32, unorm24, unorm16, float32_reversed };
 enum class Interpolation { perspective, affine };
 enum class IntersectTest { moller, watertight };  // ray casters: Moller-Trumbore or Woop et al. 2013
 enum class PainterSort { farthest, nearest, centroid };  // painter's sort key: --sort far|near|centroid
+// Anti-aliasing: supersampling with an n x n ordered grid, the 4-sample rotated grid or a
+// jittered stratified grid (every sample shaded), or multisampling (coverage and depth per
+// sample, shading once per pixel and triangle). See sampling.h.
+enum class AntiAliasing { none, grid, rotated, jittered, msaa };
 
 struct RenderSettings {
   std::string algorithm = "zbuffer";
@@ -45,8 +49,20 @@ struct RenderSettings {
   std::optional<float> near_plane;
   std::optional<float> far_plane;
 
+  AntiAliasing aa = AntiAliasing::none;
+  int samples = 1;         // samples per pixel (a square number for grid / jittered)
+  uint32_t aa_seed = 1;    // jittered pattern seed
+
   int threads = 0;  // 0: every core. Output is identical for any value.
+
+  // Set by the supersampling driver for each pass, never by users: the sample position
+  // relative to the pixel centre (pixels, in [-0.5, 0.5)), and whether to shade (false:
+  // visibility only: ids, bary, depth).
+  Vec2 subpixel_offset{0.0f};
+  bool shade = true;
 };
+
+inline constexpr int kMaxSamples = 256;  // 16 x 16, the reference
 
 inline constexpr int kMaxResolution = kMaxImageSide;  // per side
 inline constexpr int kMaxThreads = 256;
@@ -59,6 +75,7 @@ const char* to_string(DepthFormat v);
 const char* to_string(Interpolation v);
 const char* to_string(IntersectTest v);
 const char* to_string(PainterSort v);
+const char* to_string(AntiAliasing v);
 Expected<ShadingModel> parse_shading_model(const std::string& s);
 Expected<NormalMode> parse_normal_mode(const std::string& s);
 Expected<InsideTest> parse_inside_test(const std::string& s);
@@ -66,6 +83,7 @@ Expected<DepthFormat> parse_depth_format(const std::string& s);
 Expected<Interpolation> parse_interpolation(const std::string& s);
 Expected<IntersectTest> parse_intersect_test(const std::string& s);
 Expected<PainterSort> parse_painter_sort(const std::string& s);
+Expected<AntiAliasing> parse_anti_aliasing(const std::string& s);
 
 bool depth_is_reversed(DepthFormat f);
 

@@ -23,7 +23,7 @@ Expected<Frame> render_zbuffer(const Scene& scene, const Camera& camera,
   options.threads = settings.threads;
   Frame frame;
   raster::rasterize(geometry, options, frame);
-  shade_frame(scene, world, camera, settings, frame);
+  if (settings.shade) shade_frame(scene, world, camera, settings, frame);
   frame.times.total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return frame;

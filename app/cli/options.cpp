@@ -98,6 +98,24 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { return assign(parse_interpolation(v), o.settings.interpolation); }},
       {"--cull", nullptr, "cull back faces (off by default: both faces are drawn)", false,
        [](O& o, S) { o.settings.cull_backfaces = true; return ok_status(); }},
+      {"--sort", "far|near|centroid", "painter: sort key, the farthest vertex, the nearest vertex or the centroid", false,
+       [](O& o, S v) { return assign(parse_painter_sort(v), o.settings.painter_sort); }},
+      {"--intersect", "moller|watertight", "ray casters: Moller-Trumbore or the watertight test (Woop et al. 2013)", false,
+       [](O& o, S v) { return assign(parse_intersect_test(v), o.settings.intersect); }},
+      {"--shadows", nullptr, "ray casters: shadow rays toward every light (the rasterizers show no shadows)", false,
+       [](O& o, S) { o.settings.shadows = true; return ok_status(); }},
+      {"--aa", "none|grid|rotated|jittered|msaa", "anti-aliasing pattern (supersampling, or msaa: shade once per pixel)", false,
+       [](O& o, S v) { return assign(parse_anti_aliasing(v), o.settings.aa); }},
+      {"--samples", "N", "samples per pixel, 1..256 (a square for grid and jittered, 4 for rotated)", false,
+       [](O& o, S v) { return assign(parse_int("--samples", v), o.settings.samples); }},
+      {"--aa-seed", "N", "seed of the jittered pattern", false,
+       [](O& o, S v) {
+         auto n = parse_int("--aa-seed", v);
+         if (!n) return Status(make_error(n.error()));
+         if (*n < 0) return Status(make_error("--aa-seed: must be >= 0"));
+         o.settings.aa_seed = uint32_t(*n);
+         return ok_status();
+       }},
       {"--near", "N", "near plane distance (overrides the camera's)", false,
        [](O& o, S v) { return assign_opt(parse_float("--near", v), o.settings.near_plane); }},
       {"--far", "F", "far plane distance (overrides the camera's)", false,
@@ -198,6 +216,11 @@ std::string command_line(const std::string& scene, const RenderSettings& s,
   if (s.depth != d.depth) c << " --depth " << to_string(s.depth);
   if (s.interpolation != d.interpolation) c << " --interp " << to_string(s.interpolation);
   if (s.cull_backfaces) c << " --cull";
+  if (s.painter_sort != d.painter_sort) c << " --sort " << to_string(s.painter_sort);
+  if (s.intersect != d.intersect) c << " --intersect " << to_string(s.intersect);
+  if (s.shadows) c << " --shadows";
+  if (s.aa != d.aa) c << " --aa " << to_string(s.aa) << " --samples " << s.samples;
+  if (s.aa == AntiAliasing::jittered && s.aa_seed != d.aa_seed) c << " --aa-seed " << s.aa_seed;
   if (s.near_plane) c << " --near " << *s.near_plane;
   if (s.far_plane) c << " --far " << *s.far_plane;
   if (!camera_file.empty()) c << " --camera " << quoted(camera_file);

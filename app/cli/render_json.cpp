@@ -27,6 +27,12 @@ json settings_json(const RenderSettings& s) {
             {"depth", to_string(s.depth)},
             {"interpolation", to_string(s.interpolation)},
             {"cull_backfaces", s.cull_backfaces},
+            {"painter_sort", to_string(s.painter_sort)},
+            {"intersect", to_string(s.intersect)},
+            {"shadows", s.shadows},
+            {"aa", to_string(s.aa)},
+            {"samples", s.samples},
+            {"aa_seed", s.aa_seed},
             {"threads", s.threads}};
   j["shininess"] = s.shininess ? json(*s.shininess) : json(nullptr);
   j["specular"] = s.specular ? vec(*s.specular) : json(nullptr);

@@ -23,6 +23,7 @@ struct SetupContext {
   DepthConvention depth;
   bool cull;
   float guard_x, guard_y;  // guard band half-extent in NDC units
+  Vec2 sample_offset;      // supersampling: sample at pixel centre + offset
 };
 
 struct Chunk {
@@ -40,7 +41,7 @@ void emit(const SetupContext& ctx, const ClipVertex& a, const ClipVertex& b,
   for (int i = 0; i < 3; ++i) {
     const Vec4& p = v[i]->clip;
     inv_w[i] = 1.0f / p.w;
-    window[i] = ndc_to_window({p.x * inv_w[i], p.y * inv_w[i]}, ctx.width, ctx.height);
+    window[i] = ndc_to_window({p.x * inv_w[i], p.y * inv_w[i]}, ctx.width, ctx.height) - ctx.sample_offset;
     z[i] = window_depth(p.z, p.w, ctx.depth);
     bary[i] = v[i]->bary;
   }
@@ -178,7 +179,8 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
                    convention,
                    settings.cull_backfaces,
                    2.0f * kGuardBandPixels / float(settings.width) - 1.0f,
-                   2.0f * kGuardBandPixels / float(settings.height) - 1.0f};
+                   2.0f * kGuardBandPixels / float(settings.height) - 1.0f,
+                   settings.subpixel_offset};
   const int64_t triangle_count = int64_t(world.triangles.size());
   constexpr int64_t kChunkSize = 4096;
   const int64_t chunk_count = (triangle_count + kChunkSize - 1) / kChunkSize;
