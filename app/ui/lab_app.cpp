@@ -195,15 +195,26 @@ void LabApp::detect_changes() {
   }
 }
 
+bool LabApp::slot_needed(int index) const {
+  int visible = layout_ == Layout::single ? 1 : layout_ == Layout::side_by_side ? 2 : 4;
+  for (int i = 0; i < visible; ++i) {
+    ViewKind k = panels_[size_t(i)];
+    if (k == ViewKind::diff) return true;
+    bool a = k == ViewKind::a_color || k == ViewKind::a_depth;
+    if (a == (index == 0)) return true;
+  }
+  return false;
+}
+
 void LabApp::schedule_renders() {
   for (Slot& slot : slots_) {
-    if (slot.requested == generation_) continue;
+    if (slot.requested == generation_ || !slot_needed(int(&slot - slots_.data()))) continue;
     RenderJob job{generation_, scene_, world_, camera_, slot_settings(slot)};
     if (slot.is_gpu()) {
       slot.worker.reset();
       continue;  // render_gpu() below
     }
-    if (!slot.worker) slot.worker = std::make_unique<RenderWorker>();
+    if (!slot.worker) slot.worker = std::make_unique<RenderWorker>([] { glfwPostEmptyEvent(); });
     slot.worker->submit(std::move(job));
     slot.requested = generation_;
   }
@@ -212,7 +223,7 @@ void LabApp::schedule_renders() {
 
 void LabApp::render_gpu() {
   for (Slot& slot : slots_) {
-    if (!slot.is_gpu() || slot.requested == generation_) continue;
+    if (!slot.is_gpu() || slot.requested == generation_ || !slot_needed(int(&slot - slots_.data()))) continue;
     slot.requested = generation_;
     RenderResult result;
     result.job = RenderJob{generation_, scene_, world_, camera_, slot_settings(slot)};
@@ -299,8 +310,8 @@ void LabApp::update_textures() {
 }
 
 bool LabApp::up_to_date() const {
-  for (const Slot& slot : slots_)
-    if (slot.shown != generation_) return false;
+  for (size_t i = 0; i < slots_.size(); ++i)
+    if (slot_needed(int(i)) && slots_[i].shown != generation_) return false;
   return true;
 }
 
@@ -370,8 +381,9 @@ void LabApp::print_summary() {
               frames_, seconds, frames_ / std::max(seconds, 1e-9), recent, ui_fps_history_.size(),
               scene_name_.c_str(), render_settings().width, render_settings().height);
   for (const Slot& slot : slots_) {
-    std::printf("renderlab app: slot %s %s: %llu frames finished", slot.label, slot.algorithm.c_str(),
-                static_cast<unsigned long long>(slot.finished));
+    std::printf("renderlab app: slot %s %s: %llu frames finished (%.1f per second)", slot.label,
+                slot.algorithm.c_str(), static_cast<unsigned long long>(slot.finished),
+                double(slot.finished) / std::max(seconds, 1e-9));
     if (slot.frame) std::printf(", last %.2f ms (total_ms)", slot.frame->times.total_ms);
     if (!slot.error.empty()) std::printf(", error: %s", slot.error.c_str());
     std::printf("\n");
@@ -432,6 +444,18 @@ void LabApp::handle_shortcuts() {
       case GLFW_KEY_T: turntable_ = !turntable_; break;
       case GLFW_KEY_R: reset_camera(); break;
       case GLFW_KEY_F: zoom_ = 0; break;
+      case GLFW_KEY_V: {  // cycle the view presets
+        static constexpr std::array<std::pair<Layout, std::array<ViewKind, 4>>, 4> kPresets{{
+            {Layout::grid, {ViewKind::a_color, ViewKind::a_depth, ViewKind::b_color, ViewKind::b_depth}},
+            {Layout::side_by_side, {ViewKind::a_color, ViewKind::b_color, ViewKind::b_color, ViewKind::b_depth}},
+            {Layout::side_by_side, {ViewKind::a_color, ViewKind::diff, ViewKind::b_color, ViewKind::b_depth}},
+            {Layout::grid, {ViewKind::a_color, ViewKind::a_depth, ViewKind::b_color, ViewKind::diff}},
+        }};
+        preset_ = (preset_ + 1) % int(kPresets.size());
+        layout_ = kPresets[size_t(preset_)].first;
+        panels_ = kPresets[size_t(preset_)].second;
+        break;
+      }
       case GLFW_KEY_F12: write_window_png(save_path("renderlab-window")); break;
       default: break;
     }
@@ -445,7 +469,23 @@ int LabApp::run() {
   bool final_frame = false;
   start_time_ = last_frame_time_ = Clock::now();
   while (!glfwWindowShouldClose(window_) || quit_requested_) {
-    glfwPollEvents();
+    // Poll while something moves (input in the last moments, the turntable, a GPU render
+    // to do, --quit-after-frames); otherwise sleep until an event or a CPU frame arrives
+    // (the worker posts an empty event), so an idle window leaves the cores to rendering.
+    bool active = turntable_ || quit_requested_ || launch_.quit_after_frames >= 0 ||
+                  Clock::now() < active_until_ || ImGui::IsAnyMouseDown();
+    for (size_t i = 0; i < slots_.size(); ++i)
+      if (slots_[i].is_gpu() && slot_needed(int(i)) && slots_[i].shown != generation_) active = true;
+    if (active) {
+      glfwPollEvents();
+    } else {
+      auto t0 = Clock::now();
+      glfwWaitEventsTimeout(0.5);
+      // Woken before the timeout: an event (or a frame) came; keep drawing for a moment
+      // so hover states and the new frame settle.
+      if (Clock::now() - t0 < std::chrono::milliseconds(490))
+        active_until_ = Clock::now() + std::chrono::milliseconds(300);
+    }
     if (glfwWindowShouldClose(window_) && !quit_requested_) break;
     {
       std::vector<std::string> dropped;
@@ -473,6 +513,7 @@ int LabApp::run() {
     collect_results();
     update_textures();
     if (quit_requested_) {
+      turntable_ = false;  // let the views catch up with a camera that stays put
       double waited = std::chrono::duration<double>(now - quit_time_).count();
       // Draw one more frame once every view shows the current settings, then save and quit.
       if (up_to_date() || waited > kQuitWaitSeconds) final_frame = true;

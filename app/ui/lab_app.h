@@ -96,6 +96,7 @@ class LabApp {
   void accept_result(Slot& slot, RenderResult result);
   void update_textures();
   bool up_to_date() const;
+  bool slot_needed(int slot) const;  // shown by a visible panel (or the difference view)
   RenderSettings slot_settings(const Slot& slot) const;
   RenderSettings render_settings() const;  // settings_ with the resolution scale applied
   void handle_shortcuts();
@@ -184,6 +185,7 @@ class LabApp {
   Layout layout_ = Layout::grid;
   std::array<ViewKind, 4> panels_{ViewKind::a_color, ViewKind::a_depth, ViewKind::b_color,
                                   ViewKind::b_depth};
+  int preset_ = 0;  // the V key's view preset
   DepthViewOptions depth_options_;
   DepthViewOptions prev_depth_options_;
   float zoom_ = 0;  // screen pixels per image pixel; 0 = fit
@@ -204,6 +206,7 @@ class LabApp {
   std::deque<float> ui_fps_history_;
   std::chrono::steady_clock::time_point last_frame_time_;
   std::chrono::steady_clock::time_point start_time_;
+  std::chrono::steady_clock::time_point active_until_;  // poll (don't wait) until then
   int frames_ = 0;
   bool quit_requested_ = false;
   std::chrono::steady_clock::time_point quit_time_;

@@ -435,6 +435,7 @@ void LabApp::draw_help_section() {
       "B           toggle back-face culling\n"
       "L           depth view linear / non-linear\n"
       "M           cycle depth colour map\n"
+      "V           cycle view presets (four, A|B, A|diff, with diff)\n"
       "T           turntable on / off\n"
       "R           reset camera\n"
       "F           zoom to fit\n"

@@ -116,7 +116,9 @@ void LabApp::draw_stats() {
 }
 
 void LabApp::draw_slot_stats(const Slot& slot) {
-  ImGui::Text("%s: %s%s", slot.label, slot.algorithm.c_str(), slot.shown != generation_ ? "  (rendering...)" : "");
+  const bool needed = slot_needed(int(&slot - slots_.data()));
+  ImGui::Text("%s: %s%s", slot.label, slot.algorithm.c_str(),
+              !needed ? "  (in no visible view: not rendered)" : slot.shown != generation_ ? "  (rendering...)" : "");
   if (!slot.frame) return;
   const Frame& f = *slot.frame;
   const StageTimes& t = f.times;

@@ -129,11 +129,9 @@ void LabApp::draw_view_panel(int index, float px, float py, float pw, float ph) 
       ImGui::SameLine();
       ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "rendering...");
     }
-  } else if (kind == ViewKind::diff && diff_.error.empty() && diff_.compared) {
-    ImGui::Text("%llu px differ", static_cast<unsigned long long>(diff_.differing));
-    ImGui::SameLine();
-    ImGui::TextColored(kDimColor, "(%.3f%%), ids %llu", 100.0 * double(diff_.differing) / double(diff_.compared),
-                       static_cast<unsigned long long>(diff_.id_mismatch));
+  } else if (kind == ViewKind::diff) {
+    ImGui::TextColored(kDimColor, "%s vs %s, x%.0f", slots_[0].algorithm.c_str(), slots_[1].algorithm.c_str(),
+                       double(diff_amplify_));
   }
   ImGui::SameLine(ImGui::GetWindowContentRegionMax().x - 34.0f * ui_scale_);
   if (ImGui::SmallButton("PNG")) save_view_png(kind);
@@ -201,6 +199,22 @@ void LabApp::draw_view_panel(int index, float px, float py, float pw, float ph) 
     std::snprintf(text, sizeof text, "%.5g %s", double(slot->depth_hi), depth_options_.linear ? "w" : "d");
     ImVec2 ts = ImGui::CalcTextSize(text);
     dl->AddText(ImVec2(b0.x + bw - ts.x, b0.y + bh + 2), IM_COL32(230, 230, 230, 255), text);
+  }
+  if (kind == ViewKind::diff && diff_.compared) {
+    char lines[3][128];
+    std::snprintf(lines[0], sizeof lines[0], "%llu px differ by more than %d/255 (%.3f%%)",
+                  static_cast<unsigned long long>(diff_.differing), diff_tolerance_,
+                  100.0 * double(diff_.differing) / double(diff_.compared));
+    std::snprintf(lines[1], sizeof lines[1], "ids differ: %llu px (coverage %llu)",
+                  static_cast<unsigned long long>(diff_.id_mismatch),
+                  static_cast<unsigned long long>(diff_.coverage_mismatch));
+    std::snprintf(lines[2], sizeof lines[2], "largest difference: %d/255", diff_.max_code_diff);
+    float line_h = ImGui::GetTextLineHeight(), wmax = 0;
+    for (const char* l : lines) wmax = std::max(wmax, ImGui::CalcTextSize(l).x);
+    dl->AddRectFilled(ImVec2(pos.x + 4, pos.y + 4), ImVec2(pos.x + 12 + wmax, pos.y + 10 + 3 * line_h),
+                      IM_COL32(0, 0, 0, 190));
+    for (int i = 0; i < 3; ++i)
+      dl->AddText(ImVec2(pos.x + 8, pos.y + 7 + float(i) * line_h), IM_COL32(235, 235, 235, 255), lines[i]);
   }
   if (slot && !slot->error.empty()) {
     dl->AddRectFilled(pos, ImVec2(pos.x + size.x, pos.y + 40.0f), IM_COL32(60, 0, 0, 200));

@@ -6,7 +6,8 @@
 
 namespace rlab::ui {
 
-RenderWorker::RenderWorker() : thread_([this] { run(); }) {}
+RenderWorker::RenderWorker(std::function<void()> on_done)
+    : on_done_(std::move(on_done)), thread_([this] { run(); }) {}
 
 RenderWorker::~RenderWorker() {
   {
@@ -70,6 +71,7 @@ void RenderWorker::run() {
       rendering_ = false;
       ++finished_;
     }
+    if (on_done_) on_done_();
   }
 }
 

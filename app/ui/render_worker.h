@@ -12,6 +12,7 @@
 
 #include <condition_variable>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -37,7 +38,9 @@ struct RenderResult {
 
 class RenderWorker {
  public:
-  RenderWorker();
+  // on_done runs on the worker thread after each finished render (the app wakes its
+  // event loop with it).
+  explicit RenderWorker(std::function<void()> on_done = {});
   ~RenderWorker();
   RenderWorker(const RenderWorker&) = delete;
   RenderWorker& operator=(const RenderWorker&) = delete;
@@ -59,6 +62,7 @@ class RenderWorker {
   bool rendering_ = false;
   bool stop_ = false;
   uint64_t finished_ = 0;
+  std::function<void()> on_done_;
   std::thread thread_;
 };
 
