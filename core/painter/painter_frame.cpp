@@ -175,7 +175,7 @@ Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, c
                      const WorldGeometry& world, const Camera& camera, const RenderSettings& settings,
                      bool analyze) {
   Frame frame = draw_in_order(plan.geometry, plan.order, settings);
-  shade_frame(scene, world, camera, settings, frame);
+  if (settings.shade) shade_frame(scene, world, camera, settings, frame);  // false: msaa shades itself
   frame.times.total_ms = plan.plan_ms + frame.times.raster_ms + frame.times.shade_ms;
   for (auto& [key, value] : plan.extra) frame.extra[key] = value;
   if (analyze) {

@@ -197,7 +197,9 @@ void trace(const Accel& a, const Scene& scene, const Camera& camera, const Rende
   for (int y = 0; y < h; ++y) {
     RowTotals& row = rows[size_t(y)];
     for (int x = 0; x < w; ++x) {
-      const RayData ray = make_ray_data(primary_ray(rays, float(x) + 0.5f, float(y) + 0.5f));
+      // The pixel centre, moved to the current sample position when supersampling.
+      const RayData ray = make_ray_data(primary_ray(rays, float(x) + 0.5f + settings.subpixel_offset.x,
+                                                    float(y) + 0.5f + settings.subpixel_offset.y));
       RayStats stats;
       const Hit hit = closest<K, T>(a, ray, stats, nullptr);
       row.primary++;
@@ -289,8 +291,8 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
     trace<K, IntersectTest::watertight>(accel, scene, camera, settings, triangles, frame, vis, totals, threads);
   const double trace_ms = ms_since(t2);
 
-  // Shade with the shared pass.
-  shade_frame(scene, world, camera, settings, frame, vis);
+  // Shade with the shared pass (the multisampling driver shades itself).
+  if (settings.shade) shade_frame(scene, world, camera, settings, frame, vis);
 
   frame.counters.triangles_in = triangles.size();
   frame.counters.pixels_tested = totals.primary;
