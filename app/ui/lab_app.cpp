@@ -367,6 +367,8 @@ void LabApp::copy_command_line() {
   if (!st) command_line_ += "   # camera not saved: " + st.error();
   if (lights_edited_) command_line_ += "   # note: the edited lights are not reproduced";
   glfwSetClipboardString(window_, command_line_.c_str());
+  std::printf("renderlab app: copied: %s\n", command_line_.c_str());
+  std::fflush(stdout);
   set_status("copied the command line to the clipboard (camera in " + camera_file + ")");
 }
 

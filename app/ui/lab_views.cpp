@@ -258,7 +258,9 @@ void LabApp::draw_view_panel(int index, float px, float py, float pw, float ph) 
       }
     }
   }
-  if (active) {
+  // Not on the press itself: the press frame's delta includes the jump of the pointer
+  // from wherever it was before (one slow frame can hold a move and a click).
+  if (active && !ImGui::IsItemActivated()) {
     const Vec2 d(io.MouseDelta.x, io.MouseDelta.y);
     if (d != Vec2(0.0f)) {
       if (ImGui::IsMouseDown(ImGuiMouseButton_Middle) || (ImGui::IsMouseDown(ImGuiMouseButton_Left) && io.KeyShift)) {
