@@ -210,6 +210,7 @@ Texture make_checkerboard(int size, int squares, Vec3 a, Vec3 b) {
       int cx = int(int64_t(x) * squares / size), cy = int(int64_t(y) * squares / size);
       tex.texels.at(x, y) = (cx + cy) % 2 == 0 ? a : b;
     }
+  build_mipmaps(tex);
   return tex;
 }
 
@@ -231,6 +232,27 @@ Texture make_uv_test_pattern(int size) {
       if (in_x < line_width || in_y < line_width) c = Vec3(kLine);
       tex.texels.at(x, y) = c;
     }
+  build_mipmaps(tex);
+  return tex;
+}
+
+Texture make_normal_map(const ColorImage& height, float texel_size, float scale, Wrap wrap) {
+  Texture tex;
+  tex.name = "normal map from height";
+  tex.wrap = wrap;
+  tex.texels = ColorImage(height.width, height.height);
+  auto h = [&](int x, int y) {
+    return texel_height(height.at(wrap_index(x, height.width, wrap), wrap_index(y, height.height, wrap)));
+  };
+  for (int y = 0; y < height.height; ++y)
+    for (int x = 0; x < height.width; ++x) {
+      // Slopes along +u (image right) and along the image's up (-v), world units per world unit.
+      float su = scale * (h(x + 1, y) - h(x - 1, y)) / (2.0f * texel_size);
+      float sup = -scale * (h(x, y + 1) - h(x, y - 1)) / (2.0f * texel_size);
+      Vec3 n = glm::normalize(Vec3(-su, -sup, 1.0f));
+      tex.texels.at(x, y) = 0.5f * n + 0.5f;
+    }
+  build_mipmaps(tex);
   return tex;
 }
 

@@ -63,4 +63,11 @@ Texture make_checkerboard(int size, int squares, Vec3 a, Vec3 b);
 // (top-left) so the orientation of a mapping can be read off the image. Linear RGB.
 Texture make_uv_test_pattern(int size);
 
+// Tangent-space normal map (texture.h apply_normal_map) of a height field: height texel
+// (x, y) (texel_height, times scale, world units) over square texels texel_size world
+// units wide; slopes by central differences (wrapped by `wrap`), n = normalize(-s_u, -s_up,
+// 1) with s_up the slope toward the image's top, stored as 0.5 n + 0.5. A flat field gives
+// (0.5, 0.5, 1) everywhere. Mip chain built.
+Texture make_normal_map(const ColorImage& height, float texel_size, float scale, Wrap wrap = Wrap::repeat);
+
 }  // namespace rlab

@@ -75,9 +75,12 @@ Status validate(const Scene& scene) {
   }
   for (size_t i = 0; i < scene.materials.size(); ++i) {
     const Material& mat = scene.materials[i];
-    if (mat.diffuse_texture >= 0 && size_t(mat.diffuse_texture) >= scene.textures.size())
-      return make_error(where + ": material " + std::to_string(i) + " uses texture " +
-                        std::to_string(mat.diffuse_texture) + " which does not exist");
+    for (int t : {mat.diffuse_texture, mat.normal_texture, mat.bump_texture})
+      if (t >= 0 && size_t(t) >= scene.textures.size())
+        return make_error(where + ": material " + std::to_string(i) + " uses texture " +
+                          std::to_string(t) + " which does not exist");
+    if (!std::isfinite(mat.bump_scale))
+      return make_error(where + ": material " + std::to_string(i) + " has a NaN or infinite bump scale");
     if (!is_finite(mat.diffuse) || !is_finite(mat.specular) || !std::isfinite(mat.shininess))
       return make_error(where + ": material " + std::to_string(i) + " has a NaN or infinite value");
   }

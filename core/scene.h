@@ -8,6 +8,7 @@
 #include "frame.h"
 #include "image.h"
 #include "math.h"
+#include "texture.h"
 
 #include <optional>
 #include <string>
@@ -17,8 +18,13 @@ namespace rlab {
 
 struct Texture {
   std::string name;  // file path or procedural name, for messages
-  ColorImage texels;  // linear RGB
+  ColorImage texels;  // linear RGB (normal and bump maps: the stored values, not decoded)
+  std::vector<ColorImage> mips;  // levels 1.. of the box-filtered chain (build_mipmaps); empty: built per frame
+  Wrap wrap = Wrap::repeat;
 };
+
+// Fills texture.mips (texture.h build_mip_chain); call after changing texels.
+inline void build_mipmaps(Texture& texture) { texture.mips = build_mip_chain(texture.texels); }
 
 struct Material {
   std::string name;
@@ -26,6 +32,9 @@ struct Material {
   Vec3 specular{0.0f};      // s: spectral specular reflectance
   float shininess = 32.0f;  // x: Blinn-Phong exponent
   int diffuse_texture = -1; // index into Scene::textures, multiplies d; -1 for none
+  int normal_texture = -1;  // tangent-space normal map (texture.h apply_normal_map); -1 for none
+  int bump_texture = -1;    // height map (texture.h apply_bump), used when there is no normal map
+  float bump_scale = 1.0f;  // world units of height per unit of texel height
 };
 
 struct Mesh {

@@ -111,8 +111,10 @@ int default_material(Scene& scene, int& cached) {
 }
 
 // 8-bit or 16-bit sRGB-encoded image bytes (PNG, JPEG, ... as stb_image reads them) to a
-// linear texture. Returns an error message (no file prefix) on failure.
-Expected<ColorImage> decode_srgb_image(const unsigned char* bytes, size_t size) {
+// linear texture (srgb false: data textures, normal and bump maps, keep code / max).
+// Returns an error message (no file prefix) on failure.
+Expected<ColorImage> decode_srgb_image(const unsigned char* bytes, size_t size, bool srgb = true) {
+  auto decode = [srgb](float c) { return srgb ? srgb_to_linear(c) : c; };
   if (size == 0 || size > size_t(std::numeric_limits<int>::max()))
     return make_error("no image data");
   int w = 0, h = 0, channels = 0;
@@ -128,9 +130,9 @@ Expected<ColorImage> decode_srgb_image(const unsigned char* bytes, size_t size) 
     stbi_us* data = stbi_load_16_from_memory(bytes, int(size), &w, &h, &channels, 3);
     if (!data) return make_error("cannot decode 16-bit image");
     for (size_t i = 0; i < image.pixels.size(); ++i)
-      image.pixels[i] = {srgb_to_linear(float(data[3 * i]) / 65535.0f),
-                         srgb_to_linear(float(data[3 * i + 1]) / 65535.0f),
-                         srgb_to_linear(float(data[3 * i + 2]) / 65535.0f)};
+      image.pixels[i] = {decode(float(data[3 * i]) / 65535.0f),
+                         decode(float(data[3 * i + 1]) / 65535.0f),
+                         decode(float(data[3 * i + 2]) / 65535.0f)};
     stbi_image_free(data);
     return image;
   }
@@ -140,7 +142,7 @@ Expected<ColorImage> decode_srgb_image(const unsigned char* bytes, size_t size) 
     return make_error(std::string("cannot decode image (") + (why ? why : "unknown") + ")");
   }
   float table[256];
-  for (int i = 0; i < 256; ++i) table[i] = srgb_to_linear(float(i) / 255.0f);
+  for (int i = 0; i < 256; ++i) table[i] = decode(float(i) / 255.0f);
   for (size_t i = 0; i < image.pixels.size(); ++i)
     image.pixels[i] = {table[data[3 * i]], table[data[3 * i + 1]], table[data[3 * i + 2]]};
   stbi_image_free(data);
@@ -233,6 +235,7 @@ struct GltfLoader {
 
   int default_material_index = -1;
   std::vector<int> image_texture;  // glTF image -> Scene texture; -2 not tried, -1 failed
+  std::vector<int> data_texture;   // the same for images read as data (normal maps), not sRGB
   std::optional<std::pair<int, Mat4>> camera_node;
   std::vector<std::pair<int, Mat4>> light_nodes;
   size_t visits = 0;
@@ -369,13 +372,13 @@ struct GltfLoader {
   }
 
   // The Scene texture of glTF image `source`, decoded once; -1 when it cannot be used.
-  int texture_for_image(int source, const std::string& material_name) {
+  int texture_for_image(int source, const std::string& material_name, bool srgb = true) {
     if (source < 0 || size_t(source) >= model.images.size()) {
       warn("material '" + material_name + "' uses image " + std::to_string(source) +
            ", which does not exist; using its flat colour");
       return -1;
     }
-    int& slot = image_texture[size_t(source)];
+    int& slot = (srgb ? image_texture : data_texture)[size_t(source)];
     if (slot != -2) return slot;
     slot = -1;
     const tinygltf::Image& img = model.images[size_t(source)];
@@ -409,7 +412,7 @@ struct GltfLoader {
            "' uses its flat colour");
       return -1;
     }
-    auto decoded = decode_srgb_image(bytes, size);
+    auto decoded = decode_srgb_image(bytes, size, srgb);
     if (!decoded) {
       warn("image '" + label + "': " + decoded.error() + "; material '" + material_name +
            "' uses its flat colour");
@@ -418,6 +421,7 @@ struct GltfLoader {
     Texture tex;
     tex.name = path + ":" + label;
     tex.texels = std::move(decoded.value());
+    build_mipmaps(tex);
     slot = int(scene.textures.size());
     scene.textures.push_back(std::move(tex));
     return slot;
@@ -426,6 +430,7 @@ struct GltfLoader {
   // glTF materials map one to one onto Scene::materials (see scene_io.h for the mapping).
   void load_materials() {
     image_texture.assign(model.images.size(), -2);
+    data_texture.assign(model.images.size(), -2);
     for (size_t i = 0; i < model.materials.size(); ++i) {
       const tinygltf::Material& gm = model.materials[i];
       const tinygltf::PbrMetallicRoughness& pbr = gm.pbrMetallicRoughness;
@@ -454,6 +459,14 @@ struct GltfLoader {
                  std::to_string(pbr.baseColorTexture.texCoord) + "; TEXCOORD_0 is used instead");
           m.diffuse_texture = texture_for_image(model.textures[size_t(t)].source, m.name);
         }
+      }
+      if (gm.normalTexture.index >= 0) {  // tangent space, glTF convention (texture.h)
+        int t = gm.normalTexture.index;
+        if (size_t(t) >= model.textures.size())
+          warn("material '" + m.name + "' uses normal texture " + std::to_string(t) +
+               ", which does not exist; using its geometric normals");
+        else
+          m.normal_texture = texture_for_image(model.textures[size_t(t)].source, m.name, false);
       }
       scene.materials.push_back(m);
     }
@@ -919,31 +932,52 @@ Status load_obj(const std::string& path, Scene& scene, std::vector<std::string>*
     m.specular = Vec3(om.specular[0], om.specular[1], om.specular[2]);
     float ns = float(om.shininess);
     m.shininess = std::isfinite(ns) ? std::clamp(ns, kMinShininess, kMaxShininess) : 32.0f;
-    if (!om.diffuse_texname.empty()) {
-      std::string name = om.diffuse_texname;
+    // map_Kd: sRGB colour; norm (tangent-space normal map) and bump / map_Bump (height, -bm
+    // scale): data, read without sRGB decoding. A file that fails: a warning, no map.
+    auto load_map = [&](std::string name, const char* statement, bool srgb, const char* fallback) {
       std::replace(name.begin(), name.end(), '\\', '/');
       fs::path tex_path = fs::path(name).is_absolute() ? fs::path(name) : folder / name;
       std::string key = tex_path.string();
-      auto it = texture_of_file.find(key);
-      if (it == texture_of_file.end()) {
-        int index = -1;
-        auto image = read_image_linear(key);
-        if (!image) {
-          if (warnings)
-            warnings->push_back(path + ": material '" + m.name + "': map_Kd: " + image.error() +
-                                "; using its flat colour Kd");
-        } else if (image->width > kMaxImageSide || image->height > kMaxImageSide) {
-          if (warnings)
-            warnings->push_back(path + ": material '" + m.name + "': map_Kd " + key +
-                                " is larger than " + std::to_string(kMaxImageSide) +
-                                " pixels per side; using its flat colour Kd");
-        } else {
-          index = int(scene.textures.size());
-          scene.textures.push_back(Texture{key, std::move(image.value())});
-        }
-        it = texture_of_file.emplace(key, index).first;
+      auto it = texture_of_file.find(key + (srgb ? "" : "#data"));
+      if (it != texture_of_file.end()) return it->second;
+      int index = -1;
+      Expected<ColorImage> image = make_error("not read");
+      if (srgb) {
+        image = read_image_linear(key);
+      } else {
+        auto bytes = read_file_bytes(key);
+        image = bytes ? decode_srgb_image(bytes->data(), bytes->size(), false)
+                      : Expected<ColorImage>(make_error(bytes.error()));
+        if (!image && bytes) image = make_error(key + ": " + image.error());
       }
-      m.diffuse_texture = it->second;
+      if (!image) {
+        if (warnings)
+          warnings->push_back(path + ": material '" + m.name + "': " + statement + ": " +
+                              image.error() + "; " + fallback);
+      } else if (image->width > kMaxImageSide || image->height > kMaxImageSide) {
+        if (warnings)
+          warnings->push_back(path + ": material '" + m.name + "': " + statement + " " + key +
+                              " is larger than " + std::to_string(kMaxImageSide) +
+                              " pixels per side; " + fallback);
+      } else {
+        index = int(scene.textures.size());
+        Texture tex;
+        tex.name = key;
+        tex.texels = std::move(image.value());
+        build_mipmaps(tex);
+        scene.textures.push_back(std::move(tex));
+      }
+      texture_of_file.emplace(key + (srgb ? "" : "#data"), index);
+      return index;
+    };
+    if (!om.diffuse_texname.empty())
+      m.diffuse_texture = load_map(om.diffuse_texname, "map_Kd", true, "using its flat colour Kd");
+    if (!om.normal_texname.empty())
+      m.normal_texture = load_map(om.normal_texname, "norm", false, "using its geometric normals");
+    if (!om.bump_texname.empty()) {
+      m.bump_texture = load_map(om.bump_texname, "bump", false, "using its geometric normals");
+      float bm = float(om.bump_texopt.bump_multiplier);
+      m.bump_scale = std::isfinite(bm) ? bm : 1.0f;
     }
     scene.materials.push_back(m);
   }

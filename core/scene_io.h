@@ -28,7 +28,8 @@
 //  (without an environment a metal's coloured reflection cannot be shown). The (1 - roughness)
 //  factor stops a broad exponent-1 lobe, which this un-normalised Blinn-Phong model would
 //  add at full strength everywhere, from washing out rough surfaces.
-//  metallicRoughnessTexture, normal/occlusion/emissive textures and alpha are ignored.
+//  normalTexture -> Material::normal_texture (read as data, not sRGB; its scale is ignored).
+//  metallicRoughnessTexture, occlusion/emissive textures and alpha are ignored.
 //
 // KHR_lights_punctual -> rlab::Light (our lights have no distance falloff):
 //    directional: I = color * intensity (lux, used as is), direction = node's world -Z.
@@ -45,7 +46,9 @@
 // OBJ: polygons are triangulated (quads along the shorter diagonal, larger polygons as a
 // fan from their first vertex: convex polygons assumed); (v, vt, vn) triples are
 // deduplicated into vertices; MTL Kd -> d, Ks -> s, Ns -> x (clamped to [1, 1000]);
-// map_Kd -> a texture read with read_image_linear, relative to the OBJ's folder.
+// map_Kd -> a texture read with read_image_linear, relative to the OBJ's folder; norm ->
+// a tangent-space normal map and bump / map_Bump -> a height map (bump_scale = -bm), both
+// read as data (no sRGB decoding).
 #pragma once
 
 #include <string>

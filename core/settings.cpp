@@ -35,6 +35,10 @@ constexpr NameTable<AntiAliasing, 5> kAntiAliasingNames{{{AntiAliasing::none, "n
                                                          {AntiAliasing::jittered, "jittered"},
                                                          {AntiAliasing::msaa, "msaa"}}};
 
+constexpr NameTable<TextureFilter, 3> kTextureFilterNames{{{TextureFilter::nearest, "nearest"},
+                                                          {TextureFilter::bilinear, "bilinear"},
+                                                          {TextureFilter::trilinear, "trilinear"}}};
+
 template <class E, size_t N>
 const char* name_of(const NameTable<E, N>& table, E value) {
   for (auto& [v, name] : table)
@@ -65,6 +69,7 @@ const char* to_string(Interpolation v) { return name_of(kInterpNames, v); }
 const char* to_string(IntersectTest v) { return name_of(kIntersectNames, v); }
 const char* to_string(PainterSort v) { return name_of(kPainterSortNames, v); }
 const char* to_string(AntiAliasing v) { return name_of(kAntiAliasingNames, v); }
+const char* to_string(TextureFilter v) { return name_of(kTextureFilterNames, v); }
 Expected<ShadingModel> parse_shading_model(const std::string& s) {
   return parse(kShadingNames, s, "--shading");
 }
@@ -85,6 +90,9 @@ Expected<IntersectTest> parse_intersect_test(const std::string& s) {
 }
 Expected<AntiAliasing> parse_anti_aliasing(const std::string& s) {
   return parse(kAntiAliasingNames, s, "--aa");
+}
+Expected<TextureFilter> parse_texture_filter(const std::string& s) {
+  return parse(kTextureFilterNames, s, "--filter");
 }
 Expected<PainterSort> parse_painter_sort(const std::string& s) {
   return parse(kPainterSortNames, s, "--sort");

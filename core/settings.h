@@ -24,6 +24,9 @@ enum class PainterSort { farthest, nearest, centroid };  // painter's sort key: 
 // jittered stratified grid (every sample shaded), or multisampling (coverage and depth per
 // sample, shading once per pixel and triangle). See sampling.h.
 enum class AntiAliasing { none, grid, rotated, jittered, msaa };
+// Texture minification/magnification filter (texture.h): nearest texel, bilinear on the
+// full-size image (GL_LINEAR), or trilinear between mip levels (GL_LINEAR_MIPMAP_LINEAR).
+enum class TextureFilter { nearest, bilinear, trilinear };
 
 struct RenderSettings {
   std::string algorithm = "zbuffer";
@@ -53,6 +56,9 @@ struct RenderSettings {
   int samples = 1;         // samples per pixel (a square number for grid / jittered)
   uint32_t aa_seed = 1;    // jittered pattern seed
 
+  bool textures = true;  // false: materials use their flat colour (--no-texture)
+  TextureFilter texture_filter = TextureFilter::trilinear;
+
   int threads = 0;  // 0: every core. Output is identical for any value.
 
   // Set by the supersampling driver for each pass, never by users: the sample position
@@ -76,6 +82,7 @@ const char* to_string(Interpolation v);
 const char* to_string(IntersectTest v);
 const char* to_string(PainterSort v);
 const char* to_string(AntiAliasing v);
+const char* to_string(TextureFilter v);
 Expected<ShadingModel> parse_shading_model(const std::string& s);
 Expected<NormalMode> parse_normal_mode(const std::string& s);
 Expected<InsideTest> parse_inside_test(const std::string& s);
@@ -84,6 +91,7 @@ Expected<Interpolation> parse_interpolation(const std::string& s);
 Expected<IntersectTest> parse_intersect_test(const std::string& s);
 Expected<PainterSort> parse_painter_sort(const std::string& s);
 Expected<AntiAliasing> parse_anti_aliasing(const std::string& s);
+Expected<TextureFilter> parse_texture_filter(const std::string& s);
 
 bool depth_is_reversed(DepthFormat f);
 

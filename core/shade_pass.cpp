@@ -9,7 +9,12 @@
 // - Gouraud (per-vertex) normals: the light sums sum_i I_i max(0, n.l_i) and
 //   sum_i I_i max(0, n.b_i)^x are evaluated at the vertices (for n and for -n) and
 //   interpolated perspective-correctly; d (possibly textured) and s multiply per pixel.
-// - The texture multiplies d, sampled bilinearly with repeat at the interpolated uv.
+// - Textures (settings.textures on): the colour texture multiplies d; a normal map replaces
+//   the per-pixel normal (tangent space, tangents per triangle from positions and uvs); a
+//   bump map without a normal map tilts it (Blinn 1978). Filtering by
+//   settings.texture_filter at the interpolated uv; trilinear takes its level from the
+//   pixel's uv footprint (PixelFootprint). Gouraud shading lights the vertex normals, so
+//   normal and bump maps only change per-pixel and flat shading.
 #include "shade_pass.h"
 
 #include "texture.h"
@@ -17,6 +22,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <limits>
 
 namespace rlab {
 
@@ -25,14 +31,52 @@ namespace {
 struct MaterialParams {
   Vec3 d, s;
   float x;
-  const ColorImage* texture;
+  TextureView color, normal, bump;  // level0 == nullptr: none
+  float bump_scale;
 };
 
-MaterialParams material_params(const Scene& scene, const RenderSettings& settings, uint32_t m) {
+using MipChains = std::vector<std::vector<ColorImage>>;
+
+TextureView texture_view(const Scene& scene, const RenderSettings& settings, int index,
+                         const MipChains* built) {
+  if (index < 0 || !settings.textures) return {};
+  const Texture& t = scene.textures[size_t(index)];
+  const bool own = !t.mips.empty() || !built || (*built)[size_t(index)].empty();
+  return {&t.texels, own ? &t.mips : &(*built)[size_t(index)], t.wrap};
+}
+
+MaterialParams material_params(const Scene& scene, const RenderSettings& settings, uint32_t m,
+                               const MipChains* built = nullptr) {
   const Material& mat = scene.materials[m];
   return {settings.diffuse.value_or(mat.diffuse), settings.specular.value_or(mat.specular),
           settings.shininess.value_or(mat.shininess),
-          mat.diffuse_texture >= 0 ? &scene.textures[size_t(mat.diffuse_texture)].texels : nullptr};
+          texture_view(scene, settings, mat.diffuse_texture, built),
+          texture_view(scene, settings, mat.normal_texture, built),
+          texture_view(scene, settings, mat.bump_texture, built), mat.bump_scale};
+}
+
+// Mip chains for the textures that came without one (a frame's worth of work; loaders and
+// generators call build_mipmaps so this is rarely needed).
+MipChains missing_mips(const Scene& scene, const RenderSettings& settings) {
+  MipChains chains(scene.textures.size());
+  if (!settings.textures || settings.texture_filter != TextureFilter::trilinear) return chains;
+  for (size_t i = 0; i < scene.textures.size(); ++i)
+    if (scene.textures[i].mips.empty()) chains[i] = build_mip_chain(scene.textures[i].texels);
+  return chains;
+}
+
+// uv at the point where the ray eye + t dir meets the plane of the triangle; false when it
+// does not meet it in front of the eye.
+bool plane_uv(Vec3 eye, Vec3 dir, Vec3 p0, Vec3 e1, Vec3 e2, Vec3 n, Vec2 uv0, Vec2 uv1, Vec2 uv2,
+              Vec2& uv) {
+  const float denom = glm::dot(n, dir);
+  const float t = glm::dot(n, p0 - eye) / denom;
+  if (!(t > 0.0f) || !std::isfinite(t)) return false;
+  const Vec3 q = eye + t * dir - p0;
+  const float nn = glm::dot(n, n);
+  const float b1 = glm::dot(glm::cross(q, e2), n) / nn, b2 = glm::dot(glm::cross(e1, q), n) / nn;
+  uv = (1.0f - b1 - b2) * uv0 + b1 * uv1 + b2 * uv2;
+  return true;
 }
 
 using VertexLight = ShadeContext::VertexLight;
@@ -82,8 +126,19 @@ ShadingSetup shading_setup(const Scene& scene, const RenderSettings& settings) {
   return setup;
 }
 
-SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const Camera& camera,
-                           const RenderSettings& settings, uint32_t triangle, Vec2 bary) {
+PixelFootprint pixel_footprint(const Camera& camera, const RenderSettings& settings) {
+  const float t = std::tan(0.5f * glm::radians(camera.fov_y_degrees));
+  const float aspect = float(settings.width) / float(settings.height);
+  return {camera.position, camera_forward(camera),
+          camera_right(camera) * (2.0f * t * aspect / float(settings.width)),
+          camera_up(camera) * (-2.0f * t / float(settings.height))};
+}
+
+namespace {
+
+SurfacePoint surface_point_impl(const Scene& scene, const WorldGeometry& world, const Camera& camera,
+                                const RenderSettings& settings, uint32_t triangle, Vec2 bary,
+                                const PixelFootprint& footprint, const MipChains* built) {
   const glm::uvec3 tri = world.triangles[triangle];
   const Vec3 w{1.0f - bary.x - bary.y, bary.x, bary.y};
   const Vec3 p0 = world.positions[tri.x], p1 = world.positions[tri.y], p2 = world.positions[tri.z];
@@ -100,13 +155,53 @@ SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const
     float nl = glm::length(n);
     n = nl > 0.0f ? n / nl : ng;
   }
+  const Vec2 uv0 = world.uvs[tri.x], uv1 = world.uvs[tri.y], uv2 = world.uvs[tri.z];
+  sp.uv = w.x * uv0 + w.y * uv1 + w.z * uv2;
+  MaterialParams m = material_params(scene, settings, world.triangle_material[triangle], built);
+  sp.diffuse = m.d;
+  if (m.color.level0 || m.normal.level0 || m.bump.level0) {
+    // Texture footprint: uv at the next pixel centres right and down on this plane.
+    if (settings.texture_filter == TextureFilter::trilinear) {
+      Vec3 d0 = sp.position - footprint.eye;
+      d0 /= glm::dot(d0, footprint.forward);
+      const Vec3 e1 = p1 - p0, e2 = p2 - p0, nr = glm::cross(e1, e2);
+      Vec2 uvx, uvy;
+      const float inf = std::numeric_limits<float>::infinity();
+      sp.duv_dx = plane_uv(footprint.eye, d0 + footprint.step_x, p0, e1, e2, nr, uv0, uv1, uv2, uvx)
+                      ? uvx - sp.uv : Vec2(inf);
+      sp.duv_dy = plane_uv(footprint.eye, d0 + footprint.step_y, p0, e1, e2, nr, uv0, uv1, uv2, uvy)
+                      ? uvy - sp.uv : Vec2(inf);
+    }
+    auto lambda = [&](const TextureView& t) {
+      return mip_lambda(sp.duv_dx, sp.duv_dy, t.level0->width, t.level0->height);
+    };
+    const TextureFilter filter = settings.texture_filter;
+    if (m.color.level0) {
+      const float l = lambda(m.color);
+      sp.diffuse = m.d * sample_texture(m.color, sp.uv, l, filter);
+      sp.mip_level = mip_level_used(m.color, l, filter);
+    }
+    if (m.normal.level0 || m.bump.level0) {
+      const SurfaceTangents tangents = triangle_tangents(p0, p1, p2, uv0, uv1, uv2);
+      if (m.normal.level0)
+        n = apply_normal_map(n, tangents, sample_texture(m.normal, sp.uv, lambda(m.normal), filter));
+      else
+        n = apply_bump(n, tangents, height_gradient(m.bump, sp.uv, lambda(m.bump), filter, m.bump_scale));
+    }
+  }
   sp.normal = back ? -n : n;
-  sp.uv = w.x * world.uvs[tri.x] + w.y * world.uvs[tri.y] + w.z * world.uvs[tri.z];
-  MaterialParams m = material_params(scene, settings, world.triangle_material[triangle]);
-  sp.diffuse = m.texture ? m.d * sample_bilinear(*m.texture, sp.uv) : m.d;
   sp.specular = m.s;
   sp.shininess = m.x;
   return sp;
+}
+
+}  // namespace
+
+SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const Camera& camera,
+                           const RenderSettings& settings, uint32_t triangle, Vec2 bary) {
+  const MipChains built = missing_mips(scene, settings);
+  return surface_point_impl(scene, world, camera, settings, triangle, bary,
+                            pixel_footprint(camera, settings), &built);
 }
 
 ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const Camera& camera,
@@ -116,13 +211,15 @@ ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const
       camera_(camera),
       settings_(settings),
       setup_(shading_setup(scene, settings)),
+      footprint_(pixel_footprint(camera, settings)),
+      mips_(missing_mips(scene, settings)),
       gouraud_(settings.normals == NormalMode::vertex && settings.shading != ShadingModel::flat_color) {
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   if (gouraud_) vertex_light_ = vertex_lighting(scene, world, camera, settings, setup_, threads);
 }
 
 Vec3 ShadeContext::shade(uint32_t triangle, Vec2 bary, uint32_t light_mask) const {
-  SurfacePoint sp = surface_point(scene_, world_, camera_, settings_, triangle, bary);
+  SurfacePoint sp = surface_point_impl(scene_, world_, camera_, settings_, triangle, bary, footprint_, &mips_);
   if (!gouraud_)
     return rlab::shade(setup_, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular,
                        sp.shininess, light_mask);

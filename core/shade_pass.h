@@ -17,6 +17,8 @@ struct SurfacePoint {
   Vec3 normal;    // unit, facing the viewer
   Vec3 view;      // unit, toward the eye
   Vec2 uv;
+  Vec2 duv_dx{0.0f}, duv_dy{0.0f};  // uv change to the next pixel centre right and down (on the triangle's plane)
+  float mip_level = 0.0f;  // level the colour texture was read from (texture.h mip_level_used)
   Vec3 diffuse;   // d after texture and overrides
   Vec3 specular;  // s
   float shininess;
@@ -24,6 +26,17 @@ struct SurfacePoint {
 
 SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const Camera& camera,
                            const RenderSettings& settings, uint32_t triangle, Vec2 bary);
+
+// The texture footprint of a pixel (texture.h mip_lambda): the rays through the centres of
+// the next pixels right and down, met with the plane of the triangle at the shaded point
+// (forward differences, as a GPU's 2 x 2 quad takes them). A ray through pixel (x, y) has
+// direction forward + (2 (x + 0.5) / W - 1) tan(fov / 2) aspect right + (1 - 2 (y + 0.5) / H)
+// tan(fov / 2) up; step_x and step_y are its change per pixel. A neighbour ray that misses
+// the plane (beyond the horizon) gives an infinite footprint: the coarsest mip level.
+struct PixelFootprint {
+  Vec3 eye, forward, step_x, step_y;
+};
+PixelFootprint pixel_footprint(const Camera& camera, const RenderSettings& settings);
 
 ShadingSetup shading_setup(const Scene& scene, const RenderSettings& settings);
 
@@ -50,6 +63,8 @@ class ShadeContext {
   const Camera& camera_;
   const RenderSettings& settings_;
   ShadingSetup setup_;
+  PixelFootprint footprint_;
+  std::vector<std::vector<ColorImage>> mips_;  // chains of textures whose Texture::mips is empty
   bool gouraud_;
   std::vector<VertexLight> vertex_light_;
 };

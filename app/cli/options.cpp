@@ -116,6 +116,10 @@ const std::vector<Flag>& flags() {
          o.settings.aa_seed = uint32_t(*n);
          return ok_status();
        }},
+      {"--filter", "nearest|bilinear|trilinear", "texture filter: nearest texel, bilinear, or trilinear between mipmaps; default trilinear", false,
+       [](O& o, S v) { return assign(parse_texture_filter(v), o.settings.texture_filter); }},
+      {"--no-texture", nullptr, "materials use their flat colour: no colour, normal or bump maps", false,
+       [](O& o, S) { o.settings.textures = false; return ok_status(); }},
       {"--near", "N", "near plane distance (overrides the camera's)", false,
        [](O& o, S v) { return assign_opt(parse_float("--near", v), o.settings.near_plane); }},
       {"--far", "F", "far plane distance (overrides the camera's)", false,
@@ -221,6 +225,8 @@ std::string command_line(const std::string& scene, const RenderSettings& s,
   if (s.shadows) c << " --shadows";
   if (s.aa != d.aa) c << " --aa " << to_string(s.aa) << " --samples " << s.samples;
   if (s.aa == AntiAliasing::jittered && s.aa_seed != d.aa_seed) c << " --aa-seed " << s.aa_seed;
+  if (s.texture_filter != d.texture_filter) c << " --filter " << to_string(s.texture_filter);
+  if (!s.textures) c << " --no-texture";
   if (s.near_plane) c << " --near " << *s.near_plane;
   if (s.far_plane) c << " --far " << *s.far_plane;
   if (!camera_file.empty()) c << " --camera " << quoted(camera_file);

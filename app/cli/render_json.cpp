@@ -33,6 +33,8 @@ json settings_json(const RenderSettings& s) {
             {"aa", to_string(s.aa)},
             {"samples", s.samples},
             {"aa_seed", s.aa_seed},
+            {"textures", s.textures},
+            {"texture_filter", to_string(s.texture_filter)},
             {"threads", s.threads}};
   j["shininess"] = s.shininess ? json(*s.shininess) : json(nullptr);
   j["specular"] = s.specular ? vec(*s.specular) : json(nullptr);
