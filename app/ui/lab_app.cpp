@@ -195,6 +195,13 @@ void LabApp::detect_changes() {
   }
 }
 
+bool LabApp::panel_visible(ViewKind kind) const {
+  int visible = layout_ == Layout::single ? 1 : layout_ == Layout::side_by_side ? 2 : 4;
+  for (int i = 0; i < visible; ++i)
+    if (panels_[size_t(i)] == kind) return true;
+  return false;
+}
+
 bool LabApp::slot_needed(int index) const {
   int visible = layout_ == Layout::single ? 1 : layout_ == Layout::side_by_side ? 2 : 4;
   for (int i = 0; i < visible; ++i) {
@@ -277,7 +284,7 @@ void LabApp::accept_result(Slot& slot, RenderResult r) {
     slot.error.clear();
     double ms = slot.frame->times.total_ms > 0 ? slot.frame->times.total_ms : r.wall_ms;
     push_history(slot.fps_history, float(1000.0 / std::max(ms, 1e-3)));
-    slot.textures_dirty = true;
+    slot.color_dirty = slot.depth_dirty = true;
     diff_dirty_ = true;
   } else {
     slot.error = r.error;  // the last good frame stays on screen under the error
@@ -285,28 +292,32 @@ void LabApp::accept_result(Slot& slot, RenderResult r) {
 }
 
 void LabApp::update_textures() {
-  bool depth_changed = !same_depth_options(depth_options_, prev_depth_options_);
+  // Only what a visible panel shows is converted (a hidden view catches up when shown).
+  if (!same_depth_options(depth_options_, prev_depth_options_))
+    for (Slot& slot : slots_) slot.depth_dirty = true;
   prev_depth_options_ = depth_options_;
-  for (Slot& slot : slots_) {
+  for (size_t i = 0; i < slots_.size(); ++i) {
+    Slot& slot = slots_[i];
     if (!slot.frame) continue;
-    if (slot.textures_dirty) {
+    if (slot.color_dirty && panel_visible(i == 0 ? ViewKind::a_color : ViewKind::b_color)) {
       slot.color_img = encode_color(slot.frame->color);
       slot.color_tex.upload(slot.color_img);
+      slot.color_dirty = false;
     }
-    if (slot.textures_dirty || depth_changed) {
+    if (slot.depth_dirty && panel_visible(i == 0 ? ViewKind::a_depth : ViewKind::b_depth)) {
       Camera cam = slot.camera();
       slot.depth_stats = depth_stats(*slot.frame, cam, depth_options_.linear);
       depth_view_range(depth_options_, slot.depth_stats, cam, &slot.depth_lo, &slot.depth_hi);
       slot.depth_img = colorize_depth(*slot.frame, cam, depth_options_, slot.depth_lo, slot.depth_hi);
       slot.depth_tex.upload(slot.depth_img);
+      slot.depth_dirty = false;
     }
-    slot.textures_dirty = false;
   }
-  if (diff_dirty_ && slots_[0].frame && slots_[1].frame) {
+  if (diff_dirty_ && slots_[0].frame && slots_[1].frame && panel_visible(ViewKind::diff)) {
     diff_ = diff_frames(*slots_[0].frame, *slots_[1].frame, diff_amplify_, diff_tolerance_, diff_mark_ids_);
     if (!diff_.image.empty()) diff_tex_.upload(diff_.image);
+    diff_dirty_ = false;
   }
-  diff_dirty_ = false;
 }
 
 bool LabApp::up_to_date() const {

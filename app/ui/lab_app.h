@@ -57,7 +57,7 @@ struct Slot {
   // Textures and their CPU copies (for per-view PNG screenshots).
   GlTexture color_tex, depth_tex;
   Rgb8Image color_img, depth_img;
-  bool textures_dirty = false;
+  bool color_dirty = false, depth_dirty = false;  // a new frame not yet in the textures
   DepthStats depth_stats;
   float depth_lo = 0, depth_hi = 1;
 
@@ -97,6 +97,7 @@ class LabApp {
   void update_textures();
   bool up_to_date() const;
   bool slot_needed(int slot) const;  // shown by a visible panel (or the difference view)
+  bool panel_visible(ViewKind kind) const;
   RenderSettings slot_settings(const Slot& slot) const;
   RenderSettings render_settings() const;  // settings_ with the resolution scale applied
   void handle_shortcuts();

@@ -132,7 +132,6 @@ Rgb8Image encode_color(const ColorImage& image) {
   Rgb8Image out{image.width, image.height, std::vector<uint8_t>(image.pixels.size() * 3)};
   const Srgb8Table& enc = srgb8();
   const int64_t n = int64_t(image.pixels.size());
-#pragma omp parallel for schedule(static)
   for (int64_t i = 0; i < n; ++i) {
     const Vec3& c = image.pixels[size_t(i)];
     out.rgb[size_t(i) * 3 + 0] = enc(c.x);
@@ -150,7 +149,6 @@ Rgb8Image colorize_depth(const Frame& frame, const Camera& camera, const DepthVi
   const float scale = 1.0f / (hi - lo);
   const int w = frame.depth.width;
   const int64_t n = int64_t(frame.depth.pixels.size());
-#pragma omp parallel for schedule(static)
   for (int64_t i = 0; i < n; ++i) {
     Vec3 c;
     if (is_background(frame, size_t(i))) {
