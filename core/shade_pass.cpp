@@ -65,18 +65,20 @@ MipChains missing_mips(const Scene& scene, const RenderSettings& settings) {
   return chains;
 }
 
-// uv at the point where the ray eye + t dir meets the plane of the triangle; false when it
-// does not meet it in front of the eye.
-bool plane_uv(Vec3 eye, Vec3 dir, Vec3 p0, Vec3 e1, Vec3 e2, Vec3 n, Vec2 uv0, Vec2 uv1, Vec2 uv2,
-              Vec2& uv) {
-  const float denom = glm::dot(n, dir);
-  const float t = glm::dot(n, p0 - eye) / denom;
-  if (!(t > 0.0f) || !std::isfinite(t)) return false;
-  const Vec3 q = eye + t * dir - p0;
+// The uv change from the shaded point p = eye + w d0 (dot(d0, forward) = 1) to where the
+// ray eye + t (d0 + step) meets the triangle's plane (normal n): that point minus p is
+// w (dot(n, d0) step - dot(n, step) d0) / dot(n, d0 + step), written so that no large
+// coordinates cancel (uv of 100 and more on long floors). false when the ray meets the
+// plane behind the eye or not at all.
+bool uv_step(Vec3 d0, float w, Vec3 step, Vec3 e1, Vec3 e2, Vec3 n, Vec2 uv0, Vec2 uv1, Vec2 uv2,
+             Vec2& duv) {
+  const float nd0 = glm::dot(n, d0), ns = glm::dot(n, step), nd1 = nd0 + ns;
+  if (!(nd0 * nd1 > 0.0f)) return false;
+  const Vec3 dq = (w / nd1) * (nd0 * step - ns * d0);
   const float nn = glm::dot(n, n);
-  const float b1 = glm::dot(glm::cross(q, e2), n) / nn, b2 = glm::dot(glm::cross(e1, q), n) / nn;
-  uv = (1.0f - b1 - b2) * uv0 + b1 * uv1 + b2 * uv2;
-  return true;
+  const float b1 = glm::dot(glm::cross(dq, e2), n) / nn, b2 = glm::dot(glm::cross(e1, dq), n) / nn;
+  duv = b1 * (uv1 - uv0) + b2 * (uv2 - uv0);
+  return std::isfinite(duv.x) && std::isfinite(duv.y);
 }
 
 using VertexLight = ShadeContext::VertexLight;
@@ -162,15 +164,17 @@ SurfacePoint surface_point_impl(const Scene& scene, const WorldGeometry& world, 
   if (m.color.level0 || m.normal.level0 || m.bump.level0) {
     // Texture footprint: uv at the next pixel centres right and down on this plane.
     if (settings.texture_filter == TextureFilter::trilinear) {
-      Vec3 d0 = sp.position - footprint.eye;
-      d0 /= glm::dot(d0, footprint.forward);
+      const Vec3 d = sp.position - footprint.eye;
+      const float depth = glm::dot(d, footprint.forward);
+      const Vec3 d0 = d / depth;
       const Vec3 e1 = p1 - p0, e2 = p2 - p0, nr = glm::cross(e1, e2);
-      Vec2 uvx, uvy;
-      const float inf = std::numeric_limits<float>::infinity();
-      sp.duv_dx = plane_uv(footprint.eye, d0 + footprint.step_x, p0, e1, e2, nr, uv0, uv1, uv2, uvx)
-                      ? uvx - sp.uv : Vec2(inf);
-      sp.duv_dy = plane_uv(footprint.eye, d0 + footprint.step_y, p0, e1, e2, nr, uv0, uv1, uv2, uvy)
-                      ? uvy - sp.uv : Vec2(inf);
+      const Vec2 inf(std::numeric_limits<float>::infinity());
+      if (!(depth > 0.0f) ||
+          !uv_step(d0, depth, footprint.step_x, e1, e2, nr, uv0, uv1, uv2, sp.duv_dx))
+        sp.duv_dx = inf;
+      if (!(depth > 0.0f) ||
+          !uv_step(d0, depth, footprint.step_y, e1, e2, nr, uv0, uv1, uv2, sp.duv_dy))
+        sp.duv_dy = inf;
     }
     auto lambda = [&](const TextureView& t) {
       return mip_lambda(sp.duv_dx, sp.duv_dy, t.level0->width, t.level0->height);
@@ -241,13 +245,16 @@ void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& c
   auto t0 = std::chrono::steady_clock::now();
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   const ShadeContext context(scene, world, camera, settings);
-  frame.color = ColorImage(frame.width, frame.height, scene.background);
+  frame.color = ColorImage::uninitialized(frame.width, frame.height);  // every pixel written below
   const int height = frame.height, width = frame.width;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 8)
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       uint32_t id = frame.ids.at(x, y);
-      if (id == kBackgroundId) continue;
+      if (id == kBackgroundId) {
+        frame.color.at(x, y) = scene.background;
+        continue;
+      }
       uint32_t mask = visible_lights ? visible_lights->at(x, y) : ~0u;
       frame.color.at(x, y) = context.shade(id, frame.bary.at(x, y), mask);
     }
