@@ -193,6 +193,31 @@ void LabApp::draw_render_section() {
   enum_combo("depth format", &settings_.depth, kDepth);
   enum_combo("interpolation", &settings_.interpolation, kInterp);
   ImGui::Checkbox("back-face culling (B)", &settings_.cull_backfaces);
+  static constexpr AntiAliasing kAa[] = {AntiAliasing::none, AntiAliasing::grid, AntiAliasing::rotated,
+                                         AntiAliasing::jittered, AntiAliasing::msaa};
+  static constexpr TextureFilter kFilter[] = {TextureFilter::nearest, TextureFilter::bilinear,
+                                              TextureFilter::trilinear};
+  static constexpr IntersectTest kIntersect[] = {IntersectTest::moller, IntersectTest::watertight};
+  static constexpr PainterSort kSort[] = {PainterSort::farthest, PainterSort::nearest, PainterSort::centroid};
+  enum_combo("anti-aliasing", &settings_.aa, kAa);
+  if (settings_.aa != AntiAliasing::none) {
+    static constexpr int kSamples[] = {1, 4, 9, 16};
+    int current = 0;
+    for (int i = 0; i < 4; ++i)
+      if (settings_.samples == kSamples[i]) current = i;
+    if (ImGui::Combo("samples per pixel", &current, "1\0" "4\0" "9\0" "16\0")) settings_.samples = kSamples[current];
+  } else {
+    settings_.samples = 1;
+  }
+  ImGui::Checkbox("textures", &settings_.textures);
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(110.0f * ui_scale_);
+  enum_combo("filter", &settings_.texture_filter, kFilter);
+  enum_combo("ray/triangle test", &settings_.intersect, kIntersect);
+  ImGui::SameLine();
+  ImGui::Checkbox("shadows", &settings_.shadows);
+  help_marker("ray casters only: Moller-Trumbore or watertight (Woop et al. 2013); shadow rays to every light");
+  enum_combo("painter sort key", &settings_.painter_sort, kSort);
 
   // Near / far: the scene camera's, or an override.
   Camera eff = effective_camera(camera_, settings_);
