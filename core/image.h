@@ -6,21 +6,54 @@
 #include "math.h"
 
 #include <cstdint>
+#include <memory>
 #include <string>
+#include <type_traits>
+#include <utility>
 #include <vector>
 
 namespace rlab {
 
 inline constexpr int kMaxImageSide = 16384;  // largest width or height read or rendered
 
+// An allocator that leaves trivially constructible elements uninitialised when a vector is
+// sized, so a frame buffer can be allocated without a serial memset and then cleared in
+// parallel, band by band, by the stage that writes it.
+template <class T>
+struct DefaultInitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = DefaultInitAllocator<U>;
+  };
+  DefaultInitAllocator() = default;
+  template <class U>
+  DefaultInitAllocator(const DefaultInitAllocator<U>&) noexcept {}
+  template <class U>
+  void construct(U* p) noexcept(std::is_nothrow_default_constructible_v<U>) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+
 template <class T>
 struct Image {
   int width = 0;
   int height = 0;
-  std::vector<T> pixels;
+  std::vector<T, DefaultInitAllocator<T>> pixels;
 
   Image() = default;
   Image(int w, int h, T fill = T{}) : width(w), height(h), pixels(size_t(w) * size_t(h), fill) {}
+  // Every pixel must be written before it is read.
+  static Image uninitialized(int w, int h) {
+    Image image;
+    image.width = w;
+    image.height = h;
+    image.pixels.resize(size_t(w) * size_t(h));
+    return image;
+  }
 
   T& at(int x, int y) { return pixels[size_t(y) * size_t(width) + size_t(x)]; }
   const T& at(int x, int y) const { return pixels[size_t(y) * size_t(width) + size_t(x)]; }

@@ -13,6 +13,7 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 
 namespace rlab::raster {
@@ -159,11 +160,13 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
   frame.width = w;
   frame.height = h;
-  frame.depth = DepthImage(w, h, clear_value(options.depth));
+  // Allocated here, cleared by each band below (in parallel, while the band is in cache).
+  frame.depth = DepthImage::uninitialized(w, h);
   frame.depth_clear = depth_is_reversed(options.depth) ? 0.0f : 1.0f;
-  frame.ids = IdImage(w, h, kBackgroundId);
-  frame.bary = Image<Vec2>(w, h, Vec2(0.0f));
-  if (options.writes) *options.writes = Image<uint32_t>(w, h, 0u);
+  frame.ids = IdImage::uninitialized(w, h);
+  frame.bary = Image<Vec2>::uninitialized(w, h);
+  if (options.writes) *options.writes = Image<uint32_t>::uninitialized(w, h);
+  const float depth_clear = clear_value(options.depth);
 
   // Bin triangles into bands, in draw order.
   const int band_count = (h + kBandRows - 1) / kBandRows;
@@ -187,6 +190,11 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   for (int b = 0; b < band_count; ++b) {
     Target local = target;
     const int band_y0 = b * kBandRows, band_y1 = std::min(h - 1, band_y0 + kBandRows - 1);
+    const size_t first = size_t(band_y0) * size_t(w), last = size_t(band_y1 + 1) * size_t(w);
+    std::fill(local.depth + first, local.depth + last, depth_clear);
+    std::fill(local.ids + first, local.ids + last, kBackgroundId);
+    std::fill(local.bary + first, local.bary + last, Vec2(0.0f));
+    if (local.writes) std::fill(local.writes + first, local.writes + last, 0u);
     for (uint32_t index : bands[size_t(b)]) {
       const ScreenTriangle& t = geometry.triangles[index];
       draw(t, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,

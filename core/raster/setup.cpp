@@ -17,6 +17,28 @@ namespace {
 int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 int64_t ceil_div(int64_t a, int64_t b) { return -floor_div(-a, b); }
 
+// The view-volume planes as dot(normal, clip) + offset >= 0. The five clipping planes are
+// near (w >= n) and the guard band (|x| <= guard_x w, |y| <= guard_y w); left, right,
+// bottom, top, near and far only reject triangles entirely outside them (the screen
+// bounding box and the per-pixel depth range do the rest).
+struct Plane {
+  Vec4 normal;
+  float offset;
+};
+constexpr int kRejectPlanes = 6, kClipPlanes = 5;
+constexpr uint32_t kRejectMask = (1u << kRejectPlanes) - 1u;
+constexpr uint32_t kClipMask = ((1u << kClipPlanes) - 1u) << kRejectPlanes;
+
+// A vertex after the vertex stage: its clip position, one outcode bit per plane it is
+// outside of, and (when it needs no clipping) its snapped window position, depth and 1/w,
+// computed once per vertex rather than once per triangle corner.
+struct ProjectedVertex {
+  Vec4 clip;
+  uint32_t outcode;
+  int32_t x, y;  // 24.8 fixed point
+  float z, inv_w;
+};
+
 struct SetupContext {
   int width, height;
   float near_plane;
@@ -24,7 +46,25 @@ struct SetupContext {
   bool cull;
   float guard_x, guard_y;  // guard band half-extent in NDC units
   Vec2 sample_offset;      // supersampling: sample at pixel centre + offset
+  Plane reject[kRejectPlanes];
+  Plane clip[kClipPlanes];
 };
+
+ProjectedVertex project_vertex(const SetupContext& ctx, Vec4 clip) {
+  ProjectedVertex v{clip, 0u, 0, 0, 0.0f, 0.0f};
+  for (int i = 0; i < kRejectPlanes; ++i)
+    if (glm::dot(ctx.reject[i].normal, clip) + ctx.reject[i].offset < 0) v.outcode |= 1u << i;
+  for (int i = 0; i < kClipPlanes; ++i)
+    if (glm::dot(ctx.clip[i].normal, clip) + ctx.clip[i].offset < 0) v.outcode |= 1u << (kRejectPlanes + i);
+  if (!(v.outcode & kClipMask)) {
+    v.inv_w = 1.0f / clip.w;
+    Vec2 win = ndc_to_window({clip.x * v.inv_w, clip.y * v.inv_w}, ctx.width, ctx.height) - ctx.sample_offset;
+    v.x = int32_t(std::lrint(win.x * float(kSubpixelScale)));  // nearest, ties to even
+    v.y = int32_t(std::lrint(win.y * float(kSubpixelScale)));
+    v.z = window_depth(clip.z, clip.w, ctx.depth);
+  }
+  return v;
+}
 
 struct Chunk {
   std::vector<ScreenTriangle> triangles;
@@ -59,48 +99,47 @@ void emit(const SetupContext& ctx, const ClipVertex& a, const ClipVertex& b,
   out.triangles.push_back(t);
 }
 
-void setup_triangle(const SetupContext& ctx, const Vec4* clip, glm::uvec3 tri, uint32_t id,
-                    Chunk& out) {
-  ClipVertex v[3] = {{clip[tri.x], {1, 0, 0}}, {clip[tri.y], {0, 1, 0}}, {clip[tri.z], {0, 0, 1}}};
-  // Planes of the view volume as dot(plane, clip) + offset >= 0. The first five clip:
-  // near (w >= n) and the guard band (|x| <= guard_x w, |y| <= guard_y w). Left, right,
-  // bottom, top and far only reject triangles entirely outside them; the screen bounding
-  // box and the per-pixel depth range do the rest.
-  struct Plane {
-    Vec4 normal;
-    float offset;
-  };
-  const Plane clip_planes[5] = {{{0, 0, 0, 1}, -ctx.near_plane},
-                                {{-1, 0, 0, ctx.guard_x}, 0},
-                                {{1, 0, 0, ctx.guard_x}, 0},
-                                {{0, -1, 0, ctx.guard_y}, 0},
-                                {{0, 1, 0, ctx.guard_y}, 0}};
-  const Plane reject_planes[6] = {{{1, 0, 0, 1}, 0},  {{-1, 0, 0, 1}, 0}, {{0, 1, 0, 1}, 0},
-                                  {{0, -1, 0, 1}, 0}, {{0, 0, 0, 1}, -ctx.near_plane},
-                                  ctx.depth == DepthConvention::standard ? Plane{{0, 0, -1, 1}, 0}  // z <= w
-                                                                          : Plane{{0, 0, 1, 0}, 0}};  // z >= 0
-  auto outside = [](const Plane& p, const ClipVertex& cv) {
-    return glm::dot(p.normal, cv.clip) + p.offset < 0;
-  };
-  for (const Plane& plane : reject_planes) {
-    if (outside(plane, v[0]) && outside(plane, v[1]) && outside(plane, v[2])) {
-      out.counters.triangles_outside++;
+bool setup_snapped(ScreenTriangle& t, uint32_t id, int width, int height);
+
+void setup_triangle(const SetupContext& ctx, const ProjectedVertex* vertices, glm::uvec3 tri,
+                    uint32_t id, Chunk& out) {
+  const ProjectedVertex& a = vertices[tri.x];
+  const ProjectedVertex& b = vertices[tri.y];
+  const ProjectedVertex& c = vertices[tri.z];
+  if (a.outcode & b.outcode & c.outcode & kRejectMask) {  // all outside one plane
+    out.counters.triangles_outside++;
+    return;
+  }
+  if (!((a.outcode | b.outcode | c.outcode) & kClipMask)) {  // the common case: no clipping
+    const ProjectedVertex* v[3] = {&a, &b, &c};
+    ScreenTriangle t;
+    for (int i = 0; i < 3; ++i) {
+      t.x[i] = v[i]->x;
+      t.y[i] = v[i]->y;
+      t.z[i] = v[i]->z;
+      t.inv_w[i] = v[i]->inv_w;
+    }
+    t.bary[0] = {1, 0, 0};
+    t.bary[1] = {0, 1, 0};
+    t.bary[2] = {0, 0, 1};
+    if (!setup_snapped(t, id, ctx.width, ctx.height)) {
+      out.counters.triangles_degenerate++;
       return;
     }
-  }
-  bool needs_clip = false;
-  for (const Plane& plane : clip_planes)
-    needs_clip |= outside(plane, v[0]) || outside(plane, v[1]) || outside(plane, v[2]);
-  if (!needs_clip) {
-    emit(ctx, v[0], v[1], v[2], id, out);
+    if (ctx.cull && !t.front_facing) {
+      out.counters.triangles_culled++;
+      return;
+    }
+    out.counters.triangles_rasterized++;
+    if (t.min_x <= t.max_x && t.min_y <= t.max_y) out.triangles.push_back(t);
     return;
   }
   out.counters.triangles_clipped++;
-  ClipVertex poly[kMaxClipVertices], tmp[kMaxClipVertices];
+  ClipVertex poly[kMaxClipVertices] = {{a.clip, {1, 0, 0}}, {b.clip, {0, 1, 0}}, {c.clip, {0, 0, 1}}};
+  ClipVertex tmp[kMaxClipVertices];
   int n = 3;
-  std::copy(v, v + 3, poly);
-  for (int i = 0; i < 5 && n > 0; ++i) {
-    n = clip_polygon(poly, n, clip_planes[i].normal, clip_planes[i].offset, tmp);
+  for (int i = 0; i < kClipPlanes && n > 0; ++i) {
+    n = clip_polygon(poly, n, ctx.clip[i].normal, ctx.clip[i].offset, tmp);
     std::copy(tmp, tmp + n, poly);
   }
   if (n < 3) {
@@ -116,16 +155,10 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 
 }  // namespace
 
-bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float inv_w[3],
-                           const Vec3 bary[3], uint32_t id, int width, int height,
-                           ScreenTriangle& t) {
-  for (int i = 0; i < 3; ++i) {
-    t.x[i] = int32_t(std::lrint(window[i].x * float(kSubpixelScale)));  // nearest, ties to even
-    t.y[i] = int32_t(std::lrint(window[i].y * float(kSubpixelScale)));
-    t.z[i] = z[i];
-    t.inv_w[i] = inv_w[i];
-    t.bary[i] = bary[i];
-  }
+namespace {
+
+// Orientation, area and bounding box of a triangle whose x, y are already snapped.
+bool setup_snapped(ScreenTriangle& t, uint32_t id, int width, int height) {
   int64_t area2 = int64_t(t.x[1] - t.x[0]) * int64_t(t.y[2] - t.y[0]) -
                   int64_t(t.x[2] - t.x[0]) * int64_t(t.y[1] - t.y[0]);
   if (area2 == 0) return false;
@@ -152,6 +185,21 @@ bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float i
   return true;
 }
 
+}  // namespace
+
+bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float inv_w[3],
+                           const Vec3 bary[3], uint32_t id, int width, int height,
+                           ScreenTriangle& t) {
+  for (int i = 0; i < 3; ++i) {
+    t.x[i] = int32_t(std::lrint(window[i].x * float(kSubpixelScale)));  // nearest, ties to even
+    t.y[i] = int32_t(std::lrint(window[i].y * float(kSubpixelScale)));
+    t.z[i] = z[i];
+    t.inv_w[i] = inv_w[i];
+    t.bary[i] = bary[i];
+  }
+  return setup_snapped(t, id, width, height);
+}
+
 ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camera,
                                  const RenderSettings& settings) {
   ScreenGeometry geometry;
@@ -163,24 +211,41 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
   float aspect = float(settings.width) / float(settings.height);
   Mat4 view_projection = projection_matrix(camera, aspect, convention) * view_matrix(camera);
 
-  // Vertex stage.
+  const float guard_x = 2.0f * kGuardBandPixels / float(settings.width) - 1.0f;
+  const float guard_y = 2.0f * kGuardBandPixels / float(settings.height) - 1.0f;
+  const SetupContext ctx{
+      settings.width,
+      settings.height,
+      camera.near_plane,
+      convention,
+      settings.cull_backfaces,
+      guard_x,
+      guard_y,
+      settings.subpixel_offset,
+      {{{1, 0, 0, 1}, 0},
+       {{-1, 0, 0, 1}, 0},
+       {{0, 1, 0, 1}, 0},
+       {{0, -1, 0, 1}, 0},
+       {{0, 0, 0, 1}, -camera.near_plane},
+       convention == DepthConvention::standard ? Plane{{0, 0, -1, 1}, 0}   // far: z <= w
+                                               : Plane{{0, 0, 1, 0}, 0}},  // far: z >= 0
+      {{{0, 0, 0, 1}, -camera.near_plane},
+       {{-1, 0, 0, guard_x}, 0},
+       {{1, 0, 0, guard_x}, 0},
+       {{0, -1, 0, guard_y}, 0},
+       {{0, 1, 0, guard_y}, 0}}};
+
+  // Vertex stage: clip position, outcodes, and the window position of unclipped vertices.
   auto t0 = std::chrono::steady_clock::now();
-  std::vector<Vec4> clip(world.positions.size());
+  std::vector<ProjectedVertex> vertices(world.positions.size());
   const int64_t vertex_count = int64_t(world.positions.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (int64_t i = 0; i < vertex_count; ++i) clip[size_t(i)] = view_projection * Vec4(world.positions[size_t(i)], 1.0f);
+  for (int64_t i = 0; i < vertex_count; ++i)
+    vertices[size_t(i)] = project_vertex(ctx, view_projection * Vec4(world.positions[size_t(i)], 1.0f));
   geometry.vertex_ms = ms_since(t0);
 
   // Triangle setup in fixed chunks, concatenated in order (deterministic for any thread count).
   t0 = std::chrono::steady_clock::now();
-  SetupContext ctx{settings.width,
-                   settings.height,
-                   camera.near_plane,
-                   convention,
-                   settings.cull_backfaces,
-                   2.0f * kGuardBandPixels / float(settings.width) - 1.0f,
-                   2.0f * kGuardBandPixels / float(settings.height) - 1.0f,
-                   settings.subpixel_offset};
   const int64_t triangle_count = int64_t(world.triangles.size());
   constexpr int64_t kChunkSize = 4096;
   const int64_t chunk_count = (triangle_count + kChunkSize - 1) / kChunkSize;
@@ -191,7 +256,7 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
     int64_t end = std::min(triangle_count, (c + 1) * kChunkSize);
     chunk.triangles.reserve(size_t(end - c * kChunkSize));
     for (int64_t t = c * kChunkSize; t < end; ++t)
-      setup_triangle(ctx, clip.data(), world.triangles[size_t(t)], uint32_t(t), chunk);
+      setup_triangle(ctx, vertices.data(), world.triangles[size_t(t)], uint32_t(t), chunk);
   }
   size_t total = 0;
   for (const Chunk& c : chunks) total += c.triangles.size();
