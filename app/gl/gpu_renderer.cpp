@@ -119,8 +119,8 @@ Status check_camera(const Camera& c) {
 }
 
 // Rows of a bottom-up GL readback reversed in place so row 0 is the top.
-template <class T>
-void flip_rows(std::vector<T>& pixels, int width, int height) {
+template <class Pixels>
+void flip_rows(Pixels& pixels, int width, int height) {
   for (int y = 0; y < height / 2; ++y)
     std::swap_ranges(pixels.begin() + ptrdiff_t(y) * width, pixels.begin() + ptrdiff_t(y + 1) * width,
                      pixels.begin() + ptrdiff_t(height - 1 - y) * width);
@@ -229,9 +229,11 @@ Status GpuRenderer::set_scene(const Scene& scene) {
   glBindVertexArray(0);
 
   // Upload the textures: RGB32F, linear, image row 0 first (uv (0, 0) = top-left, as
-  // core/texture.h); sampled with texelFetch, so filtering state is irrelevant.
+  // core/texture.h), with core's mip chain as levels 1.. (built here when the scene has
+  // none); sampled with texelFetch, so GL's filtering state is irrelevant.
   if (!textures_.empty()) glDeleteTextures(GLsizei(textures_.size()), textures_.data());
   textures_.assign(scene.textures.size(), 0);
+  texture_levels_wrap_.assign(scene.textures.size(), Vec2(1.0f, 0.0f));
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
   for (size_t i = 0; i < scene.textures.size(); ++i) {
@@ -243,9 +245,16 @@ Status GpuRenderer::set_scene(const Scene& scene) {
     glBindTexture(GL_TEXTURE_2D, textures_[i]);
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, img.width, img.height, 0, GL_RGB, GL_FLOAT, img.pixels.data());
+    const std::vector<ColorImage> built =
+        scene.textures[i].mips.empty() ? build_mip_chain(img) : std::vector<ColorImage>{};
+    const std::vector<ColorImage>& mips = scene.textures[i].mips.empty() ? built : scene.textures[i].mips;
+    for (size_t k = 0; k < mips.size(); ++k)
+      glTexImage2D(GL_TEXTURE_2D, GLint(k + 1), GL_RGB32F, mips[k].width, mips[k].height, 0, GL_RGB,
+                   GL_FLOAT, mips[k].pixels.data());
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 0);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(mips.size()));
+    texture_levels_wrap_[i] = Vec2(float(mips.size() + 1), scene.textures[i].wrap == Wrap::clamp ? 1.0f : 0.0f);
   }
   glBindTexture(GL_TEXTURE_2D, 0);
 
@@ -373,7 +382,8 @@ Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings) {
   glUniform1i(loc("u_texture"), 0);
   const GLint loc_diffuse = loc("u_diffuse"), loc_specular = loc("u_specular"),
               loc_shininess = loc("u_shininess"), loc_has_texture = loc("u_has_texture"),
-              loc_id_base = loc("u_id_base");
+              loc_id_base = loc("u_id_base"), loc_levels = loc("u_levels"), loc_wrap = loc("u_wrap");
+  glUniform1i(loc("u_filter"), int(settings.texture_filter));
 
   // Draw the material runs in scene triangle order.
   glActiveTexture(GL_TEXTURE0);
@@ -385,8 +395,12 @@ Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings) {
     glUniform3fv(loc_diffuse, 1, &diffuse.x);
     glUniform3fv(loc_specular, 1, &specular.x);
     glUniform1f(loc_shininess, settings.shininess.value_or(m.shininess));
-    glUniform1i(loc_has_texture, m.diffuse_texture >= 0 ? 1 : 0);
-    glBindTexture(GL_TEXTURE_2D, m.diffuse_texture >= 0 ? textures_[size_t(m.diffuse_texture)] : 0);
+    const bool textured = m.diffuse_texture >= 0 && settings.textures;
+    glUniform1i(loc_has_texture, textured ? 1 : 0);
+    glBindTexture(GL_TEXTURE_2D, textured ? textures_[size_t(m.diffuse_texture)] : 0);
+    const Vec2 lw = textured ? texture_levels_wrap_[size_t(m.diffuse_texture)] : Vec2(1.0f, 0.0f);
+    glUniform1i(loc_levels, int(lw.x));
+    glUniform1i(loc_wrap, int(lw.y));
     glUniform1ui(loc_id_base, d.first_triangle);
     glDrawArrays(GL_TRIANGLES, d.first_vertex, d.vertex_count);
   }
