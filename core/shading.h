@@ -66,13 +66,17 @@ inline Vec3 shade(const ShadingSetup& setup, Vec3 p, Vec3 n, Vec3 v, Vec3 d, Vec
                   uint32_t light_mask = ~0u) {
   Vec3 color = setup.use_ambient ? setup.ambient : Vec3(0.0f);
   if (setup.model == ShadingModel::flat_color) return color + d;
+  // The specular term is exactly 0 when s = 0 or n.b <= 0 (for x > 0): skip its pow().
+  const bool specular = setup.model == ShadingModel::blinn_phong && (s.x > 0 || s.y > 0 || s.z > 0);
   for (int i = 0; i < setup.light_count; ++i) {
     if (!((light_mask >> i) & 1u)) continue;
     const Light& light = setup.lights[i];
     Vec3 l = direction_to_light(light, p);
     color += d * light.intensity * lambert_factor(n, l);
-    if (setup.model == ShadingModel::blinn_phong)
-      color += s * light.intensity * blinn_phong_factor(n, halfway_vector(l, v), x);
+    if (!specular) continue;
+    Vec3 b = halfway_vector(l, v);
+    if (x > 0.0f && glm::dot(n, b) <= 0.0f) continue;
+    color += s * light.intensity * blinn_phong_factor(n, b, x);
   }
   return color;
 }
