@@ -141,6 +141,8 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { o.out_dir = v; return ok_status(); }},
       {"--screenshot", "FILE", "window: save a screenshot of the window to FILE (PNG)", true,
        [](O& o, S v) { o.screenshot = v; return ok_status(); }},
+      {"--turntable", nullptr, "window: orbit the camera continuously (frame-rate demos)", true,
+       [](O& o, S) { o.turntable = true; return ok_status(); }},
       {"--quit-after-frames", "N", "window: quit after N frames (after the screenshot)", true,
        [](O& o, S v) { return assign(parse_int("--quit-after-frames", v), o.quit_after_frames); }},
   };

@@ -21,6 +21,7 @@ struct RenderOptions {
   // The window only:
   std::string screenshot;          // --screenshot FILE
   int quit_after_frames = -1;      // --quit-after-frames N
+  bool turntable = false;          // --turntable
 };
 
 inline constexpr int kMaxFrames = 10000;
