@@ -384,6 +384,7 @@ Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings) {
               loc_shininess = loc("u_shininess"), loc_has_texture = loc("u_has_texture"),
               loc_id_base = loc("u_id_base"), loc_levels = loc("u_levels"), loc_wrap = loc("u_wrap");
   glUniform1i(loc("u_filter"), int(settings.texture_filter));
+  glUniform1f(loc("u_down"), upper_left_ ? 1.0f : -1.0f);
 
   // Draw the material runs in scene triangle order.
   glActiveTexture(GL_TEXTURE0);

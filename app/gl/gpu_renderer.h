@@ -108,6 +108,7 @@ class GpuRenderer {
   int target_width_ = 0, target_height_ = 0;
   DepthFormat target_depth_ = DepthFormat::float32;
   std::vector<GLuint> textures_;
+  std::vector<Vec2> texture_levels_wrap_;  // per texture: (mip levels, 0 repeat / 1 clamp)
   std::vector<Draw> draws_;
   Scene scene_;  // materials, lights and ambient; meshes are dropped after upload
   size_t triangle_count_ = 0;

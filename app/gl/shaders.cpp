@@ -98,7 +98,12 @@ INTERP in vec3 v_specular[2];
 uniform vec3 u_diffuse;             // d after overrides
 uniform vec3 u_specular;            // s after overrides
 uniform int u_has_texture;
-uniform sampler2D u_texture;        // RGB32F, linear, row 0 = image row 0 (uv (0,0) = top-left)
+uniform sampler2D u_texture;        // RGB32F, linear, row 0 = image row 0 (uv (0,0) = top-left);
+                                    // levels 0..u_levels-1: core's mip chain (texture.h)
+uniform int u_levels;
+uniform int u_wrap;                 // 0 repeat, 1 clamp (core Wrap)
+uniform int u_filter;               // 0 nearest, 1 bilinear, 2 trilinear (core TextureFilter)
+uniform float u_down;               // window y of the next image row: +1 upper-left origin, -1 lower-left
 uniform uint u_id_base;             // scene triangle id of this draw's first triangle
 
 layout(location = 0) out vec4 o_color;  // linear RGB
@@ -112,23 +117,59 @@ int wrap_repeat(int i, int n) {
   if (m >= n) m -= n;
   return m;
 }
+int wrap_index(int i, int n) { return u_wrap == 1 ? clamp(i, 0, n - 1) : wrap_repeat(i, n); }
 vec3 lerp(vec3 a, vec3 b, float t) { return a * (1.0 - t) + b * t; }  // glm::mix
-// core/texture.h sample_bilinear: texel (i, j) centred at ((i + 0.5) / W, (j + 0.5) / H).
-vec3 sample_bilinear(vec2 uv) {
+// core/texture.h sample_nearest in level 0.
+vec3 sample_nearest(vec2 uv) {
   ivec2 size = textureSize(u_texture, 0);
+  int i = int(floor(uv.x * float(size.x))), j = int(floor(uv.y * float(size.y)));
+  return texelFetch(u_texture, ivec2(wrap_index(i, size.x), wrap_index(j, size.y)), 0).rgb;
+}
+// core/texture.h sample_bilinear: texel (i, j) centred at ((i + 0.5) / W, (j + 0.5) / H).
+vec3 sample_bilinear(vec2 uv, int level) {
+  ivec2 size = textureSize(u_texture, level);
   float x = uv.x * float(size.x) - 0.5, y = uv.y * float(size.y) - 0.5;
   float fx = floor(x), fy = floor(y);
   float ax = x - fx, ay = y - fy;
   int x0 = int(fx), y0 = int(fy);
-  int i0 = wrap_repeat(x0, size.x), i1 = wrap_repeat(x0 + 1, size.x);
-  int j0 = wrap_repeat(y0, size.y), j1 = wrap_repeat(y0 + 1, size.y);
-  vec3 top = lerp(texelFetch(u_texture, ivec2(i0, j0), 0).rgb, texelFetch(u_texture, ivec2(i1, j0), 0).rgb, ax);
-  vec3 bottom = lerp(texelFetch(u_texture, ivec2(i0, j1), 0).rgb, texelFetch(u_texture, ivec2(i1, j1), 0).rgb, ax);
+  int i0 = wrap_index(x0, size.x), i1 = wrap_index(x0 + 1, size.x);
+  int j0 = wrap_index(y0, size.y), j1 = wrap_index(y0 + 1, size.y);
+  vec3 top = lerp(texelFetch(u_texture, ivec2(i0, j0), level).rgb, texelFetch(u_texture, ivec2(i1, j0), level).rgb, ax);
+  vec3 bottom = lerp(texelFetch(u_texture, ivec2(i0, j1), level).rgb, texelFetch(u_texture, ivec2(i1, j1), level).rgb, ax);
   return lerp(top, bottom, ay);
+}
+// core/texture.h sample_trilinear.
+vec3 sample_texture(vec2 uv, float lambda) {
+  if (u_filter == 0) return sample_nearest(uv);
+  if (u_filter == 1 || !(lambda > 0.0)) return sample_bilinear(uv, 0);
+  int last = u_levels - 1;
+  if (lambda >= float(last)) return sample_bilinear(uv, last);
+  int d = int(floor(lambda));
+  return lerp(sample_bilinear(uv, d), sample_bilinear(uv, d + 1), lambda - float(d));
+}
+
+// core/shade_pass.h PixelFootprint: uv at the next pixel centres right and down on the
+// triangle's plane, minus uv here. uv q and q = 1 / w_clip are affine in screen space, so
+// their quad differences are exact whichever neighbour the quad uses; uv there is their
+// ratio. A neighbour beyond the horizon (q <= 0): an infinite footprint. (Affine
+// interpolation: uv itself is affine, its quad differences are exact.)
+float texture_lambda(vec2 texels) {
+#ifdef AFFINE_UV
+  return log2(max(length(dFdx(v_uv) * texels), length(dFdy(v_uv) * texels)));
+#else
+  float q = gl_FragCoord.w;
+  vec2 p = v_uv * q;
+  vec2 dpx = dFdx(p), dpy = u_down * dFdy(p);
+  float dqx = dFdx(q), dqy = u_down * dFdy(q);
+  if (q + dqx <= 0.0 || q + dqy <= 0.0) return 1e30;
+  vec2 ux = (p + dpx) / (q + dqx) - v_uv, uy = (p + dpy) / (q + dqy) - v_uv;
+  return log2(max(length(ux * texels), length(uy * texels)));
+#endif
 }
 
 void main() {
-  vec3 d = u_has_texture != 0 ? u_diffuse * sample_bilinear(v_uv) : u_diffuse;
+  float lambda = texture_lambda(vec2(textureSize(u_texture, 0)));
+  vec3 d = u_has_texture != 0 ? u_diffuse * sample_texture(v_uv, lambda) : u_diffuse;
   vec3 color = u_use_ambient != 0 ? u_ambient : vec3(0.0);
   if (u_model == 0) {
     color += d;
@@ -162,7 +203,7 @@ void main() {
 
 std::string header(NormalVariant normals, Interpolation interpolation) {
   std::string h = "#version 330 core\n#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
-  h += interpolation == Interpolation::affine ? "#define INTERP noperspective\n" : "#define INTERP smooth\n";
+  h += interpolation == Interpolation::affine ? "#define INTERP noperspective\n#define AFFINE_UV 1\n" : "#define INTERP smooth\n";
   if (normals == NormalVariant::gouraud) h += "#define GOURAUD 1\n";
   if (normals == NormalVariant::flat) h += "#define FLAT_NORMALS 1\n";
   return h;
