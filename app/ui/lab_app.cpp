@@ -209,7 +209,7 @@ bool LabApp::slot_needed(int index) const {
   for (int i = 0; i < visible; ++i) {
     ViewKind k = panels_[size_t(i)];
     if (k == ViewKind::diff) return true;
-    bool a = k == ViewKind::a_color || k == ViewKind::a_depth;
+    bool a = k == ViewKind::a_color || k == ViewKind::a_depth || k == ViewKind::a_map;
     if (a == (index == 0)) return true;
   }
   return false;

@@ -12,6 +12,7 @@
 // A colour, A depth, B colour, B depth and |A - B|.
 #pragma once
 
+#include "algorithm_panels.h"
 #include "app.h"
 #include "gl_texture.h"
 #include "orbit_camera.h"
@@ -27,6 +28,7 @@
 #include <vector>
 
 struct GLFWwindow;
+struct ImDrawList;
 
 namespace rlab::gl {
 class GpuRenderer;
@@ -36,9 +38,9 @@ namespace rlab::ui {
 
 inline constexpr const char* kGpuAlgorithm = "gl";
 
-enum class ViewKind { a_color, a_depth, b_color, b_depth, diff };
+enum class ViewKind { a_color, a_depth, b_color, b_depth, diff, a_map, b_map };
 inline constexpr const char* kViewKindNames[] = {"A framebuffer", "A depth buffer", "B framebuffer",
-                                                 "B depth buffer", "difference |A-B|"};
+                                                 "B depth buffer", "difference |A-B|", "A map", "B map"};
 enum class Layout { single, side_by_side, grid };
 
 struct Slot {
@@ -125,6 +127,18 @@ class LabApp {
   bool save_view_png(ViewKind kind);
   const GlTexture* view_texture(ViewKind kind, const Slot** slot, std::string* missing) const;
 
+  // algorithm_panels.cpp: map views, painter tools, step-through, ray inspector.
+  bool draw_kind_combo(int panel);  // the panel's kind (and map) picker; true on change
+  const GlTexture* map_texture(int panel, const Slot** slot, std::string* missing);
+  // The colour view's texture when the step-through or the cycle overlay replaces it.
+  const GlTexture* algorithm_color_texture(int slot_index, const GlTexture* base);
+  void draw_view_overlay(int panel, ViewKind kind, ImDrawList* dl, float ox, float oy, float z,
+                         float px, float py, float pw, float ph);
+  void draw_algorithm_section();
+  void draw_painter_tools(int slot_index);
+  void update_step(int slot_index);
+  void draw_ray_inspector(int x, int y);
+
   // lab_stats.cpp
   void draw_stats();
   void draw_slot_stats(const Slot& slot);
@@ -202,6 +216,10 @@ class LabApp {
   DiffResult diff_;
   GlTexture diff_tex_;
   bool diff_dirty_ = true;
+
+  // Algorithm tools (algorithm_panels.h).
+  std::array<MapPanel, 4> map_panels_;
+  std::array<AlgorithmState, 2> algo_;
 
   // Stats and exit.
   std::deque<float> ui_fps_history_;

@@ -97,6 +97,7 @@ void LabApp::draw_controls() {
   ImGui::PushItemWidth(-150.0f * ui_scale_);
   draw_scene_section();
   draw_render_section();
+  draw_algorithm_section();
   draw_material_section();
   draw_lights_section();
   draw_view_section();

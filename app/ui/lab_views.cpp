@@ -35,6 +35,8 @@ const char* kind_slug(ViewKind k) {
     case ViewKind::b_color: return "B-color";
     case ViewKind::b_depth: return "B-depth";
     case ViewKind::diff: return "diff";
+    case ViewKind::a_map: return "A-map";
+    case ViewKind::b_map: return "B-map";
   }
   return "view";
 }
@@ -110,12 +112,15 @@ void LabApp::draw_view_panel(int index, float px, float py, float pw, float ph) 
   ViewKind& kind = panels_[size_t(index)];
 
   // Header: what this panel shows, its frame's facts, a PNG button.
-  int k = int(kind);
   ImGui::SetNextItemWidth(150.0f * ui_scale_);
-  if (ImGui::Combo("##kind", &k, kViewKindNames, IM_ARRAYSIZE(kViewKindNames))) kind = ViewKind(k);
+  draw_kind_combo(index);
   const Slot* slot = nullptr;
   std::string missing;
-  const GlTexture* tex = view_texture(kind, &slot, &missing);
+  const GlTexture* tex = (kind == ViewKind::a_map || kind == ViewKind::b_map)
+                             ? map_texture(index, &slot, &missing)
+                             : view_texture(kind, &slot, &missing);
+  if (tex && (kind == ViewKind::a_color || kind == ViewKind::b_color))
+    tex = algorithm_color_texture(kind == ViewKind::a_color ? 0 : 1, tex);
   ImGui::SameLine();
   if (slot) {
     bool stale = slot->shown != generation_;
@@ -181,6 +186,7 @@ void LabApp::draw_view_panel(int index, float px, float py, float pw, float ph) 
     ImVec2 a(o.x + float(x) * z - d, o.y + float(y) * z - d);
     dl->AddRect(a, ImVec2(a.x + s, a.y + s), color, 0.0f, 0, 1.5f);
   };
+  draw_view_overlay(index, kind, dl, o.x, o.y, z, pos.x, pos.y, size.x, size.y);
   if (pin_valid_) mark(pin_x_, pin_y_, IM_COL32(255, 220, 0, 255));
 
   // Depth views: the colour bar and its range.
@@ -289,11 +295,14 @@ void LabApp::draw_view_panel(int index, float px, float py, float pw, float ph) 
 bool LabApp::save_view_png(ViewKind kind) {
   const Rgb8Image* img = nullptr;
   if (kind == ViewKind::diff) img = &diff_.image;
-  else {
+  else if (kind == ViewKind::a_map || kind == ViewKind::b_map) {
+    for (size_t i = 0; i < panels_.size() && !img; ++i)
+      if (panels_[i] == kind) img = &map_panels_[i].picture.image;
+  } else {
     const Slot& s = (kind == ViewKind::a_color || kind == ViewKind::a_depth) ? slots_[0] : slots_[1];
     img = is_depth(kind) ? &s.depth_img : &s.color_img;
   }
-  if (img->empty()) {
+  if (!img || img->empty()) {
     set_status("nothing to save in this view yet", true);
     return false;
   }
@@ -323,6 +332,7 @@ void LabApp::draw_inspector() {
     ImGui::Separator();
     inspect_slot(slot, x, y);
   }
+  draw_ray_inspector(x, y);
 }
 
 void LabApp::inspect_slot(const Slot& slot, int x, int y) {
