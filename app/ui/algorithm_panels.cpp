@@ -143,9 +143,9 @@ const GlTexture* LabApp::map_texture(int panel, const Slot** slot, std::string* 
     return nullptr;
   }
   auto it = maps.find(mp.name);
-  if (it == maps.end()) {
-    *missing = s.algorithm + " has no \"" + mp.name + "\" map; pick one of its maps in the combo";
-    return nullptr;
+  if (it == maps.end()) {  // another algorithm's map: show this frame's first one
+    it = maps.begin();
+    mp.name = it->first;
   }
   if (mp.source != s.frame || mp.source_name != mp.name || mp.source_colors != depth_options_.map) {
     mp.picture = colorize_map(it->second, mp.name, depth_options_.map);
@@ -226,7 +226,16 @@ const GlTexture* LabApp::algorithm_color_texture(int i, const GlTexture* base) {
   if (!st.overlay || mask == s.frame->maps.end()) return tex;
   if (st.overlay_source != s.frame || st.overlay_k != k || !st.overlay_tex.valid()) {
     st.overlay_img = *img;
-    tint_cycles(st.overlay_img, mask->second);
+    if (k >= 0 && st.step_frame && st.step_frame->ids.width == mask->second.width &&
+        st.step_frame->ids.height == mask->second.height) {
+      // Step-through: only where something has been drawn so far.
+      DepthImage drawn = mask->second;
+      for (size_t p = 0; p < drawn.pixels.size(); ++p)
+        if (st.step_frame->ids.pixels[p] == kBackgroundId) drawn.pixels[p] = 0.0f;
+      tint_cycles(st.overlay_img, drawn);
+    } else {
+      tint_cycles(st.overlay_img, mask->second);
+    }
     if (!st.overlay_img.empty()) st.overlay_tex.upload(st.overlay_img);
     st.overlay_source = s.frame;
     st.overlay_k = k;
@@ -389,9 +398,11 @@ void LabApp::draw_algorithm_section() {
     } else {
       ImGui::TextWrapped("Click a pixel in a view (pin it): the pixel inspector shows its primary ray, the "
                          "nodes and triangles it tested and the closest hit. Maps: tests, nodes (view combo).");
+      ImGui::PushTextWrapPos(0.0f);
       ImGui::TextColored(kDim, "shadows %s: the rasterizers (zbuffer, painters, gl) draw no shadows; with "
                                "--shadows the ray casters do, so the images differ there by design.",
                          s.job.settings.shadows ? "on" : "off");
+      ImGui::PopTextWrapPos();
     }
     ImGui::PopID();
   }
