@@ -211,6 +211,41 @@ TEST_CASE("app: the window shows the scene, reacts to a key, and keeps the scene
   CHECK(bad_log.find("scene 'showcase'") != std::string::npos);
 }
 
+// Pixels tinted toward the first cycle's overlay colour (about (255, 0, 77) mixed 60%):
+// strongly red with little green, which none of the `cycle` scene's own colours are.
+uint64_t cycle_tinted_pixels(const Shot& s, Rect r) {
+  uint64_t n = 0;
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const uint8_t* p = s.at(x, y);
+      if (p[0] > 150 && p[1] < 105) ++n;
+    }
+  return n;
+}
+
+TEST_CASE("app: the painter on `cycle` lists the cycle and tints it on the colour view") {
+  if (!have_tool("xvfb-run")) {
+    MESSAGE("skipped: xvfb-run is absent (apt-get install xvfb xdotool)");
+    return;
+  }
+  fs::path dir = rlab::test::temp_dir("app_painter_cycle");
+  std::string out;
+  int code = run_in_xvfb(dir,
+                         "timeout 180 \"$RL\" --scene cycle --algo painter --screenshot cycle.png "
+                         "--quit-after-frames 30 > cycle.log 2>&1\n",
+                         &out);
+  INFO("xvfb-run output:\n" << out << "\ncycle.log:\n" << read_text(dir / "cycle.log"));
+  REQUIRE(code == 0);
+  REQUIRE(fs::exists(dir / "cycle.png"));
+  Shot shot = load_shot(dir / "cycle.png");
+  REQUIRE(shot.width == 1600);
+  constexpr Rect kBColor{380, 488, 790, 892};  // B = gl: no overlay
+  uint64_t a = cycle_tinted_pixels(shot, kAColor), b = cycle_tinted_pixels(shot, kBColor);
+  MESSAGE("cycle overlay: " << a << " tinted pixels in A (painter), " << b << " in B (gl)");
+  CHECK(a > 2000);
+  CHECK(b < a / 20);
+}
+
 TEST_CASE("app: without a display it says so in one line and names the headless command") {
   fs::path dir = rlab::test::temp_dir("app_nodisplay");
   std::string cmd = "env -u DISPLAY -u WAYLAND_DISPLAY \"" + renderlab() + "\" > /dev/null 2> \"" +
