@@ -5,6 +5,8 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <string>
+
 namespace rlab {
 
 Camera look_at(Vec3 eye, Vec3 target, Vec3 up, float fov_y_degrees, float near_plane,
@@ -22,6 +24,17 @@ Camera look_at(Vec3 eye, Vec3 target, Vec3 up, float fov_y_degrees, float near_p
   camera.near_plane = near_plane;
   camera.far_plane = far_plane;
   return camera;
+}
+
+Status validate(const Camera& c) {
+  if (!(c.near_plane > 0 && c.far_plane > c.near_plane && std::isfinite(c.far_plane)))
+    return make_error("camera: near " + std::to_string(c.near_plane) + " and far " +
+                      std::to_string(c.far_plane) + " must satisfy 0 < near < far");
+  if (!(c.fov_y_degrees > 0.0f && c.fov_y_degrees < 180.0f))
+    return make_error("camera: vertical field of view " + std::to_string(c.fov_y_degrees) +
+                      " must be in (0, 180) degrees");
+  if (!is_finite(c.position)) return make_error("camera: position is NaN or infinite");
+  return ok_status();
 }
 
 Vec3 camera_forward(const Camera& c) { return c.orientation * Vec3(0, 0, -1); }

@@ -9,6 +9,7 @@
 // interpolate d with screen-space barycentrics.
 #pragma once
 
+#include "expected.h"
 #include "math.h"
 
 namespace rlab {
@@ -26,6 +27,9 @@ enum class DepthConvention { standard, reversed };
 // A camera at eye looking at target; up need not be orthogonal to the view direction.
 Camera look_at(Vec3 eye, Vec3 target, Vec3 up = {0, 1, 0}, float fov_y_degrees = 45.0f,
                float near_plane = 0.1f, float far_plane = 100.0f);
+
+// 0 < near < far < infinity, 0 < fov < 180 degrees, a finite position.
+Status validate(const Camera& camera);
 
 Vec3 camera_forward(const Camera& camera);  // world-space -Z of the camera
 Vec3 camera_up(const Camera& camera);

@@ -41,13 +41,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
   if (Status st = validate(settings); !st) return make_error(st.error());
   if (Status st = validate(scene); !st) return make_error(st.error());
   Camera c = effective_camera(camera, settings);
-  if (!(c.near_plane > 0 && c.far_plane > c.near_plane && std::isfinite(c.far_plane)))
-    return make_error("camera: near " + std::to_string(c.near_plane) + " and far " +
-                      std::to_string(c.far_plane) + " must satisfy 0 < near < far");
-  if (!(c.fov_y_degrees > 0.0f && c.fov_y_degrees < 180.0f))
-    return make_error("camera: vertical field of view " + std::to_string(c.fov_y_degrees) +
-                      " must be in (0, 180) degrees");
-  if (!is_finite(c.position)) return make_error("camera: position is NaN or infinite");
+  if (Status st = validate(c); !st) return make_error(st.error());
   const AlgorithmInfo* algo = find_algorithm(settings.algorithm);
   if (!algo) {
     std::string names;

@@ -107,16 +107,7 @@ GLuint make_target(GLenum internal_format, GLenum format, GLenum type, int w, in
   return tex;
 }
 
-Status check_camera(const Camera& c) {
-  if (!(c.near_plane > 0 && c.far_plane > c.near_plane && std::isfinite(c.far_plane)))
-    return make_error("camera: near " + std::to_string(c.near_plane) + " and far " +
-                      std::to_string(c.far_plane) + " must satisfy 0 < near < far");
-  if (!(c.fov_y_degrees > 0.0f && c.fov_y_degrees < 180.0f))
-    return make_error("camera: vertical field of view " + std::to_string(c.fov_y_degrees) +
-                      " must be in (0, 180) degrees");
-  if (!is_finite(c.position)) return make_error("camera: position is NaN or infinite");
-  return ok_status();
-}
+Status check_camera(const Camera& c) { return validate(c); }
 
 // Rows of a bottom-up GL readback reversed in place so row 0 is the top.
 template <class Pixels>

@@ -71,6 +71,20 @@ struct Chunk {
   Counters counters;
 };
 
+// Keeps a set-up triangle (set_up: its snapped area is non-zero), or counts why it is dropped.
+void submit(const SetupContext& ctx, const ScreenTriangle& t, bool set_up, Chunk& out) {
+  if (!set_up) {
+    out.counters.triangles_degenerate++;
+    return;
+  }
+  if (ctx.cull && !t.front_facing) {
+    out.counters.triangles_culled++;
+    return;
+  }
+  out.counters.triangles_rasterized++;
+  if (t.min_x <= t.max_x && t.min_y <= t.max_y) out.triangles.push_back(t);  // else covers no pixel centre
+}
+
 // Emits the screen triangle (a, b, c) of scene triangle id, or counts why it was dropped.
 void emit(const SetupContext& ctx, const ClipVertex& a, const ClipVertex& b,
           const ClipVertex& c, uint32_t id, Chunk& out) {
@@ -86,17 +100,7 @@ void emit(const SetupContext& ctx, const ClipVertex& a, const ClipVertex& b,
     bary[i] = v[i]->bary;
   }
   ScreenTriangle t;
-  if (!setup_screen_triangle(window, z, inv_w, bary, id, ctx.width, ctx.height, t)) {
-    out.counters.triangles_degenerate++;
-    return;
-  }
-  if (ctx.cull && !t.front_facing) {
-    out.counters.triangles_culled++;
-    return;
-  }
-  out.counters.triangles_rasterized++;
-  if (t.min_x > t.max_x || t.min_y > t.max_y) return;  // covers no pixel centre
-  out.triangles.push_back(t);
+  submit(ctx, t, setup_screen_triangle(window, z, inv_w, bary, id, ctx.width, ctx.height, t), out);
 }
 
 bool setup_snapped(ScreenTriangle& t, uint32_t id, int width, int height);
@@ -122,16 +126,7 @@ void setup_triangle(const SetupContext& ctx, const ProjectedVertex* vertices, gl
     t.bary[0] = {1, 0, 0};
     t.bary[1] = {0, 1, 0};
     t.bary[2] = {0, 0, 1};
-    if (!setup_snapped(t, id, ctx.width, ctx.height)) {
-      out.counters.triangles_degenerate++;
-      return;
-    }
-    if (ctx.cull && !t.front_facing) {
-      out.counters.triangles_culled++;
-      return;
-    }
-    out.counters.triangles_rasterized++;
-    if (t.min_x <= t.max_x && t.min_y <= t.max_y) out.triangles.push_back(t);
+    submit(ctx, t, setup_snapped(t, id, ctx.width, ctx.height), out);
     return;
   }
   out.counters.triangles_clipped++;
