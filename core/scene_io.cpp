@@ -427,6 +427,15 @@ struct GltfLoader {
     return slot;
   }
 
+  // The glTF sampler's wrapS (CLAMP_TO_EDGE -> clamp; REPEAT and MIRRORED_REPEAT -> repeat).
+  void apply_sampler(int gltf_texture, int scene_texture) {
+    if (scene_texture < 0) return;
+    int sampler = model.textures[size_t(gltf_texture)].sampler;
+    if (sampler < 0 || size_t(sampler) >= model.samplers.size()) return;
+    if (model.samplers[size_t(sampler)].wrapS == TINYGLTF_TEXTURE_WRAP_CLAMP_TO_EDGE)
+      scene.textures[size_t(scene_texture)].wrap = Wrap::clamp;
+  }
+
   // glTF materials map one to one onto Scene::materials (see scene_io.h for the mapping).
   void load_materials() {
     image_texture.assign(model.images.size(), -2);
@@ -458,6 +467,7 @@ struct GltfLoader {
             warn("material '" + m.name + "' uses TEXCOORD_" +
                  std::to_string(pbr.baseColorTexture.texCoord) + "; TEXCOORD_0 is used instead");
           m.diffuse_texture = texture_for_image(model.textures[size_t(t)].source, m.name);
+          apply_sampler(t, m.diffuse_texture);
         }
       }
       if (gm.normalTexture.index >= 0) {  // tangent space, glTF convention (texture.h)
@@ -467,6 +477,7 @@ struct GltfLoader {
                ", which does not exist; using its geometric normals");
         else
           m.normal_texture = texture_for_image(model.textures[size_t(t)].source, m.name, false);
+        if (m.normal_texture >= 0) apply_sampler(t, m.normal_texture);
       }
       scene.materials.push_back(m);
     }

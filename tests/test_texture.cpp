@@ -397,3 +397,25 @@ TEST_CASE("a missing or corrupt texture file: a warning naming it, the flat colo
   CHECK(err.find("flat colour") != std::string::npos);
   CHECK(std::filesystem::exists(dir / "out" / "color.png"));
 }
+
+TEST_CASE("OBJ norm and bump maps load as data (no sRGB decoding), with -bm as the bump scale") {
+  auto dir = test::temp_dir("texture_maps");
+  // Linear 0.5 is stored as sRGB code 188; code 128 is what a data texture holds for 0.5.
+  ColorImage flat(4, 4, Vec3(srgb_to_linear(128.0f / 255.0f), srgb_to_linear(128.0f / 255.0f), 1.0f));
+  REQUIRE(write_png_srgb((dir / "flat_n.png").string(), flat).ok());
+  std::ofstream(dir / "m.mtl") << "newmtl mapped\nKd 1 1 1\nnorm flat_n.png\nbump -bm 0.25 flat_n.png\n";
+  std::ofstream(dir / "m.obj") << "mtllib m.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 0.5 1\n"
+                                  "usemtl mapped\nf 1/1 2/2 3/3\n";
+  std::vector<std::string> warnings;
+  auto scene = load_scene_file((dir / "m.obj").string(), &warnings);
+  REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
+  CHECK(warnings.empty());
+  const Material& m = scene->materials.at(0);
+  REQUIRE(m.normal_texture >= 0);
+  REQUIRE(m.bump_texture >= 0);
+  CHECK(m.bump_scale == doctest::Approx(0.25f));
+  const Texture& t = scene->textures[size_t(m.normal_texture)];
+  CHECK(t.texels.at(1, 1).x == doctest::Approx(128.0f / 255.0f).epsilon(1e-3));
+  CHECK(t.texels.at(1, 1).z == doctest::Approx(1.0f));
+  CHECK(t.mips.size() == 2);
+}
