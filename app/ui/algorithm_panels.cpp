@@ -338,7 +338,10 @@ void LabApp::draw_painter_tools(int i) {
       ImGui::ColorButton("##cc", ImVec4(col.x, col.y, col.z, 1.0f), ImGuiColorEditFlags_NoTooltip, ImVec2(12, 12));
       ImGui::SameLine();
       std::string ids;
-      for (size_t j = 0; j < dc.triangles.size() && j < 16; ++j) ids += (j ? " " : "") + std::to_string(dc.triangles[j]);
+      for (size_t j = 0; j < dc.triangles.size() && j < 16; ++j) {
+        if (j) ids += ' ';
+        ids += std::to_string(dc.triangles[j]);
+      }
       if (dc.triangles.size() > 16) ids += " ...";
       std::string path;
       for (size_t j = 0; j < dc.cycle.size() && j < 12; ++j) path += std::to_string(dc.cycle[j]) + " < ";
@@ -446,8 +449,11 @@ void LabApp::draw_ray_inspector(int x, int y) {
       ImGui::TextColored(kDim, "at (%.4f %.4f %.4f)", t.position.x, t.position.y, t.position.z);
       if (!t.light_visible.empty()) {
         std::string lv;
-        for (size_t l = 0; l < t.light_visible.size(); ++l)
-          lv += "L" + std::to_string(l) + (t.light_visible[l] ? " lit  " : " shadow  ");
+        for (size_t l = 0; l < t.light_visible.size(); ++l) {
+          lv += 'L';
+          lv += std::to_string(l);
+          lv += t.light_visible[l] ? " lit  " : " shadow  ";
+        }
         ImGui::TextColored(kDim, "lights: %s", lv.c_str());
       }
     } else {
@@ -455,7 +461,10 @@ void LabApp::draw_ray_inspector(int x, int y) {
     }
     auto list = [](const char* what, const std::vector<uint32_t>& v) {
       std::string s;
-      for (size_t j = 0; j < v.size() && j < 24; ++j) s += (j ? " " : "") + std::to_string(v[j]);
+      for (size_t j = 0; j < v.size() && j < 24; ++j) {
+        if (j) s += ' ';
+        s += std::to_string(v[j]);
+      }
       if (v.size() > 24) s += " ...";
       ImGui::Text("%zu %s tested", v.size(), what);
       if (!v.empty()) ImGui::TextWrapped("  %s", s.c_str());
