@@ -9,6 +9,7 @@ int bench_default_scene(const std::vector<std::string>& args);  // bench_zbuffer
 int bench_painter(const std::vector<std::string>& args);        // bench_painter.cpp
 int bench_raycast(const std::vector<std::string>& args);        // bench_raycast.cpp
 int bench_quality(const std::vector<std::string>& args);        // bench_quality.cpp
+int bench_raycast_failures(const std::vector<std::string>& args);  // bench_raycast_failures.cpp
 
 const std::vector<BenchCase>& bench_cases() {
   // One line per case, in listing order.
@@ -18,6 +19,8 @@ const std::vector<BenchCase>& bench_cases() {
       {"default-scene", "the default scene at 960x540 with the z-buffer: FPS against the 90 FPS VR rate",
        bench_default_scene},
       {"raycast", "primary rays on the bunny at 1280x720: BVH and kd-tree vs Embree 3; --sweep CSV: 1k..1M triangles", bench_raycast},
+      {"raycast-failures", "pictures of ray casting's failures: Moller-Trumbore leaks, shadow acne without the origin offset",
+       bench_raycast_failures},
       {"quality", "time per frame vs RMSE/PSNR against a 16x16 reference: algorithms x AA patterns x texture filters, CSV/JSON", bench_quality},
       {"painter", "painters vs z-buffer: BSP build/splits, draw times, wrong pixels on a mesh; sweep 1k..1M triangles", bench_painter},
   };
