@@ -899,11 +899,31 @@ struct ObjMeshBuilder {
   }
 };
 
+// tinyobjloader reads "nan" and "inf" as 0 (its number parser knows digits only), so a
+// vertex written with them would load as a silently wrong, finite point. Scan the vertex
+// lines first and name the line.
+Status check_obj_vertex_numbers(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  for (size_t number = 1; std::getline(in, line); ++number) {
+    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
+    for (size_t i = 2; i < line.size(); ++i) {
+      char c = char(std::tolower(static_cast<unsigned char>(line[i])));
+      if (c == 'n' || c == 'i')  // the first letter of nan or inf: no other OBJ number has one
+        return make_error(path + ": line " + std::to_string(number) +
+                          ": vertex has a NaN or infinite coordinate");
+      if (c == '#') break;
+    }
+  }
+  return ok_status();
+}
+
 Status load_obj(const std::string& path, Scene& scene, std::vector<std::string>* warnings) {
   std::error_code ec;
   auto size = fs::file_size(path, ec);
   if (ec) return make_error(path + ": cannot open");
   if (size == 0) return make_error(path + ": empty file");
+  if (Status st = check_obj_vertex_numbers(path); !st) return st;
 
   tinyobj::attrib_t attrib;
   std::vector<tinyobj::shape_t> shapes;

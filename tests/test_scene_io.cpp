@@ -801,12 +801,13 @@ TEST_CASE("scene_io bad input: OBJ face indices (tinyobjloader only warns)") {
   // An overflowing literal parses to infinity: validate() rejects it, naming the file.
   write_text(dir / "inf.obj", "v 1e999 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
   CHECK(contains(load_error(dir / "inf.obj"), "NaN or infinite"));
-  // tinyobjloader reads the word "nan" as 0 (its number parser rejects it): the vertex is
-  // finite, the file loads.
-  write_text(dir / "nan.obj", "v nan 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
-  auto nan = load_scene_file((dir / "nan.obj").string());
-  REQUIRE_MESSAGE(nan.ok(), nan.error());
-  CHECK(near3(nan->meshes[0].positions[0], {0, 0, 0}));
+  // tinyobjloader would read the word "nan" (or "inf") as 0: the loader scans vertex lines
+  // first and names the line.
+  write_text(dir / "nan.obj", "v 0 0 0\nv 1 0 0 # a comment with n and i\nv nan 1 0\nf 1 2 3\n");
+  std::string nan_msg = load_error(dir / "nan.obj");
+  CHECK_MESSAGE(contains(nan_msg, "line 3: vertex has a NaN or infinite coordinate"), nan_msg);
+  write_text(dir / "inf.obj", "v 0 0 0\nv -INF 1 0\nv 0 1 0\nf 1 2 3\n");
+  CHECK(contains(load_error(dir / "inf.obj"), "line 2"));
   // Garbage bytes: no crash (an error or an empty scene error).
   std::string garbage;
   for (int i = 0; i < 4096; ++i) garbage += char((i * 2654435761u) >> 13);

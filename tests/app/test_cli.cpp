@@ -99,6 +99,7 @@ TEST_CASE("bad input: one line naming the input, non-zero exit, no output files"
              R"({"asset":{"version":"2.0"},"buffers":[{"byteLength":36,"uri":"data:application/octet-stream;base64,AAAAAAAAAAAAAAAAAACAPwAAAAAAAAAAAADAfwAAgD8AAAAA"}],)"
              R"("bufferViews":[{"buffer":0,"byteLength":36}],"accessors":[{"bufferView":0,"componentType":5126,"count":3,"type":"VEC3","min":[0,0,0],"max":[1,1,0]}],)"
              R"("meshes":[{"primitives":[{"attributes":{"POSITION":0}}]}],"nodes":[{"mesh":0}],"scenes":[{"nodes":[0]}]})");
+  write_text(dir / "nan.obj", "v 0 0 0\nv 1 0 0\nv nan 1 0\nf 1 2 3\n");
   write_text(dir / "range.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 9\n");
   write_text(dir / "malformed.gltf", "{ \"asset\": { \"version\": \"2.0\" }, \"meshes\": [ oops");
   write_text(dir / "points.gltf",
@@ -121,6 +122,7 @@ TEST_CASE("bad input: one line naming the input, non-zero exit, no output files"
       {"--scene " + (dir / "points.gltf").string(), "points.gltf", 1},
       {"--scene " + (dir / "nan.gltf").string(), "nan.gltf", 1},
       {"--scene " + (dir / "range.obj").string(), "range.obj", 1},
+      {"--scene " + (dir / "nan.obj").string(), "nan.obj", 1},
       {"--scene nosuchscene", "nosuchscene", 1},
       {"--width 0", "--width", 2},
       {"--width -5", "--width", 2},
