@@ -1,3 +1,4 @@
+// Image error metrics (RMSE, PSNR, edge masks, id mismatches) for comparing frames.
 #include "metrics.h"
 
 #include <algorithm>

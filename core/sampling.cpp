@@ -1,3 +1,4 @@
+// Supersampling driver and sample patterns (Haeberli and Akeley 1990; sources in sampling.h).
 #include "sampling.h"
 
 #include "shade_pass.h"

@@ -1,3 +1,4 @@
+// Sutherland-Hodgman polygon clipping in homogeneous clip space (sources in clip.h).
 #include "clip.h"
 
 namespace rlab::raster {
