@@ -25,6 +25,16 @@ inline Scene triangle_scene(const std::vector<Vec3>& corners) {
   return scene;
 }
 
+// Settings that show only coverage and the material's d: flat colour, no ambient.
+inline RenderSettings flat_settings(int width, int height) {
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.shading = ShadingModel::flat_color;
+  s.ambient = false;
+  return s;
+}
+
 // Screen triangles given directly in window coordinates (pixels), depth z each.
 inline raster::ScreenGeometry window_triangles(const std::vector<std::array<Vec2, 3>>& tris,
                                                int width, int height, float z = 0.5f) {

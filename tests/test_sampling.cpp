@@ -27,15 +27,6 @@ Scene edge_scene(float degrees) {
   return scene;
 }
 
-RenderSettings base(int w, int h) {
-  RenderSettings s;
-  s.width = w;
-  s.height = h;
-  s.shading = ShadingModel::flat_color;
-  s.ambient = false;
-  return s;
-}
-
 double error_with(const Scene& scene, const Camera& camera, RenderSettings s, AntiAliasing aa,
                   int samples, const ColorImage& reference) {
   s.aa = aa;
@@ -89,7 +80,7 @@ TEST_CASE("the resolve of a half-covered pixel of linear value 1 is 0.5, sRGB 18
   // the centres of column 8. One pixel spans 2 * 5 * tan(22.5 deg) / 16 world units here.
   float pixel = 2.0f * 5.0f * std::tan(glm::radians(22.5f)) / 16.0f;
   scene.meshes[0].model = glm::translate(Mat4(1.0f), Vec3(0.5f * pixel, 0.0f, 0.0f));
-  RenderSettings s = base(16, 16);
+  RenderSettings s = test::flat_settings(16, 16);
   s.aa = AntiAliasing::grid;
   s.samples = 4;
   auto frame = render(scene, camera, s);
@@ -124,7 +115,7 @@ TEST_CASE("error against the 16x16 reference falls as samples grow, for every pa
   for (float deg : {3.0f, 30.0f, 87.0f})
     scenes.push_back({"edge", edge_scene(deg), look_at({0, 0, 5}, {0, 0, 0})});
   for (Named& n : scenes) {
-    RenderSettings s = base(96, 54);
+    RenderSettings s = test::flat_settings(96, 54);
     if (n.name == "checker") s.shading = ShadingModel::lambert;
     ColorImage reference = reference_of(n.scene, n.camera, s);
     double e1 = error_with(n.scene, n.camera, s, AntiAliasing::none, 1, reference);
@@ -161,7 +152,7 @@ TEST_CASE("the rotated grid beats the ordered 2x2 grid on near-horizontal and ne
   for (float deg : {2.0f, 5.0f, 85.0f, 88.0f}) {
     Scene scene = edge_scene(deg);
     Camera camera = look_at({0, 0, 5}, {0, 0, 0});
-    RenderSettings s = base(128, 128);
+    RenderSettings s = test::flat_settings(128, 128);
     ColorImage reference = reference_of(scene, camera, s);
     double rotated = error_with(scene, camera, s, AntiAliasing::rotated, 4, reference);
     double grid = error_with(scene, camera, s, AntiAliasing::grid, 4, reference);
@@ -173,7 +164,7 @@ TEST_CASE("the rotated grid beats the ordered 2x2 grid on near-horizontal and ne
 
 TEST_CASE("an absurd sample count is refused with the allowed range") {
   Scene scene = edge_scene(10.0f);
-  RenderSettings s = base(8, 8);
+  RenderSettings s = test::flat_settings(8, 8);
   s.aa = AntiAliasing::grid;
   s.samples = 100000;
   auto frame = render(scene, look_at({0, 0, 5}, {0, 0, 0}), s);

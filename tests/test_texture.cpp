@@ -3,6 +3,7 @@
 // ray-cast uv; the affine error against its closed form (sqrt(r) - 1) / (sqrt(r) + 1); mip
 // level selection against the analytic footprint; normal and bump maps against analytic
 // normals; a missing or corrupt texture file falls back to the flat colour with a warning.
+#include "raster_support.h"
 #include "test_support.h"
 
 #include <builtin_scenes.h>
@@ -22,14 +23,6 @@ using namespace rlab;
 
 namespace {
 
-RenderSettings flat_settings(int w, int h) {
-  RenderSettings s;
-  s.width = w;
-  s.height = h;
-  s.shading = ShadingModel::flat_color;
-  s.ambient = false;
-  return s;
-}
 
 Frame render_ok(const Scene& scene, const Camera& camera, const RenderSettings& s) {
   auto f = render(scene, camera, s);
@@ -133,7 +126,7 @@ TEST_CASE("checker scene: every nearest-texel lookup is the analytic checkerboar
   auto scene = make_builtin_scene("checker");
   REQUIRE(scene.ok());
   const Camera cam = *scene->camera;
-  RenderSettings s = flat_settings(480, 270);
+  RenderSettings s = test::flat_settings(480, 270);
   s.texture_filter = TextureFilter::nearest;
   const Texture& tex = scene->textures[0];
   const float a = tex.texels.at(0, 0).x, b = tex.texels.at(tex.texels.width / 8, 0).x;
@@ -186,7 +179,7 @@ TEST_CASE("perspective-correct uv (z-buffer) equals ray-cast uv within 1e-4 of t
                glm::rotate(Mat4(1.0f), glm::radians(90.0f), Vec3(1, 0, 0));
   Scene scene = textured_plane(make_uv_test_pattern(256), {8.0f, 4.0f}, {1.0f, 1.0f}, model);
   const Camera cam = look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 60.0f, 0.1f, 100.0f);
-  RenderSettings s = flat_settings(320, 240);
+  RenderSettings s = test::flat_settings(320, 240);
   const WorldGeometry world = flatten(scene);
   s.algorithm = "zbuffer";
   Frame z = render_ok(scene, cam, s);
@@ -236,7 +229,7 @@ TEST_CASE("affine interpolation: worst uv error = (sqrt(r) - 1) / (sqrt(r) + 1) 
     compute_vertex_normals(m);
     scene.meshes.push_back(m);
     const Camera cam = look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0f, 0.5f, 100.0f);
-    RenderSettings s = flat_settings(512, 1024);
+    RenderSettings s = test::flat_settings(512, 1024);
     const WorldGeometry world = flatten(scene);
     Frame persp = render_ok(scene, cam, s);
     s.interpolation = Interpolation::affine;
@@ -258,7 +251,7 @@ TEST_CASE("affine interpolation: worst uv error = (sqrt(r) - 1) / (sqrt(r) + 1) 
 TEST_CASE("mip level on receding planes: lambda = log2 of the analytic footprint") {
   const int W = 256, H = 256;
   const Camera cam = look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0f, 0.1f, 1000.0f);
-  RenderSettings s = flat_settings(W, H);
+  RenderSettings s = test::flat_settings(W, H);
   // World size of one pixel at eye depth w: 2 w tan(45 deg) / H = w / 128.
   const double k = 2.0 / H;
   SUBCASE("a fronto-parallel wall: one level per doubling of the distance") {

@@ -13,6 +13,7 @@
 #include <sys/resource.h>
 
 #include <cstdio>
+#include <optional>
 
 namespace rlab::bench {
 
@@ -54,6 +55,35 @@ double peak_rss_mb() {
   return double(usage.ru_maxrss) / 1024.0;
 }
 
+// Parses the options, loads the scene and its camera, and fills the settings both cases share.
+// On failure prints the error and sets exit_code (2: bad usage, 1: bad scene).
+struct Setup {
+  Args args;
+  Scene scene;
+  Camera camera;
+  RenderSettings settings;
+};
+std::optional<Setup> set_up(const std::vector<std::string>& raw, Args defaults, int& exit_code) {
+  auto args = parse(raw, defaults);
+  if (!args) {
+    std::fprintf(stderr, "renderlab: error: %s\n", args.error().c_str());
+    exit_code = 2;
+    return std::nullopt;
+  }
+  auto scene = cli::load_scene(args->scene, nullptr);
+  if (!scene) {
+    std::fprintf(stderr, "renderlab: error: %s\n", scene.error().c_str());
+    exit_code = 1;
+    return std::nullopt;
+  }
+  Setup s{*args, std::move(*scene), {}, {}};
+  s.camera = cli::scene_camera(s.scene);
+  s.settings.width = s.args.width;
+  s.settings.height = s.args.height;
+  s.settings.threads = s.args.threads;
+  return s;
+}
+
 }  // namespace
 
 int bench_zbuffer_vs_gl(const std::vector<std::string>& raw) {
@@ -63,23 +93,14 @@ int bench_zbuffer_vs_gl(const std::vector<std::string>& raw) {
                 "defaults: ../shared/models/stanford-bunny.obj, 1280x720, 10 frames, 3 rounds\n");
     return 0;
   }
-  auto args = parse(raw, {"../shared/models/stanford-bunny.obj", 1280, 720, 10});
-  if (!args) {
-    std::fprintf(stderr, "renderlab: error: %s\n", args.error().c_str());
-    return 2;
-  }
-  auto scene = cli::load_scene(args->scene, nullptr);
-  if (!scene) {
-    std::fprintf(stderr, "renderlab: error: %s\n", scene.error().c_str());
-    return 1;
-  }
-  Camera camera = cli::scene_camera(*scene);
-  RenderSettings settings;
-  settings.width = args->width;
-  settings.height = args->height;
+  int exit_code = 0;
+  auto setup = set_up(raw, {"../shared/models/stanford-bunny.obj", 1280, 720, 10}, exit_code);
+  if (!setup) return exit_code;
+  auto& [args_value, scene_value, camera, settings] = *setup;
+  const Args* args = &args_value;
+  const Scene* scene = &scene_value;
   settings.shading = ShadingModel::blinn_phong;
   settings.normals = NormalMode::pixel;
-  settings.threads = args->threads;
 
   // CPU first (alone in the process), for its peak memory.
   std::vector<double> cpu, gpu;
@@ -137,21 +158,12 @@ int bench_default_scene(const std::vector<std::string>& raw) {
     std::printf("usage: renderlab bench default-scene [--scene NAME|FILE] [--width W] [--height H] [--frames N] [--threads N]\n");
     return 0;
   }
-  auto args = parse(raw, {"", 960, 540, 100});
-  if (!args) {
-    std::fprintf(stderr, "renderlab: error: %s\n", args.error().c_str());
-    return 2;
-  }
-  auto scene = cli::load_scene(args->scene, nullptr);
-  if (!scene) {
-    std::fprintf(stderr, "renderlab: error: %s\n", scene.error().c_str());
-    return 1;
-  }
-  Camera camera = cli::scene_camera(*scene);
-  RenderSettings settings;
-  settings.width = args->width;
-  settings.height = args->height;
-  settings.threads = args->threads;
+  int exit_code = 0;
+  auto setup = set_up(raw, {"", 960, 540, 100}, exit_code);
+  if (!setup) return exit_code;
+  auto& [args_value, scene_value, camera, settings] = *setup;
+  const Args* args = &args_value;
+  const Scene* scene = &scene_value;
   std::vector<double> totals, raster, shade;
   for (int i = 0; i < args->frames; ++i) {
     auto frame = render(*scene, camera, settings);
