@@ -85,6 +85,7 @@ Expected<Frame> render_supersampled(RenderFunction render_one, const Scene& scen
   pass.aa = AntiAliasing::none;
   pass.samples = 1;
   pass.shade = !msaa;
+  pass.footprint_scale = msaa ? 1.0f : 1.0f / std::sqrt(float(positions.size()));
   std::vector<Frame> samples;  // msaa: every sample's visibility; otherwise only the first
   Frame result;
   std::vector<Vec3> sum(size_t(w) * size_t(h), Vec3(0.0f));

@@ -62,10 +62,14 @@ struct RenderSettings {
   int threads = 0;  // 0: every core. Output is identical for any value.
 
   // Set by the supersampling driver for each pass, never by users: the sample position
-  // relative to the pixel centre (pixels, in [-0.5, 0.5)), and whether to shade (false:
-  // visibility only: ids, bary, depth).
+  // relative to the pixel centre (pixels, in [-0.5, 0.5)), whether to shade (false:
+  // visibility only: ids, bary, depth), and the texture footprint of a sample in pixels
+  // (1 / sqrt(N) for N samples a pixel: each pass shades one of N samples, whose spacing
+  // is 1 / sqrt(N) of a pixel, so trilinear filtering reads the finer level that spacing
+  // calls for; the box filter then averages them).
   Vec2 subpixel_offset{0.0f};
   bool shade = true;
+  float footprint_scale = 1.0f;
 };
 
 inline constexpr int kMaxSamples = 256;  // 16 x 16, the reference

@@ -17,23 +17,18 @@
 //   normal and bump maps only change per-pixel and flat shading.
 #include "shade_pass.h"
 
+#include "shade_cache.h"
 #include "texture.h"
 
 #include <omp.h>
 
+#include <algorithm>
 #include <chrono>
 #include <limits>
 
 namespace rlab {
 
 namespace {
-
-struct MaterialParams {
-  Vec3 d, s;
-  float x;
-  TextureView color, normal, bump;  // level0 == nullptr: none
-  float bump_scale;
-};
 
 using MipChains = std::vector<std::vector<ColorImage>>;
 
@@ -63,22 +58,6 @@ MipChains missing_mips(const Scene& scene, const RenderSettings& settings) {
   for (size_t i = 0; i < scene.textures.size(); ++i)
     if (scene.textures[i].mips.empty()) chains[i] = build_mip_chain(scene.textures[i].texels);
   return chains;
-}
-
-// The uv change from the shaded point p = eye + w d0 (dot(d0, forward) = 1) to where the
-// ray eye + t (d0 + step) meets the triangle's plane (normal n): that point minus p is
-// w (dot(n, d0) step - dot(n, step) d0) / dot(n, d0 + step), written so that no large
-// coordinates cancel (uv of 100 and more on long floors). false when the ray meets the
-// plane behind the eye or not at all.
-bool uv_step(Vec3 d0, float w, Vec3 step, Vec3 e1, Vec3 e2, Vec3 n, Vec2 uv0, Vec2 uv1, Vec2 uv2,
-             Vec2& duv) {
-  const float nd0 = glm::dot(n, d0), ns = glm::dot(n, step), nd1 = nd0 + ns;
-  if (!(nd0 * nd1 > 0.0f)) return false;
-  const Vec3 dq = (w / nd1) * (nd0 * step - ns * d0);
-  const float nn = glm::dot(n, n);
-  const float b1 = glm::dot(glm::cross(dq, e2), n) / nn, b2 = glm::dot(glm::cross(e1, dq), n) / nn;
-  duv = b1 * (uv1 - uv0) + b2 * (uv2 - uv0);
-  return std::isfinite(duv.x) && std::isfinite(duv.y);
 }
 
 using VertexLight = ShadeContext::VertexLight;
@@ -131,81 +110,112 @@ ShadingSetup shading_setup(const Scene& scene, const RenderSettings& settings) {
 PixelFootprint pixel_footprint(const Camera& camera, const RenderSettings& settings) {
   const float t = std::tan(0.5f * glm::radians(camera.fov_y_degrees));
   const float aspect = float(settings.width) / float(settings.height);
+  const float k = settings.footprint_scale;
   return {camera.position, camera_forward(camera),
-          camera_right(camera) * (2.0f * t * aspect / float(settings.width)),
-          camera_up(camera) * (-2.0f * t / float(settings.height))};
+          camera_right(camera) * (k * 2.0f * t * aspect / float(settings.width)),
+          camera_up(camera) * (k * -2.0f * t / float(settings.height))};
 }
 
 namespace {
 
-SurfacePoint surface_point_impl(const Scene& scene, const WorldGeometry& world, const Camera& camera,
-                                const RenderSettings& settings, uint32_t triangle, Vec2 bary,
-                                const PixelFootprint& footprint, const MipChains* built) {
-  const glm::uvec3 tri = world.triangles[triangle];
-  const Vec3 w{1.0f - bary.x - bary.y, bary.x, bary.y};
-  const Vec3 p0 = world.positions[tri.x], p1 = world.positions[tri.y], p2 = world.positions[tri.z];
-  SurfacePoint sp;
-  sp.position = w.x * p0 + w.y * p1 + w.z * p2;
-  sp.view = glm::normalize(camera.position - sp.position);
-  Vec3 ng = glm::cross(p1 - p0, p2 - p0);
-  float len = glm::length(ng);
-  ng = len > 0.0f ? ng / len : Vec3(0, 0, 1);
-  bool back = glm::dot(ng, camera.position - p0) < 0.0f;
-  Vec3 n = ng;
-  if (settings.normals != NormalMode::flat) {
-    n = w.x * world.normals[tri.x] + w.y * world.normals[tri.y] + w.z * world.normals[tri.z];
-    float nl = glm::length(n);
-    n = nl > 0.0f ? n / nl : ng;
-  }
-  const Vec2 uv0 = world.uvs[tri.x], uv1 = world.uvs[tri.y], uv2 = world.uvs[tri.z];
-  sp.uv = w.x * uv0 + w.y * uv1 + w.z * uv2;
-  MaterialParams m = material_params(scene, settings, world.triangle_material[triangle], built);
-  sp.diffuse = m.d;
-  if (m.color.level0 || m.normal.level0 || m.bump.level0) {
-    // Texture footprint: uv at the next pixel centres right and down on this plane.
-    if (settings.texture_filter == TextureFilter::trilinear) {
-      const Vec3 d = sp.position - footprint.eye;
-      const float depth = glm::dot(d, footprint.forward);
-      const Vec3 d0 = d / depth;
-      const Vec3 e1 = p1 - p0, e2 = p2 - p0, nr = glm::cross(e1, e2);
-      const Vec2 inf(std::numeric_limits<float>::infinity());
-      if (!(depth > 0.0f) ||
-          !uv_step(d0, depth, footprint.step_x, e1, e2, nr, uv0, uv1, uv2, sp.duv_dx))
-        sp.duv_dx = inf;
-      if (!(depth > 0.0f) ||
-          !uv_step(d0, depth, footprint.step_y, e1, e2, nr, uv0, uv1, uv2, sp.duv_dy))
-        sp.duv_dy = inf;
-    }
-    auto lambda = [&](const TextureView& t) {
-      return mip_lambda(sp.duv_dx, sp.duv_dy, t.level0->width, t.level0->height);
-    };
-    const TextureFilter filter = settings.texture_filter;
-    if (m.color.level0) {
-      const float l = lambda(m.color);
-      sp.diffuse = m.d * sample_texture(m.color, sp.uv, l, filter);
-      sp.mip_level = mip_level_used(m.color, l, filter);
-    }
-    if (m.normal.level0 || m.bump.level0) {
-      const SurfaceTangents tangents = triangle_tangents(p0, p1, p2, uv0, uv1, uv2);
-      if (m.normal.level0)
-        n = apply_normal_map(n, tangents, sample_texture(m.normal, sp.uv, lambda(m.normal), filter));
-      else
-        n = apply_bump(n, tangents, height_gradient(m.bump, sp.uv, lambda(m.bump), filter, m.bump_scale));
-    }
-  }
-  sp.normal = back ? -n : n;
-  sp.specular = m.s;
-  sp.shininess = m.x;
-  return sp;
+// uv change to the neighbour pixel along step k (0: right, 1: down); +infinity when the
+// neighbour's ray meets the plane behind the eye or not at all (beyond the horizon).
+Vec2 uv_step(const ShadeContext::TriangleCache& t, int k, float w, float nd0, float dg1, float dg2) {
+  const float ns = t.ns[k], nd1 = nd0 + ns;
+  const Vec2 inf(std::numeric_limits<float>::infinity());
+  if (!(nd0 * nd1 > 0.0f)) return inf;
+  const float scale = w / nd1;
+  const float b1 = scale * (nd0 * t.sg1[k] - ns * dg1), b2 = scale * (nd0 * t.sg2[k] - ns * dg2);
+  const Vec2 duv = b1 * (t.uv1 - t.uv0) + b2 * (t.uv2 - t.uv0);
+  return std::isfinite(duv.x) && std::isfinite(duv.y) ? duv : inf;
 }
 
 }  // namespace
 
+void ShadeContext::prepare(TriangleCache& t, uint32_t triangle) const {
+  if (t.id == triangle) return;
+  t.id = triangle;
+  t.tri = world_.triangles[triangle];
+  t.p0 = world_.positions[t.tri.x];
+  t.p1 = world_.positions[t.tri.y];
+  t.p2 = world_.positions[t.tri.z];
+  const Vec3 e1 = t.p1 - t.p0, e2 = t.p2 - t.p0;
+  t.n = glm::cross(e1, e2);
+  const float len = glm::length(t.n);
+  t.ng = len > 0.0f ? t.n / len : Vec3(0, 0, 1);
+  t.back = glm::dot(t.ng, camera_.position - t.p0) < 0.0f;
+  t.uv0 = world_.uvs[t.tri.x];
+  t.uv1 = world_.uvs[t.tri.y];
+  t.uv2 = world_.uvs[t.tri.z];
+  t.m = material_params(scene_, settings_, world_.triangle_material[triangle], &mips_);
+  t.textured = t.m.color.level0 || t.m.normal.level0 || t.m.bump.level0;
+  if (t.m.normal.level0 || t.m.bump.level0)
+    t.tangents = triangle_tangents(t.p0, t.p1, t.p2, t.uv0, t.uv1, t.uv2);
+  const float nn = glm::dot(t.n, t.n);
+  t.g1 = glm::cross(e2, t.n) / nn;
+  t.g2 = glm::cross(t.n, e1) / nn;
+  const Vec3 steps[2] = {footprint_.step_x, footprint_.step_y};
+  for (int k = 0; k < 2; ++k) {
+    t.ns[k] = glm::dot(t.n, steps[k]);
+    t.sg1[k] = glm::dot(steps[k], t.g1);
+    t.sg2[k] = glm::dot(steps[k], t.g2);
+  }
+}
+
+void ShadeContext::footprint(const TriangleCache& t, Vec3 p, Vec2& duv_dx, Vec2& duv_dy) const {
+  const Vec3 d = p - footprint_.eye;
+  const float depth = glm::dot(d, footprint_.forward);
+  if (!(depth > 0.0f)) {
+    duv_dx = duv_dy = Vec2(std::numeric_limits<float>::infinity());
+    return;
+  }
+  const Vec3 d0 = d / depth;
+  const float nd0 = glm::dot(t.n, d0), dg1 = glm::dot(d0, t.g1), dg2 = glm::dot(d0, t.g2);
+  duv_dx = uv_step(t, 0, depth, nd0, dg1, dg2);
+  duv_dy = uv_step(t, 1, depth, nd0, dg1, dg2);
+}
+
+SurfacePoint ShadeContext::surface_point(const TriangleCache& t, Vec2 bary) const {
+  const Vec3 w{1.0f - bary.x - bary.y, bary.x, bary.y};
+  SurfacePoint sp;
+  sp.position = w.x * t.p0 + w.y * t.p1 + w.z * t.p2;
+  sp.view = glm::normalize(camera_.position - sp.position);
+  Vec3 n = t.ng;
+  if (settings_.normals != NormalMode::flat) {
+    n = w.x * world_.normals[t.tri.x] + w.y * world_.normals[t.tri.y] + w.z * world_.normals[t.tri.z];
+    const float nl = glm::length(n);
+    n = nl > 0.0f ? n / nl : t.ng;
+  }
+  sp.uv = w.x * t.uv0 + w.y * t.uv1 + w.z * t.uv2;
+  sp.diffuse = t.m.d;
+  if (t.textured) {
+    const TextureFilter filter = settings_.texture_filter;
+    if (filter == TextureFilter::trilinear) footprint(t, sp.position, sp.duv_dx, sp.duv_dy);
+    auto lambda = [&](const TextureView& tex) {
+      return mip_lambda(sp.duv_dx, sp.duv_dy, tex.level0->width, tex.level0->height);
+    };
+    if (t.m.color.level0) {
+      const float l = lambda(t.m.color);
+      sp.diffuse = t.m.d * sample_texture(t.m.color, sp.uv, l, filter);
+      sp.mip_level = mip_level_used(t.m.color, l, filter);
+    }
+    if (t.m.normal.level0)
+      n = apply_normal_map(n, t.tangents, sample_texture(t.m.normal, sp.uv, lambda(t.m.normal), filter));
+    else if (t.m.bump.level0)
+      n = apply_bump(n, t.tangents, height_gradient(t.m.bump, sp.uv, lambda(t.m.bump), filter, t.m.bump_scale));
+  }
+  sp.normal = t.back ? -n : n;
+  sp.specular = t.m.s;
+  sp.shininess = t.m.x;
+  return sp;
+}
+
 SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const Camera& camera,
                            const RenderSettings& settings, uint32_t triangle, Vec2 bary) {
-  const MipChains built = missing_mips(scene, settings);
-  return surface_point_impl(scene, world, camera, settings, triangle, bary,
-                            pixel_footprint(camera, settings), &built);
+  const ShadeContext context(scene, world, camera, settings);
+  ShadeContext::TriangleCache cache;
+  context.prepare(cache, triangle);
+  return context.surface_point(cache, bary);
 }
 
 ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const Camera& camera,
@@ -223,16 +233,19 @@ ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const
 }
 
 Vec3 ShadeContext::shade(uint32_t triangle, Vec2 bary, uint32_t light_mask) const {
-  SurfacePoint sp = surface_point_impl(scene_, world_, camera_, settings_, triangle, bary, footprint_, &mips_);
+  TriangleCache cache;
+  prepare(cache, triangle);
+  return shade(cache, bary, light_mask);
+}
+
+Vec3 ShadeContext::shade(const TriangleCache& t, Vec2 bary, uint32_t light_mask) const {
+  const SurfacePoint sp = surface_point(t, bary);
   if (!gouraud_)
     return rlab::shade(setup_, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular,
                        sp.shininess, light_mask);
-  const glm::uvec3 tri = world_.triangles[triangle];
   const Vec3 w{1.0f - bary.x - bary.y, bary.x, bary.y};
-  const Vec3 p0 = world_.positions[tri.x];
-  int side = glm::dot(glm::cross(world_.positions[tri.y] - p0, world_.positions[tri.z] - p0),
-                      camera_.position - p0) < 0.0f;
-  const VertexLight &a = vertex_light_[tri.x], &b = vertex_light_[tri.y], &c = vertex_light_[tri.z];
+  const int side = t.back;
+  const VertexLight &a = vertex_light_[t.tri.x], &b = vertex_light_[t.tri.y], &c = vertex_light_[t.tri.z];
   Vec3 diffuse = w.x * a.diffuse[side] + w.y * b.diffuse[side] + w.z * c.diffuse[side];
   Vec3 specular = w.x * a.specular[side] + w.y * b.specular[side] + w.z * c.specular[side];
   return (setup_.use_ambient ? setup_.ambient : Vec3(0.0f)) + sp.diffuse * diffuse +
@@ -249,14 +262,23 @@ void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& c
   const int height = frame.height, width = frame.width;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 8)
   for (int y = 0; y < height; ++y) {
-    for (int x = 0; x < width; ++x) {
-      uint32_t id = frame.ids.at(x, y);
+    ShadeContext::TriangleCache cache;
+    const uint32_t* ids = &frame.ids.at(0, y);
+    const Vec2* bary = &frame.bary.at(0, y);
+    Vec3* color = &frame.color.at(0, y);
+    for (int x = 0; x < width;) {
+      const uint32_t id = ids[x];
+      int end = x + 1;  // the run of pixels that see the same triangle
+      while (end < width && ids[end] == id) ++end;
       if (id == kBackgroundId) {
-        frame.color.at(x, y) = scene.background;
-        continue;
+        std::fill(color + x, color + end, scene.background);
+      } else {
+        context.prepare(cache, id);
+        if (visible_lights || !context.shade_span(cache, bary + x, end - x, color + x))
+          for (int i = x; i < end; ++i)
+            color[i] = context.shade(cache, bary[i], visible_lights ? visible_lights->at(i, y) : ~0u);
       }
-      uint32_t mask = visible_lights ? visible_lights->at(x, y) : ~0u;
-      frame.color.at(x, y) = context.shade(id, frame.bary.at(x, y), mask);
+      x = end;
     }
   }
   frame.times.shade_ms =

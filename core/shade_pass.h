@@ -31,7 +31,8 @@ SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const
 // the next pixels right and down, met with the plane of the triangle at the shaded point
 // (forward differences, as a GPU's 2 x 2 quad takes them). A ray through pixel (x, y) has
 // direction forward + (2 (x + 0.5) / W - 1) tan(fov / 2) aspect right + (1 - 2 (y + 0.5) / H)
-// tan(fov / 2) up; step_x and step_y are its change per pixel. A neighbour ray that misses
+// tan(fov / 2) up; step_x and step_y are its change per pixel (times
+// settings.footprint_scale: per sample in supersampling passes). A neighbour ray that misses
 // the plane (beyond the horizon) gives an infinite footprint: the coarsest mip level.
 struct PixelFootprint {
   Vec3 eye, forward, step_x, step_y;
@@ -50,6 +51,17 @@ class ShadeContext {
   // light_mask clear: light k is occluded there (Gouraud shading sums the lights at the
   // vertices and ignores the mask).
   Vec3 shade(uint32_t triangle, Vec2 bary, uint32_t light_mask = ~0u) const;
+
+  // The same, with the per-triangle set-up kept in a cache that callers shading many
+  // samples in a row reuse (prepare() does nothing when the cache holds that triangle).
+  struct TriangleCache;  // shade_pass.cpp
+  void prepare(TriangleCache& cache, uint32_t triangle) const;
+  Vec3 shade(const TriangleCache& cache, Vec2 bary, uint32_t light_mask = ~0u) const;
+  SurfacePoint surface_point(const TriangleCache& cache, Vec2 bary) const;
+  // The colours of count samples of one triangle, with no shadow mask, computed in SIMD
+  // batches (shade_span.cpp), equal bit for bit to shade(cache, bary[i]). false (nothing
+  // written) where that batch path does not apply: Gouraud shading, normal or bump maps.
+  bool shade_span(const TriangleCache& cache, const Vec2* bary, int count, Vec3* out) const;
   Vec3 background() const { return scene_.background; }
 
   struct VertexLight {  // [0] with the vertex normal, [1] with its negation
@@ -58,6 +70,9 @@ class ShadeContext {
   };
 
  private:
+  // uv change to the next pixel centres right and down at p (PixelFootprint).
+  void footprint(const TriangleCache& cache, Vec3 p, Vec2& duv_dx, Vec2& duv_dy) const;
+
   const Scene& scene_;
   const WorldGeometry& world_;
   const Camera& camera_;

@@ -30,6 +30,7 @@ namespace rlab {
 enum class Wrap { repeat, clamp };
 
 inline int wrap_index(int i, int n, Wrap wrap) {
+  if (unsigned(i) < unsigned(n)) return i;  // inside: the common case, no division
   if (wrap == Wrap::clamp) return std::clamp(i, 0, n - 1);
   int m = i % n;
   return m < 0 ? m + n : m;

@@ -2,6 +2,8 @@
 #include "raster_support.h"
 #include "test_support.h"
 
+#include <builtin_scenes.h>
+#include <shade_pass.h>
 #include <shading.h>
 
 using namespace rlab;
@@ -74,4 +76,47 @@ TEST_CASE("shade pass: a triangle facing a directional light has the analytic co
   auto back = render(scene, look_at({0, 0, -5}, {0, 0, 0}), s);
   REQUIRE(back);
   CHECK(back->color.at(8, 8).x == doctest::Approx(0.05f));
+}
+
+TEST_CASE("shade pass: the SIMD span path equals the per-pixel path bit for bit") {
+  // shade_frame shades runs of pixels that see one triangle in vectorised batches
+  // (shade_span.cpp); ShadeContext::shade is the per-pixel reference it must equal exactly.
+  struct Case {
+    const char* scene;
+    NormalMode normals;
+    TextureFilter filter;
+    ShadingModel model;
+  };
+  const Case cases[] = {{"showcase", NormalMode::pixel, TextureFilter::trilinear, ShadingModel::blinn_phong},
+                        {"showcase", NormalMode::flat, TextureFilter::bilinear, ShadingModel::blinn_phong},
+                        {"checker", NormalMode::pixel, TextureFilter::nearest, ShadingModel::lambert},
+                        {"shading", NormalMode::pixel, TextureFilter::trilinear, ShadingModel::blinn_phong},
+                        {"dense", NormalMode::pixel, TextureFilter::trilinear, ShadingModel::blinn_phong},
+                        {"cycle", NormalMode::flat, TextureFilter::trilinear, ShadingModel::flat_color}};
+  for (const Case& c : cases) {
+    auto scene = make_builtin_scene(c.scene);
+    REQUIRE(scene);
+    RenderSettings s;
+    s.width = 160;
+    s.height = 90;
+    s.normals = c.normals;
+    s.texture_filter = c.filter;
+    s.shading = c.model;
+    auto frame = render(*scene, *scene->camera, s);
+    REQUIRE(frame);
+    const WorldGeometry world = flatten(*scene);
+    const Camera camera = effective_camera(*scene->camera, s);
+    const ShadeContext context(*scene, world, camera, s);
+    int covered = 0, different = 0;
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        const uint32_t id = frame->ids.at(x, y);
+        if (id == kBackgroundId) continue;
+        ++covered;
+        different += context.shade(id, frame->bary.at(x, y)) != frame->color.at(x, y);
+      }
+    CAPTURE(c.scene);
+    CHECK(covered > 1000);
+    CHECK(different == 0);
+  }
 }
