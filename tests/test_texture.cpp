@@ -265,6 +265,12 @@ TEST_CASE("mip level on receding planes: lambda = log2 of the analytic footprint
       REQUIRE(id != kBackgroundId);
       SurfacePoint sp = surface_point(scene, world, cam, s, id, f.bary.at(W / 2 + 3, H / 2 + 3));
       CHECK(sp.mip_level == doctest::Approx(std::log2(w * k * 64.0)).epsilon(1e-4));
+      // A pass of 4 x 4 supersampling shades one of 16 samples 1/4 pixel apart
+      // (footprint_scale = 1/4, set by the driver): two levels finer.
+      RenderSettings pass = s;
+      pass.footprint_scale = 0.25f;
+      SurfacePoint fine = surface_point(scene, world, cam, pass, id, f.bary.at(W / 2 + 3, H / 2 + 3));
+      CHECK(fine.mip_level == doctest::Approx(std::max(0.0, std::log2(w * k * 64.0) - 2.0)).epsilon(1e-4));
     }
   }
   SUBCASE("a floor: the footprint down the screen grows as w^2 / h") {
