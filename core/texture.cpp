@@ -27,7 +27,7 @@ Vec3 sample_trilinear(const TextureView& t, Vec2 uv, float lambda) {
   if (!(lambda > 0.0f)) return sample_bilinear(*t.level0, uv, t.wrap);
   const int last = t.levels() - 1;
   if (lambda >= float(last)) return sample_bilinear(t.level(last), uv, t.wrap);  // also +inf
-  const int d = int(std::floor(lambda));
+  const int d = int(floor_fast(lambda));
   const float f = lambda - float(d);
   const Vec3 a = sample_bilinear(t.level(d), uv, t.wrap);
   const Vec3 b = sample_bilinear(t.level(d + 1), uv, t.wrap);

@@ -30,27 +30,37 @@ namespace rlab {
 enum class Wrap { repeat, clamp };
 
 inline int wrap_index(int i, int n, Wrap wrap) {
-  if (unsigned(i) < unsigned(n)) return i;  // inside: the common case, no division
+  if (unsigned(i) < unsigned(n)) return i;  // inside: no division
   if (wrap == Wrap::clamp) return std::clamp(i, 0, n - 1);
+  if ((n & (n - 1)) == 0) return i & (n - 1);  // a power of two (two's complement)
   int m = i % n;
   return m < 0 ? m + n : m;
 }
 
+// std::floor, without the library call baseline x86-64 (no SSE4.1 round) makes of it:
+// truncation corrected for negative x; std::floor itself beyond +-2^30 (and for NaN, inf).
+inline float floor_fast(float x) {
+  if (!(std::abs(x) < 1073741824.0f)) return std::floor(x);
+  const float t = float(int(x));
+  return t > x ? t - 1.0f : t;
+}
+
 // LAB05.1 the texel whose square contains uv (GL_NEAREST).
 inline Vec3 sample_nearest(const ColorImage& t, Vec2 uv, Wrap wrap = Wrap::repeat) {
-  int i = int(std::floor(uv.x * float(t.width)));
-  int j = int(std::floor(uv.y * float(t.height)));
+  int i = int(floor_fast(uv.x * float(t.width)));
+  int j = int(floor_fast(uv.y * float(t.height)));
   return t.at(wrap_index(i, t.width, wrap), wrap_index(j, t.height, wrap));
 }
 
 // LAB05.2 bilinear interpolation between the four texel centres around uv (GL_LINEAR).
 inline Vec3 sample_bilinear(const ColorImage& t, Vec2 uv, Wrap wrap = Wrap::repeat) {
   float x = uv.x * float(t.width) - 0.5f, y = uv.y * float(t.height) - 0.5f;
-  float fx = std::floor(x), fy = std::floor(y);
+  float fx = floor_fast(x), fy = floor_fast(y);
   float ax = x - fx, ay = y - fy;
   int x0 = int(fx), y0 = int(fy);
-  int i0 = wrap_index(x0, t.width, wrap), i1 = wrap_index(x0 + 1, t.width, wrap);
-  int j0 = wrap_index(y0, t.height, wrap), j1 = wrap_index(y0 + 1, t.height, wrap);
+  int i0 = wrap_index(x0, t.width, wrap), j0 = wrap_index(y0, t.height, wrap);
+  int i1 = wrap == Wrap::repeat ? (i0 + 1 == t.width ? 0 : i0 + 1) : wrap_index(x0 + 1, t.width, wrap);
+  int j1 = wrap == Wrap::repeat ? (j0 + 1 == t.height ? 0 : j0 + 1) : wrap_index(y0 + 1, t.height, wrap);
   Vec3 top = glm::mix(t.at(i0, j0), t.at(i1, j0), ax);
   Vec3 bottom = glm::mix(t.at(i0, j1), t.at(i1, j1), ax);
   return glm::mix(top, bottom, ay);
