@@ -14,7 +14,7 @@ using namespace rlab;
 
 namespace {
 
-raster::RasterOptions with_writes(Image<uint32_t>* writes) {
+raster::RasterOptions with_writes(DepthImage* writes) {
   raster::RasterOptions o;
   o.writes = writes;
   o.threads = 1;
@@ -82,11 +82,11 @@ TEST_CASE("lab02.3 top-left rule: two triangles tiling a square cover every pixe
   for (bool flip_diagonal : {false, true}) {
     auto g = flip_diagonal ? test::window_triangles({{{a, b, d}}, {{b, c, d}}}, 64, 64)
                            : test::window_triangles({{{a, b, c}}, {{a, c, d}}}, 64, 64);
-    Image<uint32_t> writes;
+    DepthImage writes;
     Frame frame;
     raster::rasterize(g, with_writes(&writes), frame);
     int covered = 0, twice = 0;
-    for (uint32_t w : writes.pixels) {
+    for (float w : writes.pixels) {
       covered += w > 0;
       twice += w > 1;
     }
@@ -110,7 +110,7 @@ TEST_CASE("lab02.3 a fan of 64 triangles around a pixel centre covers each pixel
                    centre + r * Vec2(std::cos(a1), std::sin(a1))});
   }
   auto g = test::window_triangles(fan, 64, 64);
-  Image<uint32_t> writes;
+  DepthImage writes;
   Frame frame;
   raster::rasterize(g, with_writes(&writes), frame);
   int twice = 0, holes = 0;

@@ -65,22 +65,18 @@ Frame draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<ui
   raster::RasterOptions o = base_options(settings);
   o.depth_test = raster::DepthTest::always;
   o.order = &order;
-  Image<uint32_t> writes;
+  DepthImage writes;
   if (overdraw_map) o.writes = &writes;
   Frame frame;
   raster::rasterize(geometry, o, frame);
   frame.extra["draw_ms"] = ms_since(t0);
   frame.extra["triangles_drawn"] = double(order.size());
   if (overdraw_map) {
-    DepthImage map(writes.width, writes.height, 0.0f);
-    uint64_t total = 0, visible = 0;
-    for (size_t i = 0; i < writes.pixels.size(); ++i) {
-      map.pixels[i] = float(writes.pixels[i]);
-      total += writes.pixels[i];
-      visible += writes.pixels[i] > 0;
-    }
-    frame.maps["overdraw"] = std::move(map);
-    frame.extra["overdraw_ratio"] = visible ? double(total) / double(visible) : 0.0;
+    // Fragments written over pixels covered: every fragment passes (no depth test).
+    const uint64_t visible = uint64_t(std::count_if(frame.ids.pixels.begin(), frame.ids.pixels.end(),
+                                                    [](uint32_t id) { return id != kBackgroundId; }));
+    frame.maps["overdraw"] = std::move(writes);
+    frame.extra["overdraw_ratio"] = visible ? double(frame.counters.depth_passed) / double(visible) : 0.0;
   }
   return frame;
 }

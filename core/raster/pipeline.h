@@ -68,8 +68,8 @@ struct RasterOptions {
   // When not null: draw only these screen triangles, in this order (indices into
   // ScreenGeometry::triangles). Otherwise all of them, in order.
   const std::vector<uint32_t>* order = nullptr;
-  // When not null: number of writes per pixel (overdraw), sized width x height.
-  Image<uint32_t>* writes = nullptr;
+  // When not null: number of fragments written per pixel (overdraw), sized width x height.
+  DepthImage* writes = nullptr;
 };
 
 // Clears the frame's buffers (depth to the format's clear value, ids to background) and

@@ -4,6 +4,15 @@
 // perspective-correct barycentrics (Heckbert and Moreton 1991, "Interpolation for polygon
 // texture mapping and shading").
 //
+// Deferred barycentrics: a fragment that passes the depth test stores its screen
+// triangle's index (and depth); the triangle's id and the perspective-correct barycentrics
+// are computed once per pixel, for the fragment that stayed, in a resolve pass over the
+// band (Deering et al. 1988, "The triangle processor and normal vector shader": visibility
+// first, attributes of the visible sample only). The resolve evaluates the same edge
+// functions with the same float operations, so the result is the same as computing them
+// per fragment; overdrawn fragments (the painter's, the z-buffer's replaced ones) cost only
+// their depth.
+//
 // Parallel scheme: the screen is cut into bands of kBandRows rows; each triangle is binned
 // into the bands its bounding box touches, in draw order; bands are rasterized in
 // parallel, each drawing its triangles in order. Every pixel therefore sees the same
@@ -47,40 +56,102 @@ struct BandCounters {
 struct Target {
   int width;
   float* depth;
-  uint32_t* ids;
-  Vec2* bary;
-  uint32_t* writes;
+  uint32_t* ids;   // while drawing: the screen triangle index; after the resolve: its id
+  float* writes;   // optional: fragments written per pixel
 };
 
-template <InsideTest Inside, DepthFormat Format, DepthTest Test>
-void draw_rows(const ScreenTriangle& t, int y0, int y1, bool perspective, Target& target,
-               BandCounters& k) {
-  using Store = DepthStore<Format>;
-  // Edge i runs from vertex i+1 to vertex i+2, so E_i is proportional to the barycentric
-  // weight of vertex i: lambda_i = E_i / area2.
-  int64_t ax[3], ay[3], dx[3], dy[3], bias[3];
-  for (int i = 0; i < 3; ++i) {
-    int a = (i + 1) % 3, b = (i + 2) % 3;
-    ax[i] = t.x[a];
-    ay[i] = t.y[a];
-    dx[i] = int64_t(t.x[b]) - t.x[a];
-    dy[i] = int64_t(t.y[b]) - t.y[a];
-    bias[i] = is_top_left_edge(t.x[a], t.y[a], t.x[b], t.y[b]) ? 0 : -1;
+// Edge i runs from vertex i+1 to vertex i+2, so E_i is proportional to the barycentric
+// weight of vertex i: lambda_i = E_i / area2. E_i at the centre of pixel column x0, row y
+// (24.8 units, exact in int64).
+struct Edges {
+  int64_t ax[3], ay[3], dx[3], dy[3];
+  void set(const ScreenTriangle& t) {
+    for (int i = 0; i < 3; ++i) {
+      const int a = (i + 1) % 3, b = (i + 2) % 3;
+      ax[i] = t.x[a];
+      ay[i] = t.y[a];
+      dx[i] = int64_t(t.x[b]) - t.x[a];
+      dy[i] = int64_t(t.y[b]) - t.y[a];
+    }
   }
+  int64_t at(int i, int x, int y) const {
+    const int64_t px = int64_t(x) * kSubpixelScale + kSubpixelScale / 2;
+    const int64_t py = int64_t(y) * kSubpixelScale + kSubpixelScale / 2;
+    return dx[i] * (py - ay[i]) - dy[i] * (px - ax[i]);
+  }
+};
+
+Vec2 corner(const ScreenTriangle& t, int k) {
+  return {float(t.x[k]) / kSubpixelScale, float(t.y[k]) / kSubpixelScale};
+}
+
+// The screen-space barycentric weights of pixel (x, y)'s centre, as the inside test took them.
+template <InsideTest Inside>
+Vec3 screen_lambda(const ScreenTriangle& t, const Edges& edges, int x, int y) {
+  if constexpr (Inside == InsideTest::edge_function)
+    return Vec3(float(edges.at(0, x, y)), float(edges.at(1, x, y)), float(edges.at(2, x, y))) *
+           (1.0f / float(t.area2));
+  else
+    return barycentric_lecture({float(x) + 0.5f, float(y) + 0.5f}, corner(t, 0), corner(t, 1), corner(t, 2));
+}
+
+// Barycentrics (b1, b2) in the scene triangle from the screen weights: perspective-correct
+// (weights over w, renormalised) or affine.
+Vec2 scene_bary(const ScreenTriangle& t, Vec3 lambda, bool perspective) {
+  Vec3 w = lambda;
+  if (perspective) {
+    w *= Vec3(t.inv_w[0], t.inv_w[1], t.inv_w[2]);
+    w /= (w.x + w.y + w.z);
+  }
+  const Vec3 b = w.x * t.bary[0] + w.y * t.bary[1] + w.z * t.bary[2];
+  return {b.y, b.z};
+}
+
+// Rows y0..y1: screen triangle index -> its id, and its barycentrics at the pixel centre.
+template <InsideTest Inside>
+void resolve_rows(const ScreenGeometry& geometry, bool perspective, int y0, int y1, int width,
+                  uint32_t* ids, Vec2* bary) {
+  uint32_t current = kBackgroundId;
+  const ScreenTriangle* t = nullptr;
+  Edges edges{};
+  for (int y = y0; y <= y1; ++y) {
+    const size_t row = size_t(y) * size_t(width);
+    for (int x = 0; x < width; ++x) {
+      const size_t i = row + size_t(x);
+      const uint32_t index = ids[i];
+      if (index == kBackgroundId) {
+        bary[i] = Vec2(0.0f);
+        continue;
+      }
+      if (index != current) {  // neighbours mostly kept the same triangle
+        current = index;
+        t = &geometry.triangles[index];
+        edges.set(*t);
+      }
+      bary[i] = scene_bary(*t, screen_lambda<Inside>(*t, edges, x, y), perspective);
+      ids[i] = t->id;
+    }
+  }
+}
+
+template <InsideTest Inside, DepthFormat Format, DepthTest Test>
+void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, Target& target, BandCounters& k) {
+  using Store = DepthStore<Format>;
+  Edges edges;
+  edges.set(t);
+  int64_t bias[3];
+  for (int i = 0; i < 3; ++i)
+    bias[i] = is_top_left_edge(t.x[(i + 1) % 3], t.y[(i + 1) % 3], t.x[(i + 2) % 3], t.y[(i + 2) % 3]) ? 0 : -1;
   const float inv_area = 1.0f / float(t.area2);
-  const Vec2 p1{float(t.x[0]) / kSubpixelScale, float(t.y[0]) / kSubpixelScale};
-  const Vec2 p2{float(t.x[1]) / kSubpixelScale, float(t.y[1]) / kSubpixelScale};
-  const Vec2 p3{float(t.x[2]) / kSubpixelScale, float(t.y[2]) / kSubpixelScale};
-  const int64_t px0 = int64_t(t.min_x) * kSubpixelScale + kSubpixelScale / 2;
+  const Vec2 p1 = corner(t, 0), p2 = corner(t, 1), p3 = corner(t, 2);
 
   for (int y = y0; y <= y1; ++y) {
-    const int64_t py = int64_t(y) * kSubpixelScale + kSubpixelScale / 2;
     int64_t e[3];
-    for (int i = 0; i < 3; ++i) e[i] = dx[i] * (py - ay[i]) - dy[i] * (px0 - ax[i]);
+    for (int i = 0; i < 3; ++i) e[i] = edges.at(i, t.min_x, y);
     const size_t row = size_t(y) * size_t(target.width);
     // E_i(x + 1, y) = E_i(x, y) - dy_i * 256: one pixel step in 24.8 units.
-    const int64_t sx0 = dy[0] * kSubpixelScale, sx1 = dy[1] * kSubpixelScale,
-                  sx2 = dy[2] * kSubpixelScale;
+    const int64_t sx0 = edges.dy[0] * kSubpixelScale, sx1 = edges.dy[1] * kSubpixelScale,
+                  sx2 = edges.dy[2] * kSubpixelScale;
     for (int x = t.min_x; x <= t.max_x; ++x, e[0] -= sx0, e[1] -= sx1, e[2] -= sx2) {
       k.tested++;
       Vec3 lambda;
@@ -104,20 +175,13 @@ void draw_rows(const ScreenTriangle& t, int y0, int y1, bool perspective, Target
       }
       k.passed++;
       target.depth[i] = q;
-      target.ids[i] = t.id;
-      if (target.writes) target.writes[i]++;
-      Vec3 w = lambda;
-      if (perspective) {
-        w *= Vec3(t.inv_w[0], t.inv_w[1], t.inv_w[2]);
-        w /= (w.x + w.y + w.z);
-      }
-      Vec3 b = w.x * t.bary[0] + w.y * t.bary[1] + w.z * t.bary[2];
-      target.bary[i] = {b.y, b.z};
+      target.ids[i] = index;
+      if (target.writes) target.writes[i] += 1.0f;
     }
   }
 }
 
-using DrawFunction = void (*)(const ScreenTriangle&, int, int, bool, Target&, BandCounters&);
+using DrawFunction = void (*)(const ScreenTriangle&, uint32_t, int, int, Target&, BandCounters&);
 
 template <InsideTest Inside, DepthTest Test>
 DrawFunction pick_format(DepthFormat f) {
@@ -165,7 +229,7 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   frame.depth_clear = depth_is_reversed(options.depth) ? 0.0f : 1.0f;
   frame.ids = IdImage::uninitialized(w, h);
   frame.bary = Image<Vec2>::uninitialized(w, h);
-  if (options.writes) *options.writes = Image<uint32_t>::uninitialized(w, h);
+  if (options.writes) *options.writes = DepthImage::uninitialized(w, h);
   const float depth_clear = clear_value(options.depth);
 
   // Bin triangles into bands, in draw order.
@@ -184,8 +248,9 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   const DrawFunction draw = pick(options);
   const bool perspective = options.interpolation == Interpolation::perspective;
   std::vector<BandCounters> counters(static_cast<size_t>(band_count));
-  Target target{w, frame.depth.pixels.data(), frame.ids.pixels.data(), frame.bary.pixels.data(),
+  Target target{w, frame.depth.pixels.data(), frame.ids.pixels.data(),
                 options.writes ? options.writes->pixels.data() : nullptr};
+  const bool edge_test = options.inside == InsideTest::edge_function;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int b = 0; b < band_count; ++b) {
     Target local = target;
@@ -193,13 +258,16 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
     const size_t first = size_t(band_y0) * size_t(w), last = size_t(band_y1 + 1) * size_t(w);
     std::fill(local.depth + first, local.depth + last, depth_clear);
     std::fill(local.ids + first, local.ids + last, kBackgroundId);
-    std::fill(local.bary + first, local.bary + last, Vec2(0.0f));
-    if (local.writes) std::fill(local.writes + first, local.writes + last, 0u);
+    if (local.writes) std::fill(local.writes + first, local.writes + last, 0.0f);
     for (uint32_t index : bands[size_t(b)]) {
       const ScreenTriangle& t = geometry.triangles[index];
-      draw(t, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
-           counters[size_t(b)]);
+      draw(t, index, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), local, counters[size_t(b)]);
     }
+    Vec2* bary = frame.bary.pixels.data();
+    if (edge_test)
+      resolve_rows<InsideTest::edge_function>(geometry, perspective, band_y0, band_y1, w, local.ids, bary);
+    else
+      resolve_rows<InsideTest::barycentric>(geometry, perspective, band_y0, band_y1, w, local.ids, bary);
   }
 
   // Decode the stored depth to [0, 1].
