@@ -4,14 +4,17 @@
 // perspective-correct barycentrics (Heckbert and Moreton 1991, "Interpolation for polygon
 // texture mapping and shading").
 //
-// Deferred barycentrics: a fragment that passes the depth test stores its screen
+// Deferred barycentrics without a depth test (the painters): a fragment stores its screen
 // triangle's index (and depth); the triangle's id and the perspective-correct barycentrics
 // are computed once per pixel, for the fragment that stayed, in a resolve pass over the
 // band (Deering et al. 1988, "The triangle processor and normal vector shader": visibility
 // first, attributes of the visible sample only). The resolve evaluates the same edge
-// functions with the same float operations, so the result is the same as computing them
-// per fragment; overdrawn fragments (the painter's, the z-buffer's replaced ones) cost only
-// their depth.
+// functions with the same float operations, so the result equals computing them per
+// fragment, and the painter's overdrawn fragments (2 per covered pixel on the bunny) cost
+// only their depth. With the depth test, the fragments that pass are barely more than the
+// pixels covered (1.03 on showcase), and the resolve's pass over every pixel costs more
+// than it saves (callgrind: +16 M instructions a frame), so the z-buffer writes them
+// directly.
 //
 // Parallel scheme: the screen is cut into bands of kBandRows rows; each triangle is binned
 // into the bands its bounding box touches, in draw order; bands are rasterized in
@@ -56,8 +59,9 @@ struct BandCounters {
 struct Target {
   int width;
   float* depth;
-  uint32_t* ids;   // while drawing: the screen triangle index; after the resolve: its id
-  float* writes;   // optional: fragments written per pixel
+  uint32_t* ids;  // deferred: the screen triangle index until the resolve makes it its id
+  Vec2* bary;     // written by the fragments (depth test) or the resolve (deferred)
+  float* writes;  // optional: fragments written per pixel
 };
 
 // Edge i runs from vertex i+1 to vertex i+2, so E_i is proportional to the barycentric
@@ -85,12 +89,12 @@ Vec2 corner(const ScreenTriangle& t, int k) {
   return {float(t.x[k]) / kSubpixelScale, float(t.y[k]) / kSubpixelScale};
 }
 
-// The screen-space barycentric weights of pixel (x, y)'s centre, as the inside test took them.
+// The screen-space barycentric weights at pixel (x, y)'s centre, as the inside test took
+// them; e holds E_i there (edge-function test).
 template <InsideTest Inside>
-Vec3 screen_lambda(const ScreenTriangle& t, const Edges& edges, int x, int y) {
+Vec3 screen_lambda(const ScreenTriangle& t, const int64_t e[3], int x, int y) {
   if constexpr (Inside == InsideTest::edge_function)
-    return Vec3(float(edges.at(0, x, y)), float(edges.at(1, x, y)), float(edges.at(2, x, y))) *
-           (1.0f / float(t.area2));
+    return Vec3(float(e[0]), float(e[1]), float(e[2])) * (1.0f / float(t.area2));
   else
     return barycentric_lecture({float(x) + 0.5f, float(y) + 0.5f}, corner(t, 0), corner(t, 1), corner(t, 2));
 }
@@ -116,6 +120,8 @@ void resolve_rows(const ScreenGeometry& geometry, bool perspective, int y0, int 
   Edges edges{};
   for (int y = y0; y <= y1; ++y) {
     const size_t row = size_t(y) * size_t(width);
+    int64_t e[3] = {0, 0, 0};
+    int e_x = -2;  // the column e holds E_i for
     for (int x = 0; x < width; ++x) {
       const size_t i = row + size_t(x);
       const uint32_t index = ids[i];
@@ -127,15 +133,23 @@ void resolve_rows(const ScreenGeometry& geometry, bool perspective, int y0, int 
         current = index;
         t = &geometry.triangles[index];
         edges.set(*t);
+        e_x = -2;
       }
-      bary[i] = scene_bary(*t, screen_lambda<Inside>(*t, edges, x, y), perspective);
+      if (e_x == x - 1) {  // one pixel right: E_i - dy_i * 256, exact as in draw_rows
+        for (int k = 0; k < 3; ++k) e[k] -= edges.dy[k] * kSubpixelScale;
+      } else {
+        for (int k = 0; k < 3; ++k) e[k] = edges.at(k, x, y);
+      }
+      e_x = x;
+      bary[i] = scene_bary(*t, screen_lambda<Inside>(*t, e, x, y), perspective);
       ids[i] = t->id;
     }
   }
 }
 
 template <InsideTest Inside, DepthFormat Format, DepthTest Test>
-void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, Target& target, BandCounters& k) {
+void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool perspective,
+               Target& target, BandCounters& k) {
   using Store = DepthStore<Format>;
   Edges edges;
   edges.set(t);
@@ -175,13 +189,18 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, Target& 
       }
       k.passed++;
       target.depth[i] = q;
-      target.ids[i] = index;
+      if constexpr (Test == DepthTest::less) {
+        target.ids[i] = t.id;
+        target.bary[i] = scene_bary(t, lambda, perspective);
+      } else {
+        target.ids[i] = index;  // deferred
+      }
       if (target.writes) target.writes[i] += 1.0f;
     }
   }
 }
 
-using DrawFunction = void (*)(const ScreenTriangle&, uint32_t, int, int, Target&, BandCounters&);
+using DrawFunction = void (*)(const ScreenTriangle&, uint32_t, int, int, bool, Target&, BandCounters&);
 
 template <InsideTest Inside, DepthTest Test>
 DrawFunction pick_format(DepthFormat f) {
@@ -248,9 +267,10 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   const DrawFunction draw = pick(options);
   const bool perspective = options.interpolation == Interpolation::perspective;
   std::vector<BandCounters> counters(static_cast<size_t>(band_count));
-  Target target{w, frame.depth.pixels.data(), frame.ids.pixels.data(),
+  Target target{w, frame.depth.pixels.data(), frame.ids.pixels.data(), frame.bary.pixels.data(),
                 options.writes ? options.writes->pixels.data() : nullptr};
   const bool edge_test = options.inside == InsideTest::edge_function;
+  const bool deferred = options.depth_test == DepthTest::always;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int b = 0; b < band_count; ++b) {
     Target local = target;
@@ -258,12 +278,15 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
     const size_t first = size_t(band_y0) * size_t(w), last = size_t(band_y1 + 1) * size_t(w);
     std::fill(local.depth + first, local.depth + last, depth_clear);
     std::fill(local.ids + first, local.ids + last, kBackgroundId);
+    if (!deferred) std::fill(local.bary + first, local.bary + last, Vec2(0.0f));
     if (local.writes) std::fill(local.writes + first, local.writes + last, 0.0f);
     for (uint32_t index : bands[size_t(b)]) {
       const ScreenTriangle& t = geometry.triangles[index];
-      draw(t, index, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), local, counters[size_t(b)]);
+      draw(t, index, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
+           counters[size_t(b)]);
     }
-    Vec2* bary = frame.bary.pixels.data();
+    Vec2* bary = local.bary;
+    if (!deferred) continue;
     if (edge_test)
       resolve_rows<InsideTest::edge_function>(geometry, perspective, band_y0, band_y1, w, local.ids, bary);
     else
