@@ -8,6 +8,7 @@
 #include "shade_pass.h"
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 #include <string>
 
@@ -249,13 +250,21 @@ std::vector<uint32_t> back_to_front(const BspTree& tree, Vec3 eye) {
 
 Expected<PainterPlan> plan_bsp(const WorldGeometry& world, const Camera& camera,
                                const RenderSettings& settings, const BspOptions& options) {
+  Expected<BspPlan> traced = plan_bsp_traced(world, camera, settings, options);
+  if (!traced) return make_error(traced.error());
+  return std::move(traced->plan);
+}
+
+Expected<BspPlan> plan_bsp_traced(const WorldGeometry& world, const Camera& camera,
+                                  const RenderSettings& settings, const BspOptions& options) {
   auto t0 = std::chrono::steady_clock::now();
   Expected<BspTree> tree = build_bsp(world, options);
   if (!tree) return make_error(tree.error());
   auto t1 = std::chrono::steady_clock::now();
   std::vector<uint32_t> pieces = back_to_front(*tree, camera.position);
   double traverse_ms = ms_since(t1);
-  PainterPlan plan;
+  BspPlan out;
+  PainterPlan& plan = out.plan;
   PieceGeometry geometry = project_pieces(tree->pieces, camera, settings);
   plan.order = screen_order(geometry, pieces);
   plan.geometry = std::move(geometry.screen);
@@ -269,7 +278,48 @@ Expected<PainterPlan> plan_bsp(const WorldGeometry& world, const Camera& camera,
   plan.extra["pieces_per_triangle"] =
       world.triangles.empty() ? 0.0 : double(tree->pieces.size()) / double(world.triangles.size());
   plan.plan_ms = ms_since(t0);
-  return plan;
+  // Outside the timed plan: the screen triangle -> piece map (first[k] .. first[k + 1] are
+  // piece k's screen triangles) and the world box.
+  out.piece_of_triangle.resize(plan.geometry.triangles.size());
+  for (uint32_t k = 0; k + 1 < uint32_t(geometry.first.size()); ++k)
+    for (uint32_t i = geometry.first[k]; i < geometry.first[k + 1]; ++i) out.piece_of_triangle[i] = k;
+  for (const Vec3& p : world.positions) out.bounds.extend(p);
+  out.tree = std::move(*tree);
+  return out;
+}
+
+BspLayout bsp_layout(const BspTree& tree) {
+  BspLayout layout;
+  const size_t n = tree.nodes.size();
+  layout.parent.assign(n, -1);
+  layout.depth.assign(n, 1);
+  layout.subtree_pieces.assign(n, 0);
+  layout.node_of_piece.assign(tree.pieces.size(), -1);
+  // Children are created after their parent (build_bsp pushes them as it splits), so one
+  // forward pass sets depths and a backward pass sums the subtrees bottom-up.
+  for (size_t i = 0; i < n; ++i) {
+    const BspNode& node = tree.nodes[i];
+    for (int32_t child : {node.front, node.back}) {
+      if (child < 0) continue;
+      assert(size_t(child) > i);
+      layout.parent[size_t(child)] = int32_t(i);
+      layout.depth[size_t(child)] = layout.depth[i] + 1;
+    }
+    for (uint32_t k = node.first; k < node.first + node.count; ++k) layout.node_of_piece[k] = int32_t(i);
+  }
+  for (size_t i = n; i-- > 0;) {
+    const BspNode& node = tree.nodes[i];
+    layout.subtree_pieces[i] += node.count;
+    if (layout.parent[i] >= 0) layout.subtree_pieces[size_t(layout.parent[i])] += layout.subtree_pieces[i];
+  }
+  return layout;
+}
+
+std::vector<int32_t> bsp_path(const BspLayout& layout, int32_t node) {
+  std::vector<int32_t> path;
+  for (int32_t n = node; n >= 0; n = layout.parent[size_t(n)]) path.push_back(n);
+  std::reverse(path.begin(), path.end());
+  return path;
 }
 
 }  // namespace rlab::painter

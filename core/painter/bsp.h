@@ -80,6 +80,31 @@ std::vector<uint32_t> back_to_front(const BspTree& tree, Vec3 eye);
 Expected<PainterPlan> plan_bsp(const WorldGeometry& world, const Camera& camera,
                                const RenderSettings& settings, const BspOptions& options = {});
 
+// The tree's shape, derived from its nodes (the tree is not changed): what the app's
+// step-through shows for the piece drawn at step k, and what the tests check the order by.
+struct BspLayout {
+  std::vector<int32_t> parent;          // per node; -1 for the root
+  std::vector<int> depth;               // per node; the root is 1 (as BspTree::depth)
+  std::vector<uint32_t> subtree_pieces; // per node: pieces in its subtree, its own included
+  std::vector<int32_t> node_of_piece;   // per piece: the node whose range holds it
+};
+BspLayout bsp_layout(const BspTree& tree);
+
+// The nodes from the root down to `node` (both included); empty for node < 0.
+std::vector<int32_t> bsp_path(const BspLayout& layout, int32_t node);
+
+// plan_bsp, keeping what it drew from: the tree, and for every screen triangle of
+// plan.geometry the tree piece it is (part of: the near plane may clip a piece into
+// several screen triangles). bounds: the world positions' box (the planes' outlines).
+struct BspPlan {
+  PainterPlan plan;
+  BspTree tree;
+  std::vector<uint32_t> piece_of_triangle;  // plan.geometry.triangles.size() entries
+  Aabb bounds;
+};
+Expected<BspPlan> plan_bsp_traced(const WorldGeometry& world, const Camera& camera,
+                                  const RenderSettings& settings, const BspOptions& options = {});
+
 }  // namespace rlab::painter
 
 namespace rlab {
