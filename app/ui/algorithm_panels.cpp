@@ -175,9 +175,10 @@ void LabApp::update_step(int i) {
     st.plan.reset();
     st.plan_error.clear();
     st.drawn_k = -1;
+    st.bsp.valid = false;
     if (s.algorithm == "painter-bsp") {
-      auto p = painter::plan_bsp(*s.job.world, cam, settings);
-      if (p) st.plan = std::move(*p);
+      auto p = painter::plan_bsp_traced(*s.job.world, cam, settings);
+      if (p) st.plan = set_bsp_plan(st.bsp, std::move(*p), cam, settings);
       else st.plan_error = p.error();
     } else if (s.algorithm == "painter-newell") {
       st.plan = painter::plan_newell(*s.job.world, cam, settings);
@@ -197,6 +198,14 @@ void LabApp::update_step(int i) {
     active_until_ = std::chrono::steady_clock::now() + std::chrono::milliseconds(100);
   }
   st.k = std::clamp(st.k, 0, n);
+  if (st.bsp.valid) {
+    if (st.k > 0) {
+      update_outlines(st.bsp, st.plan->order[size_t(st.k - 1)]);
+    } else {
+      st.bsp.path.clear();
+      st.bsp.for_triangle = -1;
+    }
+  }
   if (st.drawn_k == st.k) return;
   std::vector<uint32_t> prefix(st.plan->order.begin(), st.plan->order.begin() + st.k);
   Frame f = painter::draw_in_order(st.plan->geometry, prefix, settings, false);
@@ -285,14 +294,19 @@ void LabApp::draw_view_overlay(int panel, ViewKind kind, ImDrawList* dl, float o
     for (int j = 0; j < 3; ++j)
       v[j] = ImVec2(ox + float(t.x[j]) / float(raster::kSubpixelScale) * z,
                     oy + float(t.y[j]) / float(raster::kSubpixelScale) * z);
+    if (st.bsp.valid) draw_plane_outlines(st.bsp, dl, ox, oy, z);  // under the triangle
     dl->AddTriangleFilled(v[0], v[1], v[2], IM_COL32(255, 230, 0, 40));
     dl->AddTriangle(v[0], v[1], v[2], IM_COL32(0, 0, 0, 200), 4.0f);
     dl->AddTriangle(v[0], v[1], v[2], IM_COL32(255, 230, 0, 255), 2.0f);
     std::snprintf(text, sizeof text, "step %d / %zu: triangle %u", st.k, st.plan->order.size(), t.id);
+    if (st.bsp.valid && !st.bsp.path.empty())
+      std::snprintf(text, sizeof text, "step %d / %zu: triangle %u, BSP node %d (depth %d)", st.k,
+                    st.plan->order.size(), t.id, st.bsp.path.back().node, st.bsp.path.back().depth);
   }
   ImVec2 ts = ImGui::CalcTextSize(text);
   dl->AddRectFilled(ImVec2(px + 4, py + 4), ImVec2(px + 12 + ts.x, py + 8 + ts.y), IM_COL32(0, 0, 0, 170));
   dl->AddText(ImVec2(px + 8, py + 6), IM_COL32(255, 230, 0, 255), text);
+  if (st.bsp.valid && st.k > 0) draw_plane_legend(st.bsp, dl, px, py, ph);
 }
 
 // ---------------------------------------------------------------------------------------
@@ -382,6 +396,10 @@ void LabApp::draw_painter_tools(int i) {
   }
   ImGui::TextColored(kDim, "%zu screen triangles%s, plan %.2f ms", st.plan->geometry.triangles.size(),
                      s.algorithm == "painter" ? "" : " (pieces after splitting)", st.plan->plan_ms);
+  if (st.bsp.valid && ImGui::TreeNodeEx("splitting planes", ImGuiTreeNodeFlags_DefaultOpen)) {
+    draw_bsp_step_panel(st.bsp);
+    ImGui::TreePop();
+  }
 }
 
 void LabApp::draw_algorithm_section() {

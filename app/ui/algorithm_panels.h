@@ -3,13 +3,15 @@
 //   coverage, ...) through a colour map over its range, picked in a view's kind combo;
 // - painters: Frame::extra counters, the depth cycles found (triangle ids), the cycle
 //   overlay (pixels with maps["cycles"] > 0 tinted on the colour view) and the
-//   step-through (the first k triangles of the draw order, the k-th outlined);
+//   step-through (the first k triangles of the draw order, the k-th outlined; for
+//   painter-bsp also the splitting planes that place it, bsp_overlay.h);
 // - ray casters: the pinned pixel's primary ray (rc::trace_pixel): hit, nodes and
 //   triangles tested.
 // Everything here runs on the UI thread from the slot's finished frame and its job
 // (scene, world, camera, settings), recomputed only when the frame or the input changes.
 #pragma once
 
+#include "bsp_overlay.h"
 #include "gl_texture.h"
 #include "view_image.h"
 
@@ -78,6 +80,7 @@ struct AlgorithmState {
   std::shared_ptr<const Frame> step_frame;  // the partial frame (for the overlay mask)
   Rgb8Image step_img;
   GlTexture step_tex;
+  BspStepView bsp;  // painter-bsp: the tree behind the plan, the planes outlined
 
   // Ray inspector.
   std::shared_ptr<const Frame> trace_source;
