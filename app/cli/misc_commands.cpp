@@ -47,6 +47,7 @@ int run_window(const std::vector<std::string>& args) {
   launch.screenshot = options->screenshot;
   launch.quit_after_frames = options->quit_after_frames;
   launch.turntable = options->turntable;
+  launch.step = options->step;
   if (!options->camera_file.empty()) {
     auto camera = read_camera_file(options->camera_file);
     if (!camera) {

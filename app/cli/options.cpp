@@ -145,6 +145,14 @@ const std::vector<Flag>& flags() {
        [](O& o, S) { o.turntable = true; return ok_status(); }},
       {"--quit-after-frames", "N", "window: quit after N frames (after the screenshot)", true,
        [](O& o, S v) { return assign(parse_int("--quit-after-frames", v), o.quit_after_frames); }},
+      {"--step", "K", "window: open a painter's step-through with the first K triangles of its draw order drawn (painter-bsp: the K-th one's splitting planes outlined)", true,
+       [](O& o, S v) {
+         auto k = parse_int("--step", v);
+         if (!k) return Status(make_error(k.error()));
+         if (*k < 0) return Status(make_error("--step: must be >= 0"));
+         o.step = *k;
+         return ok_status();
+       }},
   };
   return kFlags;
 }

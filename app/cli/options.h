@@ -22,6 +22,7 @@ struct RenderOptions {
   std::string screenshot;          // --screenshot FILE
   int quit_after_frames = -1;      // --quit-after-frames N
   bool turntable = false;          // --turntable
+  int step = -1;                   // --step K: painters' step-through at K triangles drawn
 };
 
 inline constexpr int kMaxFrames = 10000;

@@ -18,6 +18,7 @@ struct AppLaunch {
                                   // (then waits, up to 60 s, until every view shows the
                                   // current settings, draws once more, saves and quits)
   bool turntable = false;         // --turntable: orbit the camera continuously (FPS demo)
+  int step = -1;                  // --step K: painters' step-through on, K triangles drawn
 };
 
 // Runs the window until it is closed. Returns the process exit code. With no display, prints

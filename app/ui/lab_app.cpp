@@ -73,6 +73,7 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch) : window_(window), l
   slots_[1].algorithm = settings_.algorithm == kGpuAlgorithm ? "zbuffer" : kGpuAlgorithm;
   if (settings_.algorithm == kGpuAlgorithm) std::swap(slots_[0].algorithm, slots_[1].algorithm);
   turntable_ = launch.turntable;
+  if (launch.step >= 0) for (AlgorithmState& a : algo_) a.step = true, a.k = launch.step;
   start_time_ = last_frame_time_ = Clock::now();
 }
 
