@@ -83,17 +83,26 @@ void update_outlines(BspStepView& view, uint32_t screen_triangle) {
 
 void draw_plane_outlines(const BspStepView& view, ImDrawList* dl, float ox, float oy, float z) {
   if (!view.valid || view.path.empty()) return;
+  auto screen = [&](const PlaneOutline& o) {
+    std::vector<ImVec2> pts(o.window.size());
+    for (size_t j = 0; j < pts.size(); ++j) pts[j] = ImVec2(ox + o.window[j].x * z, oy + o.window[j].y * z);
+    return pts;
+  };
+  // The current node's faint fill first, so that every outline stays its own colour.
+  const PlaneOutline& x = view.path.back();
+  if (x.window.size() >= 3) {
+    const std::vector<ImVec2> pts = screen(x);
+    dl->AddConvexPolyFilled(pts.data(), int(pts.size()), to_u32(depth_color(x.depth), 45));
+  }
   const size_t first = view.ancestors ? 0 : view.path.size() - 1;
   for (size_t i = first; i < view.path.size(); ++i) {
     const PlaneOutline& o = view.path[i];
     if (o.window.size() < 3) continue;
-    std::vector<ImVec2> pts(o.window.size());
-    for (size_t j = 0; j < pts.size(); ++j) pts[j] = ImVec2(ox + o.window[j].x * z, oy + o.window[j].y * z);
+    const std::vector<ImVec2> pts = screen(o);
     const bool current = i + 1 == view.path.size();
-    const Vec3 c = depth_color(o.depth);
-    if (current) dl->AddConvexPolyFilled(pts.data(), int(pts.size()), to_u32(c, 45));
+    const ImU32 colour = to_u32(depth_color(o.depth));
     dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(0, 0, 0, 200), ImDrawFlags_Closed, current ? 5.0f : 3.5f);
-    dl->AddPolyline(pts.data(), int(pts.size()), to_u32(c), ImDrawFlags_Closed, current ? 3.0f : 1.5f);
+    dl->AddPolyline(pts.data(), int(pts.size()), colour, ImDrawFlags_Closed, current ? 3.0f : 1.5f);
   }
 }
 
