@@ -1,5 +1,6 @@
 // renderlab: the interactive rendering lab. No subcommand opens the window.
 #include "cli/commands.h"
+#include "cli/options.h"
 
 #include <render.h>
 
@@ -22,6 +23,8 @@ void print_help() {
       "algorithms (--algo):\n");
   for (const rlab::AlgorithmInfo& a : rlab::algorithms()) std::printf("  %-16s %s\n", a.name, a.description);
   std::printf("  %-16s %s\n", "gl", "the GPU reference: OpenGL (Mesa), the same formulas in GLSL");
+  std::printf("\nwindow options (the window also takes every render option):\n%s",
+              rlab::cli::flags_help(true, true).c_str());
   std::printf("\nrun `renderlab render --help` for every render option.\n");
 }
 

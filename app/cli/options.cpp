@@ -145,7 +145,7 @@ const std::vector<Flag>& flags() {
        [](O& o, S) { o.turntable = true; return ok_status(); }},
       {"--quit-after-frames", "N", "window: quit after N frames (after the screenshot)", true,
        [](O& o, S v) { return assign(parse_int("--quit-after-frames", v), o.quit_after_frames); }},
-      {"--step", "K", "window: open a painter's step-through with the first K triangles of its draw order drawn (painter-bsp: the K-th one's splitting planes outlined)", true,
+      {"--step", "K", "window: painters' step-through at K triangles drawn (painter-bsp: the K-th one's splitting planes outlined)", true,
        [](O& o, S v) {
          auto k = parse_int("--step", v);
          if (!k) return Status(make_error(k.error()));
@@ -187,10 +187,10 @@ Expected<RenderOptions> parse_options(const std::vector<std::string>& args, bool
   return options;
 }
 
-std::string flags_help(bool window) {
+std::string flags_help(bool window, bool window_only) {
   std::string out;
   for (const Flag& f : flags()) {
-    if (f.window_only && !window) continue;
+    if ((f.window_only && !window) || (window_only && !f.window_only)) continue;
     std::string left = std::string("  ") + f.name + (f.value ? std::string(" ") + f.value : "");
     if (left.size() < 40) left.resize(40, ' ');
     else left += "\n" + std::string(40, ' ');

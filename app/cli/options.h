@@ -31,8 +31,8 @@ inline constexpr int kMaxFrames = 10000;
 // flags. Errors name the flag and the problem, e.g. "--width: 'abc' is not an integer".
 Expected<RenderOptions> parse_options(const std::vector<std::string>& args, bool window);
 
-// The flags table as help text, one flag a line.
-std::string flags_help(bool window);
+// The flags table as help text, one flag a line; window_only: only the window's own flags.
+std::string flags_help(bool window, bool window_only = false);
 
 // The `renderlab render ...` command line that reproduces settings on scene (for the app's
 // "copy command line" button and for render.json).

@@ -7,6 +7,7 @@
 // framebuffer panel inside x 380..790, y 40..444; the image is found there as the box of
 // the scene's background colour, sRGB (39, 44, 53) (linear 0.02, 0.025, 0.035).
 #include "../test_support.h"
+#include "cli_support.h"
 
 #include "builtin_scenes.h"
 #include "image.h"
@@ -138,4 +139,20 @@ TEST_CASE("app: painter-bsp step-through outlines the current piece's splitting 
     CHECK(hits >= samples * 9 / 10);
     CHECK(shifted_hits <= samples / 5);
   }
+}
+
+TEST_CASE("window flag --step: listed in --help, checked, window only") {
+  auto help = test::run_renderlab("--help");
+  CHECK(help.exit_code == 0);
+  CHECK(help.out.find("--step K") != std::string::npos);
+  CHECK(help.out.find("--screenshot FILE") != std::string::npos);
+  auto negative = test::run_renderlab("--step -1");
+  CHECK(negative.exit_code == 2);
+  CHECK(negative.err.find("--step: must be >= 0") != std::string::npos);
+  auto not_int = test::run_renderlab("--step two");
+  CHECK(not_int.exit_code == 2);
+  CHECK(not_int.err.find("--step") != std::string::npos);
+  auto render = test::run_renderlab("render --step 3");
+  CHECK(render.exit_code == 2);
+  CHECK(render.err.find("--step: unknown option") != std::string::npos);
 }
