@@ -112,6 +112,24 @@ BuiltScene soup() {
   return b;
 }
 
+// Distance of p outside the convex polygon (<= 0: inside or on it), either winding.
+float outside_convex(const std::vector<Vec2>& poly, Vec2 p) {
+  double area2 = 0;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    area2 += double(a.x) * b.y - double(b.x) * a.y;
+  }
+  const float sign = area2 >= 0 ? 1.0f : -1.0f;
+  float worst = -1e30f;
+  for (size_t i = 0; i < poly.size(); ++i) {
+    const Vec2 a = poly[i], b = poly[(i + 1) % poly.size()];
+    const Vec2 e = b - a;
+    const float left = sign * (e.x * (p.y - a.y) - e.y * (p.x - a.x)) / glm::length(e);
+    worst = std::max(worst, -left);
+  }
+  return worst;
+}
+
 }  // namespace
 
 TEST_CASE("bsp planes: plane through the box, hand-computed polygons") {
@@ -231,17 +249,25 @@ TEST_CASE("bsp planes: near-plane clip and projection, by hand") {
   for (size_t i = 0; i < win.size(); ++i) CHECK(glm::length(shifted[i] - (win[i] - s.subpixel_offset)) < 1e-4f);
 }
 
-TEST_CASE("bsp planes: projected pieces land on the rasterizer's snapped vertices") {
-  for (const char* name : {"cycle", "intersect"}) {
-    BuiltScene b = built(name);
+TEST_CASE("bsp planes: projected pieces land on the rasterizer's snapped vertices, inside their plane's outline") {
+  for (const char* name : {"cycle", "intersect", "soup"}) {
+    BuiltScene b = std::string(name) == "soup" ? soup() : built(name);
     Expected<BspPlan> traced = plan_bsp_traced(b.world, b.camera, b.settings);
     REQUIRE(traced.ok());
     const auto& tris = traced->plan.geometry.triangles;
     REQUIRE(!tris.empty());
     REQUIRE(traced->piece_of_triangle.size() == tris.size());
+    const BspLayout layout = bsp_layout(traced->tree);
     for (size_t i = 0; i < tris.size(); ++i) {
       const Piece& piece = traced->tree.pieces[traced->piece_of_triangle[i]];
       CHECK(tris[i].id == piece.source);
+      // The outline of the piece's node's plane (what the app draws) holds the piece.
+      const BspNode& node = traced->tree.nodes[size_t(layout.node_of_piece[traced->piece_of_triangle[i]])];
+      const std::vector<Vec2> outline =
+          to_window(clip_to_near(plane_box_polygon(node.plane, traced->bounds), b.camera, b.settings), b.settings);
+      REQUIRE(outline.size() >= 3);
+      for (int j = 0; j < 3; ++j)
+        CHECK(outside_convex(outline, Vec2(float(tris[i].x[j]), float(tris[i].y[j])) / 256.0f) <= 1.0f / 128.0f);
       std::vector<glm::dvec3> poly{glm::dvec3(piece.p[0]), glm::dvec3(piece.p[1]), glm::dvec3(piece.p[2])};
       auto clip = clip_to_near(poly, b.camera, b.settings);
       if (clip.size() != 3) continue;  // cut by the near plane: other vertices
