@@ -88,6 +88,9 @@ void draw_plane_outlines(const BspStepView& view, ImDrawList* dl, float ox, floa
     for (size_t j = 0; j < pts.size(); ++j) pts[j] = ImVec2(ox + o.window[j].x * z, oy + o.window[j].y * z);
     return pts;
   };
+  // Only over the image: a plane's outline reaches past it (to the guard band).
+  dl->PushClipRect(ImVec2(ox, oy), ImVec2(ox + float(view.settings.width) * z, oy + float(view.settings.height) * z),
+                   true);
   // The current node's faint fill first, so that every outline stays its own colour.
   const PlaneOutline& x = view.path.back();
   if (x.window.size() >= 3) {
@@ -104,12 +107,18 @@ void draw_plane_outlines(const BspStepView& view, ImDrawList* dl, float ox, floa
     dl->AddPolyline(pts.data(), int(pts.size()), IM_COL32(0, 0, 0, 200), ImDrawFlags_Closed, current ? 5.0f : 3.5f);
     dl->AddPolyline(pts.data(), int(pts.size()), colour, ImDrawFlags_Closed, current ? 3.0f : 1.5f);
   }
+  dl->PopClipRect();
 }
 
 void draw_plane_legend(const BspStepView& view, ImDrawList* dl, float px, float py, float ph) {
   if (!view.valid || view.path.empty()) return;
   std::vector<std::string> lines;
-  const size_t first = view.ancestors ? 0 : view.path.size() - 1;
+  // At most kLegendLines planes, the deepest (nearest the piece); a deep tree's full path
+  // (the bunny's is ~175 nodes) is in the panel.
+  constexpr size_t kLegendLines = 8;
+  const size_t shown_from = view.ancestors ? 0 : view.path.size() - 1;
+  const size_t first = std::max(shown_from, view.path.size() > kLegendLines ? view.path.size() - kLegendLines : 0);
+  if (first > shown_from) lines.push_back("... " + std::to_string(first - shown_from) + " planes above (the panel lists them)");
   for (size_t i = first; i < view.path.size(); ++i) {
     const PlaneOutline& o = view.path[i];
     char buf[160];
@@ -128,9 +137,14 @@ void draw_plane_legend(const BspStepView& view, ImDrawList* dl, float px, float 
   for (const std::string& l : lines) w = std::max(w, ImGui::CalcTextSize(l.c_str()).x);
   const ImVec2 b0(px + 4.0f, py + ph - 6.0f - lh * float(lines.size()));
   dl->AddRectFilled(ImVec2(b0.x, b0.y - 4.0f), ImVec2(b0.x + sw + 16.0f + w, py + ph - 4.0f), IM_COL32(0, 0, 0, 180));
+  const size_t skipped = first > shown_from ? 1 : 0;  // the "... above" line has no swatch
   for (size_t i = 0; i < lines.size(); ++i) {
-    const PlaneOutline& o = view.path[first + i];
     const ImVec2 at(b0.x + 6.0f, b0.y + lh * float(i));
+    if (i < skipped) {
+      dl->AddText(ImVec2(at.x + sw + 6.0f, at.y), IM_COL32(165, 165, 165, 255), lines[i].c_str());
+      continue;
+    }
+    const PlaneOutline& o = view.path[first + i - skipped];
     const float th = o.piece_side == 0 ? 3.0f : 1.5f;
     dl->AddLine(ImVec2(at.x, at.y + lh * 0.5f), ImVec2(at.x + sw, at.y + lh * 0.5f), to_u32(depth_color(o.depth)), th);
     dl->AddText(ImVec2(at.x + sw + 6.0f, at.y), IM_COL32(235, 235, 235, 255), lines[i].c_str());
