@@ -5,10 +5,12 @@
 #include "scene_source.h"
 
 #include "gl/gpu_renderer.h"
+#include "gl/multisample.h"
 
 #include <bench/bench.h>
 #include <depth_view.h>
 #include <render.h>
+#include <sampling.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -33,6 +35,35 @@ Expected<Frame> render_frames(const Scene& scene, const Camera& camera, const Re
   }
   frame->times.total_ms = bench::median(totals);
   return frame;
+}
+
+nlohmann::json offsets_json(const std::vector<Vec2>& offsets) {
+  nlohmann::json a = nlohmann::json::array();
+  for (Vec2 p : offsets) a.push_back({p.x, p.y});
+  return a;
+}
+
+// render.json "multisample" of `--algo gl --aa msaa`: the GL implementation's sample
+// positions (GL_SAMPLE_POSITION), the same as offsets in core's convention, core's msaa
+// pattern for the same count, and what each output of the frame holds (gl/multisample.h).
+nlohmann::json gl_multisample_json(const Frame& frame, const RenderSettings& s) {
+  const std::vector<Vec2> gl_positions = gl::recorded_sample_positions(frame.extra);
+  std::vector<Vec2> offsets;
+  for (Vec2 p : gl_positions) offsets.push_back(gl::sample_offset_from_gl(p, gl::recorded_upper_left_origin(frame.extra)));
+  const std::vector<Vec2> core_offsets = sample_positions(AntiAliasing::msaa, s.samples, s.aa_seed);
+  bool same = offsets.size() == core_offsets.size();
+  for (size_t i = 0; same && i < offsets.size(); ++i) same = glm::length(offsets[i] - core_offsets[i]) < 1e-6f;
+  nlohmann::json positions = offsets_json(gl_positions);
+  return {{"samples", s.samples},
+          {"gl_sample_positions", positions},
+          {"gl_sample_positions_are", "GL_SAMPLE_POSITION: window coordinates in the pixel, (0, 0) its lower-left corner"},
+          {"offsets", offsets_json(offsets)},
+          {"offsets_are", "from the pixel centre in pixels, x right, y down the image (core/sampling.h)"},
+          {"core_msaa_offsets", offsets_json(core_offsets)},
+          {"same_positions_as_core", same},
+          {"color", "glBlitFramebuffer resolve of the linear RGBA32F samples (box filter), before sRGB encoding"},
+          {"ids_depth_barycentrics", "sample 0's (texelFetch), barycentrics interpolated at sample 0 as core's first msaa sample"},
+          {"shading", "once per pixel and triangle, at the pixel centre"}};
 }
 
 }  // namespace
@@ -112,6 +143,8 @@ int run_render(const std::vector<std::string>& args) {
   j["counters"] = fj["counters"];
   j["extra"] = fj["extra"];
   j["depth_clear"] = frame->depth_clear;
+  if (o.settings.algorithm == "gl" && o.settings.aa == AntiAliasing::msaa && o.settings.samples > 1)
+    j["multisample"] = gl_multisample_json(*frame, o.settings);
   j["command"] = command_line(j["scene"].get<std::string>(), o.settings);
   std::string json_text = j.dump(2) + "\n";
   fs::path dir(o.out_dir);

@@ -1,10 +1,15 @@
 // GPU reference renderer (see gpu_renderer.h for the conventions it shares with core).
 // Sources: OpenGL 4.5 core specification (sec. 13.6 coordinate transformations and
-// glClipControl, 14.6.1 polygon facing, 17.4.3 clearing, 18.2 glReadPixels).
+// glClipControl, 14.6.1 polygon facing, 17.4.3 clearing, 18.2 glReadPixels); OpenGL 4.6
+// sec. 14.3.1 and 18.3.2 for multisampling and its resolve (multisample.h); Haeberli and
+// Akeley 1990, "The accumulation buffer" for the supersampling passes (core/sampling.h).
 #include "gpu_renderer.h"
 
+#include "gl_program.h"
 #include "headless_context.h"
 #include "render.h"
+#include "sampling.h"
+#include "shade_pass.h"
 #include "shaders.h"
 
 #include <algorithm>
@@ -17,65 +22,19 @@ namespace rlab::gl {
 
 namespace {
 
-// One expanded vertex, 44 bytes (shaders.cpp lists the attributes).
+// One expanded vertex, 84 bytes (shaders.cpp lists the attributes).
 struct Vertex {
   float position[3];
   float normal[3];
   float uv[2];
   float face_normal[3];
+  float edge1[3], edge2[3];  // p1 - p0, p2 - p0 of the vertex's triangle
+  float uv_edges[4];         // uv1 - uv0, uv2 - uv0
 };
-static_assert(sizeof(Vertex) == 44);
+static_assert(sizeof(Vertex) == 84);
 
-size_t program_index(NormalVariant n, Interpolation i) {
-  return size_t(n) * 2 + (i == Interpolation::affine ? 1 : 0);
-}
-
-Expected<GLuint> compile_shader(GLenum type, const std::string& source, const char* what) {
-  GLuint shader = glCreateShader(type);
-  const char* text = source.c_str();
-  glShaderSource(shader, 1, &text, nullptr);
-  glCompileShader(shader);
-  GLint ok = 0;
-  glGetShaderiv(shader, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    GLint length = 0;
-    glGetShaderiv(shader, GL_INFO_LOG_LENGTH, &length);
-    std::string log(size_t(std::max(length, 1)), '\0');
-    glGetShaderInfoLog(shader, length, nullptr, log.data());
-    glDeleteShader(shader);
-    return make_error(std::string("GPU renderer: ") + what + " shader does not compile: " + log.c_str());
-  }
-  return shader;
-}
-
-Expected<GLuint> link_program(NormalVariant normals, Interpolation interpolation) {
-  auto vs = compile_shader(GL_VERTEX_SHADER, vertex_shader_source(normals, interpolation), "vertex");
-  if (!vs) return make_error(vs.error());
-  auto fs = compile_shader(GL_FRAGMENT_SHADER, fragment_shader_source(normals, interpolation), "fragment");
-  if (!fs) {
-    glDeleteShader(*vs);
-    return make_error(fs.error());
-  }
-  GLuint program = glCreateProgram();
-  glAttachShader(program, *vs);
-  glAttachShader(program, *fs);
-  glBindFragDataLocation(program, 0, "o_color");
-  glBindFragDataLocation(program, 1, "o_id");
-  glBindFragDataLocation(program, 2, "o_bary");
-  glLinkProgram(program);
-  glDeleteShader(*vs);
-  glDeleteShader(*fs);
-  GLint ok = 0;
-  glGetProgramiv(program, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    GLint length = 0;
-    glGetProgramiv(program, GL_INFO_LOG_LENGTH, &length);
-    std::string log(size_t(std::max(length, 1)), '\0');
-    glGetProgramInfoLog(program, length, nullptr, log.data());
-    glDeleteProgram(program);
-    return make_error(std::string("GPU renderer: shader program does not link: ") + log.c_str());
-  }
-  return program;
+size_t program_index(NormalVariant n, Interpolation i, bool multisample) {
+  return (multisample ? 6 : 0) + size_t(n) * 2 + (i == Interpolation::affine ? 1 : 0);
 }
 
 NormalVariant normal_variant(const RenderSettings& s) {
@@ -109,6 +68,11 @@ GLuint make_target(GLenum internal_format, GLenum format, GLenum type, int w, in
 
 Status check_camera(const Camera& c) { return validate(c); }
 
+bool is_supersampled(const RenderSettings& s) {
+  return s.aa == AntiAliasing::grid || s.aa == AntiAliasing::rotated || s.aa == AntiAliasing::jittered;
+}
+bool is_multisampled(const RenderSettings& s) { return s.aa == AntiAliasing::msaa && s.samples > 1; }
+
 // Rows of a bottom-up GL readback reversed in place so row 0 is the top.
 template <class Pixels>
 void flip_rows(Pixels& pixels, int width, int height) {
@@ -126,9 +90,13 @@ Expected<std::unique_ptr<GpuRenderer>> GpuRenderer::create(GpuOptions options) {
     return make_error("GPU renderer: needs OpenGL 3.3 core, the context has " +
                       std::to_string(version / 10) + "." + std::to_string(version % 10));
   std::unique_ptr<GpuRenderer> r(new GpuRenderer());
+  r->version_ = version;
   r->has_clip_control_ = version >= 45;
   r->upper_left_ = options.upper_left_origin && r->has_clip_control_;
-  if (Status st = r->compile_programs(); !st) return make_error(st.error());
+  // Compile the single-sample variants now (the multisample ones on first use).
+  for (NormalVariant n : {NormalVariant::flat, NormalVariant::gouraud, NormalVariant::pixel})
+    for (Interpolation i : {Interpolation::perspective, Interpolation::affine})
+      if (auto p = r->program(n, i, false); !p) return make_error(p.error());
   glGenVertexArrays(1, &r->vao_);
   glGenQueries(1, &r->samples_query_);
   if (std::string e = take_gl_errors("GPU renderer: create"); !e.empty()) return make_error(e);
@@ -137,6 +105,8 @@ Expected<std::unique_ptr<GpuRenderer>> GpuRenderer::create(GpuOptions options) {
 
 GpuRenderer::~GpuRenderer() {
   release_targets();
+  release_multisample_targets(ms_);
+  resolve_.reset();
   for (GLuint p : programs_)
     if (p) glDeleteProgram(p);
   if (!textures_.empty()) glDeleteTextures(GLsizei(textures_.size()), textures_.data());
@@ -145,22 +115,24 @@ GpuRenderer::~GpuRenderer() {
   if (samples_query_) glDeleteQueries(1, &samples_query_);
 }
 
-Status GpuRenderer::compile_programs() {
-  for (NormalVariant n : {NormalVariant::flat, NormalVariant::gouraud, NormalVariant::pixel})
-    for (Interpolation i : {Interpolation::perspective, Interpolation::affine}) {
-      auto program = link_program(n, i);
-      if (!program) return make_error(program.error());
-      programs_[program_index(n, i)] = *program;
-    }
-  return ok_status();
+Expected<GLuint> GpuRenderer::program(NormalVariant n, Interpolation i, bool multisample) {
+  GLuint& slot = programs_[program_index(n, i, multisample)];
+  if (slot) return slot;
+  // interpolateAtSample needs GLSL 4.00; a 3.3 context keeps the pixel-centre barycentrics.
+  const bool sample0 = multisample && version_ >= 40;
+  auto p = link_program(vertex_shader_source(n, i, sample0), fragment_shader_source(n, i, sample0),
+                        {"o_color", "o_id", "o_bary"}, "scene");
+  if (!p) return p;
+  slot = *p;
+  return slot;
 }
 
 void GpuRenderer::release_targets() {
   if (fbo_) glDeleteFramebuffers(1, &fbo_);
-  GLuint tex[] = {color_tex_, id_tex_, bary_tex_, depth_tex_};
+  GLuint tex[] = {color_tex_, id_tex_, bary_tex_, depth_tex_, coverage_tex_};
   for (GLuint t : tex)
     if (t) glDeleteTextures(1, &t);
-  fbo_ = color_tex_ = id_tex_ = bary_tex_ = depth_tex_ = 0;
+  fbo_ = color_tex_ = id_tex_ = bary_tex_ = depth_tex_ = coverage_tex_ = 0;
   target_width_ = target_height_ = 0;
 }
 
@@ -176,7 +148,8 @@ Status GpuRenderer::set_scene(const Scene& scene) {
     return make_error("scene: " + std::to_string(n) + " triangles are too many for one vertex buffer");
 
   // Expand to three vertices per triangle with the triangle's geometric normal
-  // Ng = normalize((p1 - p0) x (p2 - p0)), (0, 0, 1) when degenerate, as core/shade_pass.cpp.
+  // Ng = normalize((p1 - p0) x (p2 - p0)), (0, 0, 1) when degenerate, and its position and
+  // uv edges, as core/shade_pass.cpp computes them (the texture footprint).
   std::vector<Vertex> vertices(n * 3);
   for (size_t t = 0; t < n; ++t) {
     const glm::uvec3 tri = world.triangles[t];
@@ -184,6 +157,9 @@ Status GpuRenderer::set_scene(const Scene& scene) {
     Vec3 ng = glm::cross(p1 - p0, p2 - p0);
     float len = glm::length(ng);
     ng = len > 0.0f ? ng / len : Vec3(0, 0, 1);
+    const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+    const Vec2 uv0 = world.uvs[tri.x];
+    const Vec4 uv_edges(world.uvs[tri.y] - uv0, world.uvs[tri.z] - uv0);
     for (int k = 0; k < 3; ++k) {
       const uint32_t i = tri[k];
       Vertex& v = vertices[t * 3 + size_t(k)];
@@ -191,6 +167,9 @@ Status GpuRenderer::set_scene(const Scene& scene) {
       std::memcpy(v.normal, &world.normals[i], sizeof v.normal);
       std::memcpy(v.uv, &world.uvs[i], sizeof v.uv);
       std::memcpy(v.face_normal, &ng, sizeof v.face_normal);
+      std::memcpy(v.edge1, &e1, sizeof v.edge1);
+      std::memcpy(v.edge2, &e2, sizeof v.edge2);
+      std::memcpy(v.uv_edges, &uv_edges, sizeof v.uv_edges);
     }
   }
 
@@ -217,6 +196,12 @@ Status GpuRenderer::set_scene(const Scene& scene) {
   glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, uv)));
   glEnableVertexAttribArray(3);
   glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, face_normal)));
+  glEnableVertexAttribArray(4);
+  glVertexAttribPointer(4, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, edge1)));
+  glEnableVertexAttribArray(5);
+  glVertexAttribPointer(5, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, edge2)));
+  glEnableVertexAttribArray(6);
+  glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, uv_edges)));
   glBindVertexArray(0);
 
   // Upload the textures: RGB32F, linear, image row 0 first (uv (0, 0) = top-left, as
@@ -276,12 +261,14 @@ Status GpuRenderer::ensure_targets(int width, int height, DepthFormat depth) {
   id_tex_ = make_target(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, width, height);
   bary_tex_ = make_target(GL_RG32F, GL_RG, GL_FLOAT, width, height);
   depth_tex_ = make_target(depth_internal_format(depth), GL_DEPTH_COMPONENT, GL_FLOAT, width, height);
+  coverage_tex_ = make_target(GL_R32F, GL_RED, GL_FLOAT, width, height);
   glBindTexture(GL_TEXTURE_2D, 0);
   glGenFramebuffers(1, &fbo_);
   glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_tex_, 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, id_tex_, 0);
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT2, GL_TEXTURE_2D, bary_tex_, 0);
+  glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT3, GL_TEXTURE_2D, coverage_tex_, 0);  // msaa resolve only
   glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_tex_, 0);
   const GLenum buffers[] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1, GL_COLOR_ATTACHMENT2};
   glDrawBuffers(3, buffers);
@@ -301,20 +288,25 @@ Status GpuRenderer::ensure_targets(int width, int height, DepthFormat depth) {
   return ok_status();
 }
 
-Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings) {
+Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings, GLuint target, bool multisample) {
   const bool reversed = depth_is_reversed(settings.depth);
   if (reversed && !has_clip_control_)
     return make_error("--depth reversed: the GPU renderer needs OpenGL 4.5 (glClipControl)");
 
   // Fixed state: the window origin and depth range, facing, culling, depth test.
-  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, target);
   glViewport(0, 0, settings.width, settings.height);
   if (has_clip_control_)
     glClipControl(upper_left_ ? GL_UPPER_LEFT : GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
   glDisable(GL_BLEND);
   glDisable(GL_SCISSOR_TEST);
   glDisable(GL_STENCIL_TEST);
-  glDisable(GL_MULTISAMPLE);
+  if (multisample)
+    glEnable(GL_MULTISAMPLE);  // coverage and depth per sample, one shader invocation per pixel
+  else
+    glDisable(GL_MULTISAMPLE);
+  glDisable(GL_SAMPLE_SHADING);
+  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
   glDisable(GL_DEPTH_CLAMP);
   glDisable(GL_FRAMEBUFFER_SRGB);
   glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -341,13 +333,21 @@ Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings) {
   const float clear_depth = reversed ? 0.0f : 1.0f;
   glClearBufferfv(GL_DEPTH, 0, &clear_depth);
 
-  // Per-frame uniforms.
+  // Per-frame uniforms. A supersampling pass samples at pixel centre + subpixel_offset:
+  // core's setup subtracts the offset from window coordinates (x right, y down), i.e. NDC
+  // moves by (-2 dx / W, +2 dy / H), a translation applied after the projection.
   const Camera cam = effective_camera(camera, settings);
   const float aspect = float(settings.width) / float(settings.height);
+  Mat4 sample_shift(1.0f);
+  sample_shift[3][0] = -2.0f * settings.subpixel_offset.x / float(settings.width);
+  sample_shift[3][1] = 2.0f * settings.subpixel_offset.y / float(settings.height);
   const Mat4 view_projection =
+      sample_shift *
       projection_matrix(cam, aspect, reversed ? DepthConvention::reversed : DepthConvention::standard) *
       view_matrix(cam);
-  GLuint program = programs_[program_index(normal_variant(settings), settings.interpolation)];
+  auto linked = this->program(normal_variant(settings), settings.interpolation, multisample);
+  if (!linked) return make_error(linked.error());
+  const GLuint program = *linked;
   glUseProgram(program);
   auto loc = [program](const char* name) { return glGetUniformLocation(program, name); };
   glUniformMatrix4fv(loc("u_view_projection"), 1, GL_FALSE, &view_projection[0][0]);
@@ -375,7 +375,11 @@ Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings) {
               loc_shininess = loc("u_shininess"), loc_has_texture = loc("u_has_texture"),
               loc_id_base = loc("u_id_base"), loc_levels = loc("u_levels"), loc_wrap = loc("u_wrap");
   glUniform1i(loc("u_filter"), int(settings.texture_filter));
-  glUniform1f(loc("u_down"), upper_left_ ? 1.0f : -1.0f);
+  const PixelFootprint footprint = pixel_footprint(cam, settings);  // core's, per frame
+  glUniform3fv(loc("u_fp_eye"), 1, &footprint.eye.x);
+  glUniform3fv(loc("u_fp_forward"), 1, &footprint.forward.x);
+  glUniform3fv(loc("u_fp_step_x"), 1, &footprint.step_x.x);
+  glUniform3fv(loc("u_fp_step_y"), 1, &footprint.step_y.x);
 
   // Draw the material runs in scene triangle order.
   glActiveTexture(GL_TEXTURE0);
@@ -408,16 +412,41 @@ Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings) {
   return ok_status();
 }
 
-Status GpuRenderer::render_to_textures(const Camera& camera, const RenderSettings& settings) {
+Status GpuRenderer::draw_frame(const Camera& camera, const RenderSettings& settings) {
+  if (!is_multisampled(settings)) return draw(camera, settings, fbo_, false);
+  if (Status st = draw(camera, settings, ms_.fbo, true); !st) return st;
+  return resolve_->resolve(ms_, fbo_);  // draw() left GL's default clip control
+}
+
+Status GpuRenderer::prepare(const Camera& camera, const RenderSettings& settings) {
   if (!has_scene_) return make_error("GPU renderer: no scene (call set_scene first)");
   if (Status st = validate(settings); !st) return st;
   if (Status st = check_camera(effective_camera(camera, settings)); !st) return st;
   if (Status st = ensure_targets(settings.width, settings.height, settings.depth); !st) return st;
-  return draw(camera, settings);
+  if (!is_multisampled(settings)) return ok_status();
+  if (Status st = check_msaa_samples(settings.samples, settings.depth); !st) return st;
+  if (Status st = ensure_multisample_targets(ms_, settings.width, settings.height, settings.samples, settings.depth); !st)
+    return st;
+  if (!resolve_) {
+    auto r = MultisampleResolve::create();
+    if (!r) return make_error(r.error());
+    resolve_ = std::make_unique<MultisampleResolve>(std::move(*r));
+  }
+  sample_positions_ = query_sample_positions(ms_);
+  return ok_status();
+}
+
+Status GpuRenderer::render_to_textures(const Camera& camera, const RenderSettings& settings) {
+  if (is_supersampled(settings))
+    return make_error(std::string("--aa ") + to_string(settings.aa) +
+                      ": the GPU renders supersampling patterns through render(), not into textures");
+  if (Status st = prepare(camera, settings); !st) return st;
+  return draw_frame(camera, settings);
 }
 
 Expected<Frame> GpuRenderer::render(const Camera& camera, const RenderSettings& settings, int frames) {
   frames = std::max(frames, 1);
+  if (is_supersampled(settings)) return render_supersampled(camera, settings, frames);
   // Warm-up: the first draw with a new state makes llvmpipe JIT-compile its shaders and
   // allocate its tiles; it is not timed. Its GL_SAMPLES_PASSED gives depth_passed.
   glBeginQuery(GL_SAMPLES_PASSED, samples_query_);
@@ -433,7 +462,7 @@ Expected<Frame> GpuRenderer::render(const Camera& camera, const RenderSettings& 
   for (int f = 0; f < frames; ++f) {
     glFinish();
     auto t0 = std::chrono::steady_clock::now();
-    if (Status s = draw(camera, settings); !s) return make_error(s.error());
+    if (Status s = draw_frame(camera, settings); !s) return make_error(s.error());
     glFinish();
     times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
   }
@@ -442,7 +471,26 @@ Expected<Frame> GpuRenderer::render(const Camera& camera, const RenderSettings& 
   const size_t m = sorted.size();
   const double median = m % 2 ? sorted[m / 2] : 0.5 * (sorted[m / 2 - 1] + sorted[m / 2]);
 
-  // Read back. Rows come bottom-up with the lower-left origin and are flipped.
+  Frame frame = read_frame(settings, is_multisampled(settings));
+  if (std::string e = take_gl_errors("GPU renderer: readback"); !e.empty()) return make_error(e);
+  if (is_multisampled(settings)) {
+    frame.extra["samples"] = double(settings.samples);
+    frame.extra["gl_upper_left_origin"] = upper_left_ ? 1.0 : 0.0;
+    for (size_t i = 0; i < sample_positions_.size(); ++i) {
+      frame.extra["gl_sample_" + std::to_string(i) + "_x"] = double(sample_positions_[i].x);
+      frame.extra["gl_sample_" + std::to_string(i) + "_y"] = double(sample_positions_[i].y);
+    }
+  }
+  frame.counters.triangles_in = triangle_count_;
+  frame.counters.depth_passed = samples;
+  frame.times.total_ms = median;
+  frame.extra["gl_frames"] = double(frames);
+  frame.extra["gl_min_ms"] = sorted.front();
+  return frame;
+}
+
+Frame GpuRenderer::read_frame(const RenderSettings& settings, bool multisample) const {
+  // Rows come bottom-up with the lower-left origin and are flipped.
   const int w = settings.width, h = settings.height;
   Frame frame;
   frame.width = w;
@@ -451,8 +499,7 @@ Expected<Frame> GpuRenderer::render(const Camera& camera, const RenderSettings& 
   frame.depth = DepthImage(w, h);
   frame.ids = IdImage(w, h);
   frame.bary = Image<Vec2>(w, h);
-  const bool reversed = depth_is_reversed(settings.depth);
-  frame.depth_clear = reversed ? 0.0f : 1.0f;
+  frame.depth_clear = depth_is_reversed(settings.depth) ? 0.0f : 1.0f;
   glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
   glPixelStorei(GL_PACK_ALIGNMENT, 4);
   glReadBuffer(GL_COLOR_ATTACHMENT0);
@@ -461,6 +508,13 @@ Expected<Frame> GpuRenderer::render(const Camera& camera, const RenderSettings& 
   glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, frame.ids.pixels.data());
   glReadBuffer(GL_COLOR_ATTACHMENT2);
   glReadPixels(0, 0, w, h, GL_RG, GL_FLOAT, frame.bary.pixels.data());
+  if (multisample) {
+    DepthImage coverage(w, h);
+    glReadBuffer(GL_COLOR_ATTACHMENT3);
+    glReadPixels(0, 0, w, h, GL_RED, GL_FLOAT, coverage.pixels.data());
+    if (!upper_left_) flip_rows(coverage.pixels, w, h);
+    frame.maps["coverage"] = std::move(coverage);
+  }
   // Depth: float formats as float; unorm formats as integers, decoded code / (2^bits - 1)
   // exactly as core/raster/rasterize.cpp does (GL returns unorm24 as code << 8 | code >> 16).
   if (settings.depth == DepthFormat::unorm24 || settings.depth == DepthFormat::unorm16) {
@@ -474,19 +528,91 @@ Expected<Frame> GpuRenderer::render(const Camera& camera, const RenderSettings& 
     glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_FLOAT, frame.depth.pixels.data());
   }
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-  if (std::string e = take_gl_errors("GPU renderer: readback"); !e.empty()) return make_error(e);
   if (!upper_left_) {
     flip_rows(frame.color.pixels, w, h);
     flip_rows(frame.depth.pixels, w, h);
     flip_rows(frame.ids.pixels, w, h);
     flip_rows(frame.bary.pixels, w, h);
   }
+  return frame;
+}
 
-  frame.counters.triangles_in = triangle_count_;
-  frame.counters.depth_passed = samples;
-  frame.times.total_ms = median;
-  frame.extra["gl_frames"] = double(frames);
-  frame.extra["gl_min_ms"] = sorted.front();
+Expected<Frame> GpuRenderer::render_supersampled(const Camera& camera, const RenderSettings& settings, int frames) {
+  // One pass per core sample position (sampling.h), each a complete single-sample frame.
+  const std::vector<Vec2> positions = rlab::sample_positions(settings.aa, settings.samples, settings.aa_seed);
+  RenderSettings pass = settings;
+  pass.aa = AntiAliasing::none;
+  pass.samples = 1;
+  if (Status st = prepare(camera, pass); !st) return make_error(st.error());
+  const int w = settings.width, h = settings.height;
+  const size_t n = size_t(w) * size_t(h);
+
+  // A whole supersampled frame: the passes, the first one read back completely, the others'
+  // colour and ids; the box filter over the passes in linear float, summed in pass order as
+  // core's render_supersampled sums them (so equal passes give core's exact average).
+  auto one_frame = [&]() -> Expected<Frame> {
+    Frame result;
+    std::vector<Vec3> sum(n, Vec3(0.0f)), color(n);
+    std::vector<uint32_t> ids(n);
+    DepthImage coverage(w, h, 0.0f);
+    for (size_t s = 0; s < positions.size(); ++s) {
+      pass.subpixel_offset = positions[s];
+      if (Status st = draw(camera, pass, fbo_, false); !st) return make_error(st.error());
+      const Vec3* c = color.data();
+      const uint32_t* id = ids.data();
+      if (s == 0) {
+        result = read_frame(pass, false);
+        c = result.color.pixels.data();
+        id = result.ids.pixels.data();
+      } else {
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+        glPixelStorei(GL_PACK_ALIGNMENT, 4);
+        glReadBuffer(GL_COLOR_ATTACHMENT0);
+        glReadPixels(0, 0, w, h, GL_RGB, GL_FLOAT, color.data());
+        glReadBuffer(GL_COLOR_ATTACHMENT1);
+        glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        if (!upper_left_) {
+          flip_rows(color, w, h);
+          flip_rows(ids, w, h);
+        }
+      }
+      for (size_t i = 0; i < n; ++i) {
+        sum[i] += c[i];
+        coverage.pixels[i] += id[i] != kBackgroundId;
+      }
+    }
+    if (std::string e = take_gl_errors("GPU renderer: supersampling readback"); !e.empty()) return make_error(e);
+    const float inv = 1.0f / float(positions.size());
+    for (size_t i = 0; i < n; ++i) result.color.pixels[i] = sum[i] * inv;
+    for (float& c : coverage.pixels) c *= inv;
+    result.maps["coverage"] = std::move(coverage);
+    result.extra["samples"] = double(positions.size());
+    return result;
+  };
+
+  // Warm-up (untimed, counts the samples passed over all passes), then the timed frames.
+  glBeginQuery(GL_SAMPLES_PASSED, samples_query_);
+  Expected<Frame> frame = one_frame();
+  glEndQuery(GL_SAMPLES_PASSED);
+  if (!frame) return frame;
+  GLuint passed = 0;
+  glGetQueryObjectuiv(samples_query_, GL_QUERY_RESULT, &passed);
+  std::vector<double> times;
+  for (int f = 0; f < frames; ++f) {
+    glFinish();
+    auto t0 = std::chrono::steady_clock::now();
+    frame = one_frame();
+    if (!frame) return frame;
+    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::sort(times.begin(), times.end());
+  const size_t m = times.size();
+  frame->counters.triangles_in = triangle_count_ * positions.size();  // summed over passes, as core
+  frame->counters.depth_passed = passed;
+  frame->times.total_ms = m % 2 ? times[m / 2] : 0.5 * (times[m / 2 - 1] + times[m / 2]);
+  frame->extra["gl_frames"] = double(frames);
+  frame->extra["gl_min_ms"] = times.front();
   return frame;
 }
 

@@ -20,13 +20,25 @@
 //   Interpolation::affine), RG32F target, (0, 0) on the background.
 // - Shading: shaders.cpp, the formulas of core/shading.h and the conventions of
 //   core/shade_pass.cpp (two-sided lighting, flat / Gouraud / per-pixel normals, overrides,
-//   bilinear repeat texture).
+//   nearest / bilinear / trilinear textures, the trilinear level from core's analytic
+//   per-pixel footprint PixelFootprint, not from dFdx / dFdy).
+// - Anti-aliasing (settings.aa): msaa renders into multisample targets with the GL
+//   implementation's sample pattern and resolves (multisample.h: colour by the blit's box
+//   filter in linear float; ids, barycentrics, depth of sample 0; maps["coverage"]);
+//   grid / rotated / jittered render one pass per core sample position (core/sampling.h
+//   sample_positions, the projection shifted by the sub-pixel offset exactly as core's
+//   setup shifts window coordinates) and average the passes' linear colour on the CPU in
+//   core's order (the accumulation buffer); ids, barycentrics, depth from the first pass.
 // What may differ: pixels whose centre lies on (or within float rounding of) an edge, where
 // llvmpipe's and core's snapping and fill rule decide differently, and float rounding of
-// the shading and of the interpolated depth (tests/app/test_gpu.cpp measures both).
+// the shading and of the interpolated depth (tests/app/test_gpu.cpp measures both). With
+// msaa, the sample positions: core takes the rotated grid for 4 samples and the n x n grid
+// otherwise, GL its own pattern (llvmpipe's 4x pattern is the same rotated grid; the frame
+// records GL's positions, see sample_positions()).
 #pragma once
 
 #include "gl_api.h"
+#include "multisample.h"
 #include "shaders.h"
 
 #include "camera.h"
@@ -64,14 +76,18 @@ class GpuRenderer {
   Status set_scene(const Scene& scene);
 
   // Renders `frames` times into the offscreen targets at settings.width x settings.height
-  // and reads the last one back. times.total_ms is the median wall time of one frame
+  // and reads the last one back. settings.aa: see the top of this file; an msaa sample count
+  // the GPU does not support is an error naming --samples and the allowed counts
+  // (multisample.h check_msaa_samples). A supersampled frame (grid, rotated, jittered)
+  // includes the per-pass readbacks and the CPU average in its time. times.total_ms is the median wall time of one frame
   // (clear + draw, bracketed by glFinish) over `frames` timed renders after one untimed
   // warm-up render; extra["gl_frames"] is the number of timed frames, extra["gl_min_ms"]
   // the fastest. counters.triangles_in is the scene's triangle count and
   // counters.depth_passed the fragments that passed the depth test (GL_SAMPLES_PASSED).
   Expected<Frame> render(const Camera& camera, const RenderSettings& settings, int frames = 1);
 
-  // For the app: render once without readback; the results stay in these textures (valid
+  // For the app: render once without readback (settings.aa none or msaa, resolved; the
+  // supersampling patterns need render()); the results stay in these textures (valid
   // until the next render at another size or depth format). Row 0 of the textures is the
   // top row of the image when upper_left_origin() (display with uv (0,0) at the top-left),
   // else the bottom row.
@@ -80,16 +96,25 @@ class GpuRenderer {
   GLuint depth_texture() const { return depth_tex_; }  // the settings.depth format
   GLuint id_texture() const { return id_tex_; }        // GL_R32UI
   GLuint bary_texture() const { return bary_tex_; }    // GL_RG32F
+  GLuint coverage_texture() const { return coverage_tex_; }  // GL_R32F, msaa only: covered fraction
   GLuint framebuffer() const { return fbo_; }
   bool upper_left_origin() const { return upper_left_; }
+
+  // GL_SAMPLE_POSITION of each sample of the last msaa render (window coordinates in the
+  // pixel, (0, 0) its lower-left corner); empty before any.
+  const std::vector<Vec2>& sample_positions() const { return sample_positions_; }
 
   size_t triangle_count() const { return triangle_count_; }
 
  private:
   GpuRenderer() = default;
-  Status compile_programs();
+  Expected<GLuint> program(NormalVariant normals, Interpolation interpolation, bool multisample);
   Status ensure_targets(int width, int height, DepthFormat depth);
-  Status draw(const Camera& camera, const RenderSettings& settings);
+  Status prepare(const Camera& camera, const RenderSettings& settings);
+  Status draw_frame(const Camera& camera, const RenderSettings& settings);
+  Status draw(const Camera& camera, const RenderSettings& settings, GLuint target, bool multisample);
+  Frame read_frame(const RenderSettings& settings, bool multisample) const;
+  Expected<Frame> render_supersampled(const Camera& camera, const RenderSettings& settings, int frames);
   void release_targets();
 
   struct Draw {
@@ -101,9 +126,13 @@ class GpuRenderer {
 
   bool upper_left_ = false;
   bool has_clip_control_ = false;
-  std::array<GLuint, 6> programs_{};  // NormalVariant x Interpolation
+  int version_ = 0;
+  std::array<GLuint, 12> programs_{};  // NormalVariant x Interpolation x multisample, compiled on first use
   GLuint vao_ = 0, vbo_ = 0;
-  GLuint fbo_ = 0, color_tex_ = 0, id_tex_ = 0, bary_tex_ = 0, depth_tex_ = 0;
+  GLuint fbo_ = 0, color_tex_ = 0, id_tex_ = 0, bary_tex_ = 0, depth_tex_ = 0, coverage_tex_ = 0;
+  MultisampleTargets ms_;
+  std::unique_ptr<MultisampleResolve> resolve_;
+  std::vector<Vec2> sample_positions_;
   GLuint samples_query_ = 0;
   int target_width_ = 0, target_height_ = 0;
   DepthFormat target_depth_ = DepthFormat::float32;

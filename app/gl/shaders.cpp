@@ -4,10 +4,18 @@ namespace rlab::gl {
 
 namespace {
 
-// Vertex layout (gpu_renderer.cpp): triangles expanded to 3 vertices each, 44 bytes:
+// GLSL of the GPU reference. Sources: OpenGL 4.6 core specification sec. 8.14 (level of
+// detail), 14.3.1 (multisampling, one shader invocation per pixel), GLSL 4.60 sec. 8.13.2
+// (interpolateAtSample); the formulas are core's (core/shading.h, core/texture.h,
+// core/shade_pass.cpp PixelFootprint / uv_step).
+//
+// Vertex layout (gpu_renderer.cpp): triangles expanded to 3 vertices each, 84 bytes:
 // position (world, 3 floats), vertex normal (unit, 3), uv (2), Ng = normalize((p1 - p0) x
-// (p2 - p0)) of the vertex's triangle (3). The first vertex is the provoking vertex
-// (glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)), so flat varyings come from p0.
+// (p2 - p0)) of the vertex's triangle (3), and the triangle's edges e1 = p1 - p0,
+// e2 = p2 - p0 (3 + 3) and uv edges uv1 - uv0, uv2 - uv0 (4), computed on the CPU in float as
+// core computes them. The first vertex is the provoking vertex
+// (glProvokingVertex(GL_FIRST_VERTEX_CONVENTION)), so flat varyings come from p0; the
+// per-triangle attributes are the same at all three vertices anyway.
 const char* kCommon = R"GLSL(
 uniform vec3 u_eye;                 // camera position, world
 uniform int u_model;                // 0 flat colour, 1 Lambert, 2 Blinn-Phong
@@ -53,6 +61,9 @@ layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
 layout(location = 2) in vec2 a_uv;
 layout(location = 3) in vec3 a_face_normal;
+layout(location = 4) in vec3 a_edge1;
+layout(location = 5) in vec3 a_edge2;
+layout(location = 6) in vec4 a_uv_edges;
 uniform mat4 u_view_projection;     // projection_matrix * view_matrix, as core/raster/setup.cpp
 
 INTERP out vec3 v_position;
@@ -61,6 +72,8 @@ INTERP out vec2 v_uv;
 INTERP out vec3 v_bary;             // (1,0,0), (0,1,0), (0,0,1) at the triangle's vertices
 flat out vec3 v_face_normal;
 flat out int v_back;                // dot(Ng, eye - p0) < 0: seen from behind
+flat out vec3 v_edge1, v_edge2;     // p1 - p0, p2 - p0
+flat out vec4 v_uv_edges;           // uv1 - uv0, uv2 - uv0
 #ifdef GOURAUD
 INTERP out vec3 v_diffuse[2];       // [0] for n, [1] for -n
 INTERP out vec3 v_specular[2];
@@ -75,6 +88,9 @@ void main() {
   v_uv = a_uv;
   v_face_normal = a_face_normal;
   v_back = dot(a_face_normal, u_eye - a_position) < 0.0 ? 1 : 0;
+  v_edge1 = a_edge1;
+  v_edge2 = a_edge2;
+  v_uv_edges = a_uv_edges;
 #ifdef GOURAUD
   vec3 v = safe_normalize(u_eye - a_position);
   light_sums(a_position, a_normal, v, v_diffuse[0], v_specular[0]);
@@ -90,6 +106,8 @@ INTERP in vec2 v_uv;
 INTERP in vec3 v_bary;
 flat in vec3 v_face_normal;
 flat in int v_back;
+flat in vec3 v_edge1, v_edge2;
+flat in vec4 v_uv_edges;
 #ifdef GOURAUD
 INTERP in vec3 v_diffuse[2];
 INTERP in vec3 v_specular[2];
@@ -103,7 +121,9 @@ uniform sampler2D u_texture;        // RGB32F, linear, row 0 = image row 0 (uv (
 uniform int u_levels;
 uniform int u_wrap;                 // 0 repeat, 1 clamp (core Wrap)
 uniform int u_filter;               // 0 nearest, 1 bilinear, 2 trilinear (core TextureFilter)
-uniform float u_down;               // window y of the next image row: +1 upper-left origin, -1 lower-left
+// core/shade_pass.h PixelFootprint of the frame: the ray through pixel (x, y) has direction
+// forward + (x + 0.5 - W / 2) step_x + (y + 0.5 - H / 2) step_y (row 0 at the top).
+uniform vec3 u_fp_eye, u_fp_forward, u_fp_step_x, u_fp_step_y;
 uniform uint u_id_base;             // scene triangle id of this draw's first triangle
 
 layout(location = 0) out vec4 o_color;  // linear RGB
@@ -125,9 +145,15 @@ vec3 sample_nearest(vec2 uv) {
   int i = int(floor(uv.x * float(size.x))), j = int(floor(uv.y * float(size.y)));
   return texelFetch(u_texture, ivec2(wrap_index(i, size.x), wrap_index(j, size.y)), 0).rgb;
 }
+// The size of mip level k: core's chain halves with floor(size / 2), at least 1 (texture.h),
+// i.e. max(size0 >> k, 1). Not textureSize(u_texture, k): llvmpipe (Mesa 22.3) answers a size
+// query for the level of one pixel of its SIMD block only, so where neighbouring pixels read
+// different levels some got another level's size and fetched outside it (black texels near
+// the horizon, mostly on the second row of each quad).
+ivec2 level_size(int level) { return max(textureSize(u_texture, 0) >> level, ivec2(1)); }
 // core/texture.h sample_bilinear: texel (i, j) centred at ((i + 0.5) / W, (j + 0.5) / H).
 vec3 sample_bilinear(vec2 uv, int level) {
-  ivec2 size = textureSize(u_texture, level);
+  ivec2 size = level_size(level);
   float x = uv.x * float(size.x) - 0.5, y = uv.y * float(size.y) - 0.5;
   float fx = floor(x), fy = floor(y);
   float ax = x - fx, ay = y - fy;
@@ -148,28 +174,46 @@ vec3 sample_texture(vec2 uv, float lambda) {
   return lerp(sample_bilinear(uv, d), sample_bilinear(uv, d + 1), lambda - float(d));
 }
 
-// core/shade_pass.h PixelFootprint: uv at the next pixel centres right and down on the
-// triangle's plane, minus uv here. uv q and q = 1 / w_clip are affine in screen space, so
-// their quad differences are exact whichever neighbour the quad uses; uv there is their
-// ratio. A neighbour beyond the horizon (q <= 0): an infinite footprint. (Affine
-// interpolation: uv itself is affine, its quad differences are exact.)
+// core/shade_pass.cpp uv_step: the uv change from the shaded point p = eye + w d0
+// (dot(d0, forward) = 1) to where the ray eye + t (d0 + step) meets the triangle's plane
+// (normal n): w (dot(n, d0) step - dot(n, step) d0) / dot(n, d0 + step) in barycentrics of
+// the edges, times the uv edges; no large coordinates cancel. false when the ray meets the
+// plane behind the eye or not at all, or the result is not finite.
+bool uv_step(vec3 d0, float w, vec3 step, vec3 n, out vec2 duv) {
+  float nd0 = dot(n, d0), ns = dot(n, step), nd1 = nd0 + ns;
+  duv = vec2(0.0);
+  if (!(nd0 * nd1 > 0.0)) return false;
+  vec3 dq = (w / nd1) * (nd0 * step - ns * d0);
+  float nn = dot(n, n);
+  float b1 = dot(cross(dq, v_edge2), n) / nn, b2 = dot(cross(v_edge1, dq), n) / nn;
+  duv = b1 * v_uv_edges.xy + b2 * v_uv_edges.zw;
+  return all(lessThan(abs(duv), vec2(3.0e38)));  // finite (false for inf and NaN)
+}
+
+// core/texture.h mip_lambda of core's per-pixel footprint (shade_pass.cpp): the forward
+// differences of uv to the next pixel centres right and down, exact on the triangle's plane
+// for every pixel (not the 2 x 2 quad differences of dFdx / dFdy, which are backward
+// differences on a quad's second row and column). lambda = log2 of the longer one in
+// level-0 texels; 1e30 (the coarsest level, core's +infinity) when a neighbour ray misses
+// the plane or the point is behind the eye.
 float texture_lambda(vec2 texels) {
-#ifdef AFFINE_UV
-  return log2(max(length(dFdx(v_uv) * texels), length(dFdy(v_uv) * texels)));
-#else
-  float q = gl_FragCoord.w;
-  vec2 p = v_uv * q;
-  vec2 dpx = dFdx(p), dpy = u_down * dFdy(p);
-  float dqx = dFdx(q), dqy = u_down * dFdy(q);
-  if (q + dqx <= 0.0 || q + dqy <= 0.0) return 1e30;
-  vec2 ux = (p + dpx) / (q + dqx) - v_uv, uy = (p + dpy) / (q + dqy) - v_uv;
+  const float kInfinite = 1e30;
+  vec3 d = v_position - u_fp_eye;
+  float depth = dot(d, u_fp_forward);
+  if (!(depth > 0.0)) return kInfinite;
+  vec3 d0 = d / depth;
+  vec3 n = cross(v_edge1, v_edge2);
+  vec2 ux, uy;
+  if (!uv_step(d0, depth, u_fp_step_x, n, ux) || !uv_step(d0, depth, u_fp_step_y, n, uy)) return kInfinite;
   return log2(max(length(ux * texels), length(uy * texels)));
-#endif
 }
 
 void main() {
-  float lambda = texture_lambda(vec2(textureSize(u_texture, 0)));
-  vec3 d = u_has_texture != 0 ? u_diffuse * sample_texture(v_uv, lambda) : u_diffuse;
+  vec3 d = u_diffuse;
+  if (u_has_texture != 0) {
+    float lambda = u_filter == 2 ? texture_lambda(vec2(textureSize(u_texture, 0))) : 0.0;
+    d *= sample_texture(v_uv, lambda);
+  }
   vec3 color = u_use_ambient != 0 ? u_ambient : vec3(0.0);
   if (u_model == 0) {
     color += d;
@@ -197,12 +241,17 @@ void main() {
   }
   o_color = vec4(color, 1.0);
   o_id = u_id_base + uint(gl_PrimitiveID);
+#ifdef SAMPLE0_BARY
+  o_bary = interpolateAtSample(v_bary, 0).yz;  // sample 0's point, as core's first msaa pass
+#else
   o_bary = v_bary.yz;
+#endif
 }
 )GLSL";
 
-std::string header(NormalVariant normals, Interpolation interpolation) {
-  std::string h = "#version 330 core\n#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
+std::string header(NormalVariant normals, Interpolation interpolation, bool multisample) {
+  std::string h = multisample ? "#version 400 core\n#define SAMPLE0_BARY 1\n" : "#version 330 core\n";
+  h += "#define MAX_LIGHTS " + std::to_string(kMaxLights) + "\n";
   h += interpolation == Interpolation::affine ? "#define INTERP noperspective\n#define AFFINE_UV 1\n" : "#define INTERP smooth\n";
   if (normals == NormalVariant::gouraud) h += "#define GOURAUD 1\n";
   if (normals == NormalVariant::flat) h += "#define FLAT_NORMALS 1\n";
@@ -211,12 +260,12 @@ std::string header(NormalVariant normals, Interpolation interpolation) {
 
 }  // namespace
 
-std::string vertex_shader_source(NormalVariant normals, Interpolation interpolation) {
-  return header(normals, interpolation) + kCommon + kVertex;
+std::string vertex_shader_source(NormalVariant normals, Interpolation interpolation, bool multisample) {
+  return header(normals, interpolation, multisample) + kCommon + kVertex;
 }
 
-std::string fragment_shader_source(NormalVariant normals, Interpolation interpolation) {
-  return header(normals, interpolation) + kCommon + kFragment;
+std::string fragment_shader_source(NormalVariant normals, Interpolation interpolation, bool multisample) {
+  return header(normals, interpolation, multisample) + kCommon + kFragment;
 }
 
 }  // namespace rlab::gl

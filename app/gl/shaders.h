@@ -18,7 +18,9 @@ inline constexpr int kMaxLights = int(rlab::kMaxLights);  // uniform arrays (cor
 // whether varyings are interpolated perspective-correctly or affinely (noperspective).
 enum class NormalVariant { flat, gouraud, pixel };
 
-std::string vertex_shader_source(NormalVariant normals, Interpolation interpolation);
-std::string fragment_shader_source(NormalVariant normals, Interpolation interpolation);
+// multisample: the variant for multisample targets (GLSL 4.00): the barycentrics output is
+// interpolated at sample 0 (interpolateAtSample), the colour still at the pixel centre.
+std::string vertex_shader_source(NormalVariant normals, Interpolation interpolation, bool multisample = false);
+std::string fragment_shader_source(NormalVariant normals, Interpolation interpolation, bool multisample = false);
 
 }  // namespace rlab::gl
