@@ -2,21 +2,33 @@
 // settings must give the same coverage and triangle ids (up to pixels the two fill rules /
 // snapping decide differently), the same colour within 2/255 after sRGB encoding where
 // both see the same triangle, and the same depth within a tolerance (see kDepthTolerance).
+// Anti-aliasing: GPU msaa against the analytic coverage of half-covered edges and against
+// core's msaa where the sample positions are the same; supersampling passes against core's;
+// error against core's 16 x 16 reference falling with the samples. Trilinear filtering:
+// the GPU's level of detail equals core's on every pixel of `checker`.
 // Skipped with a message when no EGL context can be created.
 #include "../test_support.h"
 
+#include "cli_support.h"
+
 #include "gl/gpu_renderer.h"
 #include "gl/headless_context.h"
+#include "gl/multisample.h"
 
 #include "builtin_scenes.h"
+#include "metrics.h"
 #include "procedural.h"
 #include "render.h"
+#include "sampling.h"
 #include "shade_pass.h"
 #include "scene_io.h"
+
+#include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <fstream>
 #include <memory>
 #include <sstream>
 
@@ -649,3 +661,469 @@ TEST_CASE("gl render_headless one-shot") {
   auto bad = gl::render_headless(scene, cam, s);
   CHECK(!bad.ok());
 }
+
+// ---------------------------------------------------------------------------------------
+// Multisampling and supersampling on the GPU (app/gl/multisample.h), and the trilinear
+// level of detail against core's (shaders.cpp texture_lambda).
+
+namespace {
+
+// GL's sample offsets of an msaa frame in core's convention, and whether they are core's
+// msaa pattern for the same count.
+std::vector<Vec2> gl_offsets(const Frame& f) {
+  std::vector<Vec2> out;
+  for (Vec2 p : gl::recorded_sample_positions(f.extra))
+    out.push_back(gl::sample_offset_from_gl(p, gl::recorded_upper_left_origin(f.extra)));
+  return out;
+}
+bool same_offsets(const std::vector<Vec2>& a, const std::vector<Vec2>& b) {
+  if (a.size() != b.size()) return false;
+  for (size_t i = 0; i < a.size(); ++i)
+    if (glm::length(a[i] - b[i]) > 1e-6f) return false;
+  return true;
+}
+
+Expected<Frame> gpu_render(const Scene& scene, const Camera& cam, const RenderSettings& s) {
+  if (Status st = gpu().renderer->set_scene(scene); !st) return make_error(st.error());
+  return gpu().renderer->render(cam, s);
+}
+
+// Largest sRGB code difference over channels; counts of covered same-id pixels over 2 codes.
+struct CodeDiff {
+  size_t compared = 0, over = 0, over_odd_rows = 0, over_odd_columns = 0;
+  int max = 0;
+};
+CodeDiff code_diff_same_ids(const Frame& a, const Frame& b) {
+  CodeDiff d;
+  for (int y = 0; y < a.height; ++y)
+    for (int x = 0; x < a.width; ++x) {
+      if (a.ids.at(x, y) == kBackgroundId || a.ids.at(x, y) != b.ids.at(x, y)) continue;
+      int diff = 0;
+      for (int c = 0; c < 3; ++c)
+        diff = std::max(diff, std::abs(int(encode_srgb8(a.color.at(x, y)[c])) - int(encode_srgb8(b.color.at(x, y)[c]))));
+      d.compared++;
+      d.max = std::max(d.max, diff);
+      if (diff > 2) {
+        d.over++;
+        d.over_odd_rows += y % 2;
+        d.over_odd_columns += x % 2;
+      }
+    }
+  return d;
+}
+
+// Mean and max |a - b| over channels of linear colour clamped to [0, 1], where mask is set.
+struct LinearDiff {
+  double mean = 0, max = 0;
+  size_t pixels = 0;
+};
+LinearDiff linear_diff(const ColorImage& a, const ColorImage& b, const Image<uint8_t>& mask) {
+  LinearDiff d;
+  double sum = 0;
+  for (size_t i = 0; i < a.pixels.size(); ++i) {
+    if (!mask.pixels[i]) continue;
+    d.pixels++;
+    for (int c = 0; c < 3; ++c) {
+      double e = std::abs(double(std::clamp(a.pixels[i][c], 0.0f, 1.0f)) - std::clamp(b.pixels[i][c], 0.0f, 1.0f));
+      sum += e;
+      d.max = std::max(d.max, e);
+    }
+  }
+  d.mean = d.pixels ? sum / double(3 * d.pixels) : 0.0;
+  return d;
+}
+
+}  // namespace
+
+TEST_CASE("gl msaa: supported sample counts, GL's sample positions, unsupported counts refused") {
+  if (!gpu_available()) return;
+  GLint max_samples = 0;
+  glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
+  const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
+  std::string list;
+  for (int n : allowed) list += " " + std::to_string(n);
+  MESSAGE("GL_MAX_SAMPLES " << max_samples << "; --algo gl --aa msaa takes" << list);
+  REQUIRE(allowed.front() == 1);
+  for (int n : allowed) CHECK(n <= std::max(max_samples, 1));
+
+  Scene scene = lit_scene("msaa-counts");
+  scene.meshes.push_back(make_uv_sphere(1.0f, 16, 8));
+  Camera cam = look_at({0, 0, 4}, {0, 0, 0});
+  RenderSettings s;
+  s.width = 64;
+  s.height = 48;
+  s.aa = AntiAliasing::msaa;
+  // Every allowed count renders with exactly that many GL sample positions, each in the
+  // pixel; core's pattern for 4 is the rotated grid, compared here.
+  for (int n : allowed) {
+    if (n == 1) continue;
+    s.samples = n;
+    auto f = gpu_render(scene, cam, s);
+    REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+    const std::vector<Vec2> positions = gl::recorded_sample_positions(f->extra);
+    REQUIRE(positions.size() == size_t(n));
+    std::ostringstream text;
+    for (Vec2 p : positions) {
+      CHECK(p.x >= 0.0f);
+      CHECK(p.x < 1.0f);
+      CHECK(p.y >= 0.0f);
+      CHECK(p.y < 1.0f);
+      text << " (" << p.x << ", " << p.y << ")";
+    }
+    const bool same = same_offsets(gl_offsets(*f), sample_positions(AntiAliasing::msaa, n, 1));
+    MESSAGE(n << " samples: GL_SAMPLE_POSITION" << text.str() << "; core's msaa pattern: " << std::string(same ? "the same" : "different"));
+    CHECK(f->extra.at("samples") == double(n));
+    CHECK(f->maps.count("coverage") == 1);
+  }
+  // A count the GPU cannot do (the first square core accepts that the GPU does not offer).
+  int unsupported = 0;
+  for (int n : {4, 9, 16, 25, 36, 64, 256})
+    if (std::find(allowed.begin(), allowed.end(), n) == allowed.end()) {
+      unsupported = n;
+      break;
+    }
+  REQUIRE(unsupported > 0);
+  s.samples = unsupported;
+  auto bad = gpu_render(scene, cam, s);
+  REQUIRE(!bad.ok());
+  MESSAGE("refused: " << bad.error());
+  CHECK(bad.error().rfind("--samples: " + std::to_string(unsupported) + " ", 0) == 0);
+  CHECK(bad.error().find("takes 1") != std::string::npos);
+  CHECK(bad.error().find('\n') == std::string::npos);
+
+  // The command line: one error line, exit code 1, no output folder.
+  const auto dir = test::temp_dir("gl_msaa_refused");
+  std::filesystem::remove_all(dir);
+  auto run = test::run_renderlab("render --scene cycle --algo gl --aa msaa --samples " + std::to_string(unsupported) +
+                                 " --width 64 --height 36 --out " + dir.string());
+  CHECK(run.exit_code == 1);
+  CHECK(test::line_count(run.err) == 1);
+  CHECK(run.err.find("renderlab: error: --samples: " + std::to_string(unsupported)) == 0);
+  CHECK(!std::filesystem::exists(dir));
+}
+
+TEST_CASE("gl msaa: render.json records GL's sample positions next to core's pattern") {
+  if (!gpu_available()) return;
+  const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
+  if (std::find(allowed.begin(), allowed.end(), 4) == allowed.end()) {
+    MESSAGE("skipped: the GPU has no 4-sample multisampling");
+    return;
+  }
+  const auto dir = test::temp_dir("gl_msaa_json");
+  auto run = test::run_renderlab("render --scene cycle --algo gl --aa msaa --samples 4 --width 96 --height 54 --out " +
+                                 dir.string());
+  REQUIRE_MESSAGE(run.exit_code == 0, run.err);
+  std::ifstream in(dir / "render.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  REQUIRE(j.contains("multisample"));
+  const nlohmann::json& m = j["multisample"];
+  CHECK(m["samples"] == 4);
+  REQUIRE(m["gl_sample_positions"].size() == 4);
+  REQUIRE(m["offsets"].size() == 4);
+  REQUIRE(m["core_msaa_offsets"].size() == 4);
+  // The offsets are GL's positions moved to the pixel centre (y down with the upper-left
+  // origin), and core's pattern is the rotated grid.
+  for (int i = 0; i < 4; ++i) {
+    CHECK(m["offsets"][i][0].get<double>() == doctest::Approx(m["gl_sample_positions"][i][0].get<double>() - 0.5));
+    CHECK(std::abs(m["core_msaa_offsets"][i][0].get<double>()) < 0.5);
+  }
+  CHECK(m["core_msaa_offsets"][0][0].get<double>() == doctest::Approx(-0.125));
+  CHECK(m["core_msaa_offsets"][0][1].get<double>() == doctest::Approx(-0.375));
+  MESSAGE("render.json multisample: " << m.dump());
+}
+
+TEST_CASE("gl msaa: a half-covered analytic edge resolves to 0.5 in linear colour") {
+  if (!gpu_available()) return;
+  const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
+  if (allowed.size() < 2) {
+    MESSAGE("skipped: no multisampling");
+    return;
+  }
+  // Camera at the origin looking down -Z, 90 degrees, 64 x 64: the plane z = -1 maps
+  // NDC = (x, y) and window (32 (x + 1), 32 (1 - y)). A white flat-colour rectangle on black
+  // whose left edge runs through the centres of column 32 (x = 1/64) and whose top edge
+  // through the centres of row 20 (y = 1 - 41/64): a sample at offset (dx, dy) from a pixel
+  // centre on those lines is covered iff dx > 0 (column 32) or dy > 0 (row 20).
+  Scene scene = lit_scene("edge");
+  scene.background = Vec3(0.0f);
+  scene.ambient = Vec3(0.0f);
+  scene.materials[0].diffuse = Vec3(1.0f);
+  const float left = 1.0f / 64.0f, top = 1.0f - 41.0f / 64.0f;
+  scene.meshes.push_back(make_quad({left, -3, -1}, {3, -3, -1}, {3, top, -1}, {left, top, -1}));
+  Camera cam = look_at({0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 90.0f, 0.5f, 10.0f);
+  // The lower-left window origin renders the image upside down in the framebuffer, so GL's
+  // pattern (the same in framebuffer coordinates) is mirrored in the image: the analytic
+  // coverage from gl_offsets() (which accounts for it) must hold there too.
+  auto lower_left = gl::GpuRenderer::create(gl::GpuOptions{false});
+  REQUIRE(lower_left.ok());
+  REQUIRE((*lower_left)->set_scene(scene).ok());
+  REQUIRE(gpu().renderer->set_scene(scene).ok());
+  for (gl::GpuRenderer* renderer : {gpu().renderer.get(), lower_left->get()}) {
+    for (int n : allowed) {
+      if (n == 1) continue;
+      RenderSettings s;
+      s.width = 64;
+      s.height = 64;
+      s.shading = ShadingModel::flat_color;
+      s.aa = AntiAliasing::msaa;
+      s.samples = n;
+      auto f = renderer->render(cam, s);
+      REQUIRE(f.ok());
+      const std::vector<Vec2> offsets = gl_offsets(*f);
+      REQUIRE(offsets.size() == size_t(n));
+      // The analytic coverage of pixel (x, y): the fraction of its sample points inside.
+      auto expected = [&](int x, int y) {
+        int inside = 0;
+        for (Vec2 o : offsets) {
+          const float wx = float(x) + 0.5f + o.x, wy = float(y) + 0.5f + o.y;
+          REQUIRE(wx != 32.5f);  // no sample exactly on an edge (the fill rule would decide)
+          REQUIRE(wy != 20.5f);
+          inside += wx > 32.5f && wy > 20.5f;
+        }
+        return float(inside) / float(n);
+      };
+      double worst = 0;
+      for (int y = 0; y < 64; ++y)
+        for (int x = 0; x < 64; ++x) {
+          const float e = expected(x, y);
+          worst = std::max(worst, double(std::abs(f->color.at(x, y).x - e)));
+          CHECK(f->maps.at("coverage").at(x, y) == doctest::Approx(e));
+          // Ids: sample 0's triangle (background where sample 0 is outside).
+          const Vec2 o0 = offsets[0];
+          const bool s0 = float(x) + 0.5f + o0.x > 32.5f && float(y) + 0.5f + o0.y > 20.5f;
+          CHECK((f->ids.at(x, y) != kBackgroundId) == s0);
+        }
+      MESSAGE(n << " samples, " << std::string(renderer->upper_left_origin() ? "upper" : "lower")
+                << "-left origin: largest |resolved - analytic coverage| " << worst);
+      CHECK(worst < 1e-6);
+      if (n == 4 && same_offsets(offsets, sample_positions(AntiAliasing::msaa, 4, 1))) {
+        // The rotated grid has 2 of its 4 samples on each side of a line through the centre.
+        CHECK(f->color.at(32, 40).x == 0.5f);
+        CHECK(f->color.at(50, 20).x == 0.5f);
+        CHECK(f->color.at(32, 20).x == 0.25f);  // the corner: one sample right and below
+        CHECK(encode_srgb8(f->color.at(32, 40).x) == 188);  // linear 0.5, not sRGB code 128
+      }
+    }
+  }
+}
+
+TEST_CASE("gl msaa vs zbuffer msaa: the same sample positions give the same edge pixels") {
+  if (!gpu_available()) return;
+  const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
+  for (const char* name : {"cycle", "shading", "checker"}) {
+    auto scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
+    for (int n : allowed) {
+      if (n == 1) continue;
+      RenderSettings s;
+      s.width = 480;
+      s.height = 270;
+      s.aa = AntiAliasing::msaa;
+      s.samples = n;
+      auto g = gpu_render(*scene, cam, s);
+      REQUIRE(g.ok());
+      if (!same_offsets(gl_offsets(*g), sample_positions(AntiAliasing::msaa, n, 1))) {
+        MESSAGE(std::string(name) << " msaa " << n << ": GL's sample positions are not core's; not compared");
+        continue;
+      }
+      RenderSettings cs = s;
+      cs.algorithm = "zbuffer";
+      auto c = rlab::render(*scene, cam, cs);
+      REQUIRE(c.ok());
+      // Visibility of sample 0 (ids) as in the single-sample comparison; the colour on
+      // edge pixels (mixed coverage) and elsewhere.
+      const IdMismatch ids = compare_ids(c->ids, g->ids);
+      const Image<uint8_t> edges = edge_mask(c->ids);
+      Image<uint8_t> interior = edges;
+      for (auto& v : interior.pixels) v = !v;
+      const LinearDiff e = linear_diff(g->color, c->color, edges), i = linear_diff(g->color, c->color, interior);
+      const ErrorStats rmse = color_error(g->color, c->color);
+      MESSAGE(std::string(name) << " msaa " << n << " gl vs zbuffer: ids differ on " << ids.differing << " + " << ids.coverage_differs
+                   << " of " << ids.covered_both << " px; edge px " << e.pixels << ": mean |diff| " << e.mean << ", max "
+                   << e.max << "; other px mean " << i.mean << ", max " << i.max << "; RMSE " << rmse.rmse);
+      CHECK(double(ids.differing + ids.coverage_differs) < 0.001 * double(ids.covered_both));
+      // Measured on llvmpipe 480x270 (cycle, shading, checker): edge mean <= 4.3e-5, other
+      // mean <= 3.5e-5, RMSE <= 2.8e-4 (a few samples on edges decided differently by the
+      // two fill rules; float rounding of the trilinear lookups on checker); ~10x margin.
+      CHECK(e.mean < 5e-4);
+      CHECK(i.mean < 3e-4);
+      CHECK(rmse.rmse < 2e-3);
+    }
+  }
+}
+
+TEST_CASE("gl anti-aliasing: error against the 16x16 reference falls with the samples (cycle)") {
+  if (!gpu_available()) return;
+  auto scene = make_builtin_scene("cycle");
+  REQUIRE(scene.ok());
+  Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
+  RenderSettings s;
+  s.width = 320;
+  s.height = 180;
+  RenderSettings ref = s;
+  ref.aa = AntiAliasing::grid;
+  ref.samples = 256;
+  auto reference = rlab::render(*scene, cam, ref);
+  REQUIRE(reference.ok());
+  const Image<uint8_t> edges = edge_mask(reference->ids);
+  auto error_of = [&](AntiAliasing aa, int n) {
+    RenderSettings g = s;
+    g.aa = aa;
+    g.samples = n;
+    auto f = gpu_render(*scene, cam, g);
+    REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+    const ErrorStats whole = color_error(f->color, reference->color), edge = color_error(f->color, reference->color, &edges);
+    MESSAGE("cycle gl " << std::string(to_string(aa)) << " " << n << ": RMSE " << whole.rmse << ", edge RMSE " << edge.rmse);
+    return whole.rmse;
+  };
+  double previous = error_of(AntiAliasing::none, 1);
+  for (int n : gl::allowed_msaa_samples(DepthFormat::float32)) {
+    if (n == 1) continue;
+    const double e = error_of(AntiAliasing::msaa, n);
+    CHECK(e < 0.6 * previous);  // measured 320x180, 1 -> 4 samples: 0.0174 -> 0.0067
+    previous = e;
+  }
+  // Supersampling by passes at core's positions: falls as well, grid 2x2 -> 4x4.
+  const double grid4 = error_of(AntiAliasing::grid, 4), grid16 = error_of(AntiAliasing::grid, 16);
+  CHECK(grid16 < 0.6 * grid4);  // measured 0.0061 -> 0.0022
+}
+
+TEST_CASE("gl supersampling passes vs zbuffer: core's positions, the same average") {
+  if (!gpu_available()) return;
+  for (const char* name : {"cycle", "checker"}) {
+    auto scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
+    for (auto [aa, n] : {std::pair{AntiAliasing::grid, 4}, std::pair{AntiAliasing::rotated, 4},
+                         std::pair{AntiAliasing::jittered, 9}}) {
+      RenderSettings s;
+      s.width = 320;
+      s.height = 180;
+      s.aa = aa;
+      s.samples = n;
+      auto g = gpu_render(*scene, cam, s);
+      REQUIRE(g.ok());
+      RenderSettings cs = s;
+      cs.algorithm = "zbuffer";
+      auto c = rlab::render(*scene, cam, cs);
+      REQUIRE(c.ok());
+      const IdMismatch ids = compare_ids(c->ids, g->ids);
+      const ErrorStats rmse = color_error(g->color, c->color);
+      Image<uint8_t> all(s.width, s.height, 1);
+      const LinearDiff d = linear_diff(g->color, c->color, all);
+      const auto& cov_g = g->maps.at("coverage").pixels;
+      const auto& cov_c = c->maps.at("coverage").pixels;
+      double cov_max = 0;
+      for (size_t i = 0; i < cov_g.size(); ++i) cov_max = std::max(cov_max, double(std::abs(cov_g[i] - cov_c[i])));
+      MESSAGE(std::string(name) << " " << std::string(to_string(aa)) << " " << n << " gl passes vs zbuffer: RMSE " << rmse.rmse << ", mean |diff| "
+                   << d.mean << ", ids differ on " << ids.differing + ids.coverage_differs << " px, coverage max diff "
+                   << cov_max);
+      CHECK(g->extra.at("samples") == double(n));
+      CHECK(double(ids.differing + ids.coverage_differs) < 0.001 * double(ids.covered_both));
+      // Measured: cycle RMSE <= 1.2e-8 (the same passes, summed in the same order), checker
+      // (trilinear) RMSE <= 9.7e-5, mean <= 3.6e-5.
+      CHECK(d.mean < 3e-4);
+      CHECK(rmse.rmse < 1e-3);
+    }
+  }
+}
+
+TEST_CASE("gl trilinear: the level of detail is core's on every row and column (checker)") {
+  if (!gpu_available()) return;
+  auto scene = make_builtin_scene("checker");
+  REQUIRE(scene.ok());
+  Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
+  for (auto [w, h] : {std::pair{480, 270}, std::pair{317, 203}}) {
+    RenderSettings s;
+    s.width = w;
+    s.height = h;
+    s.texture_filter = TextureFilter::trilinear;
+    RenderSettings cs = s;
+    cs.algorithm = "zbuffer";
+    auto c = rlab::render(*scene, cam, cs);
+    REQUIRE(c.ok());
+    auto g = gpu_render(*scene, cam, s);
+    REQUIRE(g.ok());
+    const CodeDiff d = code_diff_same_ids(*c, *g);
+    MESSAGE("checker trilinear " << w << "x" << h << ": " << d.over << " of " << d.compared
+                                 << " covered px differ by more than 2/255 (" << d.over_odd_rows << " on odd rows, "
+                                 << d.over_odd_columns << " on odd columns), max " << d.max << "/255");
+    // Before (lambda from dFdx / dFdy, level sizes from textureSize(u_texture, level)):
+    // 480x270 had 1271 such pixels of 77759 (1223 on odd rows, up to 132/255 off), 317x203
+    // 898 of 38672. Now (core's analytic footprint, level sizes from level 0): 0 of both,
+    // max 1/255. The bound leaves room for lambda or uv rounding across a level or texel
+    // boundary differently in float on another driver.
+    CHECK(double(d.over) <= 1e-3 * double(d.compared));
+    CHECK(d.max <= 16);
+    CHECK(d.compared > size_t(w * h / 3));
+  }
+  // Multisampling shades once per pixel with the same footprint: the same agreement.
+  if (gl::allowed_msaa_samples(DepthFormat::float32).size() > 1) {
+    RenderSettings s;
+    s.width = 480;
+    s.height = 270;
+    s.aa = AntiAliasing::msaa;
+    s.samples = 4;
+    auto g = gpu_render(*scene, cam, s);
+    REQUIRE(g.ok());
+    if (same_offsets(gl_offsets(*g), sample_positions(AntiAliasing::msaa, 4, 1))) {
+      RenderSettings cs = s;
+      cs.algorithm = "zbuffer";
+      auto c = rlab::render(*scene, cam, cs);
+      REQUIRE(c.ok());
+      const CodeDiff d = code_diff_same_ids(*c, *g);
+      MESSAGE("checker trilinear msaa 4: " << d.over << " of " << d.compared << " px differ by more than 2/255, max "
+                                           << d.max);
+      CHECK(double(d.over) <= 2e-3 * double(d.compared));
+    }
+  }
+}
+
+TEST_CASE("gl msaa vs zbuffer msaa: sample 0's depth in every depth format") {
+  if (!gpu_available()) return;
+  const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
+  if (std::find(allowed.begin(), allowed.end(), 4) == allowed.end()) {
+    MESSAGE("skipped: the GPU has no 4-sample multisampling");
+    return;
+  }
+  auto scene = make_builtin_scene("cycle");
+  REQUIRE(scene.ok());
+  Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
+  RenderSettings s;
+  s.width = 320;
+  s.height = 180;
+  s.aa = AntiAliasing::msaa;
+  s.samples = 4;
+  // Sample 0's depth, resolved through gl_FragDepth into every format, against core's msaa
+  // (its first sample) on pixels where both see the same triangle.
+  for (DepthFormat d : {DepthFormat::float32, DepthFormat::unorm24, DepthFormat::unorm16, DepthFormat::float32_reversed}) {
+    s.depth = d;
+    auto g = gpu_render(*scene, cam, s);
+    REQUIRE_MESSAGE(g.ok(), (g.ok() ? "" : g.error()));
+    if (!same_offsets(gl_offsets(*g), sample_positions(AntiAliasing::msaa, 4, 1))) return;
+    RenderSettings cs = s;
+    cs.algorithm = "zbuffer";
+    auto c = rlab::render(*scene, cam, cs);
+    REQUIRE(c.ok());
+    double depth_max = 0;
+    size_t same = 0;
+    for (size_t i = 0; i < c->ids.pixels.size(); ++i) {
+      if (c->ids.pixels[i] == kBackgroundId || c->ids.pixels[i] != g->ids.pixels[i]) {
+        if (c->ids.pixels[i] == kBackgroundId && g->ids.pixels[i] == kBackgroundId) CHECK(g->depth.pixels[i] == g->depth_clear);
+        continue;
+      }
+      ++same;
+      depth_max = std::max(depth_max, double(std::abs(c->depth.pixels[i] - g->depth.pixels[i])));
+    }
+    const ErrorStats rmse = color_error(g->color, c->color);
+    MESSAGE("cycle msaa 4 depth " << std::string(to_string(d)) << ": " << same << " px, largest depth difference "
+                                  << depth_max << ", colour RMSE " << rmse.rmse);
+    CHECK(same > 4000);
+    // Measured: 3.9e-6 (float32, unorm24, reversed: the two renderers' vertex snapping, as
+    // without multisampling), 1.5e-5 (unorm16: one code).
+    CHECK(depth_max <= (d == DepthFormat::unorm16 ? 2.0 / 65535.0 : 0.0) + 2e-5);
+    CHECK(rmse.rmse < 2e-3);
+  }
+}
+
