@@ -106,7 +106,7 @@ const std::vector<Flag>& flags() {
        [](O& o, S) { o.settings.shadows = true; return ok_status(); }},
       {"--aa", "none|grid|rotated|jittered|msaa", "anti-aliasing pattern (supersampling, or msaa: shade once per pixel)", false,
        [](O& o, S v) { return assign(parse_anti_aliasing(v), o.settings.aa); }},
-      {"--samples", "N", "samples per pixel, 1..256 (a square for grid and jittered, 4 for rotated)", false,
+      {"--samples", "N", "samples per pixel, 1..256 (a square for grid and jittered, 4 for rotated; --algo gl --aa msaa: the GPU's counts, 4 on llvmpipe)", false,
        [](O& o, S v) { return assign(parse_int("--samples", v), o.settings.samples); }},
       {"--aa-seed", "N", "seed of the jittered pattern", false,
        [](O& o, S v) {
