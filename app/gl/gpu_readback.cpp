@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 
 namespace rlab::gl {
 
@@ -78,6 +79,9 @@ Expected<Frame> GpuRenderer::render_supersampled(const Camera& camera, const Ren
   RenderSettings pass = settings;
   pass.aa = AntiAliasing::none;
   pass.samples = 1;
+  // Each pass shades one of N samples spaced 1 / sqrt(N) of a pixel apart: core's per-sample
+  // texture footprint (RenderSettings::footprint_scale, as core/sampling.cpp sets it).
+  pass.footprint_scale = 1.0f / std::sqrt(float(positions.size()));
   if (Status st = prepare(camera, pass); !st) return make_error(st.error());
   const int w = settings.width, h = settings.height;
   const size_t n = size_t(w) * size_t(h);

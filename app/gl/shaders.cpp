@@ -176,26 +176,28 @@ vec3 sample_texture(vec2 uv, float lambda) {
 
 // core/shade_pass.cpp uv_step: the uv change from the shaded point p = eye + w d0
 // (dot(d0, forward) = 1) to where the ray eye + t (d0 + step) meets the triangle's plane
-// (normal n): w (dot(n, d0) step - dot(n, step) d0) / dot(n, d0 + step) in barycentrics of
-// the edges, times the uv edges; no large coordinates cancel. false when the ray meets the
-// plane behind the eye or not at all, or the result is not finite.
-bool uv_step(vec3 d0, float w, vec3 step, vec3 n, out vec2 duv) {
-  float nd0 = dot(n, d0), ns = dot(n, step), nd1 = nd0 + ns;
+// (normal n): w (dot(n, d0) step - dot(n, step) d0) / dot(n, d0 + step), taken to
+// barycentrics with the gradients g1, g2 and then to uv with the uv edges; no large
+// coordinates cancel. false when the ray meets the plane behind the eye or not at all, or
+// the result is not finite.
+bool uv_step(vec3 step, float w, float nd0, float dg1, float dg2, vec3 n, vec3 g1, vec3 g2, out vec2 duv) {
+  float ns = dot(n, step), nd1 = nd0 + ns;
   duv = vec2(0.0);
   if (!(nd0 * nd1 > 0.0)) return false;
-  vec3 dq = (w / nd1) * (nd0 * step - ns * d0);
-  float nn = dot(n, n);
-  float b1 = dot(cross(dq, v_edge2), n) / nn, b2 = dot(cross(v_edge1, dq), n) / nn;
+  float scale = w / nd1;
+  float b1 = scale * (nd0 * dot(step, g1) - ns * dg1), b2 = scale * (nd0 * dot(step, g2) - ns * dg2);
   duv = b1 * v_uv_edges.xy + b2 * v_uv_edges.zw;
   return all(lessThan(abs(duv), vec2(3.0e38)));  // finite (false for inf and NaN)
 }
 
-// core/texture.h mip_lambda of core's per-pixel footprint (shade_pass.cpp): the forward
-// differences of uv to the next pixel centres right and down, exact on the triangle's plane
-// for every pixel (not the 2 x 2 quad differences of dFdx / dFdy, which are backward
-// differences on a quad's second row and column). lambda = log2 of the longer one in
-// level-0 texels; 1e30 (the coarsest level, core's +infinity) when a neighbour ray misses
-// the plane or the point is behind the eye.
+// core/texture.h mip_lambda of core's per-pixel footprint (shade_pass.cpp
+// ShadeContext::footprint, with its per-triangle set-up: n = e1 x e2 and the barycentric
+// gradients g1 = (e2 x n) / n.n, g2 = (n x e1) / n.n): the forward differences of uv to the
+// next pixel centres right and down, exact on the triangle's plane for every pixel (not
+// the 2 x 2 quad differences of dFdx / dFdy, which are backward differences on a quad's
+// second row and column). lambda = log2 of the longer one in level-0 texels; 1e30 (the
+// coarsest level, core's +infinity) when a neighbour ray misses the plane or the point is
+// behind the eye.
 float texture_lambda(vec2 texels) {
   const float kInfinite = 1e30;
   vec3 d = v_position - u_fp_eye;
@@ -203,8 +205,13 @@ float texture_lambda(vec2 texels) {
   if (!(depth > 0.0)) return kInfinite;
   vec3 d0 = d / depth;
   vec3 n = cross(v_edge1, v_edge2);
+  float nn = dot(n, n);
+  vec3 g1 = cross(v_edge2, n) / nn, g2 = cross(n, v_edge1) / nn;
+  float nd0 = dot(n, d0), dg1 = dot(d0, g1), dg2 = dot(d0, g2);
   vec2 ux, uy;
-  if (!uv_step(d0, depth, u_fp_step_x, n, ux) || !uv_step(d0, depth, u_fp_step_y, n, uy)) return kInfinite;
+  if (!uv_step(u_fp_step_x, depth, nd0, dg1, dg2, n, g1, g2, ux) ||
+      !uv_step(u_fp_step_y, depth, nd0, dg1, dg2, n, g1, g2, uy))
+    return kInfinite;
   return log2(max(length(ux * texels), length(uy * texels)));
 }
 

@@ -1022,7 +1022,8 @@ TEST_CASE("gl supersampling passes vs zbuffer: core's positions, the same averag
       CHECK(g->extra.at("samples") == double(n));
       CHECK(double(ids.differing + ids.coverage_differs) < 0.001 * double(ids.covered_both));
       // Measured: cycle RMSE <= 1.2e-8 (the same passes, summed in the same order), checker
-      // (trilinear) RMSE <= 9.7e-5, mean <= 3.6e-5.
+      // (trilinear, per-sample footprint 1 / sqrt(N)) RMSE <= 1.7e-4, mean <= 5.9e-5; with
+      // the whole pixel's footprint in the GPU passes checker gives RMSE 0.022-0.028.
       CHECK(d.mean < 3e-4);
       CHECK(rmse.rmse < 1e-3);
     }
