@@ -78,12 +78,14 @@ class GpuRenderer {
   // Renders `frames` times into the offscreen targets at settings.width x settings.height
   // and reads the last one back. settings.aa: see the top of this file; an msaa sample count
   // the GPU does not support is an error naming --samples and the allowed counts
-  // (multisample.h check_msaa_samples). A supersampled frame (grid, rotated, jittered)
-  // includes the per-pass readbacks and the CPU average in its time. times.total_ms is the median wall time of one frame
-  // (clear + draw, bracketed by glFinish) over `frames` timed renders after one untimed
-  // warm-up render; extra["gl_frames"] is the number of timed frames, extra["gl_min_ms"]
-  // the fastest. counters.triangles_in is the scene's triangle count and
-  // counters.depth_passed the fragments that passed the depth test (GL_SAMPLES_PASSED).
+  // (multisample.h check_msaa_samples). times.total_ms is the median wall time of one
+  // frame (clear + draw, and for msaa the resolve, bracketed by glFinish; a supersampled
+  // frame: all passes with their readbacks and the CPU average) over `frames` timed renders
+  // after one untimed warm-up render; extra["gl_frames"] is the number of timed frames,
+  // extra["gl_min_ms"] the fastest. counters.triangles_in is the scene's triangle count
+  // (times the passes) and counters.depth_passed the samples that passed the depth test
+  // (GL_SAMPLES_PASSED: N per covered pixel with msaa). An msaa frame records GL's sample
+  // positions in extra (multisample.h recorded_sample_positions).
   Expected<Frame> render(const Camera& camera, const RenderSettings& settings, int frames = 1);
 
   // For the app: render once without readback (settings.aa none or msaa, resolved; the
