@@ -465,6 +465,13 @@ Expected<Frame> GpuRenderer::render(const Camera& camera, const RenderSettings& 
 
   Frame frame = read_frame(settings, is_multisampled(settings));
   if (std::string e = take_gl_errors("GPU renderer: readback"); !e.empty()) return make_error(e);
+  if (settings.aa == AntiAliasing::msaa && settings.samples == 1) {
+    // One sample at the pixel centre (core's 1 x 1 grid): no multisampling, core's outputs.
+    DepthImage coverage(frame.width, frame.height);
+    for (size_t i = 0; i < coverage.pixels.size(); ++i) coverage.pixels[i] = frame.ids.pixels[i] != kBackgroundId;
+    frame.maps["coverage"] = std::move(coverage);
+    frame.extra["samples"] = 1.0;
+  }
   if (is_multisampled(settings)) {
     frame.extra["samples"] = double(settings.samples);
     frame.extra["gl_upper_left_origin"] = upper_left_ ? 1.0 : 0.0;

@@ -775,6 +775,19 @@ TEST_CASE("gl msaa: supported sample counts, GL's sample positions, unsupported 
     CHECK(f->extra.at("samples") == double(n));
     CHECK(f->maps.count("coverage") == 1);
   }
+  // One sample: core's 1 x 1 grid, the plain frame with a 0/1 coverage map.
+  s.samples = 1;
+  auto one = gpu_render(scene, cam, s);
+  REQUIRE(one.ok());
+  RenderSettings plain = s;
+  plain.aa = AntiAliasing::none;
+  auto none = gpu_render(scene, cam, plain);
+  REQUIRE(none.ok());
+  CHECK(one->color.pixels == none->color.pixels);
+  CHECK(one->ids.pixels == none->ids.pixels);
+  CHECK(one->extra.at("samples") == 1.0);
+  CHECK(one->maps.at("coverage").at(32, 24) == 1.0f);  // the sphere
+  CHECK(one->maps.at("coverage").at(0, 0) == 0.0f);
   // A count the GPU cannot do (the first square core accepts that the GPU does not offer).
   int unsupported = 0;
   for (int n : {4, 9, 16, 25, 36, 64, 256})
