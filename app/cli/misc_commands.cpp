@@ -47,6 +47,9 @@ int run_window(const std::vector<std::string>& args) {
   launch.screenshot = options->screenshot;
   launch.quit_after_frames = options->quit_after_frames;
   launch.turntable = options->turntable;
+  launch.inspect_x = options->inspect_x;
+  launch.inspect_y = options->inspect_y;
+  launch.error_vs_reference = options->error_vs_reference;
   if (!options->camera_file.empty()) {
     auto camera = read_camera_file(options->camera_file);
     if (!camera) {

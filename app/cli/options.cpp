@@ -143,6 +143,19 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { o.screenshot = v; return ok_status(); }},
       {"--turntable", nullptr, "window: orbit the camera continuously (frame-rate demos)", true,
        [](O& o, S) { o.turntable = true; return ok_status(); }},
+      {"--inspect", "X,Y", "window: pin pixel (X, Y) in the pixel inspector and its sample view", true,
+       [](O& o, S v) {
+         const size_t comma = v.find(',');
+         if (comma == std::string::npos) return Status(make_error("--inspect: '" + v + "' is not X,Y"));
+         auto x = parse_int("--inspect", v.substr(0, comma)), y = parse_int("--inspect", v.substr(comma + 1));
+         if (!x || !y) return Status(make_error("--inspect: '" + v + "' is not X,Y (two integers)"));
+         if (*x < 0 || *y < 0) return Status(make_error("--inspect: '" + v + "' must be >= 0"));
+         o.inspect_x = *x;
+         o.inspect_y = *y;
+         return ok_status();
+       }},
+      {"--error-vs-reference", nullptr, "window: start with `error vs reference` on (RMSE/PSNR against the 16x16-grid z-buffer)", true,
+       [](O& o, S) { o.error_vs_reference = true; return ok_status(); }},
       {"--quit-after-frames", "N", "window: quit after N frames (after the screenshot)", true,
        [](O& o, S v) { return assign(parse_int("--quit-after-frames", v), o.quit_after_frames); }},
   };

@@ -22,6 +22,8 @@ struct RenderOptions {
   std::string screenshot;          // --screenshot FILE
   int quit_after_frames = -1;      // --quit-after-frames N
   bool turntable = false;          // --turntable
+  int inspect_x = -1, inspect_y = -1;  // --inspect X,Y
+  bool error_vs_reference = false;     // --error-vs-reference
 };
 
 inline constexpr int kMaxFrames = 10000;

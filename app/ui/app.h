@@ -18,6 +18,8 @@ struct AppLaunch {
                                   // (then waits, up to 60 s, until every view shows the
                                   // current settings, draws once more, saves and quits)
   bool turntable = false;         // --turntable: orbit the camera continuously (FPS demo)
+  int inspect_x = -1, inspect_y = -1;  // --inspect X,Y: the pinned pixel of the inspector
+  bool error_vs_reference = false;     // --error-vs-reference: the AA panel's checkbox on
 };
 
 // Runs the window until it is closed. Returns the process exit code. With no display, prints

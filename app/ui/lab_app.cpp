@@ -73,6 +73,7 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch) : window_(window), l
   slots_[1].algorithm = settings_.algorithm == kGpuAlgorithm ? "zbuffer" : kGpuAlgorithm;
   if (settings_.algorithm == kGpuAlgorithm) std::swap(slots_[0].algorithm, slots_[1].algorithm);
   turntable_ = launch.turntable;
+  reference_on_ = launch.error_vs_reference;
   start_time_ = last_frame_time_ = Clock::now();
 }
 
@@ -90,6 +91,11 @@ Status LabApp::init() {
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (Status st = load_scene(launch_.scene, true); !st) return st;
   if (launch_.camera) camera_ = initial_camera_ = *launch_.camera;
+  if (launch_.inspect_x >= 0) {  // --inspect X,Y: pinned as if clicked
+    pin_valid_ = true;
+    pin_x_ = launch_.inspect_x;
+    pin_y_ = launch_.inspect_y;
+  }
   return ok_status();
 }
 
@@ -403,6 +409,7 @@ void LabApp::print_summary() {
     if (!slot.error.empty()) std::printf(", error: %s", slot.error.c_str());
     std::printf("\n");
   }
+  print_reference_summary();
   if (!scene_error_.empty()) std::printf("renderlab app: scene error shown: %s\n", scene_error_.c_str());
   std::fflush(stdout);
 }
@@ -526,12 +533,13 @@ int LabApp::run() {
     detect_changes();
     schedule_renders();
     collect_results();
+    update_reference();
     update_textures();
     if (quit_requested_) {
       turntable_ = false;  // let the views catch up with a camera that stays put
       double waited = std::chrono::duration<double>(now - quit_time_).count();
       // Draw one more frame once every view shows the current settings, then save and quit.
-      if (up_to_date() || waited > kQuitWaitSeconds) final_frame = true;
+      if ((up_to_date() && reference_current()) || waited > kQuitWaitSeconds) final_frame = true;
     }
 
     before_new_frame();

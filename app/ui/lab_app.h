@@ -16,7 +16,9 @@
 #include "app.h"
 #include "gl_texture.h"
 #include "orbit_camera.h"
+#include "reference_error.h"
 #include "render_worker.h"
+#include "sample_view.h"
 #include "view_image.h"
 
 #include <array>
@@ -24,6 +26,7 @@
 #include <deque>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -139,6 +142,14 @@ class LabApp {
   void update_step(int slot_index);
   void draw_ray_inspector(int x, int y);
 
+  // lab_views.cpp: the sample view (sample_view.h); lab_panels.cpp: the error against the
+  // reference (reference_error.h).
+  void draw_sample_view(int x, int y);
+  void update_reference();      // submit / collect the reference, recompute the errors
+  bool reference_current() const;  // off, or the shown reference matches the current inputs
+  void draw_reference_error();
+  void print_reference_summary() const;
+
   // lab_stats.cpp
   void draw_stats();
   void draw_slot_stats(const Slot& slot);
@@ -220,6 +231,26 @@ class LabApp {
   // Algorithm tools (algorithm_panels.h).
   std::array<MapPanel, 4> map_panels_;
   std::array<AlgorithmState, 2> algo_;
+
+  // Sample view: cached per scene (the BVH) and per pixel and frame (the samples).
+  std::unique_ptr<SampleTracer> sample_tracer_;
+  std::shared_ptr<const Frame> samples_source_;
+  std::optional<PixelSamples> samples_;
+
+  // Error against the reference.
+  bool reference_on_ = false;
+  std::unique_ptr<ReferenceWorker> reference_worker_;
+  std::optional<ReferenceJob> reference_requested_;  // the inputs last submitted
+  ReferenceJob reference_job_;                        // the inputs of reference_
+  std::shared_ptr<const ReferenceFrame> reference_;
+  std::deque<std::pair<ReferenceJob, std::shared_ptr<const ReferenceFrame>>> reference_cache_;
+  std::string reference_error_;
+  struct SlotError {
+    std::shared_ptr<const Frame> frame;
+    std::shared_ptr<const ReferenceFrame> reference;
+    FrameError error;
+  };
+  std::array<SlotError, 2> slot_errors_;
 
   // Stats and exit.
   std::deque<float> ui_fps_history_;

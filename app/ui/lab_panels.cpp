@@ -210,6 +210,7 @@ void LabApp::draw_render_section() {
   } else {
     settings_.samples = 1;
   }
+  draw_reference_error();
   ImGui::Checkbox("textures", &settings_.textures);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(110.0f * ui_scale_);

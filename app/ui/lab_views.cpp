@@ -328,6 +328,7 @@ void LabApp::draw_inspector() {
   }
   ImGui::Text("pixel (%d, %d)%s", x, y, use_pin ? "  [pinned: click it again to release]" : "");
   ImGui::TextColored(kDimColor, "centre at (%.1f, %.1f), row 0 at the top", x + 0.5, y + 0.5);
+  draw_sample_view(x, y);
   for (const Slot& slot : slots_) {
     ImGui::Separator();
     inspect_slot(slot, x, y);

@@ -7,3 +7,8 @@ foreach(src ${RLAB_APP_TEST_SOURCES})
   add_test(NAME ${name} COMMAND ${name} --no-intro)
   set_tests_properties(${name} PROPERTIES LABELS "app" TIMEOUT 900)
 endforeach()
+
+# The window's non-GUI helpers (no ImGui, no GL) are compiled into their unit test.
+target_sources(test_sample_view PRIVATE ${PROJECT_SOURCE_DIR}/app/ui/sample_view.cpp
+                                        ${PROJECT_SOURCE_DIR}/app/ui/reference_error.cpp)
+target_include_directories(test_sample_view PRIVATE ${PROJECT_SOURCE_DIR}/app/ui)

@@ -1,0 +1,161 @@
+// The anti-aliasing reference, rendered pass by pass on a worker thread, and the error of
+// a frame against it (contract in reference_error.h).
+#include "reference_error.h"
+
+#include "render.h"
+#include "sampling.h"
+
+#include <cassert>
+#include <chrono>
+
+namespace rlab::ui {
+
+RenderSettings reference_settings(const RenderSettings& s) {
+  RenderSettings r = s;
+  r.algorithm = "zbuffer";
+  r.aa = AntiAliasing::grid;
+  r.samples = kMaxSamples;
+  r.aa_seed = 1;
+  r.texture_filter = TextureFilter::bilinear;
+  r.inside = InsideTest::edge_function;
+  r.depth = DepthFormat::float32;
+  r.interpolation = Interpolation::perspective;
+  r.intersect = IntersectTest::watertight;
+  r.shadows = false;
+  r.painter_sort = PainterSort::farthest;
+  r.threads = 0;
+  r.subpixel_offset = Vec2(0.0f);
+  r.shade = true;
+  return r;
+}
+
+bool same_reference_inputs(const RenderSettings& a_in, const RenderSettings& b_in) {
+  const RenderSettings a = reference_settings(a_in), b = reference_settings(b_in);
+  auto same = [](const std::optional<Vec3>& p, const std::optional<Vec3>& q) {
+    return p.has_value() == q.has_value() && (!p || *p == *q);
+  };
+  return a.width == b.width && a.height == b.height && a.shading == b.shading && a.ambient == b.ambient &&
+         a.normals == b.normals && a.cull_backfaces == b.cull_backfaces && a.shininess == b.shininess &&
+         same(a.specular, b.specular) && same(a.diffuse, b.diffuse) && same(a.ambient_color, b.ambient_color) &&
+         a.near_plane == b.near_plane && a.far_plane == b.far_plane && a.textures == b.textures;
+}
+
+Expected<ReferenceFrame> render_reference(const Scene& scene, const Camera& camera_in, const RenderSettings& settings,
+                                          const std::function<bool(int, int)>& keep_going) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (Status st = validate(settings); !st) return make_error(st.error());
+  if (Status st = validate(scene); !st) return make_error(st.error());
+  const Camera camera = effective_camera(camera_in, settings);
+  if (Status st = validate(camera); !st) return make_error(st.error());
+  const AlgorithmInfo* algo = find_algorithm(settings.algorithm);
+  if (!algo) return make_error("reference: unknown algorithm '" + settings.algorithm + "'");
+
+  // One full pass per sample position, summed per pixel in sample order (as
+  // render_supersampled() does), then scaled by 1 / N.
+  const std::vector<Vec2> positions = sample_positions(settings.aa, settings.samples, settings.aa_seed);
+  RenderSettings pass = settings;
+  pass.aa = AntiAliasing::none;
+  pass.samples = 1;
+  pass.shade = true;
+  ReferenceFrame ref;
+  std::vector<Vec3> sum(size_t(settings.width) * size_t(settings.height), Vec3(0.0f));
+  for (size_t s = 0; s < positions.size(); ++s) {
+    pass.subpixel_offset = positions[s];
+    Expected<Frame> frame = algo->render(scene, camera, pass);
+    if (!frame) return make_error(frame.error());
+    for (size_t i = 0; i < sum.size(); ++i) sum[i] += frame->color.pixels[i];
+    if (s == 0) ref.ids = std::move(frame->ids);
+    if (keep_going && !keep_going(int(s) + 1, int(positions.size()))) return make_error("superseded");
+  }
+  const float inv = 1.0f / float(positions.size());
+  ref.color = ColorImage(settings.width, settings.height);
+  for (size_t i = 0; i < sum.size(); ++i) ref.color.pixels[i] = sum[i] * inv;
+  ref.edges = edge_mask(ref.ids);
+  ref.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return ref;
+}
+
+FrameError frame_error(const ColorImage& color, const ReferenceFrame& reference) {
+  assert(color.width == reference.color.width && color.height == reference.color.height);
+  return {color_error(color, reference.color), color_error(color, reference.color, &reference.edges)};
+}
+
+// ---------------------------------------------------------------------------------------
+// Worker
+
+ReferenceWorker::ReferenceWorker(std::function<void()> on_done)
+    : on_done_(std::move(on_done)), thread_([this] { run(); }) {}
+
+ReferenceWorker::~ReferenceWorker() {
+  {
+    std::lock_guard lock(mutex_);
+    stop_ = true;
+    pending_.reset();
+  }
+  superseded_ = true;
+  wake_.notify_all();
+  thread_.join();
+}
+
+void ReferenceWorker::submit(ReferenceJob job) {
+  {
+    std::lock_guard lock(mutex_);
+    pending_ = std::move(job);
+    if (rendering_) superseded_ = true;  // stop the one in flight after its pass
+  }
+  wake_.notify_all();
+}
+
+void ReferenceWorker::cancel() {
+  std::lock_guard lock(mutex_);
+  pending_.reset();
+  if (rendering_) superseded_ = true;
+}
+
+std::optional<ReferenceWorker::Result> ReferenceWorker::take_result() {
+  std::lock_guard lock(mutex_);
+  std::optional<Result> r = std::move(result_);
+  result_.reset();
+  return r;
+}
+
+bool ReferenceWorker::busy() const {
+  std::lock_guard lock(mutex_);
+  return rendering_ || pending_.has_value();
+}
+
+void ReferenceWorker::run() {
+  for (;;) {
+    ReferenceJob job;
+    {
+      std::unique_lock lock(mutex_);
+      wake_.wait(lock, [this] { return stop_ || pending_.has_value(); });
+      if (stop_) return;
+      job = std::move(*pending_);
+      pending_.reset();
+      rendering_ = true;
+      superseded_ = false;
+      done_ = 0;
+    }
+    Result result;
+    Expected<ReferenceFrame> ref = render_reference(*job.scene, job.camera, job.settings, [this](int done, int) {
+      done_ = done;
+      return !superseded_.load();
+    });
+    bool superseded = false;
+    {
+      std::lock_guard lock(mutex_);
+      rendering_ = false;
+      superseded = !ref && superseded_.load();
+      if (!superseded) {  // a stopped render has no result: its successor is pending
+        if (ref) result.frame = std::make_shared<const ReferenceFrame>(std::move(ref).value());
+        else result.error = ref.error();
+        result.job = std::move(job);
+        result_ = std::move(result);
+      }
+    }
+    if (!superseded && on_done_) on_done_();
+  }
+}
+
+}  // namespace rlab::ui

@@ -1,0 +1,92 @@
+// The samples of one pixel: positions, what each sees, their colours and the resolve
+// (contract in sample_view.h).
+#include "sample_view.h"
+
+#include "sampling.h"
+#include "shade_pass.h"
+
+#include <algorithm>
+
+namespace rlab::ui {
+
+namespace {
+
+// Barycentrics (b1, b2) where `ray` meets the plane of the triangle (outside [0, 1] when
+// the ray misses the triangle itself): multisampling's attribute point at the pixel centre.
+// The same construction as core/sampling.cpp's centre_barycentrics (not exported by core).
+Vec2 plane_barycentrics(const WorldGeometry& world, uint32_t triangle, const rc::Ray& ray) {
+  const glm::uvec3 t = world.triangles[triangle];
+  const Vec3 p0 = world.positions[t.x], e1 = world.positions[t.y] - p0, e2 = world.positions[t.z] - p0;
+  const Vec3 n = glm::cross(e1, e2);
+  const float denom = glm::dot(n, ray.direction);
+  if (denom == 0.0f) return {1.0f / 3.0f, 1.0f / 3.0f};  // seen edge-on: its centroid
+  const Vec3 q = ray.origin + ray.direction * (glm::dot(n, p0 - ray.origin) / denom) - p0;
+  const float nn = glm::dot(n, n);
+  return {glm::dot(glm::cross(q, e2), n) / nn, glm::dot(glm::cross(e1, q), n) / nn};
+}
+
+}  // namespace
+
+SampleTracer::SampleTracer(std::shared_ptr<const WorldGeometry> world)
+    : world_(std::move(world)), bvh_(rc::build_bvh(rc::triangle_points(*world_))) {}
+
+uint32_t SampleTracer::trace(const rc::PrimaryRays& rays, float px, float py, IntersectTest test,
+                             Vec2* bary) const {
+  const rc::RayData ray = rc::make_ray_data(rc::primary_ray(rays, px, py));
+  rc::RayStats stats;
+  const rc::Hit hit = test == IntersectTest::moller
+                          ? rc::bvh_closest<IntersectTest::moller>(bvh_, ray, stats)
+                          : rc::bvh_closest<IntersectTest::watertight>(bvh_, ray, stats);
+  if (!hit.valid()) return kBackgroundId;
+  *bary = {hit.b1, hit.b2};
+  return hit.triangle;
+}
+
+PixelSamples trace_pixel_samples(const SampleTracer& tracer, const Scene& scene, const Camera& camera,
+                                 const RenderSettings& settings, int x, int y) {
+  PixelSamples out;
+  out.x = x;
+  out.y = y;
+  out.shaded_once = settings.aa == AntiAliasing::msaa;
+  const WorldGeometry& world = *tracer.world();
+  const rc::PrimaryRays rays = rc::primary_rays(camera, settings.width, settings.height);
+  const ShadeContext shade(scene, world, camera, settings);
+  const rc::Ray centre_ray = rc::primary_ray(rays, float(x) + 0.5f, float(y) + 0.5f);
+
+  // Trace every sample position; shade it (supersampling) or its triangle once (msaa).
+  std::vector<std::pair<uint32_t, Vec3>> once;  // msaa: (triangle, colour at the centre)
+  for (Vec2 o : sample_positions(settings.aa, settings.samples, settings.aa_seed)) {
+    SampleHit s;
+    s.offset = o;
+    s.triangle = tracer.trace(rays, float(x) + 0.5f + o.x, float(y) + 0.5f + o.y, settings.intersect, &s.bary);
+    if (s.triangle == kBackgroundId) {
+      s.color = shade.background();
+    } else if (!out.shaded_once) {
+      s.color = shade.shade(s.triangle, s.bary);
+    } else {
+      auto it = std::find_if(once.begin(), once.end(), [&](auto& p) { return p.first == s.triangle; });
+      if (it == once.end()) {
+        once.push_back({s.triangle, shade.shade(s.triangle, plane_barycentrics(world, s.triangle, centre_ray))});
+        it = once.end() - 1;
+      }
+      s.color = it->second;
+    }
+    out.samples.push_back(s);
+  }
+
+  // Resolve (box filter) and count the samples per id.
+  for (const SampleHit& s : out.samples) {
+    out.resolved += s.color;
+    auto it = std::find_if(out.coverage.begin(), out.coverage.end(),
+                           [&](const TriangleCoverage& c) { return c.triangle == s.triangle; });
+    if (it == out.coverage.end()) out.coverage.push_back({s.triangle, 1});
+    else it->samples++;
+  }
+  if (!out.samples.empty()) out.resolved /= float(out.samples.size());
+  std::sort(out.coverage.begin(), out.coverage.end(), [](const TriangleCoverage& a, const TriangleCoverage& b) {
+    return a.samples != b.samples ? a.samples > b.samples : a.triangle < b.triangle;
+  });
+  return out;
+}
+
+}  // namespace rlab::ui
