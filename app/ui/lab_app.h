@@ -148,6 +148,7 @@ class LabApp {
   void update_reference();      // submit / collect the reference, recompute the errors
   bool reference_current() const;  // off, or the shown reference matches the current inputs
   void draw_reference_error();
+  void draw_reference_image();
   void print_reference_summary() const;
 
   // lab_stats.cpp
@@ -251,6 +252,11 @@ class LabApp {
     FrameError error;
   };
   std::array<SlotError, 2> slot_errors_;
+  bool reference_image_on_ = true;  // the thumbnail of |frame - reference| x16
+  int reference_image_slot_ = -1;
+  std::shared_ptr<const Frame> reference_image_frame_;
+  std::shared_ptr<const ReferenceFrame> reference_image_ref_;
+  GlTexture reference_tex_;
 
   // Stats and exit.
   std::deque<float> ui_fps_history_;

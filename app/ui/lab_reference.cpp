@@ -18,6 +18,7 @@ namespace {
 
 const ImVec4 kDim{0.65f, 0.65f, 0.65f, 1.0f};
 const ImVec4 kErr{1.0f, 0.35f, 0.35f, 1.0f};
+constexpr float kErrorAmplify = 16.0f;    // the error thumbnail's gain (as the difference view's default)
 constexpr size_t kCachedReferences = 4;  // ~8 MB each at 960x540 (colour 12 B + id 4 B + edge 1 B per pixel)
 
 bool same_camera_exactly(const Camera& a, const Camera& b) {
@@ -133,6 +134,37 @@ void LabApp::draw_reference_error() {
     ImGui::Text("  RMSE %.5f  %.1f dB | edges %.5f  %.1f dB", e.error.whole.rmse, e.error.whole.psnr,
                 e.error.edges.rmse, e.error.edges.psnr);
   }
+  draw_reference_image();
+}
+
+void LabApp::draw_reference_image() {
+  // The first view with a measured frame: |frame - reference| per channel in sRGB codes x16
+  // (the difference view's formula, view_image.h), rebuilt once per (frame, reference).
+  int shown = -1;
+  for (size_t i = 0; i < slots_.size() && shown < 0; ++i)
+    if (slot_errors_[i].frame) shown = int(i);
+  if (shown < 0) return;
+  const SlotError& e = slot_errors_[size_t(shown)];
+  char label[64];
+  std::snprintf(label, sizeof label, "show |%s - reference| x%.0f", slots_[size_t(shown)].label, double(kErrorAmplify));
+  ImGui::Checkbox(label, &reference_image_on_);
+  if (!reference_image_on_) return;
+  if (reference_image_slot_ != shown || reference_image_frame_ != e.frame || reference_image_ref_ != e.reference) {
+    Frame ref;
+    ref.width = e.reference->color.width;
+    ref.height = e.reference->color.height;
+    ref.color = e.reference->color;
+    ref.ids = e.reference->ids;
+    DiffResult d = diff_frames(*e.frame, ref, kErrorAmplify, 2, false);
+    if (!d.image.empty()) reference_tex_.upload(d.image);
+    reference_image_slot_ = shown;
+    reference_image_frame_ = e.frame;
+    reference_image_ref_ = e.reference;
+  }
+  if (!reference_tex_.valid()) return;
+  const float w = ImGui::GetContentRegionAvail().x;
+  const float h = w * float(reference_tex_.height()) / float(std::max(reference_tex_.width(), 1));
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<intptr_t>(reference_tex_.id())), ImVec2(w, h));
 }
 
 void LabApp::print_reference_summary() const {

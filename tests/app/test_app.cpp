@@ -8,7 +8,11 @@
 //   B framebuffer  x 374..794,  y 452..896    B depth buffer  x 798..1218, y 452..896
 #include "../test_support.h"
 
+#include "builtin_scenes.h"
 #include "image.h"
+#include "metrics.h"
+#include "render.h"
+#include "sampling.h"
 
 #include <algorithm>
 #include <cmath>
@@ -257,4 +261,109 @@ TEST_CASE("app: without a display it says so in one line and names the headless 
   CHECK(err.find("no display") != std::string::npos);
   CHECK(err.find("renderlab render") != std::string::npos);
   CHECK(std::count(err.begin(), err.end(), '\n') == 1);
+}
+
+// Pixels in r whose colour is bright and dominated by `channel` (0 red, 1 green, 2 blue) by
+// more than 50 codes: the sample dots of the `cycle` sticks (stick k's colour is dominated
+// by channel k), not the dim id tints of the sample view or its grey frame.
+uint64_t dominant_pixels(const Shot& s, Rect r, int channel) {
+  uint64_t n = 0;
+  for (int y = r.y0; y < r.y1; ++y)
+    for (int x = r.x0; x < r.x1; ++x) {
+      const uint8_t* p = s.at(x, y);
+      const int c = p[channel], o1 = p[(channel + 1) % 3], o2 = p[(channel + 2) % 3];
+      if (c > 190 && c - o1 > 50 && c - o2 > 50) ++n;
+    }
+  return n;
+}
+
+// The value after `key` on the first line of `text` holding `line_tag`, or -1.
+double number_after(const std::string& text, const std::string& line_tag, const std::string& key) {
+  size_t line = text.find(line_tag);
+  if (line == std::string::npos) return -1;
+  size_t end = text.find('\n', line);
+  size_t k = text.find(key, line);
+  if (k == std::string::npos || k > end) return -1;
+  return std::atof(text.c_str() + k + key.size());
+}
+
+TEST_CASE("app: the sample view shows the inspected pixel's samples; the error vs reference matches core's") {
+  if (!have_tool("xvfb-run")) {
+    MESSAGE("skipped: xvfb-run is absent (apt-get install xvfb xdotool)");
+    return;
+  }
+  // Ground truth from core: the frame, its reference (zbuffer, 16 x 16 grid, bilinear) and
+  // the error, and a pixel whose rotated-grid samples see stick 0 (red) and stick 2 (blue).
+  auto scene = rlab::make_builtin_scene("cycle");
+  REQUIRE(scene);
+  const rlab::Camera camera = *scene->camera;
+  rlab::RenderSettings s;
+  s.width = 480;
+  s.height = 270;
+  s.aa = rlab::AntiAliasing::rotated;
+  s.samples = 4;
+  auto frame = rlab::render(*scene, camera, s);
+  rlab::RenderSettings rs = s;
+  rs.aa = rlab::AntiAliasing::grid;
+  rs.samples = rlab::kMaxSamples;
+  rs.texture_filter = rlab::TextureFilter::bilinear;
+  auto ref = rlab::render(*scene, camera, rs);
+  REQUIRE(frame);
+  REQUIRE(ref);
+  const rlab::Image<uint8_t> edges = rlab::edge_mask(ref->ids);
+  const double rmse = rlab::color_error(frame->color, ref->color).rmse;
+  const double edge_rmse = rlab::color_error(frame->color, ref->color, &edges).rmse;
+  std::vector<rlab::Frame> passes;
+  for (rlab::Vec2 o : rlab::sample_positions(s.aa, s.samples, s.aa_seed)) {
+    rlab::RenderSettings p = s;
+    p.algorithm = "raycast-bvh";
+    p.aa = rlab::AntiAliasing::none;
+    p.samples = 1;
+    p.subpixel_offset = o;
+    auto f = rlab::render(*scene, camera, p);
+    REQUIRE(f);
+    passes.push_back(std::move(f).value());
+  }
+  int px = -1, py = -1;
+  for (int y = 0; y < s.height && px < 0; ++y)
+    for (int x = 0; x < s.width && px < 0; ++x) {
+      std::set<uint32_t> ids;
+      for (const rlab::Frame& f : passes) ids.insert(f.ids.at(x, y));
+      if (ids == std::set<uint32_t>{0u, 2u}) {
+        px = x;
+        py = y;
+      }
+    }
+  REQUIRE(px >= 0);
+
+  fs::path dir = rlab::test::temp_dir("app_sample_view");
+  const std::string common = "timeout 180 \"$RL\" --scene cycle --width 480 --height 270 --aa rotated --samples 4 ";
+  std::string out;
+  int code = run_in_xvfb(dir,
+                         common + "--inspect " + std::to_string(px) + "," + std::to_string(py) +
+                             " --error-vs-reference --screenshot sv.png --quit-after-frames 10 > sv.log 2>&1\n" +
+                             common + "--inspect 0,0 --screenshot plain.png --quit-after-frames 10 > plain.log 2>&1\n",
+                         &out);
+  const std::string log = read_text(dir / "sv.log");
+  INFO("xvfb-run output:\n" << out << "\nsv.log:\n" << log);
+  REQUIRE(code == 0);
+
+  // The window's numbers are core's (printed with 6 decimals).
+  const std::string tag = "slot A zbuffer rotated 4 vs reference";
+  MESSAGE("core: RMSE " << rmse << ", edges " << edge_rmse << "; pixel (" << px << ", " << py << ")");
+  CHECK(number_after(log, tag, "RMSE ") == doctest::Approx(rmse).epsilon(1e-4));
+  CHECK(number_after(log, tag, "edges RMSE ") == doctest::Approx(edge_rmse).epsilon(1e-4));
+
+  // The sample view (the inspector's magnified pixel, top of the right column): red dots
+  // for the samples on stick 0, blue ones for stick 2, no green; none of them for the
+  // background pixel (0, 0), whose sample view has the same layout.
+  constexpr Rect kSquare{1222, 60, 1385, 260};
+  Shot sv = load_shot(dir / "sv.png"), plain = load_shot(dir / "plain.png");
+  uint64_t red = dominant_pixels(sv, kSquare, 0), green = dominant_pixels(sv, kSquare, 1),
+           blue = dominant_pixels(sv, kSquare, 2);
+  MESSAGE("sample view: " << red << " red, " << green << " green, " << blue << " blue dot pixels");
+  CHECK(red > 100);
+  CHECK(blue > 100);
+  CHECK(green < 10);
+  CHECK(dominant_pixels(plain, kSquare, 0) + dominant_pixels(plain, kSquare, 1) + dominant_pixels(plain, kSquare, 2) < 10);
 }
