@@ -539,7 +539,8 @@ int LabApp::run() {
       turntable_ = false;  // let the views catch up with a camera that stays put
       double waited = std::chrono::duration<double>(now - quit_time_).count();
       // Draw one more frame once every view shows the current settings, then save and quit.
-      if ((up_to_date() && reference_current()) || waited > kQuitWaitSeconds) final_frame = true;
+      if ((up_to_date() && reference_current() && sample_view_settled()) || waited > kQuitWaitSeconds)
+        final_frame = true;
     }
 
     before_new_frame();

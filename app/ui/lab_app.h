@@ -24,6 +24,7 @@
 #include <array>
 #include <chrono>
 #include <deque>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -145,6 +146,8 @@ class LabApp {
   // lab_views.cpp: the sample view (sample_view.h); lab_panels.cpp: the error against the
   // reference (reference_error.h).
   void draw_sample_view(int x, int y);
+  const Slot* sample_view_slot() const;  // the first CPU slot with a frame
+  bool sample_view_settled() const;      // nothing pinned, or its tracer is built
   void update_reference();      // submit / collect the reference, recompute the errors
   bool reference_current() const;  // off, or the shown reference matches the current inputs
   void draw_reference_error();
@@ -235,6 +238,7 @@ class LabApp {
 
   // Sample view: cached per scene (the BVH) and per pixel and frame (the samples).
   std::unique_ptr<SampleTracer> sample_tracer_;
+  std::future<std::unique_ptr<SampleTracer>> sample_tracer_build_;  // its BVH, off the UI thread
   std::shared_ptr<const Frame> samples_source_;
   std::optional<PixelSamples> samples_;
 

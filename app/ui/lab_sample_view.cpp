@@ -38,22 +38,50 @@ ImU32 id_u32(uint32_t id, int alpha = 255) {
 
 }  // namespace
 
-void LabApp::draw_sample_view(int x, int y) {
+const Slot* LabApp::sample_view_slot() const {
   // The first CPU view with a frame: the GPU reference has no supersampling.
-  const Slot* slot = nullptr;
   for (const Slot& s : slots_)
-    if (!slot && !s.is_gpu() && s.frame && s.job.world && s.job.scene) slot = &s;
+    if (!s.is_gpu() && s.frame && s.job.world && s.job.scene) return &s;
+  return nullptr;
+}
+
+bool LabApp::sample_view_settled() const {
+  const Slot* slot = sample_view_slot();
+  return !pin_valid_ || !slot || (sample_tracer_ && sample_tracer_->world() == slot->job.world.get());
+}
+
+void LabApp::draw_sample_view(int x, int y) {
+  const Slot* slot = sample_view_slot();
   if (!slot) {
     ImGui::TextColored(kDim, "sample view: needs a CPU view with a frame");
     return;
   }
   const Frame& frame = *slot->frame;
   const RenderSettings& settings = slot->job.settings;
-  if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return;
 
-  // Trace the pixel's samples when the pixel or the frame changes (the BVH once per scene).
-  if (!sample_tracer_ || sample_tracer_->world() != slot->job.world.get())
-    sample_tracer_ = std::make_unique<SampleTracer>(slot->job.world);
+  // The tracer's BVH: built once per scene, on a thread of its own (131k triangles of
+  // `dense` would stall the UI for a moment).
+  const WorldGeometry* world_now = slot->job.world.get();
+  if (!sample_tracer_ || sample_tracer_->world() != world_now) {
+    if (sample_tracer_build_.valid()) {  // never replaced while it runs (that would block)
+      if (sample_tracer_build_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        ImGui::TextColored(kDim, "sample view: building the scene's BVH...");
+        return;
+      }
+      std::unique_ptr<SampleTracer> built = sample_tracer_build_.get();
+      if (built->world() == world_now) {
+        sample_tracer_ = std::move(built);
+        samples_.reset();
+      }
+    }
+    if (!sample_tracer_ || sample_tracer_->world() != world_now) {
+      sample_tracer_build_ = std::async(std::launch::async, [w = slot->job.world] { return std::make_unique<SampleTracer>(w); });
+      ImGui::TextColored(kDim, "sample view: building the scene's BVH...");
+      return;
+    }
+  }
+  if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return;
+  // Trace the pixel's samples when the pixel or the frame changes.
   if (!samples_ || samples_source_ != slot->frame || samples_->x != x || samples_->y != y) {
     samples_ = trace_pixel_samples(*sample_tracer_, *slot->job.scene, slot->camera(), settings, x, y);
     samples_source_ = slot->frame;
