@@ -13,7 +13,10 @@
 #include <sampling.h>
 
 #include <cmath>
+#include <condition_variable>
 #include <memory>
+#include <mutex>
+#include <thread>
 
 using namespace rlab;
 using namespace rlab::ui;
@@ -242,4 +245,38 @@ TEST_CASE("reference error: the reference depends on shading and size, not on al
   b = a;
   b.diffuse = Vec3(0.5f);
   CHECK(!same_reference_inputs(a, b));
+}
+
+TEST_CASE("reference worker: a newer job supersedes the one in flight; only the newest result arrives") {
+  auto scene = std::make_shared<const Scene>(make_builtin_scene("cycle").value());
+  const Camera camera = scene_camera(*scene);
+  RenderSettings s;
+  s.width = 96;
+  s.height = 54;
+  std::mutex m;
+  std::condition_variable cv;
+  int done_calls = 0;
+  ReferenceWorker worker([&] {
+    std::lock_guard lock(m);
+    ++done_calls;
+    cv.notify_all();
+  });
+  RenderSettings lambert = s;
+  lambert.shading = ShadingModel::lambert;
+  worker.submit({scene, camera, reference_settings(s)});
+  worker.submit({scene, camera, reference_settings(lambert)});  // supersedes the first
+  {
+    std::unique_lock lock(m);
+    REQUIRE(cv.wait_for(lock, std::chrono::seconds(120), [&] { return done_calls >= 1; }));
+  }
+  while (worker.busy()) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  auto result = worker.take_result();
+  REQUIRE(result);
+  REQUIRE(result->frame);
+  CHECK(result->job.settings.shading == ShadingModel::lambert);
+  CHECK(done_calls == 1);  // the first job was dropped before it started, or stopped between passes
+  CHECK(!worker.take_result());
+  auto expected = render_reference(*scene, camera, reference_settings(lambert));
+  REQUIRE(expected);
+  CHECK(result->frame->color.pixels == expected->color.pixels);
 }
