@@ -5,8 +5,15 @@
 #include "render.h"
 #include "sampling.h"
 
+#include <algorithm>
 #include <cassert>
 #include <chrono>
+
+#ifdef __linux__
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
+#endif
 
 namespace rlab::ui {
 
@@ -125,6 +132,13 @@ bool ReferenceWorker::busy() const {
 }
 
 void ReferenceWorker::run() {
+#ifdef __linux__
+  // Lower this thread's priority (Linux nice values are per thread, and the OpenMP team it
+  // starts inherits it): the views' own renders and the UI come first, the reference uses
+  // what is left.
+  const pid_t tid = pid_t(syscall(SYS_gettid));
+  setpriority(PRIO_PROCESS, id_t(tid), std::min(19, getpriority(PRIO_PROCESS, id_t(tid)) + 5));
+#endif
   for (;;) {
     ReferenceJob job;
     {
