@@ -240,6 +240,7 @@ class LabApp {
   std::unique_ptr<SampleTracer> sample_tracer_;
   std::future<std::unique_ptr<SampleTracer>> sample_tracer_build_;  // its BVH, off the UI thread
   std::shared_ptr<const Frame> samples_source_;
+  std::unique_ptr<FrameSampler> sampler_;  // for samples_source_
   std::optional<PixelSamples> samples_;
 
   // Error against the reference.

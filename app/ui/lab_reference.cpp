@@ -126,7 +126,9 @@ void LabApp::draw_reference_error() {
     const Slot& slot = slots_[i];
     const SlotError& e = slot_errors_[i];
     if (!e.frame) {
-      ImGui::TextColored(kDim, "%s %s: waiting for a frame of these inputs", slot.label, slot.algorithm.c_str());
+      const bool frame_current = reference_requested_ && frame_matches(slot, *reference_requested_);
+      ImGui::TextColored(kDim, "%s %s: waiting for %s", slot.label, slot.algorithm.c_str(),
+                         frame_current ? "the reference of its inputs" : "a frame of these inputs");
       continue;
     }
     ImGui::Text("%s %s, %s: %.1f ms", slot.label, slot.algorithm.c_str(), pattern_text(slot).c_str(),

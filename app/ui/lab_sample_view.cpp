@@ -70,6 +70,7 @@ void LabApp::draw_sample_view(int x, int y) {
       }
       std::unique_ptr<SampleTracer> built = sample_tracer_build_.get();
       if (built->world() == world_now) {
+        sampler_.reset();  // it refers to the old tracer
         sample_tracer_ = std::move(built);
         samples_.reset();
       }
@@ -82,10 +83,12 @@ void LabApp::draw_sample_view(int x, int y) {
   }
   if (x < 0 || y < 0 || x >= frame.width || y >= frame.height) return;
   // Trace the pixel's samples when the pixel or the frame changes.
-  if (!samples_ || samples_source_ != slot->frame || samples_->x != x || samples_->y != y) {
-    samples_ = trace_pixel_samples(*sample_tracer_, *slot->job.scene, slot->camera(), settings, x, y);
+  if (!sampler_ || samples_source_ != slot->frame) {
+    sampler_ = std::make_unique<FrameSampler>(*sample_tracer_, slot->job.scene, slot->camera(), settings);
     samples_source_ = slot->frame;
+    samples_.reset();
   }
+  if (!samples_ || samples_->x != x || samples_->y != y) samples_ = sampler_->pixel(x, y);
   const PixelSamples& ps = *samples_;
   const int n = int(ps.samples.size());
 

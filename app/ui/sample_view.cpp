@@ -3,7 +3,6 @@
 #include "sample_view.h"
 
 #include "sampling.h"
-#include "shade_pass.h"
 
 #include <algorithm>
 
@@ -42,31 +41,44 @@ uint32_t SampleTracer::trace(const rc::PrimaryRays& rays, float px, float py, In
   return hit.triangle;
 }
 
+FrameSampler::FrameSampler(const SampleTracer& tracer, std::shared_ptr<const Scene> scene, const Camera& camera,
+                           const RenderSettings& settings)
+    : tracer_(tracer),
+      scene_(std::move(scene)),
+      camera_(camera),
+      settings_(settings),
+      offsets_(sample_positions(settings.aa, settings.samples, settings.aa_seed)),
+      rays_(rc::primary_rays(camera_, settings.width, settings.height)),
+      shade_(*scene_, *tracer.world(), camera_, settings_) {}
+
 PixelSamples trace_pixel_samples(const SampleTracer& tracer, const Scene& scene, const Camera& camera,
                                  const RenderSettings& settings, int x, int y) {
+  // A non-owning pointer: the caller's scene outlives this call.
+  return FrameSampler(tracer, std::shared_ptr<const Scene>(&scene, [](const Scene*) {}), camera, settings).pixel(x, y);
+}
+
+PixelSamples FrameSampler::pixel(int x, int y) const {
   PixelSamples out;
   out.x = x;
   out.y = y;
-  out.shaded_once = settings.aa == AntiAliasing::msaa;
-  const WorldGeometry& world = *tracer.world();
-  const rc::PrimaryRays rays = rc::primary_rays(camera, settings.width, settings.height);
-  const ShadeContext shade(scene, world, camera, settings);
-  const rc::Ray centre_ray = rc::primary_ray(rays, float(x) + 0.5f, float(y) + 0.5f);
+  out.shaded_once = settings_.aa == AntiAliasing::msaa;
+  const WorldGeometry& world = *tracer_.world();
+  const rc::Ray centre_ray = rc::primary_ray(rays_, float(x) + 0.5f, float(y) + 0.5f);
 
   // Trace every sample position; shade it (supersampling) or its triangle once (msaa).
   std::vector<std::pair<uint32_t, Vec3>> once;  // msaa: (triangle, colour at the centre)
-  for (Vec2 o : sample_positions(settings.aa, settings.samples, settings.aa_seed)) {
+  for (Vec2 o : offsets_) {
     SampleHit s;
     s.offset = o;
-    s.triangle = tracer.trace(rays, float(x) + 0.5f + o.x, float(y) + 0.5f + o.y, settings.intersect, &s.bary);
+    s.triangle = tracer_.trace(rays_, float(x) + 0.5f + o.x, float(y) + 0.5f + o.y, settings_.intersect, &s.bary);
     if (s.triangle == kBackgroundId) {
-      s.color = shade.background();
+      s.color = shade_.background();
     } else if (!out.shaded_once) {
-      s.color = shade.shade(s.triangle, s.bary);
+      s.color = shade_.shade(s.triangle, s.bary);
     } else {
       auto it = std::find_if(once.begin(), once.end(), [&](auto& p) { return p.first == s.triangle; });
       if (it == once.end()) {
-        once.push_back({s.triangle, shade.shade(s.triangle, plane_barycentrics(world, s.triangle, centre_ray))});
+        once.push_back({s.triangle, shade_.shade(s.triangle, plane_barycentrics(world, s.triangle, centre_ray))});
         it = once.end() - 1;
       }
       s.color = it->second;

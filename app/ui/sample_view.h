@@ -30,6 +30,7 @@
 #include "raycast/raycast.h"
 #include "scene.h"
 #include "settings.h"
+#include "shade_pass.h"
 
 #include <memory>
 #include <vector>
@@ -70,8 +71,30 @@ class SampleTracer {
   rc::Bvh bvh_;
 };
 
-// The samples of pixel (x, y) under settings' pattern. camera: the effective camera
-// (near/far overrides applied, as Slot::camera() returns). (x, y) must lie in the image.
+// The samples of one frame's pixels: the pattern, the camera's rays and the shading
+// context (mip chains, Gouraud vertex light) set up once per frame, so each pixel costs
+// its N rays and shadings only. camera: the effective camera (near/far overrides applied,
+// as Slot::camera() returns). The tracer must outlive it.
+class FrameSampler {
+ public:
+  FrameSampler(const SampleTracer& tracer, std::shared_ptr<const Scene> scene, const Camera& camera,
+               const RenderSettings& settings);
+  FrameSampler(const FrameSampler&) = delete;  // shade_ refers to its members
+  FrameSampler& operator=(const FrameSampler&) = delete;
+  // (x, y) must lie in the image.
+  PixelSamples pixel(int x, int y) const;
+
+ private:
+  const SampleTracer& tracer_;
+  std::shared_ptr<const Scene> scene_;
+  Camera camera_;
+  RenderSettings settings_;
+  std::vector<Vec2> offsets_;
+  rc::PrimaryRays rays_;
+  ShadeContext shade_;  // refers to the members above
+};
+
+// One pixel with a FrameSampler made for it (tests; the app keeps its sampler per frame).
 PixelSamples trace_pixel_samples(const SampleTracer& tracer, const Scene& scene, const Camera& camera,
                                  const RenderSettings& settings, int x, int y);
 
