@@ -6,6 +6,8 @@
 // the left, inspector/stats column 380 px on the right, the 2x2 view grid in between):
 //   A framebuffer  x 374..794,  y 4..448      A depth buffer  x 798..1218, y 4..448
 //   B framebuffer  x 374..794,  y 452..896    B depth buffer  x 798..1218, y 452..896
+// With an --aa pattern the `error vs reference` checkbox is at (16, 519); the inspector's
+// sample view (the magnified pixel) at x 1228..1378, y 82..232.
 #include "../test_support.h"
 
 #include "builtin_scenes.h"
@@ -337,12 +339,28 @@ TEST_CASE("app: the sample view shows the inspected pixel's samples; the error v
   REQUIRE(px >= 0);
 
   fs::path dir = rlab::test::temp_dir("app_sample_view");
+  // With xdotool: start without the flag and click the `error vs reference` checkbox (the
+  // controls column, under `samples per pixel`, at (16, 519) with an --aa pattern).
+  const bool input = have_tool("xdotool");
+  const std::string click_script =
+      !input ? std::string()
+             : "timeout 180 \"$RL\" --scene cycle --width 480 --height 270 --aa rotated --samples 4 "
+               "--screenshot click.png > click.log 2>&1 &\n"
+               "PID=$!\n"
+               "timeout 60 xdotool search --sync --onlyvisible --name '^renderlab$' > /dev/null\n"
+               "sleep 1\n"
+               "xdotool mousemove 16 519 click 1\n"
+               "sleep 1\n"
+               "xdotool mousemove 585 240\n"
+               "xdotool key ctrl+q\n"
+               "wait $PID\n";
   const std::string common = "timeout 180 \"$RL\" --scene cycle --width 480 --height 270 --aa rotated --samples 4 ";
   std::string out;
   int code = run_in_xvfb(dir,
                          common + "--inspect " + std::to_string(px) + "," + std::to_string(py) +
                              " --error-vs-reference --screenshot sv.png --quit-after-frames 10 > sv.log 2>&1\n" +
-                             common + "--inspect 0,0 --screenshot plain.png --quit-after-frames 10 > plain.log 2>&1\n",
+                             common + "--inspect 0,0 --screenshot plain.png --quit-after-frames 10 > plain.log 2>&1\n" +
+                             click_script,
                          &out);
   const std::string log = read_text(dir / "sv.log");
   INFO("xvfb-run output:\n" << out << "\nsv.log:\n" << log);
@@ -353,6 +371,11 @@ TEST_CASE("app: the sample view shows the inspected pixel's samples; the error v
   MESSAGE("core: RMSE " << rmse << ", edges " << edge_rmse << "; pixel (" << px << ", " << py << ")");
   CHECK(number_after(log, tag, "RMSE ") == doctest::Approx(rmse).epsilon(1e-4));
   CHECK(number_after(log, tag, "edges RMSE ") == doctest::Approx(edge_rmse).epsilon(1e-4));
+  if (input) {  // the click turned it on: the summary has the same error lines
+    const std::string click_log = read_text(dir / "click.log");
+    INFO("click.log:\n" << click_log);
+    CHECK(number_after(click_log, tag, "RMSE ") == doctest::Approx(rmse).epsilon(1e-4));
+  }
 
   // The sample view (the inspector's magnified pixel, top of the right column): red dots
   // for the samples on stick 0, blue ones for stick 2, no green; none of them for the
