@@ -194,6 +194,15 @@ void LabApp::draw_sample_view(int x, int y) {
   ImGui::TextColored(kDim, "resolved %.4f %.4f %.4f   frame %.4f %.4f %.4f", ps.resolved.x, ps.resolved.y,
                      ps.resolved.z, in_frame.x, in_frame.y, in_frame.z);
   ImGui::PushTextWrapPos(0.0f);
+  int code_diff = 0;  // largest sRGB code difference between the resolve and the frame
+  for (int c = 0; c < 3; ++c)
+    code_diff = std::max(code_diff, std::abs(int(encode_srgb8(ps.resolved[c])) - int(encode_srgb8(in_frame[c]))));
+  if (code_diff > 1)
+    ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f),
+                       "the frame differs by %d/255: these samples are ray cast (nearest surface, "
+                       "perspective-correct); %s drew this pixel otherwise (a painter's order, affine "
+                       "interpolation, a ray leak or snapping)",
+                       code_diff, slot->algorithm.c_str());
   if (ps.shaded_once)
     ImGui::TextColored(kDim, "msaa: coverage and depth per sample; each triangle shaded once, at the "
                              "pixel centre (diamond), its colour copied to the samples it covers");
