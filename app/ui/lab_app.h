@@ -143,8 +143,8 @@ class LabApp {
   void update_step(int slot_index);
   void draw_ray_inspector(int x, int y);
 
-  // lab_views.cpp: the sample view (sample_view.h); lab_panels.cpp: the error against the
-  // reference (reference_error.h).
+  // lab_sample_view.cpp: the sample view (sample_view.h); lab_reference.cpp: the error
+  // against the reference (reference_error.h).
   void draw_sample_view(int x, int y);
   const Slot* sample_view_slot() const;  // the first CPU slot with a frame
   bool sample_view_settled() const;      // nothing pinned, or its tracer is built

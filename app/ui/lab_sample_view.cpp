@@ -200,7 +200,7 @@ void LabApp::draw_sample_view(int x, int y) {
   if (code_diff > 1)
     ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f),
                        "the frame differs by %d/255: these samples are ray cast (nearest surface, "
-                       "perspective-correct); %s drew this pixel otherwise (a painter's order, affine "
+                       "perspective-correct); %s drew this pixel otherwise (a painter's order, depth precision, affine "
                        "interpolation, a ray leak or snapping)",
                        code_diff, slot->algorithm.c_str());
   if (ps.shaded_once)
