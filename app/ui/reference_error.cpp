@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cassert>
 #include <chrono>
+#include <cmath>
 
 #ifdef __linux__
 #include <sys/resource.h>
@@ -64,6 +65,7 @@ Expected<ReferenceFrame> render_reference(const Scene& scene, const Camera& came
   pass.aa = AntiAliasing::none;
   pass.samples = 1;
   pass.shade = true;
+  pass.footprint_scale = 1.0f / std::sqrt(float(positions.size()));  // as the driver: a sample's footprint
   ReferenceFrame ref;
   std::vector<Vec3> sum(size_t(settings.width) * size_t(settings.height), Vec3(0.0f));
   for (size_t s = 0; s < positions.size(); ++s) {

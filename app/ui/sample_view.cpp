@@ -5,6 +5,7 @@
 #include "sampling.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace rlab::ui {
 
@@ -22,6 +23,18 @@ Vec2 plane_barycentrics(const WorldGeometry& world, uint32_t triangle, const rc:
   const Vec3 q = ray.origin + ray.direction * (glm::dot(n, p0 - ray.origin) / denom) - p0;
   const float nn = glm::dot(n, n);
   return {glm::dot(glm::cross(q, e2), n) / nn, glm::dot(glm::cross(e1, q), n) / nn};
+}
+
+// The settings render_supersampled() shades with: a supersampling pass's (one sample, the
+// texture footprint of a sample: 1 / sqrt(N) of the pixel's), or with msaa the frame's own
+// (it shades once per pixel, with the pixel's footprint).
+RenderSettings pass_settings(const RenderSettings& s) {
+  if (s.aa == AntiAliasing::msaa) return s;
+  RenderSettings pass = s;
+  pass.footprint_scale = 1.0f / std::sqrt(float(sample_positions(s.aa, s.samples, s.aa_seed).size()));
+  pass.aa = AntiAliasing::none;
+  pass.samples = 1;
+  return pass;
 }
 
 }  // namespace
@@ -47,9 +60,10 @@ FrameSampler::FrameSampler(const SampleTracer& tracer, std::shared_ptr<const Sce
       scene_(std::move(scene)),
       camera_(camera),
       settings_(settings),
+      shade_settings_(pass_settings(settings)),
       offsets_(sample_positions(settings.aa, settings.samples, settings.aa_seed)),
       rays_(rc::primary_rays(camera_, settings.width, settings.height)),
-      shade_(*scene_, *tracer.world(), camera_, settings_) {}
+      shade_(*scene_, *tracer.world(), camera_, shade_settings_) {}
 
 PixelSamples trace_pixel_samples(const SampleTracer& tracer, const Scene& scene, const Camera& camera,
                                  const RenderSettings& settings, int x, int y) {

@@ -16,7 +16,8 @@
 //   edge (24.8 fixed point) and on fill-rule ties (a sample exactly on an edge: the
 //   top-left rule against the ray's lower id); tests/app/test_sample_view.cpp counts them.
 // - Colours: supersampling shades every sample at its hit (ShadeContext::shade with the
-//   hit's barycentrics); multisampling (msaa) shades once per pixel and triangle at the
+//   hit's barycentrics and the pass's texture footprint, settings.footprint_scale =
+//   1 / sqrt(N), as render_supersampled() sets it); multisampling (msaa) shades once per pixel and triangle at the
 //   pixel centre (the triangle's plane met by the centre ray, extrapolated outside the
 //   triangle, as GPUs do without centroid sampling) and copies that colour to the triangle's
 //   samples. Background samples take the scene's background. resolved = the mean of the
@@ -89,6 +90,7 @@ class FrameSampler {
   std::shared_ptr<const Scene> scene_;
   Camera camera_;
   RenderSettings settings_;
+  RenderSettings shade_settings_;  // as render_supersampled() shades: a pass's (see sample_view.cpp)
   std::vector<Vec2> offsets_;
   rc::PrimaryRays rays_;
   ShadeContext shade_;  // refers to the members above

@@ -280,3 +280,37 @@ TEST_CASE("reference worker: a newer job supersedes the one in flight; only the 
   REQUIRE(expected);
   CHECK(result->frame->color.pixels == expected->color.pixels);
 }
+
+TEST_CASE("sample view: textured samples use the pass's footprint (checker, grid 4, trilinear)") {
+  auto scene = make_builtin_scene("checker");
+  REQUIRE(scene);
+  const Camera camera = scene_camera(*scene);
+  auto world = std::make_shared<const WorldGeometry>(flatten(*scene));
+  const SampleTracer tracer(world);
+  RenderSettings s;
+  s.width = 192;
+  s.height = 108;
+  s.aa = AntiAliasing::grid;
+  s.samples = 4;
+  s.texture_filter = TextureFilter::trilinear;
+  auto frame = render(*scene, camera, s);
+  REQUIRE(frame);
+  const FrameSampler sampler(tracer, std::shared_ptr<const Scene>(&*scene, [](const Scene*) {}), camera, s);
+  double worst = 0, sum = 0;
+  int n = 0;
+  for (int y = 0; y < s.height; y += 3)
+    for (int x = 0; x < s.width; x += 3) {
+      const PixelSamples p = sampler.pixel(x, y);
+      if (p.coverage.size() != 1 || p.coverage[0].triangle == kBackgroundId) continue;  // one floor triangle
+      const double d = glm::length(p.resolved - frame->color.at(x, y));
+      worst = std::max(worst, d);
+      sum += d;
+      ++n;
+    }
+  MESSAGE(n << " pixels inside one floor triangle: largest |resolved - core's| " << worst << ", mean " << sum / n);
+  CHECK(n > 300);
+  // The rasterizer's barycentrics against the ray's: rounding, a few texel-blend steps at
+  // most. (A whole-pixel footprint per sample instead gives 0.23 largest, 0.032 mean.)
+  CHECK(worst < 5e-3);
+  CHECK(sum / n < 5e-4);
+}
