@@ -23,6 +23,8 @@ struct RenderOptions {
   int quit_after_frames = -1;      // --quit-after-frames N
   bool turntable = false;          // --turntable
   int step = -1;                   // --step K: painters' step-through at K triangles drawn
+  int inspect_x = -1, inspect_y = -1;  // --inspect X,Y
+  bool error_vs_reference = false;     // --error-vs-reference
 };
 
 inline constexpr int kMaxFrames = 10000;

@@ -19,6 +19,8 @@ struct AppLaunch {
                                   // current settings, draws once more, saves and quits)
   bool turntable = false;         // --turntable: orbit the camera continuously (FPS demo)
   int step = -1;                  // --step K: painters' step-through on, K triangles drawn
+  int inspect_x = -1, inspect_y = -1;  // --inspect X,Y: the pinned pixel of the inspector
+  bool error_vs_reference = false;     // --error-vs-reference: the AA panel's checkbox on
 };
 
 // Runs the window until it is closed. Returns the process exit code. With no display, prints

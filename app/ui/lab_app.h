@@ -16,14 +16,18 @@
 #include "app.h"
 #include "gl_texture.h"
 #include "orbit_camera.h"
+#include "reference_error.h"
 #include "render_worker.h"
+#include "sample_view.h"
 #include "view_image.h"
 
 #include <array>
 #include <chrono>
 #include <deque>
+#include <future>
 #include <memory>
 #include <mutex>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -139,6 +143,17 @@ class LabApp {
   void update_step(int slot_index);
   void draw_ray_inspector(int x, int y);
 
+  // lab_sample_view.cpp: the sample view (sample_view.h); lab_reference.cpp: the error
+  // against the reference (reference_error.h).
+  void draw_sample_view(int x, int y);
+  const Slot* sample_view_slot() const;  // the first CPU slot with a frame
+  bool sample_view_settled() const;      // nothing pinned, or its tracer is built
+  void update_reference();      // submit / collect the reference, recompute the errors
+  bool reference_current() const;  // off, or the shown reference matches the current inputs
+  void draw_reference_error();
+  void draw_reference_image();
+  void print_reference_summary() const;
+
   // lab_stats.cpp
   void draw_stats();
   void draw_slot_stats(const Slot& slot);
@@ -220,6 +235,33 @@ class LabApp {
   // Algorithm tools (algorithm_panels.h).
   std::array<MapPanel, 4> map_panels_;
   std::array<AlgorithmState, 2> algo_;
+
+  // Sample view: cached per scene (the BVH) and per pixel and frame (the samples).
+  std::unique_ptr<SampleTracer> sample_tracer_;
+  std::future<std::unique_ptr<SampleTracer>> sample_tracer_build_;  // its BVH, off the UI thread
+  std::shared_ptr<const Frame> samples_source_;
+  std::unique_ptr<FrameSampler> sampler_;  // for samples_source_
+  std::optional<PixelSamples> samples_;
+
+  // Error against the reference.
+  bool reference_on_ = false;
+  std::unique_ptr<ReferenceWorker> reference_worker_;
+  std::optional<ReferenceJob> reference_requested_;  // the inputs last submitted
+  ReferenceJob reference_job_;                        // the inputs of reference_
+  std::shared_ptr<const ReferenceFrame> reference_;
+  std::deque<std::pair<ReferenceJob, std::shared_ptr<const ReferenceFrame>>> reference_cache_;
+  std::string reference_error_;
+  struct SlotError {
+    std::shared_ptr<const Frame> frame;
+    std::shared_ptr<const ReferenceFrame> reference;
+    FrameError error;
+  };
+  std::array<SlotError, 2> slot_errors_;
+  bool reference_image_on_ = true;  // the thumbnail of |frame - reference| x16
+  int reference_image_slot_ = -1;
+  std::shared_ptr<const Frame> reference_image_frame_;
+  std::shared_ptr<const ReferenceFrame> reference_image_ref_;
+  GlTexture reference_tex_;
 
   // Stats and exit.
   std::deque<float> ui_fps_history_;
