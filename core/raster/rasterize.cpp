@@ -147,6 +147,28 @@ void resolve_rows(const ScreenGeometry& geometry, bool perspective, int y0, int 
   }
 }
 
+// floor(a / b) for b > 0.
+int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
+
+// The steps k in [0, last] along a row (E_i(k) = e_i - dy_i 256 k) where all three
+// E_i + bias_i >= 0; false when there are none. Sets x_first, x_last (offsets from x_first
+// on entry, the row's first column).
+bool inside_span(const int64_t e[3], const int64_t dy[3], const int64_t bias[3], int last,
+                 int& x_first, int& x_last) {
+  int64_t lo = 0, hi = last;
+  for (int i = 0; i < 3; ++i) {
+    const int64_t c = e[i] + bias[i], step = dy[i] * kSubpixelScale;
+    if (step > 0) hi = std::min(hi, floor_div(c, step));         // decreasing: c - step k >= 0
+    else if (step < 0) lo = std::max(lo, -floor_div(c, -step));  // increasing: k >= -c / -step
+    else if (c < 0) return false;
+  }
+  if (lo > hi) return false;
+  const int x0 = x_first;
+  x_first = x0 + int(lo);
+  x_last = x0 + int(hi);
+  return true;
+}
+
 template <InsideTest Inside, DepthFormat Format, DepthTest Test>
 void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool perspective,
                Target& target, BandCounters& k) {
@@ -166,8 +188,15 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
     // E_i(x + 1, y) = E_i(x, y) - dy_i * 256: one pixel step in 24.8 units.
     const int64_t sx0 = edges.dy[0] * kSubpixelScale, sx1 = edges.dy[1] * kSubpixelScale,
                   sx2 = edges.dy[2] * kSubpixelScale;
-    for (int x = t.min_x; x <= t.max_x; ++x, e[0] -= sx0, e[1] -= sx1, e[2] -= sx2) {
-      k.tested++;
+    int x_first = t.min_x, x_last = t.max_x;
+    k.tested += uint64_t(x_last - x_first + 1);  // the bounding box's pixels of this row
+    if constexpr (Inside == InsideTest::edge_function) {
+      // The columns where every E_i + bias_i >= 0, solved exactly in integers, so the
+      // loop visits the covered span only (the test below still decides each pixel).
+      if (!inside_span(e, edges.dy, bias, x_last - x_first, x_first, x_last)) continue;
+      for (int i = 0; i < 3; ++i) e[i] -= edges.dy[i] * kSubpixelScale * (x_first - t.min_x);
+    }
+    for (int x = x_first; x <= x_last; ++x, e[0] -= sx0, e[1] -= sx1, e[2] -= sx2) {
       Vec3 lambda;
       if constexpr (Inside == InsideTest::edge_function) {
         if (((e[0] + bias[0]) | (e[1] + bias[1]) | (e[2] + bias[2])) < 0) continue;
