@@ -4,14 +4,14 @@
 // perspective-correct barycentrics (Heckbert and Moreton 1991, "Interpolation for polygon
 // texture mapping and shading").
 //
-// Deferred barycentrics without a depth test (the painters): a fragment stores its screen
-// triangle's index (and depth); the triangle's id and the perspective-correct barycentrics
+// Deferred attributes without a depth test (the painters): a fragment stores only its
+// screen triangle's index; the triangle's id, depth and perspective-correct barycentrics
 // are computed once per pixel, for the fragment that stayed, in a resolve pass over the
 // band (Deering et al. 1988, "The triangle processor and normal vector shader": visibility
 // first, attributes of the visible sample only). The resolve evaluates the same edge
 // functions with the same float operations, so the result equals computing them per
 // fragment, and the painter's overdrawn fragments (2 per covered pixel on the bunny) cost
-// only their depth. With the depth test, the fragments that pass are barely more than the
+// only their inside test. With the depth test, the fragments that pass are barely more than the
 // pixels covered (1.03 on showcase), and the resolve's pass over every pixel costs more
 // than it saves (callgrind: +16 M instructions a frame), so the z-buffer writes them
 // directly.
@@ -111,10 +111,11 @@ Vec2 scene_bary(const ScreenTriangle& t, Vec3 lambda, bool perspective) {
   return {b.y, b.z};
 }
 
-// Rows y0..y1: screen triangle index -> its id, and its barycentrics at the pixel centre.
-template <InsideTest Inside>
-void resolve_rows(const ScreenGeometry& geometry, bool perspective, int y0, int y1, int width,
-                  uint32_t* ids, Vec2* bary) {
+// Rows y0..y1: screen triangle index -> its id, its barycentrics and its stored depth at
+// the pixel centre (the same float operations as draw_rows, so the same values).
+template <InsideTest Inside, DepthFormat Format>
+void resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective, int y0, int y1,
+                  int width, uint32_t* ids, Vec2* bary, float* depth) {
   uint32_t current = kBackgroundId;
   const ScreenTriangle* t = nullptr;
   Edges edges{};
@@ -125,13 +126,10 @@ void resolve_rows(const ScreenGeometry& geometry, bool perspective, int y0, int 
     for (int x = 0; x < width; ++x) {
       const size_t i = row + size_t(x);
       const uint32_t index = ids[i];
-      if (index == kBackgroundId) {
-        bary[i] = Vec2(0.0f);
-        continue;
-      }
+      if (index == kBackgroundId) continue;  // bary cleared with the band
       if (index != current) {  // neighbours mostly kept the same triangle
         current = index;
-        t = &geometry.triangles[index];
+        t = &triangles[index];
         edges.set(*t);
         e_x = -2;
       }
@@ -141,7 +139,9 @@ void resolve_rows(const ScreenGeometry& geometry, bool perspective, int y0, int 
         for (int k = 0; k < 3; ++k) e[k] = edges.at(k, x, y);
       }
       e_x = x;
-      bary[i] = scene_bary(*t, screen_lambda<Inside>(*t, e, x, y), perspective);
+      const Vec3 lambda = screen_lambda<Inside>(*t, e, x, y);
+      depth[i] = DepthStore<Format>::quantize(lambda.x * t->z[0] + lambda.y * t->z[1] + lambda.z * t->z[2]);
+      bary[i] = scene_bary(*t, lambda, perspective);
       ids[i] = t->id;
     }
   }
@@ -180,6 +180,13 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
     bias[i] = is_top_left_edge(t.x[(i + 1) % 3], t.y[(i + 1) % 3], t.x[(i + 2) % 3], t.y[(i + 2) % 3]) ? 0 : -1;
   const float inv_area = 1.0f / float(t.area2);
   const Vec2 p1 = corner(t, 0), p2 = corner(t, 1), p3 = corner(t, 2);
+  // Without a depth test the fragments store only their triangle (the resolve computes the
+  // last one's depth). Their depth is still needed for the [near, far] clip unless every
+  // vertex is inside with a margin: the edge-function weights are >= 0 and sum to 1 within
+  // 4 float ulps, so z then stays in [0, 1].
+  const bool clip_each = Inside != InsideTest::edge_function ||
+                         !(std::min({t.z[0], t.z[1], t.z[2]}) >= 0.0f &&
+                           std::max({t.z[0], t.z[1], t.z[2]}) <= 1.0f - 1e-6f);
 
   for (int y = y0; y <= y1; ++y) {
     int64_t e[3];
@@ -206,10 +213,20 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
         if (!(lambda.x >= 0.0f && lambda.y >= 0.0f && lambda.z >= 0.0f)) continue;
       }
       k.inside++;
+      const size_t i = row + size_t(x);
+      if constexpr (Test == DepthTest::always) {  // deferred
+        if (clip_each) {
+          const float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
+          if (!(z >= 0.0f && z <= 1.0f)) continue;
+        }
+        k.passed++;
+        target.ids[i] = index;
+        if (target.writes) target.writes[i] += 1.0f;
+        continue;
+      }
       float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
       if (!(z >= 0.0f && z <= 1.0f)) continue;  // outside [near, far]: the far-plane clip, per pixel
       float q = Store::quantize(z);
-      const size_t i = row + size_t(x);
       if constexpr (Test == DepthTest::less) {
         if (!Store::closer(q, target.depth[i])) {
           k.failed++;
@@ -218,12 +235,8 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
       }
       k.passed++;
       target.depth[i] = q;
-      if constexpr (Test == DepthTest::less) {
-        target.ids[i] = t.id;
-        target.bary[i] = scene_bary(t, lambda, perspective);
-      } else {
-        target.ids[i] = index;  // deferred
-      }
+      target.ids[i] = t.id;
+      target.bary[i] = scene_bary(t, lambda, perspective);
       if (target.writes) target.writes[i] += 1.0f;
     }
   }
@@ -249,6 +262,24 @@ DrawFunction pick(const RasterOptions& o) {
                 : pick_format<InsideTest::barycentric, DepthTest::less>(o.depth);
   return edge ? pick_format<InsideTest::edge_function, DepthTest::always>(o.depth)
               : pick_format<InsideTest::barycentric, DepthTest::always>(o.depth);
+}
+
+using ResolveFunction = void (*)(const std::vector<ScreenTriangle>&, bool, int, int, int, uint32_t*,
+                                 Vec2*, float*);
+
+template <InsideTest Inside>
+ResolveFunction pick_resolve_format(DepthFormat f) {
+  switch (f) {
+    case DepthFormat::unorm24: return resolve_rows<Inside, DepthFormat::unorm24>;
+    case DepthFormat::unorm16: return resolve_rows<Inside, DepthFormat::unorm16>;
+    case DepthFormat::float32_reversed: return resolve_rows<Inside, DepthFormat::float32_reversed>;
+    default: return resolve_rows<Inside, DepthFormat::float32>;
+  }
+}
+
+ResolveFunction pick_resolve(const RasterOptions& o) {
+  return o.inside == InsideTest::edge_function ? pick_resolve_format<InsideTest::edge_function>(o.depth)
+                                               : pick_resolve_format<InsideTest::barycentric>(o.depth);
 }
 
 float clear_value(DepthFormat f) {
@@ -280,17 +311,21 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   if (options.writes) *options.writes = DepthImage::uninitialized(w, h);
   const float depth_clear = clear_value(options.depth);
 
+  // Drawing in a given order (the painters): the triangles gathered into it once, so that
+  // binning and drawing read them in sequence (a depth-sorted order jumps around memory).
+  std::vector<ScreenTriangle> ordered;
+  if (options.order) {
+    ordered.reserve(options.order->size());
+    for (uint32_t index : *options.order) ordered.push_back(geometry.triangles[index]);
+  }
+  const std::vector<ScreenTriangle>& triangles = options.order ? ordered : geometry.triangles;
+
   // Bin triangles into bands, in draw order.
   const int band_count = (h + kBandRows - 1) / kBandRows;
   std::vector<std::vector<uint32_t>> bands(static_cast<size_t>(band_count));
-  auto bin = [&](uint32_t index) {
-    const ScreenTriangle& t = geometry.triangles[index];
+  for (uint32_t index = 0; index < uint32_t(triangles.size()); ++index) {
+    const ScreenTriangle& t = triangles[index];
     for (int b = t.min_y / kBandRows; b <= t.max_y / kBandRows; ++b) bands[size_t(b)].push_back(index);
-  };
-  if (options.order) {
-    for (uint32_t index : *options.order) bin(index);
-  } else {
-    for (uint32_t i = 0; i < uint32_t(geometry.triangles.size()); ++i) bin(i);
   }
 
   const DrawFunction draw = pick(options);
@@ -298,8 +333,8 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   std::vector<BandCounters> counters(static_cast<size_t>(band_count));
   Target target{w, frame.depth.pixels.data(), frame.ids.pixels.data(), frame.bary.pixels.data(),
                 options.writes ? options.writes->pixels.data() : nullptr};
-  const bool edge_test = options.inside == InsideTest::edge_function;
   const bool deferred = options.depth_test == DepthTest::always;
+  const ResolveFunction resolve = pick_resolve(options);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int b = 0; b < band_count; ++b) {
     Target local = target;
@@ -307,19 +342,14 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
     const size_t first = size_t(band_y0) * size_t(w), last = size_t(band_y1 + 1) * size_t(w);
     std::fill(local.depth + first, local.depth + last, depth_clear);
     std::fill(local.ids + first, local.ids + last, kBackgroundId);
-    if (!deferred) std::fill(local.bary + first, local.bary + last, Vec2(0.0f));
+    std::fill(local.bary + first, local.bary + last, Vec2(0.0f));
     if (local.writes) std::fill(local.writes + first, local.writes + last, 0.0f);
     for (uint32_t index : bands[size_t(b)]) {
-      const ScreenTriangle& t = geometry.triangles[index];
+      const ScreenTriangle& t = triangles[index];
       draw(t, index, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
            counters[size_t(b)]);
     }
-    Vec2* bary = local.bary;
-    if (!deferred) continue;
-    if (edge_test)
-      resolve_rows<InsideTest::edge_function>(geometry, perspective, band_y0, band_y1, w, local.ids, bary);
-    else
-      resolve_rows<InsideTest::barycentric>(geometry, perspective, band_y0, band_y1, w, local.ids, bary);
+    if (deferred) resolve(triangles, perspective, band_y0, band_y1, w, local.ids, local.bary, local.depth);
   }
 
   // Decode the stored depth to [0, 1].
