@@ -61,6 +61,10 @@ struct RenderSettings {
 
   int threads = 0;  // 0: every core. Output is identical for any value.
 
+  // Per-pixel diagnostic maps that cost a pass of their own (the painters' overdraw map).
+  // Benchmarks turn them off to time the algorithm itself; the counters stay.
+  bool diagnostic_maps = true;
+
   // Set by the supersampling driver for each pass, never by users: the sample position
   // relative to the pixel centre (pixels, in [-0.5, 0.5)), whether to shade (false:
   // visibility only: ids, bary, depth), and the texture footprint of a sample in pixels

@@ -112,6 +112,7 @@ struct Timing {
 bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& base, bool newell,
                bool build_bsp_each_round, painter::BspTree* tree, Timing& t, std::string& error) {
   RenderSettings s = base;
+  s.diagnostic_maps = false;  // time the algorithms, not the overdraw map (its own pass)
   WorldGeometry world = flatten(scene);
   raster::ScreenGeometry none;
   // z-buffer: the whole frame (flatten, vertex stage, raster, shade).

@@ -66,18 +66,16 @@ Frame draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<ui
   o.depth_test = raster::DepthTest::always;
   o.order = &order;
   DepthImage writes;
-  if (overdraw_map) o.writes = &writes;
+  if (overdraw_map && settings.diagnostic_maps) o.writes = &writes;
   Frame frame;
   raster::rasterize(geometry, o, frame);
   frame.extra["draw_ms"] = ms_since(t0);
   frame.extra["triangles_drawn"] = double(order.size());
-  if (overdraw_map) {
-    // Fragments written over pixels covered: every fragment passes (no depth test).
-    const uint64_t visible = uint64_t(std::count_if(frame.ids.pixels.begin(), frame.ids.pixels.end(),
-                                                    [](uint32_t id) { return id != kBackgroundId; }));
-    frame.maps["overdraw"] = std::move(writes);
-    frame.extra["overdraw_ratio"] = visible ? double(frame.counters.depth_passed) / double(visible) : 0.0;
-  }
+  // Fragments written over pixels covered (the resolve counts those): every fragment
+  // passes, there is no depth test.
+  const double visible = frame.extra["covered_pixels_drawn"];
+  frame.extra["overdraw_ratio"] = visible > 0 ? double(frame.counters.depth_passed) / visible : 0.0;
+  if (o.writes) frame.maps["overdraw"] = std::move(writes);
   return frame;
 }
 

@@ -53,7 +53,7 @@ struct DepthStore {
 };
 
 struct BandCounters {
-  uint64_t tested = 0, inside = 0, passed = 0, failed = 0;
+  uint64_t tested = 0, inside = 0, passed = 0, failed = 0, covered = 0;
 };
 
 struct Target {
@@ -114,8 +114,9 @@ Vec2 scene_bary(const ScreenTriangle& t, Vec3 lambda, bool perspective) {
 // Rows y0..y1: screen triangle index -> its id, its barycentrics and its stored depth at
 // the pixel centre (the same float operations as draw_rows, so the same values).
 template <InsideTest Inside, DepthFormat Format>
-void resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective, int y0, int y1,
-                  int width, uint32_t* ids, Vec2* bary, float* depth) {
+uint64_t resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective, int y0, int y1,
+                      int width, uint32_t* ids, Vec2* bary, float* depth) {
+  uint64_t covered = 0;
   uint32_t current = kBackgroundId;
   const ScreenTriangle* t = nullptr;
   Edges edges{};
@@ -143,8 +144,10 @@ void resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective
       depth[i] = DepthStore<Format>::quantize(lambda.x * t->z[0] + lambda.y * t->z[1] + lambda.z * t->z[2]);
       bary[i] = scene_bary(*t, lambda, perspective);
       ids[i] = t->id;
+      ++covered;
     }
   }
+  return covered;
 }
 
 // floor(a / b) for b > 0.
@@ -264,7 +267,7 @@ DrawFunction pick(const RasterOptions& o) {
               : pick_format<InsideTest::barycentric, DepthTest::always>(o.depth);
 }
 
-using ResolveFunction = void (*)(const std::vector<ScreenTriangle>&, bool, int, int, int, uint32_t*,
+using ResolveFunction = uint64_t (*)(const std::vector<ScreenTriangle>&, bool, int, int, int, uint32_t*,
                                  Vec2*, float*);
 
 template <InsideTest Inside>
@@ -349,7 +352,9 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
       draw(t, index, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
            counters[size_t(b)]);
     }
-    if (deferred) resolve(triangles, perspective, band_y0, band_y1, w, local.ids, local.bary, local.depth);
+    if (deferred)
+      counters[size_t(b)].covered =
+          resolve(triangles, perspective, band_y0, band_y1, w, local.ids, local.bary, local.depth);
   }
 
   // Decode the stored depth to [0, 1].
@@ -359,6 +364,9 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
 
   Counters& k = frame.counters;
   k = geometry.counters;
+  uint64_t covered = 0;
+  for (const BandCounters& c : counters) covered += c.covered;
+  if (deferred) frame.extra["covered_pixels_drawn"] = double(covered);
   for (const BandCounters& c : counters) {
     k.pixels_tested += c.tested;
     k.pixels_inside += c.inside;
