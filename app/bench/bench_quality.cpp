@@ -10,16 +10,17 @@
 // ids with more than one id).
 //
 // Rows: every CPU algorithm x pattern (none, grid 4/16/64, rotated 4, jittered 4/16, msaa
-// 4/16) with bilinear filtering (supersampling is the anti-aliasing under study; the
-// supersampling driver shades each sample with the pixel's footprint, so trilinear would
-// blur twice); then, with no supersampling, the texture filters nearest, bilinear and
+// 4/16) with bilinear filtering (supersampling is the anti-aliasing under study, not
+// mipmapping); then, with no supersampling, the texture filters nearest, bilinear and
 // trilinear (mipmapping as the texture's own anti-aliasing), and trilinear + msaa 4; and
-// the GPU (`gl`, Mesa through EGL, headless) with pattern none when a context can be made.
+// the GPU (`gl`, Mesa through EGL, headless) when a context can be made: its three filters,
+// its multisampling (the counts it supports) and supersampling passes (grid 4/16, rotated 4).
 // Time: wall clock of render() (or the GPU's own median), median of --rounds runs.
 #include "bench.h"
 
 #include "gl/gpu_renderer.h"
 #include "gl/headless_context.h"
+#include "gl/multisample.h"
 
 #include <builtin_scenes.h>
 #include <metrics.h>
@@ -220,6 +221,17 @@ int bench_quality(const std::vector<std::string>& args) {
           RenderSettings s = base;
           s.algorithm = "gl";
           s.texture_filter = f;
+          if (!measure(s)) return 1;
+        }
+        // GL multisampling (the counts this GPU supports) and supersampling passes.
+        for (const Pattern& p : kPatterns) {
+          RenderSettings s = base;
+          s.algorithm = "gl";
+          s.aa = p.aa;
+          s.samples = p.samples;
+          if (p.aa == AntiAliasing::none || p.aa == AntiAliasing::jittered) continue;
+          if (p.aa == AntiAliasing::msaa && !gl::check_msaa_samples(p.samples, s.depth)) continue;
+          if (p.aa == AntiAliasing::grid && p.samples > 16) continue;  // a readback per pass
           if (!measure(s)) return 1;
         }
         continue;
