@@ -6,14 +6,21 @@
 
 #include "raster/pipeline.h"
 
+#include <omp.h>
+
 #include <algorithm>
 
 namespace rlab::painter {
 
-std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort) {
+std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort,
+                              int threads) {
   const Vec3 eye = camera.position, forward = camera_forward(camera);
   std::vector<float> keys(world.triangles.size());
-  for (size_t t = 0; t < keys.size(); ++t) {
+  const int64_t n = int64_t(keys.size());
+  if (threads <= 0) threads = omp_get_max_threads();
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int64_t i = 0; i < n; ++i) {
+    const size_t t = size_t(i);
     const glm::uvec3 tri = world.triangles[t];
     float w0 = glm::dot(world.positions[tri.x] - eye, forward);
     float w1 = glm::dot(world.positions[tri.y] - eye, forward);
@@ -32,7 +39,7 @@ PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
   plan.geometry = raster::project_triangles(world, camera, settings);
   // Sort: one key per screen triangle (its scene triangle's), farthest first.
   auto t1 = std::chrono::steady_clock::now();
-  std::vector<float> keys = depth_keys(world, camera, settings.painter_sort);
+  std::vector<float> keys = depth_keys(world, camera, settings.painter_sort, settings.threads);
   std::vector<float> screen_keys(plan.geometry.triangles.size());
   for (size_t i = 0; i < screen_keys.size(); ++i) screen_keys[i] = keys[plan.geometry.triangles[i].id];
   plan.order = sort_descending(screen_keys);

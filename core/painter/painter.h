@@ -16,7 +16,8 @@ namespace rlab::painter {
 
 // Sort key of each scene triangle: the camera-space depth w = (p - eye) . forward of its
 // farthest vertex, nearest vertex or centroid (the whole triangle, before near clipping).
-std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort);
+std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort,
+                              int threads = 0);  // 0: every core
 
 // The scene's screen triangles and their order by decreasing key (ties in id order).
 PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,

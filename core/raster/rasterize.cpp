@@ -33,6 +33,7 @@ namespace rlab::raster {
 namespace {
 
 constexpr int kBandRows = 16;
+constexpr int kSpanSolveWidth = 16;  // pixels; below it rows are scanned whole
 
 // Depth values as stored. Unorm formats store round(d * (2^bits - 1)) (OpenGL's
 // conversion), kept as an integer-valued float: exact up to 2^24.
@@ -203,7 +204,10 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
     if constexpr (Inside == InsideTest::edge_function) {
       // The columns where every E_i + bias_i >= 0, solved exactly in integers, so the
       // loop visits the covered span only (the test below still decides each pixel).
-      if (!inside_span(e, edges.dy, bias, x_last - x_first, x_first, x_last)) continue;
+      // Narrow rows are cheaper to scan than three 64-bit divisions.
+      if (x_last - x_first >= kSpanSolveWidth &&
+          !inside_span(e, edges.dy, bias, x_last - x_first, x_first, x_last))
+        continue;
       for (int i = 0; i < 3; ++i) e[i] -= edges.dy[i] * kSubpixelScale * (x_first - t.min_x);
     }
     for (int x = x_first; x <= x_last; ++x, e[0] -= sx0, e[1] -= sx1, e[2] -= sx2) {
@@ -318,8 +322,11 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   // binning and drawing read them in sequence (a depth-sorted order jumps around memory).
   std::vector<ScreenTriangle> ordered;
   if (options.order) {
-    ordered.reserve(options.order->size());
-    for (uint32_t index : *options.order) ordered.push_back(geometry.triangles[index]);
+    const std::vector<uint32_t>& order = *options.order;
+    ordered.resize(order.size());
+    const int64_t n = int64_t(order.size());
+#pragma omp parallel for num_threads(threads) schedule(static)
+    for (int64_t k = 0; k < n; ++k) ordered[size_t(k)] = geometry.triangles[order[size_t(k)]];
   }
   const std::vector<ScreenTriangle>& triangles = options.order ? ordered : geometry.triangles;
 
