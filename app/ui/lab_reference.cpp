@@ -40,9 +40,10 @@ bool frame_matches(const Slot& slot, const ReferenceJob& ref) {
 
 std::string pattern_text(const Slot& slot) {
   const RenderSettings& s = slot.job.settings;
-  if (slot.is_gpu()) return "no AA (GPU)";
-  if (s.aa == AntiAliasing::none) return "no AA";
-  return std::string(to_string(s.aa)) + " " + std::to_string(s.samples);
+  // The GPU takes the same patterns: msaa through GL multisampling, the others as passes.
+  const std::string gpu = slot.is_gpu() ? " (GPU)" : "";
+  if (s.aa == AntiAliasing::none) return "no AA" + gpu;
+  return std::string(to_string(s.aa)) + " " + std::to_string(s.samples) + gpu;
 }
 
 }  // namespace
