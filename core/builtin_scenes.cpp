@@ -65,7 +65,9 @@ constexpr float kFloorCenterZ = -12.0f;
 
 // A row of spheres x = 4 ... 1000 resting on y = 0, centred on x = 0.
 void add_shininess_row(Scene& s, float z) {
-  Mesh sphere = make_uv_sphere(kSweepRadius, 64, 32);
+  // 48 x 24: at 960 x 540 the silhouettes (about 55 px in radius) are within 1/8 pixel of
+  // the true sphere (tested); 64 x 32 spent 80 % more triangles on a 0.07 px gain.
+  Mesh sphere = make_uv_sphere(kSweepRadius, 48, 24);
   for (size_t i = 0; i < kShininessSweep.size(); ++i) {
     float x = (float(i) - 0.5f * float(kShininessSweep.size() - 1)) * kSweepSpacing;
     std::string label = "x=" + std::to_string(int(kShininessSweep[i]));

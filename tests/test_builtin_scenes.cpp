@@ -3,6 +3,8 @@
 // precision, independently of the renderers).
 #include "builtin_scenes.h"
 #include "procedural.h"
+#include "raycast/raycast.h"
+#include "render.h"
 #include "scene.h"
 #include "test_support.h"
 
@@ -468,4 +470,49 @@ TEST_CASE("procedural: checkerboard and uv test pattern texels") {
   CHECK(c.x == doctest::Approx(200.5 / 256));
   CHECK(c.y == doctest::Approx(100.5 / 256));
   CHECK(uv.texels.at(32, 100).x < 0.1f);  // a grid line
+}
+
+TEST_CASE("builtin scenes: the sweep spheres are tessellated within 1/8 pixel at 960x540") {
+  // Model no more than the scene needs: a uv sphere of S segments lies inside the true
+  // sphere, by at most the sagitta R (1 - cos(pi / S)) pixels at a silhouette of R pixels.
+  // showcase is rasterized at the default size and each pixel centre's coverage by a
+  // sphere's triangles is compared with the analytic ray-sphere test (the renderer's
+  // primary ray, solved in double): the pixels that disagree must fit in a band of 1/8
+  // pixel along the silhouette, perimeter / 8 (48 segments: about 27 of 43 allowed; 32
+  // segments would give about 61).
+  Scene s = build("showcase");
+  RenderSettings settings;  // 960 x 540
+  auto frame = render(s, *s.camera, settings);
+  REQUIRE(frame);
+  const WorldGeometry world = flatten(s);
+  const rc::PrimaryRays rays = rc::primary_rays(effective_camera(*s.camera, settings), settings.width, settings.height);
+  int spheres = 0;
+  for (const Mesh& m : s.meshes) {
+    if (m.name.rfind("sphere", 0) != 0) continue;
+    ++spheres;
+    const glm::dvec3 centre = glm::dvec3(m.model * Vec4(0, 0, 0, 1));
+    double radius = 0;
+    for (const Vec3& p : m.positions) radius = std::max(radius, double(glm::length(p)));
+    int inside = 0, missed = 0, extra = 0;
+    for (int y = 0; y < settings.height; ++y)
+      for (int x = 0; x < settings.width; ++x) {
+        const rc::Ray ray = rc::primary_ray(rays, float(x) + 0.5f, float(y) + 0.5f);
+        const glm::dvec3 o = glm::dvec3(ray.origin) - centre, d = glm::dvec3(ray.direction);
+        const double b = glm::dot(o, d), c = glm::dot(o, o) - radius * radius;
+        const bool hit = b * b - glm::dot(d, d) * c >= 0.0 && b < 0.0;
+        const uint32_t id = frame->ids.at(x, y);
+        const bool covered = id != kBackgroundId && int(world.triangle_material[id]) == m.material;
+        inside += hit;
+        missed += hit && !covered;
+        extra += covered && !hit;
+      }
+    const double perimeter = 2.0 * std::sqrt(kPi * inside);
+    CAPTURE(m.name);
+    MESSAGE(m.name << ": " << inside << " px, silhouette " << perimeter << " px, " << missed
+                   << " missed, " << extra << " outside the sphere");
+    CHECK(inside > 5000);
+    CHECK(missed <= perimeter / 8.0);
+    CHECK(extra <= 2);  // inscribed: only rounding at the silhouette can cover a pixel outside
+  }
+  CHECK(spheres == 5);
 }
