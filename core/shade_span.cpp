@@ -36,7 +36,7 @@ struct GeometryIn {
   bool pixel_normals, back;
 };
 
-// Positions, normals and view directions: surface_point's first lines.
+// Positions and normals: surface_point's first lines.
 void batch_geometry(const GeometryIn& g, const float* b1, const float* b2, int count,
                                      Batch& o) {
   for (int i = 0; i < count; ++i) {
@@ -45,9 +45,6 @@ void batch_geometry(const GeometryIn& g, const float* b1, const float* b2, int c
     const float py = w0 * g.p0[1] + w1 * g.p1[1] + w2 * g.p2[1];
     const float pz = w0 * g.p0[2] + w1 * g.p1[2] + w2 * g.p2[2];
     o.px[i] = px, o.py[i] = py, o.pz[i] = pz;
-    const float ex = g.eye[0] - px, ey = g.eye[1] - py, ez = g.eye[2] - pz;
-    const float inv = 1.0f / std::sqrt(ex * ex + ey * ey + ez * ez);
-    o.vx[i] = ex * inv, o.vy[i] = ey * inv, o.vz[i] = ez * inv;
     // Every value computed and then selected (no branch), so the loop vectorises.
     const float mx = w0 * g.n0[0] + w1 * g.n1[0] + w2 * g.n2[0];
     const float my = w0 * g.n0[1] + w1 * g.n1[1] + w2 * g.n2[1];
@@ -90,6 +87,16 @@ void batch_footprint(const FootprintIn f, int count, Batch& o) {
       du[k] = ok ? u : inf, dv[k] = ok ? v : inf;
     }
     o.du_dx[i] = du[0], o.dv_dx[i] = dv[0], o.du_dy[i] = du[1], o.dv_dy[i] = dv[1];
+  }
+}
+
+// Unit directions to the eye (only the specular term needs them).
+void batch_view(const float eye[3], int count, Batch& o) {
+  const float x = eye[0], y = eye[1], z = eye[2];
+  for (int i = 0; i < count; ++i) {
+    const float ex = x - o.px[i], ey = y - o.py[i], ez = z - o.pz[i];
+    const float inv = 1.0f / std::sqrt(ex * ex + ey * ey + ez * ez);
+    o.vx[i] = ex * inv, o.vy[i] = ey * inv, o.vz[i] = ez * inv;
   }
 }
 
@@ -178,6 +185,7 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
     const int n = std::min(kBatch, count - start);
     for (int i = 0; i < n; ++i) b1[i] = bary[start + i].x, b2[i] = bary[start + i].y;
     batch_geometry(g, b1, b2, n, o);
+    if (specular) batch_view(g.eye, n, o);
     if (trilinear) batch_footprint(f, n, o);
     for (int i = 0; i < n; ++i) {
       Vec3 d = t.m.d;
@@ -205,9 +213,17 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
         if (!specular) continue;
         in.point ? batch_halfway<true>(in, n, o) : batch_halfway<false>(in, n, o);
         const Vec3 si = t.m.s * light.intensity;
+        // Below n.b = 2^(-126 / x), (n.b)^x < 2^-126 and s I (n.b)^x is less than half an
+        // ulp of any colour channel c >= s I 2^-100: adding it would change no bit, so its
+        // pow() is skipped (the shiny spheres' tails, where powf also takes its slow
+        // underflow path).
+        const float cutoff = t.m.x > 0.0f ? std::exp2(-126.0f / t.m.x) : 0.0f;
+        const Vec3 floor_c = si * 0x1p-100f;
         for (int i = 0; i < n; ++i) {
           const float ndb = o.ndb[i];
           if (t.m.x > 0.0f && ndb <= 0.0f) continue;
+          if (ndb < cutoff && o.cr[i] >= floor_c.x && o.cg[i] >= floor_c.y && o.cb[i] >= floor_c.z)
+            continue;
           const float f = std::pow(std::max(0.0f, ndb), t.m.x);
           o.cr[i] += si.x * f, o.cg[i] += si.y * f, o.cb[i] += si.z * f;
         }
