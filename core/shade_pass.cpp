@@ -252,17 +252,12 @@ Vec3 ShadeContext::shade(const TriangleCache& t, Vec2 bary, uint32_t light_mask)
          sp.specular * specular;
 }
 
-void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& camera,
-                 const RenderSettings& settings, Frame& frame,
-                 const Image<uint32_t>* visible_lights) {
-  auto t0 = std::chrono::steady_clock::now();
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
-  const ShadeContext context(scene, world, camera, settings);
-  frame.color = ColorImage::uninitialized(frame.width, frame.height);  // every pixel written below
-  const int height = frame.height, width = frame.width;
-#pragma omp parallel for num_threads(threads) schedule(dynamic, 8)
-  for (int y = 0; y < height; ++y) {
-    ShadeContext::TriangleCache cache;
+void shade_rows(const ShadeContext& context, Frame& frame, int y0, int y1,
+                const Image<uint32_t>* visible_lights) {
+  const int width = frame.width;
+  const Vec3 background = context.background();
+  ShadeContext::TriangleCache cache;
+  for (int y = y0; y <= y1; ++y) {
     const uint32_t* ids = &frame.ids.at(0, y);
     const Vec2* bary = &frame.bary.at(0, y);
     Vec3* color = &frame.color.at(0, y);
@@ -271,7 +266,7 @@ void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& c
       int end = x + 1;  // the run of pixels that see the same triangle
       while (end < width && ids[end] == id) ++end;
       if (id == kBackgroundId) {
-        std::fill(color + x, color + end, scene.background);
+        std::fill(color + x, color + end, background);
       } else {
         context.prepare(cache, id);
         if (visible_lights || !context.shade_span(cache, bary + x, end - x, color + x))
@@ -281,6 +276,22 @@ void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& c
       x = end;
     }
   }
+}
+
+void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& camera,
+                 const RenderSettings& settings, Frame& frame,
+                 const Image<uint32_t>* visible_lights) {
+  auto t0 = std::chrono::steady_clock::now();
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  const ShadeContext context(scene, world, camera, settings);
+  frame.color = ColorImage::uninitialized(frame.width, frame.height);  // every pixel written below
+  const int height = frame.height;
+  constexpr int kBlockRows = 8;
+  const int blocks = (height + kBlockRows - 1) / kBlockRows;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
+  for (int block = 0; block < blocks; ++block)
+    shade_rows(context, frame, block * kBlockRows, std::min(height, (block + 1) * kBlockRows) - 1,
+               visible_lights);
   frame.times.shade_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }

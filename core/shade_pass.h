@@ -91,4 +91,10 @@ void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& c
                  const RenderSettings& settings, Frame& frame,
                  const Image<uint32_t>* visible_lights = nullptr);
 
+// Rows y0..y1 of the same (frame.color allocated, frame.ids and frame.bary final there),
+// on the calling thread: what shade_frame does for each block of rows, and what the
+// z-buffer calls for each band as soon as it is rasterized.
+void shade_rows(const ShadeContext& context, Frame& frame, int y0, int y1,
+                const Image<uint32_t>* visible_lights = nullptr);
+
 }  // namespace rlab

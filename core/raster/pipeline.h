@@ -13,6 +13,8 @@
 //   both draw (nor both miss) a pixel on it.
 #pragma once
 
+#include <functional>
+
 #include "frame.h"
 #include "scene.h"
 #include "settings.h"
@@ -70,6 +72,10 @@ struct RasterOptions {
   const std::vector<uint32_t>* order = nullptr;
   // When not null: number of fragments written per pixel (overdraw), sized width x height.
   DepthImage* writes = nullptr;
+  // When set: called for each band of rows y0..y1, on the thread that drew it, once the
+  // band's ids and barycentrics are final (the z-buffer shades there, while the band is in
+  // cache). The time it takes is counted in raster_ms.
+  std::function<void(int y0, int y1)> band_done;
 };
 
 // Clears the frame's buffers (depth to the format's clear value, ids to background) and

@@ -362,6 +362,7 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
     if (deferred)
       counters[size_t(b)].covered =
           resolve(triangles, perspective, band_y0, band_y1, w, local.ids, local.bary, local.depth);
+    if (options.band_done) options.band_done(band_y0, band_y1);
   }
 
   // Decode the stored depth to [0, 1].
