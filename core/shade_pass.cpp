@@ -278,6 +278,33 @@ void shade_rows(const ShadeContext& context, Frame& frame, int y0, int y1,
   }
 }
 
+namespace {
+int64_t ns_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+BandShader::BandShader(const Scene& scene, const WorldGeometry& world, const Camera& camera,
+                       const RenderSettings& settings, Frame& frame, int width, int height)
+    : context_(scene, world, camera, settings),
+      frame_(frame),
+      threads_(settings.threads > 0 ? settings.threads : omp_get_max_threads()) {
+  frame.color = ColorImage::uninitialized(width, height);  // every pixel shaded by a band
+}
+
+std::function<void(int, int)> BandShader::band_done() {
+  return [this](int y0, int y1) {
+    const auto t = std::chrono::steady_clock::now();
+    shade_rows(context_, frame_, y0, y1);
+    ns_ += ns_since(t);
+  };
+}
+
+void BandShader::finish(Frame& frame) const {
+  frame.times.shade_ms = double(ns_.load()) / 1e6 / double(threads_);
+  frame.times.raster_ms = std::max(0.0, frame.times.raster_ms - frame.times.shade_ms);
+}
+
 void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& camera,
                  const RenderSettings& settings, Frame& frame,
                  const Image<uint32_t>* visible_lights) {

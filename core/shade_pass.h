@@ -9,6 +9,9 @@
 #include "settings.h"
 #include "shading.h"
 
+#include <atomic>
+#include <functional>
+
 namespace rlab {
 
 // What the shading of one visible point is made of (for the pixel inspector).
@@ -96,5 +99,23 @@ void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& c
 // z-buffer calls for each band as soon as it is rasterized.
 void shade_rows(const ShadeContext& context, Frame& frame, int y0, int y1,
                 const Image<uint32_t>* visible_lights = nullptr);
+
+// Shading fused into the raster stage: band_done() is the RasterOptions::band_done that
+// shades each band as soon as it is rasterized, on its thread, while the band's ids and
+// barycentrics are still in cache. finish() after rasterize() moves the shading's share of
+// the wall time (summed over threads, divided by their number) from raster_ms to shade_ms.
+class BandShader {
+ public:
+  BandShader(const Scene& scene, const WorldGeometry& world, const Camera& camera,
+             const RenderSettings& settings, Frame& frame, int width, int height);
+  std::function<void(int, int)> band_done();
+  void finish(Frame& frame) const;
+
+ private:
+  ShadeContext context_;
+  Frame& frame_;
+  int threads_;
+  std::atomic<int64_t> ns_{0};
+};
 
 }  // namespace rlab

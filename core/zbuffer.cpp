@@ -7,10 +7,6 @@
 #include "raster/pipeline.h"
 #include "shade_pass.h"
 
-#include <omp.h>
-
-#include <algorithm>
-#include <atomic>
 #include <chrono>
 #include <optional>
 
@@ -27,28 +23,14 @@ Expected<Frame> render_zbuffer(const Scene& scene, const Camera& camera,
   options.interpolation = settings.interpolation;
   options.threads = settings.threads;
   Frame frame;
-  // Each band is shaded as soon as it is rasterized, on the same thread, while its ids
-  // and barycentrics are still in cache (the same shade_rows shade_frame runs).
-  std::optional<ShadeContext> context;
-  std::atomic<int64_t> shade_ns{0};
+  // Each band is shaded as soon as it is rasterized (shade_pass.h BandShader).
+  std::optional<BandShader> shader;
   if (settings.shade) {
-    const auto t_setup = std::chrono::steady_clock::now();
-    context.emplace(scene, world, camera, settings);
-    frame.color = ColorImage::uninitialized(geometry.width, geometry.height);  // every pixel shaded
-    shade_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t_setup).count();
-    options.band_done = [&](int y0, int y1) {
-      const auto t = std::chrono::steady_clock::now();
-      shade_rows(*context, frame, y0, y1);
-      shade_ns += std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t).count();
-    };
+    shader.emplace(scene, world, camera, settings, frame, geometry.width, geometry.height);
+    options.band_done = shader->band_done();
   }
   raster::rasterize(geometry, options, frame);
-  if (settings.shade) {
-    // Shading ran inside the raster stage on every thread: its share of the wall time.
-    const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
-    frame.times.shade_ms = double(shade_ns.load()) / 1e6 / double(threads);
-    frame.times.raster_ms = std::max(0.0, frame.times.raster_ms - frame.times.shade_ms);
-  }
+  if (shader) shader->finish(frame);
   frame.times.total_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   return frame;

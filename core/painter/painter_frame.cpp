@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <optional>
 
 namespace rlab::painter {
 
@@ -61,13 +62,21 @@ bool depth_at(const raster::ScreenTriangle& t, int x, int y, DepthFormat format,
 
 Frame draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uint32_t>& order,
                     const RenderSettings& settings, bool overdraw_map) {
+  Frame frame;
+  draw_in_order(geometry, order, settings, overdraw_map, {}, frame);
+  return frame;
+}
+
+void draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uint32_t>& order,
+                   const RenderSettings& settings, bool overdraw_map,
+                   std::function<void(int, int)> band_done, Frame& frame) {
   auto t0 = std::chrono::steady_clock::now();
   raster::RasterOptions o = base_options(settings);
   o.depth_test = raster::DepthTest::always;
   o.order = &order;
+  o.band_done = std::move(band_done);
   DepthImage writes;
   if (overdraw_map && settings.diagnostic_maps) o.writes = &writes;
-  Frame frame;
   raster::rasterize(geometry, o, frame);
   frame.extra["draw_ms"] = ms_since(t0);
   frame.extra["triangles_drawn"] = double(order.size());
@@ -76,7 +85,6 @@ Frame draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<ui
   const double visible = frame.extra["covered_pixels_drawn"];
   frame.extra["overdraw_ratio"] = visible > 0 ? double(frame.counters.depth_passed) / visible : 0.0;
   if (o.writes) frame.maps["overdraw"] = std::move(writes);
-  return frame;
 }
 
 ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::ScreenGeometry& painted,
@@ -168,8 +176,15 @@ void add_comparison(const ZbufferComparison& c, Frame& frame) {
 Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, const Scene& scene,
                      const WorldGeometry& world, const Camera& camera, const RenderSettings& settings,
                      bool analyze) {
-  Frame frame = draw_in_order(plan.geometry, plan.order, settings);
-  if (settings.shade) shade_frame(scene, world, camera, settings, frame);  // false: msaa shades itself
+  Frame frame;
+  std::optional<BandShader> shader;  // false: msaa shades itself
+  if (settings.shade)
+    shader.emplace(scene, world, camera, settings, frame, plan.geometry.width, plan.geometry.height);
+  draw_in_order(plan.geometry, plan.order, settings, true, shader ? shader->band_done() : nullptr, frame);
+  if (shader) {
+    shader->finish(frame);
+    frame.extra["draw_ms"] -= frame.times.shade_ms;  // the draw alone
+  }
   frame.times.total_ms = plan.plan_ms + frame.times.raster_ms + frame.times.shade_ms;
   for (auto& [key, value] : plan.extra) frame.extra[key] = value;
   if (analyze) {
