@@ -10,8 +10,10 @@ target_include_directories(rlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # core never reads errno: lets sqrt, lrint and friends compile to single instructions.
 # core never traps on floating-point exceptions: lets GCC turn a branch on a float
 # comparison into a select, so the shading loops vectorise (shade_span.cpp). Neither
-# flag changes a computed value (no reassociation, no fused multiply-add).
-target_compile_options(rlab_core PRIVATE -fno-math-errno -fno-trapping-math)
+# flag changes a computed value (no reassociation, no fused multiply-add). Contraction into
+# fused multiply-adds is off, so that the SIMD span shading rounds as the per-pixel path
+# does even where the target has FMA (-march=native).
+target_compile_options(rlab_core PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 target_compile_definitions(rlab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
 target_link_libraries(rlab_core
   PUBLIC glm::glm OpenMP::OpenMP_CXX rlab_warnings

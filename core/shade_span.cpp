@@ -1,10 +1,10 @@
 // The shading pass over a run of pixels that see the same triangle (a span of a row), with
-// the per-pixel arithmetic laid out as arrays so the compiler vectorises it (Fatahalian et
-// al. 2009, "Data-parallel rasterization of micropolygons", sec. 3: shade in SIMD batches
-// of samples of one primitive; plain loops over arrays that GCC vectorises for the
-// baseline SSE2, 4 samples an instruction). It evaluates exactly the operations of
-// ShadeContext::surface_point and shading.h shade(), in the same order and without fused
-// multiply-adds, so a span's colours equal the per-pixel path's bit for bit (tested).
+// the per-pixel arithmetic laid out as arrays, one pixel a SIMD lane (the SPMD-on-SIMD
+// model of Pharr and Mark 2012, "ispc: A SPMD compiler for high-performance CPU
+// programming"): plain loops that GCC vectorises for the baseline SSE2, 4 pixels an
+// instruction. It evaluates exactly the operations of ShadeContext::surface_point and
+// shading.h shade(), in the same order and without fused multiply-adds (core is built with
+// -ffp-contract=off), so a span's colours equal the per-pixel path's bit for bit (tested).
 //
 // Handled here: flat and per-pixel normals, colour textures (any filter), every shading
 // model, point and directional lights, no shadow mask. Gouraud shading, normal and bump
