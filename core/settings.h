@@ -57,6 +57,7 @@ struct RenderSettings {
   uint32_t aa_seed = 1;    // jittered pattern seed
 
   bool textures = true;  // false: materials use their flat colour (--no-texture)
+  bool normal_maps = true;  // false: normal and bump maps off, colour textures kept (--no-normal-maps)
   TextureFilter texture_filter = TextureFilter::trilinear;
 
   int threads = 0;  // 0: every core. Output is identical for any value.

@@ -46,8 +46,8 @@ MaterialParams material_params(const Scene& scene, const RenderSettings& setting
   return {settings.diffuse.value_or(mat.diffuse), settings.specular.value_or(mat.specular),
           settings.shininess.value_or(mat.shininess),
           texture_view(scene, settings, mat.diffuse_texture, built),
-          texture_view(scene, settings, mat.normal_texture, built),
-          texture_view(scene, settings, mat.bump_texture, built), mat.bump_scale};
+          texture_view(scene, settings, settings.normal_maps ? mat.normal_texture : -1, built),
+          texture_view(scene, settings, settings.normal_maps ? mat.bump_texture : -1, built), mat.bump_scale};
 }
 
 // Mip chains for the textures that came without one (a frame's worth of work; loaders and

@@ -354,6 +354,10 @@ TEST_CASE("lab05.6 bump and normal maps of a known slope tilt the normal by atan
   scene.materials[0].normal_texture = 2;
   SurfacePoint nm = surface_point(scene, world, cam, s, id, f.bary.at(32, 32));
   CHECK(glm::length(nm.normal - bump.normal) < 1e-4f);
+  // --no-normal-maps: the geometric normal, the colour texture kept.
+  s.normal_maps = false;
+  CHECK(surface_point(scene, world, cam, s, id, f.bary.at(32, 32)).normal.y == doctest::Approx(1.0f));
+  s.normal_maps = true;
   // --no-texture: the geometric normal.
   s.textures = false;
   CHECK(surface_point(scene, world, cam, s, id, f.bary.at(32, 32)).normal.y == doctest::Approx(1.0f));

@@ -120,6 +120,8 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { return assign(parse_texture_filter(v), o.settings.texture_filter); }},
       {"--no-texture", nullptr, "materials use their flat colour: no colour, normal or bump maps", false,
        [](O& o, S) { o.settings.textures = false; return ok_status(); }},
+      {"--no-normal-maps", nullptr, "normal and bump maps off (the interpolated normal); colour textures stay", false,
+       [](O& o, S) { o.settings.normal_maps = false; return ok_status(); }},
       {"--near", "N", "near plane distance (overrides the camera's)", false,
        [](O& o, S v) { return assign_opt(parse_float("--near", v), o.settings.near_plane); }},
       {"--far", "F", "far plane distance (overrides the camera's)", false,
@@ -250,6 +252,7 @@ std::string command_line(const std::string& scene, const RenderSettings& s,
   if (s.aa == AntiAliasing::jittered && s.aa_seed != d.aa_seed) c << " --aa-seed " << s.aa_seed;
   if (s.texture_filter != d.texture_filter) c << " --filter " << to_string(s.texture_filter);
   if (!s.textures) c << " --no-texture";
+  if (!s.normal_maps) c << " --no-normal-maps";
   if (s.near_plane) c << " --near " << *s.near_plane;
   if (s.far_plane) c << " --far " << *s.far_plane;
   if (!camera_file.empty()) c << " --camera " << quoted(camera_file);

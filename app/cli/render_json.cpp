@@ -34,6 +34,7 @@ json settings_json(const RenderSettings& s) {
             {"samples", s.samples},
             {"aa_seed", s.aa_seed},
             {"textures", s.textures},
+            {"normal_maps", s.normal_maps},
             {"texture_filter", to_string(s.texture_filter)},
             {"threads", s.threads}};
   j["shininess"] = s.shininess ? json(*s.shininess) : json(nullptr);

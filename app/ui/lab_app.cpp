@@ -42,7 +42,8 @@ bool same_settings(const RenderSettings& a, const RenderSettings& b) {
          same_vec(a.ambient_color, b.ambient_color) && a.near_plane == b.near_plane &&
          a.far_plane == b.far_plane && a.intersect == b.intersect && a.shadows == b.shadows &&
          a.painter_sort == b.painter_sort && a.aa == b.aa && a.samples == b.samples &&
-         a.aa_seed == b.aa_seed && a.textures == b.textures && a.texture_filter == b.texture_filter;
+         a.aa_seed == b.aa_seed && a.textures == b.textures && a.texture_filter == b.texture_filter &&
+         a.normal_maps == b.normal_maps;
 }
 
 bool same_camera(const Camera& a, const Camera& b) {

@@ -45,7 +45,8 @@ bool same_reference_inputs(const RenderSettings& a_in, const RenderSettings& b_i
   return a.width == b.width && a.height == b.height && a.shading == b.shading && a.ambient == b.ambient &&
          a.normals == b.normals && a.cull_backfaces == b.cull_backfaces && a.shininess == b.shininess &&
          same(a.specular, b.specular) && same(a.diffuse, b.diffuse) && same(a.ambient_color, b.ambient_color) &&
-         a.near_plane == b.near_plane && a.far_plane == b.far_plane && a.textures == b.textures;
+         a.near_plane == b.near_plane && a.far_plane == b.far_plane && a.textures == b.textures &&
+         a.normal_maps == b.normal_maps;
 }
 
 Expected<ReferenceFrame> render_reference(const Scene& scene, const Camera& camera_in, const RenderSettings& settings,
