@@ -215,9 +215,7 @@ void LabApp::draw_render_section() {
   ImGui::SameLine();
   ImGui::Checkbox("normal/bump maps", &settings_.normal_maps);
   help_marker("the lecture's map types: off, the interpolated normal is lit (colour textures stay)");
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(110.0f * ui_scale_);
-  enum_combo("filter", &settings_.texture_filter, kFilter);
+  enum_combo("texture filter", &settings_.texture_filter, kFilter);
   enum_combo("ray/triangle test", &settings_.intersect, kIntersect);
   ImGui::SameLine();
   ImGui::Checkbox("shadows", &settings_.shadows);
