@@ -29,6 +29,7 @@ struct Batch {
   float cr[kBatch], cg[kBatch], cb[kBatch];  // colour
   float ndb[kBatch];                         // n . b for the current light
   float du_dx[kBatch], dv_dx[kBatch], du_dy[kBatch], dv_dy[kBatch];  // texture footprint
+  float rho[kBatch];  // the footprint in level-0 texels (mip_lambda's rho)
 };
 
 struct GeometryIn {
@@ -64,6 +65,7 @@ struct FootprintIn {
   float eye[3], forward[3], n[3], g1[3], g2[3];
   float ns[2], sg1[2], sg2[2];
   float e1[2], e2[2];  // uv1 - uv0, uv2 - uv0
+  float size[2];       // the colour texture's level-0 width and height
 };
 
 inline bool finite(float x) { return std::abs(x) <= std::numeric_limits<float>::max(); }
@@ -87,6 +89,11 @@ void batch_footprint(const FootprintIn f, int count, Batch& o) {
       du[k] = ok ? u : inf, dv[k] = ok ? v : inf;
     }
     o.du_dx[i] = du[0], o.dv_dx[i] = dv[0], o.du_dy[i] = du[1], o.dv_dy[i] = dv[1];
+    // mip_lambda's rho = max(|duv_dx size|, |duv_dy size|), the same operations.
+    const float ax = du[0] * f.size[0], ay = dv[0] * f.size[1];
+    const float bx = du[1] * f.size[0], by = dv[1] * f.size[1];
+    const float la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
+    o.rho[i] = la < lb ? lb : la;
   }
 }
 
@@ -179,6 +186,7 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
     f.e1[k] = t.uv1[k] - t.uv0[k], f.e2[k] = t.uv2[k] - t.uv0[k];
   }
   const bool trilinear = t.m.color.level0 && filter == TextureFilter::trilinear;
+  if (trilinear) f.size[0] = float(t.m.color.level0->width), f.size[1] = float(t.m.color.level0->height);
   Batch o;
   float b1[kBatch], b2[kBatch];
   for (int start = 0; start < count; start += kBatch) {
@@ -192,9 +200,8 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
       if (t.m.color.level0) {
         const Vec2 w{b1[i], b2[i]};
         const Vec2 uv = (1.0f - w.x - w.y) * t.uv0 + w.x * t.uv1 + w.y * t.uv2;
-        const Vec2 duv_dx = trilinear ? Vec2(o.du_dx[i], o.dv_dx[i]) : Vec2(0.0f);
-        const Vec2 duv_dy = trilinear ? Vec2(o.du_dy[i], o.dv_dy[i]) : Vec2(0.0f);
-        const float l = mip_lambda(duv_dx, duv_dy, t.m.color.level0->width, t.m.color.level0->height);
+        // mip_lambda = log2(rho); nearest and bilinear do not read it.
+        const float l = trilinear ? std::log2(o.rho[i]) : 0.0f;
         d = t.m.d * sample_texture(t.m.color, uv, l, filter);
       }
       o.dr[i] = d.x, o.dg[i] = d.y, o.db[i] = d.z;
