@@ -30,6 +30,7 @@ struct Batch {
   float ndb[kBatch];                         // n . b for the current light
   float du_dx[kBatch], dv_dx[kBatch], du_dy[kBatch], dv_dy[kBatch];  // texture footprint
   float rho[kBatch];  // the footprint in level-0 texels (mip_lambda's rho)
+  float u[kBatch], v[kBatch];  // texture coordinates
 };
 
 struct GeometryIn {
@@ -94,6 +95,16 @@ void batch_footprint(const FootprintIn f, int count, Batch& o) {
     const float bx = du[1] * f.size[0], by = dv[1] * f.size[1];
     const float la = std::sqrt(ax * ax + ay * ay), lb = std::sqrt(bx * bx + by * by);
     o.rho[i] = la < lb ? lb : la;
+  }
+}
+
+// Texture coordinates: surface_point's uv = w0 uv0 + w1 uv1 + w2 uv2.
+void batch_uv(const float uv0[2], const float uv1[2], const float uv2[2], const float* b1,
+              const float* b2, int count, Batch& o) {
+  for (int i = 0; i < count; ++i) {
+    const float w1 = b1[i], w2 = b2[i], w0 = 1.0f - w1 - w2;
+    o.u[i] = w0 * uv0[0] + w1 * uv1[0] + w2 * uv2[0];
+    o.v[i] = w0 * uv0[1] + w1 * uv1[1] + w2 * uv2[1];
   }
 }
 
@@ -186,6 +197,7 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
     f.e1[k] = t.uv1[k] - t.uv0[k], f.e2[k] = t.uv2[k] - t.uv0[k];
   }
   const bool trilinear = t.m.color.level0 && filter == TextureFilter::trilinear;
+  const float uv0[2] = {t.uv0.x, t.uv0.y}, uv1[2] = {t.uv1.x, t.uv1.y}, uv2[2] = {t.uv2.x, t.uv2.y};
   if (trilinear) f.size[0] = float(t.m.color.level0->width), f.size[1] = float(t.m.color.level0->height);
   Batch o;
   float b1[kBatch], b2[kBatch];
@@ -195,11 +207,11 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
     batch_geometry(g, b1, b2, n, o);
     if (specular) batch_view(g.eye, n, o);
     if (trilinear) batch_footprint(f, n, o);
+    if (t.m.color.level0) batch_uv(uv0, uv1, uv2, b1, b2, n, o);
     for (int i = 0; i < n; ++i) {
       Vec3 d = t.m.d;
       if (t.m.color.level0) {
-        const Vec2 w{b1[i], b2[i]};
-        const Vec2 uv = (1.0f - w.x - w.y) * t.uv0 + w.x * t.uv1 + w.y * t.uv2;
+        const Vec2 uv{o.u[i], o.v[i]};
         // mip_lambda = log2(rho); nearest and bilinear do not read it.
         const float l = trilinear ? std::log2(o.rho[i]) : 0.0f;
         d = t.m.d * sample_texture(t.m.color, uv, l, filter);
