@@ -212,14 +212,14 @@ SurfacePoint ShadeContext::surface_point(const TriangleCache& t, Vec2 bary) cons
 
 SurfacePoint surface_point(const Scene& scene, const WorldGeometry& world, const Camera& camera,
                            const RenderSettings& settings, uint32_t triangle, Vec2 bary) {
-  const ShadeContext context(scene, world, camera, settings);
+  const ShadeContext context(scene, world, camera, settings, false);
   ShadeContext::TriangleCache cache;
   context.prepare(cache, triangle);
   return context.surface_point(cache, bary);
 }
 
 ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const Camera& camera,
-                           const RenderSettings& settings)
+                           const RenderSettings& settings, bool vertex_lighting)
     : scene_(scene),
       world_(world),
       camera_(camera),
@@ -229,7 +229,8 @@ ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const
       mips_(missing_mips(scene, settings)),
       gouraud_(settings.normals == NormalMode::vertex && settings.shading != ShadingModel::flat_color) {
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
-  if (gouraud_) vertex_light_ = vertex_lighting(scene, world, camera, settings, setup_, threads);
+  if (gouraud_ && vertex_lighting)
+    vertex_light_ = rlab::vertex_lighting(scene, world, camera, settings, setup_, threads);
 }
 
 Vec3 ShadeContext::shade(uint32_t triangle, Vec2 bary, uint32_t light_mask) const {

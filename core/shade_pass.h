@@ -48,8 +48,11 @@ ShadingSetup shading_setup(const Scene& scene, const RenderSettings& settings);
 // for Gouraud shading included), so shading a sample is a pure function of (triangle, bary).
 class ShadeContext {
  public:
+  // vertex_lighting false: for surface_point() only (no per-vertex light sums, so shade()
+  // must not be called under Gouraud shading); the pixel inspector's one point a frame
+  // then does not light every vertex of the scene.
   ShadeContext(const Scene& scene, const WorldGeometry& world, const Camera& camera,
-               const RenderSettings& settings);
+               const RenderSettings& settings, bool vertex_lighting = true);
   // The colour of the point at barycentrics bary = (b1, b2) on triangle. Bit k of
   // light_mask clear: light k is occluded there (Gouraud shading sums the lights at the
   // vertices and ignores the mask).
