@@ -208,7 +208,9 @@ void LabApp::update_step(int i) {
   }
   if (st.drawn_k == st.k) return;
   std::vector<uint32_t> prefix(st.plan->order.begin(), st.plan->order.begin() + st.k);
-  Frame f = painter::draw_in_order(st.plan->geometry, prefix, settings, false);
+  RenderSettings step_settings = settings;
+  step_settings.diagnostic_maps = false;  // a preview: no overdraw map
+  Frame f = painter::draw_in_order(st.plan->geometry, prefix, step_settings);
   if (settings.shade) shade_frame(*s.job.scene, *s.job.world, cam, settings, f);
   st.step_img = f.color.empty() ? blank_image(f.width, f.height) : encode_color(f.color);
   st.step_tex.upload(st.step_img);

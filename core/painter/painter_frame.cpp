@@ -61,22 +61,22 @@ bool depth_at(const raster::ScreenTriangle& t, int x, int y, DepthFormat format,
 }  // namespace
 
 Frame draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uint32_t>& order,
-                    const RenderSettings& settings, bool overdraw_map) {
+                    const RenderSettings& settings) {
   Frame frame;
-  draw_in_order(geometry, order, settings, overdraw_map, {}, frame);
+  draw_in_order(geometry, order, settings, {}, frame);
   return frame;
 }
 
 void draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uint32_t>& order,
-                   const RenderSettings& settings, bool overdraw_map,
-                   std::function<void(int, int)> band_done, Frame& frame) {
+                   const RenderSettings& settings, std::function<void(int, int)> band_done,
+                   Frame& frame) {
   auto t0 = std::chrono::steady_clock::now();
   raster::RasterOptions o = base_options(settings);
   o.depth_test = raster::DepthTest::always;
   o.order = &order;
   o.band_done = std::move(band_done);
   DepthImage writes;
-  if (overdraw_map && settings.diagnostic_maps) o.writes = &writes;
+  if (settings.diagnostic_maps) o.writes = &writes;
   raster::rasterize(geometry, o, frame);
   frame.extra["draw_ms"] = ms_since(t0);
   frame.extra["triangles_drawn"] = double(order.size());
@@ -180,7 +180,7 @@ Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, c
   std::optional<BandShader> shader;  // false: msaa shades itself
   if (settings.shade)
     shader.emplace(scene, world, camera, settings, frame, plan.geometry.width, plan.geometry.height);
-  draw_in_order(plan.geometry, plan.order, settings, true, shader ? shader->band_done() : nullptr, frame);
+  draw_in_order(plan.geometry, plan.order, settings, shader ? shader->band_done() : nullptr, frame);
   if (shader) {
     shader->finish(frame);
     frame.extra["draw_ms"] -= frame.times.shade_ms;  // the draw alone

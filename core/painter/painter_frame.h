@@ -40,14 +40,15 @@
 namespace rlab::painter {
 
 // Rasterizes geometry in `order` with DepthTest::always; fills ids, bary, depth, counters,
-// the overdraw map and draw_ms / triangles_drawn / overdraw_ratio.
+// draw_ms / triangles_drawn / overdraw_ratio, and the overdraw map when
+// settings.diagnostic_maps.
 Frame draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uint32_t>& order,
-                    const RenderSettings& settings, bool overdraw_map = true);
+                    const RenderSettings& settings);
 // The same into `frame`, with band_done as RasterOptions::band_done (finish_painter shades
 // each band there, shade_pass.h BandShader).
 void draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uint32_t>& order,
-                   const RenderSettings& settings, bool overdraw_map,
-                   std::function<void(int, int)> band_done, Frame& frame);
+                   const RenderSettings& settings, std::function<void(int, int)> band_done,
+                   Frame& frame);
 
 struct ZbufferComparison {
   uint64_t covered = 0, wrong = 0, equal_depth = 0, edge = 0, crossing = 0;
