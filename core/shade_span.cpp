@@ -199,6 +199,21 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
   const bool trilinear = t.m.color.level0 && filter == TextureFilter::trilinear;
   const float uv0[2] = {t.uv0.x, t.uv0.y}, uv1[2] = {t.uv1.x, t.uv1.y}, uv2[2] = {t.uv2.x, t.uv2.y};
   if (trilinear) f.size[0] = float(t.m.color.level0->width), f.size[1] = float(t.m.color.level0->height);
+  // Per light, once per span: the light, s I, and where the specular pow() can be skipped:
+  // below n.b = 2^(-126 / x), (n.b)^x < 2^-126 and s I (n.b)^x is less than half an ulp of
+  // any colour channel c >= s I 2^-100, so adding it would change no bit (the shiny
+  // spheres' tails, where powf also takes its slow underflow path).
+  LightIn lights[kMaxLights];
+  Vec3 si[kMaxLights], floor_c[kMaxLights];
+  for (int k = 0; k < setup_.light_count; ++k) {
+    const Light& light = setup_.lights[k];
+    lights[k].point = light.type != LightType::directional;
+    const Vec3 pos = lights[k].point ? light.position : -glm::normalize(light.direction);
+    for (int c = 0; c < 3; ++c) lights[k].pos[c] = pos[c], lights[k].intensity[c] = light.intensity[c];
+    si[k] = t.m.s * light.intensity;
+    floor_c[k] = si[k] * 0x1p-100f;
+  }
+  const float cutoff = specular && t.m.x > 0.0f ? std::exp2(-126.0f / t.m.x) : 0.0f;
   Batch o;
   float b1[kBatch], b2[kBatch];
   for (int start = 0; start < count; start += kBatch) {
@@ -223,28 +238,17 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
       for (int i = 0; i < n; ++i) o.cr[i] += o.dr[i], o.cg[i] += o.dg[i], o.cb[i] += o.db[i];
     } else {
       for (int k = 0; k < setup_.light_count; ++k) {
-        const Light& light = setup_.lights[k];
-        LightIn in;
-        in.point = light.type != LightType::directional;
-        const Vec3 pos = in.point ? light.position : -glm::normalize(light.direction);
-        for (int c = 0; c < 3; ++c) in.pos[c] = pos[c], in.intensity[c] = light.intensity[c];
+        const LightIn& in = lights[k];
         in.point ? batch_diffuse<true>(in, n, o) : batch_diffuse<false>(in, n, o);
         if (!specular) continue;
         in.point ? batch_halfway<true>(in, n, o) : batch_halfway<false>(in, n, o);
-        const Vec3 si = t.m.s * light.intensity;
-        // Below n.b = 2^(-126 / x), (n.b)^x < 2^-126 and s I (n.b)^x is less than half an
-        // ulp of any colour channel c >= s I 2^-100: adding it would change no bit, so its
-        // pow() is skipped (the shiny spheres' tails, where powf also takes its slow
-        // underflow path).
-        const float cutoff = t.m.x > 0.0f ? std::exp2(-126.0f / t.m.x) : 0.0f;
-        const Vec3 floor_c = si * 0x1p-100f;
+        const Vec3 s = si[k], lo = floor_c[k];
         for (int i = 0; i < n; ++i) {
           const float ndb = o.ndb[i];
           if (t.m.x > 0.0f && ndb <= 0.0f) continue;
-          if (ndb < cutoff && o.cr[i] >= floor_c.x && o.cg[i] >= floor_c.y && o.cb[i] >= floor_c.z)
-            continue;
+          if (ndb < cutoff && o.cr[i] >= lo.x && o.cg[i] >= lo.y && o.cb[i] >= lo.z) continue;
           const float f = std::pow(std::max(0.0f, ndb), t.m.x);
-          o.cr[i] += si.x * f, o.cg[i] += si.y * f, o.cb[i] += si.z * f;
+          o.cr[i] += s.x * f, o.cg[i] += s.y * f, o.cb[i] += s.z * f;
         }
       }
     }
