@@ -15,6 +15,9 @@ target_include_directories(rlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # does even where the target has FMA (-march=native).
 target_compile_options(rlab_core PRIVATE -fno-math-errno -fno-trapping-math -ffp-contract=off)
 target_compile_definitions(rlab_core PUBLIC GLM_FORCE_XYZW_ONLY GLM_ENABLE_EXPERIMENTAL)
+if(RLAB_SIMD_CLONES)
+  target_compile_definitions(rlab_core PRIVATE RLAB_SIMD_CLONES)  # simd_dispatch.h
+endif()
 target_link_libraries(rlab_core
   PUBLIC glm::glm OpenMP::OpenMP_CXX rlab_warnings
   PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::STB)

@@ -1,15 +1,17 @@
 // The shading pass over a run of pixels that see the same triangle (a span of a row), with
 // the per-pixel arithmetic laid out as arrays, one pixel a SIMD lane (the SPMD-on-SIMD
 // model of Pharr and Mark 2012, "ispc: A SPMD compiler for high-performance CPU
-// programming"): plain loops that GCC vectorises for the baseline SSE2, 4 pixels an
-// instruction. It evaluates exactly the operations of ShadeContext::surface_point and
-// shading.h shade(), in the same order and without fused multiply-adds (core is built with
-// -ffp-contract=off), so a span's colours equal the per-pixel path's bit for bit (tested).
+// programming"): plain loops that GCC vectorises, 8 pixels an instruction with AVX2 and 4
+// with the baseline SSE2 (simd_dispatch.h). It evaluates exactly the operations of
+// ShadeContext::surface_point and shading.h shade(), in the same order and without fused
+// multiply-adds (core is built with -ffp-contract=off), so a span's colours equal the
+// per-pixel path's bit for bit (tested).
 //
 // Handled here: flat and per-pixel normals, colour textures (any filter), every shading
 // model, point and directional lights, no shadow mask. Gouraud shading, normal and bump
 // maps and shadow masks take the per-pixel path (shade_span returns false).
 #include "shade_cache.h"
+#include "simd_dispatch.h"
 
 #include <algorithm>
 #include <cmath>
@@ -31,6 +33,8 @@ struct Batch {
   float du_dx[kBatch], dv_dx[kBatch], du_dy[kBatch], dv_dy[kBatch];  // texture footprint
   float rho[kBatch];  // the footprint in level-0 texels (mip_lambda's rho)
   float u[kBatch], v[kBatch];  // texture coordinates
+  Vec3 texel[kBatch];          // the colour texture's sample
+  float lx[kBatch], ly[kBatch], lz[kBatch];  // unit direction to the current light
 };
 
 struct GeometryIn {
@@ -124,31 +128,30 @@ struct LightIn {
   float intensity[3];
 };
 
-// The unit direction to the light at sample i (direction_to_light). Point is a template
-// argument, not a branch, so that the loops calling this vectorise.
+// The unit direction to one light at every sample (direction_to_light). Point is a template
+// argument, not a branch, so that the loop vectorises.
 template <bool Point>
-inline void light_direction(const LightIn& light, const Batch& o, int i, float& lx, float& ly, float& lz) {
-  if (!Point) {
-    lx = light.pos[0], ly = light.pos[1], lz = light.pos[2];
-    return;
+void batch_light(const LightIn& light, int count, Batch& o) {
+  for (int i = 0; i < count; ++i) {
+    if (!Point) {
+      o.lx[i] = light.pos[0], o.ly[i] = light.pos[1], o.lz[i] = light.pos[2];
+      continue;
+    }
+    const float tx = light.pos[0] - o.px[i], ty = light.pos[1] - o.py[i], tz = light.pos[2] - o.pz[i];
+    const float len2 = tx * tx + ty * ty + tz * tz;
+    const float len = std::sqrt(len2);
+    const float qx = tx / len, qy = ty / len, qz = tz / len;
+    const bool ok = len2 > 0.0f;
+    o.lx[i] = ok ? qx : 0.0f;
+    o.ly[i] = ok ? qy : 0.0f;
+    o.lz[i] = ok ? qz : 0.0f;
   }
-  const float tx = light.pos[0] - o.px[i], ty = light.pos[1] - o.py[i], tz = light.pos[2] - o.pz[i];
-  const float len2 = tx * tx + ty * ty + tz * tz;
-  const float len = std::sqrt(len2);
-  const float qx = tx / len, qy = ty / len, qz = tz / len;
-  const bool ok = len2 > 0.0f;
-  lx = ok ? qx : 0.0f;
-  ly = ok ? qy : 0.0f;
-  lz = ok ? qz : 0.0f;
 }
 
-// color += (d I) max(0, n . l) for one light.
-template <bool Point>
-void batch_diffuse(const LightIn light, int count, Batch& o) {
+// color += (d I) max(0, n . l) for the current light.
+void batch_diffuse(const LightIn& light, int count, Batch& o) {
   for (int i = 0; i < count; ++i) {
-    float lx, ly, lz;
-    light_direction<Point>(light, o, i, lx, ly, lz);
-    const float ndl = o.nx[i] * lx + o.ny[i] * ly + o.nz[i] * lz;
+    const float ndl = o.nx[i] * o.lx[i] + o.ny[i] * o.ly[i] + o.nz[i] * o.lz[i];
     const float f = 0.0f < ndl ? ndl : 0.0f;  // std::max(0.0f, ndl)
     o.cr[i] += o.dr[i] * light.intensity[0] * f;
     o.cg[i] += o.dg[i] * light.intensity[1] * f;
@@ -156,13 +159,10 @@ void batch_diffuse(const LightIn light, int count, Batch& o) {
   }
 }
 
-// ndb = n . b, b = the halfway vector (halfway_vector) of one light.
-template <bool Point>
-void batch_halfway(const LightIn light, int count, Batch& o) {
+// ndb = n . b, b = the halfway vector (halfway_vector) of the current light.
+void batch_halfway(int count, Batch& o) {
   for (int i = 0; i < count; ++i) {
-    float lx, ly, lz;
-    light_direction<Point>(light, o, i, lx, ly, lz);
-    const float hx = lx + o.vx[i], hy = ly + o.vy[i], hz = lz + o.vz[i];
+    const float hx = o.lx[i] + o.vx[i], hy = o.ly[i] + o.vy[i], hz = o.lz[i] + o.vz[i];
     const float h2 = hx * hx + hy * hy + hz * hz;
     const float h = std::sqrt(h2);
     const float bx = hx / h, by = hy / h, bz = hz / h;
@@ -173,6 +173,7 @@ void batch_halfway(const LightIn light, int count, Batch& o) {
 
 }  // namespace
 
+RLAB_VECTORISED
 bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int count, Vec3* out) const {
   if (gouraud_ || t.m.normal.level0 || t.m.bump.level0) return false;
   GeometryIn g;
@@ -187,7 +188,7 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
                         (t.m.s.x > 0 || t.m.s.y > 0 || t.m.s.z > 0);
   const Vec3 ambient = setup_.use_ambient ? setup_.ambient : Vec3(0.0f);
   const TextureFilter filter = settings_.texture_filter;
-  FootprintIn f;
+  FootprintIn f{};
   for (int k = 0; k < 3; ++k) {
     f.eye[k] = footprint_.eye[k], f.forward[k] = footprint_.forward[k];
     f.n[k] = t.n[k], f.g1[k] = t.g1[k], f.g2[k] = t.g2[k];
@@ -222,26 +223,27 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
     batch_geometry(g, b1, b2, n, o);
     if (specular) batch_view(g.eye, n, o);
     if (trilinear) batch_footprint(f, n, o);
-    if (t.m.color.level0) batch_uv(uv0, uv1, uv2, b1, b2, n, o);
-    for (int i = 0; i < n; ++i) {
-      Vec3 d = t.m.d;
-      if (t.m.color.level0) {
-        const Vec2 uv{o.u[i], o.v[i]};
-        // mip_lambda = log2(rho); nearest and bilinear do not read it.
-        const float l = trilinear ? std::log2(o.rho[i]) : 0.0f;
-        d = t.m.d * sample_texture(t.m.color, uv, l, filter);
+    if (t.m.color.level0) {
+      batch_uv(uv0, uv1, uv2, b1, b2, n, o);
+      // mip_lambda = log2(rho), taken inside; nearest and bilinear do not read rho.
+      sample_texture_batch(t.m.color, o.u, o.v, o.rho, n, filter, o.texel);
+      for (int i = 0; i < n; ++i) {
+        const Vec3 d = t.m.d * o.texel[i];
+        o.dr[i] = d.x, o.dg[i] = d.y, o.db[i] = d.z;
       }
-      o.dr[i] = d.x, o.dg[i] = d.y, o.db[i] = d.z;
-      o.cr[i] = ambient.x, o.cg[i] = ambient.y, o.cb[i] = ambient.z;
+    } else {
+      for (int i = 0; i < n; ++i) o.dr[i] = t.m.d.x, o.dg[i] = t.m.d.y, o.db[i] = t.m.d.z;
     }
+    for (int i = 0; i < n; ++i) o.cr[i] = ambient.x, o.cg[i] = ambient.y, o.cb[i] = ambient.z;
     if (setup_.model == ShadingModel::flat_color) {
       for (int i = 0; i < n; ++i) o.cr[i] += o.dr[i], o.cg[i] += o.dg[i], o.cb[i] += o.db[i];
     } else {
       for (int k = 0; k < setup_.light_count; ++k) {
         const LightIn& in = lights[k];
-        in.point ? batch_diffuse<true>(in, n, o) : batch_diffuse<false>(in, n, o);
+        in.point ? batch_light<true>(in, n, o) : batch_light<false>(in, n, o);
+        batch_diffuse(in, n, o);
         if (!specular) continue;
-        in.point ? batch_halfway<true>(in, n, o) : batch_halfway<false>(in, n, o);
+        batch_halfway(n, o);
         const Vec3 s = si[k], lo = floor_c[k];
         for (int i = 0; i < n; ++i) {
           const float ndb = o.ndb[i];

@@ -43,6 +43,83 @@ Vec3 sample_texture(const TextureView& t, Vec2 uv, float lambda, TextureFilter f
   return sample_trilinear(t, uv, lambda);
 }
 
+namespace {
+
+// One mip level as the batch sampler reads it.
+struct Level {
+  const Vec3* texels;
+  int width, height;
+  float fw, fh;  // float(width), float(height)
+};
+
+// sample_bilinear with the wrap mode fixed: the same indices and the same arithmetic. Pow2:
+// W is repeat and every level's sides are powers of two.
+template <Wrap W, bool Pow2>
+inline Vec3 bilinear(const Level& t, float u, float v) {
+  const float x = u * t.fw - 0.5f, y = v * t.fh - 0.5f;
+  const float fx = floor_fast(x), fy = floor_fast(y);
+  const float ax = x - fx, ay = y - fy;
+  const int x0 = int(fx), y0 = int(fy);
+  int i0, i1, j0, j1;
+  if (Pow2) {  // repeat on a power-of-two level: wrap_index's mask, without its branches
+    i0 = x0 & (t.width - 1), i1 = (x0 + 1) & (t.width - 1);
+    j0 = y0 & (t.height - 1), j1 = (y0 + 1) & (t.height - 1);
+  } else {
+    i0 = wrap_index(x0, t.width, W), j0 = wrap_index(y0, t.height, W);
+    i1 = W == Wrap::repeat ? (i0 + 1 == t.width ? 0 : i0 + 1) : wrap_index(x0 + 1, t.width, W);
+    j1 = W == Wrap::repeat ? (j0 + 1 == t.height ? 0 : j0 + 1) : wrap_index(y0 + 1, t.height, W);
+  }
+  const Vec3* row0 = t.texels + size_t(j0) * size_t(t.width);
+  const Vec3* row1 = t.texels + size_t(j1) * size_t(t.width);
+  const Vec3 top = glm::mix(row0[i0], row0[i1], ax);
+  const Vec3 bottom = glm::mix(row1[i0], row1[i1], ax);
+  return glm::mix(top, bottom, ay);
+}
+
+// sample_trilinear(t, uv, log2(rho)) over a batch, levels from a table.
+template <Wrap W, bool Pow2>
+void trilinear_batch(const Level* levels, int last, const float* u, const float* v,
+                     const float* rho, int n, Vec3* out) {
+  for (int i = 0; i < n; ++i) {
+    const float lambda = std::log2(rho[i]);
+    if (!(lambda > 0.0f)) {
+      out[i] = bilinear<W, Pow2>(levels[0], u[i], v[i]);
+    } else if (lambda >= float(last)) {
+      out[i] = bilinear<W, Pow2>(levels[last], u[i], v[i]);
+    } else {
+      const int d = int(floor_fast(lambda));
+      const float f = lambda - float(d);
+      out[i] = glm::mix(bilinear<W, Pow2>(levels[d], u[i], v[i]), bilinear<W, Pow2>(levels[d + 1], u[i], v[i]), f);
+    }
+  }
+}
+
+}  // namespace
+
+void sample_texture_batch(const TextureView& t, const float* u, const float* v, const float* rho,
+                          int n, TextureFilter filter, Vec3* out) {
+  if (filter != TextureFilter::trilinear) {
+    for (int i = 0; i < n; ++i) out[i] = sample_texture(t, {u[i], v[i]}, 0.0f, filter);
+    return;
+  }
+  // A chain of 32 levels would need a 2^31-texel side: more than an int indexes.
+  constexpr int kMaxLevels = 32;
+  Level levels[kMaxLevels];
+  const int count = std::min(t.levels(), kMaxLevels);
+  for (int k = 0; k < count; ++k) {
+    const ColorImage& img = t.level(k);
+    levels[k] = {img.pixels.data(), img.width, img.height, float(img.width), float(img.height)};
+  }
+  auto pow2 = [](int side) { return (side & (side - 1)) == 0; };
+  const bool all_pow2 = pow2(t.level0->width) && pow2(t.level0->height);  // then every level
+  if (t.wrap == Wrap::clamp)
+    trilinear_batch<Wrap::clamp, false>(levels, count - 1, u, v, rho, n, out);
+  else if (all_pow2)
+    trilinear_batch<Wrap::repeat, true>(levels, count - 1, u, v, rho, n, out);
+  else
+    trilinear_batch<Wrap::repeat, false>(levels, count - 1, u, v, rho, n, out);
+}
+
 float mip_level_used(const TextureView& t, float lambda, TextureFilter filter) {
   if (filter != TextureFilter::trilinear || !(lambda > 0.0f)) return 0.0f;
   return std::min(lambda, float(t.levels() - 1));

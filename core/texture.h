@@ -96,6 +96,13 @@ Vec3 sample_trilinear(const TextureView& t, Vec2 uv, float lambda);
 // GL_LINEAR minification), trilinear uses both.
 Vec3 sample_texture(const TextureView& t, Vec2 uv, float lambda, TextureFilter filter);
 
+// sample_texture over n pixels: out[i] = sample_texture(t, {u[i], v[i]}, log2(rho[i]), filter),
+// bit for bit (the same operations in the same order; tested), with the mip levels looked up
+// once and no call per pixel: the span shader's path. rho (mip_lambda's footprint in level-0
+// texels) is read only by trilinear and may be null for the other filters.
+void sample_texture_batch(const TextureView& t, const float* u, const float* v, const float* rho,
+                          int n, TextureFilter filter, Vec3* out);
+
 // The mip level the filter reads from (for views and tests): 0 for nearest and bilinear,
 // clamp(lambda, 0, levels - 1) for trilinear.
 float mip_level_used(const TextureView& t, float lambda, TextureFilter filter);

@@ -18,6 +18,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
+#include <limits>
+#include <random>
 
 using namespace rlab;
 
@@ -120,6 +122,40 @@ TEST_CASE("lab05.3-4 mip level: lambda = log2 of the footprint in texels; trilin
   CHECK(sample_trilinear(v, uv, 100.0f).x == doctest::Approx(0.5f));  // 1 x 1: the mean
   CHECK(mip_level_used(v, 100.0f, TextureFilter::trilinear) == 4.0f);
   CHECK(mip_level_used(v, 2.0f, TextureFilter::bilinear) == 0.0f);
+}
+
+TEST_CASE("the batch sampler equals sample_texture bit for bit (both wraps, odd sizes, any lambda)") {
+  // sample_texture_batch is the span shader's twin of sample_texture: the same operations
+  // with the level table hoisted and a branch-free wrap for power-of-two sizes.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> uv(-3.0f, 4.0f), rho(0.0f, 700.0f);
+  for (const int w : {256, 37}) {
+    const int h = w == 256 ? 64 : 23;
+    ColorImage img(w, h);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) img.at(i, j) = Vec3(float(i) / float(w), float(j) / float(h), float((i * 7 + j * 3) % 11) / 11.0f);
+    const std::vector<ColorImage> mips = build_mip_chain(img);
+    for (const Wrap wrap : {Wrap::repeat, Wrap::clamp})
+      for (const TextureFilter filter : {TextureFilter::nearest, TextureFilter::bilinear, TextureFilter::trilinear}) {
+        const TextureView view{&img, &mips, wrap};
+        constexpr int n = 500;
+        std::vector<float> u(n), v(n), r(n);
+        for (int i = 0; i < n; ++i) u[size_t(i)] = uv(rng), v[size_t(i)] = uv(rng), r[size_t(i)] = rho(rng);
+        r[0] = 0.0f;  // zero footprint: log2 = -inf, magnified
+        r[1] = std::numeric_limits<float>::infinity();  // beyond the horizon: the last level
+        r[2] = 1.0f;  // lambda = 0 exactly
+        r[3] = 0.5f * float(w);  // lambda inside the chain with a zero fraction
+        std::vector<Vec3> out(n);
+        sample_texture_batch(view, u.data(), v.data(), r.data(), n, filter, out.data());
+        int different = 0;
+        for (int i = 0; i < n; ++i)
+          different += out[size_t(i)] != sample_texture(view, {u[size_t(i)], v[size_t(i)]}, std::log2(r[size_t(i)]), filter);
+        CAPTURE(w);
+        CAPTURE(int(wrap));
+        CAPTURE(int(filter));
+        CHECK(different == 0);
+      }
+  }
 }
 
 TEST_CASE("checker scene: every nearest-texel lookup is the analytic checkerboard's square") {

@@ -1,0 +1,17 @@
+// Runtime ISA dispatch for the vectorised loops (GCC function multiversioning,
+// target_clones): the function is compiled twice, for AVX2 (8 floats an instruction) and for
+// the x86-64 baseline (SSE2, 4), and the dynamic loader picks the clone the CPU runs (an
+// ifunc), so the binary stays portable (DESIGN.md: no -march=native). flatten inlines every
+// helper into each clone, compiled for that clone's ISA. Both clones compute the same bits:
+// core is built with -ffp-contract=off (no FMA), and SIMD add, mul, div and sqrt are
+// correctly rounded at any width.
+//
+// RLAB_SIMD_CLONES=OFF (the sanitizer build) compiles the baseline clone alone, which the
+// tests then exercise on an AVX2 machine too.
+#pragma once
+
+#if defined(RLAB_SIMD_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define RLAB_VECTORISED [[gnu::target_clones("avx2", "default"), gnu::flatten]]
+#else
+#define RLAB_VECTORISED [[gnu::flatten]]
+#endif
