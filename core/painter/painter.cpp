@@ -9,6 +9,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <numeric>
 
 namespace rlab::painter {
 
@@ -36,14 +37,14 @@ PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
                          const RenderSettings& settings) {
   auto t0 = std::chrono::steady_clock::now();
   PainterPlan plan;
-  plan.geometry = raster::project_triangles(world, camera, settings);
-  // Sort: one key per screen triangle (its scene triangle's), farthest first.
-  auto t1 = std::chrono::steady_clock::now();
-  std::vector<float> keys = depth_keys(world, camera, settings.painter_sort, settings.threads);
-  std::vector<float> screen_keys(plan.geometry.triangles.size());
-  for (size_t i = 0; i < screen_keys.size(); ++i) screen_keys[i] = keys[plan.geometry.triangles[i].id];
-  plan.order = sort_descending(screen_keys);
-  plan.extra["sort_ms"] = ms_since(t1);
+  // Sort the scene's triangles, then project them in that order (a clipped triangle's
+  // pieces share its key and stay together), so that the draw reads them in sequence.
+  const std::vector<uint32_t> sorted =
+      sort_descending(depth_keys(world, camera, settings.painter_sort, settings.threads));
+  plan.extra["sort_ms"] = ms_since(t0);
+  plan.geometry = raster::project_triangles(world, camera, settings, &sorted);
+  plan.order.resize(plan.geometry.triangles.size());
+  std::iota(plan.order.begin(), plan.order.end(), 0u);
   plan.plan_ms = ms_since(t0);
   return plan;
 }
@@ -55,7 +56,8 @@ namespace rlab {
 Expected<Frame> render_painter(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
   WorldGeometry world = flatten(scene);
   painter::PainterPlan plan = painter::plan_painter(world, camera, settings);
-  raster::ScreenGeometry original = plan.geometry;
+  // The analysis reads the screen triangles in scene order.
+  const raster::ScreenGeometry original = raster::project_triangles(world, camera, settings);
   return painter::finish_painter(std::move(plan), original, scene, world, camera, settings);
 }
 

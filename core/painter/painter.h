@@ -19,7 +19,8 @@ namespace rlab::painter {
 std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort,
                               int threads = 0);  // 0: every core
 
-// The scene's screen triangles and their order by decreasing key (ties in id order).
+// The scene's screen triangles by decreasing key (ties in id order), projected in that
+// order: geometry.triangles is the draw order itself and `order` is 0, 1, 2, ...
 PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
                          const RenderSettings& settings);
 

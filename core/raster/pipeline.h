@@ -55,9 +55,13 @@ bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float i
                            const Vec3 bary[3], uint32_t id, int width, int height,
                            ScreenTriangle& out);
 
-// Vertex stage and triangle setup for every triangle of `world`.
+// Vertex stage and triangle setup for every triangle of `world`, in scene order, or in
+// `order` (world triangle indices, each at most once) when given: the painter projects its
+// triangles already sorted, so that drawing reads them in sequence. The pieces of a
+// clipped triangle stay together, in clipping order, either way.
 ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camera,
-                                 const RenderSettings& settings);
+                                 const RenderSettings& settings,
+                                 const std::vector<uint32_t>* order = nullptr);
 
 enum class DepthTest { less, always };  // always: the painter's "no depth buffer"
 

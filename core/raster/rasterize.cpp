@@ -302,6 +302,14 @@ float depth_scale(DepthFormat f) {
   return f == DepthFormat::unorm24 ? 16777215.0f : f == DepthFormat::unorm16 ? 65535.0f : 1.0f;
 }
 
+// order is 0, 1, ..., order.size() - 1 (and no longer than the triangles).
+bool is_prefix_order(const std::vector<uint32_t>& order, size_t triangles) {
+  if (order.size() > triangles) return false;
+  for (size_t k = 0; k < order.size(); ++k)
+    if (order[k] != k) return false;
+  return true;
+}
+
 }  // namespace
 
 void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Frame& frame) {
@@ -320,20 +328,29 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
 
   // Drawing in a given order (the painters): the triangles gathered into it once, so that
   // binning and drawing read them in sequence (a depth-sorted order jumps around memory).
+  // An order that is 0, 1, 2, ... (the naive painter's, which projects its triangles
+  // sorted) draws that prefix of the triangles as they are.
   std::vector<ScreenTriangle> ordered;
-  if (options.order) {
-    const std::vector<uint32_t>& order = *options.order;
+  const std::vector<uint32_t>* order_given = options.order;
+  size_t draw_count = geometry.triangles.size();
+  if (order_given && is_prefix_order(*order_given, geometry.triangles.size())) {
+    draw_count = order_given->size();
+    order_given = nullptr;
+  }
+  if (order_given) {
+    const std::vector<uint32_t>& order = *order_given;
     ordered.resize(order.size());
     const int64_t n = int64_t(order.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (int64_t k = 0; k < n; ++k) ordered[size_t(k)] = geometry.triangles[order[size_t(k)]];
   }
-  const std::vector<ScreenTriangle>& triangles = options.order ? ordered : geometry.triangles;
+  const std::vector<ScreenTriangle>& triangles = order_given ? ordered : geometry.triangles;
+  if (order_given) draw_count = ordered.size();
 
   // Bin triangles into bands, in draw order.
   const int band_count = (h + kBandRows - 1) / kBandRows;
   std::vector<std::vector<uint32_t>> bands(static_cast<size_t>(band_count));
-  for (uint32_t index = 0; index < uint32_t(triangles.size()); ++index) {
+  for (uint32_t index = 0; index < uint32_t(draw_count); ++index) {
     const ScreenTriangle& t = triangles[index];
     for (int b = t.min_y / kBandRows; b <= t.max_y / kBandRows; ++b) bands[size_t(b)].push_back(index);
   }

@@ -196,7 +196,7 @@ bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float i
 }
 
 ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camera,
-                                 const RenderSettings& settings) {
+                                 const RenderSettings& settings, const std::vector<uint32_t>* order) {
   ScreenGeometry geometry;
   geometry.width = settings.width;
   geometry.height = settings.height;
@@ -241,7 +241,7 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
 
   // Triangle setup in fixed chunks, concatenated in order (deterministic for any thread count).
   t0 = std::chrono::steady_clock::now();
-  const int64_t triangle_count = int64_t(world.triangles.size());
+  const int64_t triangle_count = int64_t(order ? order->size() : world.triangles.size());
   constexpr int64_t kChunkSize = 4096;
   const int64_t chunk_count = (triangle_count + kChunkSize - 1) / kChunkSize;
   std::vector<Chunk> chunks(static_cast<size_t>(chunk_count));
@@ -250,8 +250,10 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
     Chunk& chunk = chunks[size_t(c)];
     int64_t end = std::min(triangle_count, (c + 1) * kChunkSize);
     chunk.triangles.reserve(size_t(end - c * kChunkSize));
-    for (int64_t t = c * kChunkSize; t < end; ++t)
-      setup_triangle(ctx, vertices.data(), world.triangles[size_t(t)], uint32_t(t), chunk);
+    for (int64_t k = c * kChunkSize; k < end; ++k) {
+      const uint32_t t = order ? (*order)[size_t(k)] : uint32_t(k);
+      setup_triangle(ctx, vertices.data(), world.triangles[t], t, chunk);
+    }
   }
   size_t total = 0;
   for (const Chunk& c : chunks) total += c.triangles.size();
