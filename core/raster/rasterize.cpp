@@ -112,6 +112,8 @@ Vec2 scene_bary(const ScreenTriangle& t, Vec3 lambda, bool perspective) {
   return {b.y, b.z};
 }
 
+constexpr int kResolveAhead = 12;  // pixels
+
 // Rows y0..y1: screen triangle index -> its id, its barycentrics and its stored depth at
 // the pixel centre (the same float operations as draw_rows, so the same values).
 template <InsideTest Inside, DepthFormat Format>
@@ -127,6 +129,14 @@ uint64_t resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspec
     int e_x = -2;  // the column e holds E_i for
     for (int x = 0; x < width; ++x) {
       const size_t i = row + size_t(x);
+      if (x + kResolveAhead < width) {  // the triangle a few pixels on: fetch it now
+        const uint32_t ahead = ids[i + kResolveAhead];
+        if (ahead != kBackgroundId) {
+          const char* p = reinterpret_cast<const char*>(&triangles[ahead]);
+          __builtin_prefetch(p);
+          __builtin_prefetch(p + sizeof(ScreenTriangle) - 1);
+        }
+      }
       const uint32_t index = ids[i];
       if (index == kBackgroundId) continue;  // bary cleared with the band
       if (index != current) {  // neighbours mostly kept the same triangle
@@ -371,9 +381,20 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
     std::fill(local.ids + first, local.ids + last, kBackgroundId);
     std::fill(local.bary + first, local.bary + last, Vec2(0.0f));
     if (local.writes) std::fill(local.writes + first, local.writes + last, 0.0f);
-    for (uint32_t index : bands[size_t(b)]) {
-      const ScreenTriangle& t = triangles[index];
-      draw(t, index, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
+    // A band's triangles lie scattered through the array (every band takes its share of
+    // each part of the mesh), a pattern the hardware prefetcher does not follow: fetch a few
+    // triangles ahead.
+    const std::vector<uint32_t>& list = bands[size_t(b)];
+    constexpr size_t kAhead = 8;
+    for (size_t k = 0; k < list.size(); ++k) {
+      if (k + kAhead < list.size()) {
+        const char* next = reinterpret_cast<const char*>(&triangles[list[k + kAhead]]);
+        __builtin_prefetch(next);
+        __builtin_prefetch(next + sizeof(ScreenTriangle) - 1);  // the last of its 2 or 3 lines
+        __builtin_prefetch(next + 64);
+      }
+      const ScreenTriangle& t = triangles[list[k]];
+      draw(t, list[k], std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
            counters[size_t(b)]);
     }
     if (deferred)

@@ -32,8 +32,10 @@ constexpr uint32_t kClipMask = ((1u << kClipPlanes) - 1u) << kRejectPlanes;
 // A vertex after the vertex stage: its clip position, one outcode bit per plane it is
 // outside of, and (when it needs no clipping) its snapped window position, depth and 1/w,
 // computed once per vertex rather than once per triangle corner.
+// What triangle setup reads of a vertex (20 bytes, so that a mesh's vertices stay in cache
+// when the painter sets its triangles up in depth order); the clip-space position, needed
+// only to clip, is kept apart.
 struct ProjectedVertex {
-  Vec4 clip;
   uint32_t outcode;
   int32_t x, y;  // 24.8 fixed point
   float z, inv_w;
@@ -51,7 +53,7 @@ struct SetupContext {
 };
 
 ProjectedVertex project_vertex(const SetupContext& ctx, Vec4 clip) {
-  ProjectedVertex v{clip, 0u, 0, 0, 0.0f, 0.0f};
+  ProjectedVertex v{0u, 0, 0, 0.0f, 0.0f};
   for (int i = 0; i < kRejectPlanes; ++i)
     if (glm::dot(ctx.reject[i].normal, clip) + ctx.reject[i].offset < 0) v.outcode |= 1u << i;
   for (int i = 0; i < kClipPlanes; ++i)
@@ -105,8 +107,8 @@ void emit(const SetupContext& ctx, const ClipVertex& a, const ClipVertex& b,
 
 bool setup_snapped(ScreenTriangle& t, uint32_t id, int width, int height);
 
-void setup_triangle(const SetupContext& ctx, const ProjectedVertex* vertices, glm::uvec3 tri,
-                    uint32_t id, Chunk& out) {
+void setup_triangle(const SetupContext& ctx, const ProjectedVertex* vertices, const Vec4* clip,
+                    glm::uvec3 tri, uint32_t id, Chunk& out) {
   const ProjectedVertex& a = vertices[tri.x];
   const ProjectedVertex& b = vertices[tri.y];
   const ProjectedVertex& c = vertices[tri.z];
@@ -130,7 +132,7 @@ void setup_triangle(const SetupContext& ctx, const ProjectedVertex* vertices, gl
     return;
   }
   out.counters.triangles_clipped++;
-  ClipVertex poly[kMaxClipVertices] = {{a.clip, {1, 0, 0}}, {b.clip, {0, 1, 0}}, {c.clip, {0, 0, 1}}};
+  ClipVertex poly[kMaxClipVertices] = {{clip[tri.x], {1, 0, 0}}, {clip[tri.y], {0, 1, 0}}, {clip[tri.z], {0, 0, 1}}};
   ClipVertex tmp[kMaxClipVertices];
   int n = 3;
   for (int i = 0; i < kClipPlanes && n > 0; ++i) {
@@ -233,10 +235,13 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
   // Vertex stage: clip position, outcodes, and the window position of unclipped vertices.
   auto t0 = std::chrono::steady_clock::now();
   std::vector<ProjectedVertex> vertices(world.positions.size());
+  std::vector<Vec4> clip(world.positions.size());
   const int64_t vertex_count = int64_t(world.positions.size());
 #pragma omp parallel for num_threads(threads) schedule(static)
-  for (int64_t i = 0; i < vertex_count; ++i)
-    vertices[size_t(i)] = project_vertex(ctx, view_projection * Vec4(world.positions[size_t(i)], 1.0f));
+  for (int64_t i = 0; i < vertex_count; ++i) {
+    clip[size_t(i)] = view_projection * Vec4(world.positions[size_t(i)], 1.0f);
+    vertices[size_t(i)] = project_vertex(ctx, clip[size_t(i)]);
+  }
   geometry.vertex_ms = ms_since(t0);
 
   // Triangle setup in fixed chunks, concatenated in order (deterministic for any thread count).
@@ -251,8 +256,16 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
     int64_t end = std::min(triangle_count, (c + 1) * kChunkSize);
     chunk.triangles.reserve(size_t(end - c * kChunkSize));
     for (int64_t k = c * kChunkSize; k < end; ++k) {
+      if (order && k + 16 < end) {  // in depth order the triangles and their vertices are
+        // scattered: fetch the triangle 16 ahead, and the vertices of the one 8 ahead
+        __builtin_prefetch(&world.triangles[(*order)[size_t(k + 16)]]);
+        const glm::uvec3& ahead = world.triangles[(*order)[size_t(k + 8)]];
+        __builtin_prefetch(&vertices[ahead.x]);
+        __builtin_prefetch(&vertices[ahead.y]);
+        __builtin_prefetch(&vertices[ahead.z]);
+      }
       const uint32_t t = order ? (*order)[size_t(k)] : uint32_t(k);
-      setup_triangle(ctx, vertices.data(), world.triangles[t], t, chunk);
+      setup_triangle(ctx, vertices.data(), clip.data(), world.triangles[t], t, chunk);
     }
   }
   size_t total = 0;
