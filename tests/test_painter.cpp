@@ -17,7 +17,10 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <filesystem>
+#include <numeric>
+#include <random>
 
 using namespace rlab;
 using namespace rlab::painter;
@@ -145,6 +148,29 @@ TEST_CASE("painter: sort_descending is a stable radix sort on floats") {
   }
   CHECK(order.front() == 8);
   CHECK(order.back() == 6);
+}
+
+TEST_CASE("painter: the radix sort equals a stable comparison sort on 100k keys") {
+  // Many ties, signed zeros and a wide range of exponents.
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> pick(0, 999);
+  std::vector<float> keys(100000);
+  for (float& k : keys) {
+    const int r = pick(rng);
+    k = r < 50 ? 0.0f : r < 100 ? -0.0f : float(r % 200 - 100) * (r % 3 == 0 ? 1e-20f : 0.37f);
+  }
+  // The reference: std::stable_sort on the order sort_descending defines (descending, +0
+  // before -0, ties in index order).
+  auto rank = [](float f) {
+    uint32_t u;
+    std::memcpy(&u, &f, 4);
+    return (u & 0x80000000u) ? ~u : (u | 0x80000000u);  // ascending with f
+  };
+  std::vector<uint32_t> expected(keys.size());
+  std::iota(expected.begin(), expected.end(), 0u);
+  std::stable_sort(expected.begin(), expected.end(),
+                   [&](uint32_t a, uint32_t b) { return rank(keys[a]) > rank(keys[b]); });
+  CHECK(sort_descending(keys) == expected);
 }
 
 TEST_CASE("painter: naive painter fails on every depth cycle and interpenetration, every sort key") {

@@ -16,19 +16,25 @@ namespace rlab::painter {
 std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort,
                               int threads) {
   const Vec3 eye = camera.position, forward = camera_forward(camera);
+  if (threads <= 0) threads = omp_get_max_threads();
+  // Each vertex's depth once (a vertex is shared by about six triangles), then each
+  // triangle's key from its three: the same dot products, so the same keys.
+  std::vector<float> w(world.positions.size());
+  const int64_t vertices = int64_t(w.size());
   std::vector<float> keys(world.triangles.size());
   const int64_t n = int64_t(keys.size());
-  if (threads <= 0) threads = omp_get_max_threads();
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int64_t i = 0; i < n; ++i) {
-    const size_t t = size_t(i);
-    const glm::uvec3 tri = world.triangles[t];
-    float w0 = glm::dot(world.positions[tri.x] - eye, forward);
-    float w1 = glm::dot(world.positions[tri.y] - eye, forward);
-    float w2 = glm::dot(world.positions[tri.z] - eye, forward);
-    keys[t] = sort == PainterSort::farthest  ? std::max({w0, w1, w2})
-              : sort == PainterSort::nearest ? std::min({w0, w1, w2})
-                                             : (w0 + w1 + w2) / 3.0f;
+#pragma omp parallel num_threads(threads)
+  {
+#pragma omp for schedule(static)
+    for (int64_t v = 0; v < vertices; ++v) w[size_t(v)] = glm::dot(world.positions[size_t(v)] - eye, forward);
+#pragma omp for schedule(static)
+    for (int64_t i = 0; i < n; ++i) {
+      const glm::uvec3 tri = world.triangles[size_t(i)];
+      const float w0 = w[tri.x], w1 = w[tri.y], w2 = w[tri.z];
+      keys[size_t(i)] = sort == PainterSort::farthest  ? std::max({w0, w1, w2})
+                        : sort == PainterSort::nearest ? std::min({w0, w1, w2})
+                                                       : (w0 + w1 + w2) / 3.0f;
+    }
   }
   return keys;
 }

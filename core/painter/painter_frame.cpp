@@ -10,6 +10,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <optional>
@@ -199,20 +200,33 @@ std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
   // Descending float order as ascending unsigned order: flip all bits of positives'
   // complement mapping (the usual radix-sortable float transform, then inverted).
   std::vector<uint32_t> k(n), idx(n), k2(n), idx2(n);
+  uint32_t lo = ~0u, hi = 0;
   for (size_t i = 0; i < n; ++i) {
     uint32_t u;
     std::memcpy(&u, &keys[i], 4);
     uint32_t ascending = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
     k[i] = ~ascending;
     idx[i] = uint32_t(i);
+    lo = std::min(lo, k[i]);
+    hi = std::max(hi, k[i]);
   }
-  // Three passes of 11 bits; each pass is stable, so equal keys stay in index order.
-  for (int shift = 0; shift < 32; shift += 11) {
-    uint32_t count[2049] = {};
-    for (size_t i = 0; i < n; ++i) count[((k[i] >> shift) & 2047u) + 1]++;
-    for (int b = 0; b < 2048; ++b) count[b + 1] += count[b];
+  // Only the bits in which the keys differ are sorted: k - lo has bit_width(hi - lo) bits
+  // (24 for depths within a factor of 4, such as one mesh's), split into as few digits of
+  // at most 12 bits (a 16 KB histogram) as cover them. Each pass is stable, so equal keys
+  // stay in index order.
+  const int bits = n ? std::bit_width(hi - lo) : 0;
+  const int passes = (bits + 11) / 12;
+  const int width = passes ? (bits + passes - 1) / passes : 0;
+  for (size_t i = 0; i < n; ++i) k[i] -= lo;
+  std::vector<uint32_t> count((size_t(1) << width) + 1);
+  const uint32_t mask = (1u << width) - 1u;
+  for (int pass = 0; pass < passes; ++pass) {
+    const int shift = pass * width;
+    std::fill(count.begin(), count.end(), 0u);
+    for (size_t i = 0; i < n; ++i) count[((k[i] >> shift) & mask) + 1]++;
+    for (size_t b = 0; b + 1 < count.size(); ++b) count[b + 1] += count[b];
     for (size_t i = 0; i < n; ++i) {
-      uint32_t pos = count[(k[i] >> shift) & 2047u]++;
+      uint32_t pos = count[(k[i] >> shift) & mask]++;
       k2[pos] = k[i];
       idx2[pos] = idx[i];
     }
