@@ -173,6 +173,40 @@ TEST_CASE("painter: the radix sort equals a stable comparison sort on 100k keys"
   CHECK(sort_descending(keys) == expected);
 }
 
+TEST_CASE("painter: depth and barycentrics equal the z-buffer's where both show a triangle") {
+  // The painter writes a small triangle's attributes per fragment and resolves a large
+  // one's once per pixel (rasterize.cpp, kDeferArea); both use the z-buffer's float
+  // operations, so where the painter and the z-buffer show the same triangle every bit
+  // agrees. showcase at this size has both kinds: the floor and the cube's faces cover
+  // thousands of pixels, the spheres' facets a few.
+  auto scene = make_builtin_scene("showcase");
+  REQUIRE(scene);
+  RenderSettings s = settings_for("painter", 480, 270);
+  s.depth = DepthFormat::unorm24;
+  const raster::ScreenGeometry g = raster::project_triangles(flatten(*scene), *scene->camera, s);
+  int large = 0, small = 0;
+  for (const raster::ScreenTriangle& t : g.triangles) {
+    const int64_t box = int64_t(t.max_x - t.min_x + 1) * (t.max_y - t.min_y + 1);
+    large += box >= 1000;
+    small += box <= 16;
+  }
+  CHECK(large >= 4);
+  CHECK(small >= 1000);
+  const Frame p = render_ok(*scene, s);
+  s.algorithm = "zbuffer";
+  const Frame z = render_ok(*scene, s);
+  size_t same = 0, depth_differs = 0, bary_differs = 0;
+  for (size_t i = 0; i < z.ids.pixels.size(); ++i) {
+    if (z.ids.pixels[i] == kBackgroundId || p.ids.pixels[i] != z.ids.pixels[i]) continue;
+    ++same;
+    depth_differs += p.depth.pixels[i] != z.depth.pixels[i];
+    bary_differs += p.bary.pixels[i] != z.bary.pixels[i];
+  }
+  CHECK(same > 80000);  // of 129,600 pixels
+  CHECK(depth_differs == 0);
+  CHECK(bary_differs == 0);
+}
+
 TEST_CASE("painter: naive painter fails on every depth cycle and interpenetration, every sort key") {
   for (auto& [name, scene] : failure_scenes()) {
     for (PainterSort sort : {PainterSort::farthest, PainterSort::nearest, PainterSort::centroid}) {

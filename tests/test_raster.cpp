@@ -6,6 +6,7 @@
 #include <raster/barycentric.h>
 #include <zbuffer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -300,6 +301,49 @@ TEST_CASE("renders are identical for any thread count") {
                       one->color.pixels.size() * sizeof(Vec3)) == 0);
     CHECK(many->counters.depth_passed == one->counters.depth_passed);
   }
+}
+
+TEST_CASE("triangle setup in a given order: the same screen triangles, permuted, pieces together") {
+  // Random triangles around a camera placed among them, so that some are clipped by the
+  // near plane into several pieces; set up in scene order and in a shuffled order.
+  std::vector<Vec3> corners;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<float> u(-3.0f, 3.0f);
+  for (int i = 0; i < 1500; ++i) corners.push_back({u(rng), u(rng), u(rng)});
+  const Scene scene = test::triangle_scene(corners);
+  const WorldGeometry world = flatten(scene);
+  const Camera camera = look_at({0, 0, 1}, {0, 0, -1}, {0, 1, 0}, 70.0f, 0.05f, 20.0f);
+  RenderSettings s;
+  s.width = 200;
+  s.height = 150;
+  const raster::ScreenGeometry plain = raster::project_triangles(world, camera, s);
+  std::vector<uint32_t> order(world.triangles.size());
+  for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::shuffle(order.begin(), order.end(), rng);
+  const raster::ScreenGeometry ordered = raster::project_triangles(world, camera, s, &order);
+  REQUIRE(plain.counters.triangles_clipped > 10);
+  CHECK(ordered.counters.triangles_clipped == plain.counters.triangles_clipped);
+  REQUIRE(ordered.triangles.size() == plain.triangles.size());
+  // The pieces of scene triangle t, in setup order, from each geometry.
+  std::vector<std::vector<const raster::ScreenTriangle*>> by_id(world.triangles.size());
+  for (const raster::ScreenTriangle& t : plain.triangles) by_id[t.id].push_back(&t);
+  auto same = [](const raster::ScreenTriangle& a, const raster::ScreenTriangle& b) {
+    return std::memcmp(a.x, b.x, sizeof a.x) == 0 && std::memcmp(a.y, b.y, sizeof a.y) == 0 &&
+           std::memcmp(a.z, b.z, sizeof a.z) == 0 && std::memcmp(a.inv_w, b.inv_w, sizeof a.inv_w) == 0 &&
+           std::memcmp(a.bary, b.bary, sizeof a.bary) == 0 && a.area2 == b.area2 && a.id == b.id &&
+           a.min_x == b.min_x && a.max_x == b.max_x && a.min_y == b.min_y && a.max_y == b.max_y &&
+           a.front_facing == b.front_facing;
+  };
+  size_t k = 0, differing = 0, out_of_order = 0;
+  for (uint32_t id : order)
+    for (const raster::ScreenTriangle* piece : by_id[id]) {
+      out_of_order += ordered.triangles[k].id != id;
+      differing += !same(ordered.triangles[k], *piece);
+      ++k;
+    }
+  CHECK(k == ordered.triangles.size());
+  CHECK(out_of_order == 0);
+  CHECK(differing == 0);
 }
 
 TEST_CASE("back-face culling removes clockwise triangles only when asked") {

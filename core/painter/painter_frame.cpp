@@ -211,7 +211,7 @@ std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
     hi = std::max(hi, k[i]);
   }
   // Only the bits in which the keys differ are sorted: k - lo has bit_width(hi - lo) bits
-  // (24 for depths within a factor of 4, such as one mesh's), split into as few digits of
+  // (at most 24 for positive depths within a factor of 2), split into as few digits of
   // at most 12 bits (a 16 KB histogram) as cover them. Each pass is stable, so equal keys
   // stay in index order.
   const int bits = n ? std::bit_width(hi - lo) : 0;

@@ -4,12 +4,19 @@
 // perspective-correct barycentrics (Heckbert and Moreton 1991, "Interpolation for polygon
 // texture mapping and shading").
 //
-// Attributes are written by each fragment that passes, with or without the depth test. A
-// deferred variant for the painters (fragments storing only their triangle, id, depth and
-// barycentrics resolved once per pixel; Deering et al. 1988) was measured and removed: once
-// the triangles are read in order and prefetched, the resolve's second visit to each
-// pixel's triangle cost more than the overdrawn fragments' attributes (bunny at 1280x720,
-// painter draw 5.3 -> 4.9 ms without it, medians of 40 frames).
+// Deferred attributes without a depth test (the painters), for large triangles: a fragment
+// stores only its screen triangle's index (flagged kDeferred); the triangle's id, depth and
+// perspective-correct barycentrics are computed once per pixel, for the fragment that
+// stayed, in a resolve pass over the band (Deering et al. 1988, "The triangle processor and
+// normal vector shader": visibility first, attributes of the visible sample only). The
+// resolve evaluates the same edge functions with the same float operations, so the result
+// equals computing them per fragment. It pays where a triangle's overdrawn fragments are
+// many and its pixels share it (eight interpenetrating spheres of 1,152 triangles: painter
+// frame 3.8 ms deferred, 6.8 ms without); on triangles of a few pixels its second visit to
+// each pixel's triangle costs more than the attributes it saves (bunny at 1280x720: draw
+// 5.2 ms deferred, 4.5 ms without), so triangles whose box is under kDeferArea pixels write
+// theirs directly. With the depth test, the fragments that pass are barely more than the
+// pixels covered (1.03 on showcase), so the z-buffer writes them directly.
 //
 // Parallel scheme: the screen is cut into bands of kBandRows rows; each triangle is binned
 // into the bands its bounding box touches, in draw order; bands are rasterized in
@@ -28,6 +35,10 @@ namespace rlab::raster {
 namespace {
 
 constexpr int kBandRows = 16;
+constexpr int64_t kDeferArea = 64;          // bounding-box pixels: a painter triangle defers from here
+// ids bit: a screen triangle index awaiting the resolve (scene ids and screen indices stay
+// below 2^31: such a scene would need hundreds of GB).
+constexpr uint32_t kDeferred = 0x80000000u;
 constexpr int kSpanSolveWidth = 16;  // pixels; below it rows are scanned whole
 
 // Depth values as stored. Unorm formats store round(d * (2^bits - 1)) (OpenGL's
@@ -50,13 +61,14 @@ struct DepthStore {
 
 struct BandCounters {
   uint64_t tested = 0, inside = 0, passed = 0, failed = 0, covered = 0;
+  bool deferred = false;  // some fragment awaits the resolve
 };
 
 struct Target {
   int width;
   float* depth;
-  uint32_t* ids;
-  Vec2* bary;
+  uint32_t* ids;  // deferred: kDeferred | the screen triangle index, until the resolve
+  Vec2* bary;     // written by the fragments (depth test) or the resolve (deferred)
   float* writes;  // optional: fragments written per pixel
 };
 
@@ -85,6 +97,16 @@ Vec2 corner(const ScreenTriangle& t, int k) {
   return {float(t.x[k]) / kSubpixelScale, float(t.y[k]) / kSubpixelScale};
 }
 
+// The screen-space barycentric weights at pixel (x, y)'s centre, as the inside test took
+// them; e holds E_i there (edge-function test).
+template <InsideTest Inside>
+Vec3 screen_lambda(const ScreenTriangle& t, const int64_t e[3], int x, int y) {
+  if constexpr (Inside == InsideTest::edge_function)
+    return Vec3(float(e[0]), float(e[1]), float(e[2])) * (1.0f / float(t.area2));
+  else
+    return barycentric_lecture({float(x) + 0.5f, float(y) + 0.5f}, corner(t, 0), corner(t, 1), corner(t, 2));
+}
+
 // Barycentrics (b1, b2) in the scene triangle from the screen weights: perspective-correct
 // (weights over w, renormalised) or affine.
 Vec2 scene_bary(const ScreenTriangle& t, Vec3 lambda, bool perspective) {
@@ -97,6 +119,52 @@ Vec2 scene_bary(const ScreenTriangle& t, Vec3 lambda, bool perspective) {
   return {b.y, b.z};
 }
 
+constexpr int kResolveAhead = 12;  // pixels
+
+// Rows y0..y1: each pixel holding kDeferred | screen triangle index gets that triangle's id,
+// barycentrics and stored depth at the pixel centre (the same float operations as
+// draw_rows, so the same values). Pixels written directly, and the background, are left.
+template <InsideTest Inside, DepthFormat Format>
+void resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective, int y0, int y1,
+                  int width, uint32_t* ids, Vec2* bary, float* depth) {
+  auto deferred = [](uint32_t stored) { return stored != kBackgroundId && (stored & kDeferred); };
+  uint32_t current = kBackgroundId;
+  const ScreenTriangle* t = nullptr;
+  Edges edges{};
+  for (int y = y0; y <= y1; ++y) {
+    const size_t row = size_t(y) * size_t(width);
+    int64_t e[3] = {0, 0, 0};
+    int e_x = -2;  // the column e holds E_i for
+    for (int x = 0; x < width; ++x) {
+      const size_t i = row + size_t(x);
+      if (x + kResolveAhead < width && deferred(ids[i + kResolveAhead])) {  // fetch it now
+        const char* p = reinterpret_cast<const char*>(&triangles[ids[i + kResolveAhead] & ~kDeferred]);
+        __builtin_prefetch(p);
+        __builtin_prefetch(p + sizeof(ScreenTriangle) - 1);
+      }
+      if (!deferred(ids[i])) continue;
+      const uint32_t index = ids[i] & ~kDeferred;
+      if (index != current) {  // neighbours mostly kept the same triangle
+        current = index;
+        t = &triangles[index];
+        edges.set(*t);
+        e_x = -2;
+      }
+      if (e_x == x - 1) {  // one pixel right: E_i - dy_i * 256, exact as in draw_rows
+        for (int k = 0; k < 3; ++k) e[k] -= edges.dy[k] * kSubpixelScale;
+      } else {
+        for (int k = 0; k < 3; ++k) e[k] = edges.at(k, x, y);
+      }
+      e_x = x;
+      const Vec3 lambda = screen_lambda<Inside>(*t, e, x, y);
+      depth[i] = DepthStore<Format>::quantize(lambda.x * t->z[0] + lambda.y * t->z[1] + lambda.z * t->z[2]);
+      bary[i] = scene_bary(*t, lambda, perspective);
+      ids[i] = t->id;
+    }
+  }
+}
+
+// floor(a / b) for b > 0.
 int64_t floor_div(int64_t a, int64_t b) { return a >= 0 ? a / b : -((-a + b - 1) / b); }
 
 // The steps k in [0, last] along a row (E_i(k) = e_i - dy_i 256 k) where all three
@@ -119,7 +187,7 @@ bool inside_span(const int64_t e[3], const int64_t dy[3], const int64_t bias[3],
 }
 
 template <InsideTest Inside, DepthFormat Format, DepthTest Test>
-void draw_rows(const ScreenTriangle& t, int y0, int y1, bool perspective,
+void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool perspective,
                Target& target, BandCounters& k) {
   using Store = DepthStore<Format>;
   Edges edges;
@@ -129,6 +197,18 @@ void draw_rows(const ScreenTriangle& t, int y0, int y1, bool perspective,
     bias[i] = is_top_left_edge(t.x[(i + 1) % 3], t.y[(i + 1) % 3], t.x[(i + 2) % 3], t.y[(i + 2) % 3]) ? 0 : -1;
   const float inv_area = 1.0f / float(t.area2);
   const Vec2 p1 = corner(t, 0), p2 = corner(t, 1), p3 = corner(t, 2);
+  // Without a depth test a large triangle's fragments store only its index (the resolve
+  // computes the last one's attributes). Their depth is still needed for the [near, far]
+  // clip unless every vertex is inside with a margin: the edge-function weights are >= 0
+  // and sum to 1 within 4 float ulps, so z then stays in [0, 1].
+  const bool defer = Test == DepthTest::always &&
+                     int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) >= kDeferArea;
+  if (defer) k.deferred = true;
+  const uint32_t deferred_index = kDeferred | index;
+  const bool clip_each = Inside != InsideTest::edge_function ||
+                         !(std::min({t.z[0], t.z[1], t.z[2]}) >= 0.0f &&
+                           std::max({t.z[0], t.z[1], t.z[2]}) <= 1.0f - 1e-6f);
+
   for (int y = y0; y <= y1; ++y) {
     int64_t e[3];
     for (int i = 0; i < 3; ++i) e[i] = edges.at(i, t.min_x, y);
@@ -158,6 +238,17 @@ void draw_rows(const ScreenTriangle& t, int y0, int y1, bool perspective,
       }
       k.inside++;
       const size_t i = row + size_t(x);
+      if (Test == DepthTest::always && defer) {
+        if (clip_each) {
+          const float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
+          if (!(z >= 0.0f && z <= 1.0f)) continue;
+        }
+        k.passed++;
+        k.covered += target.ids[i] == kBackgroundId;  // first paint
+        target.ids[i] = deferred_index;
+        if (target.writes) target.writes[i] += 1.0f;
+        continue;
+      }
       float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
       if (!(z >= 0.0f && z <= 1.0f)) continue;  // outside [near, far]: the far-plane clip, per pixel
       float q = Store::quantize(z);
@@ -177,7 +268,7 @@ void draw_rows(const ScreenTriangle& t, int y0, int y1, bool perspective,
   }
 }
 
-using DrawFunction = void (*)(const ScreenTriangle&, int, int, bool, Target&, BandCounters&);
+using DrawFunction = void (*)(const ScreenTriangle&, uint32_t, int, int, bool, Target&, BandCounters&);
 
 template <InsideTest Inside, DepthTest Test>
 DrawFunction pick_format(DepthFormat f) {
@@ -197,6 +288,24 @@ DrawFunction pick(const RasterOptions& o) {
                 : pick_format<InsideTest::barycentric, DepthTest::less>(o.depth);
   return edge ? pick_format<InsideTest::edge_function, DepthTest::always>(o.depth)
               : pick_format<InsideTest::barycentric, DepthTest::always>(o.depth);
+}
+
+using ResolveFunction = void (*)(const std::vector<ScreenTriangle>&, bool, int, int, int, uint32_t*,
+                                 Vec2*, float*);
+
+template <InsideTest Inside>
+ResolveFunction pick_resolve_format(DepthFormat f) {
+  switch (f) {
+    case DepthFormat::unorm24: return resolve_rows<Inside, DepthFormat::unorm24>;
+    case DepthFormat::unorm16: return resolve_rows<Inside, DepthFormat::unorm16>;
+    case DepthFormat::float32_reversed: return resolve_rows<Inside, DepthFormat::float32_reversed>;
+    default: return resolve_rows<Inside, DepthFormat::float32>;
+  }
+}
+
+ResolveFunction pick_resolve(const RasterOptions& o) {
+  return o.inside == InsideTest::edge_function ? pick_resolve_format<InsideTest::edge_function>(o.depth)
+                                               : pick_resolve_format<InsideTest::barycentric>(o.depth);
 }
 
 float clear_value(DepthFormat f) {
@@ -271,6 +380,7 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   Target target{w, frame.depth.pixels.data(), frame.ids.pixels.data(), frame.bary.pixels.data(),
                 options.writes ? options.writes->pixels.data() : nullptr};
   const bool painter = options.depth_test == DepthTest::always;
+  const ResolveFunction resolve = pick_resolve(options);
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int b = 0; b < band_count; ++b) {
     Target local = target;
@@ -293,9 +403,11 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
         __builtin_prefetch(next + 64);
       }
       const ScreenTriangle& t = triangles[list[k]];
-      draw(t, std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
+      draw(t, list[k], std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
            counters[size_t(b)]);
     }
+    if (counters[size_t(b)].deferred)
+      resolve(triangles, perspective, band_y0, band_y1, w, local.ids, local.bary, local.depth);
     if (options.band_done) options.band_done(band_y0, band_y1);
   }
 
