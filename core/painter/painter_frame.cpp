@@ -81,7 +81,7 @@ void draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uin
   raster::rasterize(geometry, o, frame);
   frame.extra["draw_ms"] = ms_since(t0);
   frame.extra["triangles_drawn"] = double(order.size());
-  // Fragments written over pixels covered (the resolve counts those): every fragment
+  // Fragments written over pixels covered (counted at each pixel's first paint): every fragment
   // passes, there is no depth test.
   const double visible = frame.extra["covered_pixels_drawn"];
   frame.extra["overdraw_ratio"] = visible > 0 ? double(frame.counters.depth_passed) / visible : 0.0;
