@@ -150,27 +150,37 @@ TEST_CASE("painter: sort_descending is a stable radix sort on floats") {
   CHECK(order.back() == 6);
 }
 
-TEST_CASE("painter: the radix sort equals a stable comparison sort on 100k keys") {
-  // Many ties, signed zeros and a wide range of exponents.
-  std::mt19937 rng(3);
-  std::uniform_int_distribution<int> pick(0, 999);
-  std::vector<float> keys(100000);
-  for (float& k : keys) {
-    const int r = pick(rng);
-    k = r < 50 ? 0.0f : r < 100 ? -0.0f : float(r % 200 - 100) * (r % 3 == 0 ? 1e-20f : 0.37f);
-  }
-  // The reference: std::stable_sort on the order sort_descending defines (descending, +0
-  // before -0, ties in index order).
-  auto rank = [](float f) {
+TEST_CASE("painter: the radix sort equals a stable comparison sort, for every digit layout") {
+  // The sort takes only the bits in which the keys differ, in 0 to 3 digits of up to 12
+  // bits. Each key set below needs a different layout: mixed signs with signed zeros and
+  // ties (32 bits: 3 x 11), one mesh's depths in [1, 2) (23 bits: 2 x 12), a narrow band
+  // (14 bits: 2 x 7), a few neighbours (1 digit), all equal (none), and none at all.
+  auto rank = [](float f) {  // ascending with f: the order sort_descending inverts
     uint32_t u;
     std::memcpy(&u, &f, 4);
-    return (u & 0x80000000u) ? ~u : (u | 0x80000000u);  // ascending with f
+    return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
   };
-  std::vector<uint32_t> expected(keys.size());
-  std::iota(expected.begin(), expected.end(), 0u);
-  std::stable_sort(expected.begin(), expected.end(),
-                   [&](uint32_t a, uint32_t b) { return rank(keys[a]) > rank(keys[b]); });
-  CHECK(sort_descending(keys) == expected);
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int> pick(0, 999);
+  std::uniform_real_distribution<float> unit(1.0f, 2.0f);
+  std::vector<std::vector<float>> sets(6);
+  for (int i = 0; i < 100000; ++i) {
+    const int r = pick(rng);
+    sets[0].push_back(r < 50 ? 0.0f : r < 100 ? -0.0f : float(r % 200 - 100) * (r % 3 == 0 ? 1e-20f : 0.37f));
+    sets[1].push_back(unit(rng));
+    sets[2].push_back(std::nextafter(1.5f, 2.0f) + float(r % 200) * 0x1p-17f);
+  }
+  for (int i = 0; i < 500; ++i) sets[3].push_back(1.0f + float(pick(rng) % 9) * 0x1p-23f);
+  sets[4].assign(300, 2.5f);
+  for (size_t k = 0; k < sets.size(); ++k) {
+    const std::vector<float>& keys = sets[k];
+    std::vector<uint32_t> expected(keys.size());
+    std::iota(expected.begin(), expected.end(), 0u);
+    std::stable_sort(expected.begin(), expected.end(),
+                     [&](uint32_t a, uint32_t b) { return rank(keys[a]) > rank(keys[b]); });
+    CAPTURE(k);
+    CHECK(sort_descending(keys) == expected);
+  }
 }
 
 TEST_CASE("painter: depth and barycentrics equal the z-buffer's where both show a triangle") {
@@ -205,6 +215,11 @@ TEST_CASE("painter: depth and barycentrics equal the z-buffer's where both show 
   CHECK(same > 80000);  // of 129,600 pixels
   CHECK(depth_differs == 0);
   CHECK(bary_differs == 0);
+  // The covered pixels are counted at their first paint: they are the pixels not left
+  // to the background.
+  const auto covered = std::count_if(p.ids.pixels.begin(), p.ids.pixels.end(),
+                                     [](uint32_t id) { return id != kBackgroundId; });
+  CHECK(p.extra.at("covered_pixels_drawn") == double(covered));
 }
 
 TEST_CASE("painter: naive painter fails on every depth cycle and interpenetration, every sort key") {

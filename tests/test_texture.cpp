@@ -129,8 +129,8 @@ TEST_CASE("the batch sampler equals sample_texture bit for bit (both wraps, odd 
   // with the level table hoisted and a branch-free wrap for power-of-two sizes.
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> uv(-3.0f, 4.0f), rho(0.0f, 700.0f);
-  for (const int w : {256, 37}) {
-    const int h = w == 256 ? 64 : 23;
+  for (const int w : {256, 37, 64, 1}) {  // both sides, neither, one side a power of two; 1 x 1
+    const int h = w == 256 ? 64 : w == 1 ? 1 : 23;
     ColorImage img(w, h);
     for (int j = 0; j < h; ++j)
       for (int i = 0; i < w; ++i) img.at(i, j) = Vec3(float(i) / float(w), float(j) / float(h), float((i * 7 + j * 3) % 11) / 11.0f);
@@ -144,7 +144,9 @@ TEST_CASE("the batch sampler equals sample_texture bit for bit (both wraps, odd 
         r[0] = 0.0f;  // zero footprint: log2 = -inf, magnified
         r[1] = std::numeric_limits<float>::infinity();  // beyond the horizon: the last level
         r[2] = 1.0f;  // lambda = 0 exactly
-        r[3] = 0.5f * float(w);  // lambda inside the chain with a zero fraction
+        r[3] = 0.5f * float(w);  // lambda = log2(w) - 1: inside the chain (integer for 256)
+        r[4] = -1.0f;  // log2 of a negative: NaN, treated as magnified
+        r[5] = std::numeric_limits<float>::quiet_NaN();
         std::vector<Vec3> out(n);
         sample_texture_batch(view, u.data(), v.data(), r.data(), n, filter, out.data());
         int different = 0;

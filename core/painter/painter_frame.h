@@ -82,8 +82,9 @@ struct PainterPlan {
 };
 
 // Draws the plan, shades, then measures: the z-buffer comparison and the depth cycles of
-// the scene's own triangles (`original`: project_triangles of the scene; the naive
-// painter passes its plan's geometry). times.total_ms is the painter's own time (plan,
+// the scene's own triangles (`original`: project_triangles of the scene, in scene order;
+// render_painter projects it apart, untimed, since the naive painter's plan is in draw
+// order). times.total_ms is the painter's own time (plan,
 // draw, shade); the analysis is timed apart (compare_ms, cycles_ms).
 Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, const Scene& scene,
                      const WorldGeometry& world, const Camera& camera, const RenderSettings& settings,

@@ -43,7 +43,7 @@ struct ScreenTriangle {
 
 struct ScreenGeometry {
   int width = 0, height = 0;
-  std::vector<ScreenTriangle> triangles;  // in scene triangle order
+  std::vector<ScreenTriangle> triangles;  // in scene order, or in project_triangles' order
   Counters counters;                      // the setup counters
   double vertex_ms = 0, setup_ms = 0;
 };

@@ -28,6 +28,7 @@
 #include <omp.h>
 
 #include <algorithm>
+#include <cassert>
 #include <chrono>
 
 namespace rlab::raster {
@@ -39,6 +40,8 @@ constexpr int64_t kDeferArea = 64;          // bounding-box pixels: a painter tr
 // ids bit: a screen triangle index awaiting the resolve (scene ids and screen indices stay
 // below 2^31: such a scene would need hundreds of GB).
 constexpr uint32_t kDeferred = 0x80000000u;
+// The prefetches fetch a triangle's first, second and last cache lines.
+static_assert(sizeof(ScreenTriangle) > 64 && sizeof(ScreenTriangle) <= 192);
 constexpr int kSpanSolveWidth = 16;  // pixels; below it rows are scanned whole
 
 // Depth values as stored. Unorm formats store round(d * (2^bits - 1)) (OpenGL's
@@ -68,7 +71,7 @@ struct Target {
   int width;
   float* depth;
   uint32_t* ids;  // deferred: kDeferred | the screen triangle index, until the resolve
-  Vec2* bary;     // written by the fragments (depth test) or the resolve (deferred)
+  Vec2* bary;     // written by the fragments, or by the resolve for deferred ones
   float* writes;  // optional: fragments written per pixel
 };
 
@@ -140,6 +143,7 @@ void resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective
       if (x + kResolveAhead < width && deferred(ids[i + kResolveAhead])) {  // fetch it now
         const char* p = reinterpret_cast<const char*>(&triangles[ids[i + kResolveAhead] & ~kDeferred]);
         __builtin_prefetch(p);
+        __builtin_prefetch(p + 64);
         __builtin_prefetch(p + sizeof(ScreenTriangle) - 1);
       }
       if (!deferred(ids[i])) continue;
@@ -335,6 +339,7 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   auto t0 = std::chrono::steady_clock::now();
   const int w = geometry.width, h = geometry.height;
   const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  assert(geometry.triangles.size() < kDeferred);  // the deferred flag's bit is free
   frame.width = w;
   frame.height = h;
   // Allocated here, cleared by each band below (in parallel, while the band is in cache).

@@ -29,11 +29,10 @@ constexpr int kRejectPlanes = 6, kClipPlanes = 5;
 constexpr uint32_t kRejectMask = (1u << kRejectPlanes) - 1u;
 constexpr uint32_t kClipMask = ((1u << kClipPlanes) - 1u) << kRejectPlanes;
 
-// A vertex after the vertex stage: its clip position, one outcode bit per plane it is
-// outside of, and (when it needs no clipping) its snapped window position, depth and 1/w,
-// computed once per vertex rather than once per triangle corner.
-// What triangle setup reads of a vertex (20 bytes, so that a mesh's vertices stay in cache
-// when the painter sets its triangles up in depth order); the clip-space position, needed
+// A vertex after the vertex stage: one outcode bit per plane it is outside of, and (when it
+// needs no clipping) its snapped window position, depth and 1/w, computed once per vertex
+// rather than once per triangle corner. 20 bytes, so that a mesh's vertices stay in cache
+// when the painter sets its triangles up in depth order; the clip-space position, needed
 // only to clip, is kept apart.
 struct ProjectedVertex {
   uint32_t outcode;
