@@ -97,41 +97,22 @@ ReferenceWorker::ReferenceWorker(std::function<void()> on_done)
     : on_done_(std::move(on_done)), thread_([this] { run(); }) {}
 
 ReferenceWorker::~ReferenceWorker() {
-  {
-    std::lock_guard lock(mutex_);
-    stop_ = true;
-    pending_.reset();
-  }
+  jobs_.stop();
   superseded_ = true;
-  wake_.notify_all();
   thread_.join();
 }
 
 void ReferenceWorker::submit(ReferenceJob job) {
-  {
-    std::lock_guard lock(mutex_);
-    pending_ = std::move(job);
-    if (rendering_) superseded_ = true;  // stop the one in flight after its pass
-  }
-  wake_.notify_all();
+  // Stop the one in flight after its pass.
+  jobs_.submit(std::move(job), [this](bool rendering) {
+    if (rendering) superseded_ = true;
+  });
 }
 
 void ReferenceWorker::cancel() {
-  std::lock_guard lock(mutex_);
-  pending_.reset();
-  if (rendering_) superseded_ = true;
-}
-
-std::optional<ReferenceWorker::Result> ReferenceWorker::take_result() {
-  std::lock_guard lock(mutex_);
-  std::optional<Result> r = std::move(result_);
-  result_.reset();
-  return r;
-}
-
-bool ReferenceWorker::busy() const {
-  std::lock_guard lock(mutex_);
-  return rendering_ || pending_.has_value();
+  jobs_.cancel([this](bool rendering) {
+    if (rendering) superseded_ = true;
+  });
 }
 
 void ReferenceWorker::run() {
@@ -142,36 +123,27 @@ void ReferenceWorker::run() {
   const pid_t tid = pid_t(syscall(SYS_gettid));
   setpriority(PRIO_PROCESS, id_t(tid), std::min(19, getpriority(PRIO_PROCESS, id_t(tid)) + 5));
 #endif
-  for (;;) {
-    ReferenceJob job;
-    {
-      std::unique_lock lock(mutex_);
-      wake_.wait(lock, [this] { return stop_ || pending_.has_value(); });
-      if (stop_) return;
-      job = std::move(*pending_);
-      pending_.reset();
-      rendering_ = true;
-      superseded_ = false;
-      done_ = 0;
-    }
-    Result result;
-    Expected<ReferenceFrame> ref = render_reference(*job.scene, job.camera, job.settings, [this](int done, int) {
+  while (std::optional<ReferenceJob> job = jobs_.wait([this] {
+           superseded_ = false;
+           done_ = 0;
+         })) {
+    auto progress = [this](int done, int) {
       done_ = done;
       return !superseded_.load();
-    });
-    bool superseded = false;
-    {
-      std::lock_guard lock(mutex_);
-      rendering_ = false;
-      superseded = !ref && superseded_.load();
-      if (!superseded) {  // a stopped render has no result: its successor is pending
-        if (ref) result.frame = std::make_shared<const ReferenceFrame>(std::move(ref).value());
-        else result.error = ref.error();
-        result.job = std::move(job);
-        result_ = std::move(result);
-      }
+    };
+    Expected<ReferenceFrame> ref = render_reference(*job->scene, job->camera, job->settings, progress);
+    // A stopped render has no result: its successor is pending. (Only a submit or cancel
+    // during the render sets superseded_, and the render stops only when it is set.)
+    if (!ref && superseded_.load()) {
+      jobs_.finish(std::nullopt);
+      continue;
     }
-    if (!superseded && on_done_) on_done_();
+    Result result;
+    if (ref) result.frame = std::make_shared<const ReferenceFrame>(std::move(ref).value());
+    else result.error = ref.error();
+    result.job = std::move(*job);
+    jobs_.finish(std::move(result));
+    if (on_done_) on_done_();
   }
 }
 

@@ -18,11 +18,11 @@
 #include "scene.h"
 #include "settings.h"
 
+#include "latest_job.h"
+
 #include <atomic>
-#include <condition_variable>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <thread>
 
@@ -80,19 +80,14 @@ class ReferenceWorker {
     std::shared_ptr<const ReferenceFrame> frame;  // null on error
     std::string error;
   };
-  std::optional<Result> take_result();
-  bool busy() const;
+  std::optional<Result> take_result() { return jobs_.take_result(); }
+  bool busy() const { return jobs_.busy(); }
   int passes_done() const { return done_.load(); }  // of the render in flight
 
  private:
   void run();
 
-  mutable std::mutex mutex_;
-  std::condition_variable wake_;
-  std::optional<ReferenceJob> pending_;
-  std::optional<Result> result_;
-  bool rendering_ = false;
-  bool stop_ = false;
+  LatestJob<ReferenceJob, Result> jobs_;
   std::atomic<bool> superseded_{false};
   std::atomic<int> done_{0};
   std::function<void()> on_done_;

@@ -7,14 +7,13 @@
 
 #include "camera.h"
 #include "frame.h"
+#include "latest_job.h"
 #include "scene.h"
 #include "settings.h"
 
-#include <condition_variable>
 #include <cstdint>
 #include <functional>
 #include <memory>
-#include <mutex>
 #include <optional>
 #include <string>
 #include <thread>
@@ -46,22 +45,16 @@ class RenderWorker {
   RenderWorker& operator=(const RenderWorker&) = delete;
 
   // Replaces any job still waiting; the worker starts it when the current render ends.
-  void submit(RenderJob job);
+  void submit(RenderJob job) { jobs_.submit(std::move(job)); }
   // The newest result finished since the last call, if any.
-  std::optional<RenderResult> take_result();
-  bool busy() const;  // a job waits or renders
-  uint64_t frames_finished() const;
+  std::optional<RenderResult> take_result() { return jobs_.take_result(); }
+  bool busy() const { return jobs_.busy(); }  // a job waits or renders
+  uint64_t frames_finished() const { return jobs_.finished(); }
 
  private:
   void run();
 
-  mutable std::mutex mutex_;
-  std::condition_variable wake_;
-  std::optional<RenderJob> pending_;
-  std::optional<RenderResult> result_;
-  bool rendering_ = false;
-  bool stop_ = false;
-  uint64_t finished_ = 0;
+  LatestJob<RenderJob, RenderResult> jobs_;
   std::function<void()> on_done_;
   std::thread thread_;
 };
