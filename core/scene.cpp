@@ -137,7 +137,7 @@ WorldGeometry flatten(const Scene& scene) {
       normals = &computed.normals;
     }
     for (size_t i = 0; i < m.positions.size(); ++i) {
-      Vec3 p = Vec3(m.model * Vec4(m.positions[i], 1.0f));
+      Vec3 p = world_position(m.model, m.positions[i]);
       world.positions.push_back(p);
       world.bounds.extend(p);
       Vec3 n = normal_matrix * (*normals)[i];

@@ -99,6 +99,10 @@ size_t count_degenerate_triangles(const Scene& scene);
 // pass validate().
 WorldGeometry flatten(const Scene& scene);
 
+// A model-space point in world space, as flatten computes it (the painter's sort transforms
+// positions itself while flatten runs, and must get the same floats).
+inline Vec3 world_position(const Mat4& model, Vec3 p) { return Vec3(model * Vec4(p, 1.0f)); }
+
 // A camera that frames the scene's bounds from the front (+Z side, slightly above).
 Camera framing_camera(const Scene& scene, float fov_y_degrees = 45.0f);
 

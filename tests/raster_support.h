@@ -6,9 +6,20 @@
 #include <scene.h>
 
 #include <array>
+#include <cstring>
 #include <vector>
 
 namespace rlab::test {
+
+// Two screen triangles equal field by field, bit for bit (memcmp of the whole struct would
+// compare its padding).
+inline bool same_screen_triangle(const raster::ScreenTriangle& a, const raster::ScreenTriangle& b) {
+  return std::memcmp(a.x, b.x, sizeof a.x) == 0 && std::memcmp(a.y, b.y, sizeof a.y) == 0 &&
+         std::memcmp(a.z, b.z, sizeof a.z) == 0 && std::memcmp(a.inv_w, b.inv_w, sizeof a.inv_w) == 0 &&
+         std::memcmp(a.bary, b.bary, sizeof a.bary) == 0 && a.area2 == b.area2 && a.id == b.id &&
+         a.min_x == b.min_x && a.max_x == b.max_x && a.min_y == b.min_y && a.max_y == b.max_y &&
+         a.front_facing == b.front_facing;
+}
 
 // A scene of world-space triangles (one mesh, one grey Lambert material, one white
 // directional light straight from the camera side).

@@ -1,5 +1,6 @@
 // Painter's algorithm, depth cycles, Newell-Newell-Sancha and the BSP tree, against ground
 // truth: the z-buffer on the same scene and camera, hand-built cycles, areas, orders.
+#include "raster_support.h"
 #include "test_support.h"
 
 #include <builtin_scenes.h>
@@ -479,6 +480,41 @@ TEST_CASE("painter: degenerate, sliver, coplanar and near-plane triangles never 
   Expected<BspTree> e = build_bsp(WorldGeometry{});
   REQUIRE(e.ok());
   CHECK(back_to_front(*e, Vec3(0)).empty());
+}
+
+TEST_CASE("painter: keys from the scene equal the flattened world's, and so does the plan") {
+  // The scene overload of plan_painter sorts while flatten runs, from positions it
+  // transforms itself: its keys and its plan must be exactly the world overload's. showcase
+  // has several meshes, each with its own model matrix, and random_soup ties and crossings.
+  std::vector<Scene> scenes = {random_soup(7, 300, 0.6f)};
+  auto showcase = make_builtin_scene("showcase");
+  REQUIRE(showcase);
+  scenes.push_back(*showcase);
+  for (const Scene& scene : scenes) {
+    const Camera camera = scene.camera ? *scene.camera : framing_camera(scene);
+    const WorldGeometry flat = flatten(scene);
+    for (PainterSort sort : {PainterSort::farthest, PainterSort::nearest, PainterSort::centroid}) {
+      const std::vector<float> a = depth_keys(scene, camera, sort), b = depth_keys(flat, camera, sort);
+      REQUIRE(a.size() == b.size());
+      CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+      for (int threads : {1, 2}) {
+        RenderSettings s = settings_for("painter");
+        s.painter_sort = sort;
+        s.threads = threads;
+        WorldGeometry world;
+        const PainterPlan from_scene = plan_painter(scene, camera, s, world);
+        const PainterPlan from_world = plan_painter(flat, camera, s);
+        CHECK(world.positions == flat.positions);
+        CHECK(world.triangles == flat.triangles);
+        REQUIRE(from_scene.geometry.triangles.size() == from_world.geometry.triangles.size());
+        bool same = true;
+        for (size_t i = 0; i < from_scene.geometry.triangles.size(); ++i)
+          same = same && test::same_screen_triangle(from_scene.geometry.triangles[i], from_world.geometry.triangles[i]);
+        CHECK(same);
+        CHECK(from_scene.order == from_world.order);
+      }
+    }
+  }
 }
 
 TEST_CASE("painter: output does not depend on the thread count") {

@@ -252,6 +252,55 @@ TEST_CASE("perspective-correct interpolation against affine on a receding quad")
   CHECK(worst[1] > 0.05);
 }
 
+TEST_CASE("barycentrics follow the scene vertex order: both windings, clipped or not, z-buffer and painter") {
+  // Setup turns every screen triangle counter-clockwise, swapping two corners of one winding;
+  // the barycentrics must still be those of the scene triangle's own vertex order. The floor
+  // triangle in both windings, in front of the camera (not clipped: the corners map directly)
+  // and reaching behind it (cut by the near plane: the general sum), against the analytic
+  // barycentrics of each pixel ray's hit on the floor.
+  const Camera camera = look_at({0, 1, 0}, {0, 0.6f, -5}, {0, 1, 0}, 60.0f, 0.5f, 100.0f);
+  const Mat4 inverse_vp = glm::inverse(projection_matrix(camera, 160.0f / 120.0f, DepthConvention::standard) *
+                                       view_matrix(camera));
+  const std::vector<std::vector<Vec3>> floors = {{{-5, 0, -1}, {5, 0, -1}, {5, 0, -50}},
+                                                 {{-5, 0, -1}, {5, 0, -50}, {5, 0, -1}},
+                                                 {{-5, 0, 5}, {5, 0, -1}, {5, 0, -50}},
+                                                 {{-5, 0, 5}, {5, 0, -50}, {5, 0, -1}}};
+  for (const std::string algorithm : {"zbuffer", "painter"})
+    for (size_t f = 0; f < floors.size(); ++f) {
+      CAPTURE(algorithm);
+      CAPTURE(f);
+      const std::vector<Vec3>& p = floors[f];
+      RenderSettings s;
+      s.width = 160;
+      s.height = 120;
+      s.algorithm = algorithm;
+      auto frame = render(test::triangle_scene(p), camera, s);
+      REQUIRE(frame);
+      auto area = [](glm::dvec3 a, glm::dvec3 b, glm::dvec3 c) {
+        return (b.x - a.x) * (c.z - a.z) - (c.x - a.x) * (b.z - a.z);
+      };
+      double worst = 0;
+      int covered = 0;
+      for (int y = 0; y < s.height; ++y)
+        for (int x = 0; x < s.width; ++x) {
+          if (frame->ids.at(x, y) != 0) continue;
+          covered++;
+          Vec2 ndc{2.0f * (x + 0.5f) / s.width - 1.0f, 1.0f - 2.0f * (y + 0.5f) / s.height};
+          Vec4 far_point = inverse_vp * Vec4(ndc, 1.0f, 1.0f);
+          glm::dvec3 dir = glm::normalize(glm::dvec3(Vec3(far_point) / far_point.w) - glm::dvec3(camera.position));
+          glm::dvec3 hit = glm::dvec3(camera.position) + (-double(camera.position.y) / dir.y) * dir;
+          const glm::dvec3 a(p[0]), b(p[1]), c(p[2]);
+          double total = area(a, b, c);
+          Vec2 got = frame->bary.at(x, y);
+          worst = std::max({worst, std::abs(got.x - area(a, hit, c) / total),
+                            std::abs(got.y - area(a, b, hit) / total)});
+        }
+      CHECK(frame->counters.triangles_clipped == (f >= 2 ? 1u : 0u));
+      CHECK(covered > 1000);
+      CHECK(worst < 2e-3);  // as the receding quad above
+    }
+}
+
 TEST_CASE("near-plane clipping keeps the part in front and never wraps") {
   // A floor triangle that extends behind the camera: without clipping its vertices behind
   // the eye would project above the horizon (wrap-around).
@@ -327,13 +376,7 @@ TEST_CASE("triangle setup in a given order: the same screen triangles, permuted,
   // The pieces of scene triangle t, in setup order, from each geometry.
   std::vector<std::vector<const raster::ScreenTriangle*>> by_id(world.triangles.size());
   for (const raster::ScreenTriangle& t : plain.triangles) by_id[t.id].push_back(&t);
-  auto same = [](const raster::ScreenTriangle& a, const raster::ScreenTriangle& b) {
-    return std::memcmp(a.x, b.x, sizeof a.x) == 0 && std::memcmp(a.y, b.y, sizeof a.y) == 0 &&
-           std::memcmp(a.z, b.z, sizeof a.z) == 0 && std::memcmp(a.inv_w, b.inv_w, sizeof a.inv_w) == 0 &&
-           std::memcmp(a.bary, b.bary, sizeof a.bary) == 0 && a.area2 == b.area2 && a.id == b.id &&
-           a.min_x == b.min_x && a.max_x == b.max_x && a.min_y == b.min_y && a.max_y == b.max_y &&
-           a.front_facing == b.front_facing;
-  };
+  auto same = test::same_screen_triangle;
   size_t k = 0, differing = 0, out_of_order = 0;
   for (uint32_t id : order)
     for (const raster::ScreenTriangle* piece : by_id[id]) {

@@ -121,8 +121,8 @@ bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& b
   t.zbuffer.push_back(z->times.total_ms);
   // Naive painter: flatten + vertex stage + sort + draw (no depth test) + shade.
   auto t0 = std::chrono::steady_clock::now();
-  WorldGeometry w = flatten(scene);
-  painter::PainterPlan plan = painter::plan_painter(w, camera, s);
+  WorldGeometry w;
+  painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
   double sort_ms = plan.extra["sort_ms"];
   Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
   t.painter.push_back(ms_since(t0));

@@ -13,6 +13,20 @@
 
 namespace rlab::painter {
 
+namespace {
+
+// The depth w = (p - eye) . forward of a world-space point, and a triangle's key from its
+// vertices' depths: one formula for both ways of computing keys, so they agree bit for bit.
+float eye_depth(Vec3 p, Vec3 eye, Vec3 forward) { return glm::dot(p - eye, forward); }
+
+float triangle_key(PainterSort sort, float w0, float w1, float w2) {
+  return sort == PainterSort::farthest  ? std::max({w0, w1, w2})
+         : sort == PainterSort::nearest ? std::min({w0, w1, w2})
+                                        : (w0 + w1 + w2) / 3.0f;
+}
+
+}  // namespace
+
 std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort,
                               int threads) {
   const Vec3 eye = camera.position, forward = camera_forward(camera);
@@ -26,31 +40,81 @@ std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, 
 #pragma omp parallel num_threads(threads)
   {
 #pragma omp for schedule(static)
-    for (int64_t v = 0; v < vertices; ++v) w[size_t(v)] = glm::dot(world.positions[size_t(v)] - eye, forward);
+    for (int64_t v = 0; v < vertices; ++v) w[size_t(v)] = eye_depth(world.positions[size_t(v)], eye, forward);
 #pragma omp for schedule(static)
     for (int64_t i = 0; i < n; ++i) {
       const glm::uvec3 tri = world.triangles[size_t(i)];
-      const float w0 = w[tri.x], w1 = w[tri.y], w2 = w[tri.z];
-      keys[size_t(i)] = sort == PainterSort::farthest  ? std::max({w0, w1, w2})
-                        : sort == PainterSort::nearest ? std::min({w0, w1, w2})
-                                                       : (w0 + w1 + w2) / 3.0f;
+      keys[size_t(i)] = triangle_key(sort, w[tri.x], w[tri.y], w[tri.z]);
     }
   }
   return keys;
 }
 
+std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterSort sort) {
+  const Vec3 eye = camera.position, forward = camera_forward(camera);
+  std::vector<float> keys, w;
+  keys.reserve(triangle_count(scene));
+  for (const Mesh& m : scene.meshes) {
+    w.resize(m.positions.size());
+    for (size_t v = 0; v < w.size(); ++v) w[v] = eye_depth(world_position(m.model, m.positions[v]), eye, forward);
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
+      keys.push_back(triangle_key(sort, w[m.indices[t]], w[m.indices[t + 1]], w[m.indices[t + 2]]));
+  }
+  return keys;
+}
+
+namespace {
+
+// The vertex stage and set-up in the sorted order (a clipped triangle's pieces share its
+// key and stay together), so that the draw reads the triangles in sequence.
+void project_sorted(const WorldGeometry& world, const Camera& camera, const RenderSettings& settings,
+                    const std::vector<uint32_t>& sorted, PainterPlan& plan) {
+  plan.geometry = raster::project_triangles(world, camera, settings, &sorted);
+  plan.order.resize(plan.geometry.triangles.size());
+  std::iota(plan.order.begin(), plan.order.end(), 0u);
+}
+
+}  // namespace
+
 PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
                          const RenderSettings& settings) {
   auto t0 = std::chrono::steady_clock::now();
   PainterPlan plan;
-  // Sort the scene's triangles, then project them in that order (a clipped triangle's
-  // pieces share its key and stay together), so that the draw reads them in sequence.
   const std::vector<uint32_t> sorted =
       sort_descending(depth_keys(world, camera, settings.painter_sort, settings.threads));
   plan.extra["sort_ms"] = ms_since(t0);
-  plan.geometry = raster::project_triangles(world, camera, settings, &sorted);
-  plan.order.resize(plan.geometry.triangles.size());
-  std::iota(plan.order.begin(), plan.order.end(), 0u);
+  project_sorted(world, camera, settings, sorted, plan);
+  plan.plan_ms = ms_since(t0);
+  return plan;
+}
+
+PainterPlan plan_painter(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                         WorldGeometry& world) {
+  auto t0 = std::chrono::steady_clock::now();
+  PainterPlan plan;
+  std::vector<uint32_t> sorted;
+  double sort_ms = 0;
+  auto sort = [&] {
+    auto t = std::chrono::steady_clock::now();
+    sorted = sort_descending(depth_keys(scene, camera, settings.painter_sort));
+    sort_ms = ms_since(t);
+  };
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  if (threads >= 2) {
+    // flatten is serial: the sort takes the core it would leave idle.
+#pragma omp parallel sections num_threads(2)
+    {
+#pragma omp section
+      world = flatten(scene);
+#pragma omp section
+      sort();
+    }
+  } else {
+    world = flatten(scene);
+    sort();
+  }
+  plan.extra["sort_ms"] = sort_ms;
+  project_sorted(world, camera, settings, sorted, plan);
   plan.plan_ms = ms_since(t0);
   return plan;
 }
@@ -60,8 +124,8 @@ PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
 namespace rlab {
 
 Expected<Frame> render_painter(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
-  WorldGeometry world = flatten(scene);
-  painter::PainterPlan plan = painter::plan_painter(world, camera, settings);
+  WorldGeometry world;
+  painter::PainterPlan plan = painter::plan_painter(scene, camera, settings, world);
   // The analysis reads the screen triangles in scene order.
   const raster::ScreenGeometry original = raster::project_triangles(world, camera, settings);
   return painter::finish_painter(std::move(plan), original, scene, world, camera, settings);

@@ -18,11 +18,19 @@ namespace rlab::painter {
 // farthest vertex, nearest vertex or centroid (the whole triangle, before near clipping).
 std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort,
                               int threads = 0);  // 0: every core
+// The same keys (bit for bit) from the scene's meshes, transformed as flatten does; serial.
+std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterSort sort);
 
 // The scene's screen triangles by decreasing key (ties in id order), projected in that
 // order: geometry.triangles is the draw order itself and `order` is 0, 1, 2, ...
 PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
                          const RenderSettings& settings);
+
+// The same plan from the scene, which it flattens into `world`: the sort runs on a second
+// thread while flatten (serial) runs, so a frame pays for the two at once. plan_ms counts
+// both, as the z-buffer's total_ms counts its flatten.
+PainterPlan plan_painter(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                         WorldGeometry& world);
 
 }  // namespace rlab::painter
 

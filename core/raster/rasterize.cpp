@@ -110,14 +110,31 @@ Vec3 screen_lambda(const ScreenTriangle& t, const int64_t e[3], int x, int y) {
     return barycentric_lecture({float(x) + 0.5f, float(y) + 0.5f}, corner(t, 0), corner(t, 1), corner(t, 2));
 }
 
+// How a screen triangle's corners map to its scene triangle's. Not clipped, they are the
+// scene triangle's own vertices: bary[] holds the unit vectors, in scene order or with
+// corners 1 and 2 swapped (setup makes every area positive), and b = w_0 bary[0] + w_1
+// bary[1] + w_2 bary[2] is w permuted, exactly (each sum adds exact zeros to one finite
+// weight >= 0). Clipped triangles and BSP pieces take the general sum.
+enum class Corners { scene, swapped, general };
+
+Corners corner_map(const ScreenTriangle& t) {
+  const Vec3 e0(1, 0, 0), e1(0, 1, 0), e2(0, 0, 1);
+  if (t.bary[0] != e0) return Corners::general;
+  if (t.bary[1] == e1 && t.bary[2] == e2) return Corners::scene;
+  if (t.bary[1] == e2 && t.bary[2] == e1) return Corners::swapped;
+  return Corners::general;
+}
+
 // Barycentrics (b1, b2) in the scene triangle from the screen weights: perspective-correct
 // (weights over w, renormalised) or affine.
-Vec2 scene_bary(const ScreenTriangle& t, Vec3 lambda, bool perspective) {
+Vec2 scene_bary(const ScreenTriangle& t, Corners corners, Vec3 lambda, bool perspective) {
   Vec3 w = lambda;
   if (perspective) {
     w *= Vec3(t.inv_w[0], t.inv_w[1], t.inv_w[2]);
     w /= (w.x + w.y + w.z);
   }
+  if (corners == Corners::scene) return {w.y, w.z};
+  if (corners == Corners::swapped) return {w.z, w.y};
   const Vec3 b = w.x * t.bary[0] + w.y * t.bary[1] + w.z * t.bary[2];
   return {b.y, b.z};
 }
@@ -133,6 +150,7 @@ void resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective
   auto deferred = [](uint32_t stored) { return stored != kBackgroundId && (stored & kDeferred); };
   uint32_t current = kBackgroundId;
   const ScreenTriangle* t = nullptr;
+  Corners corners = Corners::general;
   Edges edges{};
   for (int y = y0; y <= y1; ++y) {
     const size_t row = size_t(y) * size_t(width);
@@ -151,6 +169,7 @@ void resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective
       if (index != current) {  // neighbours mostly kept the same triangle
         current = index;
         t = &triangles[index];
+        corners = corner_map(*t);
         edges.set(*t);
         e_x = -2;
       }
@@ -162,7 +181,7 @@ void resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective
       e_x = x;
       const Vec3 lambda = screen_lambda<Inside>(*t, e, x, y);
       depth[i] = DepthStore<Format>::quantize(lambda.x * t->z[0] + lambda.y * t->z[1] + lambda.z * t->z[2]);
-      bary[i] = scene_bary(*t, lambda, perspective);
+      bary[i] = scene_bary(*t, corners, lambda, perspective);
       ids[i] = t->id;
     }
   }
@@ -201,6 +220,7 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
     bias[i] = is_top_left_edge(t.x[(i + 1) % 3], t.y[(i + 1) % 3], t.x[(i + 2) % 3], t.y[(i + 2) % 3]) ? 0 : -1;
   const float inv_area = 1.0f / float(t.area2);
   const Vec2 p1 = corner(t, 0), p2 = corner(t, 1), p3 = corner(t, 2);
+  const Corners corners = corner_map(t);
   // Without a depth test a large triangle's fragments store only its index (the resolve
   // computes the last one's attributes). Their depth is still needed for the [near, far]
   // clip unless every vertex is inside with a margin: the edge-function weights are >= 0
@@ -266,7 +286,7 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
       if constexpr (Test == DepthTest::always) k.covered += target.ids[i] == kBackgroundId;  // first paint
       target.depth[i] = q;
       target.ids[i] = t.id;
-      target.bary[i] = scene_bary(t, lambda, perspective);
+      target.bary[i] = scene_bary(t, corners, lambda, perspective);
       if (target.writes) target.writes[i] += 1.0f;
     }
   }
