@@ -127,14 +127,19 @@ Corners corner_map(const ScreenTriangle& t) {
 
 // Barycentrics (b1, b2) in the scene triangle from the screen weights: perspective-correct
 // (weights over w, renormalised) or affine.
-Vec2 scene_bary(const ScreenTriangle& t, Corners corners, Vec3 lambda, bool perspective) {
+[[gnu::always_inline]] inline Vec2 scene_bary(const ScreenTriangle& t, Corners corners, Vec3 lambda,
+                                             bool perspective) {
   Vec3 w = lambda;
   if (perspective) {
     w *= Vec3(t.inv_w[0], t.inv_w[1], t.inv_w[2]);
-    w /= (w.x + w.y + w.z);
+    const float sum = w.x + w.y + w.z;
+    if (corners == Corners::scene) return {w.y / sum, w.z / sum};
+    if (corners == Corners::swapped) return {w.z / sum, w.y / sum};
+    w /= sum;
+  } else {
+    if (corners == Corners::scene) return {w.y, w.z};
+    if (corners == Corners::swapped) return {w.z, w.y};
   }
-  if (corners == Corners::scene) return {w.y, w.z};
-  if (corners == Corners::swapped) return {w.z, w.y};
   const Vec3 b = w.x * t.bary[0] + w.y * t.bary[1] + w.z * t.bary[2];
   return {b.y, b.z};
 }
@@ -221,75 +226,99 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
   const float inv_area = 1.0f / float(t.area2);
   const Vec2 p1 = corner(t, 0), p2 = corner(t, 1), p3 = corner(t, 2);
   const Corners corners = corner_map(t);
-  // Without a depth test a large triangle's fragments store only its index (the resolve
-  // computes the last one's attributes). Their depth is still needed for the [near, far]
-  // clip unless every vertex is inside with a margin: the edge-function weights are >= 0
-  // and sum to 1 within 4 float ulps, so z then stays in [0, 1].
-  const bool defer = Test == DepthTest::always &&
-                     int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) >= kDeferArea;
-  if (defer) k.deferred = true;
-  const uint32_t deferred_index = kDeferred | index;
-  const bool clip_each = Inside != InsideTest::edge_function ||
-                         !(std::min({t.z[0], t.z[1], t.z[2]}) >= 0.0f &&
-                           std::max({t.z[0], t.z[1], t.z[2]}) <= 1.0f - 1e-6f);
+  // The buffers and counters in locals: stores to the buffers cannot then be taken as
+  // changing them, and they stay in registers across the fragments.
+  float* const depth = target.depth;
+  uint32_t* const ids = target.ids;
+  Vec2* const bary = target.bary;
+  float* const writes = target.writes;
+  uint64_t tested = 0, inside = 0, passed = 0, failed = 0, covered = 0;
 
-  for (int y = y0; y <= y1; ++y) {
-    int64_t e[3];
-    for (int i = 0; i < 3; ++i) e[i] = edges.at(i, t.min_x, y);
-    const size_t row = size_t(y) * size_t(target.width);
-    // E_i(x + 1, y) = E_i(x, y) - dy_i * 256: one pixel step in 24.8 units.
-    const int64_t sx0 = edges.dy[0] * kSubpixelScale, sx1 = edges.dy[1] * kSubpixelScale,
-                  sx2 = edges.dy[2] * kSubpixelScale;
-    int x_first = t.min_x, x_last = t.max_x;
-    k.tested += uint64_t(x_last - x_first + 1);  // the bounding box's pixels of this row
-    if constexpr (Inside == InsideTest::edge_function) {
-      // The columns where every E_i + bias_i >= 0, solved exactly in integers, so the
-      // loop visits the covered span only (the test below still decides each pixel).
-      // Narrow rows are cheaper to scan than three 64-bit divisions.
-      if (x_last - x_first >= kSpanSolveWidth &&
-          !inside_span(e, edges.dy, bias, x_last - x_first, x_first, x_last))
-        continue;
-      for (int i = 0; i < 3; ++i) e[i] -= edges.dy[i] * kSubpixelScale * (x_first - t.min_x);
-    }
-    for (int x = x_first; x <= x_last; ++x, e[0] -= sx0, e[1] -= sx1, e[2] -= sx2) {
-      Vec3 lambda;
+  // Every covered pixel centre of rows y0..y1, in order: fragment(i, lambda) with i the
+  // pixel's index and lambda its screen-space weights.
+  auto scan = [&](auto fragment) {
+    for (int y = y0; y <= y1; ++y) {
+      int64_t e[3];
+      for (int i = 0; i < 3; ++i) e[i] = edges.at(i, t.min_x, y);
+      const size_t row = size_t(y) * size_t(target.width);
+      // E_i(x + 1, y) = E_i(x, y) - dy_i * 256: one pixel step in 24.8 units.
+      const int64_t sx0 = edges.dy[0] * kSubpixelScale, sx1 = edges.dy[1] * kSubpixelScale,
+                    sx2 = edges.dy[2] * kSubpixelScale;
+      int x_first = t.min_x, x_last = t.max_x;
+      tested += uint64_t(x_last - x_first + 1);  // the bounding box's pixels of this row
       if constexpr (Inside == InsideTest::edge_function) {
-        if (((e[0] + bias[0]) | (e[1] + bias[1]) | (e[2] + bias[2])) < 0) continue;
-        lambda = Vec3(float(e[0]), float(e[1]), float(e[2])) * inv_area;
-      } else {
-        lambda = barycentric_lecture({float(x) + 0.5f, float(y) + 0.5f}, p1, p2, p3);
-        if (!(lambda.x >= 0.0f && lambda.y >= 0.0f && lambda.z >= 0.0f)) continue;
-      }
-      k.inside++;
-      const size_t i = row + size_t(x);
-      if (Test == DepthTest::always && defer) {
-        if (clip_each) {
-          const float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
-          if (!(z >= 0.0f && z <= 1.0f)) continue;
-        }
-        k.passed++;
-        k.covered += target.ids[i] == kBackgroundId;  // first paint
-        target.ids[i] = deferred_index;
-        if (target.writes) target.writes[i] += 1.0f;
-        continue;
-      }
-      float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
-      if (!(z >= 0.0f && z <= 1.0f)) continue;  // outside [near, far]: the far-plane clip, per pixel
-      float q = Store::quantize(z);
-      if constexpr (Test == DepthTest::less) {
-        if (!Store::closer(q, target.depth[i])) {
-          k.failed++;
+        // The columns where every E_i + bias_i >= 0, solved exactly in integers, so the
+        // loop visits the covered span only (the test below still decides each pixel).
+        // Narrow rows are cheaper to scan than three 64-bit divisions.
+        if (x_last - x_first >= kSpanSolveWidth &&
+            !inside_span(e, edges.dy, bias, x_last - x_first, x_first, x_last))
           continue;
-        }
+        for (int i = 0; i < 3; ++i) e[i] -= edges.dy[i] * kSubpixelScale * (x_first - t.min_x);
       }
-      k.passed++;
-      if constexpr (Test == DepthTest::always) k.covered += target.ids[i] == kBackgroundId;  // first paint
-      target.depth[i] = q;
-      target.ids[i] = t.id;
-      target.bary[i] = scene_bary(t, corners, lambda, perspective);
-      if (target.writes) target.writes[i] += 1.0f;
+      for (int x = x_first; x <= x_last; ++x, e[0] -= sx0, e[1] -= sx1, e[2] -= sx2) {
+        Vec3 lambda;
+        if constexpr (Inside == InsideTest::edge_function) {
+          if (((e[0] + bias[0]) | (e[1] + bias[1]) | (e[2] + bias[2])) < 0) continue;
+          lambda = Vec3(float(e[0]), float(e[1]), float(e[2])) * inv_area;
+        } else {
+          lambda = barycentric_lecture({float(x) + 0.5f, float(y) + 0.5f}, p1, p2, p3);
+          if (!(lambda.x >= 0.0f && lambda.y >= 0.0f && lambda.z >= 0.0f)) continue;
+        }
+        inside++;
+        fragment(row + size_t(x), lambda);
+      }
     }
+  };
+  auto depth_at = [&](Vec3 lambda) { return lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2]; };
+  // Every fragment with its depth and barycentrics: the depth test's, and the painters' for
+  // small triangles. Depth outside [near, far] is the far-plane clip, per pixel.
+  auto direct = [&](size_t i, Vec3 lambda) {
+    const float z = depth_at(lambda);
+    if (!(z >= 0.0f && z <= 1.0f)) return;
+    const float q = Store::quantize(z);
+    if constexpr (Test == DepthTest::less) {
+      if (!Store::closer(q, depth[i])) {
+        failed++;
+        return;
+      }
+    }
+    passed++;
+    if constexpr (Test == DepthTest::always) covered += ids[i] == kBackgroundId;  // first paint
+    depth[i] = q;
+    ids[i] = t.id;
+    bary[i] = scene_bary(t, corners, lambda, perspective);
+    if (writes) writes[i] += 1.0f;
+  };
+  if constexpr (Test == DepthTest::less) {
+    scan(direct);
+  } else if (int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) < kDeferArea) {
+    scan(direct);
+  } else {
+    // A large triangle without a depth test: its fragments store only its index (the
+    // resolve computes the last one's attributes). Their depth is still needed for the
+    // [near, far] clip unless every vertex is inside with a margin: the edge-function weights
+    // are >= 0 and sum to 1 within 4 float ulps, so z then stays in [0, 1].
+    k.deferred = true;
+    const uint32_t deferred_index = kDeferred | index;
+    const bool clip_each = Inside != InsideTest::edge_function ||
+                           !(std::min({t.z[0], t.z[1], t.z[2]}) >= 0.0f &&
+                             std::max({t.z[0], t.z[1], t.z[2]}) <= 1.0f - 1e-6f);
+    scan([&](size_t i, Vec3 lambda) {
+      if (clip_each) {
+        const float z = depth_at(lambda);
+        if (!(z >= 0.0f && z <= 1.0f)) return;
+      }
+      passed++;
+      covered += ids[i] == kBackgroundId;  // first paint
+      ids[i] = deferred_index;
+      if (writes) writes[i] += 1.0f;
+    });
   }
+  k.tested += tested;
+  k.inside += inside;
+  k.passed += passed;
+  k.failed += failed;
+  k.covered += covered;
 }
 
 using DrawFunction = void (*)(const ScreenTriangle&, uint32_t, int, int, bool, Target&, BandCounters&);
