@@ -108,25 +108,40 @@ struct Timing {
   std::vector<double> zbuffer, painter, sort, newell, bsp_frame, bsp_build;
 };
 
-// One round of every algorithm on the scene; appends frame times.
+// One round of every algorithm on the scene; appends frame times. The z-buffer and the
+// naive painter, whose ratio is the target, swap places every other round: whichever runs
+// second finds the first one's frame in cache and its freed buffers to reuse.
 bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& base, bool newell,
-               bool build_bsp_each_round, painter::BspTree* tree, Timing& t, std::string& error) {
+               bool build_bsp_each_round, int round, painter::BspTree* tree, Timing& t,
+               std::string& error) {
   RenderSettings s = base;
   s.diagnostic_maps = false;  // time the algorithms, not the overdraw map (its own pass)
-  WorldGeometry world = flatten(scene);
   raster::ScreenGeometry none;
   // z-buffer: the whole frame (flatten, vertex stage, raster, shade).
-  auto z = render_zbuffer(scene, camera, s);
-  if (!z) return error = z.error(), false;
-  t.zbuffer.push_back(z->times.total_ms);
-  // Naive painter: flatten + vertex stage + sort + draw (no depth test) + shade.
-  auto t0 = std::chrono::steady_clock::now();
+  auto zbuffer = [&] {
+    auto z = render_zbuffer(scene, camera, s);
+    if (!z) return error = z.error(), false;
+    t.zbuffer.push_back(z->times.total_ms);
+    return true;
+  };
+  // Naive painter: flatten (with the sort beside it) + vertex stage + draw (no depth test) + shade.
   WorldGeometry w;
-  painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
-  double sort_ms = plan.extra["sort_ms"];
-  Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
-  t.painter.push_back(ms_since(t0));
-  t.sort.push_back(sort_ms);
+  auto naive_painter = [&] {
+    auto t0 = std::chrono::steady_clock::now();
+    painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
+    double sort_ms = plan.extra["sort_ms"];
+    Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
+    t.painter.push_back(ms_since(t0));
+    t.sort.push_back(sort_ms);
+  };
+  if (round % 2 == 0) {
+    if (!zbuffer()) return false;
+    naive_painter();
+  } else {
+    naive_painter();
+    if (!zbuffer()) return false;
+  }
+  auto t0 = std::chrono::steady_clock::now();
   // Newell.
   if (newell) {
     t0 = std::chrono::steady_clock::now();
@@ -194,7 +209,7 @@ int bench_painter(const std::vector<std::string>& raw) {
   painter::BspTree tree;
   std::string error;
   for (int i = 0; i < args->frames; ++i)
-    if (!run_round(*scene, camera, settings, true, true, &tree, t, error)) {
+    if (!run_round(*scene, camera, settings, true, true, i, &tree, t, error)) {
       std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
       return 1;
     }
@@ -256,7 +271,7 @@ int bench_painter(const std::vector<std::string>& raw) {
     bool newell = int(w.triangles.size()) <= args->newell_max;
     int frames = n >= 500000 ? std::min(args->frames, 3) : args->frames;
     for (int i = 0; i < frames; ++i)
-      if (!run_round(s, *s.camera, settings, newell, i == 0, &tr, st, error)) {
+      if (!run_round(s, *s.camera, settings, newell, i == 0, i, &tr, st, error)) {
         std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
         return 1;
       }
