@@ -20,6 +20,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -105,7 +106,7 @@ Scene sphere_cluster(int n) {
 }
 
 struct Timing {
-  std::vector<double> zbuffer, painter, sort, newell, bsp_frame, bsp_build;
+  std::vector<double> zbuffer, painter, sort, flatten, newell, bsp_frame, bsp_build;
 };
 
 // One round of every algorithm on the scene; appends frame times. The z-buffer and the
@@ -130,6 +131,7 @@ bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& b
     auto t0 = std::chrono::steady_clock::now();
     painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
     double sort_ms = plan.extra["sort_ms"];
+    t.flatten.push_back(plan.extra["flatten_ms"]);
     Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
     t.painter.push_back(ms_since(t0));
     t.sort.push_back(sort_ms);
@@ -250,8 +252,15 @@ int bench_painter(const std::vector<std::string>& raw) {
                   x("bsp_nodes"), x("bsp_depth"), x("bsp_split_triangles"), triangle_count(*scene), x("bsp_splits"),
                   x("bsp_pieces"), x("pieces_per_triangle"));
   }
-  std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.2f (target <= 1)\n",
-              median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer));
+  // The ratio of each round's two frames, which ran back to back on the same machine load:
+  // steadier than the ratio of the two medians when the load drifts between rounds.
+  std::vector<double> paired(t.painter.size());
+  for (size_t i = 0; i < paired.size(); ++i) paired[i] = t.painter[i] / t.zbuffer[i];
+  std::printf("naive painter: sort %.2f ms beside flatten %.2f ms (medians)\n", median(t.sort), median(t.flatten));
+  std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.3f; per round: median %.3f, "
+              "%.3f to %.3f (target <= 1)\n",
+              median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer), median(paired),
+              *std::min_element(paired.begin(), paired.end()), *std::max_element(paired.begin(), paired.end()));
   if (!args->sweep) return 0;
 
   // Part 2: the sweep.

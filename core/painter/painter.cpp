@@ -93,11 +93,16 @@ PainterPlan plan_painter(const Scene& scene, const Camera& camera, const RenderS
   auto t0 = std::chrono::steady_clock::now();
   PainterPlan plan;
   std::vector<uint32_t> sorted;
-  double sort_ms = 0;
+  double sort_ms = 0, flatten_ms = 0;
   auto sort = [&] {
     auto t = std::chrono::steady_clock::now();
     sorted = sort_descending(depth_keys(scene, camera, settings.painter_sort));
     sort_ms = ms_since(t);
+  };
+  auto flatten_scene = [&] {
+    auto t = std::chrono::steady_clock::now();
+    world = flatten(scene);
+    flatten_ms = ms_since(t);
   };
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   if (threads >= 2) {
@@ -105,15 +110,16 @@ PainterPlan plan_painter(const Scene& scene, const Camera& camera, const RenderS
 #pragma omp parallel sections num_threads(2)
     {
 #pragma omp section
-      world = flatten(scene);
+      flatten_scene();
 #pragma omp section
       sort();
     }
   } else {
-    world = flatten(scene);
+    flatten_scene();
     sort();
   }
   plan.extra["sort_ms"] = sort_ms;
+  plan.extra["flatten_ms"] = flatten_ms;
   project_sorted(world, camera, settings, sorted, plan);
   plan.plan_ms = ms_since(t0);
   return plan;
