@@ -3,7 +3,7 @@
 #include "cli/options.h"
 #include "cli/render_json.h"
 #include "cli/scene_source.h"
-#include "gl/gpu_renderer.h"
+#include "gpu_backend.h"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -79,18 +79,9 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch) : window_(window), l
   start_time_ = last_frame_time_ = Clock::now();
 }
 
-LabApp::~LabApp() {
-  // The GPU renderer must go while the window's context is current (it still is).
-  gpu_.reset();
-}
+LabApp::~LabApp() = default;
 
 Status LabApp::init() {
-  auto gpu = gl::GpuRenderer::create();
-  if (gpu)
-    gpu_ = std::move(gpu).value();
-  else
-    gpu_error_ = "GPU reference unavailable: " + gpu.error();
-  glBindFramebuffer(GL_FRAMEBUFFER, 0);
   if (Status st = load_scene(launch_.scene, true); !st) return st;
   if (launch_.camera) camera_ = initial_camera_ = *launch_.camera;
   if (launch_.inspect_x >= 0) {  // --inspect X,Y: pinned as if clicked
@@ -226,55 +217,13 @@ bool LabApp::slot_needed(int index) const {
 void LabApp::schedule_renders() {
   for (Slot& slot : slots_) {
     if (slot.requested == generation_ || !slot_needed(int(&slot - slots_.data()))) continue;
-    RenderJob job{generation_, scene_, world_, camera_, slot_settings(slot)};
-    if (slot.is_gpu()) {
-      slot.worker.reset();
-      continue;  // render_gpu() below
+    if (!slot.worker || slot.gpu_worker != slot.is_gpu()) {  // new, or the algorithm changed kind
+      slot.worker = std::make_unique<RenderWorker>([] { glfwPostEmptyEvent(); },
+                                                   slot.is_gpu() ? BackendFactory(make_gpu_backend) : nullptr);
+      slot.gpu_worker = slot.is_gpu();
     }
-    if (!slot.worker) slot.worker = std::make_unique<RenderWorker>([] { glfwPostEmptyEvent(); });
-    slot.worker->submit(std::move(job));
+    slot.worker->submit(RenderJob{generation_, scene_, world_, camera_, slot_settings(slot)});
     slot.requested = generation_;
-  }
-  render_gpu();
-}
-
-void LabApp::render_gpu() {
-  for (Slot& slot : slots_) {
-    if (!slot.is_gpu() || slot.requested == generation_ || !slot_needed(int(&slot - slots_.data()))) continue;
-    slot.requested = generation_;
-    RenderResult result;
-    result.job = RenderJob{generation_, scene_, world_, camera_, slot_settings(slot)};
-    if (!gpu_) {
-      result.error = gpu_error_;
-    } else {
-      auto t0 = Clock::now();
-      Status st = ok_status();
-      if (gpu_scene_version_ != scene_version_) {
-        st = gpu_->set_scene(*scene_);
-        if (st) gpu_scene_version_ = scene_version_;
-      }
-      if (st) {
-        Expected<Frame> frame = gpu_->render(camera_, result.job.settings);
-        if (frame)
-          result.frame = std::make_shared<const Frame>(std::move(frame).value());
-        else
-          result.error = frame.error();
-      } else {
-        result.error = st.error();
-      }
-      result.wall_ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-      // The renderer leaves its framebuffer and (GL 4.5) its clip control bound; the UI
-      // draws into the window with GL's defaults.
-      glBindFramebuffer(GL_FRAMEBUFFER, 0);
-#ifdef GL_VERSION_4_5
-      if (gl::gl_version() >= 45) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);
-#endif
-      glDisable(GL_DEPTH_TEST);
-      glDisable(GL_CULL_FACE);
-      if (std::string e = gl::take_gl_errors("GPU reference"); !e.empty() && result.error.empty())
-        result.error = e;
-    }
-    accept_result(slot, std::move(result));
   }
 }
 
@@ -493,13 +442,11 @@ int LabApp::run() {
   bool final_frame = false;
   start_time_ = last_frame_time_ = Clock::now();
   while (!glfwWindowShouldClose(window_) || quit_requested_) {
-    // Poll while something moves (input in the last moments, the turntable, a GPU render
-    // to do, --quit-after-frames); otherwise sleep until an event or a CPU frame arrives
-    // (the worker posts an empty event), so an idle window leaves the cores to rendering.
+    // Poll while something moves (input in the last moments, the turntable,
+    // --quit-after-frames); otherwise sleep until an event or a frame arrives (the workers
+    // post an empty event), so an idle window leaves the cores to rendering.
     bool active = turntable_ || quit_requested_ || launch_.quit_after_frames >= 0 ||
                   Clock::now() < active_until_ || ImGui::IsAnyMouseDown();
-    for (size_t i = 0; i < slots_.size(); ++i)
-      if (slots_[i].is_gpu() && slot_needed(int(i)) && slots_[i].shown != generation_) active = true;
     if (active) {
       glfwPollEvents();
     } else {

@@ -34,10 +34,6 @@
 struct GLFWwindow;
 struct ImDrawList;
 
-namespace rlab::gl {
-class GpuRenderer;
-}
-
 namespace rlab::ui {
 
 inline constexpr const char* kGpuAlgorithm = "gl";
@@ -50,8 +46,9 @@ enum class Layout { single, side_by_side, grid };
 struct Slot {
   const char* label = "A";
   std::string algorithm = "zbuffer";
-  std::unique_ptr<RenderWorker> worker;  // CPU slots
-  uint64_t requested = 0;                // generation last submitted (CPU) or rendered (GPU)
+  std::unique_ptr<RenderWorker> worker;  // CPU algorithms, or the GPU in its own context
+  bool gpu_worker = false;               // worker renders with the GPU backend
+  uint64_t requested = 0;                // generation last submitted
   // The last finished frame and the job it came from.
   std::shared_ptr<const Frame> frame;
   RenderJob job;
@@ -97,7 +94,6 @@ class LabApp {
   void ensure_orbit();
   void detect_changes();
   void schedule_renders();
-  void render_gpu();
   void collect_results();
   void accept_result(Slot& slot, RenderResult result);
   void update_textures();
@@ -205,11 +201,8 @@ class LabApp {
   std::string prev_algorithms_;
   float prev_scale_ = 0;
 
-  // Slots and the GPU renderer.
+  // Slots (each renders on its own worker thread).
   std::array<Slot, 2> slots_;
-  std::unique_ptr<gl::GpuRenderer> gpu_;
-  std::string gpu_error_;
-  uint64_t gpu_scene_version_ = 0;
 
   // Views.
   Layout layout_ = Layout::grid;

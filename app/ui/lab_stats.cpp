@@ -127,7 +127,7 @@ void LabApp::draw_slot_stats(const Slot& slot) {
     ImGui::Text("GPU frame %.2f ms (clear + draw, glFinish)", t.total_ms);
     auto it = f.extra.find("gl_min_ms");
     if (it != f.extra.end()) ImGui::TextColored(kDimColor, "fastest %.2f ms", it->second);
-    ImGui::TextColored(kDimColor, "with readback and upload: %.2f ms", slot.wall_ms);
+    ImGui::TextColored(kDimColor, "with readback, on its worker thread: %.2f ms", slot.wall_ms);
     ImGui::Text("fragments passing depth: %llu", static_cast<unsigned long long>(f.counters.depth_passed));
   } else {
     if (ImGui::BeginTable("times", 2, ImGuiTableFlags_SizingStretchProp)) {

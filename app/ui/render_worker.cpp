@@ -6,8 +6,19 @@
 
 namespace rlab::ui {
 
-RenderWorker::RenderWorker(std::function<void()> on_done)
-    : on_done_(std::move(on_done)), thread_([this] { run(); }) {}
+namespace {
+
+class CoreBackend : public RenderBackend {
+ public:
+  Expected<Frame> render(const RenderJob& job) override {
+    return rlab::render(*job.scene, job.camera, job.settings);
+  }
+};
+
+}  // namespace
+
+RenderWorker::RenderWorker(std::function<void()> on_done, BackendFactory backend)
+    : on_done_(std::move(on_done)), backend_factory_(std::move(backend)), thread_([this] { run(); }) {}
 
 RenderWorker::~RenderWorker() {
   jobs_.stop();
@@ -15,10 +26,12 @@ RenderWorker::~RenderWorker() {
 }
 
 void RenderWorker::run() {
+  std::unique_ptr<RenderBackend> backend =
+      backend_factory_ ? backend_factory_() : std::make_unique<CoreBackend>();
   while (std::optional<RenderJob> job = jobs_.wait([] {})) {
     RenderResult result;
     auto t0 = std::chrono::steady_clock::now();
-    Expected<Frame> frame = render(*job->scene, job->camera, job->settings);
+    Expected<Frame> frame = backend->render(*job);
     result.wall_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     if (frame)

@@ -1,11 +1,12 @@
-// CPU rendering off the UI thread. One worker thread per CPU view slot renders the newest
-// job it was given; jobs submitted while it renders replace each other (only the newest
+// Rendering off the UI thread. One worker thread per view slot (CPU algorithms, and the GPU
+// reference in its own headless GL context: gpu_backend.h) renders the newest job it was given; jobs submitted while it renders replace each other (only the newest
 // waits), so a changed setting supersedes every stale request. core's render() cannot be
 // interrupted, so the render in flight finishes; the UI keeps showing the last finished
 // frame and marks it stale until a frame of the current generation arrives.
 #pragma once
 
 #include "camera.h"
+#include "expected.h"
 #include "frame.h"
 #include "latest_job.h"
 #include "scene.h"
@@ -35,11 +36,20 @@ struct RenderResult {
   double wall_ms = 0;  // render() call as seen by the worker (validation + algorithm)
 };
 
+// What renders a worker's jobs. It is created, used and destroyed on the worker's own
+// thread: a GL context is current on one thread only.
+class RenderBackend {
+ public:
+  virtual ~RenderBackend() = default;
+  virtual Expected<Frame> render(const RenderJob& job) = 0;
+};
+using BackendFactory = std::function<std::unique_ptr<RenderBackend>()>;
+
 class RenderWorker {
  public:
   // on_done runs on the worker thread after each finished render (the app wakes its
-  // event loop with it).
-  explicit RenderWorker(std::function<void()> on_done = {});
+  // event loop with it). Without a factory the worker renders with core's render().
+  explicit RenderWorker(std::function<void()> on_done = {}, BackendFactory backend = {});
   ~RenderWorker();
   RenderWorker(const RenderWorker&) = delete;
   RenderWorker& operator=(const RenderWorker&) = delete;
@@ -56,6 +66,7 @@ class RenderWorker {
 
   LatestJob<RenderJob, RenderResult> jobs_;
   std::function<void()> on_done_;
+  BackendFactory backend_factory_;
   std::thread thread_;
 };
 

@@ -190,6 +190,27 @@ TEST_CASE("app: the window shows the scene, reacts to a key, and keeps the scene
   CHECK(error_red_pixels(start, kControls) == 0);
   std::string start_log = read_text(dir / "start.log");
   CHECK(start_log.find("scene 'showcase'") != std::string::npos);
+  // View B is the GPU reference (gl), rendered in its own headless context on a worker
+  // thread: the same picture as A's, 448 rows lower (llvmpipe against core: a few levels
+  // of difference at most on average). Where no GL context can be made (test_gpu skips
+  // there too) the slot reports it in the summary instead.
+  if (start_log.find("GPU reference unavailable") != std::string::npos) {
+    MESSAGE("B (gl) not checked: " << start_log);
+  } else {
+    const Rect kBColor{kAColor.x0, kAColor.y0 + 448, kAColor.x1, kAColor.y1 + 448};
+    RegionStats gpu = region_stats(start, kBColor);
+    MESSAGE("B framebuffer (gl): " << gpu.colourful << " colourful, " << gpu.distinct << " colours");
+    CHECK(gpu.colourful > 2000);
+    CHECK(gpu.distinct > 200);
+    double a_vs_b = 0;
+    for (int y = kAColor.y0; y < kAColor.y1; ++y)
+      for (int x = kAColor.x0; x < kAColor.x1; ++x)
+        for (int c = 0; c < 3; ++c) a_vs_b += std::abs(int(start.at(x, y)[c]) - int(start.at(x, y + 448)[c]));
+    a_vs_b /= double(kAColor.x1 - kAColor.x0) * double(kAColor.y1 - kAColor.y0) * 3.0;
+    MESSAGE("mean |A - B| over the framebuffer views: " << a_vs_b << " levels");
+    CHECK(a_vs_b < 3.0);
+    CHECK(start_log.find("slot B gl: 1 frames finished") != std::string::npos);
+  }
 
   if (!input) return;
 
