@@ -147,7 +147,7 @@ void ShadeContext::prepare(TriangleCache& t, uint32_t triangle) const {
   t.uv0 = world_.uvs[t.tri.x];
   t.uv1 = world_.uvs[t.tri.y];
   t.uv2 = world_.uvs[t.tri.z];
-  t.m = material_params(scene_, settings_, world_.triangle_material[triangle], &mips_);
+  t.m = materials_[world_.triangle_material[triangle]];
   t.textured = t.m.color.level0 || t.m.normal.level0 || t.m.bump.level0;
   if (t.m.normal.level0 || t.m.bump.level0)
     t.tangents = triangle_tangents(t.p0, t.p1, t.p2, t.uv0, t.uv1, t.uv2);
@@ -228,10 +228,15 @@ ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const
       footprint_(pixel_footprint(camera, settings)),
       mips_(missing_mips(scene, settings)),
       gouraud_(settings.normals == NormalMode::vertex && settings.shading != ShadingModel::flat_color) {
+  // Once per material, not once per triangle prepare() meets (mips_ is final here).
+  for (uint32_t m = 0; m < uint32_t(scene.materials.size()); ++m)
+    materials_.push_back(material_params(scene, settings, m, &mips_));
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   if (gouraud_ && vertex_lighting)
     vertex_light_ = rlab::vertex_lighting(scene, world, camera, settings, setup_, threads);
 }
+
+ShadeContext::~ShadeContext() = default;
 
 Vec3 ShadeContext::shade(uint32_t triangle, Vec2 bary, uint32_t light_mask) const {
   TriangleCache cache;

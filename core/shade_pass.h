@@ -44,6 +44,8 @@ PixelFootprint pixel_footprint(const Camera& camera, const RenderSettings& setti
 
 ShadingSetup shading_setup(const Scene& scene, const RenderSettings& settings);
 
+struct MaterialParams;  // shade_cache.h
+
 // Everything the shading of one frame needs, resolved once per frame (per-vertex light sums
 // for Gouraud shading included), so shading a sample is a pure function of (triangle, bary).
 class ShadeContext {
@@ -53,6 +55,10 @@ class ShadeContext {
   // then does not light every vertex of the scene.
   ShadeContext(const Scene& scene, const WorldGeometry& world, const Camera& camera,
                const RenderSettings& settings, bool vertex_lighting = true);
+  ~ShadeContext();
+  // Not copied or moved: the materials point into mips_.
+  ShadeContext(const ShadeContext&) = delete;
+  ShadeContext& operator=(const ShadeContext&) = delete;
   // The colour of the point at barycentrics bary = (b1, b2) on triangle. Bit k of
   // light_mask clear: light k is occluded there (Gouraud shading sums the lights at the
   // vertices and ignores the mask).
@@ -86,6 +92,7 @@ class ShadeContext {
   ShadingSetup setup_;
   PixelFootprint footprint_;
   std::vector<std::vector<ColorImage>> mips_;  // chains of textures whose Texture::mips is empty
+  std::vector<MaterialParams> materials_;      // each scene material with the overrides applied
   bool gouraud_;
   std::vector<VertexLight> vertex_light_;
 };
