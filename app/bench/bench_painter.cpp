@@ -4,8 +4,8 @@
 // pixels of each against the z-buffer; then a sweep over procedural meshes of growing size
 // (clusters of interpenetrating UV spheres, 1k to 1M triangles): BSP build time and pieces
 // per triangle (heuristic and random splitter), and the frame time of every painter and the
-// z-buffer. Medians of --frames runs, algorithms interleaved within a round so all see the
-// same machine load. CSV files go to --out.
+// z-buffer. Medians of --frames runs: the z-buffer and the naive painter in rounds of
+// their own, back to back (run_pair_round), then the exact painters. CSV files go to --out.
 #include "bench.h"
 
 #include "cli/options.h"
@@ -109,12 +109,13 @@ struct Timing {
   std::vector<double> zbuffer, painter, sort, flatten, newell, bsp_frame, bsp_build;
 };
 
-// One round of every algorithm on the scene; appends frame times. The z-buffer and the
-// naive painter, whose ratio is the target, swap places every other round: whichever runs
-// second finds the first one's frame in cache and its freed buffers to reuse.
-bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& base, bool newell,
-               bool build_bsp_each_round, int round, painter::BspTree* tree, Timing& t,
-               std::string& error) {
+// One round of the z-buffer and the naive painter, whose ratio is the target; appends
+// their frame times. The two run back to back and swap places every other round (whichever
+// runs second finds the first one's buffers to reuse). Their rounds are kept apart from the
+// exact painters' (run_exact_round), whose BSP build allocates hundreds of MB and would
+// flush the caches between them: an app renders frame after frame.
+bool run_pair_round(const Scene& scene, const Camera& camera, const RenderSettings& base, int round,
+                    Timing& t, std::string& error) {
   RenderSettings s = base;
   s.diagnostic_maps = false;  // time the algorithms, not the overdraw map (its own pass)
   raster::ScreenGeometry none;
@@ -126,9 +127,9 @@ bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& b
     return true;
   };
   // Naive painter: flatten (with the sort beside it) + vertex stage + draw (no depth test) + shade.
-  WorldGeometry w;
   auto naive_painter = [&] {
     auto t0 = std::chrono::steady_clock::now();
+    WorldGeometry w;
     painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
     double sort_ms = plan.extra["sort_ms"];
     t.flatten.push_back(plan.extra["flatten_ms"]);
@@ -143,10 +144,19 @@ bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& b
     naive_painter();
     if (!zbuffer()) return false;
   }
-  auto t0 = std::chrono::steady_clock::now();
+  return true;
+}
+
+// One round of Newell-Newell-Sancha (when asked) and the BSP; appends their times.
+void run_exact_round(const Scene& scene, const Camera& camera, const RenderSettings& base, bool newell,
+                     bool build_bsp_each_round, painter::BspTree* tree, Timing& t) {
+  RenderSettings s = base;
+  s.diagnostic_maps = false;
+  raster::ScreenGeometry none;
+  const WorldGeometry w = flatten(scene);
   // Newell.
   if (newell) {
-    t0 = std::chrono::steady_clock::now();
+    auto t0 = std::chrono::steady_clock::now();
     painter::PainterPlan np = painter::plan_newell(w, camera, s);
     Frame nf = painter::finish_painter(std::move(np), none, scene, w, camera, s, false);
     t.newell.push_back(ms_since(t0));
@@ -157,12 +167,12 @@ bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& b
     auto built = painter::build_bsp(w);
     if (!built) {  // over the BSP limits: report and go on without the BSP
       std::printf("note: %s\n", built.error().c_str());
-      return true;
+      return;
     }
     *tree = std::move(*built);
     t.bsp_build.push_back(tree->build_ms);
   }
-  t0 = std::chrono::steady_clock::now();
+  auto t0 = std::chrono::steady_clock::now();
   std::vector<uint32_t> pieces = painter::back_to_front(*tree, camera.position);
   painter::PieceGeometry g = painter::project_pieces(tree->pieces, camera, s);
   painter::PainterPlan bp;
@@ -170,7 +180,6 @@ bool run_round(const Scene& scene, const Camera& camera, const RenderSettings& b
   bp.geometry = std::move(g.screen);
   Frame bf = painter::finish_painter(std::move(bp), none, scene, w, camera, s, false);
   t.bsp_frame.push_back(ms_since(t0));
-  return true;
 }
 
 }  // namespace
@@ -211,10 +220,11 @@ int bench_painter(const std::vector<std::string>& raw) {
   painter::BspTree tree;
   std::string error;
   for (int i = 0; i < args->frames; ++i)
-    if (!run_round(*scene, camera, settings, true, true, i, &tree, t, error)) {
+    if (!run_pair_round(*scene, camera, settings, i, t, error)) {
       std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
       return 1;
     }
+  for (int i = 0; i < args->frames; ++i) run_exact_round(*scene, camera, settings, true, true, &tree, t);
   // Accuracy, once per algorithm, through the public entry point.
   std::ofstream csv(args->out + "/bench_painter_mesh.csv");
   csv << "algorithm,triangles,width,height,frame_ms,sort_or_build_ms,triangles_drawn,overdraw_ratio,"
@@ -280,10 +290,11 @@ int bench_painter(const std::vector<std::string>& raw) {
     bool newell = int(w.triangles.size()) <= args->newell_max;
     int frames = n >= 500000 ? std::min(args->frames, 3) : args->frames;
     for (int i = 0; i < frames; ++i)
-      if (!run_round(s, *s.camera, settings, newell, i == 0, i, &tr, st, error)) {
+      if (!run_pair_round(s, *s.camera, settings, i, st, error)) {
         std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
         return 1;
       }
+    for (int i = 0; i < frames; ++i) run_exact_round(s, *s.camera, settings, newell, i == 0, &tr, st);
     double ppt = double(tr.pieces.size()) / double(w.triangles.size());
     double rppt = rnd ? double(rnd->pieces.size()) / double(w.triangles.size()) : 0.0;
     std::printf("%10zu %10.1f %8.3f %6d %10.1f %8.3f %6d %9.2f %9.2f %9.2f %9.2f%s\n", w.triangles.size(),
