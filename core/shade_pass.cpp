@@ -63,12 +63,12 @@ MipChains missing_mips(const Scene& scene, const RenderSettings& settings) {
 using VertexLight = ShadeContext::VertexLight;
 
 // Per-vertex light sums for Gouraud shading: [0] with the vertex normal, [1] with -normal.
-std::vector<VertexLight> vertex_lighting(const Scene& scene, const WorldGeometry& world,
-                                         const Camera& camera, const RenderSettings& settings,
+std::vector<VertexLight> vertex_lighting(const std::vector<MaterialParams>& materials,
+                                         const WorldGeometry& world, const Camera& camera,
                                          const ShadingSetup& setup, int threads) {
   std::vector<float> shininess(world.positions.size(), 1.0f);
   for (size_t t = 0; t < world.triangles.size(); ++t) {
-    float x = material_params(scene, settings, world.triangle_material[t]).x;
+    float x = materials[world.triangle_material[t]].x;
     shininess[world.triangles[t].x] = shininess[world.triangles[t].y] =
         shininess[world.triangles[t].z] = x;
   }
@@ -233,7 +233,7 @@ ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const
     materials_.push_back(material_params(scene, settings, m, &mips_));
   const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
   if (gouraud_ && vertex_lighting)
-    vertex_light_ = rlab::vertex_lighting(scene, world, camera, settings, setup_, threads);
+    vertex_light_ = rlab::vertex_lighting(materials_, world, camera, setup_, threads);
 }
 
 ShadeContext::~ShadeContext() = default;

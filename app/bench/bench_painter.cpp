@@ -110,8 +110,8 @@ struct Timing {
 };
 
 // One round of the z-buffer and the naive painter, whose ratio is the target; appends
-// their frame times. The two run back to back and swap places every other round (whichever
-// runs second finds the first one's buffers to reuse). Their rounds are kept apart from the
+// their frame times. The two run back to back and swap places each round (whichever runs
+// second finds the first one's buffers to reuse). Their rounds are kept apart from the
 // exact painters' (run_exact_round), whose BSP build allocates hundreds of MB and would
 // flush the caches between them: an app renders frame after frame.
 bool run_pair_round(const Scene& scene, const Camera& camera, const RenderSettings& base, int round,
@@ -131,11 +131,10 @@ bool run_pair_round(const Scene& scene, const Camera& camera, const RenderSettin
     auto t0 = std::chrono::steady_clock::now();
     WorldGeometry w;
     painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
-    double sort_ms = plan.extra["sort_ms"];
+    t.sort.push_back(plan.extra["sort_ms"]);
     t.flatten.push_back(plan.extra["flatten_ms"]);
     Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
     t.painter.push_back(ms_since(t0));
-    t.sort.push_back(sort_ms);
   };
   if (round % 2 == 0) {
     if (!zbuffer()) return false;

@@ -1,6 +1,7 @@
 // Rendering off the UI thread. One worker thread per view slot (CPU algorithms, and the GPU
-// reference in its own headless GL context: gpu_backend.h) renders the newest job it was given; jobs submitted while it renders replace each other (only the newest
-// waits), so a changed setting supersedes every stale request. core's render() cannot be
+// reference in its own headless GL context: gpu_backend.h) renders the newest job it was
+// given; jobs submitted while it renders replace each other (only the newest waits), so a
+// changed setting supersedes every stale request. core's render() cannot be
 // interrupted, so the render in flight finishes; the UI keeps showing the last finished
 // frame and marks it stale until a frame of the current generation arrives.
 #pragma once

@@ -25,6 +25,15 @@ float triangle_key(PainterSort sort, float w0, float w1, float w2) {
                                         : (w0 + w1 + w2) / 3.0f;
 }
 
+// The vertex stage and set-up in the sorted order (a clipped triangle's pieces share its
+// key and stay together), so that the draw reads the triangles in sequence.
+void project_sorted(const WorldGeometry& world, const Camera& camera, const RenderSettings& settings,
+                    const std::vector<uint32_t>& sorted, PainterPlan& plan) {
+  plan.geometry = raster::project_triangles(world, camera, settings, &sorted);
+  plan.order.resize(plan.geometry.triangles.size());
+  std::iota(plan.order.begin(), plan.order.end(), 0u);
+}
+
 }  // namespace
 
 std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort,
@@ -62,19 +71,6 @@ std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterS
   }
   return keys;
 }
-
-namespace {
-
-// The vertex stage and set-up in the sorted order (a clipped triangle's pieces share its
-// key and stay together), so that the draw reads the triangles in sequence.
-void project_sorted(const WorldGeometry& world, const Camera& camera, const RenderSettings& settings,
-                    const std::vector<uint32_t>& sorted, PainterPlan& plan) {
-  plan.geometry = raster::project_triangles(world, camera, settings, &sorted);
-  plan.order.resize(plan.geometry.triangles.size());
-  std::iota(plan.order.begin(), plan.order.end(), 0u);
-}
-
-}  // namespace
 
 PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
                          const RenderSettings& settings) {

@@ -289,9 +289,9 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
     bary[i] = scene_bary(t, corners, lambda, perspective);
     if (writes) writes[i] += 1.0f;
   };
-  if constexpr (Test == DepthTest::less) {
-    scan(direct);
-  } else if (int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) < kDeferArea) {
+  const bool defer = Test == DepthTest::always &&
+                     int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) >= kDeferArea;
+  if (!defer) {
     scan(direct);
   } else {
     // A large triangle without a depth test: its fragments store only its index (the
@@ -405,11 +405,8 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   // sorted) draws that prefix of the triangles as they are.
   std::vector<ScreenTriangle> ordered;
   const std::vector<uint32_t>* order_given = options.order;
-  size_t draw_count = geometry.triangles.size();
-  if (order_given && is_prefix_order(*order_given, geometry.triangles.size())) {
-    draw_count = order_given->size();
-    order_given = nullptr;
-  }
+  const size_t draw_count = order_given ? order_given->size() : geometry.triangles.size();
+  if (order_given && is_prefix_order(*order_given, geometry.triangles.size())) order_given = nullptr;
   if (order_given) {
     const std::vector<uint32_t>& order = *order_given;
     ordered.resize(order.size());
@@ -418,7 +415,6 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
     for (int64_t k = 0; k < n; ++k) ordered[size_t(k)] = geometry.triangles[order[size_t(k)]];
   }
   const std::vector<ScreenTriangle>& triangles = order_given ? ordered : geometry.triangles;
-  if (order_given) draw_count = ordered.size();
 
   // Bin triangles into bands, in draw order.
   const int band_count = (h + kBandRows - 1) / kBandRows;
