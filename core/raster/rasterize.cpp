@@ -125,6 +125,14 @@ Corners corner_map(const ScreenTriangle& t) {
   return Corners::general;
 }
 
+// (a / d, b / d) in one SIMD division: IEEE division lane by lane, so the same floats as
+// two scalar divisions, in the time of one (the fragment loop's costliest instruction).
+[[gnu::always_inline]] inline Vec2 divide_both(float a, float b, float d) {
+  using Float4 = float __attribute__((vector_size(16)));
+  const Float4 q = Float4{a, b, 0.0f, 0.0f} / Float4{d, d, 1.0f, 1.0f};
+  return {q[0], q[1]};
+}
+
 // Barycentrics (b1, b2) in the scene triangle from the screen weights: perspective-correct
 // (weights over w, renormalised) or affine.
 [[gnu::always_inline]] inline Vec2 scene_bary(const ScreenTriangle& t, Corners corners, Vec3 lambda,
@@ -133,8 +141,8 @@ Corners corner_map(const ScreenTriangle& t) {
   if (perspective) {
     w *= Vec3(t.inv_w[0], t.inv_w[1], t.inv_w[2]);
     const float sum = w.x + w.y + w.z;
-    if (corners == Corners::scene) return {w.y / sum, w.z / sum};
-    if (corners == Corners::swapped) return {w.z / sum, w.y / sum};
+    if (corners == Corners::scene) return divide_both(w.y, w.z, sum);
+    if (corners == Corners::swapped) return divide_both(w.z, w.y, sum);
     w /= sum;
   } else {
     if (corners == Corners::scene) return {w.y, w.z};
@@ -444,6 +452,10 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
     // each part of the mesh), a pattern the hardware prefetcher does not follow: fetch a few
     // triangles ahead.
     const std::vector<uint32_t>& list = bands[size_t(b)];
+    // The band's counters on this thread's stack, stored once at the end: neighbouring
+    // entries of `counters` share a cache line, and the two threads draw neighbouring
+    // bands, so adding to them per triangle bounced the line between the cores.
+    BandCounters band_counters;
     constexpr size_t kAhead = 8;
     for (size_t k = 0; k < list.size(); ++k) {
       if (k + kAhead < list.size()) {
@@ -454,9 +466,10 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
       }
       const ScreenTriangle& t = triangles[list[k]];
       draw(t, list[k], std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
-           counters[size_t(b)]);
+           band_counters);
     }
-    if (counters[size_t(b)].deferred)
+    counters[size_t(b)] = band_counters;
+    if (band_counters.deferred)
       resolve(triangles, perspective, band_y0, band_y1, w, local.ids, local.bary, local.depth);
     if (options.band_done) options.band_done(band_y0, band_y1);
   }
