@@ -4,8 +4,8 @@
 // pixels of each against the z-buffer; then a sweep over procedural meshes of growing size
 // (clusters of interpenetrating UV spheres, 1k to 1M triangles): BSP build time and pieces
 // per triangle (heuristic and random splitter), and the frame time of every painter and the
-// z-buffer. Medians of --frames runs: the z-buffer and the naive painter in rounds of
-// their own, back to back (run_pair_round), then the exact painters. CSV files go to --out.
+// z-buffer. Medians of --frames runs: the z-buffer and the naive painter strictly
+// alternating (run_pairs), then the exact painters. CSV files go to --out.
 #include "bench.h"
 
 #include "cli/options.h"
@@ -107,23 +107,29 @@ Scene sphere_cluster(int n) {
 
 struct Timing {
   std::vector<double> zbuffer, painter, sort, flatten, newell, bsp_frame, bsp_build;
+  // Each painter frame over the mean of the z-buffer frames just before and just after it.
+  std::vector<double> paired;
 };
 
-// One round of the z-buffer and the naive painter, whose ratio is the target; appends
-// their frame times. The two run back to back and swap places each round (whichever runs
-// second finds the first one's buffers to reuse). Their rounds are kept apart from the
-// exact painters' (run_exact_round), whose BSP build allocates hundreds of MB and would
-// flush the caches between them: an app renders frame after frame.
-bool run_pair_round(const Scene& scene, const Camera& camera, const RenderSettings& base, int round,
-                    Timing& t, std::string& error) {
+// The z-buffer and the naive painter, whose ratio is the target: `frames` pairs, strictly
+// alternating z p z p ... z (a closing z-buffer frame), each timed by the wall clock from
+// the call until its frame is returned (temporaries freed). Each painter frame is compared
+// with its two neighbours, which cancels the drift of a shared machine's speed. Strict
+// alternation matters: on this VM a frame that follows a frame of the same algorithm takes
+// 3-5 % longer, so swapping the order each round (z p, p z, ...) made pairs of unlike
+// frames. The pairs are kept apart from the exact painters' rounds (run_exact_round), whose
+// BSP build allocates hundreds of MB and would flush the caches between them.
+bool run_pairs(const Scene& scene, const Camera& camera, const RenderSettings& base, int frames,
+               Timing& t, std::string& error) {
   RenderSettings s = base;
   s.diagnostic_maps = false;  // time the algorithms, not the overdraw map (its own pass)
   raster::ScreenGeometry none;
   // z-buffer: the whole frame (flatten, vertex stage, raster, shade).
   auto zbuffer = [&] {
+    auto t0 = std::chrono::steady_clock::now();
     auto z = render_zbuffer(scene, camera, s);
     if (!z) return error = z.error(), false;
-    t.zbuffer.push_back(z->times.total_ms);
+    t.zbuffer.push_back(ms_since(t0));
     return true;
   };
   // Naive painter: flatten (with the sort beside it) + vertex stage + draw (no depth test) + shade.
@@ -136,13 +142,21 @@ bool run_pair_round(const Scene& scene, const Camera& camera, const RenderSettin
     Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
     t.painter.push_back(ms_since(t0));
   };
-  if (round % 2 == 0) {
+  // One pair to warm up (the first frame allocates and faults in its buffers), not counted.
+  if (!zbuffer()) return false;
+  naive_painter();
+  t.zbuffer.pop_back();
+  t.painter.pop_back();
+  t.sort.pop_back();
+  t.flatten.pop_back();
+  const size_t z0 = t.zbuffer.size(), p0 = t.painter.size();
+  for (int i = 0; i < frames; ++i) {
     if (!zbuffer()) return false;
     naive_painter();
-  } else {
-    naive_painter();
-    if (!zbuffer()) return false;
   }
+  if (!zbuffer()) return false;
+  for (size_t i = 0; i < size_t(frames); ++i)  // painter frame i ran between z frames i and i + 1
+    t.paired.push_back(t.painter[p0 + i] / (0.5 * (t.zbuffer[z0 + i] + t.zbuffer[z0 + i + 1])));
   return true;
 }
 
@@ -218,11 +232,10 @@ int bench_painter(const std::vector<std::string>& raw) {
   Timing t;
   painter::BspTree tree;
   std::string error;
-  for (int i = 0; i < args->frames; ++i)
-    if (!run_pair_round(*scene, camera, settings, i, t, error)) {
-      std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
-      return 1;
-    }
+  if (!run_pairs(*scene, camera, settings, args->frames, t, error)) {
+    std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
+    return 1;
+  }
   for (int i = 0; i < args->frames; ++i) run_exact_round(*scene, camera, settings, true, true, &tree, t);
   // Accuracy, once per algorithm, through the public entry point.
   std::ofstream csv(args->out + "/bench_painter_mesh.csv");
@@ -261,13 +274,10 @@ int bench_painter(const std::vector<std::string>& raw) {
                   x("bsp_nodes"), x("bsp_depth"), x("bsp_split_triangles"), triangle_count(*scene), x("bsp_splits"),
                   x("bsp_pieces"), x("pieces_per_triangle"));
   }
-  // The ratio of each round's two frames, which ran back to back on the same machine load:
-  // steadier than the ratio of the two medians when the load drifts between rounds.
-  std::vector<double> paired(t.painter.size());
-  for (size_t i = 0; i < paired.size(); ++i) paired[i] = t.painter[i] / t.zbuffer[i];
+  const std::vector<double>& paired = t.paired;
   std::printf("naive painter: sort %.2f ms beside flatten %.2f ms (medians)\n", median(t.sort), median(t.flatten));
-  std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.3f; per round: median %.3f, "
-              "%.3f to %.3f (target <= 1)\n",
+  std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.3f; each painter frame over its "
+              "two z-buffer neighbours: median %.3f, %.3f to %.3f (target <= 1)\n",
               median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer), median(paired),
               *std::min_element(paired.begin(), paired.end()), *std::max_element(paired.begin(), paired.end()));
   if (!args->sweep) return 0;
@@ -288,11 +298,10 @@ int bench_painter(const std::vector<std::string>& raw) {
     painter::BspTree tr;
     bool newell = int(w.triangles.size()) <= args->newell_max;
     int frames = n >= 500000 ? std::min(args->frames, 3) : args->frames;
-    for (int i = 0; i < frames; ++i)
-      if (!run_pair_round(s, *s.camera, settings, i, st, error)) {
-        std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
-        return 1;
-      }
+    if (!run_pairs(s, *s.camera, settings, frames, st, error)) {
+      std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
+      return 1;
+    }
     for (int i = 0; i < frames; ++i) run_exact_round(s, *s.camera, settings, newell, i == 0, &tr, st);
     double ppt = double(tr.pieces.size()) / double(w.triangles.size());
     double rppt = rnd ? double(rnd->pieces.size()) / double(w.triangles.size()) : 0.0;
