@@ -195,7 +195,9 @@ void trace(const Accel& a, const Scene& scene, const Camera& camera, const Rende
   std::vector<RowTotals> rows(static_cast<size_t>(h));
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int y = 0; y < h; ++y) {
-    RowTotals& row = rows[size_t(y)];
+    // Summed on this thread's stack, stored once per row: neighbouring rows' totals share
+    // cache lines, and the threads trace neighbouring rows.
+    RowTotals row;
     for (int x = 0; x < w; ++x) {
       // The pixel centre, moved to the current sample position when supersampling.
       const RayData ray = make_ray_data(primary_ray(rays, float(x) + 0.5f + settings.subpixel_offset.x,
@@ -221,6 +223,7 @@ void trace(const Accel& a, const Scene& scene, const Camera& camera, const Rende
       tests.at(x, y) = float(stats.triangle_tests);
       nodes.at(x, y) = float(stats.node_tests);
     }
+    rows[size_t(y)] = row;
   }
   for (const RowTotals& r : rows) {
     totals.primary += r.primary;
