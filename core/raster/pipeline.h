@@ -20,6 +20,8 @@
 #include "settings.h"
 
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 namespace rlab::raster {
@@ -41,9 +43,26 @@ struct ScreenTriangle {
   bool front_facing;   // counter-clockwise in NDC (the glTF / OpenGL front face)
 };
 
+// An allocator whose resize() leaves the new elements default-initialised, so uninitialised
+// for a trivial type like ScreenTriangle: the set-up sizes the array once and its threads
+// then fill their parts (a value-initialising resize would first zero megabytes serially).
+template <class T>
+struct UninitializedAllocator : std::allocator<T> {
+  using std::allocator<T>::allocator;
+  template <class U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using ScreenTriangles = std::vector<ScreenTriangle, UninitializedAllocator<ScreenTriangle>>;
+
 struct ScreenGeometry {
   int width = 0, height = 0;
-  std::vector<ScreenTriangle> triangles;  // in scene order, or in project_triangles' order
+  ScreenTriangles triangles;  // in scene order, or in project_triangles' order
   Counters counters;                      // the setup counters
   double vertex_ms = 0, setup_ms = 0;
 };

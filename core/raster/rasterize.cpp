@@ -158,7 +158,7 @@ constexpr int kResolveAhead = 12;  // pixels
 // barycentrics and stored depth at the pixel centre (the same float operations as
 // draw_rows, so the same values). Pixels written directly, and the background, are left.
 template <InsideTest Inside, DepthFormat Format>
-void resolve_rows(const std::vector<ScreenTriangle>& triangles, bool perspective, int y0, int y1,
+void resolve_rows(const ScreenTriangles& triangles, bool perspective, int y0, int y1,
                   int width, uint32_t* ids, Vec2* bary, float* depth) {
   auto deferred = [](uint32_t stored) { return stored != kBackgroundId && (stored & kDeferred); };
   uint32_t current = kBackgroundId;
@@ -351,7 +351,7 @@ DrawFunction pick(const RasterOptions& o) {
               : pick_format<InsideTest::barycentric, DepthTest::always>(o.depth);
 }
 
-using ResolveFunction = void (*)(const std::vector<ScreenTriangle>&, bool, int, int, int, uint32_t*,
+using ResolveFunction = void (*)(const ScreenTriangles&, bool, int, int, int, uint32_t*,
                                  Vec2*, float*);
 
 template <InsideTest Inside>
@@ -411,7 +411,7 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   // binning and drawing read them in sequence (a depth-sorted order jumps around memory).
   // An order that is 0, 1, 2, ... (the naive painter's, which projects its triangles
   // sorted) draws that prefix of the triangles as they are.
-  std::vector<ScreenTriangle> ordered;
+  ScreenTriangles ordered;
   const std::vector<uint32_t>* order_given = options.order;
   const size_t draw_count = order_given ? order_given->size() : geometry.triangles.size();
   if (order_given && is_prefix_order(*order_given, geometry.triangles.size())) order_given = nullptr;
@@ -422,7 +422,7 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (int64_t k = 0; k < n; ++k) ordered[size_t(k)] = geometry.triangles[order[size_t(k)]];
   }
-  const std::vector<ScreenTriangle>& triangles = order_given ? ordered : geometry.triangles;
+  const ScreenTriangles& triangles = order_given ? ordered : geometry.triangles;
 
   // Bin triangles into bands, in draw order.
   const int band_count = (h + kBandRows - 1) / kBandRows;

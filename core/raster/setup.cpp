@@ -267,13 +267,17 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
       setup_triangle(ctx, vertices.data(), clip.data(), world.triangles[t], t, chunk);
     }
   }
-  size_t total = 0;
-  for (const Chunk& c : chunks) total += c.triangles.size();
-  geometry.triangles.reserve(total);
+  // Concatenated in parallel, each chunk copied to its offset.
+  std::vector<size_t> offset(chunks.size() + 1, 0);
+  for (size_t c = 0; c < chunks.size(); ++c) offset[c + 1] = offset[c] + chunks[c].triangles.size();
+  geometry.triangles.resize(offset.back());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int64_t c = 0; c < chunk_count; ++c)
+    std::copy(chunks[size_t(c)].triangles.begin(), chunks[size_t(c)].triangles.end(),
+              geometry.triangles.begin() + ptrdiff_t(offset[size_t(c)]));
   Counters& k = geometry.counters;
   k.triangles_in = uint64_t(triangle_count);
   for (const Chunk& c : chunks) {
-    geometry.triangles.insert(geometry.triangles.end(), c.triangles.begin(), c.triangles.end());
     k.triangles_culled += c.counters.triangles_culled;
     k.triangles_degenerate += c.counters.triangles_degenerate;
     k.triangles_outside += c.counters.triangles_outside;
