@@ -61,13 +61,14 @@ std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, 
 
 std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterSort sort) {
   const Vec3 eye = camera.position, forward = camera_forward(camera);
-  std::vector<float> keys, w;
-  keys.reserve(triangle_count(scene));
+  std::vector<float> keys(triangle_count(scene)), w;
+  size_t k = 0;
   for (const Mesh& m : scene.meshes) {
     w.resize(m.positions.size());
     for (size_t v = 0; v < w.size(); ++v) w[v] = eye_depth(world_position(m.model, m.positions[v]), eye, forward);
+    const uint32_t* index = m.indices.data();
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
-      keys.push_back(triangle_key(sort, w[m.indices[t]], w[m.indices[t + 1]], w[m.indices[t + 2]]));
+      keys[k++] = triangle_key(sort, w[index[t]], w[index[t + 1]], w[index[t + 2]]);
   }
   return keys;
 }
