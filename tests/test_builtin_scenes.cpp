@@ -516,3 +516,45 @@ TEST_CASE("builtin scenes: the sweep spheres are tessellated within 1/8 pixel at
   }
   CHECK(spheres == 5);
 }
+
+TEST_CASE("flatten: meshes concatenated in world space, indices offset, materials per triangle") {
+  // Hand-computed: mesh A (one triangle, normals and uvs given) moved by (1, 2, 3); mesh B (a
+  // quad, no normals: computed, area-weighted, +z for its counter-clockwise faces; no uvs:
+  // zero) stretched by 2 along x, material 1, its indices offset by A's three vertices.
+  Scene s;
+  Mesh a;
+  a.positions = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+  a.normals = {{0, 0, 2}, {0, 0, 1}, {0, 3, 0}};  // not unit: flatten normalises
+  a.uvs = {{0, 0}, {1, 0}, {0, 1}};
+  a.indices = {0, 1, 2};
+  a.model = Mat4(1.0f);
+  a.model[3] = Vec4(1, 2, 3, 1);
+  Mesh b;
+  b.positions = {{0, 0, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}};
+  b.indices = {0, 1, 2, 0, 2, 3};
+  b.material = 1;
+  b.model = Mat4(1.0f);
+  b.model[0][0] = 2.0f;
+  s.meshes = {a, b};
+  const WorldGeometry w = flatten(s);
+  REQUIRE(w.positions.size() == 7);
+  REQUIRE(w.normals.size() == 7);
+  REQUIRE(w.uvs.size() == 7);
+  REQUIRE(w.triangles.size() == 3);
+  REQUIRE(w.triangle_material.size() == 3);
+  const std::vector<Vec3> positions = {{1, 2, 3}, {2, 2, 3}, {1, 3, 3}, {0, 0, 0}, {2, 0, 0}, {2, 1, 0}, {0, 1, 0}};
+  for (size_t i = 0; i < positions.size(); ++i) CHECK(w.positions[i] == positions[i]);
+  CHECK(w.normals[0] == Vec3(0, 0, 1));
+  CHECK(w.normals[2] == Vec3(0, 1, 0));
+  for (size_t i = 3; i < 7; ++i) {
+    CHECK(w.normals[i] == Vec3(0, 0, 1));
+    CHECK(w.uvs[i] == Vec2(0, 0));
+  }
+  CHECK(w.uvs[1] == Vec2(1, 0));
+  CHECK(w.triangles[0] == glm::uvec3(0, 1, 2));
+  CHECK(w.triangles[1] == glm::uvec3(3, 4, 5));
+  CHECK(w.triangles[2] == glm::uvec3(3, 5, 6));
+  CHECK(w.triangle_material == std::vector<uint32_t>{0, 1, 1});
+  CHECK(w.bounds.lo == Vec3(0, 0, 0));
+  CHECK(w.bounds.hi == Vec3(2, 3, 3));
+}
