@@ -63,7 +63,7 @@ using ScreenTriangles = std::vector<ScreenTriangle, UninitializedAllocator<Scree
 struct ScreenGeometry {
   int width = 0, height = 0;
   ScreenTriangles triangles;  // in scene order, or in project_triangles' order
-  Counters counters;                      // the setup counters
+  Counters counters;          // the setup counters
   double vertex_ms = 0, setup_ms = 0;
 };
 
