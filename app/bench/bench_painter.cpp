@@ -125,36 +125,35 @@ bool run_pairs(const Scene& scene, const Camera& camera, const RenderSettings& b
   s.diagnostic_maps = false;  // time the algorithms, not the overdraw map (its own pass)
   raster::ScreenGeometry none;
   // z-buffer: the whole frame (flatten, vertex stage, raster, shade).
-  auto zbuffer = [&] {
+  // keep false: the warm-up pair, not recorded.
+  auto zbuffer = [&](bool keep) {
     auto t0 = std::chrono::steady_clock::now();
     auto z = render_zbuffer(scene, camera, s);
     if (!z) return error = z.error(), false;
-    t.zbuffer.push_back(ms_since(t0));
+    if (keep) t.zbuffer.push_back(ms_since(t0));
     return true;
   };
   // Naive painter: flatten (with the sort beside it) + vertex stage + draw (no depth test) + shade.
-  auto naive_painter = [&] {
+  auto naive_painter = [&](bool keep) {
     auto t0 = std::chrono::steady_clock::now();
     WorldGeometry w;
     painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
-    t.sort.push_back(plan.extra["sort_ms"]);
-    t.flatten.push_back(plan.extra["flatten_ms"]);
+    const double sort_ms = plan.extra["sort_ms"], flatten_ms = plan.extra["flatten_ms"];
     Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
+    if (!keep) return;
     t.painter.push_back(ms_since(t0));
+    t.sort.push_back(sort_ms);
+    t.flatten.push_back(flatten_ms);
   };
-  // One pair to warm up (the first frame allocates and faults in its buffers), not counted.
-  if (!zbuffer()) return false;
-  naive_painter();
-  t.zbuffer.pop_back();
-  t.painter.pop_back();
-  t.sort.pop_back();
-  t.flatten.pop_back();
+  // One pair to warm up (the first frame allocates and faults in its buffers).
+  if (!zbuffer(false)) return false;
+  naive_painter(false);
   const size_t z0 = t.zbuffer.size(), p0 = t.painter.size();
   for (int i = 0; i < frames; ++i) {
-    if (!zbuffer()) return false;
-    naive_painter();
+    if (!zbuffer(true)) return false;
+    naive_painter(true);
   }
-  if (!zbuffer()) return false;
+  if (!zbuffer(true)) return false;
   for (size_t i = 0; i < size_t(frames); ++i)  // painter frame i ran between z frames i and i + 1
     t.paired.push_back(t.painter[p0 + i] / (0.5 * (t.zbuffer[z0 + i] + t.zbuffer[z0 + i + 1])));
   return true;
@@ -274,12 +273,11 @@ int bench_painter(const std::vector<std::string>& raw) {
                   x("bsp_nodes"), x("bsp_depth"), x("bsp_split_triangles"), triangle_count(*scene), x("bsp_splits"),
                   x("bsp_pieces"), x("pieces_per_triangle"));
   }
-  const std::vector<double>& paired = t.paired;
   std::printf("naive painter: sort %.2f ms beside flatten %.2f ms (medians)\n", median(t.sort), median(t.flatten));
   std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.3f; each painter frame over its "
               "two z-buffer neighbours: median %.3f, %.3f to %.3f (target <= 1)\n",
-              median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer), median(paired),
-              *std::min_element(paired.begin(), paired.end()), *std::max_element(paired.begin(), paired.end()));
+              median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer), median(t.paired),
+              *std::min_element(t.paired.begin(), t.paired.end()), *std::max_element(t.paired.begin(), t.paired.end()));
   if (!args->sweep) return 0;
 
   // Part 2: the sweep.
