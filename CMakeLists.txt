@@ -11,7 +11,7 @@ endif()
 option(RLAB_BUILD_APP "Build the renderlab executable (needs GLFW, Dear ImGui, EGL/GL)" ON)
 option(RLAB_BUILD_TESTS "Build the doctest suites" ON)
 option(RLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
-option(RLAB_SIMD_CLONES "Compile the vectorised loops for AVX2 too, picked at run time (core/simd_dispatch.h)" ON)
+option(RLAB_SIMD_CLONES "Compile the vectorised loops for AVX2 too, picked at run time (core/rlab/base/simd_dispatch.h)" ON)
 option(RLAB_WITH_EMBREE "Build the Embree comparison into renderlab bench (optional)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)

@@ -2,7 +2,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 
-#include <render.h>
+#include <rlab/base/render.h>
 
 #include <malloc.h>
 

@@ -6,6 +6,7 @@ if(RLAB_CORE_EXCLUDE)
   list(FILTER RLAB_CORE_SOURCES EXCLUDE REGEX "${RLAB_CORE_EXCLUDE}")
 endif()
 add_library(rlab_core STATIC ${RLAB_CORE_SOURCES})
+# Headers are included under the project prefix: #include <rlab/raster/zbuffer.h>.
 target_include_directories(rlab_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # core never reads errno: lets sqrt, lrint and friends compile to single instructions.
 # core never traps on floating-point exceptions: lets GCC turn a branch on a float

@@ -1,9 +1,9 @@
 // Building small scenes and screen triangles for the rasterizer suites.
 #pragma once
 
-#include <raster/pipeline.h>
-#include <render.h>
-#include <scene.h>
+#include <rlab/base/render.h>
+#include <rlab/raster/pipeline.h>
+#include <rlab/scene/scene.h>
 
 #include <array>
 #include <cstring>

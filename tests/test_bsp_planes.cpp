@@ -4,11 +4,11 @@
 // snapped vertices, and the traversal rule checked piece by piece against the geometry.
 #include "test_support.h"
 
-#include <builtin_scenes.h>
-#include <painter/bsp.h>
-#include <painter/plane_outline.h>
-#include <procedural.h>
-#include <render.h>
+#include <rlab/base/render.h>
+#include <rlab/painter/bsp.h>
+#include <rlab/painter/plane_outline.h>
+#include <rlab/scene/builtin_scenes.h>
+#include <rlab/scene/procedural.h>
 
 #include <algorithm>
 #include <cmath>

@@ -1,11 +1,11 @@
 // Built-in scenes and procedural generators: every scene builds and validates, and each
 // scene really has the property it is built to teach (checked geometrically, in double
 // precision, independently of the renderers).
-#include "builtin_scenes.h"
-#include "procedural.h"
-#include "raycast/raycast.h"
-#include "render.h"
-#include "scene.h"
+#include <rlab/base/render.h>
+#include <rlab/raycast/raycast.h>
+#include <rlab/scene/builtin_scenes.h>
+#include <rlab/scene/procedural.h>
+#include <rlab/scene/scene.h>
 #include "test_support.h"
 
 #include <algorithm>

@@ -1,7 +1,7 @@
 // Images: sRGB encoding and the file formats written by `renderlab render`.
 #include "test_support.h"
 
-#include <image.h>
+#include <rlab/image/image.h>
 
 #include <filesystem>
 #include <fstream>

@@ -3,16 +3,16 @@
 #include "raster_support.h"
 #include "test_support.h"
 
-#include <builtin_scenes.h>
-#include <painter/bsp.h>
-#include <painter/depth_cycles.h>
-#include <painter/depth_order.h>
-#include <painter/newell.h>
-#include <painter/painter.h>
-#include <painter/pieces.h>
-#include <procedural.h>
-#include <render.h>
-#include <scene_io.h>
+#include <rlab/base/render.h>
+#include <rlab/painter/bsp.h>
+#include <rlab/painter/depth_cycles.h>
+#include <rlab/painter/depth_order.h>
+#include <rlab/painter/newell.h>
+#include <rlab/painter/painter.h>
+#include <rlab/painter/pieces.h>
+#include <rlab/scene/builtin_scenes.h>
+#include <rlab/scene/procedural.h>
+#include <rlab/scene/scene_io.h>
 
 #include <algorithm>
 #include <array>

@@ -3,8 +3,8 @@
 #include "raster_support.h"
 #include "test_support.h"
 
-#include <raster/barycentric.h>
-#include <zbuffer.h>
+#include <rlab/raster/barycentric.h>
+#include <rlab/raster/zbuffer.h>
 
 #include <algorithm>
 #include <cmath>

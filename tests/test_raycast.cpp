@@ -3,11 +3,11 @@
 // disagreement lies on an edge (a sample moved by at most kEdgeDelta pixels changes the
 // ray-cast id to the z-buffer's), colour within 2/255 (8-bit sRGB) where the ids agree.
 // Also: determinism over thread counts, depth formats, near/far clipping, shadows.
-#include "builtin_scenes.h"
-#include "procedural.h"
-#include "raycast/raycast.h"
-#include "render.h"
-#include "scene_io.h"
+#include <rlab/base/render.h>
+#include <rlab/raycast/raycast.h>
+#include <rlab/scene/builtin_scenes.h>
+#include <rlab/scene/procedural.h>
+#include <rlab/scene/scene_io.h>
 #include "test_support.h"
 
 #include <glm/gtc/matrix_transform.hpp>

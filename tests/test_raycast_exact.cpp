@@ -2,9 +2,9 @@
 // triangle): exactly the same closest hit (triangle and t, bit for bit) on a million
 // random rays, including rays through vertices and along edges; degenerate input builds
 // and traverses without infinite loops or NaN boxes.
-#include "procedural.h"
-#include "raycast/raycast.h"
-#include "scene_io.h"
+#include <rlab/raycast/raycast.h>
+#include <rlab/scene/procedural.h>
+#include <rlab/scene/scene_io.h>
 #include "test_support.h"
 
 #include <glm/gtc/matrix_transform.hpp>

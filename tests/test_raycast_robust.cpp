@@ -4,11 +4,11 @@
 // failure mode the lab shows). Shadow acne (Wachter, Binder 2019): shadow rays from lit
 // points of planes and spheres at the origin, 10^4 and 10^6 units away must never hit
 // their own surface.
-#include "procedural.h"
-#include "raycast/raycast.h"
-#include "render.h"
-#include "scene_io.h"
-#include "shading.h"
+#include <rlab/base/render.h>
+#include <rlab/raycast/raycast.h>
+#include <rlab/scene/procedural.h>
+#include <rlab/scene/scene_io.h>
+#include <rlab/shading/shading.h>
 #include "test_support.h"
 
 #include <glm/gtc/matrix_transform.hpp>

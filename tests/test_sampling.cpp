@@ -4,9 +4,9 @@
 #include "raster_support.h"
 #include "test_support.h"
 
-#include <builtin_scenes.h>
-#include <metrics.h>
-#include <sampling.h>
+#include <rlab/image/metrics.h>
+#include <rlab/sampling/sampling.h>
+#include <rlab/scene/builtin_scenes.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 

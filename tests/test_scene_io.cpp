@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "scene_io.h"
+#include <rlab/scene/scene_io.h>
 #include "test_support.h"
 
 namespace {

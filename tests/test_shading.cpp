@@ -2,9 +2,9 @@
 #include "raster_support.h"
 #include "test_support.h"
 
-#include <builtin_scenes.h>
-#include <shade_pass.h>
-#include <shading.h>
+#include <rlab/scene/builtin_scenes.h>
+#include <rlab/shading/shade_pass.h>
+#include <rlab/shading/shading.h>
 
 using namespace rlab;
 

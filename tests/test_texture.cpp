@@ -6,12 +6,12 @@
 #include "raster_support.h"
 #include "test_support.h"
 
-#include <builtin_scenes.h>
-#include <procedural.h>
-#include <render.h>
-#include <scene_io.h>
-#include <shade_pass.h>
-#include <texture.h>
+#include <rlab/base/render.h>
+#include <rlab/scene/builtin_scenes.h>
+#include <rlab/scene/procedural.h>
+#include <rlab/scene/scene_io.h>
+#include <rlab/shading/shade_pass.h>
+#include <rlab/texture/texture.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 

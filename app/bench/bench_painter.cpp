@@ -11,12 +11,12 @@
 #include "cli/options.h"
 #include "cli/scene_source.h"
 
-#include <painter/bsp.h>
-#include <painter/newell.h>
-#include <painter/painter.h>
-#include <procedural.h>
-#include <render.h>
-#include <zbuffer.h>
+#include <rlab/base/render.h>
+#include <rlab/painter/bsp.h>
+#include <rlab/painter/newell.h>
+#include <rlab/painter/painter.h>
+#include <rlab/raster/zbuffer.h>
+#include <rlab/scene/procedural.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -22,9 +22,9 @@
 #include "gl/headless_context.h"
 #include "gl/multisample.h"
 
-#include <builtin_scenes.h>
-#include <metrics.h>
-#include <render.h>
+#include <rlab/base/render.h>
+#include <rlab/image/metrics.h>
+#include <rlab/scene/builtin_scenes.h>
 
 #include <chrono>
 #include <cmath>

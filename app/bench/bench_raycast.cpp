@@ -5,11 +5,11 @@
 // time per frame of brute force, BVH and kd-tree against the triangle count (1k..1M).
 #include "bench.h"
 
-#include <builtin_scenes.h>
-#include <procedural.h>
-#include <raycast/raycast.h>
-#include <render.h>
-#include <scene_io.h>
+#include <rlab/base/render.h>
+#include <rlab/raycast/raycast.h>
+#include <rlab/scene/builtin_scenes.h>
+#include <rlab/scene/procedural.h>
+#include <rlab/scene/scene_io.h>
 
 #include <omp.h>
 

@@ -9,9 +9,9 @@
 //   surface (left: the surface shadows itself in speckles) and from the offset origin (right).
 #include "bench.h"
 
-#include <image.h>
-#include <procedural.h>
-#include <raycast/raycast.h>
+#include <rlab/image/image.h>
+#include <rlab/raycast/raycast.h>
+#include <rlab/scene/procedural.h>
 
 #include <glm/gtc/matrix_transform.hpp>
 

@@ -8,7 +8,7 @@
 #include "gl/gpu_renderer.h"
 #include "gl/headless_context.h"
 
-#include <render.h>
+#include <rlab/base/render.h>
 
 #include <sys/resource.h>
 

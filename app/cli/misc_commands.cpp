@@ -3,8 +3,9 @@
 #include "options.h"
 #include "render_json.h"
 
+#include <rlab/scene/builtin_scenes.h>
+
 #include <bench/bench.h>
-#include <builtin_scenes.h>
 #include <ui/app.h>
 
 #include <algorithm>

@@ -1,6 +1,6 @@
 #include "options.h"
 
-#include <render.h>
+#include <rlab/base/render.h>
 
 #include <charconv>
 #include <cmath>

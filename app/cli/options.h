@@ -2,9 +2,9 @@
 // one settings struct) plus what only the command line has (scene, output, frames).
 #pragma once
 
-#include "camera.h"
-#include "expected.h"
-#include "settings.h"
+#include <rlab/base/camera.h>
+#include <rlab/base/expected.h>
+#include <rlab/base/settings.h>
 
 #include <optional>
 #include <string>

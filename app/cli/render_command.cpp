@@ -7,10 +7,11 @@
 #include "gl/gpu_renderer.h"
 #include "gl/multisample.h"
 
+#include <rlab/base/render.h>
+#include <rlab/image/depth_view.h>
+#include <rlab/sampling/sampling.h>
+
 #include <bench/bench.h>
-#include <depth_view.h>
-#include <render.h>
-#include <sampling.h>
 
 #include <cstdio>
 #include <filesystem>

@@ -3,10 +3,10 @@
 // counters. `--camera render.json` reads the camera block back, so a render can be repeated.
 #pragma once
 
-#include "camera.h"
-#include "expected.h"
-#include "frame.h"
-#include "settings.h"
+#include <rlab/base/camera.h>
+#include <rlab/base/expected.h>
+#include <rlab/base/frame.h>
+#include <rlab/base/settings.h>
 
 #include <nlohmann/json.hpp>
 

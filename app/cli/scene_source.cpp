@@ -1,7 +1,7 @@
 #include "scene_source.h"
 
-#include <builtin_scenes.h>
-#include <scene_io.h>
+#include <rlab/scene/builtin_scenes.h>
+#include <rlab/scene/scene_io.h>
 
 #include <filesystem>
 

@@ -1,8 +1,8 @@
 // Resolving --scene: a built-in name or a .gltf / .glb / .obj file.
 #pragma once
 
-#include "expected.h"
-#include "scene.h"
+#include <rlab/base/expected.h>
+#include <rlab/scene/scene.h>
 
 #include <string>
 #include <vector>

@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "expected.h"
+#include <rlab/base/expected.h>
 #include "gl_api.h"
 
 namespace rlab::gl {

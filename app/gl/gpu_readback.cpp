@@ -5,7 +5,7 @@
 // specification sec. 18.2 (glReadPixels).
 #include "gpu_renderer.h"
 
-#include "sampling.h"
+#include <rlab/sampling/sampling.h>
 
 #include <algorithm>
 #include <chrono>

@@ -7,8 +7,8 @@
 
 #include "gl_program.h"
 #include "headless_context.h"
-#include "render.h"
-#include "shade_pass.h"
+#include <rlab/base/render.h>
+#include <rlab/shading/shade_pass.h>
 #include "shaders.h"
 
 #include <algorithm>

@@ -41,11 +41,11 @@
 #include "multisample.h"
 #include "shaders.h"
 
-#include "camera.h"
-#include "expected.h"
-#include "frame.h"
-#include "scene.h"
-#include "settings.h"
+#include <rlab/base/camera.h>
+#include <rlab/base/expected.h>
+#include <rlab/base/frame.h>
+#include <rlab/base/settings.h>
+#include <rlab/scene/scene.h>
 
 #include <array>
 #include <memory>

@@ -4,7 +4,7 @@
 // tests and benchmarks. Without a GPU, Mesa's llvmpipe provides GL 4.5 core.
 #pragma once
 
-#include "expected.h"
+#include <rlab/base/expected.h>
 
 #include <memory>
 #include <string>

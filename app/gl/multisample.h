@@ -27,10 +27,10 @@
 #include <string>
 #include <vector>
 
-#include "expected.h"
+#include <rlab/base/expected.h>
 #include "gl_api.h"
-#include "math.h"
-#include "settings.h"
+#include <rlab/base/math.h>
+#include <rlab/base/settings.h>
 
 namespace rlab::gl {
 

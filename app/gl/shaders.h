@@ -5,8 +5,8 @@
 // algorithms and the other way round.
 #pragma once
 
-#include "scene.h"
-#include "settings.h"
+#include <rlab/base/settings.h>
+#include <rlab/scene/scene.h>
 
 #include <string>
 

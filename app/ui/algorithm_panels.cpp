@@ -6,12 +6,12 @@
 
 #include <imgui.h>
 
-#include "painter/bsp.h"
-#include "painter/newell.h"
-#include "painter/painter.h"
-#include "raster/pipeline.h"
-#include "render.h"
-#include "shade_pass.h"
+#include <rlab/base/render.h>
+#include <rlab/painter/bsp.h>
+#include <rlab/painter/newell.h>
+#include <rlab/painter/painter.h>
+#include <rlab/raster/pipeline.h>
+#include <rlab/shading/shade_pass.h>
 
 #include <algorithm>
 #include <cmath>

@@ -15,10 +15,10 @@
 #include "gl_texture.h"
 #include "view_image.h"
 
-#include "frame.h"
-#include "painter/depth_cycles.h"
-#include "painter/painter_frame.h"
-#include "raycast/raycast.h"
+#include <rlab/base/frame.h>
+#include <rlab/painter/depth_cycles.h>
+#include <rlab/painter/painter_frame.h>
+#include <rlab/raycast/raycast.h>
 
 #include <memory>
 #include <optional>

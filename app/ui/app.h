@@ -1,8 +1,8 @@
 // The interactive lab window (GLFW + Dear ImGui + OpenGL 3.3 core).
 #pragma once
 
-#include "camera.h"
-#include "settings.h"
+#include <rlab/base/camera.h>
+#include <rlab/base/settings.h>
 
 #include <optional>
 #include <string>

@@ -3,7 +3,7 @@
 // structures" (the walk: far side, node, near side).
 #include "bsp_overlay.h"
 
-#include "painter/plane_outline.h"
+#include <rlab/painter/plane_outline.h>
 
 #include <imgui.h>
 

@@ -10,10 +10,10 @@
 // one colour per tree depth, and the panel lists them with the node's numbers.
 #pragma once
 
-#include "camera.h"
-#include "math.h"
-#include "painter/bsp.h"
-#include "settings.h"
+#include <rlab/base/camera.h>
+#include <rlab/base/math.h>
+#include <rlab/base/settings.h>
+#include <rlab/painter/bsp.h>
 
 #include <cstdint>
 #include <vector>

@@ -10,7 +10,7 @@
 #include <backends/imgui_impl_opengl3.h>
 #include <imgui.h>
 
-#include "render.h"
+#include <rlab/base/render.h>
 
 #include <algorithm>
 #include <cmath>

@@ -9,8 +9,8 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "builtin_scenes.h"
-#include "render.h"
+#include <rlab/base/render.h>
+#include <rlab/scene/builtin_scenes.h>
 
 #include <algorithm>
 #include <cmath>

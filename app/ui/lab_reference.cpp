@@ -7,7 +7,7 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include "render.h"
+#include <rlab/base/render.h>
 
 #include <algorithm>
 #include <cstdio>

@@ -10,7 +10,7 @@
 
 #include <imgui.h>
 
-#include "render.h"
+#include <rlab/base/render.h>
 
 #include <algorithm>
 #include <cmath>

@@ -11,8 +11,8 @@
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 
-#include "render.h"
-#include "shade_pass.h"
+#include <rlab/base/render.h>
+#include <rlab/shading/shade_pass.h>
 
 #include <algorithm>
 #include <cmath>

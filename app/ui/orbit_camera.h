@@ -3,8 +3,8 @@
 // the orbit parameters are then derived from it (roll is dropped: up stays +Y).
 #pragma once
 
-#include "camera.h"
-#include "math.h"
+#include <rlab/base/camera.h>
+#include <rlab/base/math.h>
 
 namespace rlab::ui {
 

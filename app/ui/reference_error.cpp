@@ -2,8 +2,8 @@
 // a frame against it (contract in reference_error.h).
 #include "reference_error.h"
 
-#include "render.h"
-#include "sampling.h"
+#include <rlab/base/render.h>
+#include <rlab/sampling/sampling.h>
 
 #include <algorithm>
 #include <cassert>

@@ -11,12 +11,12 @@
 // progress count and a point between passes to stop when the inputs change. No ImGui here.
 #pragma once
 
-#include "camera.h"
-#include "expected.h"
-#include "frame.h"
-#include "metrics.h"
-#include "scene.h"
-#include "settings.h"
+#include <rlab/base/camera.h>
+#include <rlab/base/expected.h>
+#include <rlab/base/frame.h>
+#include <rlab/base/settings.h>
+#include <rlab/image/metrics.h>
+#include <rlab/scene/scene.h>
 
 #include "latest_job.h"
 

@@ -1,6 +1,6 @@
 #include "render_worker.h"
 
-#include "render.h"
+#include <rlab/base/render.h>
 
 #include <chrono>
 

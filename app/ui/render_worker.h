@@ -6,12 +6,12 @@
 // frame and marks it stale until a frame of the current generation arrives.
 #pragma once
 
-#include "camera.h"
-#include "expected.h"
-#include "frame.h"
+#include <rlab/base/camera.h>
+#include <rlab/base/expected.h>
+#include <rlab/base/frame.h>
 #include "latest_job.h"
-#include "scene.h"
-#include "settings.h"
+#include <rlab/base/settings.h>
+#include <rlab/scene/scene.h>
 
 #include <cstdint>
 #include <functional>

@@ -2,7 +2,7 @@
 // (contract in sample_view.h).
 #include "sample_view.h"
 
-#include "sampling.h"
+#include <rlab/sampling/sampling.h>
 
 #include <algorithm>
 #include <cmath>

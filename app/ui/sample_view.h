@@ -25,13 +25,13 @@
 //   the rasterizer's barycentric rounding.
 #pragma once
 
-#include "frame.h"
-#include "math.h"
-#include "raycast/bvh.h"
-#include "raycast/raycast.h"
-#include "scene.h"
-#include "settings.h"
-#include "shade_pass.h"
+#include <rlab/base/frame.h>
+#include <rlab/base/math.h>
+#include <rlab/base/settings.h>
+#include <rlab/raycast/bvh.h>
+#include <rlab/raycast/raycast.h>
+#include <rlab/scene/scene.h>
+#include <rlab/shading/shade_pass.h>
 
 #include <memory>
 #include <vector>

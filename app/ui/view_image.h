@@ -14,8 +14,8 @@
 //   to 255. A pixel differs when any channel differs by more than the tolerance (in codes).
 #pragma once
 
-#include "camera.h"
-#include "frame.h"
+#include <rlab/base/camera.h>
+#include <rlab/base/frame.h>
 
 #include <cstdint>
 #include <string>

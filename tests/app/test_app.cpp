@@ -10,11 +10,11 @@
 // sample view (the magnified pixel) at x 1228..1378, y 82..232.
 #include "../test_support.h"
 
-#include "builtin_scenes.h"
-#include "image.h"
-#include "metrics.h"
-#include "render.h"
-#include "sampling.h"
+#include <rlab/base/render.h>
+#include <rlab/image/image.h>
+#include <rlab/image/metrics.h>
+#include <rlab/sampling/sampling.h>
+#include <rlab/scene/builtin_scenes.h>
 
 #include <algorithm>
 #include <cmath>

@@ -9,11 +9,11 @@
 #include "../test_support.h"
 #include "cli_support.h"
 
-#include "builtin_scenes.h"
-#include "image.h"
-#include "painter/bsp.h"
-#include "painter/plane_outline.h"
-#include "render.h"
+#include <rlab/base/render.h>
+#include <rlab/image/image.h>
+#include <rlab/painter/bsp.h>
+#include <rlab/painter/plane_outline.h>
+#include <rlab/scene/builtin_scenes.h>
 
 #include <algorithm>
 #include <cmath>

@@ -3,7 +3,7 @@
 #include "../test_support.h"
 #include "cli_support.h"
 
-#include <image.h>
+#include <rlab/image/image.h>
 
 #include <nlohmann/json.hpp>
 

@@ -15,13 +15,13 @@
 #include "gl/headless_context.h"
 #include "gl/multisample.h"
 
-#include "builtin_scenes.h"
-#include "metrics.h"
-#include "procedural.h"
-#include "render.h"
-#include "sampling.h"
-#include "shade_pass.h"
-#include "scene_io.h"
+#include <rlab/base/render.h>
+#include <rlab/image/metrics.h>
+#include <rlab/sampling/sampling.h>
+#include <rlab/scene/builtin_scenes.h>
+#include <rlab/scene/procedural.h>
+#include <rlab/scene/scene_io.h>
+#include <rlab/shading/shade_pass.h>
 
 #include <nlohmann/json.hpp>
 

@@ -7,10 +7,10 @@
 #include "reference_error.h"
 #include "sample_view.h"
 
-#include <builtin_scenes.h>
-#include <metrics.h>
-#include <render.h>
-#include <sampling.h>
+#include <rlab/base/render.h>
+#include <rlab/image/metrics.h>
+#include <rlab/sampling/sampling.h>
+#include <rlab/scene/builtin_scenes.h>
 
 #include <cmath>
 #include <condition_variable>

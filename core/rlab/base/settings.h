@@ -1,0 +1,110 @@
+// Every user-visible render setting, with its default, in one struct. The app binds its
+// widgets to these fields, the CLI parses flags into them (settings_io), render.json
+// records them. Nothing else carries state between frames.
+#pragma once
+
+#include <rlab/base/expected.h>
+#include <rlab/base/math.h>
+#include <rlab/image/image.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace rlab {
+
+enum class ShadingModel { flat_color, lambert, blinn_phong };
+enum class NormalMode { flat, vertex, pixel };  // flat, Gouraud (per vertex), per pixel
+enum class InsideTest { edge_function, barycentric };  // barycentric = the lecture's formula
+enum class DepthFormat { float32, unorm24, unorm16, float32_reversed };
+enum class Interpolation { perspective, affine };
+enum class IntersectTest { moller, watertight };  // ray casters: Moller-Trumbore or Woop et al. 2013
+enum class PainterSort { farthest, nearest, centroid };  // painter's sort key: --sort far|near|centroid
+// Anti-aliasing: supersampling with an n x n ordered grid, the 4-sample rotated grid or a
+// jittered stratified grid (every sample shaded), or multisampling (coverage and depth per
+// sample, shading once per pixel and triangle). See sampling.h.
+enum class AntiAliasing { none, grid, rotated, jittered, msaa };
+// Texture minification/magnification filter (texture.h): nearest texel, bilinear on the
+// full-size image (GL_LINEAR), or trilinear between mip levels (GL_LINEAR_MIPMAP_LINEAR).
+enum class TextureFilter { nearest, bilinear, trilinear };
+
+struct RenderSettings {
+  std::string algorithm = "zbuffer";
+  int width = 960;
+  int height = 540;
+
+  ShadingModel shading = ShadingModel::blinn_phong;
+  bool ambient = true;  // add L_a
+  NormalMode normals = NormalMode::pixel;
+  InsideTest inside = InsideTest::edge_function;
+  DepthFormat depth = DepthFormat::float32;
+  Interpolation interpolation = Interpolation::perspective;
+  bool cull_backfaces = false;
+  IntersectTest intersect = IntersectTest::watertight;  // ray casters only
+  bool shadows = false;  // ray casters only: shadow rays toward every light
+  PainterSort painter_sort = PainterSort::farthest;  // painter only: camera-space depth of the farthest / nearest vertex or the centroid
+
+  // Overrides of the scene's own values (unset: keep the scene's).
+  std::optional<float> shininess;       // x for every material
+  std::optional<Vec3> specular;         // s for every material
+  std::optional<Vec3> diffuse;          // d for every material
+  std::optional<Vec3> ambient_color;    // L_a
+  std::optional<float> near_plane;
+  std::optional<float> far_plane;
+
+  AntiAliasing aa = AntiAliasing::none;
+  int samples = 1;         // samples per pixel (a square number for grid / jittered)
+  uint32_t aa_seed = 1;    // jittered pattern seed
+
+  bool textures = true;  // false: materials use their flat colour (--no-texture)
+  bool normal_maps = true;  // false: normal and bump maps off, colour textures kept (--no-normal-maps)
+  TextureFilter texture_filter = TextureFilter::trilinear;
+
+  int threads = 0;  // 0: every core. Output is identical for any value.
+
+  // Per-pixel diagnostic maps that cost a pass of their own (the painters' overdraw map).
+  // Benchmarks turn them off to time the algorithm itself; the counters stay.
+  bool diagnostic_maps = true;
+
+  // Set by the supersampling driver for each pass, never by users: the sample position
+  // relative to the pixel centre (pixels, in [-0.5, 0.5)), whether to shade (false:
+  // visibility only: ids, bary, depth), and the texture footprint of a sample in pixels
+  // (1 / sqrt(N) for N samples a pixel: each pass shades one of N samples, whose spacing
+  // is 1 / sqrt(N) of a pixel, so trilinear filtering reads the finer level that spacing
+  // calls for; the box filter then averages them).
+  Vec2 subpixel_offset{0.0f};
+  bool shade = true;
+  float footprint_scale = 1.0f;
+};
+
+inline constexpr int kMaxSamples = 256;  // 16 x 16, the reference
+
+inline constexpr int kMaxResolution = kMaxImageSide;  // per side
+inline constexpr int kMaxThreads = 256;
+
+// Name <-> enum, for flags, render.json and the app's combo boxes.
+const char* to_string(ShadingModel v);
+const char* to_string(NormalMode v);
+const char* to_string(InsideTest v);
+const char* to_string(DepthFormat v);
+const char* to_string(Interpolation v);
+const char* to_string(IntersectTest v);
+const char* to_string(PainterSort v);
+const char* to_string(AntiAliasing v);
+const char* to_string(TextureFilter v);
+Expected<ShadingModel> parse_shading_model(const std::string& s);
+Expected<NormalMode> parse_normal_mode(const std::string& s);
+Expected<InsideTest> parse_inside_test(const std::string& s);
+Expected<DepthFormat> parse_depth_format(const std::string& s);
+Expected<Interpolation> parse_interpolation(const std::string& s);
+Expected<IntersectTest> parse_intersect_test(const std::string& s);
+Expected<PainterSort> parse_painter_sort(const std::string& s);
+Expected<AntiAliasing> parse_anti_aliasing(const std::string& s);
+Expected<TextureFilter> parse_texture_filter(const std::string& s);
+
+bool depth_is_reversed(DepthFormat f);
+
+// Range checks on every field; the message names the setting and the allowed range.
+Status validate(const RenderSettings& settings);
+
+}  // namespace rlab

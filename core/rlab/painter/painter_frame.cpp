@@ -1,0 +1,239 @@
+// Back-to-front drawing, overdraw and the z-buffer comparison shared by the painters
+// (painter_frame.h). Source: lecture 8, "Painter's Algorithm", "Depth-Buffer Algorithm".
+#include <rlab/painter/painter_frame.h>
+
+#include <rlab/painter/depth_cycles.h>
+#include <rlab/painter/depth_order.h>
+#include <rlab/raster/barycentric.h>
+#include <rlab/shading/shade_pass.h>
+
+#include <omp.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <optional>
+
+namespace rlab::painter {
+
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+namespace {
+
+raster::RasterOptions base_options(const RenderSettings& settings) {
+  raster::RasterOptions o;
+  o.inside = settings.inside;
+  o.depth = settings.depth;
+  o.interpolation = settings.interpolation;
+  o.threads = settings.threads;
+  return o;
+}
+
+float depth_scale(DepthFormat f) {
+  return f == DepthFormat::unorm24 ? 16777215.0f : f == DepthFormat::unorm16 ? 65535.0f : 1.0f;
+}
+
+// The rasterizer's own inside test and depth for screen triangle t at pixel (x, y)
+// (rasterize.cpp, edge-function path, same float operations), decoded as Frame::depth is.
+bool depth_at(const raster::ScreenTriangle& t, int x, int y, DepthFormat format, float& depth) {
+  if (x < t.min_x || x > t.max_x || y < t.min_y || y > t.max_y) return false;
+  const int64_t px = int64_t(x) * raster::kSubpixelScale + raster::kSubpixelScale / 2;
+  const int64_t py = int64_t(y) * raster::kSubpixelScale + raster::kSubpixelScale / 2;
+  int64_t e[3];
+  for (int i = 0; i < 3; ++i) {
+    int a = (i + 1) % 3, b = (i + 2) % 3;
+    int64_t dx = int64_t(t.x[b]) - t.x[a], dy = int64_t(t.y[b]) - t.y[a];
+    int64_t bias = is_top_left_edge(t.x[a], t.y[a], t.x[b], t.y[b]) ? 0 : -1;
+    e[i] = dx * (py - t.y[a]) - dy * (px - t.x[a]);
+    if (e[i] + bias < 0) return false;
+  }
+  const float inv_area = 1.0f / float(t.area2);
+  Vec3 lambda = Vec3(float(e[0]), float(e[1]), float(e[2])) * inv_area;
+  float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
+  float scale = depth_scale(format);
+  if (scale != 1.0f) z = std::nearbyint(z * scale) / scale;
+  depth = z;
+  return true;
+}
+
+}  // namespace
+
+Frame draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uint32_t>& order,
+                    const RenderSettings& settings) {
+  Frame frame;
+  draw_in_order(geometry, order, settings, {}, frame);
+  return frame;
+}
+
+void draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uint32_t>& order,
+                   const RenderSettings& settings, std::function<void(int, int)> band_done,
+                   Frame& frame) {
+  auto t0 = std::chrono::steady_clock::now();
+  raster::RasterOptions o = base_options(settings);
+  o.depth_test = raster::DepthTest::always;
+  o.order = &order;
+  o.band_done = std::move(band_done);
+  DepthImage writes;
+  if (settings.diagnostic_maps) o.writes = &writes;
+  raster::rasterize(geometry, o, frame);
+  frame.extra["draw_ms"] = ms_since(t0);
+  frame.extra["triangles_drawn"] = double(order.size());
+  // Fragments written over pixels covered (counted at each pixel's first paint): every fragment
+  // passes, there is no depth test.
+  const double visible = frame.extra["covered_pixels_drawn"];
+  frame.extra["overdraw_ratio"] = visible > 0 ? double(frame.counters.depth_passed) / visible : 0.0;
+  if (o.writes) frame.maps["overdraw"] = std::move(writes);
+}
+
+ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::ScreenGeometry& painted,
+                                       const raster::ScreenGeometry& original,
+                                       const RenderSettings& settings) {
+  auto t0 = std::chrono::steady_clock::now();
+  Frame z;
+  raster::rasterize(original, base_options(settings), z);
+  // Screen triangles of each scene id (they come in id order).
+  uint32_t max_id = 0;
+  for (const raster::ScreenTriangle& t : original.triangles) max_id = std::max(max_id, t.id + 1);
+  std::vector<uint32_t> first(size_t(max_id) + 1, 0);
+  for (const raster::ScreenTriangle& t : original.triangles) first[t.id + 1]++;
+  for (size_t i = 0; i < max_id; ++i) first[i + 1] += first[i];
+
+  // The painted screen triangles (pieces) of each scene id, grouped by id.
+  std::vector<uint32_t> painted_first(size_t(max_id) + 1, 0), painted_index(painted.triangles.size());
+  for (const raster::ScreenTriangle& t : painted.triangles)
+    if (t.id < max_id) painted_first[t.id + 1]++;
+  for (size_t i = 0; i < max_id; ++i) painted_first[i + 1] += painted_first[i];
+  {
+    std::vector<uint32_t> fill(painted_first.begin(), painted_first.end() - 1);
+    for (uint32_t i = 0; i < uint32_t(painted.triangles.size()); ++i)
+      if (painted.triangles[i].id < max_id) painted_index[fill[painted.triangles[i].id]++] = i;
+  }
+
+  ZbufferComparison c;
+  const int w = z.width, h = z.height;
+  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  uint64_t covered = 0, wrong = 0, equal = 0, edge = 0, crossing = 0;
+#pragma omp parallel for num_threads(threads) schedule(dynamic, 8) reduction(+ : covered, wrong, equal, edge, crossing)
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const size_t i = size_t(y) * size_t(w) + size_t(x);
+      uint32_t pid = painter.ids.pixels[i], zid = z.ids.pixels[i];
+      if (pid == kBackgroundId || zid == kBackgroundId) continue;
+      covered++;
+      if (pid == zid) continue;
+      // The painter's triangle as the z-buffer rasterized it: does it cover the pixel, at
+      // what stored depth?
+      int64_t pk = -1, zk = -1;
+      float d = 0, dz = 0;
+      if (pid < max_id)
+        for (uint32_t k = first[pid]; k < first[pid + 1] && pk < 0; ++k)
+          if (depth_at(original.triangles[k], x, y, settings.depth, d)) pk = k;
+      for (uint32_t k = first[zid]; k < first[zid + 1] && zk < 0; ++k)
+        if (depth_at(original.triangles[k], x, y, settings.depth, dz)) zk = k;
+      // Does the z-buffer's triangle reach this pixel in the painter's own pieces?
+      bool z_painted = false;
+      float unused = 0;
+      for (uint32_t k = painted_first[zid]; k < painted_first[zid + 1] && !z_painted; ++k)
+        z_painted = depth_at(painted.triangles[painted_index[k]], x, y, settings.depth, unused);
+      if (pk < 0 || !z_painted) {
+        edge++;  // a piece's edge spilled over the pixel centre, or a crack between pieces
+      } else if (d == z.depth.pixels[i]) {
+        equal++;
+      } else if (zk < 0) {
+        wrong++;
+      } else {
+        ProjectedTriangle a = projected(original.triangles[size_t(pk)]);
+        ProjectedTriangle b = projected(original.triangles[size_t(zk)]);
+        double gap = nearness_gap(a, b, x + 0.5, y + 0.5);
+        double scale = std::max({std::abs(a.inv_w[0]), std::abs(a.inv_w[1]), std::abs(a.inv_w[2]),
+                                 std::abs(b.inv_w[0]), std::abs(b.inv_w[1]), std::abs(b.inv_w[2])});
+        if (std::abs(gap) <= kNearnessTolerance * scale) equal++;  // same plane within rounding
+        else if (crossing_distance(a, b, x + 0.5, y + 0.5) <= kSnapTolerancePixels) crossing++;
+        else wrong++;
+      }
+    }
+  }
+  c.covered = covered;
+  c.wrong = wrong;
+  c.equal_depth = equal;
+  c.edge = edge;
+  c.crossing = crossing;
+  c.ms = ms_since(t0);
+  return c;
+}
+
+void add_comparison(const ZbufferComparison& c, Frame& frame) {
+  frame.extra["covered_pixels"] = double(c.covered);
+  frame.extra["wrong_pixels"] = double(c.wrong);
+  frame.extra["equal_depth_pixels"] = double(c.equal_depth);
+  frame.extra["edge_pixels"] = double(c.edge);
+  frame.extra["crossing_pixels"] = double(c.crossing);
+  frame.extra["compare_ms"] = c.ms;
+}
+
+Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, const Scene& scene,
+                     const WorldGeometry& world, const Camera& camera, const RenderSettings& settings,
+                     bool analyze) {
+  Frame frame;
+  std::optional<BandShader> shader;  // false: msaa shades itself
+  if (settings.shade)
+    shader.emplace(scene, world, camera, settings, frame, plan.geometry.width, plan.geometry.height);
+  draw_in_order(plan.geometry, plan.order, settings, shader ? shader->band_done() : nullptr, frame);
+  if (shader) {
+    shader->finish(frame);
+    frame.extra["draw_ms"] -= frame.times.shade_ms;  // the draw alone
+  }
+  frame.times.total_ms = plan.plan_ms + frame.times.raster_ms + frame.times.shade_ms;
+  for (auto& [key, value] : plan.extra) frame.extra[key] = value;
+  if (analyze) {
+    add_comparison(compare_with_zbuffer(frame, plan.geometry, original, settings), frame);
+    add_cycle_report(original, find_depth_cycles(original, settings.threads), settings, frame);
+  }
+  return frame;
+}
+
+std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
+  const size_t n = keys.size();
+  // Descending float order as ascending unsigned order: flip all bits of positives'
+  // complement mapping (the usual radix-sortable float transform, then inverted).
+  std::vector<uint32_t> k(n), idx(n), k2(n), idx2(n);
+  uint32_t lo = ~0u, hi = 0;
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t u;
+    std::memcpy(&u, &keys[i], 4);
+    uint32_t ascending = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+    k[i] = ~ascending;
+    idx[i] = uint32_t(i);
+    lo = std::min(lo, k[i]);
+    hi = std::max(hi, k[i]);
+  }
+  // Only the bits in which the keys differ are sorted: k - lo has bit_width(hi - lo) bits
+  // (at most 24 for positive depths within a factor of 2), split into as few digits of
+  // at most 12 bits (a 16 KB histogram) as cover them. Each pass is stable, so equal keys
+  // stay in index order.
+  const int bits = n ? std::bit_width(hi - lo) : 0;
+  const int passes = (bits + 11) / 12;
+  const int width = passes ? (bits + passes - 1) / passes : 0;
+  for (size_t i = 0; i < n; ++i) k[i] -= lo;
+  std::vector<uint32_t> count((size_t(1) << width) + 1);
+  const uint32_t mask = (1u << width) - 1u;
+  for (int pass = 0; pass < passes; ++pass) {
+    const int shift = pass * width;
+    std::fill(count.begin(), count.end(), 0u);
+    for (size_t i = 0; i < n; ++i) count[((k[i] >> shift) & mask) + 1]++;
+    for (size_t b = 0; b + 1 < count.size(); ++b) count[b + 1] += count[b];
+    for (size_t i = 0; i < n; ++i) {
+      uint32_t pos = count[(k[i] >> shift) & mask]++;
+      k2[pos] = k[i];
+      idx2[pos] = idx[i];
+    }
+    std::swap(k, k2);
+    std::swap(idx, idx2);
+  }
+  return idx;
+}
+
+}  // namespace rlab::painter
