@@ -11,7 +11,7 @@ list(FILTER RLAB_APP_SOURCES EXCLUDE REGEX "/gl/")
 add_executable(renderlab ${RLAB_APP_SOURCES})
 target_include_directories(renderlab PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 # GL entry points come straight from libOpenGL (glvnd exports the 4.5 core API).
-target_compile_definitions(renderlab PRIVATE GL_GLEXT_PROTOTYPES)
+target_compile_definitions(renderlab PRIVATE GL_GLEXT_PROTOTYPES RLAB_SOURCE_ASSETS="${PROJECT_SOURCE_DIR}/assets")
 target_link_libraries(renderlab PRIVATE rlab_core rlab_gl nlohmann_json::nlohmann_json
   glfw PkgConfig::IMGUI ${STB_LINK_LIBRARIES} OpenGL::OpenGL OpenGL::EGL)
 

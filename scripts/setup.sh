@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Shared set-up for scripts/run.sh and scripts/test.sh: installs missing Debian packages
 # (as root or through sudo; otherwise prints the apt-get line and stops), configures and
-# builds the Release preset (and, with --asan, the sanitizer preset). Idempotent: when
-# nothing changed it only checks and returns.
+# builds the Release preset (with --app-only just the renderlab executable; with --asan
+# also the sanitizer preset). Idempotent: when nothing changed it only checks and returns.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 
@@ -13,10 +13,12 @@ TEST_PACKAGES=(xvfb xauth xdotool)
 
 want=("${BUILD_PACKAGES[@]}")
 asan=0
+targets=()
 for arg in "$@"; do
   case "$arg" in
     --test) want+=("${TEST_PACKAGES[@]}") ;;
     --asan) asan=1 ;;
+    --app-only) targets=(--target renderlab) ;;
   esac
 done
 
@@ -37,7 +39,7 @@ fi
 
 jobs=$(nproc)
 [[ -f build/CMakeCache.txt ]] || cmake --preset release >/dev/null
-cmake --build --preset release -j "$jobs"
+cmake --build --preset release -j "$jobs" "${targets[@]}"
 if ((asan)); then
   [[ -f build-asan/CMakeCache.txt ]] || cmake --preset asan >/dev/null
   cmake --build --preset asan -j "$jobs"

@@ -1,12 +1,20 @@
 find_package(doctest REQUIRED)
+include(doctest)  # doctest_discover_tests: one ctest test per doctest case
+
+# Registers every case of a suite executable as its own ctest test, so ctest's summary counts
+# cases, and a case that calls rlab::test::skip() (its process exits 77) shows as skipped.
+function(rlab_add_suite target label)
+  doctest_discover_tests(${target} TEST_PREFIX "${target}: " EXTRA_ARGS --no-intro
+    PROPERTIES LABELS ${label} SKIP_RETURN_CODE 77 TIMEOUT 900)
+endfunction()
 
 # One doctest executable per suite file (tests/test_<module>.cpp), all run by ctest.
 add_library(rlab_test_main STATIC test_main.cpp)
 target_link_libraries(rlab_test_main PUBLIC doctest::doctest rlab_core)
 target_compile_definitions(rlab_test_main PUBLIC
-  RLAB_SHARED_MODELS="${PROJECT_SOURCE_DIR}/../shared/models"
   RLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-  RLAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}")
+  RLAB_BIN_DIR="${CMAKE_RUNTIME_OUTPUT_DIRECTORY}"
+  $<$<BOOL:${RLAB_SANITIZE}>:RLAB_SANITIZER_BUILD>)
 
 file(GLOB RLAB_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
 list(REMOVE_ITEM RLAB_TEST_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/test_main.cpp)
@@ -14,8 +22,7 @@ foreach(src ${RLAB_TEST_SOURCES})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE rlab_test_main)
-  add_test(NAME ${name} COMMAND ${name} --no-intro)
-  set_tests_properties(${name} PROPERTIES LABELS "core" TIMEOUT 900)
+  rlab_add_suite(${name} core)
 endforeach()
 
 # Tests that run the renderlab executable (CLI, GPU, app) live in tests/app/.

@@ -530,14 +530,9 @@ TEST_CASE("painter: output does not depend on the thread count") {
   }
 }
 
-TEST_CASE("painter: shared models match the z-buffer with bsp and newell") {
-  if (!test::shared_models_available()) return;
-  for (const char* file : {"spot.obj", "cow.obj", "fandisk.obj", "stanford-bunny.obj"}) {
-    std::string path = test::shared_model(file);
-    if (!std::filesystem::exists(path)) {
-      MESSAGE("skipped: " << path << " is absent");
-      continue;
-    }
+TEST_CASE("painter: the course's meshes match the z-buffer with bsp and newell") {
+  for (const char* file : {"spot.glb", "cow.glb", "fandisk.glb", "stanford-bunny.glb"}) {
+    std::string path = test::asset_model(file);
     Expected<Scene> scene = load_scene_file(path);
     REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
     Camera camera = scene->camera ? *scene->camera : framing_camera(*scene);

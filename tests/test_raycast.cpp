@@ -317,14 +317,10 @@ TEST_CASE("raycast: agrees with the z-buffer on every built-in scene") {
   }
 }
 
-TEST_CASE("raycast: agrees with the z-buffer on ../shared/models") {
-  if (!test::shared_models_available()) return;
-  for (const char* file : {"stanford-bunny.obj", "spot.obj", "suzanne.obj", "teapot.obj", "cow.obj", "fandisk.obj"}) {
-    auto scene = load_scene_file(test::shared_model(file));
-    if (!scene.ok()) {
-      MESSAGE("skipped " << file << ": " << scene.error());
-      continue;
-    }
+TEST_CASE("raycast: agrees with the z-buffer on the course's meshes") {
+  for (const char* file : {"stanford-bunny.glb", "spot.glb", "suzanne.glb", "teapot.glb", "cow.glb", "fandisk.glb"}) {
+    auto scene = load_scene_file(test::asset_model(file));
+    REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
     Camera cam = scene->camera.value_or(framing_camera(*scene));
     // At 960x540 the bunny's triangles are about a pixel wide, and 0.16% of its pixels lie
     // within the snapping distance of an edge; 1920x1080 halves that.

@@ -145,8 +145,7 @@ TEST_CASE("raycast: BVH and kd-tree return exactly the brute-force hit on 10^6 r
 }
 
 TEST_CASE("raycast: BVH and kd-tree match brute force on the bunny") {
-  if (!test::shared_models_available()) return;
-  auto scene = load_scene_file(test::shared_model("stanford-bunny.obj"));
+  auto scene = load_scene_file(test::asset_model("stanford-bunny.glb"));
   REQUIRE(scene.ok());
   const auto tris = triangle_points(flatten(*scene));
   auto rays = make_rays(tris, 8000, 99u);

@@ -87,8 +87,7 @@ TEST_CASE("raycast: watertight lets no ray through a closed sphere; Moller-Trumb
 }
 
 TEST_CASE("raycast: watertight lets no ray through spot.obj") {
-  if (!test::shared_models_available()) return;
-  auto scene = load_scene_file(test::shared_model("spot.obj"));
+  auto scene = load_scene_file(test::asset_model("spot.obj"));
   REQUIRE(scene.ok());
   const auto tris = triangle_points(flatten(*scene));
   Vec3 c(0.0f);

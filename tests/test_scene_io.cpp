@@ -555,8 +555,7 @@ TEST_CASE("scene_io obj: map_Kd loaded relative to the OBJ; missing map_Kd -> wa
 
 // ---- the real meshes ------------------------------------------------------------------------
 
-TEST_CASE("scene_io shared models: triangle counts, .obj and .glb") {
-  if (!test::shared_models_available()) return;
+TEST_CASE("scene_io the course's meshes: triangle counts, the .glb files and spot.obj") {
   struct Model {
     const char* name;
     size_t triangles;
@@ -564,13 +563,11 @@ TEST_CASE("scene_io shared models: triangle counts, .obj and .glb") {
   const Model models[] = {{"stanford-bunny", 69451}, {"spot", 5856}, {"teapot", 6320},
                           {"suzanne", 968},          {"cow", 5804},  {"fandisk", 12946}};
   for (const Model& m : models) {
-    for (const char* ext : {".obj", ".glb"}) {
-      std::string file = test::shared_model(std::string(m.name) + ext);
+    for (const char* ext : {".glb", ".obj"}) {
+      // assets/ ships every mesh as .glb and spot also as .obj (its texture coordinates).
+      if (std::string(ext) == ".obj" && std::string(m.name) != "spot") continue;
+      std::string file = test::asset_model(std::string(m.name) + ext);
       CAPTURE(file);
-      if (!fs::exists(file)) {
-        MESSAGE("skipped: " << file << " is absent");
-        continue;
-      }
       std::vector<std::string> warnings;
       auto scene = load_scene_file(file, &warnings);
       REQUIRE_MESSAGE(scene.ok(), scene.error());

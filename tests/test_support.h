@@ -8,16 +8,20 @@
 
 namespace rlab::test {
 
-// ../shared/models is there for CI and developers, not for users: a test that needs it
-// calls this and skips (with a message) when it is absent.
-inline bool shared_models_available() {
-  bool ok = std::filesystem::is_directory(RLAB_SHARED_MODELS);
-  if (!ok) MESSAGE("skipped: " << RLAB_SHARED_MODELS << " is absent");
-  return ok;
+// The course's meshes, shipped in the repository (assets/models, see assets/README.md).
+// A missing file is a failure, not a skip: every clone has them.
+inline std::string asset_model(const std::string& file) {
+  std::string path = std::string(RLAB_SOURCE_DIR) + "/assets/models/" + file;
+  REQUIRE_MESSAGE(std::filesystem::exists(path), path << " is missing from assets/models");
+  return path;
 }
-inline std::string shared_model(const std::string& file) {
-  return std::string(RLAB_SHARED_MODELS) + "/" + file;
-}
+
+// A test case that cannot run here (no GL context, say) calls skip() and returns. The case
+// is then reported as skipped, never as passed: test_main.cpp's main() prints the reason and,
+// when every case it ran was skipped (ctest runs one case per process), exits with
+// kSkipExitCode, which CMake declares as the suites' SKIP_RETURN_CODE.
+inline constexpr int kSkipExitCode = 77;
+void skip(const std::string& reason);
 
 // A fresh, empty directory under the build tree's temp folder.
 inline std::filesystem::path temp_dir(const std::string& name) {
@@ -28,3 +32,12 @@ inline std::filesystem::path temp_dir(const std::string& name) {
 }
 
 }  // namespace rlab::test
+
+// `RLAB_SKIP_UNLESS(gpu_available(), "no GL context")` at the top of a test case.
+#define RLAB_SKIP_UNLESS(condition, reason) \
+  do {                                      \
+    if (!(condition)) {                     \
+      ::rlab::test::skip(reason);           \
+      return;                               \
+    }                                       \
+  } while (false)

@@ -401,14 +401,24 @@ TEST_CASE("lab05.6 bump and normal maps of a known slope tilt the normal by atan
   CHECK(surface_point(scene, world, cam, s, id, f.bary.at(32, 32)).normal.y == doctest::Approx(1.0f));
 }
 
-TEST_CASE("a missing or corrupt texture file: a warning naming it, the flat colour, no crash") {
-  auto dir = test::temp_dir("texture_bad");
+namespace {
+
+// An OBJ scene whose first material names a missing texture and whose second a corrupt one.
+std::filesystem::path write_bad_texture_scene(const std::string& name) {
+  auto dir = test::temp_dir(name);
   std::ofstream(dir / "bad.png") << "not a png at all";
   std::ofstream(dir / "scene.mtl") << "newmtl missing\nKd 0.2 0.4 0.6\nmap_Kd nowhere.png\n"
                                       "newmtl corrupt\nKd 0.6 0.4 0.2\nmap_Kd bad.png\nbump bad.png\n";
   std::ofstream(dir / "scene.obj") << "mtllib scene.mtl\nv -1 -1 0\nv 1 -1 0\nv 0 1 0\nv -1 -1 -1\nv 1 -1 -1\nv 0 1 -1\n"
                                       "vt 0 0\nvt 1 0\nvt 0.5 1\nusemtl missing\nf 1/1 2/2 3/3\n"
                                       "usemtl corrupt\nf 4/1 5/2 6/3\n";
+  return dir;
+}
+
+}  // namespace
+
+TEST_CASE("a missing or corrupt texture file: a warning naming it, the flat colour, no crash") {
+  auto dir = write_bad_texture_scene("texture_bad");
   std::vector<std::string> warnings;
   auto scene = load_scene_file((dir / "scene.obj").string(), &warnings);
   REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
@@ -422,12 +432,12 @@ TEST_CASE("a missing or corrupt texture file: a warning naming it, the flat colo
     CHECK(m.diffuse_texture == -1);
     CHECK(m.bump_texture == -1);
   }
-  // Through `renderlab render`: exit 0, the warning on stderr.
+}
+
+TEST_CASE("a missing texture through `renderlab render`: exit 0, the warning on stderr") {
   const std::string bin = std::string(RLAB_BIN_DIR) + "/renderlab";
-  if (!std::filesystem::exists(bin)) {
-    MESSAGE("skipped the CLI half: " << bin << " is absent");
-    return;
-  }
+  RLAB_SKIP_UNLESS(std::filesystem::exists(bin), bin + " is absent (this build has no app)");
+  auto dir = write_bad_texture_scene("texture_bad_cli");
   const std::string cmd = bin + " render --scene " + (dir / "scene.obj").string() + " --width 64 --height 48 --out " +
                           (dir / "out").string() + " 2> " + (dir / "stderr.txt").string() + " > /dev/null";
   CHECK(std::system(cmd.c_str()) == 0);

@@ -33,7 +33,7 @@ namespace rlab::bench {
 namespace {
 
 struct PainterArgs {
-  std::string scene = "../shared/models/stanford-bunny.obj";
+  std::string scene = "stanford-bunny";
   std::string out = "bench-out/painter";
   int width = 1280, height = 720, frames = 5, threads = 0;
   std::vector<int> sizes = {1000, 4000, 16000, 64000, 256000, 1000000};
@@ -201,7 +201,7 @@ int bench_painter(const std::vector<std::string>& raw) {
     std::printf(
         "usage: renderlab bench painter [--scene FILE|NAME] [--width W] [--height H] [--frames N]\n"
         "       [--threads N] [--out DIR] [--sizes 1000,4000,...] [--newell-max N] [--no-sweep]\n"
-        "defaults: ../shared/models/stanford-bunny.obj, 1280x720, 5 frames, out bench-out/painter,\n"
+        "defaults: stanford-bunny (assets/models), 1280x720, 5 frames, out bench-out/painter,\n"
         "          sweep 1000..1000000 triangles (eight interpenetrating spheres)\n");
     return 0;
   }

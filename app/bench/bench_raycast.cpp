@@ -4,6 +4,7 @@
 // same machine load). Reports rays/s, build times, bytes per triangle, and with --sweep the
 // time per frame of brute force, BVH and kd-tree against the triangle count (1k..1M).
 #include "bench.h"
+#include "cli/scene_source.h"
 
 #include <rlab/base/render.h>
 #include <rlab/raycast/raycast.h>
@@ -31,7 +32,7 @@ double ms_since(Clock::time_point t0) {
 }
 
 struct Options {
-  std::string scene = "../shared/models/stanford-bunny.obj";
+  std::string scene = "stanford-bunny";
   int width = 1280, height = 720, rounds = 5, threads = 0;
   std::string sweep_csv;  // --sweep FILE: the triangle-count sweep, written as CSV
   int sweep_width = 640, sweep_height = 360;
@@ -197,7 +198,7 @@ int bench_raycast(const std::vector<std::string>& args) {
   }
   const Options& o = *opt;
   const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
-  Expected<Scene> scene = o.scene.find('.') != std::string::npos ? load_scene_file(o.scene) : make_builtin_scene(o.scene);
+  Expected<Scene> scene = cli::load_scene(o.scene, nullptr);
   if (!scene) {
     std::fprintf(stderr, "bench raycast: %s\n", scene.error().c_str());
     return 1;

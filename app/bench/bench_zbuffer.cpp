@@ -90,11 +90,11 @@ int bench_zbuffer_vs_gl(const std::vector<std::string>& raw) {
   if (!raw.empty() && (raw[0] == "--help" || raw[0] == "-h")) {
     std::printf("usage: renderlab bench zbuffer-vs-gl [--scene FILE|NAME] [--width W] [--height H]\n"
                 "       [--frames N per round] [--rounds R] [--threads N]\n"
-                "defaults: ../shared/models/stanford-bunny.obj, 1280x720, 10 frames, 3 rounds\n");
+                "defaults: stanford-bunny (assets/models), 1280x720, 10 frames, 3 rounds\n");
     return 0;
   }
   int exit_code = 0;
-  auto setup = set_up(raw, {"../shared/models/stanford-bunny.obj", 1280, 720, 10}, exit_code);
+  auto setup = set_up(raw, {"stanford-bunny", 1280, 720, 10}, exit_code);
   if (!setup) return exit_code;
   auto& [args_value, scene_value, camera, settings] = *setup;
   const Args* args = &args_value;

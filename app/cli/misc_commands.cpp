@@ -1,4 +1,5 @@
 // `renderlab scenes`, `renderlab bench` and the window launcher.
+#include "assets.h"
 #include "commands.h"
 #include "options.h"
 #include "render_json.h"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <filesystem>
 
 namespace rlab::cli {
 
@@ -21,6 +23,14 @@ int run_scenes(const std::vector<std::string>& args) {
   for (const BuiltinSceneInfo& s : builtin_scenes())
     std::printf("%-12s %s%s\n", s.name, s.description,
                 std::string(s.name) == kDefaultSceneName ? " (default)" : "");
+  std::optional<std::string> dir = assets_dir();
+  if (!dir) {
+    std::printf("\n(no assets folder found: set RLAB_ASSETS to the repository's assets/)\n");
+    return 0;
+  }
+  std::printf("\nmeshes in %s/models (--scene NAME):\n", dir->c_str());
+  for (const AssetModel& m : asset_models())
+    std::printf("%-16s %s\n", m.name.c_str(), std::filesystem::path(m.path).filename().c_str());
   return 0;
 }
 

@@ -1,5 +1,7 @@
 #include "scene_source.h"
 
+#include "assets.h"
+
 #include <rlab/scene/builtin_scenes.h>
 #include <rlab/scene/scene_io.h>
 
@@ -14,12 +16,13 @@ Expected<Scene> load_scene(const std::string& name_or_path, std::vector<std::str
   std::string ext = std::filesystem::path(name).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".gltf" || ext == ".glb" || ext == ".obj") return load_scene_file(name, warnings);
+  if (std::optional<std::string> path = find_asset_model(name)) return load_scene_file(*path, warnings);
   std::string names;
-  for (const BuiltinSceneInfo& info : builtin_scenes()) {
-    if (!names.empty()) names += ", ";
-    names += info.name;
-  }
-  return make_error("--scene: '" + name + "' is neither a built-in scene (" + names +
+  for (const BuiltinSceneInfo& info : builtin_scenes()) names += (names.empty() ? "" : ", ") + std::string(info.name);
+  std::string models;
+  for (const AssetModel& m : asset_models()) models += (models.empty() ? "" : ", ") + m.name;
+  return make_error("--scene: '" + name + "' is neither a built-in scene (" + names + "), a mesh in assets/models (" +
+                    (models.empty() ? std::string("no assets folder found; set RLAB_ASSETS") : models) +
                     ") nor a .gltf, .glb or .obj file");
 }
 

@@ -4,8 +4,7 @@ foreach(src ${RLAB_APP_TEST_SOURCES})
   add_executable(${name} ${src})
   target_link_libraries(${name} PRIVATE rlab_test_main rlab_gl)
   add_dependencies(${name} renderlab)
-  add_test(NAME ${name} COMMAND ${name} --no-intro)
-  set_tests_properties(${name} PROPERTIES LABELS "app" TIMEOUT 900)
+  rlab_add_suite(${name} app)
 endforeach()
 
 # The window's non-GUI helpers (no ImGui, no GL) are compiled into their unit test.

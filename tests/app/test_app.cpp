@@ -142,10 +142,7 @@ std::string interactive_run(const std::string& file, const std::string& keys) {
 }  // namespace
 
 TEST_CASE("app: the window shows the scene, reacts to a key, and keeps the scene on a bad file") {
-  if (!have_tool("xvfb-run")) {
-    MESSAGE("skipped: xvfb-run is absent (apt-get install xvfb xdotool)");
-    return;
-  }
+  RLAB_SKIP_UNLESS(have_tool("xvfb-run"), "xvfb-run is absent (apt-get install xvfb xdotool)");
   const bool input = have_tool("xdotool");
   if (!input) MESSAGE("xdotool is absent (apt-get install xdotool): only the screenshot is checked");
   fs::path dir = rlab::test::temp_dir("app_window");
@@ -251,10 +248,7 @@ uint64_t cycle_tinted_pixels(const Shot& s, Rect r) {
 }
 
 TEST_CASE("app: the painter on `cycle` lists the cycle and tints it on the colour view") {
-  if (!have_tool("xvfb-run")) {
-    MESSAGE("skipped: xvfb-run is absent (apt-get install xvfb xdotool)");
-    return;
-  }
+  RLAB_SKIP_UNLESS(have_tool("xvfb-run"), "xvfb-run is absent (apt-get install xvfb xdotool)");
   fs::path dir = rlab::test::temp_dir("app_painter_cycle");
   std::string out;
   int code = run_in_xvfb(dir,
@@ -311,10 +305,7 @@ double number_after(const std::string& text, const std::string& line_tag, const 
 }
 
 TEST_CASE("app: the sample view shows the inspected pixel's samples; the error vs reference matches core's") {
-  if (!have_tool("xvfb-run")) {
-    MESSAGE("skipped: xvfb-run is absent (apt-get install xvfb xdotool)");
-    return;
-  }
+  RLAB_SKIP_UNLESS(have_tool("xvfb-run"), "xvfb-run is absent (apt-get install xvfb xdotool)");
   // Ground truth from core: the frame, its reference (zbuffer, 16 x 16 grid, bilinear) and
   // the error, and a pixel whose rotated-grid samples see stick 0 (red) and stick 2 (blue).
   auto scene = rlab::make_builtin_scene("cycle");

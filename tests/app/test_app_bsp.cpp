@@ -62,10 +62,7 @@ bool colour_near(const Shot& s, float x, float y, const int rgb[3], int radius) 
 }  // namespace
 
 TEST_CASE("app: painter-bsp step-through outlines the current piece's splitting planes where they are") {
-  if (std::system("command -v xvfb-run >/dev/null 2>&1") != 0) {
-    MESSAGE("skipped: xvfb-run is absent (apt-get install xvfb)");
-    return;
-  }
+  RLAB_SKIP_UNLESS(std::system("command -v xvfb-run >/dev/null 2>&1") == 0, "xvfb-run is absent (apt-get install xvfb)");
   fs::path dir = rlab::test::temp_dir("app_bsp_step");
   const std::string cmd = "cd \"" + dir.string() + "\" && xvfb-run -a -s \"-screen 0 1600x900x24\" timeout 180 \"" +
                           std::string(RLAB_BIN_DIR) + "/renderlab\" --scene intersect --algo painter-bsp --step 1 " +

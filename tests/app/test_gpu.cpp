@@ -6,7 +6,7 @@
 // core's msaa where the sample positions are the same; supersampling passes against core's;
 // error against core's 16 x 16 reference falling with the samples. Trilinear filtering:
 // the GPU's level of detail equals core's on every pixel of `checker`.
-// Skipped with a message when no EGL context can be created.
+// Each case is reported as skipped (test_support.h) when no EGL context can be created.
 #include "../test_support.h"
 
 #include "cli_support.h"
@@ -63,10 +63,8 @@ Gpu& gpu() {
   return g;
 }
 
-bool gpu_available() {
-  if (!gpu().renderer) MESSAGE("skipped: no GPU context: " << gpu().error);
-  return gpu().renderer != nullptr;
-}
+bool gpu_available() { return gpu().renderer != nullptr; }
+std::string no_gpu_reason() { return std::string("no GL context: ").append(gpu().error); }
 
 // Per-pixel agreement of a GPU frame with a CPU frame.
 struct Agreement {
@@ -381,14 +379,14 @@ Scene lit_scene(const std::string& name) {
 }  // namespace
 
 TEST_CASE("gl headless context and renderer creation") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   MESSAGE("GL_RENDERER: " << gpu().context->renderer_string() << ", GL_VERSION: " << gpu().context->version_string());
   CHECK(gpu().context->version() >= 33);
   CHECK(gpu().renderer->upper_left_origin() == (gpu().context->version() >= 45));
 }
 
 TEST_CASE("gl errors: no scene, too many lights, bad settings") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   auto fresh = gl::GpuRenderer::create();
   REQUIRE(fresh.ok());
   RenderSettings s;
@@ -414,7 +412,7 @@ TEST_CASE("gl errors: no scene, too many lights, bad settings") {
 }
 
 TEST_CASE("gl one triangle: hand-computed coverage, id, depth, colour") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   // Camera at the origin looking down -Z, 90 degree fov, square image: the plane z = -1
   // maps x, y in [-1, 1] onto the image. A triangle there covering the lower-left half
   // (below the diagonal from top-left to bottom-right) in flat-colour shading.
@@ -484,7 +482,7 @@ TEST_CASE("gl one triangle: hand-computed coverage, id, depth, colour") {
 }
 
 TEST_CASE("gl vs zbuffer: two triangles tiling the screen (shared diagonal through pixel centres)") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   // A square image and a quad exactly filling the view: the diagonal runs through every
   // pixel centre on it, where only the top-left rule decides which triangle owns it.
   Scene scene = lit_scene("tiles");
@@ -503,7 +501,7 @@ TEST_CASE("gl vs zbuffer: two triangles tiling the screen (shared diagonal throu
 }
 
 TEST_CASE("gl vs zbuffer: quad, sphere, settings matrix") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   Scene quad = lit_scene("quad");
   quad.meshes.push_back(make_quad({-1.2f, -0.8f, 0}, {1.1f, -0.9f, 0.2f}, {1.0f, 0.9f, 0.1f}, {-1.1f, 0.7f, -0.1f}));
   Scene sphere = lit_scene("sphere");
@@ -528,7 +526,7 @@ TEST_CASE("gl vs zbuffer: quad, sphere, settings matrix") {
 }
 
 TEST_CASE("gl vs zbuffer: near-plane clipping and textures") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   // A long textured floor from under the camera to far away: crosses the near plane
   // (clipped) and repeats the checker many times (bilinear + repeat).
   Scene floor = lit_scene("floor");
@@ -557,7 +555,7 @@ TEST_CASE("gl vs zbuffer: near-plane clipping and textures") {
 }
 
 TEST_CASE("gl vs zbuffer: built-in scenes") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   for (const BuiltinSceneInfo& info : builtin_scenes()) {
     auto scene = make_builtin_scene(info.name);
     REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
@@ -579,7 +577,7 @@ TEST_CASE("gl vs zbuffer: built-in scenes") {
 }
 
 TEST_CASE("gl vs zbuffer: back-face culling") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   // The GPU culls what GL calls back faces (clockwise in NDC; the hand-computed case above
   // checks that the front triangle survives). Core must cull the same triangles.
   Scene sphere = lit_scene("sphere");
@@ -598,14 +596,10 @@ TEST_CASE("gl vs zbuffer: back-face culling") {
   }
 }
 
-TEST_CASE("gl vs zbuffer: shared models") {
-  if (!gpu_available() || !test::shared_models_available()) return;
-  for (const char* file : {"stanford-bunny.obj", "spot.obj", "suzanne.glb", "cow.obj", "fandisk.obj"}) {
-    std::string path = test::shared_model(file);
-    if (!std::filesystem::exists(path)) {
-      MESSAGE("skipped: " << path << " is absent");
-      continue;
-    }
+TEST_CASE("gl vs zbuffer: the course's meshes") {
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
+  for (const char* file : {"stanford-bunny.glb", "spot.glb", "suzanne.glb", "cow.glb", "fandisk.glb"}) {
+    std::string path = test::asset_model(file);
     auto scene = load_scene_file(path);
     REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
     Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
@@ -617,32 +611,8 @@ TEST_CASE("gl vs zbuffer: shared models") {
   }
 }
 
-TEST_CASE("gl bench: stanford bunny 1280x720 per-pixel Blinn-Phong, median frame time") {
-  if (!gpu_available() || !test::shared_models_available()) return;
-  std::string path = test::shared_model("stanford-bunny.obj");
-  if (!std::filesystem::exists(path)) return;
-  auto scene = load_scene_file(path);
-  REQUIRE(scene.ok());
-  Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
-  RenderSettings s;
-  s.width = 1280;
-  s.height = 720;
-  s.shading = ShadingModel::blinn_phong;
-  s.normals = NormalMode::pixel;
-  REQUIRE(gpu().renderer->set_scene(*scene).ok());
-  auto f = gpu().renderer->render(cam, s, 15);
-  REQUIRE(f.ok());
-  CHECK(f->times.total_ms > 0);
-  CHECK(f->extra.at("gl_min_ms") <= f->times.total_ms);
-  auto cpu = rlab::render(*scene, cam, s);
-  REQUIRE(cpu.ok());
-  MESSAGE("bunny 1280x720 blinn-phong/pixel: llvmpipe median " << f->times.total_ms << " ms (min "
-          << f->extra.at("gl_min_ms") << " ms, 15 frames), core zbuffer one frame " << cpu->times.total_ms
-          << " ms; " << gpu().context->renderer_string());
-}
-
 TEST_CASE("gl render_headless one-shot") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   Scene scene = lit_scene("one-shot");
   scene.meshes.push_back(make_uv_sphere(1.0f, 16, 8));
   Camera cam = look_at({0, 0, 4}, {0, 0, 0});
@@ -736,7 +706,7 @@ LinearDiff linear_diff(const ColorImage& a, const ColorImage& b, const Image<uin
 }  // namespace
 
 TEST_CASE("gl msaa: supported sample counts, GL's sample positions, unsupported counts refused") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   GLint max_samples = 0;
   glGetIntegerv(GL_MAX_SAMPLES, &max_samples);
   const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
@@ -816,12 +786,10 @@ TEST_CASE("gl msaa: supported sample counts, GL's sample positions, unsupported 
 }
 
 TEST_CASE("gl msaa: render.json records GL's sample positions next to core's pattern") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
-  if (std::find(allowed.begin(), allowed.end(), 4) == allowed.end()) {
-    MESSAGE("skipped: the GPU has no 4-sample multisampling");
-    return;
-  }
+  RLAB_SKIP_UNLESS(std::find(allowed.begin(), allowed.end(), 4) != allowed.end(),
+                   "the GPU has no 4-sample multisampling");
   const auto dir = test::temp_dir("gl_msaa_json");
   auto run = test::run_renderlab("render --scene cycle --algo gl --aa msaa --samples 4 --width 96 --height 54 --out " +
                                  dir.string());
@@ -846,12 +814,9 @@ TEST_CASE("gl msaa: render.json records GL's sample positions next to core's pat
 }
 
 TEST_CASE("gl msaa: a half-covered analytic edge resolves to 0.5 in linear colour") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
-  if (allowed.size() < 2) {
-    MESSAGE("skipped: no multisampling");
-    return;
-  }
+  RLAB_SKIP_UNLESS(allowed.size() >= 2, "the GPU has no multisampling");
   // Camera at the origin looking down -Z, 90 degrees, 64 x 64: the plane z = -1 maps
   // NDC = (x, y) and window (32 (x + 1), 32 (1 - y)). A white flat-colour rectangle on black
   // whose left edge runs through the centres of column 32 (x = 1/64) and whose top edge
@@ -921,7 +886,7 @@ TEST_CASE("gl msaa: a half-covered analytic edge resolves to 0.5 in linear colou
 }
 
 TEST_CASE("gl msaa vs zbuffer msaa: the same sample positions give the same edge pixels") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
   for (const char* name : {"cycle", "shading", "checker"}) {
     auto scene = make_builtin_scene(name);
@@ -967,7 +932,7 @@ TEST_CASE("gl msaa vs zbuffer msaa: the same sample positions give the same edge
 }
 
 TEST_CASE("gl anti-aliasing: error against the 16x16 reference falls with the samples (cycle)") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   auto scene = make_builtin_scene("cycle");
   REQUIRE(scene.ok());
   Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
@@ -1003,7 +968,7 @@ TEST_CASE("gl anti-aliasing: error against the 16x16 reference falls with the sa
 }
 
 TEST_CASE("gl supersampling passes vs zbuffer: core's positions, the same average") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   for (const char* name : {"cycle", "checker"}) {
     auto scene = make_builtin_scene(name);
     REQUIRE(scene.ok());
@@ -1044,7 +1009,7 @@ TEST_CASE("gl supersampling passes vs zbuffer: core's positions, the same averag
 }
 
 TEST_CASE("gl trilinear: the level of detail is core's on every row and column (checker)") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   auto scene = make_builtin_scene("checker");
   REQUIRE(scene.ok());
   Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
@@ -1095,12 +1060,10 @@ TEST_CASE("gl trilinear: the level of detail is core's on every row and column (
 }
 
 TEST_CASE("gl msaa vs zbuffer msaa: sample 0's depth in every depth format") {
-  if (!gpu_available()) return;
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
   const std::vector<int> allowed = gl::allowed_msaa_samples(DepthFormat::float32);
-  if (std::find(allowed.begin(), allowed.end(), 4) == allowed.end()) {
-    MESSAGE("skipped: the GPU has no 4-sample multisampling");
-    return;
-  }
+  RLAB_SKIP_UNLESS(std::find(allowed.begin(), allowed.end(), 4) != allowed.end(),
+                   "the GPU has no 4-sample multisampling");
   auto scene = make_builtin_scene("cycle");
   REQUIRE(scene.ok());
   Camera cam = scene->camera ? *scene->camera : framing_camera(*scene);
