@@ -465,6 +465,18 @@ TEST_CASE("painter: degenerate, sliver, coplanar and near-plane triangles never 
       s.cull_backfaces = cull;
       Frame f = render_ok(scene, s);
       INFO(std::string(algo) << " cull " << cull);
+      // Ground truth for every painter, the naive one too: whatever the order, the union of
+      // the drawn triangles is the z-buffer's, pixel for pixel.
+      RenderSettings zs = settings_for("zbuffer");
+      zs.cull_backfaces = cull;
+      const Frame z = render_ok(scene, zs);
+      size_t coverage_differs = 0, painted = 0;
+      for (size_t i = 0; i < z.ids.pixels.size(); ++i) {
+        coverage_differs += (z.ids.pixels[i] == kBackgroundId) != (f.ids.pixels[i] == kBackgroundId);
+        painted += f.ids.pixels[i] != kBackgroundId;
+      }
+      CHECK(painted > 0);
+      CHECK(coverage_differs == 0);
       if (std::string(algo) != "painter") {
         CHECK(f.extra.at("wrong_pixels") == 0);
         CHECK(f.extra.at("equal_depth_pixels") > 0);  // the coplanar overlap and the duplicate
