@@ -1,6 +1,6 @@
 // The sample view of the pixel inspector (docs/antialiasing.md, "In the app"): the sample
 // positions of the current anti-aliasing pattern inside one pixel, what each sample sees,
-// and how the box filter resolves them. No ImGui here (lab_views.cpp draws it), so the
+// and how the box filter resolves them. No ImGui here (sample_view_panel.cpp draws it), so the
 // numbers are unit-tested (tests/app/test_sample_view.cpp).
 //
 // Numeric contract:
