@@ -13,6 +13,7 @@
 #include "algorithm_tools.h"
 #include "app_state.h"
 #include "map_view.h"
+#include "view_overlays.h"
 #include "view_pictures.h"
 
 #include <imgui.h>
@@ -47,30 +48,13 @@ class ViewsPanel {
   void zoom_to_fit() { zoom_ = 0; }
 
  private:
-  // One panel's image area on screen and the view transform (see above).
-  struct ImageArea {
-    ImDrawList* dl;
-    ImVec2 pos, size;
-    bool hovered, active;  // of the area's button
-    float w, h;            // the texture's size in image pixels
-    float z;
-    Vec2 c;
-    ImVec2 o;
-  };
-
   int visible_panels() const;
   void draw_panel(int index, float x, float y, float w, float h);
   const GlTexture* draw_header(int index, const Slot** slot, std::string* missing);
   bool draw_kind_combo(int index);  // the panel's kind (and map) picker; true on change
   const GlTexture* view_texture(ViewKind kind, const Slot** slot, std::string* missing) const;
   ImageArea image_area(const GlTexture* tex) const;
-  void draw_missing(const ImageArea& a, const std::string& missing) const;
-  void draw_pixel_grid(const ImageArea& a) const;
-  void mark_pixel(const ImageArea& a, int x, int y, ImU32 color) const;
   void draw_overlay(int index, const ImageArea& a) const;
-  void draw_depth_bar(const ImageArea& a, const Slot& slot) const;
-  void draw_diff_counts(const ImageArea& a) const;
-  void draw_slot_error(const ImageArea& a, const Slot& slot) const;
   void pick_pixel(const ImageArea& a);
   void handle_wheel(const ImageArea& a);
   void handle_drag(const ImageArea& a);
