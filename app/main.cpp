@@ -2,6 +2,7 @@
 #include "cli/commands.h"
 #include "cli/options.h"
 
+#include <framework/grader.h>
 #include <rlab/base/render.h>
 
 #include <malloc.h>
@@ -19,7 +20,9 @@ void print_help() {
       "  renderlab [options]            open the lab window on a scene (default: the showcase)\n"
       "  renderlab render [options]     render headless to files (see renderlab render --help)\n"
       "  renderlab scenes               list the built-in scenes\n"
-      "  renderlab bench [CASE] [...]   run a benchmark (renderlab bench lists the cases)\n\n"
+      "  renderlab bench [CASE] [...]   run a benchmark (renderlab bench lists the cases)\n"
+      "  renderlab grade [options]      grade the labs (--lab NN|all --impl student|reference|mutant:NAME\n"
+      "                                 --tests visible|all --out results.json --timeout S; labs/README.md)\n\n"
       "algorithms (--algo):\n");
   for (const rlab::AlgorithmInfo& a : rlab::algorithms()) std::printf("  %-16s %s\n", a.name, a.description);
   std::printf("  %-16s %s\n", "gl", "the GPU reference: OpenGL (Mesa), the same formulas in GLSL");
@@ -47,7 +50,9 @@ int main(int argc, char** argv) {
     if (command == "render") return rlab::cli::run_render(rest);
     if (command == "scenes") return rlab::cli::run_scenes(rest);
     if (command == "bench") return rlab::cli::run_bench(rest);
-    rlab::cli::print_error("'" + command + "' is not a command (render, scenes, bench; see --help)");
+    if (command == "grade") return rlab::labs::run_grade(rest);
+    if (command == "lab-test") return rlab::labs::run_lab_test(rest);
+    rlab::cli::print_error("'" + command + "' is not a command (render, scenes, bench, grade; see --help)");
     return 2;
   }
   return rlab::cli::run_window(args);

@@ -1,7 +1,24 @@
-# One folder per lab; each adds its graded suite (see labs/README.md).
-file(GLOB RLAB_LAB_DIRS LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/lab*)
-foreach(dir ${RLAB_LAB_DIRS})
-  if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    add_subdirectory(${dir})
-  endif()
-endforeach()
+# The labs (labs/README.md), in two object libraries (every implementation and every test
+# registers itself at static initialisation, so no object file may be dropped by the linker):
+#   rlab_lab_impls  the labs' list and each lab's implementations: student.cpp, reference.cpp,
+#                   mutants/*.cpp, lab.cpp
+#   rlab_lab_tests  the lab tests (tests.cpp, and tests_hidden.cpp where the tree has it: the
+#                   students' hand-out does not) and the grader that lists and runs them
+# and renderlab-grade, the grader without the window (for the sanitizer build and Gradescope).
+set(dir ${CMAKE_CURRENT_SOURCE_DIR})
+file(GLOB RLAB_LAB_IMPL_SOURCES CONFIGURE_DEPENDS
+  ${dir}/framework/labs.cpp ${dir}/[0-9][0-9]-*/lab.cpp ${dir}/[0-9][0-9]-*/student.cpp
+  ${dir}/[0-9][0-9]-*/reference.cpp ${dir}/[0-9][0-9]-*/mutants/*.cpp)
+file(GLOB RLAB_LAB_TEST_SOURCES CONFIGURE_DEPENDS
+  ${dir}/framework/lab_tests.cpp ${dir}/framework/grader.cpp
+  ${dir}/[0-9][0-9]-*/tests.cpp ${dir}/[0-9][0-9]-*/tests_hidden.cpp)
+
+add_library(rlab_lab_impls OBJECT ${RLAB_LAB_IMPL_SOURCES})
+target_link_libraries(rlab_lab_impls PUBLIC rlab_core)
+target_include_directories(rlab_lab_impls PUBLIC ${dir})
+
+add_library(rlab_lab_tests OBJECT ${RLAB_LAB_TEST_SOURCES})
+target_link_libraries(rlab_lab_tests PUBLIC rlab_lab_impls doctest::doctest nlohmann_json::nlohmann_json)
+
+add_executable(renderlab-grade framework/grade_main.cpp)
+target_link_libraries(renderlab-grade PRIVATE rlab_lab_tests rlab_lab_impls)

@@ -25,6 +25,12 @@ foreach(src ${RLAB_TEST_SOURCES})
   rlab_add_suite(${name} core)
 endforeach()
 
+# The labs: test_lab_paths checks the readable paths with the reference implementations;
+# test_labs runs the grader, renderlab-grade.
+target_link_libraries(test_lab_paths PRIVATE rlab_lab_impls)
+target_link_libraries(test_labs PRIVATE nlohmann_json::nlohmann_json)
+add_dependencies(test_labs renderlab-grade)
+
 # Tests that run the renderlab executable (CLI, GPU, app) live in tests/app/.
 if(RLAB_BUILD_APP)
   add_subdirectory(app)

@@ -18,6 +18,8 @@ struct RenderOptions {
   std::string camera_file;         // --camera render.json
   int frames = 1;                  // --frames N: median of N renders
   std::string out_dir = "out";     // --out DIR
+  std::string lab;                 // --lab NN: the lab's readable path instead of --algo
+  std::string implementation = "student";  // --impl: the lab functions' implementation
   // The window only:
   std::string screenshot;          // --screenshot FILE
   int quit_after_frames = -1;      // --quit-after-frames N

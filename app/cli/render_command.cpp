@@ -12,6 +12,7 @@
 #include <rlab/sampling/sampling.h>
 
 #include <bench/bench.h>
+#include <framework/labs.h>
 
 #include <cstdio>
 #include <filesystem>
@@ -26,11 +27,12 @@ void print_error(const std::string& message) {
 namespace {
 
 Expected<Frame> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o) {
-  if (o.settings.algorithm == "gl") return gl::render_headless(scene, camera, o.settings, o.frames);
+  if (o.settings.algorithm == "gl" && o.lab.empty()) return gl::render_headless(scene, camera, o.settings, o.frames);
+  const labs::Lab* lab = o.lab.empty() ? nullptr : labs::find_lab(o.lab);
   std::vector<double> totals;
   Expected<Frame> frame = make_error("no frame");
   for (int i = 0; i < o.frames; ++i) {
-    frame = render(scene, camera, o.settings);
+    frame = lab ? lab->render(o.implementation, scene, camera, o.settings) : render(scene, camera, o.settings);
     if (!frame) return frame;
     totals.push_back(frame->times.total_ms);
   }
@@ -84,6 +86,14 @@ int run_render(const std::vector<std::string>& args) {
     return 2;
   }
   RenderOptions& o = *options;
+  if (!o.lab.empty()) {
+    const labs::Lab* lab = labs::find_lab(o.lab);
+    if (!lab) {
+      print_error("--lab: no lab '" + o.lab + "' (labs/README.md lists them)");
+      return 2;
+    }
+    if (o.scene.empty()) o.scene = lab->scene;
+  }
   if (o.settings.algorithm != "gl" && !find_algorithm(o.settings.algorithm)) {
     std::string names = "gl";
     for (const AlgorithmInfo& a : algorithms()) names += std::string("|") + a.name;

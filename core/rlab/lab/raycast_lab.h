@@ -1,0 +1,52 @@
+// LAB01 image-order ray casting: the lecture's loop (slide "Image-Order Rendering
+// Pseudo-Code"), written to be read, serial, with the lab's function called through a table
+// so that a student's closest_hit() renders the picture the student sees in the app.
+//
+//   for (each pixel in image) {                             render_raycast_readable
+//     Ray R = computeRayPassingThroughPixel(x, y);            rc::primary_ray
+//     ... the closest triangle R hits ...                    table.closest_hit   (LAB01.1)
+//     imageAtPixel(x, y) = triangleColorAtHitPoint(...);     shade_frame (the shared pass)
+//   }
+//
+// Contract: with the reference table, the frame equals render_raycast's (the fast brute
+// force, settings.intersect = watertight) bit for bit: ids, barycentrics, depth and colour
+// (tests/test_lab_paths.cpp).
+#pragma once
+
+#include <rlab/base/expected.h>
+#include <rlab/base/frame.h>
+#include <rlab/raycast/intersect.h>
+#include <rlab/raycast/ray.h>
+#include <rlab/scene/scene.h>
+
+#include <vector>
+
+namespace rlab::lab {
+
+// LAB02.1's signature: does `ray` hit `tri` at a t in [ray.tmin, tmax]? On a hit, t and the
+// barycentrics (b1, b2) of p1 and p2 (b0 = 1 - b1 - b2) are written.
+using IntersectFunction = bool (*)(const rc::Ray& ray, const rc::TrianglePoints& tri, float tmax,
+                                   float& t, float& b1, float& b2);
+
+// LAB01.1's signature: the closest hit of `ray` among `triangles`, found with `intersect`:
+// the smallest t in [ray.tmin, ray.tmax]; between two hits at exactly the same t the lower
+// triangle index wins (ray.h's tie rule, rc::closer). A miss is rc::Hit{} (triangle =
+// 0xFFFFFFFF, t = infinity).
+using ClosestHitFunction = rc::Hit (*)(const std::vector<rc::TrianglePoints>& triangles,
+                                       const rc::Ray& ray, IntersectFunction intersect);
+
+struct RaycastLab {
+  ClosestHitFunction closest_hit = nullptr;  // LAB01.1
+  IntersectFunction intersect = nullptr;     // LAB02.1 (the reference when lab 01 is graded)
+};
+
+// The reference intersection: Woop, Benthin and Wald's watertight test (intersect.h).
+bool reference_intersect(const rc::Ray& ray, const rc::TrianglePoints& tri, float tmax, float& t,
+                         float& b1, float& b2);
+
+// The lecture's loop over pixels with the table's functions; one ray per pixel through
+// (x + 0.5, y + 0.5) + settings.subpixel_offset, then the shared shading pass.
+Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera,
+                                        const RenderSettings& settings, const RaycastLab& table);
+
+}  // namespace rlab::lab

@@ -1,0 +1,51 @@
+// The labs' readable paths (core/rlab/lab/) against the fast algorithms: with the reference
+// implementation, the picture a student compares against is the fast algorithm's, bit for bit.
+#include "test_support.h"
+
+#include <01-raycast/lab01.h>
+
+#include <rlab/base/render.h>
+#include <rlab/scene/builtin_scenes.h>
+
+using namespace rlab;
+
+TEST_CASE("LAB01 readable ray caster with the reference equals the brute-force ray caster bit for bit") {
+  Expected<labs::lab01::Table> table = labs::lab01::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  for (const char* name : {"cycle", "intersect", "showcase", "checker"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    RenderSettings s;
+    s.width = 96;
+    s.height = 54;
+    s.algorithm = "raycast";
+    s.intersect = IntersectTest::watertight;
+    Expected<Frame> fast = render(*scene, camera, s);
+    Expected<Frame> readable = lab::render_raycast_readable(*scene, camera, s, *table);
+    REQUIRE(fast.ok());
+    REQUIRE(readable.ok());
+    INFO(name);
+    size_t covered = 0;
+    for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+    CHECK(covered > 0);
+    CHECK(readable->ids.pixels == fast->ids.pixels);
+    CHECK(readable->bary.pixels == fast->bary.pixels);
+    CHECK(readable->depth.pixels == fast->depth.pixels);
+    CHECK(readable->color.pixels == fast->color.pixels);
+  }
+}
+
+TEST_CASE("LAB01 readable ray caster: an implementation that misses everywhere gives the background") {
+  Expected<labs::lab01::Table> table = labs::lab01::table("student");  // the skeleton in the repo
+  REQUIRE(table.ok());
+  Expected<Scene> scene = make_builtin_scene("cycle");
+  REQUIRE(scene.ok());
+  RenderSettings s;
+  s.width = 32;
+  s.height = 18;
+  Expected<Frame> f = lab::render_raycast_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  REQUIRE(f.ok());
+  for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
+  CHECK(!labs::lab01::table("mutant:nonexistent").ok());
+}

@@ -1,0 +1,137 @@
+// The labs and the grader, through renderlab-grade (the grader without the window, built in
+// every preset): the reference scores 100 on every lab, the untouched skeleton 0 (and the
+// grader still exits 0), every mutant loses points with a message naming its mistake, and a
+// crashing or hanging implementation loses only the tests it crashes or hangs in.
+#include "test_support.h"
+
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <string>
+#include <sys/wait.h>
+
+namespace {
+
+struct Graded {
+  int exit_code = -1;
+  std::string out;
+  nlohmann::json results;
+};
+
+Graded grade(const std::string& args, const std::string& name) {
+  const auto dir = rlab::test::temp_dir("labs_" + name);
+  const std::string json = (dir / "results.json").string();
+  const std::string command = std::string(RLAB_BIN_DIR) + "/renderlab-grade " + args + " --out " + json + " 2>&1";
+  Graded g;
+  FILE* pipe = ::popen(command.c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char buffer[4096];
+  size_t n;
+  while ((n = std::fread(buffer, 1, sizeof buffer, pipe)) > 0) g.out.append(buffer, n);
+  const int status = ::pclose(pipe);
+  g.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  std::ifstream in(json);
+  if (in) g.results = nlohmann::json::parse(in, nullptr, false);
+  return g;
+}
+
+// Score and maximum per lab tag ("lab01"), from results.json.
+std::map<std::string, std::pair<double, double>> per_lab(const nlohmann::json& results) {
+  std::map<std::string, std::pair<double, double>> labs;
+  for (const auto& t : results["tests"]) {
+    auto& entry = labs[t["tags"][0].get<std::string>()];
+    entry.first += t["score"].get<double>();
+    entry.second += t["max_score"].get<double>();
+  }
+  return labs;
+}
+
+std::vector<std::string> mutants() {
+  std::vector<std::string> names;
+  FILE* pipe = ::popen((std::string(RLAB_BIN_DIR) + "/renderlab-grade lab-test --impls").c_str(), "r");
+  REQUIRE(pipe != nullptr);
+  char line[1024];
+  while (std::fgets(line, sizeof line, pipe)) {
+    std::string s(line);  // "lab01 mutant:first_hit  returns the first ..."
+    const size_t start = s.find(' ') + 1, end = s.find(' ', start);
+    if (s.compare(start, 7, "mutant:") == 0) names.push_back(s.substr(0, start - 1) + " " + s.substr(start, end - start));
+  }
+  ::pclose(pipe);
+  return names;
+}
+
+}  // namespace
+
+TEST_CASE("labs: the reference scores 100 on every lab with all tests") {
+  const Graded g = grade("--lab all --impl reference --tests all --quiet", "reference");
+  INFO(g.out);
+  REQUIRE(g.exit_code == 0);
+  REQUIRE(g.results.is_object());
+  const auto labs = per_lab(g.results);
+  CHECK(!labs.empty());
+  for (const auto& [lab, score] : labs) {
+    INFO(lab);
+    CHECK(score.first == 100.0);
+    CHECK(score.second == 100.0);
+  }
+  for (const auto& t : g.results["tests"]) CHECK(t["status"] == "passed");
+  // Gradescope's fields.
+  CHECK(g.results["score"].get<double>() == 100.0 * double(labs.size()));
+  for (const char* key : {"execution_time", "output", "stdout_visibility", "tests"}) CHECK(g.results.contains(key));
+  for (const auto& t : g.results["tests"])
+    for (const char* key : {"name", "number", "score", "max_score", "status", "output", "tags", "visibility"})
+      CHECK(t.contains(key));
+}
+
+TEST_CASE("labs: the untouched skeleton scores 0 on every lab and the grader exits 0") {
+  const Graded g = grade("--lab all --impl student --tests all", "skeleton");
+  INFO(g.out);
+  REQUIRE(g.exit_code == 0);
+  REQUIRE(g.results.is_object());
+  for (const auto& [lab, score] : per_lab(g.results)) {
+    INFO(lab);
+    CHECK(score.first == 0.0);
+    CHECK(score.second == 100.0);
+  }
+  // Failed, not crashed: the skeleton's stubs return safe values.
+  CHECK(g.out.find("crashed") == std::string::npos);
+}
+
+TEST_CASE("labs: every mutant loses points, and a failing test names the classic mistake") {
+  const std::vector<std::string> names = mutants();
+  CHECK(names.size() >= 3);
+  for (const std::string& entry : names) {
+    const std::string lab = entry.substr(3, 2), impl = entry.substr(entry.find(' ') + 1);
+    if (impl == "mutant:crash" || impl == "mutant:hang") continue;  // the grader's own checks, below
+    const Graded g = grade("--lab " + lab + " --impl " + impl + " --tests all --quiet", "mutant");
+    INFO(entry << "\n" << g.out);
+    REQUIRE(g.exit_code == 0);
+    REQUIRE(g.results.is_object());
+    CHECK(g.results["score"].get<double>() < 100.0);
+    bool named = false;
+    for (const auto& t : g.results["tests"])
+      named |= t["status"] == "failed" && t["output"].get<std::string>().find("classic mistake") != std::string::npos;
+    CHECK_MESSAGE(named, "no failing test names the mistake");
+  }
+}
+
+TEST_CASE("labs: a crash or an endless loop costs only the tests it happens in") {
+  for (const char* impl : {"mutant:crash", "mutant:hang"}) {
+    const Graded g = grade(std::string("--lab 01 --impl ") + impl + " --tests all --timeout 3 --quiet", "robust");
+    INFO(impl << "\n" << g.out);
+    REQUIRE(g.exit_code == 0);
+    REQUIRE(g.results.is_object());
+    int passed = 0, stopped = 0;
+    for (const auto& t : g.results["tests"]) {
+      const std::string output = t["output"].get<std::string>();
+      passed += t["status"] == "passed";
+      stopped += output.find(std::string(impl) == "mutant:crash" ? "crashed" : "stopped") != std::string::npos;
+    }
+    // The one-triangle tests never reach the crash or the loop (they need two triangles).
+    CHECK(passed == 2);
+    CHECK(stopped == int(g.results["tests"].size()) - 2);
+    CHECK(g.results["score"].get<double>() == 25.0);
+  }
+}
