@@ -7,6 +7,7 @@
 #include <rlab/scene/builtin_scenes.h>
 
 #include <bench/bench.h>
+#include <framework/labs.h>
 #include <ui/app.h>
 
 #include <algorithm>
@@ -62,6 +63,16 @@ int run_window(const std::vector<std::string>& args) {
   launch.inspect_x = options->inspect_x;
   launch.inspect_y = options->inspect_y;
   launch.error_vs_reference = options->error_vs_reference;
+  if (!options->lab.empty()) {
+    const labs::Lab* lab = labs::find_lab(options->lab);
+    if (!lab) {
+      print_error("--lab: no lab '" + options->lab + "' (labs/README.md lists them)");
+      return 2;
+    }
+    launch.lab = lab->id;
+    launch.implementation = options->implementation;
+    if (launch.scene.empty()) launch.scene = lab->scene;
+  }
   if (!options->camera_file.empty()) {
     auto camera = read_camera_file(options->camera_file);
     if (!camera) {

@@ -1,5 +1,7 @@
 #include "controls_panel.h"
 
+#include <framework/labs.h>
+
 #include "gl/shaders.h"
 #include "ui_style.h"
 
@@ -204,6 +206,14 @@ void ControlsPanel::draw_algorithm_pickers() {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", a.description);
       }
       if (ImGui::Selectable("gl (GPU reference)", slot.is_gpu())) slot.algorithm = kGpuAlgorithm;
+      // The labs' implementations, through each lab's readable path (labs/README.md).
+      for (const labs::Lab& lab : labs::all_labs())
+        for (const labs::ImplementationInfo& impl : lab.implementations()) {
+          const std::string name = labs::lab_algorithm(lab, impl.name);
+          if (ImGui::Selectable(name.c_str(), slot.algorithm == name)) slot.algorithm = name;
+          if (ImGui::IsItemHovered())
+            ImGui::SetTooltip("lab %s, %s: %s", lab.id, impl.name.c_str(), impl.mistake.empty() ? lab.title : impl.mistake.c_str());
+        }
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("OpenGL (Mesa llvmpipe here) with the same formulas in GLSL");
       ImGui::EndCombo();
     }
@@ -431,6 +441,7 @@ void ControlsPanel::draw_help_section() {
       "L           depth view linear / non-linear\n"
       "M           cycle depth colour map\n"
       "V           cycle view presets (four, A|B, A|diff, with diff)\n"
+      "X           swap the algorithms of views A and B (--lab: yours and the reference)\n"
       "T           turntable on / off\n"
       "R           reset camera\n"
       "F           zoom to fit\n"

@@ -1,5 +1,7 @@
 #include "lab_app.h"
 
+#include <framework/labs.h>
+
 #include "gpu_backend.h"
 
 #include <GLFW/glfw3.h>
@@ -62,6 +64,12 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch)
   slots[0].algorithm = find_algorithm(state_.settings.algorithm) ? state_.settings.algorithm : "zbuffer";
   slots[1].algorithm = kGpuAlgorithm;  // --algo gl: the swap below puts the GPU in A, zbuffer in B
   if (state_.settings.algorithm == kGpuAlgorithm) std::swap(slots[0].algorithm, slots[1].algorithm);
+  if (const labs::Lab* lab = launch.lab.empty() ? nullptr : labs::find_lab(launch.lab)) {
+    // --lab NN: A the implementation (the student's by default), B the reference, and |A - B|.
+    slots[0].algorithm = labs::lab_algorithm(*lab, launch.implementation);
+    slots[1].algorithm = labs::lab_algorithm(*lab, "reference");
+    views_.set_panels(Layout::grid, {ViewKind::a_color, ViewKind::b_color, ViewKind::diff, ViewKind::a_depth});
+  }
   state_.turntable = launch.turntable;
   start_time_ = last_frame_time_ = Clock::now();
 }
@@ -181,6 +189,7 @@ void LabApp::handle_key(int key) {
     case GLFW_KEY_R: state_.reset_camera(); break;
     case GLFW_KEY_F: views_.zoom_to_fit(); break;
     case GLFW_KEY_V: views_.next_preset(); break;
+    case GLFW_KEY_X: std::swap(state_.slots[0].algorithm, state_.slots[1].algorithm); break;
     case GLFW_KEY_F12: export_.write_window_png(state_.save_path("renderlab-window")); break;
     default: break;
   }

@@ -1,5 +1,6 @@
 #include "render_worker.h"
 
+#include <framework/labs.h>
 #include <rlab/base/render.h>
 
 #include <chrono>
@@ -11,6 +12,8 @@ namespace {
 class CoreBackend : public RenderBackend {
  public:
   Expected<Frame> render(const RenderJob& job) override {
+    if (labs::is_lab_algorithm(job.settings.algorithm))
+      return labs::render_lab_algorithm(job.settings.algorithm, *job.scene, job.camera, job.settings);
     return rlab::render(*job.scene, job.camera, job.settings);
   }
 };

@@ -43,6 +43,10 @@ class ViewsPanel {
   // Keys.
   void set_layout(Layout layout) { layout_ = layout; }
   void next_preset();  // V: four views, A|B, A|diff, with diff
+  void set_panels(Layout layout, const std::array<ViewKind, 4>& panels) {
+    layout_ = layout;
+    panels_ = panels;
+  }
   void toggle_linear_depth() { pictures_.depth_options.linear = !pictures_.depth_options.linear; }
   void next_color_map();
   void zoom_to_fit() { zoom_ = 0; }

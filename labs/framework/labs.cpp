@@ -22,6 +22,23 @@ const Lab* find_lab(const std::string& name) {
   return nullptr;
 }
 
+bool is_lab_algorithm(const std::string& algorithm) {
+  const size_t colon = algorithm.find(':');
+  return algorithm.rfind("lab", 0) == 0 && colon != std::string::npos && find_lab(algorithm.substr(0, colon));
+}
+
+std::string lab_algorithm(const Lab& lab, const std::string& implementation) {
+  return "lab" + std::string(lab.id) + ":" + implementation;
+}
+
+Expected<Frame> render_lab_algorithm(const std::string& algorithm, const Scene& scene, const Camera& camera,
+                                     const RenderSettings& settings) {
+  const size_t colon = algorithm.find(':');
+  const Lab* lab = colon == std::string::npos ? nullptr : find_lab(algorithm.substr(0, colon));
+  if (!lab) return make_error("'" + algorithm + "' is not a lab implementation (labNN:student, labNN:reference, ...)");
+  return lab->render(algorithm.substr(colon + 1), scene, camera, settings);
+}
+
 namespace {
 std::string& under_test() {
   static std::string name = "student";

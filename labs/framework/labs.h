@@ -32,6 +32,14 @@ const std::vector<Lab>& all_labs();
 // "01", "1", "lab01" or "raycast"; nullptr when none matches.
 const Lab* find_lab(const std::string& name);
 
+// The app names a lab implementation as an algorithm of a view: "lab01:student",
+// "lab01:mutant:first_hit". True when `algorithm` has that form and names a lab.
+bool is_lab_algorithm(const std::string& algorithm);
+std::string lab_algorithm(const Lab& lab, const std::string& implementation);
+// Renders such an algorithm with the lab's readable path.
+Expected<Frame> render_lab_algorithm(const std::string& algorithm, const Scene& scene, const Camera& camera,
+                                     const RenderSettings& settings);
+
 // The implementation the lab tests grade (set by `renderlab lab-test --impl`); "student" by default.
 const std::string& implementation_under_test();
 void set_implementation_under_test(const std::string& name);

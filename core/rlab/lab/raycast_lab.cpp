@@ -6,6 +6,8 @@
 #include <rlab/raycast/raycast.h>
 #include <rlab/shading/shade_pass.h>
 
+#include <chrono>
+
 namespace rlab::lab {
 
 bool reference_intersect(const rc::Ray& ray, const rc::TrianglePoints& tri, float tmax, float& t,
@@ -15,6 +17,9 @@ bool reference_intersect(const rc::Ray& ray, const rc::TrianglePoints& tri, floa
 
 Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera_in,
                                         const RenderSettings& settings, const RaycastLab& table) {
+  using Clock = std::chrono::steady_clock;
+  const auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
+  const auto start = Clock::now();
   if (!table.closest_hit || !table.intersect)
     return make_error("lab 01: the implementation has no closest_hit or intersect function");
   // The scene as the ray caster sees it: world-space triangles, indexed by triangle id.
@@ -38,6 +43,7 @@ Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera
   frame.bary = Image<Vec2>(w, h, Vec2(0.0f));
   uint64_t hits = 0;
 
+  const auto trace_start = Clock::now();
   for (int y = 0; y < h; ++y) {      // for (each pixel in image)
     for (int x = 0; x < w; ++x) {
       // Ray R = computeRayPassingThroughPixel(x, y): through the pixel centre.
@@ -55,12 +61,16 @@ Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera
       ++hits;
     }
   }
+  frame.times.raster_ms = ms_since(trace_start);
   // imageAtPixel(x, y) = triangleColorAtHitPoint(...): the shared shading pass.
+  const auto shade_start = Clock::now();
   if (settings.shade) shade_frame(scene, world, camera, settings, frame);
+  frame.times.shade_ms = ms_since(shade_start);
   frame.counters.triangles_in = triangles.size();
   frame.counters.pixels_tested = uint64_t(w) * uint64_t(h);
   frame.counters.depth_passed = hits;
   frame.extra["primary_rays"] = double(uint64_t(w) * uint64_t(h));
+  frame.times.total_ms = ms_since(start);
   return frame;
 }
 
