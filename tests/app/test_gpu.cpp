@@ -37,10 +37,13 @@ namespace {
 using namespace rlab;
 
 // One context and renderer for the whole suite (contexts are cheap, shader compiles less so).
+// Only a missing EGL context is a reason to skip: once a context exists, GpuRenderer::create()
+// must succeed, and its failure is a failure of every case (gpu_available() REQUIREs it).
 struct Gpu {
   std::unique_ptr<gl::HeadlessContext> context;
   std::unique_ptr<gl::GpuRenderer> renderer;
-  std::string error;
+  std::string context_error;   // HeadlessContext::create()'s, when there is no context
+  std::string renderer_error;  // GpuRenderer::create()'s, with a context
 };
 
 Gpu& gpu() {
@@ -48,13 +51,13 @@ Gpu& gpu() {
     Gpu r;
     auto ctx = gl::HeadlessContext::create();
     if (!ctx) {
-      r.error = ctx.error();
+      r.context_error = ctx.error();
       return r;
     }
     r.context = std::move(*ctx);
     auto renderer = gl::GpuRenderer::create();
     if (!renderer) {
-      r.error = renderer.error();
+      r.renderer_error = renderer.error();
       return r;
     }
     r.renderer = std::move(*renderer);
@@ -63,8 +66,15 @@ Gpu& gpu() {
   return g;
 }
 
-bool gpu_available() { return gpu().renderer != nullptr; }
-std::string no_gpu_reason() { return std::string("no GL context: ").append(gpu().error); }
+// False (the case skips) only when no EGL context can be created; with a context, a renderer
+// that fails to build is a failure of the calling case, with GpuRenderer::create()'s error.
+bool gpu_available() {
+  if (gpu().context == nullptr) return false;
+  REQUIRE_MESSAGE(gpu().renderer != nullptr,
+                  "an EGL context exists but GpuRenderer::create() failed: " << gpu().renderer_error);
+  return true;
+}
+std::string no_gpu_reason() { return std::string("no GL context: ").append(gpu().context_error); }
 
 // Per-pixel agreement of a GPU frame with a CPU frame.
 struct Agreement {
@@ -379,7 +389,12 @@ Scene lit_scene(const std::string& name) {
 }  // namespace
 
 TEST_CASE("gl headless context and renderer creation") {
-  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
+  RLAB_SKIP_UNLESS(gpu().context != nullptr, no_gpu_reason());
+  // With a context, the renderer (its shaders compiled and linked) must exist.
+  REQUIRE_MESSAGE(gpu().renderer != nullptr, "GpuRenderer::create() failed: " << gpu().renderer_error);
+  CHECK(gpu().context->make_current().ok());
+  CHECK(!gpu().context->renderer_string().empty());
+  CHECK(!gpu().context->version_string().empty());
   MESSAGE("GL_RENDERER: " << gpu().context->renderer_string() << ", GL_VERSION: " << gpu().context->version_string());
   CHECK(gpu().context->version() >= 33);
   CHECK(gpu().renderer->upper_left_origin() == (gpu().context->version() >= 45));
