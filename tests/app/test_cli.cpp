@@ -3,7 +3,9 @@
 #include "../test_support.h"
 #include "cli_support.h"
 
+#include <rlab/base/render.h>
 #include <rlab/image/image.h>
+#include <rlab/scene/builtin_scenes.h>
 
 #include <nlohmann/json.hpp>
 
@@ -81,6 +83,54 @@ TEST_CASE("--camera repeats a render exactly from its render.json") {
   CHECK(slurp(a / "ids.u32") == slurp(b / "ids.u32"));
   CHECK(slurp(a / "depth.pfm") == slurp(b / "depth.pfm"));
   CHECK(slurp(a / "color.png") == slurp(b / "color.png"));
+
+  // The above holds even if --camera were ignored (the saved camera is the scene's own): a
+  // copy of render.json with the camera moved must give another image, and exactly core's
+  // render of the scene from that camera.
+  nlohmann::json moved = read_json(a / "render.json");
+  nlohmann::json& cj = moved["camera"];
+  Camera cam;
+  cam.position = Vec3(cj["position"][0].get<float>() + 0.75f, cj["position"][1].get<float>() + 0.25f,
+                      cj["position"][2].get<float>());
+  cam.orientation = glm::normalize(Quat(cj["orientation_wxyz"][0].get<float>(), cj["orientation_wxyz"][1].get<float>(),
+                                        cj["orientation_wxyz"][2].get<float>(), cj["orientation_wxyz"][3].get<float>()));
+  cam.fov_y_degrees = cj["fov_y_degrees"].get<float>();
+  cam.near_plane = cj["near"].get<float>();
+  cam.far_plane = cj["far"].get<float>();
+  cj["position"] = {cam.position.x, cam.position.y, cam.position.z};
+  auto c = test::temp_dir("cli_camera_c");
+  write_text(c / "moved.json", moved.dump(2));
+  auto run = test::run_renderlab("render --scene shading --width 200 --height 120 --camera " +
+                                 (c / "moved.json").string() + " --out " + c.string());
+  REQUIRE_MESSAGE(run.exit_code == 0, run.err);
+  auto ids_default = read_u32((a / "ids.u32").string(), 200, 120);
+  auto ids_moved = read_u32((c / "ids.u32").string(), 200, 120);
+  REQUIRE(ids_default);
+  REQUIRE(ids_moved);
+  size_t differ = 0;
+  for (size_t i = 0; i < ids_default->pixels.size(); ++i) differ += ids_default->pixels[i] != ids_moved->pixels[i];
+  CHECK(differ > 200);  // the scene shifts on screen: many pixels see another triangle
+  auto saved = read_json(c / "render.json")["camera"]["position"];
+  CHECK(saved[0].get<float>() == cam.position.x);
+  CHECK(saved[1].get<float>() == cam.position.y);
+  CHECK(saved[2].get<float>() == cam.position.z);
+
+  auto scene = make_builtin_scene("shading");
+  REQUIRE(scene.ok());
+  RenderSettings settings;
+  settings.width = 200;
+  settings.height = 120;
+  auto core = rlab::render(*scene, cam, settings);
+  REQUIRE_MESSAGE(core.ok(), (core.ok() ? "" : core.error()));
+  size_t covered = 0, mismatched = 0;
+  for (int y = 0; y < 120; ++y)
+    for (int x = 0; x < 200; ++x) {
+      uint32_t id = ids_moved->pixels[size_t(y) * 200 + size_t(x)];
+      covered += id != 0xFFFFFFFFu;
+      mismatched += id != core->ids.at(x, y);
+    }
+  CHECK(covered > 1000);
+  CHECK(mismatched == 0);
 }
 
 TEST_CASE("the same files for any --threads") {
