@@ -11,6 +11,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <fstream>
 
 using namespace rlab;
@@ -141,6 +142,12 @@ TEST_CASE("the same files for any --threads") {
     CAPTURE(f);
     CHECK(slurp(a / f) == slurp(b / f));
   }
+  // --threads reached the renderer's settings (1 and 2), and the frames are not empty.
+  CHECK(read_json(a / "render.json")["settings"]["threads"] == 1);
+  CHECK(read_json(b / "render.json")["settings"]["threads"] == 2);
+  auto ids = read_u32((a / "ids.u32").string(), 320, 180);
+  REQUIRE(ids);
+  CHECK(std::count_if(ids->pixels.begin(), ids->pixels.end(), [](uint32_t id) { return id != 0xFFFFFFFFu; }) > 1000);
 }
 
 TEST_CASE("bad input: one line naming the input, non-zero exit, no output files") {
@@ -210,6 +217,22 @@ TEST_CASE("degenerate triangles are skipped with a warning, not an error") {
   CHECK(r.exit_code == 0);
   CHECK(r.err.find("degenerate") != std::string::npos);
   CHECK(fs::exists(dir / "out" / "color.png"));
+  // The warning counts the one zero-area triangle (id 1); it is never drawn, the other is.
+  // (render.json's counters.triangles_degenerate is the rasterizer's count of zero *snapped*
+  // area: the collinear triangle's snapped vertices need not be collinear, so it is not
+  // asserted here.)
+  CHECK(r.err.find(": 1 degenerate") != std::string::npos);
+  auto j = read_json(dir / "out" / "render.json");
+  CHECK(j["counters"]["triangles_in"] == 2);
+  auto ids = read_u32((dir / "out" / "ids.u32").string(), 64, 64);
+  REQUIRE(ids);
+  size_t covered = 0, other = 0;
+  for (uint32_t id : ids->pixels) {
+    covered += id == 0u;
+    other += id != 0u && id != 0xFFFFFFFFu;
+  }
+  CHECK(covered > 50);  // 86 px at 64 x 64 with the framing camera
+  CHECK(other == 0);
 }
 
 TEST_CASE("help and scenes list every flag and scene") {
