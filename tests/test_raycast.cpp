@@ -262,11 +262,15 @@ TEST_CASE("raycast: hits before the near or beyond the far plane are clipped, li
   auto f = render(s, cam, st);
   REQUIRE(f.ok());
   CHECK(f->ids.at(8, 8) >= 2u);  // the back quad
+  CHECK((f->ids.at(8, 8) == 2u || f->ids.at(8, 8) == 3u));  // its two triangles, not background
+  // Window depth f (w - n) / (w (f - n)) on a plane facing the camera, w = 5 everywhere.
+  CHECK(f->depth.at(8, 8) == doctest::Approx(100.0 * 2.5 / (5.0 * 97.5)).epsilon(1e-5));
   cam.near_plane = 0.5f;
   cam.far_plane = 4.0f;
   f = render(s, cam, st);
   REQUIRE(f.ok());
   CHECK(f->ids.at(8, 8) < 2u);
+  CHECK(f->depth.at(8, 8) == doctest::Approx(4.0 * 1.5 / (2.0 * 3.5)).epsilon(1e-5));  // the front quad, w = 2
   s.meshes.erase(s.meshes.begin());
   f = render(s, cam, st);
   REQUIRE(f.ok());
@@ -311,6 +315,12 @@ TEST_CASE("raycast: agrees with the z-buffer on every built-in scene") {
       // checked with reversed-Z, which resolves it.
       Agreement fight = compare_with_zbuffer(*scene, cam, st);
       report("zfight (float32: the z-buffer fights)", fight);
+      // The fight exists: toward the horizon the two floors round to the same float32 depth
+      // and the z-buffer keeps the lower one where the ray caster sees the upper (measured:
+      // 10.8% of the covered pixels, all depth ties).
+      CHECK(fight.covered > 0);
+      CHECK(fight.agree_fraction() < 0.98);
+      CHECK(fight.depth_tie * 50 > fight.covered);
       st.depth = DepthFormat::float32_reversed;
     }
     check(info.name, compare_with_zbuffer(*scene, cam, st));
