@@ -239,29 +239,53 @@ TEST_CASE("painter: naive painter fails on every depth cycle and interpenetratio
 }
 
 TEST_CASE("painter: the cycle detector finds the three sticks and the piercing pair") {
-  for (auto& [name, scene] : failure_scenes()) {
+  for (auto& [name, cycle_scene] : failure_scenes()) {
+    INFO(name);
+    // Every triangle of these scenes is in the cycle; a backdrop quad behind them all,
+    // covering the left half of the view, is not: the mask must leave it out.
+    const Camera cam = *cycle_scene.camera;
+    const WorldGeometry cycle_world = flatten(cycle_scene);
+    const Vec3 forward = cam.orientation * Vec3(0, 0, -1), right = cam.orientation * Vec3(1, 0, 0),
+               up = cam.orientation * Vec3(0, 1, 0);
+    float farthest = 0.0f;
+    for (Vec3 p : cycle_world.positions) farthest = std::max(farthest, glm::dot(p - cam.position, forward));
+    const float d = std::min(farthest + 0.5f, 0.5f * (farthest + cam.far_plane));
+    REQUIRE(d > farthest + 0.1f);
+    const float hh = 2.0f * d * std::tan(glm::radians(cam.fov_y_degrees) * 0.5f), hw = 2.0f * hh;
+    auto at = [&](float x, float y) { return cam.position + d * forward + x * right + y * up; };
+    Scene scene = cycle_scene;
+    scene.meshes.push_back(make_quad(at(-hw, -hh), at(0, -hh), at(0, hh), at(-hw, hh)));
+    const uint32_t backdrop_first = uint32_t(cycle_world.triangles.size());
+
     WorldGeometry world = flatten(scene);
     RenderSettings s = settings_for("painter");
     raster::ScreenGeometry g = raster::project_triangles(world, *scene.camera, s);
     CycleReport r = find_depth_cycles(g, 0);
-    INFO(name);
     REQUIRE(r.cycles.size() == 1);
     const bool pierce = name.find("intersect") != std::string::npos;
     CHECK(r.cycles[0].triangles.size() == (pierce ? 2u : 3u));
     CHECK(r.cycles[0].cycle.size() == (pierce ? 2u : 3u));
     CHECK(r.interpenetrating.size() == (pierce ? 1u : 0u));
     CHECK(r.triangles_in_cycles == r.cycles[0].triangles.size());
+    for (uint32_t t : r.cycles[0].triangles) CHECK(t < backdrop_first);
     // The witness cycle: each triangle behind the next where they overlap.
     const auto& c = r.cycles[0].cycle;
     for (size_t i = 0; i < c.size(); ++i) {
       Overlap o = compare_overlap(projected(g.triangles[c[i]]), projected(g.triangles[c[(i + 1) % c.size()]]));
       CHECK((o == Overlap::a_behind_b || o == Overlap::crossing));
     }
-    // The mask marks exactly the pixels the cycle's triangles cover.
+    // The mask marks exactly the pixels the cycle's triangles cover, not the backdrop's.
     DepthImage mask = cycle_mask(g, r, s);
-    Frame z;
+    Frame z, cycle_only;
     raster::rasterize(g, {}, z);
-    for (size_t i = 0; i < mask.pixels.size(); ++i) CHECK(mask.pixels[i] == (z.ids.pixels[i] == kBackgroundId ? 0.0f : 1.0f));
+    raster::rasterize(raster::project_triangles(cycle_world, cam, s), {}, cycle_only);
+    size_t backdrop_only = 0;
+    for (size_t i = 0; i < mask.pixels.size(); ++i) {
+      CHECK(mask.pixels[i] == (cycle_only.ids.pixels[i] == kBackgroundId ? 0.0f : 1.0f));
+      backdrop_only += z.ids.pixels[i] >= backdrop_first && z.ids.pixels[i] != kBackgroundId &&
+                       cycle_only.ids.pixels[i] == kBackgroundId;
+    }
+    CHECK(backdrop_only > 1000);  // the backdrop shows, and there the mask is 0
   }
 }
 
