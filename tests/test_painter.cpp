@@ -388,13 +388,23 @@ TEST_CASE("painter: split pieces cover exactly their source triangle") {
     Vec3 n = glm::cross(p.p[1] - p.p[0], p.p[2] - p.p[0]);
     if (glm::length(n) > 1e-6f) CHECK(glm::dot(n, n_src) > 0.0f);
   }
-  size_t split = 0;
-  for (size_t t = 0; t < world.triangles.size(); ++t) {
-    Piece src = pieces_from_world(world)[t];
-    CHECK(std::abs(area[t] - piece_area(src)) <= 1e-5 * piece_area(src) + 1e-9);
+  const std::vector<Piece> sources = pieces_from_world(world);
+  for (size_t t = 0; t < world.triangles.size(); ++t)
+    CHECK(std::abs(area[t] - piece_area(sources[t])) <= 1e-5 * piece_area(sources[t]) + 1e-9);
+  // Every source triangle is in the tree, and split_triangles counts exactly those cut
+  // into two or more pieces.
+  std::vector<size_t> pieces_of(world.triangles.size(), 0);
+  for (const Piece& p : tree->pieces) pieces_of[p.source]++;
+  size_t split = 0, missing = 0;
+  for (size_t c : pieces_of) {
+    split += c > 1;
+    missing += c == 0;
   }
-  for (const Piece& p : tree->pieces) split += p.source == 0;
+  CHECK(missing == 0);
+  CHECK(tree->input_triangles == world.triangles.size());
+  CHECK(split == tree->split_triangles);
   CHECK(tree->split_triangles > 0);
+  CHECK(tree->pieces.size() > world.triangles.size());
 
   // One cut by hand: a right triangle cut by x = 0.25 gives a triangle of area
   // 0.25 * 0.25 / 2 on the left... of its hypotenuse: here the unit right triangle
@@ -572,14 +582,30 @@ TEST_CASE("painter: the course's meshes match the z-buffer with bsp and newell")
     Expected<Scene> scene = load_scene_file(path);
     REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
     Camera camera = scene->camera ? *scene->camera : framing_camera(*scene);
+    Expected<Frame> z = render(*scene, camera, settings_for("zbuffer", 640, 360));
+    REQUIRE_MESSAGE(z.ok(), (z.ok() ? "" : z.error()));
     for (const char* algo : {"painter-bsp", "painter-newell", "painter"}) {
       RenderSettings s = settings_for(algo, 640, 360);
       Expected<Frame> f = render(*scene, camera, s);
       REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+      size_t coverage_differs = 0, painted = 0;
+      for (size_t i = 0; i < z->ids.pixels.size(); ++i) {
+        coverage_differs += (z->ids.pixels[i] == kBackgroundId) != (f->ids.pixels[i] == kBackgroundId);
+        painted += f->ids.pixels[i] != kBackgroundId;
+      }
       MESSAGE(std::string(file) << " " << std::string(algo) << ": wrong " << f->extra.at("wrong_pixels") << ", equal depth "
                    << f->extra.at("equal_depth_pixels") << ", edge " << f->extra.at("edge_pixels")
-                   << " of " << f->extra.at("covered_pixels") << ", cycles " << f->extra.at("cycles"));
-      if (std::string(algo) != "painter") check_exact(std::string(file) + " " + algo, *f);
+                   << " of " << f->extra.at("covered_pixels") << ", cycles " << f->extra.at("cycles")
+                   << ", coverage differs from the z-buffer's on " << coverage_differs << " px");
+      if (std::string(algo) != "painter") {
+        check_exact(std::string(file) + " " + algo, *f);
+      } else {
+        // The naive painter draws the same triangles, unsplit, in another order: whatever
+        // the order, the union of its pixels is the z-buffer's, pixel for pixel.
+        INFO(file);
+        CHECK(painted > 1000);
+        CHECK(coverage_differs == 0);
+      }
     }
   }
 }
