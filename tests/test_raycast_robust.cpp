@@ -168,6 +168,9 @@ TEST_CASE("raycast: no shadow acne on planes and spheres near the origin, at 1e4
                                                  << " (without the offset: " << a.self_hits_without_offset << ")");
       CHECK(a.shadow_rays > 20000);
       CHECK(a.self_hits == 0);
+      // The offset is what prevents it: without it, acne exists (measured: about half of
+      // the shadow rays hit their own surface).
+      CHECK(a.self_hits_without_offset * 10 > a.shadow_rays);
     }
   }
 }
@@ -220,4 +223,45 @@ TEST_CASE("raycast: shadow rays darken exactly the occluded pixels") {
     }
   CHECK(dark > 20);
   CHECK(shadowed->extra.at("shadow_rays") > 0.0);
+
+  // The analytic shadow: from a floor point (x, 0, z) toward the light, (-1, 1, 0) / sqrt 2,
+  // the ray meets y = 1 at (x - 1, 1, z), so the floor is in shadow on x in [0.5, 1.5],
+  // z in [-0.5, 0.5], except where the blocker itself hides it from the eye. Classify each
+  // pixel by its primary ray against the two planes; pixels whose class changes within one
+  // pixel of their centre (the border band) are not compared.
+  const PrimaryRays rays = primary_rays(cam, 64, 64);
+  auto in_shadow = [&](float px, float py) {
+    const Ray r = primary_ray(rays, px, py);
+    const glm::dvec3 o(r.origin), d(r.direction);
+    if (!(d.y < 0.0)) return false;
+    const glm::dvec3 on_blocker = o + d * ((1.0 - o.y) / d.y);
+    if (std::abs(on_blocker.x) <= 0.5 && std::abs(on_blocker.z) <= 0.5) return false;  // the blocker
+    const glm::dvec3 on_floor = o + d * (-o.y / d.y);
+    if (std::abs(on_floor.x) > 3.0 || std::abs(on_floor.z) > 3.0) return false;  // background
+    return std::abs(on_floor.x - 1.0) <= 0.5 && std::abs(on_floor.z) <= 0.5;
+  };
+  size_t expected_dark = 0, band = 0, wrong = 0;
+  for (int y = 0; y < 64; ++y)
+    for (int x = 0; x < 64; ++x) {
+      const float cx = float(x) + 0.5f, cy = float(y) + 0.5f;
+      const bool centre = in_shadow(cx, cy);
+      bool ambiguous = false;
+      for (float dy : {-1.0f, 0.0f, 1.0f})
+        for (float dx : {-1.0f, 0.0f, 1.0f}) ambiguous |= in_shadow(cx + dx, cy + dy) != centre;
+      if (ambiguous) {
+        band++;
+        continue;
+      }
+      expected_dark += centre;
+      const bool is_dark = shadowed->color.at(x, y) != lit->color.at(x, y);
+      if (is_dark != centre) {
+        wrong++;
+        MESSAGE("pixel (" << x << ", " << y << "): " << (is_dark ? "dark" : "lit") << ", analytic "
+                          << (centre ? "shadow" : "lit"));
+      }
+    }
+  MESSAGE("analytic shadow: " << expected_dark << " px inside, " << band << " px in the border band");
+  CHECK(expected_dark > 20);
+  CHECK(band < 200);
+  CHECK(wrong == 0);
 }
