@@ -583,7 +583,22 @@ TEST_CASE("gl vs zbuffer: built-in scenes") {
       // z-fight (the lab's point), each in its own float rounding, so ids disagree on many
       // pixels; report it, and check agreement with reversed-Z, which resolves the gap.
       Run r = run_both(*scene, cam, s);
-      MESSAGE("builtin zfight " << describe(s) << " (z-fighting, not checked): " << r.agreement.str());
+      MESSAGE("builtin zfight " << describe(s) << " (z-fighting, not compared): " << r.agreement.str());
+      // The fight exists in both: the upper floor is nearer along every ray, yet where the
+      // depths round equal the lower floor (drawn first, kept by less-than) shows.
+      const WorldGeometry world = flatten(*scene);
+      const int lower = world.triangle_material[0];  // the lower floor is the first mesh
+      for (const Frame* f : {&r.cpu, &r.gpu}) {
+        size_t covered = 0, lower_shows = 0;
+        for (uint32_t id : f->ids.pixels) {
+          if (id == kBackgroundId) continue;
+          covered++;
+          lower_shows += world.triangle_material[id] == lower;
+        }
+        MESSAGE(std::string(f == &r.cpu ? "core" : "gpu") << ": the lower floor shows on " << lower_shows << " of " << covered << " px");
+        CHECK(covered > 0);
+        CHECK(lower_shows * 50 > covered);  // measured: 10% (core), 13% (llvmpipe)
+      }
       s.depth = DepthFormat::float32_reversed;
     }
     Run r = run_both(*scene, cam, s);
