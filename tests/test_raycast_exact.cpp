@@ -187,7 +187,7 @@ TEST_CASE("raycast: degenerate input builds and traverses") {
     CHECK_MESSAGE(bvh.depth < 100, name);
     CHECK_MESSAGE(kd.depth <= 100, name);
     for (const BvhNode& n : bvh.nodes) CHECK_MESSAGE((n.count <= 8u), name);  // max_leaf
-    size_t bad = 0;
+    size_t bad = 0, hits = 0;
     for (int i = 0; i < 2000; ++i) {
       Ray r;
       r.origin = Vec3(u(rng), u(rng), u(rng)) * 3.0f;
@@ -196,20 +196,24 @@ TEST_CASE("raycast: degenerate input builds and traverses") {
       RayData rd = make_ray_data(r);
       RayStats s;
       Hit ref = brute_closest<IntersectTest::watertight>(tris, rd, s);
+      hits += ref.valid();
       bad += !same(ref, bvh_closest<IntersectTest::watertight>(bvh, rd, s));
       bad += !same(ref, kd_closest<IntersectTest::watertight>(kd, rd, s));
     }
     CHECK_MESSAGE(bad == 0, name);
+    MESSAGE(std::string(name) << ": " << hits << " of 2000 rays hit (brute force)");
+    return hits;
   };
+  // bad == 0 alone would hold if every ray missed: the scenes with area must be hit.
   // All triangles at one point.
   check_scene("point", std::vector<TrianglePoints>(5000, TrianglePoints{{0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.5f}, {0.5f, 0.5f, 0.5f}}));
   // Coincident triangles.
-  check_scene("coincident", std::vector<TrianglePoints>(3000, TrianglePoints{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0.5f}}));
+  CHECK(check_scene("coincident", std::vector<TrianglePoints>(3000, TrianglePoints{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0.5f}})) > 100);
   // A flat axis-aligned scene: a 100 x 100 grid in z = 0 (zero extent on one axis).
   {
     std::vector<TrianglePoints> flat;
     append(flat, make_plane({2, 2}, {1, 1}, 100), glm::rotate(Mat4(1.0f), kPi / 2, Vec3(1, 0, 0)));
-    check_scene("flat", flat);
+    CHECK(check_scene("flat", flat) > 100);
   }
   // Zero-area slivers along a line (zero extent on two axes).
   {
@@ -221,7 +225,7 @@ TEST_CASE("raycast: degenerate input builds and traverses") {
     check_scene("line", line);
   }
   // A single triangle, and none at all.
-  check_scene("single", {TrianglePoints{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}});
+  CHECK(check_scene("single", {TrianglePoints{{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}}) > 100);
   Bvh empty = build_bvh({});
   KdTree empty_kd = build_kdtree({});
   Ray r;
