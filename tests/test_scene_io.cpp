@@ -805,9 +805,11 @@ TEST_CASE("scene_io bad input: OBJ face indices (tinyobjloader only warns)") {
   CHECK_MESSAGE(contains(nan_msg, "line 3: vertex has a NaN or infinite coordinate"), nan_msg);
   write_text(dir / "inf.obj", "v 0 0 0\nv -INF 1 0\nv 0 1 0\nf 1 2 3\n");
   CHECK(contains(load_error(dir / "inf.obj"), "line 2"));
-  // Garbage bytes: no crash (an error or an empty scene error).
+  // Garbage bytes: no crash, and an error of one line naming the file (load_error checks
+  // both); these bytes hold no face line, so it is the empty-scene error.
   std::string garbage;
   for (int i = 0; i < 4096; ++i) garbage += char((i * 2654435761u) >> 13);
   write_text(dir / "garbage.obj", garbage);
-  (void)load_scene_file((dir / "garbage.obj").string());
+  std::string garbage_msg = load_error(dir / "garbage.obj");
+  CHECK_MESSAGE(contains(garbage_msg, "no triangles"), garbage_msg);
 }
