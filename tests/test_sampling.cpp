@@ -52,6 +52,28 @@ TEST_CASE("lab04.1 sample patterns lie inside the pixel and are what they claim"
   CHECK(g[0] == Vec2(-0.25f, -0.25f));
   CHECK(g[3] == Vec2(0.25f, 0.25f));
   auto r = sample_positions(AntiAliasing::rotated, 4, 1);
+  // The rotated grid by hand: one sample per row and per column of a 4 x 4 stratification
+  // (centres -3/8, -1/8, 1/8, 3/8), the rows taking columns 1, 3, 0, 2 (the 2 x 2 grid rotated
+  // by atan(1/2)); msaa 4 uses the same pattern. Sample 0 first: its depth and ids are the frame's.
+  const std::vector<Vec2> rotated{{-0.125f, -0.375f}, {0.375f, -0.125f}, {-0.375f, 0.125f}, {0.125f, 0.375f}};
+  CHECK(r == rotated);
+  CHECK(sample_positions(AntiAliasing::msaa, 4, 1) == rotated);
+  CHECK(sample_positions(AntiAliasing::none, 1, 1) == std::vector<Vec2>{Vec2(0.0f)});
+  // Every pattern, every count it takes: that many offsets, all strictly inside the pixel.
+  for (AntiAliasing aa : {AntiAliasing::grid, AntiAliasing::rotated, AntiAliasing::jittered, AntiAliasing::msaa})
+    for (int n : {1, 4, 9, 16, 64, 256}) {
+      if (aa == AntiAliasing::rotated && n != 4) continue;
+      for (uint32_t seed : {1u, 7u, 12345u}) {
+        auto p = sample_positions(aa, n, seed);
+        CAPTURE(int(aa));
+        CAPTURE(n);
+        CHECK(p.size() == size_t(n));
+        for (Vec2 o : p) {
+          CHECK(std::abs(o.x) < 0.5f);
+          CHECK(std::abs(o.y) < 0.5f);
+        }
+      }
+    }
   // Rotated grid: four distinct rows and four distinct columns (an ordered 2x2 has two).
   for (int i = 0; i < 4; ++i)
     for (int j = i + 1; j < 4; ++j) {
