@@ -172,6 +172,48 @@ TEST_CASE("sample view: msaa shades once at the centre and copies the colour to 
   CHECK(checked > 500);
   // The rare coverage differences (snapping) move a pixel by a quarter of a colour step.
   CHECK(worst < 0.3);
+
+  // cycle is flat-coloured: shading at a sample or at the centre gives the same colour. On
+  // shading's Blinn-Phong spheres the colour varies within a triangle: each sample must
+  // carry ShadeContext::shade at the barycentrics where the pixel-centre ray meets its
+  // triangle's plane (computed here in double), not at its own hit.
+  auto lit = make_builtin_scene("shading");
+  REQUIRE(lit);
+  const Camera lit_camera = scene_camera(*lit);
+  auto lit_world = std::make_shared<const WorldGeometry>(flatten(*lit));
+  const SampleTracer lit_tracer(lit_world);
+  const FrameSampler sampler(lit_tracer, std::make_shared<const Scene>(*lit), lit_camera, s);
+  const ShadeContext context(*lit, *lit_world, lit_camera, s);
+  const rc::PrimaryRays rays = rc::primary_rays(lit_camera, s.width, s.height);
+  auto centre_bary = [&](uint32_t tri, int x, int y) {
+    const rc::Ray ray = rc::primary_ray(rays, float(x) + 0.5f, float(y) + 0.5f);
+    const glm::uvec3 t = lit_world->triangles[tri];
+    const glm::dvec3 p0(lit_world->positions[t.x]), e1 = glm::dvec3(lit_world->positions[t.y]) - p0,
+        e2 = glm::dvec3(lit_world->positions[t.z]) - p0, o(ray.origin), d(ray.direction);
+    const glm::dvec3 n = glm::cross(e1, e2);
+    const glm::dvec3 q = o + d * (glm::dot(n, p0 - o) / glm::dot(n, d)) - p0;
+    return Vec2(float(glm::dot(glm::cross(q, e2), n) / glm::dot(n, n)),
+                float(glm::dot(glm::cross(e1, q), n) / glm::dot(n, n)));
+  };
+  size_t samples_checked = 0, varies = 0;
+  double centre_worst = 0;
+  for (int y = 0; y < s.height; y += 2)
+    for (int x = 0; x < s.width; x += 2) {
+      const PixelSamples p = sampler.pixel(x, y);
+      CHECK(p.shaded_once);
+      for (const SampleHit& a : p.samples) {
+        if (a.triangle == kBackgroundId) continue;
+        const Vec3 at_centre = context.shade(a.triangle, centre_bary(a.triangle, x, y));
+        centre_worst = std::max(centre_worst, double(glm::length(a.color - at_centre)));
+        varies += glm::length(context.shade(a.triangle, a.bary) - at_centre) > 1e-3f;
+        ++samples_checked;
+      }
+    }
+  MESSAGE("shading msaa 4: " << samples_checked << " samples, largest |colour - shade at the centre| " << centre_worst
+                             << ", " << varies << " samples whose own hit shades differently (by > 1e-3)");
+  CHECK(samples_checked > 10000);
+  CHECK(centre_worst < 1e-4);
+  CHECK(varies * 10 > samples_checked);  // the scene tells the centre from the sample apart
 }
 
 TEST_CASE("reference error: 0 for the reference itself, falling from 1 to 4 to 16 samples on cycle") {
