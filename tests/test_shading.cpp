@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <rlab/scene/builtin_scenes.h>
+#include <rlab/shading/shade_cache.h>  // ShadeContext::TriangleCache, to call shade_span
 #include <rlab/shading/shade_pass.h>
 #include <rlab/shading/shading.h>
 
@@ -118,5 +119,35 @@ TEST_CASE("shade pass: the SIMD span path equals the per-pixel path bit for bit"
     CAPTURE(c.scene);
     CHECK(covered > 1000);
     CHECK(different == 0);
+    // The span path itself, run by run as shade_rows calls it: it must apply (return true)
+    // on every run here (it declines only Gouraud shading and normal- or bump-mapped
+    // materials, none of these) and equal shade(cache, bary) bit for bit, so the equality
+    // above is not that of the per-pixel path with itself.
+    ShadeContext::TriangleCache cache;
+    size_t span_pixels = 0, declined_pixels = 0, span_different = 0;
+    std::vector<Vec3> out(size_t(s.width));
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width;) {
+        const uint32_t id = frame->ids.at(x, y);
+        int end = x + 1;
+        while (end < s.width && frame->ids.at(end, y) == id) ++end;
+        if (id != kBackgroundId) {
+          context.prepare(cache, id);
+          if (context.shade_span(cache, &frame->bary.at(x, y), end - x, out.data())) {
+            span_pixels += size_t(end - x);
+            for (int i = x; i < end; ++i) {
+              const Vec3 ref = context.shade(cache, frame->bary.at(i, y));
+              span_different += out[size_t(i - x)] != ref || ref != frame->color.at(i, y);
+            }
+          } else {
+            declined_pixels += size_t(end - x);
+          }
+        }
+        x = end;
+      }
+    MESSAGE(std::string(c.scene) << ": span path on " << span_pixels << " px, declined on " << declined_pixels << " px");
+    CHECK(declined_pixels == 0);
+    CHECK(span_pixels == size_t(covered));
+    CHECK(span_different == 0);
   }
 }
