@@ -239,29 +239,53 @@ TEST_CASE("painter: naive painter fails on every depth cycle and interpenetratio
 }
 
 TEST_CASE("painter: the cycle detector finds the three sticks and the piercing pair") {
-  for (auto& [name, scene] : failure_scenes()) {
+  for (auto& [name, cycle_scene] : failure_scenes()) {
+    INFO(name);
+    // Every triangle of these scenes is in the cycle; a backdrop quad behind them all,
+    // covering the left half of the view, is not: the mask must leave it out.
+    const Camera cam = *cycle_scene.camera;
+    const WorldGeometry cycle_world = flatten(cycle_scene);
+    const Vec3 forward = cam.orientation * Vec3(0, 0, -1), right = cam.orientation * Vec3(1, 0, 0),
+               up = cam.orientation * Vec3(0, 1, 0);
+    float farthest = 0.0f;
+    for (Vec3 p : cycle_world.positions) farthest = std::max(farthest, glm::dot(p - cam.position, forward));
+    const float d = std::min(farthest + 0.5f, 0.5f * (farthest + cam.far_plane));
+    REQUIRE(d > farthest + 0.1f);
+    const float hh = 2.0f * d * std::tan(glm::radians(cam.fov_y_degrees) * 0.5f), hw = 2.0f * hh;
+    auto at = [&](float x, float y) { return cam.position + d * forward + x * right + y * up; };
+    Scene scene = cycle_scene;
+    scene.meshes.push_back(make_quad(at(-hw, -hh), at(0, -hh), at(0, hh), at(-hw, hh)));
+    const uint32_t backdrop_first = uint32_t(cycle_world.triangles.size());
+
     WorldGeometry world = flatten(scene);
     RenderSettings s = settings_for("painter");
     raster::ScreenGeometry g = raster::project_triangles(world, *scene.camera, s);
     CycleReport r = find_depth_cycles(g, 0);
-    INFO(name);
     REQUIRE(r.cycles.size() == 1);
     const bool pierce = name.find("intersect") != std::string::npos;
     CHECK(r.cycles[0].triangles.size() == (pierce ? 2u : 3u));
     CHECK(r.cycles[0].cycle.size() == (pierce ? 2u : 3u));
     CHECK(r.interpenetrating.size() == (pierce ? 1u : 0u));
     CHECK(r.triangles_in_cycles == r.cycles[0].triangles.size());
+    for (uint32_t t : r.cycles[0].triangles) CHECK(t < backdrop_first);
     // The witness cycle: each triangle behind the next where they overlap.
     const auto& c = r.cycles[0].cycle;
     for (size_t i = 0; i < c.size(); ++i) {
       Overlap o = compare_overlap(projected(g.triangles[c[i]]), projected(g.triangles[c[(i + 1) % c.size()]]));
       CHECK((o == Overlap::a_behind_b || o == Overlap::crossing));
     }
-    // The mask marks exactly the pixels the cycle's triangles cover.
+    // The mask marks exactly the pixels the cycle's triangles cover, not the backdrop's.
     DepthImage mask = cycle_mask(g, r, s);
-    Frame z;
+    Frame z, cycle_only;
     raster::rasterize(g, {}, z);
-    for (size_t i = 0; i < mask.pixels.size(); ++i) CHECK(mask.pixels[i] == (z.ids.pixels[i] == kBackgroundId ? 0.0f : 1.0f));
+    raster::rasterize(raster::project_triangles(cycle_world, cam, s), {}, cycle_only);
+    size_t backdrop_only = 0;
+    for (size_t i = 0; i < mask.pixels.size(); ++i) {
+      CHECK(mask.pixels[i] == (cycle_only.ids.pixels[i] == kBackgroundId ? 0.0f : 1.0f));
+      backdrop_only += z.ids.pixels[i] >= backdrop_first && z.ids.pixels[i] != kBackgroundId &&
+                       cycle_only.ids.pixels[i] == kBackgroundId;
+    }
+    CHECK(backdrop_only > 1000);  // the backdrop shows, and there the mask is 0
   }
 }
 
@@ -364,13 +388,23 @@ TEST_CASE("painter: split pieces cover exactly their source triangle") {
     Vec3 n = glm::cross(p.p[1] - p.p[0], p.p[2] - p.p[0]);
     if (glm::length(n) > 1e-6f) CHECK(glm::dot(n, n_src) > 0.0f);
   }
-  size_t split = 0;
-  for (size_t t = 0; t < world.triangles.size(); ++t) {
-    Piece src = pieces_from_world(world)[t];
-    CHECK(std::abs(area[t] - piece_area(src)) <= 1e-5 * piece_area(src) + 1e-9);
+  const std::vector<Piece> sources = pieces_from_world(world);
+  for (size_t t = 0; t < world.triangles.size(); ++t)
+    CHECK(std::abs(area[t] - piece_area(sources[t])) <= 1e-5 * piece_area(sources[t]) + 1e-9);
+  // Every source triangle is in the tree, and split_triangles counts exactly those cut
+  // into two or more pieces.
+  std::vector<size_t> pieces_of(world.triangles.size(), 0);
+  for (const Piece& p : tree->pieces) pieces_of[p.source]++;
+  size_t split = 0, missing = 0;
+  for (size_t c : pieces_of) {
+    split += c > 1;
+    missing += c == 0;
   }
-  for (const Piece& p : tree->pieces) split += p.source == 0;
+  CHECK(missing == 0);
+  CHECK(tree->input_triangles == world.triangles.size());
+  CHECK(split == tree->split_triangles);
   CHECK(tree->split_triangles > 0);
+  CHECK(tree->pieces.size() > world.triangles.size());
 
   // One cut by hand: a right triangle cut by x = 0.25 gives a triangle of area
   // 0.25 * 0.25 / 2 on the left... of its hypotenuse: here the unit right triangle
@@ -548,14 +582,30 @@ TEST_CASE("painter: the course's meshes match the z-buffer with bsp and newell")
     Expected<Scene> scene = load_scene_file(path);
     REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
     Camera camera = scene->camera ? *scene->camera : framing_camera(*scene);
+    Expected<Frame> z = render(*scene, camera, settings_for("zbuffer", 640, 360));
+    REQUIRE_MESSAGE(z.ok(), (z.ok() ? "" : z.error()));
     for (const char* algo : {"painter-bsp", "painter-newell", "painter"}) {
       RenderSettings s = settings_for(algo, 640, 360);
       Expected<Frame> f = render(*scene, camera, s);
       REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+      size_t coverage_differs = 0, painted = 0;
+      for (size_t i = 0; i < z->ids.pixels.size(); ++i) {
+        coverage_differs += (z->ids.pixels[i] == kBackgroundId) != (f->ids.pixels[i] == kBackgroundId);
+        painted += f->ids.pixels[i] != kBackgroundId;
+      }
       MESSAGE(std::string(file) << " " << std::string(algo) << ": wrong " << f->extra.at("wrong_pixels") << ", equal depth "
                    << f->extra.at("equal_depth_pixels") << ", edge " << f->extra.at("edge_pixels")
-                   << " of " << f->extra.at("covered_pixels") << ", cycles " << f->extra.at("cycles"));
-      if (std::string(algo) != "painter") check_exact(std::string(file) + " " + algo, *f);
+                   << " of " << f->extra.at("covered_pixels") << ", cycles " << f->extra.at("cycles")
+                   << ", coverage differs from the z-buffer's on " << coverage_differs << " px");
+      if (std::string(algo) != "painter") {
+        check_exact(std::string(file) + " " + algo, *f);
+      } else {
+        // The naive painter draws the same triangles, unsplit, in another order: whatever
+        // the order, the union of its pixels is the z-buffer's, pixel for pixel.
+        INFO(file);
+        CHECK(painted > 1000);
+        CHECK(coverage_differs == 0);
+      }
     }
   }
 }
