@@ -150,7 +150,13 @@ Outcome run_in_child(const LabTestCase& test, const GradeOptions& o) {
   outcome.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (outcome.output.size() > kMaxOutput) outcome.output.resize(kMaxOutput), outcome.output += "\n[output cut]\n";
   outcome.passed = !timed_out && WIFEXITED(status) && WEXITSTATUS(status) == 0;
-  const std::string reason = describe_status(status, timed_out, o.timeout_s);
+  std::string reason = describe_status(status, timed_out, o.timeout_s);
+  // The sanitizer build stops a test at the first memory error or undefined behaviour with
+  // exit code 1, after a report that names the line.
+  if (reason.empty() && !outcome.passed &&
+      (outcome.output.find("ERROR: AddressSanitizer") != std::string::npos ||
+       outcome.output.find("runtime error:") != std::string::npos))
+    reason = "crashed: stopped by the sanitizer (the report above names the line)";
   if (!reason.empty()) outcome.output += (outcome.output.empty() ? "" : "\n") + reason + "\n";
   return outcome;
 }
