@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 BUILD_PACKAGES=(cmake ninja-build g++ pkg-config libglm-dev libtinygltf-dev libtinyobjloader-dev
   libstb-dev doctest-dev nlohmann-json3-dev libglfw3-dev libimgui-dev libegl-dev libgl-dev
   libegl1-mesa-dev libgl1-mesa-dri)
-TEST_PACKAGES=(xvfb xauth xdotool)
+TEST_PACKAGES=(xvfb xauth xdotool zip unzip)
 
 want=("${BUILD_PACKAGES[@]}")
 asan=0

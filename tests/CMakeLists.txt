@@ -31,6 +31,18 @@ target_link_libraries(test_lab_paths PRIVATE rlab_lab_impls)
 target_link_libraries(test_labs PRIVATE nlohmann_json::nlohmann_json)
 add_dependencies(test_labs renderlab-grade)
 
+# The hand-out and the Gradescope autograder, built and graded as a teacher would (Release
+# build only: each builds the project once more).
+if(NOT RLAB_SANITIZE)
+  add_test(NAME "labs: the hand-out builds, its skeleton scores 0, the pasted reference full marks"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_handout.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/check-handout)
+  add_test(NAME "labs: the autograder on a simulated Gradescope tree gives the grader's scores"
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/labs/check_autograder.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/check-autograder)
+  set_tests_properties("labs: the hand-out builds, its skeleton scores 0, the pasted reference full marks"
+                       "labs: the autograder on a simulated Gradescope tree gives the grader's scores"
+                       PROPERTIES LABELS labs TIMEOUT 1800 RUN_SERIAL TRUE)
+endif()
+
 # Tests that run the renderlab executable (CLI, GPU, app) live in tests/app/.
 if(RLAB_BUILD_APP)
   add_subdirectory(app)

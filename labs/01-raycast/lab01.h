@@ -18,8 +18,4 @@ using Table = lab::RaycastLab;
 // such implementation is registered.
 Expected<Table> table(const std::string& implementation);
 
-// The reference's closest_hit (for the grader's own crash and hang checks in mutants/).
-rc::Hit reference_closest_hit(const std::vector<rc::TrianglePoints>& triangles, const rc::Ray& ray,
-                              lab::IntersectFunction intersect);
-
 }  // namespace rlab::labs::lab01

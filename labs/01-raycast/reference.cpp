@@ -1,5 +1,6 @@
 // LAB01 reference solution. Not in the student hand-out (scripts/make-handout.sh compiles it
-// into a library instead).
+// into a library instead). Everything but the registration stays in the anonymous namespace,
+// so this file pasted over student.cpp (with "reference" renamed "student") is a solution.
 #include "lab01.h"
 
 namespace rlab::labs::lab01 {
@@ -28,12 +29,6 @@ rc::Hit closest_hit(const std::vector<rc::TrianglePoints>& triangles, const rc::
 Table make() { return Table{closest_hit, lab::reference_intersect}; }
 
 }  // namespace
-
-rc::Hit reference_closest_hit(const std::vector<rc::TrianglePoints>& triangles, const rc::Ray& ray,
-                              lab::IntersectFunction intersect) {
-  return closest_hit(triangles, ray, intersect);
-}
-
 }  // namespace rlab::labs::lab01
 
 RLAB_LAB_IMPLEMENTATION(rlab::labs::lab01::Table, "reference", "", rlab::labs::lab01::make);

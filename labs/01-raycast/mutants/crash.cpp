@@ -10,7 +10,7 @@ rc::Hit closest_hit(const std::vector<rc::TrianglePoints>& triangles, const rc::
     volatile const rc::TrianglePoints* nothing = nullptr;
     return rc::Hit{nothing->p0.x, 0.0f, 0.0f, 0};
   }
-  return reference_closest_hit(triangles, ray, intersect);
+  return find_implementation<Table>("reference")->make().closest_hit(triangles, ray, intersect);
 }
 
 Table make() { return Table{closest_hit, nullptr}; }

@@ -8,7 +8,7 @@ rc::Hit closest_hit(const std::vector<rc::TrianglePoints>& triangles, const rc::
                     lab::IntersectFunction intersect) {
   volatile float t = ray.tmin;
   while (triangles.size() >= 2) t = t + 0.0f;
-  return reference_closest_hit(triangles, ray, intersect);
+  return find_implementation<Table>("reference")->make().closest_hit(triangles, ray, intersect);
 }
 
 Table make() { return Table{closest_hit, nullptr}; }
