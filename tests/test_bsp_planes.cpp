@@ -1,4 +1,4 @@
-// The BSP step-through's geometry (core/painter/plane_outline.h, bsp.h BspLayout and
+// The BSP step-through's geometry (core/rlab/painter/plane_outline.h, bsp.h BspLayout and
 // plan_bsp_traced) against ground truth: hand-computed plane/box polygons, a second
 // plane/box algorithm (edge intersections), hand-projected points, the rasterizer's own
 // snapped vertices, and the traversal rule checked piece by piece against the geometry.

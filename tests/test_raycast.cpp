@@ -111,7 +111,8 @@ Agreement compare_with_zbuffer(const Scene& scene, const Camera& camera_in, Rend
     }
     return f;
   };
-  const float depth_eps = settings.depth == DepthFormat::unorm16 ? 2.0f / 65535.0f : 4e-6f;
+  const float depth_eps =
+      settings.depth == DepthFormat::unorm16 ? 2.0f / depth_scale(settings.depth) : 4e-6f;
   for (int y = 0; y < settings.height; ++y) {
     for (int x = 0; x < settings.width; ++x) {
       uint32_t iz = z->ids.at(x, y), ir = r->ids.at(x, y);

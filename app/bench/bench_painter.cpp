@@ -12,6 +12,7 @@
 #include "cli/scene_source.h"
 
 #include <rlab/base/render.h>
+#include <rlab/base/timing.h>
 #include <rlab/painter/bsp.h>
 #include <rlab/painter/newell.h>
 #include <rlab/painter/painter.h>
@@ -21,7 +22,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -80,10 +80,6 @@ Expected<PainterArgs> parse_args(const std::vector<std::string>& args) {
   return a;
 }
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 // Eight interpenetrating UV spheres with about n triangles in all (deterministic layout).
 Scene sphere_cluster(int n) {
   Scene s;
@@ -127,7 +123,7 @@ bool run_pairs(const Scene& scene, const Camera& camera, const RenderSettings& b
   // z-buffer: the whole frame (flatten, vertex stage, raster, shade).
   // keep false: the warm-up pair, not recorded.
   auto zbuffer = [&](bool keep) {
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = Clock::now();
     auto z = render_zbuffer(scene, camera, s);
     if (!z) return error = z.error(), false;
     if (keep) t.zbuffer.push_back(ms_since(t0));
@@ -135,7 +131,7 @@ bool run_pairs(const Scene& scene, const Camera& camera, const RenderSettings& b
   };
   // Naive painter: flatten (with the sort beside it) + vertex stage + draw (no depth test) + shade.
   auto naive_painter = [&](bool keep) {
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = Clock::now();
     WorldGeometry w;
     painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
     const double sort_ms = plan.extra["sort_ms"], flatten_ms = plan.extra["flatten_ms"];
@@ -168,7 +164,7 @@ void run_exact_round(const Scene& scene, const Camera& camera, const RenderSetti
   const WorldGeometry w = flatten(scene);
   // Newell.
   if (newell) {
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = Clock::now();
     painter::PainterPlan np = painter::plan_newell(w, camera, s);
     Frame nf = painter::finish_painter(std::move(np), none, scene, w, camera, s, false);
     t.newell.push_back(ms_since(t0));
@@ -184,7 +180,7 @@ void run_exact_round(const Scene& scene, const Camera& camera, const RenderSetti
     *tree = std::move(*built);
     t.bsp_build.push_back(tree->build_ms);
   }
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   std::vector<uint32_t> pieces = painter::back_to_front(*tree, camera.position);
   painter::PieceGeometry g = painter::project_pieces(tree->pieces, camera, s);
   painter::PainterPlan bp;

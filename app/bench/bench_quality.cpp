@@ -5,8 +5,8 @@
 //
 // Reference: the z-buffer with the 16 x 16 ordered grid (256 samples per pixel) and
 // bilinear texture filtering, i.e. the pixel-area average of the scene, up to the box
-// filter. Error: RMSE and PSNR (core/metrics.h) of linear colour clamped to [0, 1] over the
-// whole image and over edge pixels only (3 x 3 neighbourhoods of the reference's first-sample
+// filter. Error: RMSE and PSNR (core/rlab/image/metrics.h) of linear colour clamped to [0, 1] over
+// the whole image and over edge pixels only (3 x 3 neighbourhoods of the reference's first-sample
 // ids with more than one id).
 //
 // Rows: every CPU algorithm x pattern (none, grid 4/16/64, rotated 4, jittered 4/16, msaa
@@ -23,10 +23,10 @@
 #include "gl/multisample.h"
 
 #include <rlab/base/render.h>
+#include <rlab/base/timing.h>
 #include <rlab/image/metrics.h>
 #include <rlab/scene/builtin_scenes.h>
 
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -36,8 +36,6 @@
 namespace rlab::bench {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
 
 struct Options {
   std::string out = "bench-out/quality";
@@ -108,10 +106,6 @@ bool parse_options(const std::vector<std::string>& args, Options& o) {
 
 std::string pattern_name(const RenderSettings& s) {
   return s.aa == AntiAliasing::none ? "none" : std::string(to_string(s.aa)) + " " + std::to_string(s.samples);
-}
-
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
 struct Gpu {

@@ -5,30 +5,24 @@
 // time per frame of brute force, BVH and kd-tree against the triangle count (1k..1M).
 #include "bench.h"
 
+#include <rlab/base/parallel.h>
 #include <rlab/base/render.h>
+#include <rlab/base/timing.h>
 #include <rlab/raycast/raycast.h>
 #include <rlab/scene/builtin_scenes.h>
 #include <rlab/scene/procedural.h>
 #include <rlab/scene/scene_io.h>
 
-#include <omp.h>
-
 #ifdef RLAB_HAVE_EMBREE
 #include <embree3/rtcore.h>
 #endif
 
-#include <chrono>
 #include <cstdio>
 #include <fstream>
 
 namespace rlab::bench {
 
 namespace {
-
-using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
 
 struct Options {
   std::string scene = "../shared/models/stanford-bunny.obj";
@@ -196,7 +190,7 @@ int bench_raycast(const std::vector<std::string>& args) {
     return 2;
   }
   const Options& o = *opt;
-  const int threads = o.threads > 0 ? o.threads : omp_get_max_threads();
+  const int threads = thread_count(o.threads);
   Expected<Scene> scene = o.scene.find('.') != std::string::npos ? load_scene_file(o.scene) : make_builtin_scene(o.scene);
   if (!scene) {
     std::fprintf(stderr, "bench raycast: %s\n", scene.error().c_str());

@@ -1,14 +1,15 @@
 // Readback of the single-sample targets into a Frame, and supersampling by passes: one
-// single-sample frame per core sample position (core/sampling.h), averaged in linear float
-// on the CPU in core's order (the accumulation buffer: Haeberli and Akeley 1990, "The
+// single-sample frame per core sample position (core/rlab/sampling/sampling.h), averaged in linear
+// float on the CPU in core's order (the accumulation buffer: Haeberli and Akeley 1990, "The
 // accumulation buffer: hardware support for high-quality rendering"). OpenGL 4.5 core
 // specification sec. 18.2 (glReadPixels).
 #include "gpu_renderer.h"
 
 #include <rlab/sampling/sampling.h>
 
+#include <rlab/base/timing.h>
+
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace rlab::gl {
@@ -52,12 +53,12 @@ Frame GpuRenderer::read_frame(const RenderSettings& settings, bool multisample) 
     frame.maps["coverage"] = std::move(coverage);
   }
   // Depth: float formats as float; unorm formats as integers, decoded code / (2^bits - 1)
-  // exactly as core/raster/rasterize.cpp does (GL returns unorm24 as code << 8 | code >> 16).
+  // exactly as core/rlab/raster/rasterize.cpp does (GL returns unorm24 as code << 8 | code >> 16).
   if (settings.depth == DepthFormat::unorm24 || settings.depth == DepthFormat::unorm16) {
     std::vector<uint32_t> codes(size_t(w) * size_t(h));
     glReadPixels(0, 0, w, h, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, codes.data());
     const bool d24 = settings.depth == DepthFormat::unorm24;
-    const float scale = d24 ? 16777215.0f : 65535.0f;
+    const float scale = depth_scale(settings.depth);
     for (size_t i = 0; i < codes.size(); ++i)
       frame.depth.pixels[i] = float(d24 ? codes[i] >> 8 : codes[i] >> 16) / scale;
   } else {
@@ -80,7 +81,8 @@ Expected<Frame> GpuRenderer::render_supersampled(const Camera& camera, const Ren
   pass.aa = AntiAliasing::none;
   pass.samples = 1;
   // Each pass shades one of N samples spaced 1 / sqrt(N) of a pixel apart: core's per-sample
-  // texture footprint (RenderSettings::footprint_scale, as core/sampling.cpp sets it).
+  // texture footprint (RenderSettings::footprint_scale, as core/rlab/sampling/sampling.cpp
+  // sets it).
   pass.footprint_scale = 1.0f / std::sqrt(float(positions.size()));
   if (Status st = prepare(camera, pass); !st) return make_error(st.error());
   const int w = settings.width, h = settings.height;
@@ -140,10 +142,10 @@ Expected<Frame> GpuRenderer::render_supersampled(const Camera& camera, const Ren
   std::vector<double> times;
   for (int f = 0; f < frames; ++f) {
     glFinish();
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = Clock::now();
     frame = one_frame();
     if (!frame) return frame;
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    times.push_back(ms_since(t0));
   }
   std::sort(times.begin(), times.end());
   const size_t m = times.size();

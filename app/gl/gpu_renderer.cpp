@@ -8,11 +8,11 @@
 #include "gl_program.h"
 #include "headless_context.h"
 #include <rlab/base/render.h>
+#include <rlab/base/timing.h>
 #include <rlab/shading/shade_pass.h>
 #include "shaders.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -71,7 +71,6 @@ bool is_supersampled(const RenderSettings& s) {
   return s.aa == AntiAliasing::grid || s.aa == AntiAliasing::rotated || s.aa == AntiAliasing::jittered;
 }
 bool is_multisampled(const RenderSettings& s) { return s.aa == AntiAliasing::msaa && s.samples > 1; }
-
 
 }  // namespace
 
@@ -141,7 +140,7 @@ Status GpuRenderer::set_scene(const Scene& scene) {
 
   // Expand to three vertices per triangle with the triangle's geometric normal
   // Ng = normalize((p1 - p0) x (p2 - p0)), (0, 0, 1) when degenerate, and its position and
-  // uv edges, as core/shade_pass.cpp computes them (the texture footprint).
+  // uv edges, as core/rlab/shading/shade_pass.cpp computes them (the texture footprint).
   std::vector<Vertex> vertices(n * 3);
   for (size_t t = 0; t < n; ++t) {
     const glm::uvec3 tri = world.triangles[t];
@@ -197,8 +196,8 @@ Status GpuRenderer::set_scene(const Scene& scene) {
   glBindVertexArray(0);
 
   // Upload the textures: RGB32F, linear, image row 0 first (uv (0, 0) = top-left, as
-  // core/texture.h), with core's mip chain as levels 1.. (built here when the scene has
-  // none); sampled with texelFetch, so GL's filtering state is irrelevant.
+  // core/rlab/texture/texture.h), with core's mip chain as levels 1.. (built here when the scene
+  // has none); sampled with texelFetch, so GL's filtering state is irrelevant.
   if (!textures_.empty()) glDeleteTextures(GLsizei(textures_.size()), textures_.data());
   textures_.assign(scene.textures.size(), 0);
   texture_levels_wrap_.assign(scene.textures.size(), Vec2(1.0f, 0.0f));
@@ -453,10 +452,10 @@ Expected<Frame> GpuRenderer::render(const Camera& camera, const RenderSettings& 
   times.reserve(size_t(frames));
   for (int f = 0; f < frames; ++f) {
     glFinish();
-    auto t0 = std::chrono::steady_clock::now();
+    auto t0 = Clock::now();
     if (Status s = draw_frame(camera, settings); !s) return make_error(s.error());
     glFinish();
-    times.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    times.push_back(ms_since(t0));
   }
   std::vector<double> sorted = times;
   std::sort(sorted.begin(), sorted.end());

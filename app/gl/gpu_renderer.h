@@ -4,7 +4,7 @@
 //
 // What matches core exactly (by construction):
 // - Matrices: rlab::view_matrix / rlab::projection_matrix of rlab::effective_camera,
-//   multiplied on the CPU into one view-projection matrix as core/raster/setup.cpp does.
+//   multiplied on the CPU into one view-projection matrix as core/rlab/raster/setup.cpp does.
 // - Window coordinates: glClipControl(GL_UPPER_LEFT, ...) when available, so GL's window y
 //   points down like core's (y_win = (1 - y_ndc) H / 2) and framebuffer row 0 is the top
 //   row; without 4.5 the origin is lower-left and readback flips the rows. Either way
@@ -18,17 +18,18 @@
 //   gl_PrimitiveID (R32UI target, cleared to kBackgroundId).
 // - Barycentrics: (b1, b2) of the scene triangle, perspective-correct (or affine with
 //   Interpolation::affine), RG32F target, (0, 0) on the background.
-// - Shading: shaders.cpp, the formulas of core/shading.h and the conventions of
-//   core/shade_pass.cpp (two-sided lighting, flat / Gouraud / per-pixel normals, overrides,
-//   nearest / bilinear / trilinear textures, the trilinear level from core's analytic
+// - Shading: shaders.cpp, the formulas of core/rlab/shading/shading.h and the conventions of
+//   core/rlab/shading/shade_pass.cpp (two-sided lighting, flat / Gouraud / per-pixel normals,
+//   overrides, nearest / bilinear / trilinear textures, the trilinear level from core's analytic
 //   per-pixel footprint PixelFootprint, not from dFdx / dFdy).
 // - Anti-aliasing (settings.aa): msaa renders into multisample targets with the GL
 //   implementation's sample pattern and resolves (multisample.h: colour by the blit's box
 //   filter in linear float; ids, barycentrics, depth of sample 0; maps["coverage"]);
-//   grid / rotated / jittered render one pass per core sample position (core/sampling.h
-//   sample_positions, the projection shifted by the sub-pixel offset exactly as core's
-//   setup shifts window coordinates) and average the passes' linear colour on the CPU in
-//   core's order (the accumulation buffer); ids, barycentrics, depth from the first pass.
+//   grid / rotated / jittered render one pass per core sample position
+//   (core/rlab/sampling/sampling.h sample_positions, the projection shifted by the sub-pixel
+//   offset exactly as core's setup shifts window coordinates) and average the passes' linear
+//   colour on the CPU in core's order (the accumulation buffer); ids, barycentrics, depth
+//   from the first pass.
 // What may differ: pixels whose centre lies on (or within float rounding of) an edge, where
 // llvmpipe's and core's snapping and fill rule decide differently, and float rounding of
 // the shading and of the interpolated depth (tests/app/test_gpu.cpp measures both). With

@@ -67,8 +67,8 @@ void release_multisample_targets(MultisampleTargets& t);
 // pixel, (0, 0) its lower-left corner.
 std::vector<Vec2> query_sample_positions(const MultisampleTargets& t);
 
-// A GL sample position as core's sample offset (core/sampling.h: pixels from the pixel
-// centre, x right, y down the image). With the upper-left origin (glClipControl) window y
+// A GL sample position as core's sample offset (core/rlab/sampling/sampling.h: pixels from the
+// pixel centre, x right, y down the image). With the upper-left origin (glClipControl) window y
 // already runs down the image; with the lower-left origin it runs up.
 Vec2 sample_offset_from_gl(Vec2 gl_position, bool upper_left_origin);
 

@@ -6,8 +6,8 @@ namespace {
 
 // GLSL of the GPU reference. Sources: OpenGL 4.6 core specification sec. 8.14 (level of
 // detail), 14.3.1 (multisampling, one shader invocation per pixel), GLSL 4.60 sec. 8.13.2
-// (interpolateAtSample); the formulas are core's (core/shading.h, core/texture.h,
-// core/shade_pass.cpp PixelFootprint / uv_step).
+// (interpolateAtSample); the formulas are core's (core/rlab/shading/shading.h,
+// core/rlab/texture/texture.h, core/rlab/shading/shade_pass.cpp PixelFootprint / uv_step).
 //
 // Vertex layout (gpu_renderer.cpp): triangles expanded to 3 vertices each, 84 bytes:
 // position (world, 3 floats), vertex normal (unit, 3), uv (2), Ng = normalize((p1 - p0) x
@@ -64,7 +64,7 @@ layout(location = 3) in vec3 a_face_normal;
 layout(location = 4) in vec3 a_edge1;
 layout(location = 5) in vec3 a_edge2;
 layout(location = 6) in vec4 a_uv_edges;
-uniform mat4 u_view_projection;     // projection_matrix * view_matrix, as core/raster/setup.cpp
+uniform mat4 u_view_projection;  // projection_matrix * view_matrix, as core/rlab/raster/setup.cpp
 
 INTERP out vec3 v_position;
 INTERP out vec3 v_normal;
@@ -121,8 +121,8 @@ uniform sampler2D u_texture;        // RGB32F, linear, row 0 = image row 0 (uv (
 uniform int u_levels;
 uniform int u_wrap;                 // 0 repeat, 1 clamp (core Wrap)
 uniform int u_filter;               // 0 nearest, 1 bilinear, 2 trilinear (core TextureFilter)
-// core/shade_pass.h PixelFootprint of the frame: the ray through pixel (x, y) has direction
-// forward + (x + 0.5 - W / 2) step_x + (y + 0.5 - H / 2) step_y (row 0 at the top).
+// core/rlab/shading/shade_pass.h PixelFootprint of the frame: the ray through pixel (x, y) has
+// direction forward + (x + 0.5 - W / 2) step_x + (y + 0.5 - H / 2) step_y (row 0 at the top).
 uniform vec3 u_fp_eye, u_fp_forward, u_fp_step_x, u_fp_step_y;
 uniform uint u_id_base;             // scene triangle id of this draw's first triangle
 
@@ -130,7 +130,7 @@ layout(location = 0) out vec4 o_color;  // linear RGB
 layout(location = 1) out uint o_id;
 layout(location = 2) out vec2 o_bary;   // (b1, b2)
 
-// core/texture.h wrap_index with Wrap::repeat, without GLSL's undefined negative %.
+// core/rlab/texture/texture.h wrap_index with Wrap::repeat, without GLSL's undefined negative %.
 int wrap_repeat(int i, int n) {
   int m = i - n * int(floor(float(i) / float(n)));
   if (m < 0) m += n;
@@ -139,7 +139,7 @@ int wrap_repeat(int i, int n) {
 }
 int wrap_index(int i, int n) { return u_wrap == 1 ? clamp(i, 0, n - 1) : wrap_repeat(i, n); }
 vec3 lerp(vec3 a, vec3 b, float t) { return a * (1.0 - t) + b * t; }  // glm::mix
-// core/texture.h sample_nearest in level 0.
+// core/rlab/texture/texture.h sample_nearest in level 0.
 vec3 sample_nearest(vec2 uv) {
   ivec2 size = textureSize(u_texture, 0);
   int i = int(floor(uv.x * float(size.x))), j = int(floor(uv.y * float(size.y)));
@@ -151,7 +151,8 @@ vec3 sample_nearest(vec2 uv) {
 // different levels some got another level's size and fetched outside it (black texels near
 // the horizon, mostly on the second row of each quad).
 ivec2 level_size(int level) { return max(textureSize(u_texture, 0) >> level, ivec2(1)); }
-// core/texture.h sample_bilinear: texel (i, j) centred at ((i + 0.5) / W, (j + 0.5) / H).
+// core/rlab/texture/texture.h sample_bilinear: texel (i, j) centred at
+// ((i + 0.5) / W, (j + 0.5) / H).
 vec3 sample_bilinear(vec2 uv, int level) {
   ivec2 size = level_size(level);
   float x = uv.x * float(size.x) - 0.5, y = uv.y * float(size.y) - 0.5;
@@ -164,7 +165,7 @@ vec3 sample_bilinear(vec2 uv, int level) {
   vec3 bottom = lerp(texelFetch(u_texture, ivec2(i0, j1), level).rgb, texelFetch(u_texture, ivec2(i1, j1), level).rgb, ax);
   return lerp(top, bottom, ay);
 }
-// core/texture.h sample_trilinear.
+// core/rlab/texture/texture.h sample_trilinear.
 vec3 sample_texture(vec2 uv, float lambda) {
   if (u_filter == 0) return sample_nearest(uv);
   if (u_filter == 1 || !(lambda > 0.0)) return sample_bilinear(uv, 0);
@@ -174,7 +175,7 @@ vec3 sample_texture(vec2 uv, float lambda) {
   return lerp(sample_bilinear(uv, d), sample_bilinear(uv, d + 1), lambda - float(d));
 }
 
-// core/shade_pass.cpp uv_step: the uv change from the shaded point p = eye + w d0
+// core/rlab/shading/shade_pass.cpp uv_step: the uv change from the shaded point p = eye + w d0
 // (dot(d0, forward) = 1) to where the ray eye + t (d0 + step) meets the triangle's plane
 // (normal n): w (dot(n, d0) step - dot(n, step) d0) / dot(n, d0 + step), taken to
 // barycentrics with the gradients g1, g2 and then to uv with the uv edges; no large
@@ -190,7 +191,7 @@ bool uv_step(vec3 step, float w, float nd0, float dg1, float dg2, vec3 n, vec3 g
   return all(lessThan(abs(duv), vec2(3.0e38)));  // finite (false for inf and NaN)
 }
 
-// core/texture.h mip_lambda of core's per-pixel footprint (shade_pass.cpp
+// core/rlab/texture/texture.h mip_lambda of core's per-pixel footprint (shade_pass.cpp
 // ShadeContext::footprint, with its per-triangle set-up: n = e1 x e2 and the barycentric
 // gradients g1 = (e2 x n) / n.n, g2 = (n x e1) / n.n): the forward differences of uv to the
 // next pixel centres right and down, exact on the triangle's plane for every pixel (not

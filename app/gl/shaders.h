@@ -1,8 +1,8 @@
 // GLSL sources of the GPU reference renderer. The fragment shader implements the same
-// formulas as core/shading.h and the same conventions as core/shade_pass.cpp (two-sided
-// lighting by the sign of dot(Ng, eye - p0), flat / Gouraud / per-pixel normals, bilinear
-// repeat texture sampling as core/texture.h), so the GPU frame is a reference for the CPU
-// algorithms and the other way round.
+// formulas as core/rlab/shading/shading.h and the same conventions as
+// core/rlab/shading/shade_pass.cpp (two-sided lighting by the sign of dot(Ng, eye - p0), flat /
+// Gouraud / per-pixel normals, bilinear repeat texture sampling as core/rlab/texture/texture.h), so
+// the GPU frame is a reference for the CPU algorithms and the other way round.
 #pragma once
 
 #include <rlab/base/settings.h>
@@ -12,7 +12,7 @@
 
 namespace rlab::gl {
 
-inline constexpr int kMaxLights = int(rlab::kMaxLights);  // uniform arrays (core/scene.h); set_scene() errors above this
+inline constexpr int kMaxLights = int(rlab::kMaxLights);  // uniform arrays (core/rlab/scene/scene.h); set_scene() errors above this
 
 // Shader variants: how normals are formed (flat, per-vertex Gouraud sums, per-pixel) and
 // whether varyings are interpolated perspective-correctly or affinely (noperspective).

@@ -194,9 +194,8 @@ Agreement compare(const Frame& cpu, const Frame& gpu, const Frame& same_point, c
   REQUIRE(cpu.width == gpu.width);
   REQUIRE(cpu.height == gpu.height);
   const Analytic an = make_analytic(scene, camera, settings);
-  const double code = settings.depth == DepthFormat::unorm24   ? 1.0 / 16777215.0
-                      : settings.depth == DepthFormat::unorm16 ? 1.0 / 65535.0
-                                                               : 0.0;
+  const double scale = depth_scale(settings.depth);  // one stored code: 1 / (2^bits - 1)
+  const double code = scale != 1.0 ? 1.0 / scale : 0.0;
   Agreement a;
   a.pixels = size_t(cpu.width) * size_t(cpu.height);
   uint32_t cached_id = kBackgroundId;

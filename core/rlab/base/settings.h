@@ -1,5 +1,5 @@
 // Every user-visible render setting, with its default, in one struct. The app binds its
-// widgets to these fields, the CLI parses flags into them (settings_io), render.json
+// widgets to these fields, the CLI parses flags into them (app/cli/options.cpp), render.json
 // records them. Nothing else carries state between frames.
 #pragma once
 
@@ -103,6 +103,15 @@ Expected<AntiAliasing> parse_anti_aliasing(const std::string& s);
 Expected<TextureFilter> parse_texture_filter(const std::string& s);
 
 bool depth_is_reversed(DepthFormat f);
+
+// The unorm depth formats store round(d * (2^bits - 1)) (OpenGL's conversion of window
+// depth d in [0, 1]): this is 2^bits - 1 (unorm24: 16777215, unorm16: 65535; exact in a
+// float), and 1 for the float formats, which store d itself.
+constexpr float depth_scale(DepthFormat f) {
+  return f == DepthFormat::unorm24   ? float((1u << 24) - 1)
+         : f == DepthFormat::unorm16 ? float((1u << 16) - 1)
+                                     : 1.0f;
+}
 
 // Range checks on every field; the message names the setting and the allowed range.
 Status validate(const RenderSettings& settings);

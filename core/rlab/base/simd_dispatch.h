@@ -1,7 +1,7 @@
 // Runtime ISA dispatch for the vectorised loops (GCC function multiversioning,
 // target_clones): the function is compiled twice, for AVX2 (8 floats an instruction) and for
 // the x86-64 baseline (SSE2, 4), and the dynamic loader picks the clone the CPU runs (an
-// ifunc), so the binary stays portable (DESIGN.md: no -march=native). flatten inlines the
+// ifunc), so the binary stays portable (docs/architecture.md: no -march=native). flatten inlines the
 // helpers of the same file into each clone, compiled for that clone's ISA; calls into other
 // files and libm (sample_texture_batch, powf, exp2f) stay baseline code. Both clones
 // compute the same bits:

@@ -5,11 +5,11 @@
 // choosing among sampled candidates).
 #include <rlab/painter/bsp.h>
 
+#include <rlab/base/timing.h>
 #include <rlab/shading/shade_pass.h>
 
 #include <algorithm>
 #include <cassert>
-#include <chrono>
 #include <string>
 
 namespace rlab::painter {
@@ -53,7 +53,7 @@ std::string with_commas(size_t v) {
 }  // namespace
 
 Expected<BspTree> build_bsp(const WorldGeometry& world, const BspOptions& options) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   if (world.triangles.size() > kMaxBspTriangles)
     return make_error("painter-bsp: the scene has " + with_commas(world.triangles.size()) +
                       " triangles, more than the " + with_commas(kMaxBspTriangles) +
@@ -257,10 +257,10 @@ Expected<PainterPlan> plan_bsp(const WorldGeometry& world, const Camera& camera,
 
 Expected<BspPlan> plan_bsp_traced(const WorldGeometry& world, const Camera& camera,
                                   const RenderSettings& settings, const BspOptions& options) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   Expected<BspTree> tree = build_bsp(world, options);
   if (!tree) return make_error(tree.error());
-  auto t1 = std::chrono::steady_clock::now();
+  auto t1 = Clock::now();
   std::vector<uint32_t> pieces = back_to_front(*tree, camera.position);
   double traverse_ms = ms_since(t1);
   BspPlan out;

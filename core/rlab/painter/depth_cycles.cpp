@@ -3,8 +3,9 @@
 // hidden surface problem"; Tarjan 1972, "Depth-first search and linear graph algorithms".
 #include <rlab/painter/depth_cycles.h>
 
+#include <rlab/base/timing.h>
+
 #include <algorithm>
-#include <chrono>
 #include <deque>
 #include <unordered_map>
 
@@ -110,7 +111,7 @@ std::vector<uint32_t> witness_cycle(const Graph& g, const std::vector<uint32_t>&
 }  // namespace
 
 CycleReport find_depth_cycles(const raster::ScreenGeometry& geometry, int threads) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   CycleReport report;
   std::vector<ProjectedTriangle> tris(geometry.triangles.size());
   for (size_t i = 0; i < tris.size(); ++i) tris[i] = projected(geometry.triangles[i]);
@@ -160,7 +161,7 @@ CycleReport find_depth_cycles(const raster::ScreenGeometry& geometry, int thread
   }
   std::sort(report.cycles.begin(), report.cycles.end(),
             [](const DepthCycle& a, const DepthCycle& b) { return a.triangles[0] < b.triangles[0]; });
-  report.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  report.ms = ms_since(t0);
   return report;
 }
 

@@ -3,7 +3,7 @@
 // Sutherland and Hodgman 1974, "Reentrant polygon clipping".
 #include <rlab/painter/depth_order.h>
 
-#include <omp.h>
+#include <rlab/base/parallel.h>
 
 #include <algorithm>
 #include <cmath>
@@ -146,7 +146,7 @@ std::vector<OverlapPair> overlapping_pairs(const std::vector<ProjectedTriangle>&
     for (int y = y0; y <= y1; ++y)
       for (int x = x0; x <= x1; ++x) cells[size_t(y) * size_t(cw) + size_t(x)].push_back(i);
   }
-  if (threads <= 0) threads = omp_get_max_threads();
+  threads = thread_count(threads);
   std::vector<std::vector<OverlapPair>> found(cells.size());
   const int64_t cell_count = int64_t(cells.size());
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 4)

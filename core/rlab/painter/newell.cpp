@@ -4,11 +4,11 @@
 // Principles and Practice, 2nd ed., sec. 15.5.1 "The depth-sort algorithm".
 #include <rlab/painter/newell.h>
 
+#include <rlab/base/timing.h>
 #include <rlab/painter/depth_order.h>
 #include <rlab/painter/pieces.h>
 
 #include <algorithm>
-#include <chrono>
 #include <deque>
 #include <set>
 
@@ -85,7 +85,7 @@ Verdict decide(const Item& p, const Item& q, double eps) {
 }  // namespace
 
 PainterPlan plan_newell(const WorldGeometry& world, const Camera& camera, const RenderSettings& settings) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   const float aspect = float(settings.width) / float(settings.height);
   const DepthConvention convention =
       depth_is_reversed(settings.depth) ? DepthConvention::reversed : DepthConvention::standard;

@@ -4,9 +4,9 @@
 // and Hughes, Computer Graphics: Principles and Practice, 2nd ed., sec. 15.5.1.
 #include <rlab/painter/painter.h>
 
+#include <rlab/base/parallel.h>
+#include <rlab/base/timing.h>
 #include <rlab/raster/pipeline.h>
-
-#include <omp.h>
 
 #include <algorithm>
 #include <numeric>
@@ -39,7 +39,7 @@ void project_sorted(const WorldGeometry& world, const Camera& camera, const Rend
 std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, PainterSort sort,
                               int threads) {
   const Vec3 eye = camera.position, forward = camera_forward(camera);
-  if (threads <= 0) threads = omp_get_max_threads();
+  threads = thread_count(threads);
   // Each vertex's depth once (a vertex is shared by about six triangles), then each
   // triangle's key from its three: the same dot products, so the same keys.
   std::vector<float> w(world.positions.size());
@@ -75,7 +75,7 @@ std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterS
 
 PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
                          const RenderSettings& settings) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   PainterPlan plan;
   const std::vector<uint32_t> sorted =
       sort_descending(depth_keys(world, camera, settings.painter_sort, settings.threads));
@@ -87,21 +87,21 @@ PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
 
 PainterPlan plan_painter(const Scene& scene, const Camera& camera, const RenderSettings& settings,
                          WorldGeometry& world) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   PainterPlan plan;
   std::vector<uint32_t> sorted;
   double sort_ms = 0, flatten_ms = 0;
   auto sort = [&] {
-    auto t = std::chrono::steady_clock::now();
+    auto t = Clock::now();
     sorted = sort_descending(depth_keys(scene, camera, settings.painter_sort));
     sort_ms = ms_since(t);
   };
   auto flatten_scene = [&] {
-    auto t = std::chrono::steady_clock::now();
+    auto t = Clock::now();
     world = flatten(scene);
     flatten_ms = ms_since(t);
   };
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  const int threads = thread_count(settings.threads);
   if (threads >= 2) {
     // flatten is serial: the sort takes the core it would leave idle.
 #pragma omp parallel sections num_threads(2)

@@ -2,12 +2,12 @@
 // (painter_frame.h). Source: lecture 8, "Painter's Algorithm", "Depth-Buffer Algorithm".
 #include <rlab/painter/painter_frame.h>
 
+#include <rlab/base/parallel.h>
+#include <rlab/base/timing.h>
 #include <rlab/painter/depth_cycles.h>
 #include <rlab/painter/depth_order.h>
 #include <rlab/raster/barycentric.h>
 #include <rlab/shading/shade_pass.h>
-
-#include <omp.h>
 
 #include <algorithm>
 #include <bit>
@@ -16,10 +16,6 @@
 #include <optional>
 
 namespace rlab::painter {
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 namespace {
 
@@ -30,10 +26,6 @@ raster::RasterOptions base_options(const RenderSettings& settings) {
   o.interpolation = settings.interpolation;
   o.threads = settings.threads;
   return o;
-}
-
-float depth_scale(DepthFormat f) {
-  return f == DepthFormat::unorm24 ? 16777215.0f : f == DepthFormat::unorm16 ? 65535.0f : 1.0f;
 }
 
 // The rasterizer's own inside test and depth for screen triangle t at pixel (x, y)
@@ -71,7 +63,7 @@ Frame draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<ui
 void draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uint32_t>& order,
                    const RenderSettings& settings, std::function<void(int, int)> band_done,
                    Frame& frame) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   raster::RasterOptions o = base_options(settings);
   o.depth_test = raster::DepthTest::always;
   o.order = &order;
@@ -91,7 +83,7 @@ void draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uin
 ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::ScreenGeometry& painted,
                                        const raster::ScreenGeometry& original,
                                        const RenderSettings& settings) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   Frame z;
   raster::rasterize(original, base_options(settings), z);
   // Screen triangles of each scene id (they come in id order).
@@ -114,7 +106,7 @@ ZbufferComparison compare_with_zbuffer(const Frame& painter, const raster::Scree
 
   ZbufferComparison c;
   const int w = z.width, h = z.height;
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  const int threads = thread_count(settings.threads);
   uint64_t covered = 0, wrong = 0, equal = 0, edge = 0, crossing = 0;
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 8) reduction(+ : covered, wrong, equal, edge, crossing)
   for (int y = 0; y < h; ++y) {

@@ -29,10 +29,10 @@
 #include <rlab/base/expected.h>
 #include <rlab/base/frame.h>
 #include <rlab/base/settings.h>
+#include <rlab/base/timing.h>
 #include <rlab/raster/pipeline.h>
 #include <rlab/scene/scene.h>
 
-#include <chrono>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -68,8 +68,6 @@ void add_comparison(const ZbufferComparison& c, Frame& frame);
 // Stable sort of values (descending) returning the permutation: LSD radix sort on the
 // float bit patterns, ties kept in index order.
 std::vector<uint32_t> sort_descending(const std::vector<float>& keys);
-
-double ms_since(std::chrono::steady_clock::time_point t0);
 
 // What a painter decided, before drawing: the screen triangles (split pieces remapped to
 // their scene ids) and the back-to-front order. The app's step-through draws a prefix of

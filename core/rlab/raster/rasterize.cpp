@@ -22,14 +22,13 @@
 // into the bands its bounding box touches, in draw order; bands are rasterized in
 // parallel, each drawing its triangles in order. Every pixel therefore sees the same
 // sequence of fragments for any thread count.
+#include <rlab/base/parallel.h>
+#include <rlab/base/timing.h>
 #include <rlab/raster/barycentric.h>
 #include <rlab/raster/pipeline.h>
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cassert>
-#include <chrono>
 
 namespace rlab::raster {
 
@@ -49,9 +48,7 @@ constexpr int kSpanSolveWidth = 16;  // pixels; below it rows are scanned whole
 template <DepthFormat F>
 struct DepthStore {
   static constexpr bool kReversed = F == DepthFormat::float32_reversed;
-  static constexpr float kScale = F == DepthFormat::unorm24   ? 16777215.0f
-                                  : F == DepthFormat::unorm16 ? 65535.0f
-                                                              : 1.0f;
+  static constexpr float kScale = depth_scale(F);
   static constexpr float kClear = kReversed ? 0.0f : kScale;
   static float quantize(float d) {
     if constexpr (F == DepthFormat::unorm24 || F == DepthFormat::unorm16)
@@ -378,10 +375,6 @@ float clear_value(DepthFormat f) {
   }
 }
 
-float depth_scale(DepthFormat f) {
-  return f == DepthFormat::unorm24 ? 16777215.0f : f == DepthFormat::unorm16 ? 65535.0f : 1.0f;
-}
-
 // order is 0, 1, ..., order.size() - 1 (and no longer than the triangles).
 bool is_prefix_order(const std::vector<uint32_t>& order, size_t triangles) {
   if (order.size() > triangles) return false;
@@ -393,9 +386,9 @@ bool is_prefix_order(const std::vector<uint32_t>& order, size_t triangles) {
 }  // namespace
 
 void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Frame& frame) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   const int w = geometry.width, h = geometry.height;
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int threads = thread_count(options.threads);
   assert(geometry.triangles.size() < kDeferred);  // the deferred flag's bit is free
   frame.width = w;
   frame.height = h;
@@ -492,8 +485,7 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   }
   frame.times.vertex_ms = geometry.vertex_ms;
   frame.times.setup_ms = geometry.setup_ms;
-  frame.times.raster_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  frame.times.raster_ms = ms_since(t0);
 }
 
 }  // namespace rlab::raster

@@ -1,13 +1,12 @@
 // Vertex stage and triangle setup: model/world -> clip (camera.h), back-face culling,
 // clipping against the near plane and the guard band, perspective divide, viewport and
 // snapping to the 24.8 sub-pixel grid (pipeline.h gives the numeric contract).
+#include <rlab/base/parallel.h>
+#include <rlab/base/timing.h>
 #include <rlab/raster/clip.h>
 #include <rlab/raster/pipeline.h>
 
-#include <omp.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace rlab::raster {
@@ -145,10 +144,6 @@ void setup_triangle(const SetupContext& ctx, const ProjectedVertex* vertices, co
   for (int i = 1; i + 1 < n; ++i) emit(ctx, poly[0], poly[i], poly[i + 1], id, out);
 }
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 }  // namespace
 
 namespace {
@@ -201,7 +196,7 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
   ScreenGeometry geometry;
   geometry.width = settings.width;
   geometry.height = settings.height;
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  const int threads = thread_count(settings.threads);
   DepthConvention convention =
       depth_is_reversed(settings.depth) ? DepthConvention::reversed : DepthConvention::standard;
   float aspect = float(settings.width) / float(settings.height);
@@ -232,7 +227,7 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
        {{0, 1, 0, guard_y}, 0}}};
 
   // Vertex stage: clip position, outcodes, and the window position of unclipped vertices.
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   std::vector<ProjectedVertex> vertices(world.positions.size());
   std::vector<Vec4> clip(world.positions.size());
   const int64_t vertex_count = int64_t(world.positions.size());
@@ -244,7 +239,7 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
   geometry.vertex_ms = ms_since(t0);
 
   // Triangle setup in fixed chunks, concatenated in order (deterministic for any thread count).
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   const int64_t triangle_count = int64_t(order ? order->size() : world.triangles.size());
   constexpr int64_t kChunkSize = 4096;
   const int64_t chunk_count = (triangle_count + kChunkSize - 1) / kChunkSize;

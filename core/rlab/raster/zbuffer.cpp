@@ -4,17 +4,17 @@
 // when inside and z < depthBuff(x, y). Visibility first, then one shading per pixel.
 #include <rlab/raster/zbuffer.h>
 
+#include <rlab/base/timing.h>
 #include <rlab/raster/pipeline.h>
 #include <rlab/shading/shade_pass.h>
 
-#include <chrono>
 #include <optional>
 
 namespace rlab {
 
 Expected<Frame> render_zbuffer(const Scene& scene, const Camera& camera,
                                const RenderSettings& settings) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   WorldGeometry world = flatten(scene);
   raster::ScreenGeometry geometry = raster::project_triangles(world, camera, settings);
   raster::RasterOptions options;
@@ -31,8 +31,7 @@ Expected<Frame> render_zbuffer(const Scene& scene, const Camera& camera,
   }
   raster::rasterize(geometry, options, frame);
   if (shader) shader->finish(frame);
-  frame.times.total_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  frame.times.total_ms = ms_since(t0);
   return frame;
 }
 

@@ -1,11 +1,11 @@
 // Binned SAH BVH (Wald 2007) and its traversal (see bvh.h for sources and layout).
 #include <rlab/raycast/bvh.h>
 
-#include <omp.h>
+#include <rlab/base/parallel.h>
+#include <rlab/base/timing.h>
 
 #include <algorithm>
 #include <array>
-#include <chrono>
 
 namespace rlab::rc {
 
@@ -147,11 +147,11 @@ struct Builder {
 }  // namespace
 
 Bvh build_bvh(const std::vector<TrianglePoints>& triangles, const BvhBuildOptions& options) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   Bvh bvh;
   const size_t n = triangles.size();
   std::vector<PrimRef> refs(n);
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int threads = thread_count(options.threads);
 #pragma omp parallel for num_threads(threads) schedule(static)
   for (int64_t i = 0; i < int64_t(n); ++i) {
     const TrianglePoints& t = triangles[size_t(i)];
@@ -181,8 +181,7 @@ Bvh build_bvh(const std::vector<TrianglePoints>& triangles, const BvhBuildOption
   bvh.triangles.resize(n);
   bvh.ids = order;
   for (size_t i = 0; i < n; ++i) bvh.triangles[i] = triangles[order[i]];
-  bvh.build_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  bvh.build_ms = ms_since(t0);
   return bvh;
 }
 

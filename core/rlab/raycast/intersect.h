@@ -4,7 +4,7 @@
 //   Cramer's rule on o + t d = p0 + b1 e1 + b2 e2 with edge vectors e1, e2. Fast, but the
 //   in-triangle decisions b1 >= 0, b2 >= 0, b1 + b2 <= 1 are made on rounded values that
 //   two triangles sharing an edge compute differently, so a ray exactly through the edge
-//   can miss both: the "leak" the lab shows (tests/test_raycast_watertight.cpp counts it).
+//   can miss both: the "leak" the lab shows (tests/test_raycast_robust.cpp counts it).
 // - Woop, Benthin, Wald 2013, "Watertight ray/triangle intersection", JCGT 2(1): translate
 //   to the ray origin, permute and shear so the ray is the +z axis, then evaluate the three
 //   2D edge functions U, V, W of the sheared vertices. An edge's function depends only on

@@ -1,9 +1,10 @@
 // SAH kd-tree build (binned planes) and front-to-back traversal; see kdtree.h.
 #include <rlab/raycast/kdtree.h>
 
+#include <rlab/base/timing.h>
+
 #include <algorithm>
 #include <array>
-#include <chrono>
 #include <cmath>
 
 namespace rlab::rc {
@@ -101,7 +102,7 @@ struct KdBuilder {
 }  // namespace
 
 KdTree build_kdtree(const std::vector<TrianglePoints>& triangles, const KdBuildOptions& opt) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   KdTree tree;
   tree.triangles = triangles;
   std::vector<Aabb> boxes(triangles.size());
@@ -120,8 +121,7 @@ KdTree build_kdtree(const std::vector<TrianglePoints>& triangles, const KdBuildO
   tree.nodes.push_back({});
   KdBuilder builder{boxes, tree, options};
   builder.build(0, tree.bounds, ids, 0, 0);
-  tree.build_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  tree.build_ms = ms_since(t0);
   return tree;
 }
 

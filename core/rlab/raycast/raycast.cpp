@@ -2,13 +2,11 @@
 // rays through the pixel centres and optional shadow rays; see raycast.h for the contract.
 #include <rlab/raycast/raycast.h>
 
+#include <rlab/base/parallel.h>
 #include <rlab/base/render.h>
+#include <rlab/base/timing.h>
 #include <rlab/shading/shade_pass.h>
 #include <rlab/shading/shading.h>
-
-#include <omp.h>
-
-#include <chrono>
 
 namespace rlab {
 namespace rc {
@@ -60,9 +58,7 @@ float hit_window_depth(const Mat4& view_projection, Vec3 p, DepthFormat format) 
       depth_is_reversed(format) ? DepthConvention::reversed : DepthConvention::standard;
   float d = std::clamp(window_depth(clip.z, clip.w, convention), 0.0f, 1.0f);
   // Unorm formats store round(d (2^bits - 1)), as the rasterizer does.
-  const float scale = format == DepthFormat::unorm24   ? 16777215.0f
-                      : format == DepthFormat::unorm16 ? 65535.0f
-                                                       : 1.0f;
+  const float scale = depth_scale(format);
   if (scale != 1.0f) d = std::nearbyint(d * scale) / scale;
   return d;
 }
@@ -234,20 +230,16 @@ void trace(const Accel& a, const Scene& scene, const Camera& camera, const Rende
   }
 }
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 template <Kind K>
 Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
-  const auto t0 = std::chrono::steady_clock::now();
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  const auto t0 = Clock::now();
+  const int threads = thread_count(settings.threads);
   const WorldGeometry world = flatten(scene);
   const std::vector<TrianglePoints> triangles = triangle_points(world);
   const double vertex_ms = ms_since(t0);
 
   // Build the acceleration structure.
-  const auto t1 = std::chrono::steady_clock::now();
+  const auto t1 = Clock::now();
   Accel accel;
   accel.triangles = &triangles;
   Bvh bvh;
@@ -275,7 +267,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
   const double build_ms = ms_since(t1);
 
   // Cast the primary (and shadow) rays.
-  const auto t2 = std::chrono::steady_clock::now();
+  const auto t2 = Clock::now();
   const int w = settings.width, h = settings.height;
   frame.width = w;
   frame.height = h;

@@ -3,7 +3,7 @@
 // shared shading pass (shade_pass.h) at the hit, so the ray casters and the rasterizer
 // shade identically.
 //
-// Numeric contract (the rasterizer's, core/camera.h and core/raster/pipeline.h):
+// Numeric contract (the rasterizer's, core/rlab/base/camera.h and core/rlab/raster/pipeline.h):
 // - Pixel (x, y) is sampled at its centre: NDC x = 2 (x + 0.5) / W - 1, y = 1 - 2 (y + 0.5) / H
 //   (row 0 at the top). The ray starts at the camera position and passes through the
 //   point unprojected by inverse(projection * view) (evaluated in double), d unit length.

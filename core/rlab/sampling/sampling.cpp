@@ -1,12 +1,11 @@
 // Supersampling driver and sample patterns (Haeberli and Akeley 1990; sources in sampling.h).
 #include <rlab/sampling/sampling.h>
 
+#include <rlab/base/parallel.h>
+#include <rlab/base/timing.h>
 #include <rlab/shading/shade_pass.h>
 
-#include <omp.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace rlab {
@@ -75,11 +74,11 @@ std::vector<Vec2> sample_positions(AntiAliasing pattern, int samples, uint32_t s
 
 Expected<Frame> render_supersampled(RenderFunction render_one, const Scene& scene,
                                     const Camera& camera, const RenderSettings& settings) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   const std::vector<Vec2> positions = sample_positions(settings.aa, settings.samples, settings.aa_seed);
   const bool msaa = settings.aa == AntiAliasing::msaa;
   const int w = settings.width, h = settings.height;
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  const int threads = thread_count(settings.threads);
 
   RenderSettings pass = settings;
   pass.aa = AntiAliasing::none;
@@ -113,7 +112,7 @@ Expected<Frame> render_supersampled(RenderFunction render_one, const Scene& scen
   } else {
     // Shade once per pixel and distinct triangle, at the pixel centre; every sample takes
     // its triangle's colour; the box filter averages.
-    auto t_shade = std::chrono::steady_clock::now();
+    auto t_shade = Clock::now();
     const Camera used = effective_camera(camera, settings);
     const WorldGeometry world = flatten(scene);
     const ShadeContext context(scene, world, used, settings);
@@ -145,12 +144,12 @@ Expected<Frame> render_supersampled(RenderFunction render_one, const Scene& scen
         result.color.pixels[i] = color * inv;
       }
     }
-    result.times.shade_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_shade).count();
+    result.times.shade_ms = ms_since(t_shade);
   }
   for (float& c : coverage.pixels) c *= inv;
   result.maps["coverage"] = std::move(coverage);
   result.extra["samples"] = double(positions.size());
-  result.times.total_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  result.times.total_ms = ms_since(t0);
   return result;
 }
 

@@ -17,13 +17,12 @@
 //   normal and bump maps only change per-pixel and flat shading.
 #include <rlab/shading/shade_pass.h>
 
+#include <rlab/base/parallel.h>
+#include <rlab/base/timing.h>
 #include <rlab/shading/shade_cache.h>
 #include <rlab/texture/texture.h>
 
-#include <omp.h>
-
 #include <algorithm>
-#include <chrono>
 #include <limits>
 
 namespace rlab {
@@ -231,7 +230,7 @@ ShadeContext::ShadeContext(const Scene& scene, const WorldGeometry& world, const
   // Once per material, not once per triangle prepare() meets (mips_ is final here).
   for (uint32_t m = 0; m < uint32_t(scene.materials.size()); ++m)
     materials_.push_back(material_params(scene, settings, m, &mips_));
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  const int threads = thread_count(settings.threads);
   if (gouraud_ && vertex_lighting)
     vertex_light_ = rlab::vertex_lighting(materials_, world, camera, setup_, threads);
 }
@@ -285,22 +284,19 @@ void shade_rows(const ShadeContext& context, Frame& frame, int y0, int y1,
 }
 
 namespace {
-int64_t ns_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration_cast<std::chrono::nanoseconds>(std::chrono::steady_clock::now() - t0).count();
-}
 }  // namespace
 
 BandShader::BandShader(const Scene& scene, const WorldGeometry& world, const Camera& camera,
                        const RenderSettings& settings, Frame& frame, int width, int height)
     : context_(scene, world, camera, settings),
       frame_(frame),
-      threads_(settings.threads > 0 ? settings.threads : omp_get_max_threads()) {
+      threads_(thread_count(settings.threads)) {
   frame.color = ColorImage::uninitialized(width, height);  // every pixel shaded by a band
 }
 
 std::function<void(int, int)> BandShader::band_done() {
   return [this](int y0, int y1) {
-    const auto t = std::chrono::steady_clock::now();
+    const auto t = Clock::now();
     shade_rows(context_, frame_, y0, y1);
     ns_ += ns_since(t);
   };
@@ -314,8 +310,8 @@ void BandShader::finish(Frame& frame) const {
 void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& camera,
                  const RenderSettings& settings, Frame& frame,
                  const Image<uint32_t>* visible_lights) {
-  auto t0 = std::chrono::steady_clock::now();
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
+  auto t0 = Clock::now();
+  const int threads = thread_count(settings.threads);
   const ShadeContext context(scene, world, camera, settings);
   frame.color = ColorImage::uninitialized(frame.width, frame.height);  // every pixel written below
   const int height = frame.height;
@@ -325,8 +321,7 @@ void shade_frame(const Scene& scene, const WorldGeometry& world, const Camera& c
   for (int block = 0; block < blocks; ++block)
     shade_rows(context, frame, block * kBlockRows, std::min(height, (block + 1) * kBlockRows) - 1,
                visible_lights);
-  frame.times.shade_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  frame.times.shade_ms = ms_since(t0);
 }
 
 }  // namespace rlab
