@@ -220,7 +220,8 @@ TEST_CASE("painter: depth and barycentrics equal the z-buffer's where both show 
   // to the background.
   const auto covered = std::count_if(p.ids.pixels.begin(), p.ids.pixels.end(),
                                      [](uint32_t id) { return id != kBackgroundId; });
-  CHECK(p.extra.at("covered_pixels_drawn") == double(covered));
+  CHECK(p.counters.pixels_covered == uint64_t(covered));
+  CHECK(z.counters.pixels_covered == 0);  // counted by the painters only
 }
 
 TEST_CASE("painter: naive painter fails on every depth cycle and interpenetration, every sort key") {

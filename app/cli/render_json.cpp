@@ -72,7 +72,8 @@ json frame_json(const Frame& f) {
                    {"pixels_tested", k.pixels_tested},
                    {"pixels_inside", k.pixels_inside},
                    {"depth_passed", k.depth_passed},
-                   {"depth_failed", k.depth_failed}};
+                   {"depth_failed", k.depth_failed},
+                   {"pixels_covered", k.pixels_covered}};
   json extra = json::object();
   for (const auto& [name, value] : f.extra) extra[name] = value;
   j["extra"] = extra;

@@ -27,6 +27,9 @@ struct Counters {
   uint64_t pixels_inside = 0;         // of those, inside the triangle
   uint64_t depth_passed = 0;          // z < depth(x, y): written
   uint64_t depth_failed = 0;
+  // Painters (no depth test) only: pixels given a fragment, counted at each pixel's first
+  // paint; fragments drawn (depth_passed) over it is the overdraw ratio. 0 for the z-buffer.
+  uint64_t pixels_covered = 0;
 };
 
 struct StageTimes {

@@ -75,7 +75,7 @@ void draw_in_order(const raster::ScreenGeometry& geometry, const std::vector<uin
   frame.extra["triangles_drawn"] = double(order.size());
   // Fragments written over pixels covered (counted at each pixel's first paint): every fragment
   // passes, there is no depth test.
-  const double visible = frame.extra["covered_pixels_drawn"];
+  const double visible = double(frame.counters.pixels_covered);
   frame.extra["overdraw_ratio"] = visible > 0 ? double(frame.counters.depth_passed) / visible : 0.0;
   if (o.writes) frame.maps["overdraw"] = std::move(writes);
 }

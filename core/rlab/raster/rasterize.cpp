@@ -474,10 +474,8 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
 
   Counters& k = frame.counters;
   k = geometry.counters;
-  uint64_t covered = 0;
-  for (const BandCounters& c : counters) covered += c.covered;
-  if (painter) frame.extra["covered_pixels_drawn"] = double(covered);
   for (const BandCounters& c : counters) {
+    if (painter) k.pixels_covered += c.covered;
     k.pixels_tested += c.tested;
     k.pixels_inside += c.inside;
     k.depth_passed += c.passed;

@@ -49,6 +49,7 @@ void add_counters(Counters& to, const Counters& c) {
   to.pixels_inside += c.pixels_inside;
   to.depth_passed += c.depth_passed;
   to.depth_failed += c.depth_failed;
+  to.pixels_covered += c.pixels_covered;
 }
 
 }  // namespace
