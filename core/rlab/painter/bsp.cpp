@@ -50,45 +50,29 @@ std::string with_commas(size_t v) {
   return out;
 }
 
-}  // namespace
-
-Expected<BspTree> build_bsp(const WorldGeometry& world, const BspOptions& options) {
-  auto t0 = Clock::now();
-  if (world.triangles.size() > kMaxBspTriangles)
-    return make_error("painter-bsp: the scene has " + with_commas(world.triangles.size()) +
-                      " triangles, more than the " + with_commas(kMaxBspTriangles) +
-                      " an exact BSP tree is built for (kMaxBspTriangles); use painter or zbuffer");
+// The state of one build_bsp call: the piece pool (input triangles, then the pieces splits
+// make), each piece's own plane, the tree so far and the nodes still to split.
+struct BspBuilder {
+  const BspOptions& options;
+  double eps;
   BspTree tree;
-  tree.input_triangles = world.triangles.size();
-  Aabb bounds;
-  for (const Vec3& p : world.positions) bounds.extend(p);
-  const double eps = plane_epsilon(bounds);
-
-  std::vector<Piece> pool = pieces_from_world(world);
-  std::vector<Plane> planes(pool.size());
-  for (size_t i = 0; i < pool.size(); ++i) planes[i] = piece_plane(pool[i]);
-  auto valid = [&](uint32_t i) { return planes[i].n != glm::dvec3(0.0); };
-
-  Rng rng{options.seed};
-  std::vector<std::vector<uint32_t>> node_pieces;
+  std::vector<Piece> pool;
+  std::vector<Plane> planes;  // planes[i]: the plane of pool[i]'s source triangle
+  Rng rng;
+  std::vector<std::vector<uint32_t>> node_pieces;  // pool indices lying in each node's plane
   std::vector<Work> stack;
-  if (!pool.empty()) {
-    Work root{0, 1, {}};
-    root.set.resize(pool.size());
-    for (uint32_t i = 0; i < uint32_t(pool.size()); ++i) root.set[i] = i;
-    tree.nodes.push_back({});
-    node_pieces.emplace_back();
-    stack.push_back(std::move(root));
-  }
+  // Scratch, reused from node to node.
   std::vector<uint32_t> sample, on, front, back;
   std::vector<Piece> split_front, split_back;
-  while (!stack.empty()) {
-    Work work = std::move(stack.back());
-    stack.pop_back();
-    tree.depth = std::max(tree.depth, work.depth);
-    const std::vector<uint32_t>& set = work.set;
 
-    // Candidates: triangle planes (seeded picks), plus axis planes for the heuristic.
+  BspBuilder(const BspOptions& o, double plane_eps, std::vector<Piece> pieces)
+      : options(o), eps(plane_eps), pool(std::move(pieces)), rng{o.seed} {}
+
+  bool valid(uint32_t i) const { return planes[i].n != glm::dvec3(0.0); }
+
+  // Triangle planes of the set: `candidates` seeded picks (one for BspSplitter::random),
+  // else the first valid one. Empty: the set holds only degenerate triangles.
+  std::vector<Candidate> triangle_candidates(const std::vector<uint32_t>& set) {
     std::vector<Candidate> candidates;
     const int tries = options.splitter == BspSplitter::random ? 1 : std::max(1, options.candidates);
     for (int k = 0; k < tries; ++k) {
@@ -106,97 +90,101 @@ Expected<BspTree> build_bsp(const WorldGeometry& world, const BspOptions& option
           candidates.push_back({planes[i], int64_t(i), 0});
           break;
         }
-    if (candidates.empty()) {  // only degenerate triangles: a leaf, drawn in any order
-      node_pieces[size_t(work.node)] = set;
-      continue;
-    }
-    if (options.splitter == BspSplitter::heuristic && set.size() > 1) {
-      // Score on a sample of the node's triangles (strided from a random start).
-      const size_t m = std::min(set.size(), size_t(std::max(1, options.sample)));
-      sample.clear();
-      const size_t start = rng.below(set.size());
-      for (size_t k = 0; k < m; ++k) sample.push_back(set[(start + k * set.size() / m) % set.size()]);
-      if (options.axis_planes && set.size() >= 8) {
-        for (int axis = 0; axis < 3; ++axis) {
-          std::vector<float> c(sample.size());
-          for (size_t k = 0; k < sample.size(); ++k) {
-            const Piece& p = pool[sample[k]];
-            c[k] = (p.p[0][axis] + p.p[1][axis] + p.p[2][axis]) / 3.0f;
-          }
-          std::nth_element(c.begin(), c.begin() + ptrdiff_t(c.size() / 2), c.end());
-          Plane plane;
-          plane.n[axis] = 1.0;
-          plane.d = double(c[c.size() / 2]);
-          candidates.push_back({plane, -1, 0});
+    return candidates;
+  }
+
+  // Naylor's heuristic: adds the three axis planes through the sample's median centroid,
+  // then costs every candidate on a sample of the set (strided from a random start):
+  // split_weight * spanning + |front - back|.
+  void score(std::vector<Candidate>& candidates, const std::vector<uint32_t>& set) {
+    const size_t m = std::min(set.size(), size_t(std::max(1, options.sample)));
+    sample.clear();
+    const size_t start = rng.below(set.size());
+    for (size_t k = 0; k < m; ++k) sample.push_back(set[(start + k * set.size() / m) % set.size()]);
+    if (options.axis_planes && set.size() >= 8) {
+      for (int axis = 0; axis < 3; ++axis) {
+        std::vector<float> c(sample.size());
+        for (size_t k = 0; k < sample.size(); ++k) {
+          const Piece& p = pool[sample[k]];
+          c[k] = (p.p[0][axis] + p.p[1][axis] + p.p[2][axis]) / 3.0f;
         }
-      }
-      for (Candidate& cand : candidates) {
-        int64_t f = 0, b = 0, s = 0;
-        for (uint32_t i : sample) {
-          Side side = classify(pool[i], cand.plane, eps);
-          f += side == Side::front;
-          b += side == Side::back;
-          s += side == Side::spanning;
-        }
-        cand.cost = options.split_weight * double(s) + double(std::abs(f - b));
-        // An axis plane consumes no triangle: it must put triangles on both sides.
-        if (cand.splitter < 0 && (f + s == 0 || b + s == 0)) cand.cost = 1e300;
+        std::nth_element(c.begin(), c.begin() + ptrdiff_t(c.size() / 2), c.end());
+        Plane plane;
+        plane.n[axis] = 1.0;
+        plane.d = double(c[c.size() / 2]);
+        candidates.push_back({plane, -1, 0});
       }
     }
-    // Lowest cost; ties to the earliest candidate. Triangle planes come first.
+    for (Candidate& cand : candidates) {
+      int64_t f = 0, b = 0, s = 0;
+      for (uint32_t i : sample) {
+        Side side = classify(pool[i], cand.plane, eps);
+        f += side == Side::front;
+        b += side == Side::back;
+        s += side == Side::spanning;
+      }
+      cand.cost = options.split_weight * double(s) + double(std::abs(f - b));
+      // An axis plane consumes no triangle: it must put triangles on both sides.
+      if (cand.splitter < 0 && (f + s == 0 || b + s == 0)) cand.cost = 1e300;
+    }
+  }
+
+  // Sorts the set into on / front / back by the candidate's plane, splitting the triangles
+  // that span it (their pieces join the pool, with their source's plane).
+  void partition(const Candidate& cand, const std::vector<uint32_t>& set) {
+    on.clear();
+    front.clear();
+    back.clear();
+    for (uint32_t i : set) {
+      Side side = int64_t(i) == cand.splitter ? Side::on : classify(pool[i], cand.plane, eps);
+      if (side == Side::on) on.push_back(i);
+      else if (side == Side::front) front.push_back(i);
+      else if (side == Side::back) back.push_back(i);
+      else {
+        split_front.clear();
+        split_back.clear();
+        split_piece(pool[i], cand.plane, eps, split_front, split_back);
+        tree.splits++;
+        for (const Piece& p : split_front) {
+          front.push_back(uint32_t(pool.size()));
+          pool.push_back(p);
+          planes.push_back(planes[i]);
+        }
+        for (const Piece& p : split_back) {
+          back.push_back(uint32_t(pool.size()));
+          pool.push_back(p);
+          planes.push_back(planes[i]);
+        }
+      }
+    }
+  }
+
+  // Partitions the set by the lowest-cost candidate (ties to the earliest; triangle planes
+  // come first); an axis plane that makes no progress is undone and the best triangle plane
+  // used instead. Returns the candidate used.
+  size_t split(const std::vector<Candidate>& candidates, const std::vector<uint32_t>& set) {
     size_t best = 0;
     for (size_t k = 1; k < candidates.size(); ++k)
       if (candidates[k].cost < candidates[best].cost) best = k;
-
-    // Partition the node's triangles by the chosen plane, splitting those that span it.
-    auto partition = [&](const Candidate& cand) {
-      on.clear();
-      front.clear();
-      back.clear();
-      for (uint32_t i : set) {
-        Side side = int64_t(i) == cand.splitter ? Side::on : classify(pool[i], cand.plane, eps);
-        if (side == Side::on) on.push_back(i);
-        else if (side == Side::front) front.push_back(i);
-        else if (side == Side::back) back.push_back(i);
-        else {
-          split_front.clear();
-          split_back.clear();
-          split_piece(pool[i], cand.plane, eps, split_front, split_back);
-          tree.splits++;
-          for (const Piece& p : split_front) {
-            front.push_back(uint32_t(pool.size()));
-            pool.push_back(p);
-            planes.push_back(planes[i]);
-          }
-          for (const Piece& p : split_back) {
-            back.push_back(uint32_t(pool.size()));
-            pool.push_back(p);
-            planes.push_back(planes[i]);
-          }
-        }
-      }
-    };
     const size_t pool_before = pool.size(), splits_before = tree.splits;
-    partition(candidates[best]);
+    partition(candidates[best], set);
     if (candidates[best].splitter < 0 && on.empty() &&
         (front.empty() || back.empty() || std::max(front.size(), back.size()) >= set.size())) {
-      // The axis plane made no progress on the full set: fall back to a triangle plane.
       size_t tri = 0;
       for (size_t k = 1; k < candidates.size(); ++k)
         if (candidates[k].splitter >= 0 && candidates[k].cost < candidates[tri].cost) tri = k;
       pool.resize(pool_before);
       planes.resize(pool_before);
       tree.splits = splits_before;
-      partition(candidates[tri]);
+      partition(candidates[tri], set);
       best = tri;
     }
-    if (pool.size() > options.max_pieces)
-      return make_error("painter-bsp: the tree needs more than " + with_commas(options.max_pieces) +
-                        " pieces for these " + with_commas(world.triangles.size()) +
-                        " triangles (kMaxBspPieces, about 80 bytes each); use painter-newell or zbuffer");
+    return best;
+  }
 
-    BspNode& node = tree.nodes[size_t(work.node)];
-    node.plane = candidates[best].plane;
+  // The node takes the plane and the pieces on it; front and back become child nodes.
+  void add_children(const Work& work, const Plane& plane) {
+    tree.nodes[size_t(work.node)].plane = plane;
     node_pieces[size_t(work.node)] = on;
     for (int side = 0; side < 2; ++side) {
       std::vector<uint32_t>& child = side == 0 ? front : back;
@@ -209,19 +197,70 @@ Expected<BspTree> build_bsp(const WorldGeometry& world, const BspOptions& option
       child = {};
     }
   }
-  // Lay the pieces out node by node.
-  std::vector<uint32_t> pieces_of_source(world.triangles.size(), 0);
-  for (size_t n = 0; n < tree.nodes.size(); ++n) {
-    tree.nodes[n].first = uint32_t(tree.pieces.size());
-    tree.nodes[n].count = uint32_t(node_pieces[n].size());
-    for (uint32_t i : node_pieces[n]) {
-      tree.pieces.push_back(pool[i]);
-      pieces_of_source[pool[i].source]++;
+
+  // Lays the pieces out node by node (BspNode::first, count) and counts the split triangles.
+  void lay_out(size_t source_triangles) {
+    std::vector<uint32_t> pieces_of_source(source_triangles, 0);
+    for (size_t n = 0; n < tree.nodes.size(); ++n) {
+      tree.nodes[n].first = uint32_t(tree.pieces.size());
+      tree.nodes[n].count = uint32_t(node_pieces[n].size());
+      for (uint32_t i : node_pieces[n]) {
+        tree.pieces.push_back(pool[i]);
+        pieces_of_source[pool[i].source]++;
+      }
     }
+    for (uint32_t c : pieces_of_source) tree.split_triangles += c > 1;
   }
-  for (uint32_t c : pieces_of_source) tree.split_triangles += c > 1;
-  tree.build_ms = ms_since(t0);
-  return tree;
+};
+
+}  // namespace
+
+Expected<BspTree> build_bsp(const WorldGeometry& world, const BspOptions& options) {
+  auto t0 = Clock::now();
+  if (world.triangles.size() > kMaxBspTriangles)
+    return make_error("painter-bsp: the scene has " + with_commas(world.triangles.size()) +
+                      " triangles, more than the " + with_commas(kMaxBspTriangles) +
+                      " an exact BSP tree is built for (kMaxBspTriangles); use painter or zbuffer");
+  // Set up: the pool of the scene's triangles and their planes; the root holds them all.
+  Aabb bounds;
+  for (const Vec3& p : world.positions) bounds.extend(p);
+  BspBuilder b(options, plane_epsilon(bounds), pieces_from_world(world));
+  b.tree.input_triangles = world.triangles.size();
+  b.planes.resize(b.pool.size());
+  for (size_t i = 0; i < b.pool.size(); ++i) b.planes[i] = piece_plane(b.pool[i]);
+  if (!b.pool.empty()) {
+    Work root{0, 1, {}};
+    root.set.resize(b.pool.size());
+    for (uint32_t i = 0; i < uint32_t(b.pool.size()); ++i) root.set[i] = i;
+    b.tree.nodes.push_back({});
+    b.node_pieces.emplace_back();
+    b.stack.push_back(std::move(root));
+  }
+  while (!b.stack.empty()) {
+    Work work = std::move(b.stack.back());
+    b.stack.pop_back();
+    b.tree.depth = std::max(b.tree.depth, work.depth);
+    // Choose the candidates: triangle planes (seeded picks), plus axis planes for the
+    // heuristic, which costs them all.
+    std::vector<Candidate> candidates = b.triangle_candidates(work.set);
+    if (candidates.empty()) {  // only degenerate triangles: a leaf, drawn in any order
+      b.node_pieces[size_t(work.node)] = work.set;
+      continue;
+    }
+    if (options.splitter == BspSplitter::heuristic && work.set.size() > 1)
+      b.score(candidates, work.set);
+    // Partition the node's triangles by the chosen plane, splitting those that span it.
+    const size_t best = b.split(candidates, work.set);
+    if (b.pool.size() > options.max_pieces)
+      return make_error("painter-bsp: the tree needs more than " + with_commas(options.max_pieces) +
+                        " pieces for these " + with_commas(world.triangles.size()) +
+                        " triangles (kMaxBspPieces, about 80 bytes each); use painter-newell or zbuffer");
+    // Keep the coplanar pieces in the node; queue the two sides as its children.
+    b.add_children(work, candidates[best].plane);
+  }
+  b.lay_out(world.triangles.size());
+  b.tree.build_ms = ms_since(t0);
+  return std::move(b.tree);
 }
 
 std::vector<uint32_t> back_to_front(const BspTree& tree, Vec3 eye) {

@@ -82,20 +82,9 @@ Verdict decide(const Item& p, const Item& q, double eps) {
   return Verdict::split;
 }
 
-}  // namespace
-
-PainterPlan plan_newell(const WorldGeometry& world, const Camera& camera, const RenderSettings& settings) {
-  auto t0 = Clock::now();
-  const float aspect = float(settings.width) / float(settings.height);
-  const DepthConvention convention =
-      depth_is_reversed(settings.depth) ? DepthConvention::reversed : DepthConvention::standard;
-  Context ctx{glm::dmat4(projection_matrix(camera, aspect, convention) * view_matrix(camera)),
-              glm::dvec3(camera.position), double(settings.width), double(settings.height), 0};
-  Aabb bounds;
-  for (const Vec3& p : world.positions) bounds.extend(p);
-  ctx.eps = plane_epsilon(bounds);
-
-  // Clip to the near plane in world space, drop what lies wholly outside the view volume.
+// Clips the scene's triangles to the near plane in world space and drops what lies wholly
+// outside the view volume; the rest become items in scene order.
+std::vector<Item> visible_items(const WorldGeometry& world, const Camera& camera, const Context& ctx) {
   const Vec3 forward = camera_forward(camera);
   Plane near_plane{glm::dvec3(forward), glm::dot(glm::dvec3(forward), glm::dvec3(camera.position)) +
                                             double(camera.near_plane)};
@@ -118,26 +107,34 @@ PainterPlan plan_newell(const WorldGeometry& world, const Camera& camera, const 
     }
     dropped.clear();
   }
+  return items;
+}
 
-  // The list: moved (marked) items at the front, then the rest by decreasing w_max.
+// The algorithm's list: moved (marked) items at the front, then the rest by decreasing
+// w_max; and the counts plan_newell reports.
+struct NewellList {
+  const Context& ctx;
+  std::vector<Item> items;
   std::deque<uint32_t> moved;
   std::set<std::pair<double, uint32_t>> sorted;
-  for (uint32_t i = 0; i < uint32_t(items.size()); ++i) sorted.insert({-items[i].w_max, i});
-  auto unmark_all = [&]() {
+  uint64_t splits = 0, moves = 0, tests = 0, unresolved = 0;
+
+  NewellList(const Context& c, std::vector<Item> visible) : ctx(c), items(std::move(visible)) {}
+
+  void unmark_all() {
     for (uint32_t i : moved) {
       items[i].moved = false;
       sorted.insert({-items[i].w_max, i});
     }
     moved.clear();
-  };
-  auto remove = [&](uint32_t i) {
+  }
+  void remove(uint32_t i) {
     if (items[i].moved) moved.erase(std::find(moved.begin(), moved.end(), i));
     else sorted.erase({-items[i].w_max, i});
     items[i].alive = false;
-  };
+  }
   // Splits item y by x's plane; the pieces re-enter the sorted list.
-  uint64_t splits = 0;
-  auto split = [&](uint32_t y, const Plane& plane) {
+  void split(uint32_t y, const Plane& plane) {
     std::vector<Piece> f, b;
     split_piece(items[y].piece, plane, ctx.eps, f, b);
     remove(y);
@@ -150,78 +147,101 @@ PainterPlan plan_newell(const WorldGeometry& world, const Camera& camera, const 
         sorted.insert({-items[i].w_max, i});
       }
     splits++;
-  };
-  auto crosses = [&](uint32_t x, uint32_t y) {  // x's plane strictly crosses y
+  }
+  bool crosses(uint32_t x, uint32_t y) const {  // x's plane strictly crosses y
     return items[x].plane.n != glm::dvec3(0.0) &&
            classify(items[y].piece, items[x].plane, ctx.eps) == Side::spanning;
-  };
-
-  std::vector<uint32_t> drawn;
-  drawn.reserve(items.size());
-  uint64_t steps = 0, moves = 0, tests = 0, unresolved = 0;
-  const uint64_t max_steps = kMaxNewellSteps * items.size() + 10000;
-  while (!moved.empty() || !sorted.empty()) {
-    if (++steps > max_steps || items.size() > kMaxNewellPieces) {
-      // Give up: draw the rest in the current order.
-      for (uint32_t i : moved) drawn.push_back(i);
-      for (auto& [key, i] : sorted) drawn.push_back(i);
-      unresolved += moved.size() + sorted.size();
-      break;
-    }
-    const uint32_t p = moved.empty() ? sorted.begin()->second : moved.front();
-    const Item& P = items[p];
-    enum { draw, restart } action = draw;
-    auto examine = [&](uint32_t q) -> bool {  // true: stop scanning
-      tests++;
-      Verdict v = decide(P, items[q], ctx.eps);
-      if (v == Verdict::p_first) return false;
-      if (v == Verdict::q_first && !items[q].moved) {
-        // Q must be drawn first: move it to the front and mark it.
-        sorted.erase({-items[q].w_max, q});
-        items[q].moved = true;
-        moved.push_front(q);
-        moves++;
-        action = restart;
-        return true;
-      }
-      // A cycle (Q marked: Q ... P is a chain of "before") or an interpenetration: split
-      // by a plane that cuts. In a cycle some member's plane cuts another member.
-      std::vector<uint32_t> members{p, q};
-      if (v == Verdict::q_first)
-        for (uint32_t m : moved) {
-          if (m == q) break;
-          if (m != p) members.push_back(m);
-        }
-      for (uint32_t x : members)
-        for (uint32_t y : members)
-          if (x != y && crosses(x, y)) {
-            split(y, items[x].plane);
-            action = restart;
-            return true;
-          }
-      unresolved++;  // nothing cuts within tolerance: draw P anyway
-      return false;
-    };
-    // examine() may change both lists: stop before touching an iterator again.
-    bool stop = false;
-    for (size_t k = 0; k < moved.size(); ++k)
-      if (moved[k] != p && (stop = examine(moved[k]))) break;
-    if (!stop)
-      for (auto it = sorted.begin(); it != sorted.end(); ++it) {
-        if (it->second == p) continue;
-        if (-it->first <= P.w_min) break;  // sorted by w_max: the rest lie wholly nearer
-        if (examine(it->second)) break;
-      }
-    if (action == restart) continue;
-    drawn.push_back(p);
-    remove(p);
   }
+
+  // Tests P (the list's head) against Q. Returns true when the list changed (Q moved to the
+  // front, or an item split): the scan stops and restarts from the new head.
+  bool examine(uint32_t p, uint32_t q) {
+    tests++;
+    Verdict v = decide(items[p], items[q], ctx.eps);
+    if (v == Verdict::p_first) return false;
+    if (v == Verdict::q_first && !items[q].moved) {
+      // Q must be drawn first: move it to the front and mark it.
+      sorted.erase({-items[q].w_max, q});
+      items[q].moved = true;
+      moved.push_front(q);
+      moves++;
+      return true;
+    }
+    // A cycle (Q marked: Q ... P is a chain of "before") or an interpenetration: split
+    // by a plane that cuts. In a cycle some member's plane cuts another member.
+    std::vector<uint32_t> members{p, q};
+    if (v == Verdict::q_first)
+      for (uint32_t m : moved) {
+        if (m == q) break;
+        if (m != p) members.push_back(m);
+      }
+    for (uint32_t x : members)
+      for (uint32_t y : members)
+        if (x != y && crosses(x, y)) {
+          split(y, items[x].plane);
+          return true;
+        }
+    unresolved++;  // nothing cuts within tolerance: draw P anyway
+    return false;
+  }
+
+  // Draws the head P once no item Q it may overlap has to come first; the items drawn, in
+  // order. Gives up after kMaxNewellSteps per item (the rest in the current order).
+  std::vector<uint32_t> order() {
+    for (uint32_t i = 0; i < uint32_t(items.size()); ++i) sorted.insert({-items[i].w_max, i});
+    std::vector<uint32_t> drawn;
+    drawn.reserve(items.size());
+    uint64_t steps = 0;
+    const uint64_t max_steps = kMaxNewellSteps * items.size() + 10000;
+    while (!moved.empty() || !sorted.empty()) {
+      if (++steps > max_steps || items.size() > kMaxNewellPieces) {
+        for (uint32_t i : moved) drawn.push_back(i);
+        for (auto& [key, i] : sorted) drawn.push_back(i);
+        unresolved += moved.size() + sorted.size();
+        break;
+      }
+      const uint32_t p = moved.empty() ? sorted.begin()->second : moved.front();
+      const double p_w_min = items[p].w_min;  // examine() may grow items: no reference kept
+      // examine() may change both lists: stop before touching an iterator again.
+      bool restart = false;
+      for (size_t k = 0; k < moved.size(); ++k)
+        if (moved[k] != p && (restart = examine(p, moved[k]))) break;
+      if (!restart)
+        for (auto it = sorted.begin(); it != sorted.end(); ++it) {
+          if (it->second == p) continue;
+          if (-it->first <= p_w_min) break;  // sorted by w_max: the rest lie wholly nearer
+          if ((restart = examine(p, it->second))) break;
+        }
+      if (restart) continue;
+      drawn.push_back(p);
+      remove(p);
+    }
+    return drawn;
+  }
+};
+
+}  // namespace
+
+PainterPlan plan_newell(const WorldGeometry& world, const Camera& camera, const RenderSettings& settings) {
+  auto t0 = Clock::now();
+  const float aspect = float(settings.width) / float(settings.height);
+  const DepthConvention convention =
+      depth_is_reversed(settings.depth) ? DepthConvention::reversed : DepthConvention::standard;
+  Context ctx{glm::dmat4(projection_matrix(camera, aspect, convention) * view_matrix(camera)),
+              glm::dvec3(camera.position), double(settings.width), double(settings.height), 0};
+  Aabb bounds;
+  for (const Vec3& p : world.positions) bounds.extend(p);
+  ctx.eps = plane_epsilon(bounds);
+
+  // Clip and cull, then order the items (splitting where the tests cannot decide).
+  NewellList list(ctx, visible_items(world, camera, ctx));
+  const std::vector<uint32_t> drawn = list.order();
 
   // Project only what is drawn (split items are gone), in draw order.
   std::vector<Piece> pieces(drawn.size());
   std::vector<uint32_t> identity(drawn.size());
   for (size_t k = 0; k < drawn.size(); ++k) {
-    pieces[k] = items[drawn[k]].piece;
+    pieces[k] = list.items[drawn[k]].piece;
     identity[k] = uint32_t(k);
   }
   const double order_ms = ms_since(t0);
@@ -230,11 +250,11 @@ PainterPlan plan_newell(const WorldGeometry& world, const Camera& camera, const 
   plan.order = screen_order(geometry, identity);
   plan.geometry = std::move(geometry.screen);
   plan.extra["newell_ms"] = order_ms;
-  plan.extra["newell_moves"] = double(moves);
-  plan.extra["newell_splits"] = double(splits);
+  plan.extra["newell_moves"] = double(list.moves);
+  plan.extra["newell_splits"] = double(list.splits);
   plan.extra["newell_pieces"] = double(drawn.size());
-  plan.extra["newell_tests"] = double(tests);
-  plan.extra["newell_unresolved"] = double(unresolved);
+  plan.extra["newell_tests"] = double(list.tests);
+  plan.extra["newell_unresolved"] = double(list.unresolved);
   plan.plan_ms = ms_since(t0);
   return plan;
 }

@@ -383,6 +383,44 @@ bool is_prefix_order(const std::vector<uint32_t>& order, size_t triangles) {
   return true;
 }
 
+// Drawing in a given order (the painters): the triangles gathered into it once (into
+// `ordered`), so that binning and drawing read them in sequence (a depth-sorted order jumps
+// around memory). No order, or one that is 0, 1, 2, ... (the naive painter's, which
+// projects its triangles sorted): the geometry's triangles as they are.
+const ScreenTriangles& in_draw_order(const ScreenGeometry& geometry, const std::vector<uint32_t>* order,
+                                     int threads, ScreenTriangles& ordered) {
+  if (!order || is_prefix_order(*order, geometry.triangles.size())) return geometry.triangles;
+  ordered.resize(order->size());
+  const int64_t n = int64_t(order->size());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int64_t k = 0; k < n; ++k) ordered[size_t(k)] = geometry.triangles[(*order)[size_t(k)]];
+  return ordered;
+}
+
+// The first `count` triangles binned into bands of kBandRows rows, each band's list in draw order.
+std::vector<std::vector<uint32_t>> bin_into_bands(const ScreenTriangles& triangles, size_t count,
+                                                  int band_count) {
+  std::vector<std::vector<uint32_t>> bands(static_cast<size_t>(band_count));
+  for (uint32_t index = 0; index < uint32_t(count); ++index) {
+    const ScreenTriangle& t = triangles[index];
+    for (int b = t.min_y / kBandRows; b <= t.max_y / kBandRows; ++b) bands[size_t(b)].push_back(index);
+  }
+  return bands;
+}
+
+// The set-up's counters plus every band's (pixels_covered: the painters only).
+Counters sum_counters(const Counters& setup, const std::vector<BandCounters>& bands, bool painter) {
+  Counters k = setup;
+  for (const BandCounters& c : bands) {
+    if (painter) k.pixels_covered += c.covered;
+    k.pixels_tested += c.tested;
+    k.pixels_inside += c.inside;
+    k.depth_passed += c.passed;
+    k.depth_failed += c.failed;
+  }
+  return k;
+}
+
 }  // namespace
 
 void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Frame& frame) {
@@ -400,30 +438,12 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   if (options.writes) *options.writes = DepthImage::uninitialized(w, h);
   const float depth_clear = clear_value(options.depth);
 
-  // Drawing in a given order (the painters): the triangles gathered into it once, so that
-  // binning and drawing read them in sequence (a depth-sorted order jumps around memory).
-  // An order that is 0, 1, 2, ... (the naive painter's, which projects its triangles
-  // sorted) draws that prefix of the triangles as they are.
+  // Gather the triangles in draw order, then bin them into bands in that order.
   ScreenTriangles ordered;
-  const std::vector<uint32_t>* order_given = options.order;
-  const size_t draw_count = order_given ? order_given->size() : geometry.triangles.size();
-  if (order_given && is_prefix_order(*order_given, geometry.triangles.size())) order_given = nullptr;
-  if (order_given) {
-    const std::vector<uint32_t>& order = *order_given;
-    ordered.resize(order.size());
-    const int64_t n = int64_t(order.size());
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (int64_t k = 0; k < n; ++k) ordered[size_t(k)] = geometry.triangles[order[size_t(k)]];
-  }
-  const ScreenTriangles& triangles = order_given ? ordered : geometry.triangles;
-
-  // Bin triangles into bands, in draw order.
+  const size_t draw_count = options.order ? options.order->size() : geometry.triangles.size();
+  const ScreenTriangles& triangles = in_draw_order(geometry, options.order, threads, ordered);
   const int band_count = (h + kBandRows - 1) / kBandRows;
-  std::vector<std::vector<uint32_t>> bands(static_cast<size_t>(band_count));
-  for (uint32_t index = 0; index < uint32_t(draw_count); ++index) {
-    const ScreenTriangle& t = triangles[index];
-    for (int b = t.min_y / kBandRows; b <= t.max_y / kBandRows; ++b) bands[size_t(b)].push_back(index);
-  }
+  const std::vector<std::vector<uint32_t>> bands = bin_into_bands(triangles, draw_count, band_count);
 
   const DrawFunction draw = pick(options);
   const bool perspective = options.interpolation == Interpolation::perspective;
@@ -472,15 +492,7 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   if (scale != 1.0f)
     for (float& d : frame.depth.pixels) d /= scale;
 
-  Counters& k = frame.counters;
-  k = geometry.counters;
-  for (const BandCounters& c : counters) {
-    if (painter) k.pixels_covered += c.covered;
-    k.pixels_tested += c.tested;
-    k.pixels_inside += c.inside;
-    k.depth_passed += c.passed;
-    k.depth_failed += c.failed;
-  }
+  frame.counters = sum_counters(geometry.counters, counters, painter);
   frame.times.vertex_ms = geometry.vertex_ms;
   frame.times.setup_ms = geometry.setup_ms;
   frame.times.raster_ms = ms_since(t0);

@@ -176,6 +176,56 @@ bool setup_snapped(ScreenTriangle& t, uint32_t id, int width, int height) {
   return true;
 }
 
+// The set-up's constants: the frustum planes of the outcodes (x, y, near, far) and the
+// clipping planes (near and the guard band, in clip space).
+SetupContext setup_context(const Camera& camera, const RenderSettings& settings,
+                           DepthConvention convention) {
+  const float guard_x = 2.0f * kGuardBandPixels / float(settings.width) - 1.0f;
+  const float guard_y = 2.0f * kGuardBandPixels / float(settings.height) - 1.0f;
+  return SetupContext{
+      settings.width,
+      settings.height,
+      camera.near_plane,
+      convention,
+      settings.cull_backfaces,
+      guard_x,
+      guard_y,
+      settings.subpixel_offset,
+      {{{1, 0, 0, 1}, 0},
+       {{-1, 0, 0, 1}, 0},
+       {{0, 1, 0, 1}, 0},
+       {{0, -1, 0, 1}, 0},
+       {{0, 0, 0, 1}, -camera.near_plane},
+       convention == DepthConvention::standard ? Plane{{0, 0, -1, 1}, 0}   // far: z <= w
+                                               : Plane{{0, 0, 1, 0}, 0}},  // far: z >= 0
+      {{{0, 0, 0, 1}, -camera.near_plane},
+       {{-1, 0, 0, guard_x}, 0},
+       {{1, 0, 0, guard_x}, 0},
+       {{0, -1, 0, guard_y}, 0},
+       {{0, 1, 0, guard_y}, 0}}};
+}
+
+// The chunks' triangles concatenated in chunk order (each chunk copied to its offset, in
+// parallel) and their counters summed into the geometry's.
+void concatenate(const std::vector<Chunk>& chunks, int threads, ScreenGeometry& geometry) {
+  const int64_t chunk_count = int64_t(chunks.size());
+  std::vector<size_t> offset(chunks.size() + 1, 0);
+  for (size_t c = 0; c < chunks.size(); ++c) offset[c + 1] = offset[c] + chunks[c].triangles.size();
+  geometry.triangles.resize(offset.back());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int64_t c = 0; c < chunk_count; ++c)
+    std::copy(chunks[size_t(c)].triangles.begin(), chunks[size_t(c)].triangles.end(),
+              geometry.triangles.begin() + ptrdiff_t(offset[size_t(c)]));
+  Counters& k = geometry.counters;
+  for (const Chunk& c : chunks) {
+    k.triangles_culled += c.counters.triangles_culled;
+    k.triangles_degenerate += c.counters.triangles_degenerate;
+    k.triangles_outside += c.counters.triangles_outside;
+    k.triangles_clipped += c.counters.triangles_clipped;
+    k.triangles_rasterized += c.counters.triangles_rasterized;
+  }
+}
+
 }  // namespace
 
 bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float inv_w[3],
@@ -202,29 +252,7 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
   float aspect = float(settings.width) / float(settings.height);
   Mat4 view_projection = projection_matrix(camera, aspect, convention) * view_matrix(camera);
 
-  const float guard_x = 2.0f * kGuardBandPixels / float(settings.width) - 1.0f;
-  const float guard_y = 2.0f * kGuardBandPixels / float(settings.height) - 1.0f;
-  const SetupContext ctx{
-      settings.width,
-      settings.height,
-      camera.near_plane,
-      convention,
-      settings.cull_backfaces,
-      guard_x,
-      guard_y,
-      settings.subpixel_offset,
-      {{{1, 0, 0, 1}, 0},
-       {{-1, 0, 0, 1}, 0},
-       {{0, 1, 0, 1}, 0},
-       {{0, -1, 0, 1}, 0},
-       {{0, 0, 0, 1}, -camera.near_plane},
-       convention == DepthConvention::standard ? Plane{{0, 0, -1, 1}, 0}   // far: z <= w
-                                               : Plane{{0, 0, 1, 0}, 0}},  // far: z >= 0
-      {{{0, 0, 0, 1}, -camera.near_plane},
-       {{-1, 0, 0, guard_x}, 0},
-       {{1, 0, 0, guard_x}, 0},
-       {{0, -1, 0, guard_y}, 0},
-       {{0, 1, 0, guard_y}, 0}}};
+  const SetupContext ctx = setup_context(camera, settings, convention);
 
   // Vertex stage: clip position, outcodes, and the window position of unclipped vertices.
   auto t0 = Clock::now();
@@ -263,22 +291,8 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
     }
   }
   // Concatenated in parallel, each chunk copied to its offset.
-  std::vector<size_t> offset(chunks.size() + 1, 0);
-  for (size_t c = 0; c < chunks.size(); ++c) offset[c + 1] = offset[c] + chunks[c].triangles.size();
-  geometry.triangles.resize(offset.back());
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int64_t c = 0; c < chunk_count; ++c)
-    std::copy(chunks[size_t(c)].triangles.begin(), chunks[size_t(c)].triangles.end(),
-              geometry.triangles.begin() + ptrdiff_t(offset[size_t(c)]));
-  Counters& k = geometry.counters;
-  k.triangles_in = uint64_t(triangle_count);
-  for (const Chunk& c : chunks) {
-    k.triangles_culled += c.counters.triangles_culled;
-    k.triangles_degenerate += c.counters.triangles_degenerate;
-    k.triangles_outside += c.counters.triangles_outside;
-    k.triangles_clipped += c.counters.triangles_clipped;
-    k.triangles_rasterized += c.counters.triangles_rasterized;
-  }
+  geometry.counters.triangles_in = uint64_t(triangle_count);
+  concatenate(chunks, threads, geometry);
   geometry.setup_ms = ms_since(t0);
   return geometry;
 }

@@ -50,16 +50,16 @@ struct Builder {
     nodes[node].count = end - begin;
   }
 
-  // Builds the subtree of `node` over order[begin, end) (its box already set).
-  void build(uint32_t node, uint32_t begin, uint32_t end, const Aabb& centroids, int level) {
-    depth = std::max(depth, level);
+  // The cheapest binned split of order[begin, end) over the three axes: split after bin
+  // `split` of `axis` (axis -1: the centroids cannot be separated), its SAH cost sum
+  // A_child N_child (before the division by the node's area).
+  struct BinnedSplit {
+    float cost = kInfinity;
+    int axis = -1, split = 0;
+  };
+  BinnedSplit best_binned_split(uint32_t begin, uint32_t end, const Aabb& centroids, int bins) const {
     const uint32_t n = end - begin;
-    if (n == 1) return make_leaf(node, begin, end);
-
-    // Find the cheapest binned split over the three axes.
-    const int bins = std::clamp(options.bins, 2, kMaxBins);
-    float best_cost = kInfinity;
-    int best_axis = -1, best_split = 0;
+    BinnedSplit best;
     const Vec3 extent = centroids.extent();
     for (int axis = 0; axis < 3; ++axis) {
       if (!(extent[axis] > 0.0f)) continue;
@@ -89,24 +89,19 @@ struct Builder {
         acc_n += count[size_t(i)];
         if (acc_n == 0 || acc_n == n) continue;
         float cost = half_area(acc) * float(acc_n) + right_cost[size_t(i + 1)];
-        if (cost < best_cost) {
-          best_cost = cost;
-          best_axis = axis;
-          best_split = i;
-        }
+        if (cost < best.cost) best = {cost, axis, i};
       }
     }
+    return best;
+  }
 
-    // SAH: split cost C_t + sum A_child N_child / A vs leaf cost N (C_i = 1).
-    const float area = half_area(Aabb{nodes[node].lo, nodes[node].hi});
-    const float leaf_cost = float(n);
-    float split_cost = best_axis >= 0 && area > 0.0f
-                           ? options.traversal_cost + best_cost / area
-                           : kInfinity;
-    if (n <= uint32_t(options.max_leaf) && (leaf_cost <= split_cost || level >= kMaxSahDepth))
-      return make_leaf(node, begin, end);
-
-    // Partition: by bin, or at the object median when the centroids cannot be separated.
+  // Reorders order[begin, end) into two halves and returns where the second starts: by
+  // bin, or at the object median when the centroids cannot be separated (or the SAH depth
+  // limit is reached, which bounds the depth).
+  uint32_t partition(uint32_t begin, uint32_t end, const Aabb& centroids, int bins,
+                     const BinnedSplit& split, int level) {
+    const uint32_t n = end - begin;
+    const Vec3 extent = centroids.extent();
     uint32_t mid;
     if (level >= kMaxSahDepth) {
       // Object median along the widest centroid axis: halves the count, bounds the depth.
@@ -114,18 +109,42 @@ struct Builder {
       mid = begin + n / 2;
       std::nth_element(order.begin() + begin, order.begin() + mid, order.begin() + end,
                        [&](uint32_t a, uint32_t b) { return refs[a].centroid[axis] < refs[b].centroid[axis]; });
-    } else if (best_axis >= 0) {
-      const float scale = float(bins) / extent[best_axis];
-      const float lo = centroids.lo[best_axis];
+    } else if (split.axis >= 0) {
+      const float scale = float(bins) / extent[split.axis];
+      const float lo = centroids.lo[split.axis];
       auto it = std::partition(order.begin() + begin, order.begin() + end, [&](uint32_t p) {
-        int b = std::min(bins - 1, int((refs[p].centroid[best_axis] - lo) * scale));
-        return b <= best_split;
+        int b = std::min(bins - 1, int((refs[p].centroid[split.axis] - lo) * scale));
+        return b <= split.split;
       });
       mid = uint32_t(it - order.begin());
     } else {
       mid = begin + n / 2;  // order within [begin, end) is arbitrary: any half will do
     }
     if (mid == begin || mid == end) mid = begin + n / 2;
+    return mid;
+  }
+
+  // Builds the subtree of `node` over order[begin, end) (its box already set).
+  void build(uint32_t node, uint32_t begin, uint32_t end, const Aabb& centroids, int level) {
+    depth = std::max(depth, level);
+    const uint32_t n = end - begin;
+    if (n == 1) return make_leaf(node, begin, end);
+
+    // Find the cheapest binned split over the three axes.
+    const int bins = std::clamp(options.bins, 2, kMaxBins);
+    const BinnedSplit split = best_binned_split(begin, end, centroids, bins);
+
+    // SAH: split cost C_t + sum A_child N_child / A vs leaf cost N (C_i = 1).
+    const float area = half_area(Aabb{nodes[node].lo, nodes[node].hi});
+    const float leaf_cost = float(n);
+    float split_cost = split.axis >= 0 && area > 0.0f
+                           ? options.traversal_cost + split.cost / area
+                           : kInfinity;
+    if (n <= uint32_t(options.max_leaf) && (leaf_cost <= split_cost || level >= kMaxSahDepth))
+      return make_leaf(node, begin, end);
+
+    // Partition: by bin, or at the object median when the centroids cannot be separated.
+    const uint32_t mid = partition(begin, end, centroids, bins, split, level);
 
     // Children in a pair; the left subtree follows depth first.
     const uint32_t left = uint32_t(nodes.size());
