@@ -190,6 +190,108 @@ void run_exact_round(const Scene& scene, const Camera& camera, const RenderSetti
   t.bsp_frame.push_back(ms_since(t0));
 }
 
+// Part 1: the mesh. The exact painters and the z-buffer timed in rounds, then each
+// algorithm's accuracy once through the public entry point. Returns the exit code.
+int bench_mesh(const PainterArgs& args, const RenderSettings& settings) {
+  auto scene = cli::load_scene(args.scene, nullptr);
+  if (!scene) {
+    std::fprintf(stderr, "renderlab: error: %s\n", scene.error().c_str());
+    return 1;
+  }
+  Camera camera = cli::scene_camera(*scene);
+  Timing t;
+  painter::BspTree tree;
+  std::string error;
+  if (!run_pairs(*scene, camera, settings, args.frames, t, error)) {
+    std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
+    return 1;
+  }
+  for (int i = 0; i < args.frames; ++i) run_exact_round(*scene, camera, settings, true, true, &tree, t);
+  // Accuracy, once per algorithm, through the public entry point.
+  std::ofstream csv(args.out + "/bench_painter_mesh.csv");
+  csv << "algorithm,triangles,width,height,frame_ms,sort_or_build_ms,triangles_drawn,overdraw_ratio,"
+         "wrong_pixels,equal_depth_pixels,crossing_pixels,edge_pixels,covered_pixels,cycles\n";
+  std::printf("scene %s (%zu triangles) at %dx%d, medians of %d frames\n", args.scene.c_str(),
+              triangle_count(*scene), args.width, args.height, args.frames);
+  std::printf("%-15s %10s %12s %10s %10s %8s %8s %8s %8s\n", "algorithm", "frame ms", "sort/build", "drawn",
+              "overdraw", "wrong", "equal", "cross", "edge");
+  struct Row {
+    const char* algo;
+    double frame, prep;
+  } rows[] = {{"zbuffer", median(t.zbuffer), 0},
+              {"painter", median(t.painter), median(t.sort)},
+              {"painter-newell", median(t.newell), 0},
+              {"painter-bsp", median(t.bsp_frame), median(t.bsp_build)}};
+  for (const Row& r : rows) {
+    RenderSettings s = settings;
+    s.algorithm = r.algo;
+    auto f = render(*scene, camera, s);
+    if (!f) {
+      std::fprintf(stderr, "renderlab: error: %s\n", f.error().c_str());
+      return 1;
+    }
+    auto x = [&](const char* key) { return f->extra.count(key) ? f->extra.at(key) : 0.0; };
+    double prep = r.prep > 0 ? r.prep : x("newell_ms");
+    double drawn = std::string(r.algo) == "zbuffer" ? double(f->counters.triangles_rasterized) : x("triangles_drawn");
+    std::printf("%-15s %10.2f %12.2f %10.0f %10.3f %8.0f %8.0f %8.0f %8.0f\n", r.algo, r.frame, prep, drawn,
+                x("overdraw_ratio"), x("wrong_pixels"), x("equal_depth_pixels"), x("crossing_pixels"), x("edge_pixels"));
+    csv << r.algo << ',' << triangle_count(*scene) << ',' << args.width << ',' << args.height << ',' << r.frame
+        << ',' << prep << ',' << drawn << ',' << x("overdraw_ratio") << ',' << x("wrong_pixels") << ','
+        << x("equal_depth_pixels") << ',' << x("crossing_pixels") << ',' << x("edge_pixels") << ','
+        << x("covered_pixels") << ',' << x("cycles") << '\n';
+    if (std::string(r.algo) == "painter-bsp")
+      std::printf("bsp: %.0f nodes, depth %.0f, %.0f of %zu triangles split (%.0f cuts) into %.0f pieces (%.3f per triangle)\n",
+                  x("bsp_nodes"), x("bsp_depth"), x("bsp_split_triangles"), triangle_count(*scene), x("bsp_splits"),
+                  x("bsp_pieces"), x("pieces_per_triangle"));
+  }
+  std::printf("naive painter: sort %.2f ms beside flatten %.2f ms (medians)\n", median(t.sort), median(t.flatten));
+  std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.3f; each painter frame over its "
+              "two z-buffer neighbours: median %.3f, %.3f to %.3f (target <= 1)\n",
+              median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer), median(t.paired),
+              *std::min_element(t.paired.begin(), t.paired.end()), *std::max_element(t.paired.begin(), t.paired.end()));
+  return 0;
+}
+
+// Part 2: the sweep over sphere clusters of growing size (BSP with the heuristic and the
+// random splitter, every painter and the z-buffer). Returns the exit code.
+int bench_sweep(const PainterArgs& args, const RenderSettings& settings) {
+  std::string error;
+  std::ofstream sweep(args.out + "/bench_painter_sweep.csv");
+  sweep << "triangles,bsp_build_ms,bsp_pieces_per_triangle,bsp_depth,random_build_ms,random_pieces_per_triangle,"
+           "random_depth,zbuffer_ms,painter_ms,painter_bsp_ms,painter_newell_ms\n";
+  std::printf("\n%10s %10s %8s %6s %10s %8s %6s %9s %9s %9s %9s\n", "triangles", "bsp build", "pieces/t", "depth",
+              "rnd build", "pieces/t", "depth", "zbuffer", "painter", "bsp", "newell");
+  for (int n : args.sizes) {
+    Scene s = sphere_cluster(n);
+    WorldGeometry w = flatten(s);
+    painter::BspOptions ro;
+    ro.splitter = painter::BspSplitter::random;
+    auto rnd = painter::build_bsp(w, ro);
+    Timing st;
+    painter::BspTree tr;
+    bool newell = int(w.triangles.size()) <= args.newell_max;
+    int frames = n >= 500000 ? std::min(args.frames, 3) : args.frames;
+    if (!run_pairs(s, *s.camera, settings, frames, st, error)) {
+      std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
+      return 1;
+    }
+    for (int i = 0; i < frames; ++i) run_exact_round(s, *s.camera, settings, newell, i == 0, &tr, st);
+    double ppt = double(tr.pieces.size()) / double(w.triangles.size());
+    double rppt = rnd ? double(rnd->pieces.size()) / double(w.triangles.size()) : 0.0;
+    std::printf("%10zu %10.1f %8.3f %6d %10.1f %8.3f %6d %9.2f %9.2f %9.2f %9.2f%s\n", w.triangles.size(),
+                median(st.bsp_build), ppt, tr.depth, rnd ? rnd->build_ms : 0.0, rppt, rnd ? rnd->depth : 0,
+                median(st.zbuffer), median(st.painter), median(st.bsp_frame), newell ? median(st.newell) : 0.0,
+                rnd ? "" : "  (random splitter: over the piece limit)");
+    sweep << w.triangles.size() << ',' << median(st.bsp_build) << ',' << ppt << ',' << tr.depth << ','
+          << (rnd ? rnd->build_ms : 0.0) << ',' << rppt << ',' << (rnd ? rnd->depth : 0) << ','
+          << median(st.zbuffer) << ',' << median(st.painter) << ',' << median(st.bsp_frame) << ','
+          << (newell ? median(st.newell) : 0.0) << '\n';
+    sweep.flush();
+  }
+  std::printf("CSV: %s/bench_painter_mesh.csv, %s/bench_painter_sweep.csv\n", args.out.c_str(), args.out.c_str());
+  return 0;
+}
+
 }  // namespace
 
 int bench_painter(const std::vector<std::string>& raw) {
@@ -217,100 +319,8 @@ int bench_painter(const std::vector<std::string>& raw) {
   settings.height = args->height;
   settings.threads = args->threads;
 
-  // Part 1: the mesh.
-  auto scene = cli::load_scene(args->scene, nullptr);
-  if (!scene) {
-    std::fprintf(stderr, "renderlab: error: %s\n", scene.error().c_str());
-    return 1;
-  }
-  Camera camera = cli::scene_camera(*scene);
-  Timing t;
-  painter::BspTree tree;
-  std::string error;
-  if (!run_pairs(*scene, camera, settings, args->frames, t, error)) {
-    std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
-    return 1;
-  }
-  for (int i = 0; i < args->frames; ++i) run_exact_round(*scene, camera, settings, true, true, &tree, t);
-  // Accuracy, once per algorithm, through the public entry point.
-  std::ofstream csv(args->out + "/bench_painter_mesh.csv");
-  csv << "algorithm,triangles,width,height,frame_ms,sort_or_build_ms,triangles_drawn,overdraw_ratio,"
-         "wrong_pixels,equal_depth_pixels,crossing_pixels,edge_pixels,covered_pixels,cycles\n";
-  std::printf("scene %s (%zu triangles) at %dx%d, medians of %d frames\n", args->scene.c_str(),
-              triangle_count(*scene), args->width, args->height, args->frames);
-  std::printf("%-15s %10s %12s %10s %10s %8s %8s %8s %8s\n", "algorithm", "frame ms", "sort/build", "drawn",
-              "overdraw", "wrong", "equal", "cross", "edge");
-  struct Row {
-    const char* algo;
-    double frame, prep;
-  } rows[] = {{"zbuffer", median(t.zbuffer), 0},
-              {"painter", median(t.painter), median(t.sort)},
-              {"painter-newell", median(t.newell), 0},
-              {"painter-bsp", median(t.bsp_frame), median(t.bsp_build)}};
-  for (const Row& r : rows) {
-    RenderSettings s = settings;
-    s.algorithm = r.algo;
-    auto f = render(*scene, camera, s);
-    if (!f) {
-      std::fprintf(stderr, "renderlab: error: %s\n", f.error().c_str());
-      return 1;
-    }
-    auto x = [&](const char* key) { return f->extra.count(key) ? f->extra.at(key) : 0.0; };
-    double prep = r.prep > 0 ? r.prep : x("newell_ms");
-    double drawn = std::string(r.algo) == "zbuffer" ? double(f->counters.triangles_rasterized) : x("triangles_drawn");
-    std::printf("%-15s %10.2f %12.2f %10.0f %10.3f %8.0f %8.0f %8.0f %8.0f\n", r.algo, r.frame, prep, drawn,
-                x("overdraw_ratio"), x("wrong_pixels"), x("equal_depth_pixels"), x("crossing_pixels"), x("edge_pixels"));
-    csv << r.algo << ',' << triangle_count(*scene) << ',' << args->width << ',' << args->height << ',' << r.frame
-        << ',' << prep << ',' << drawn << ',' << x("overdraw_ratio") << ',' << x("wrong_pixels") << ','
-        << x("equal_depth_pixels") << ',' << x("crossing_pixels") << ',' << x("edge_pixels") << ','
-        << x("covered_pixels") << ',' << x("cycles") << '\n';
-    if (std::string(r.algo) == "painter-bsp")
-      std::printf("bsp: %.0f nodes, depth %.0f, %.0f of %zu triangles split (%.0f cuts) into %.0f pieces (%.3f per triangle)\n",
-                  x("bsp_nodes"), x("bsp_depth"), x("bsp_split_triangles"), triangle_count(*scene), x("bsp_splits"),
-                  x("bsp_pieces"), x("pieces_per_triangle"));
-  }
-  std::printf("naive painter: sort %.2f ms beside flatten %.2f ms (medians)\n", median(t.sort), median(t.flatten));
-  std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.3f; each painter frame over its "
-              "two z-buffer neighbours: median %.3f, %.3f to %.3f (target <= 1)\n",
-              median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer), median(t.paired),
-              *std::min_element(t.paired.begin(), t.paired.end()), *std::max_element(t.paired.begin(), t.paired.end()));
-  if (!args->sweep) return 0;
-
-  // Part 2: the sweep.
-  std::ofstream sweep(args->out + "/bench_painter_sweep.csv");
-  sweep << "triangles,bsp_build_ms,bsp_pieces_per_triangle,bsp_depth,random_build_ms,random_pieces_per_triangle,"
-           "random_depth,zbuffer_ms,painter_ms,painter_bsp_ms,painter_newell_ms\n";
-  std::printf("\n%10s %10s %8s %6s %10s %8s %6s %9s %9s %9s %9s\n", "triangles", "bsp build", "pieces/t", "depth",
-              "rnd build", "pieces/t", "depth", "zbuffer", "painter", "bsp", "newell");
-  for (int n : args->sizes) {
-    Scene s = sphere_cluster(n);
-    WorldGeometry w = flatten(s);
-    painter::BspOptions ro;
-    ro.splitter = painter::BspSplitter::random;
-    auto rnd = painter::build_bsp(w, ro);
-    Timing st;
-    painter::BspTree tr;
-    bool newell = int(w.triangles.size()) <= args->newell_max;
-    int frames = n >= 500000 ? std::min(args->frames, 3) : args->frames;
-    if (!run_pairs(s, *s.camera, settings, frames, st, error)) {
-      std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
-      return 1;
-    }
-    for (int i = 0; i < frames; ++i) run_exact_round(s, *s.camera, settings, newell, i == 0, &tr, st);
-    double ppt = double(tr.pieces.size()) / double(w.triangles.size());
-    double rppt = rnd ? double(rnd->pieces.size()) / double(w.triangles.size()) : 0.0;
-    std::printf("%10zu %10.1f %8.3f %6d %10.1f %8.3f %6d %9.2f %9.2f %9.2f %9.2f%s\n", w.triangles.size(),
-                median(st.bsp_build), ppt, tr.depth, rnd ? rnd->build_ms : 0.0, rppt, rnd ? rnd->depth : 0,
-                median(st.zbuffer), median(st.painter), median(st.bsp_frame), newell ? median(st.newell) : 0.0,
-                rnd ? "" : "  (random splitter: over the piece limit)");
-    sweep << w.triangles.size() << ',' << median(st.bsp_build) << ',' << ppt << ',' << tr.depth << ','
-          << (rnd ? rnd->build_ms : 0.0) << ',' << rppt << ',' << (rnd ? rnd->depth : 0) << ','
-          << median(st.zbuffer) << ',' << median(st.painter) << ',' << median(st.bsp_frame) << ','
-          << (newell ? median(st.newell) : 0.0) << '\n';
-    sweep.flush();
-  }
-  std::printf("CSV: %s/bench_painter_mesh.csv, %s/bench_painter_sweep.csv\n", args->out.c_str(), args->out.c_str());
-  return 0;
+  if (int code = bench_mesh(*args, settings); code != 0) return code;
+  return args->sweep ? bench_sweep(*args, settings) : 0;
 }
 
 }  // namespace rlab::bench

@@ -113,151 +113,128 @@ struct Gpu {
   std::unique_ptr<gl::GpuRenderer> renderer;
 };
 
-}  // namespace
-
-int bench_quality(const std::vector<std::string>& args) {
-  Options o;
-  if (!parse_options(args, o)) return args.empty() || args[0] != "--help" ? 2 : 0;
-  std::filesystem::create_directories(o.out);
-
-  // The GPU, when it works headless.
+// The GPU, when it works headless (else a note, and no gl rows).
+Gpu open_gpu() {
   Gpu gpu;
-  bool want_gl = std::find(o.algorithms.begin(), o.algorithms.end(), "gl") != o.algorithms.end();
-  if (want_gl) {
-    auto context = gl::HeadlessContext::create();
-    if (context) {
-      auto renderer = gl::GpuRenderer::create();
-      if (renderer) {
-        gpu.context = std::move(*context);
-        gpu.renderer = std::move(*renderer);
+  auto context = gl::HeadlessContext::create();
+  if (!context) {
+    std::fprintf(stderr, "renderlab: note: no gl rows (%s)\n", context.error().c_str());
+    return gpu;
+  }
+  auto renderer = gl::GpuRenderer::create();
+  if (!renderer) {
+    std::fprintf(stderr, "renderlab: note: no gl rows (%s)\n", renderer.error().c_str());
+    return gpu;
+  }
+  gpu.context = std::move(*context);
+  gpu.renderer = std::move(*renderer);
+  return gpu;
+}
+
+// The rows of one scene: each setting timed over the rounds and its first frame compared
+// with the reference.
+struct SceneBench {
+  const Options& o;
+  Gpu& gpu;
+  const std::string& scene_name;
+  const Scene& scene;
+  const Camera camera;
+  const RenderSettings base;
+  const Frame& ref;
+  const Image<uint8_t> edges;
+  std::vector<Row>& rows;
+
+  bool measure(const RenderSettings& s) {
+    Row row;
+    row.scene = scene_name;
+    row.algorithm = s.algorithm;
+    row.pattern = pattern_name(s);
+    row.samples = s.samples;
+    row.filter = to_string(s.texture_filter);
+    std::vector<double> times;
+    Frame frame;
+    for (int r = 0; r < o.rounds; ++r) {
+      Expected<Frame> f = make_error("");
+      if (s.algorithm == "gl") {
+        f = gpu.renderer->render(camera, s, 1);
+        if (f) times.push_back(f->times.total_ms);
       } else {
-        std::fprintf(stderr, "renderlab: note: no gl rows (%s)\n", renderer.error().c_str());
+        auto t0 = Clock::now();
+        f = render(scene, camera, s);
+        times.push_back(ms_since(t0));
       }
-    } else {
-      std::fprintf(stderr, "renderlab: note: no gl rows (%s)\n", context.error().c_str());
+      if (!f) {
+        std::fprintf(stderr, "renderlab: error: %s %s: %s\n", s.algorithm.c_str(), row.pattern.c_str(),
+                     f.error().c_str());
+        return false;
+      }
+      if (r == 0) frame = std::move(*f);
     }
+    row.ms = median(times);
+    row.all = color_error(frame.color, ref.color);
+    row.edge = color_error(frame.color, ref.color, &edges);
+    std::printf("  %-12s %-12s %-9s %9.2f ms  rmse %.5f  psnr %6.2f dB  edge rmse %.5f  edge psnr %6.2f dB\n",
+                row.algorithm.c_str(), row.pattern.c_str(), row.filter.c_str(), row.ms, row.all.rmse,
+                row.all.psnr, row.edge.rmse, row.edge.psnr);
+    std::fflush(stdout);
+    rows.push_back(row);
+    return true;
   }
 
-  std::vector<Row> rows;
-  for (const std::string& scene_name : o.scenes) {
-    auto scene = make_builtin_scene(scene_name);
-    if (!scene) {
-      std::fprintf(stderr, "renderlab: error: %s\n", scene.error().c_str());
-      return 1;
-    }
-    const Camera camera = scene->camera ? *scene->camera : framing_camera(*scene);
-    RenderSettings base;
-    base.width = o.width;
-    base.height = o.height;
-    base.threads = o.threads;
-    base.texture_filter = TextureFilter::bilinear;
-
-    // Reference.
-    RenderSettings ref_settings = base;
-    ref_settings.algorithm = "zbuffer";
-    ref_settings.aa = AntiAliasing::grid;
-    ref_settings.samples = kMaxSamples;
-    auto t_ref = Clock::now();
-    auto ref = render(*scene, camera, ref_settings);
-    if (!ref) {
-      std::fprintf(stderr, "renderlab: error: %s\n", ref.error().c_str());
-      return 1;
-    }
-    const Image<uint8_t> edges = edge_mask(ref->ids);
-    std::printf("%s %dx%d: reference (zbuffer, grid 256, bilinear) %.0f ms\n", scene_name.c_str(), o.width,
-                o.height, ms_since(t_ref));
-
-    auto measure = [&](RenderSettings s) -> bool {
-      Row row;
-      row.scene = scene_name;
-      row.algorithm = s.algorithm;
-      row.pattern = pattern_name(s);
-      row.samples = s.samples;
-      row.filter = to_string(s.texture_filter);
-      std::vector<double> times;
-      Frame frame;
-      for (int r = 0; r < o.rounds; ++r) {
-        Expected<Frame> f = make_error("");
-        if (s.algorithm == "gl") {
-          f = gpu.renderer->render(camera, s, 1);
-          if (f) times.push_back(f->times.total_ms);
-        } else {
-          auto t0 = Clock::now();
-          f = render(*scene, camera, s);
-          times.push_back(ms_since(t0));
-        }
-        if (!f) {
-          std::fprintf(stderr, "renderlab: error: %s %s: %s\n", s.algorithm.c_str(), row.pattern.c_str(),
-                       f.error().c_str());
-          return false;
-        }
-        if (r == 0) frame = std::move(*f);
-      }
-      row.ms = median(times);
-      row.all = color_error(frame.color, ref->color);
-      row.edge = color_error(frame.color, ref->color, &edges);
-      std::printf("  %-12s %-12s %-9s %9.2f ms  rmse %.5f  psnr %6.2f dB  edge rmse %.5f  edge psnr %6.2f dB\n",
-                  row.algorithm.c_str(), row.pattern.c_str(), row.filter.c_str(), row.ms, row.all.rmse,
-                  row.all.psnr, row.edge.rmse, row.edge.psnr);
-      std::fflush(stdout);
-      rows.push_back(row);
+  // The GPU: the texture filters, then GL multisampling (the counts this GPU supports) and
+  // supersampling passes. False: a render failed.
+  bool gl_rows() {
+    if (!gpu.renderer) return true;
+    if (Status st = gpu.renderer->set_scene(scene); !st) {
+      std::fprintf(stderr, "renderlab: note: no gl rows for %s (%s)\n", scene_name.c_str(), st.error().c_str());
       return true;
-    };
+    }
+    for (TextureFilter f : {TextureFilter::bilinear, TextureFilter::nearest, TextureFilter::trilinear}) {
+      RenderSettings s = base;
+      s.algorithm = "gl";
+      s.texture_filter = f;
+      if (!measure(s)) return false;
+    }
+    for (const Pattern& p : kPatterns) {
+      RenderSettings s = base;
+      s.algorithm = "gl";
+      s.aa = p.aa;
+      s.samples = p.samples;
+      if (p.aa == AntiAliasing::none || p.aa == AntiAliasing::jittered) continue;
+      if (p.aa == AntiAliasing::msaa && !gl::check_msaa_samples(p.samples, s.depth)) continue;
+      if (p.aa == AntiAliasing::grid && p.samples > 16) continue;  // a readback per pass
+      if (!measure(s)) return false;
+    }
+    return true;
+  }
 
-    for (const std::string& algo : o.algorithms) {
-      if (algo == "gl") {
-        if (!gpu.renderer) continue;
-        if (Status st = gpu.renderer->set_scene(*scene); !st) {
-          std::fprintf(stderr, "renderlab: note: no gl rows for %s (%s)\n", scene_name.c_str(), st.error().c_str());
-          continue;
-        }
-        for (TextureFilter f : {TextureFilter::bilinear, TextureFilter::nearest, TextureFilter::trilinear}) {
-          RenderSettings s = base;
-          s.algorithm = "gl";
-          s.texture_filter = f;
-          if (!measure(s)) return 1;
-        }
-        // GL multisampling (the counts this GPU supports) and supersampling passes.
-        for (const Pattern& p : kPatterns) {
-          RenderSettings s = base;
-          s.algorithm = "gl";
-          s.aa = p.aa;
-          s.samples = p.samples;
-          if (p.aa == AntiAliasing::none || p.aa == AntiAliasing::jittered) continue;
-          if (p.aa == AntiAliasing::msaa && !gl::check_msaa_samples(p.samples, s.depth)) continue;
-          if (p.aa == AntiAliasing::grid && p.samples > 16) continue;  // a readback per pass
-          if (!measure(s)) return 1;
-        }
-        continue;
-      }
-      if (!find_algorithm(algo)) {
-        std::fprintf(stderr, "renderlab: error: unknown algorithm '%s'\n", algo.c_str());
-        return 2;
-      }
-      for (const Pattern& p : kPatterns) {
-        RenderSettings s = base;
-        s.algorithm = algo;
-        s.aa = p.aa;
-        s.samples = p.samples;
-        if (!measure(s)) return 1;
-      }
-      // Texture filters without supersampling, and mipmaps with multisampling.
-      for (TextureFilter f : {TextureFilter::nearest, TextureFilter::trilinear}) {
-        RenderSettings s = base;
-        s.algorithm = algo;
-        s.texture_filter = f;
-        if (!measure(s)) return 1;
-      }
+  // A core algorithm: every pattern, the texture filters without supersampling, and
+  // mipmaps with multisampling. False: a render failed.
+  bool core_rows(const std::string& algo) {
+    for (const Pattern& p : kPatterns) {
       RenderSettings s = base;
       s.algorithm = algo;
-      s.texture_filter = TextureFilter::trilinear;
-      s.aa = AntiAliasing::msaa;
-      s.samples = 4;
-      if (!measure(s)) return 1;
+      s.aa = p.aa;
+      s.samples = p.samples;
+      if (!measure(s)) return false;
     }
+    for (TextureFilter f : {TextureFilter::nearest, TextureFilter::trilinear}) {
+      RenderSettings s = base;
+      s.algorithm = algo;
+      s.texture_filter = f;
+      if (!measure(s)) return false;
+    }
+    RenderSettings s = base;
+    s.algorithm = algo;
+    s.texture_filter = TextureFilter::trilinear;
+    s.aa = AntiAliasing::msaa;
+    s.samples = 4;
+    return measure(s);
   }
+};
 
-  // The table.
+// Writes DIR/quality.csv and DIR/quality.json. False: a file could not be written.
+bool write_tables(const Options& o, const std::vector<Row>& rows) {
   const std::filesystem::path csv_path = std::filesystem::path(o.out) / "quality.csv";
   const std::filesystem::path json_path = std::filesystem::path(o.out) / "quality.json";
   std::ofstream csv(csv_path), js(json_path);
@@ -284,10 +261,66 @@ int bench_quality(const std::vector<std::string>& args) {
   js << "  ]\n}\n";
   if (!csv || !js) {
     std::fprintf(stderr, "renderlab: error: cannot write %s\n", o.out.c_str());
-    return 1;
+    return false;
   }
   std::printf("wrote %s and %s\n", csv_path.string().c_str(), json_path.string().c_str());
-  return 0;
+  return true;
+}
+
+}  // namespace
+
+int bench_quality(const std::vector<std::string>& args) {
+  Options o;
+  if (!parse_options(args, o)) return args.empty() || args[0] != "--help" ? 2 : 0;
+  std::filesystem::create_directories(o.out);
+  const bool want_gl = std::find(o.algorithms.begin(), o.algorithms.end(), "gl") != o.algorithms.end();
+  Gpu gpu = want_gl ? open_gpu() : Gpu{};
+
+  std::vector<Row> rows;
+  for (const std::string& scene_name : o.scenes) {
+    // The scene and its settings.
+    auto scene = make_builtin_scene(scene_name);
+    if (!scene) {
+      std::fprintf(stderr, "renderlab: error: %s\n", scene.error().c_str());
+      return 1;
+    }
+    const Camera camera = scene->camera ? *scene->camera : framing_camera(*scene);
+    RenderSettings base;
+    base.width = o.width;
+    base.height = o.height;
+    base.threads = o.threads;
+    base.texture_filter = TextureFilter::bilinear;
+
+    // The reference: the z-buffer with the 16 x 16 grid.
+    RenderSettings ref_settings = base;
+    ref_settings.algorithm = "zbuffer";
+    ref_settings.aa = AntiAliasing::grid;
+    ref_settings.samples = kMaxSamples;
+    auto t_ref = Clock::now();
+    auto ref = render(*scene, camera, ref_settings);
+    if (!ref) {
+      std::fprintf(stderr, "renderlab: error: %s\n", ref.error().c_str());
+      return 1;
+    }
+    Image<uint8_t> edges = edge_mask(ref->ids);
+    std::printf("%s %dx%d: reference (zbuffer, grid 256, bilinear) %.0f ms\n", scene_name.c_str(), o.width,
+                o.height, ms_since(t_ref));
+
+    // The rows, algorithm by algorithm.
+    SceneBench bench{o, gpu, scene_name, *scene, camera, base, *ref, std::move(edges), rows};
+    for (const std::string& algo : o.algorithms) {
+      if (algo == "gl") {
+        if (!bench.gl_rows()) return 1;
+        continue;
+      }
+      if (!find_algorithm(algo)) {
+        std::fprintf(stderr, "renderlab: error: unknown algorithm '%s'\n", algo.c_str());
+        return 2;
+      }
+      if (!bench.core_rows(algo)) return 1;
+    }
+  }
+  return write_tables(o, rows) ? 0 : 1;
 }
 
 }  // namespace rlab::bench

@@ -64,6 +64,43 @@ Status assign_opt(Expected<T> parsed, std::optional<T>& field) {
   return ok_status();
 }
 
+// The flags whose values need more than one parse call (the table below).
+Status set_aa_seed(RenderOptions& o, const std::string& v) {
+  auto n = parse_int("--aa-seed", v);
+  if (!n) return Status(make_error(n.error()));
+  if (*n < 0) return Status(make_error("--aa-seed: must be >= 0"));
+  o.settings.aa_seed = uint32_t(*n);
+  return ok_status();
+}
+
+Status set_frames(RenderOptions& o, const std::string& v) {
+  auto n = parse_int("--frames", v);
+  if (!n) return Status(make_error(n.error()));
+  if (*n < 1 || *n > kMaxFrames)
+    return Status(make_error("--frames: " + v + " is out of range [1, " + std::to_string(kMaxFrames) + "]"));
+  o.frames = *n;
+  return ok_status();
+}
+
+Status set_inspect(RenderOptions& o, const std::string& v) {
+  const size_t comma = v.find(',');
+  if (comma == std::string::npos) return Status(make_error("--inspect: '" + v + "' is not X,Y"));
+  auto x = parse_int("--inspect", v.substr(0, comma)), y = parse_int("--inspect", v.substr(comma + 1));
+  if (!x || !y) return Status(make_error("--inspect: '" + v + "' is not X,Y (two integers)"));
+  if (*x < 0 || *y < 0) return Status(make_error("--inspect: '" + v + "' must be >= 0"));
+  o.inspect_x = *x;
+  o.inspect_y = *y;
+  return ok_status();
+}
+
+Status set_step(RenderOptions& o, const std::string& v) {
+  auto k = parse_int("--step", v);
+  if (!k) return Status(make_error(k.error()));
+  if (*k < 0) return Status(make_error("--step: must be >= 0"));
+  o.step = *k;
+  return ok_status();
+}
+
 const std::vector<Flag>& flags() {
   using O = RenderOptions;
   using S = const std::string&;
@@ -109,13 +146,7 @@ const std::vector<Flag>& flags() {
       {"--samples", "N", "samples per pixel, 1..256 (a square for grid and jittered, 4 for rotated; --algo gl --aa msaa: the GPU's counts, 4 on llvmpipe)", false,
        [](O& o, S v) { return assign(parse_int("--samples", v), o.settings.samples); }},
       {"--aa-seed", "N", "seed of the jittered pattern", false,
-       [](O& o, S v) {
-         auto n = parse_int("--aa-seed", v);
-         if (!n) return Status(make_error(n.error()));
-         if (*n < 0) return Status(make_error("--aa-seed: must be >= 0"));
-         o.settings.aa_seed = uint32_t(*n);
-         return ok_status();
-       }},
+       set_aa_seed},
       {"--filter", "nearest|bilinear|trilinear", "texture filter: nearest texel, bilinear, or trilinear between mipmaps; default trilinear", false,
        [](O& o, S v) { return assign(parse_texture_filter(v), o.settings.texture_filter); }},
       {"--no-texture", nullptr, "materials use their flat colour: no colour, normal or bump maps", false,
@@ -131,14 +162,7 @@ const std::vector<Flag>& flags() {
       {"--threads", "N", "worker threads, 0 = all cores (the output is identical for any N)", false,
        [](O& o, S v) { return assign(parse_int("--threads", v), o.settings.threads); }},
       {"--frames", "N", "render N times and report the median frame time; default 1", false,
-       [](O& o, S v) {
-         auto n = parse_int("--frames", v);
-         if (!n) return Status(make_error(n.error()));
-         if (*n < 1 || *n > kMaxFrames)
-           return Status(make_error("--frames: " + v + " is out of range [1, " + std::to_string(kMaxFrames) + "]"));
-         o.frames = *n;
-         return ok_status();
-       }},
+       set_frames},
       {"--out", "DIR", "output folder for color.png, depth.pfm, depth.png, ids.u32, render.json; default out", false,
        [](O& o, S v) { o.out_dir = v; return ok_status(); }},
       {"--screenshot", "FILE", "window: save a screenshot of the window to FILE (PNG)", true,
@@ -146,28 +170,13 @@ const std::vector<Flag>& flags() {
       {"--turntable", nullptr, "window: orbit the camera continuously (frame-rate demos)", true,
        [](O& o, S) { o.turntable = true; return ok_status(); }},
       {"--inspect", "X,Y", "window: pin pixel (X, Y) in the pixel inspector and its sample view", true,
-       [](O& o, S v) {
-         const size_t comma = v.find(',');
-         if (comma == std::string::npos) return Status(make_error("--inspect: '" + v + "' is not X,Y"));
-         auto x = parse_int("--inspect", v.substr(0, comma)), y = parse_int("--inspect", v.substr(comma + 1));
-         if (!x || !y) return Status(make_error("--inspect: '" + v + "' is not X,Y (two integers)"));
-         if (*x < 0 || *y < 0) return Status(make_error("--inspect: '" + v + "' must be >= 0"));
-         o.inspect_x = *x;
-         o.inspect_y = *y;
-         return ok_status();
-       }},
+       set_inspect},
       {"--error-vs-reference", nullptr, "window: start with `error vs reference` on (RMSE/PSNR against the 16x16-grid z-buffer)", true,
        [](O& o, S) { o.error_vs_reference = true; return ok_status(); }},
       {"--quit-after-frames", "N", "window: quit after N frames (after the screenshot)", true,
        [](O& o, S v) { return assign(parse_int("--quit-after-frames", v), o.quit_after_frames); }},
       {"--step", "K", "window: painters' step-through at K triangles drawn (painter-bsp: the K-th one's splitting planes outlined)", true,
-       [](O& o, S v) {
-         auto k = parse_int("--step", v);
-         if (!k) return Status(make_error(k.error()));
-         if (*k < 0) return Status(make_error("--step: must be >= 0"));
-         o.step = *k;
-         return ok_status();
-       }},
+       set_step},
   };
   return kFlags;
 }

@@ -67,9 +67,61 @@ nlohmann::json gl_multisample_json(const Frame& frame, const RenderSettings& s) 
           {"shading", "once per pixel and triangle, at the pixel centre"}};
 }
 
+// The camera: the scene's, or the one recorded in --camera FILE.
+Expected<Camera> render_camera(const Scene& scene, const RenderOptions& o) {
+  if (o.camera_file.empty()) return scene_camera(scene);
+  return read_camera_file(o.camera_file);
+}
+
+// render.json: what was rendered (scene, settings, camera), the frame's times and counters,
+// and the command line that renders it again.
+nlohmann::json render_json(const RenderOptions& o, const std::string& scene_label, const Camera& used,
+                           const Frame& frame) {
+  nlohmann::json j;
+  j["renderlab"] = "render";
+  j["scene"] = scene_label;
+  j["settings"] = settings_json(o.settings);
+  j["width"] = o.settings.width;
+  j["height"] = o.settings.height;
+  j["frames"] = o.frames;
+  j["camera"] = camera_json(used, o.settings);
+  j["median_frame_ms"] = frame.times.total_ms;
+  nlohmann::json fj = frame_json(frame);
+  j["times_ms"] = fj["times_ms"];
+  j["counters"] = fj["counters"];
+  j["extra"] = fj["extra"];
+  j["depth_clear"] = frame.depth_clear;
+  if (o.settings.algorithm == "gl" && o.settings.aa == AntiAliasing::msaa && o.settings.samples > 1)
+    j["multisample"] = gl_multisample_json(frame, o.settings);
+  j["command"] = command_line(scene_label, o.settings);
+  return j;
+}
+
+// Encodes every output file, then writes all of them or none (write_files_atomic).
+Status write_outputs(const RenderOptions& o, const std::string& scene_label, const Camera& used,
+                     const Frame& frame) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(o.out_dir, ec);
+  if (ec || !fs::is_directory(o.out_dir)) return make_error(o.out_dir + ": cannot create the output folder");
+  auto color_png = encode_png_srgb(frame.color);
+  auto depth_png = encode_png_srgb(visualize_depth(frame, used, {}));
+  if (!color_png || !depth_png) return make_error(color_png ? depth_png.error() : color_png.error());
+  std::string json_text = render_json(o, scene_label, used, frame).dump(2) + "\n";
+  fs::path dir(o.out_dir);
+  std::vector<FileContent> files = {
+      {(dir / "color.png").string(), std::move(*color_png)},
+      {(dir / "depth.pfm").string(), encode_pfm(frame.depth)},
+      {(dir / "depth.png").string(), std::move(*depth_png)},
+      {(dir / "ids.u32").string(), encode_u32(frame.ids)},
+      {(dir / "render.json").string(), Bytes(json_text.begin(), json_text.end())}};
+  return write_files_atomic(files);
+}
+
 }  // namespace
 
 int run_render(const std::vector<std::string>& args) {
+  // Parse the flags.
   for (const std::string& a : args)
     if (a == "--help" || a == "-h") {
       std::printf("usage: renderlab render [options]\n\nRenders a scene headless and writes "
@@ -90,6 +142,8 @@ int run_render(const std::vector<std::string>& args) {
     print_error("--algo: unknown algorithm '" + o.settings.algorithm + "' (expected " + names + ")");
     return 2;
   }
+
+  // Load the scene and its camera.
   std::vector<std::string> warnings;
   auto scene = load_scene(o.scene, &warnings);
   for (const std::string& w : warnings) std::fprintf(stderr, "renderlab: warning: %s\n", w.c_str());
@@ -100,68 +154,28 @@ int run_render(const std::vector<std::string>& args) {
   if (size_t degenerate = count_degenerate_triangles(*scene))
     std::fprintf(stderr, "renderlab: warning: %s: %zu degenerate (zero-area) triangle(s), skipped\n",
                  scene->name.c_str(), degenerate);
-  Camera camera = scene_camera(*scene);
-  if (!o.camera_file.empty()) {
-    auto c = read_camera_file(o.camera_file);
-    if (!c) {
-      print_error(c.error());
-      return 1;
-    }
-    camera = *c;
+  auto camera = render_camera(*scene, o);
+  if (!camera) {
+    print_error(camera.error());
+    return 1;
   }
-  auto frame = render_frames(*scene, camera, o);
+
+  // Render, then write the files.
+  auto frame = render_frames(*scene, *camera, o);
   if (!frame) {
     print_error(frame.error());
     return 1;
   }
-  Camera used = effective_camera(camera, o.settings);
-
-  // Encode everything, then write all files or none.
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(o.out_dir, ec);
-  if (ec || !fs::is_directory(o.out_dir)) {
-    print_error(o.out_dir + ": cannot create the output folder");
-    return 1;
-  }
-  auto color_png = encode_png_srgb(frame->color);
-  auto depth_png = encode_png_srgb(visualize_depth(*frame, used, {}));
-  if (!color_png || !depth_png) {
-    print_error(color_png ? depth_png.error() : color_png.error());
-    return 1;
-  }
-  nlohmann::json j;
-  j["renderlab"] = "render";
-  j["scene"] = o.scene.empty() ? scene->name : o.scene;
-  j["settings"] = settings_json(o.settings);
-  j["width"] = o.settings.width;
-  j["height"] = o.settings.height;
-  j["frames"] = o.frames;
-  j["camera"] = camera_json(used, o.settings);
-  j["median_frame_ms"] = frame->times.total_ms;
-  nlohmann::json fj = frame_json(*frame);
-  j["times_ms"] = fj["times_ms"];
-  j["counters"] = fj["counters"];
-  j["extra"] = fj["extra"];
-  j["depth_clear"] = frame->depth_clear;
-  if (o.settings.algorithm == "gl" && o.settings.aa == AntiAliasing::msaa && o.settings.samples > 1)
-    j["multisample"] = gl_multisample_json(*frame, o.settings);
-  j["command"] = command_line(j["scene"].get<std::string>(), o.settings);
-  std::string json_text = j.dump(2) + "\n";
-  fs::path dir(o.out_dir);
-  std::vector<FileContent> files = {
-      {(dir / "color.png").string(), std::move(*color_png)},
-      {(dir / "depth.pfm").string(), encode_pfm(frame->depth)},
-      {(dir / "depth.png").string(), std::move(*depth_png)},
-      {(dir / "ids.u32").string(), encode_u32(frame->ids)},
-      {(dir / "render.json").string(), Bytes(json_text.begin(), json_text.end())}};
-  if (Status st = write_files_atomic(files); !st) {
+  const Camera used = effective_camera(*camera, o.settings);
+  const std::string scene_label = o.scene.empty() ? scene->name : o.scene;
+  if (Status st = write_outputs(o, scene_label, used, *frame); !st) {
     print_error(st.error());
     return 1;
   }
+  const std::filesystem::path dir(o.out_dir);
   std::printf("%s\n", (dir / "color.png").string().c_str());
   std::fprintf(stderr, "renderlab: %s %dx%d, %s, median %.2f ms over %d frame(s); wrote %s/{color.png,depth.pfm,depth.png,ids.u32,render.json}\n",
-               j["scene"].get<std::string>().c_str(), o.settings.width, o.settings.height,
+               scene_label.c_str(), o.settings.width, o.settings.height,
                o.settings.algorithm.c_str(), frame->times.total_ms, o.frames, o.out_dir.c_str());
   return 0;
 }
