@@ -181,6 +181,60 @@ int sweep(const Options& o, int threads) {
   return 0;
 }
 
+// The core BVH and kd-tree: build times over the rounds (the last build kept), trace times
+// per round and the ids the last round found.
+struct CoreRuns {
+  rc::Bvh bvh;
+  rc::KdTree kd;
+  std::vector<double> bvh_build, kd_build, bvh_ms, bvh_moller_ms, kd_ms;
+  std::vector<uint32_t> ids_bvh, ids_kd, scratch;
+
+  void build(const std::vector<rc::TrianglePoints>& tris, int threads, int rounds) {
+    rc::BvhBuildOptions bo;
+    bo.threads = threads;
+    for (int r = 0; r < rounds; ++r) {
+      bvh = rc::build_bvh(tris, bo);
+      bvh_build.push_back(bvh.build_ms);
+      kd = rc::build_kdtree(tris);
+      kd_build.push_back(kd.build_ms);
+    }
+  }
+
+  // One round: the BVH with both intersection tests, the kd-tree with the watertight one.
+  void trace_round(const std::vector<rc::Ray>& rays, int threads) {
+    bvh_ms.push_back(trace_all(rays, ids_bvh, threads, 1, [&](const rc::Ray& ray) {
+      rc::RayStats st;
+      return rc::bvh_closest<IntersectTest::watertight>(bvh, rc::make_ray_data(ray), st).triangle;
+    }));
+    bvh_moller_ms.push_back(trace_all(rays, scratch, threads, 1, [&](const rc::Ray& ray) {
+      rc::RayStats st;
+      return rc::bvh_closest<IntersectTest::moller>(bvh, rc::make_ray_data(ray), st).triangle;
+    }));
+    kd_ms.push_back(trace_all(rays, ids_kd, threads, 1, [&](const rc::Ray& ray) {
+      rc::RayStats st;
+      return rc::kd_closest<IntersectTest::watertight>(kd, rc::make_ray_data(ray), st).triangle;
+    }));
+  }
+
+  void print(size_t rays, size_t triangles) const {
+    size_t hits = 0, kd_same = 0;
+    for (size_t i = 0; i < rays; ++i) {
+      hits += ids_bvh[i] != kBackgroundId;
+      kd_same += ids_kd[i] == ids_bvh[i];
+    }
+    const double mrays = double(rays) / 1e3;  // rays per ms / 1e3 = Mrays/s
+    std::printf("hits: %zu of %zu rays (%.1f%%); kd-tree ids equal to BVH ids: %zu\n", hits, rays,
+                100.0 * double(hits) / double(rays), kd_same);
+    std::printf("%-34s %10s %12s %14s\n", "", "build ms", "trace ms", "Mrays/s");
+    std::printf("%-34s %10.2f %12.2f %14.2f\n", "core BVH (watertight)", median(bvh_build), median(bvh_ms), mrays / median(bvh_ms));
+    std::printf("%-34s %10s %12.2f %14.2f\n", "core BVH (Moller-Trumbore)", "", median(bvh_moller_ms), mrays / median(bvh_moller_ms));
+    std::printf("%-34s %10.2f %12.2f %14.2f\n", "core kd-tree (watertight)", median(kd_build), median(kd_ms), mrays / median(kd_ms));
+    std::printf("BVH: %zu nodes, depth %d, %.1f bytes/triangle; kd-tree: %zu nodes, depth %d, %.2f refs/triangle, %.1f bytes/triangle\n",
+                bvh.nodes.size(), bvh.depth, bvh.bytes_per_triangle(), kd.nodes.size(), kd.depth,
+                double(kd.refs.size()) / double(std::max<size_t>(1, triangles)), kd.bytes_per_triangle());
+  }
+};
+
 }  // namespace
 
 int bench_raycast(const std::vector<std::string>& args) {
@@ -203,17 +257,8 @@ int bench_raycast(const std::vector<std::string>& args) {
               o.scene.c_str(), tris.size(), o.width, o.height, rays.size(), threads, o.rounds);
 
   // Builds.
-  std::vector<double> bvh_build, kd_build;
-  rc::Bvh bvh;
-  rc::KdTree kd;
-  rc::BvhBuildOptions bo;
-  bo.threads = threads;
-  for (int r = 0; r < o.rounds; ++r) {
-    bvh = rc::build_bvh(tris, bo);
-    bvh_build.push_back(bvh.build_ms);
-    kd = rc::build_kdtree(tris);
-    kd_build.push_back(kd.build_ms);
-  }
+  CoreRuns core;
+  core.build(tris, threads, o.rounds);
 #ifdef RLAB_HAVE_EMBREE
   std::vector<double> embree_hq_build, embree_build;
   for (int r = 0; r < o.rounds; ++r) {
@@ -223,24 +268,13 @@ int bench_raycast(const std::vector<std::string>& args) {
     embree_build.push_back(mq.build_ms);
   }
   Embree embree(tris, RTC_BUILD_QUALITY_HIGH);
+  std::vector<double> embree_ms;
+  std::vector<uint32_t> ids_embree;
 #endif
 
   // Traversal, rounds interleaved.
-  std::vector<double> bvh_ms, bvh_moller_ms, kd_ms, embree_ms;
-  std::vector<uint32_t> ids_bvh, ids_kd, ids_embree, scratch;
   for (int r = 0; r < o.rounds; ++r) {
-    bvh_ms.push_back(trace_all(rays, ids_bvh, threads, 1, [&](const rc::Ray& ray) {
-      rc::RayStats st;
-      return rc::bvh_closest<IntersectTest::watertight>(bvh, rc::make_ray_data(ray), st).triangle;
-    }));
-    bvh_moller_ms.push_back(trace_all(rays, scratch, threads, 1, [&](const rc::Ray& ray) {
-      rc::RayStats st;
-      return rc::bvh_closest<IntersectTest::moller>(bvh, rc::make_ray_data(ray), st).triangle;
-    }));
-    kd_ms.push_back(trace_all(rays, ids_kd, threads, 1, [&](const rc::Ray& ray) {
-      rc::RayStats st;
-      return rc::kd_closest<IntersectTest::watertight>(kd, rc::make_ray_data(ray), st).triangle;
-    }));
+    core.trace_round(rays, threads);
 #ifdef RLAB_HAVE_EMBREE
     embree_ms.push_back(trace_all(rays, ids_embree, threads, 1, [&](const rc::Ray& ray) {
       RTCIntersectContext ctx;
@@ -249,29 +283,18 @@ int bench_raycast(const std::vector<std::string>& args) {
     }));
 #endif
   }
-  size_t hits = 0, kd_same = 0;
-  for (size_t i = 0; i < rays.size(); ++i) {
-    hits += ids_bvh[i] != kBackgroundId;
-    kd_same += ids_kd[i] == ids_bvh[i];
-  }
-  const double mrays = double(rays.size()) / 1e3;  // rays per ms / 1e3 = Mrays/s
-  std::printf("hits: %zu of %zu rays (%.1f%%); kd-tree ids equal to BVH ids: %zu\n", hits, rays.size(),
-              100.0 * double(hits) / double(rays.size()), kd_same);
-  std::printf("%-34s %10s %12s %14s\n", "", "build ms", "trace ms", "Mrays/s");
-  std::printf("%-34s %10.2f %12.2f %14.2f\n", "core BVH (watertight)", median(bvh_build), median(bvh_ms), mrays / median(bvh_ms));
-  std::printf("%-34s %10s %12.2f %14.2f\n", "core BVH (Moller-Trumbore)", "", median(bvh_moller_ms), mrays / median(bvh_moller_ms));
-  std::printf("%-34s %10.2f %12.2f %14.2f\n", "core kd-tree (watertight)", median(kd_build), median(kd_ms), mrays / median(kd_ms));
-  std::printf("BVH: %zu nodes, depth %d, %.1f bytes/triangle; kd-tree: %zu nodes, depth %d, %.2f refs/triangle, %.1f bytes/triangle\n",
-              bvh.nodes.size(), bvh.depth, bvh.bytes_per_triangle(), kd.nodes.size(), kd.depth,
-              double(kd.refs.size()) / double(std::max<size_t>(1, tris.size())), kd.bytes_per_triangle());
+
+  // Results.
+  core.print(rays.size(), tris.size());
 #ifdef RLAB_HAVE_EMBREE
   size_t embree_same = 0;
-  for (size_t i = 0; i < rays.size(); ++i) embree_same += ids_embree[i] == ids_bvh[i];
+  for (size_t i = 0; i < rays.size(); ++i) embree_same += ids_embree[i] == core.ids_bvh[i];
+  const double mrays = double(rays.size()) / 1e3;
   std::printf("%-34s %10.2f %12.2f %14.2f\n", "Embree 3 rtcIntersect1 (high q.)", median(embree_hq_build), median(embree_ms),
               mrays / median(embree_ms));
   std::printf("%-34s %10.2f\n", "Embree 3 build (medium quality)", median(embree_build));
   std::printf("ratios: BVH rays/s = %.2fx Embree's (target >= 0.5); BVH build = %.2fx Embree's high-quality build (target <= 2)\n",
-              median(embree_ms) / median(bvh_ms), median(bvh_build) / median(embree_hq_build));
+              median(embree_ms) / median(core.bvh_ms), median(core.bvh_build) / median(embree_hq_build));
   std::printf("Embree ids equal to BVH ids: %zu of %zu (%.4f%%)\n", embree_same, rays.size(),
               100.0 * double(embree_same) / double(rays.size()));
 #else
