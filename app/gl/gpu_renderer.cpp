@@ -72,6 +72,176 @@ bool is_supersampled(const RenderSettings& s) {
 }
 bool is_multisampled(const RenderSettings& s) { return s.aa == AntiAliasing::msaa && s.samples > 1; }
 
+// Three vertices per triangle with the triangle's geometric normal
+// Ng = normalize((p1 - p0) x (p2 - p0)), (0, 0, 1) when degenerate, and its position and
+// uv edges, as core/rlab/shading/shade_pass.cpp computes them (the texture footprint).
+std::vector<Vertex> expand_vertices(const WorldGeometry& world) {
+  const size_t n = world.triangles.size();
+  std::vector<Vertex> vertices(n * 3);
+  for (size_t t = 0; t < n; ++t) {
+    const glm::uvec3 tri = world.triangles[t];
+    const Vec3 p0 = world.positions[tri.x], p1 = world.positions[tri.y], p2 = world.positions[tri.z];
+    Vec3 ng = glm::cross(p1 - p0, p2 - p0);
+    float len = glm::length(ng);
+    ng = len > 0.0f ? ng / len : Vec3(0, 0, 1);
+    const Vec3 e1 = p1 - p0, e2 = p2 - p0;
+    const Vec2 uv0 = world.uvs[tri.x];
+    const Vec4 uv_edges(world.uvs[tri.y] - uv0, world.uvs[tri.z] - uv0);
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t i = tri[k];
+      Vertex& v = vertices[t * 3 + size_t(k)];
+      std::memcpy(v.position, &world.positions[i], sizeof v.position);
+      std::memcpy(v.normal, &world.normals[i], sizeof v.normal);
+      std::memcpy(v.uv, &world.uvs[i], sizeof v.uv);
+      std::memcpy(v.face_normal, &ng, sizeof v.face_normal);
+      std::memcpy(v.edge1, &e1, sizeof v.edge1);
+      std::memcpy(v.edge2, &e2, sizeof v.edge2);
+      std::memcpy(v.uv_edges, &uv_edges, sizeof v.uv_edges);
+    }
+  }
+  return vertices;
+}
+
+// The Vertex layout as attributes 0..6 of the bound vertex array and buffer.
+void set_vertex_attributes() {
+  const GLsizei stride = sizeof(Vertex);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, position)));
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, normal)));
+  glEnableVertexAttribArray(2);
+  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, uv)));
+  glEnableVertexAttribArray(3);
+  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, face_normal)));
+  glEnableVertexAttribArray(4);
+  glVertexAttribPointer(4, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, edge1)));
+  glEnableVertexAttribArray(5);
+  glVertexAttribPointer(5, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, edge2)));
+  glEnableVertexAttribArray(6);
+  glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, uv_edges)));
+}
+
+// One texture: RGB32F, linear, image row 0 first, with its mip chain as levels 1.. (built
+// here when the texture has none); its (mip levels, 0 repeat / 1 clamp) into levels_wrap.
+Status upload_texture(const Texture& texture, GLint max_size, GLuint& name, Vec2& levels_wrap) {
+  const ColorImage& img = texture.texels;
+  if (img.width > max_size || img.height > max_size)
+    return make_error("texture '" + texture.name + "': " + std::to_string(img.width) + "x" +
+                      std::to_string(img.height) + " exceeds GL_MAX_TEXTURE_SIZE " + std::to_string(max_size));
+  glGenTextures(1, &name);
+  glBindTexture(GL_TEXTURE_2D, name);
+  glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+  glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, img.width, img.height, 0, GL_RGB, GL_FLOAT, img.pixels.data());
+  const std::vector<ColorImage> built =
+      texture.mips.empty() ? build_mip_chain(img) : std::vector<ColorImage>{};
+  const std::vector<ColorImage>& mips = texture.mips.empty() ? built : texture.mips;
+  for (size_t k = 0; k < mips.size(); ++k)
+    glTexImage2D(GL_TEXTURE_2D, GLint(k + 1), GL_RGB32F, mips[k].width, mips[k].height, 0, GL_RGB,
+                 GL_FLOAT, mips[k].pixels.data());
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(mips.size()));
+  levels_wrap = Vec2(float(mips.size() + 1), texture.wrap == Wrap::clamp ? 1.0f : 0.0f);
+  return ok_status();
+}
+
+// The fixed state of a draw: the target, viewport, window origin and depth range, facing,
+// culling and the depth test.
+void set_fixed_state(const RenderSettings& settings, bool upper_left, bool has_clip_control, bool reversed,
+                     bool multisample) {
+  glViewport(0, 0, settings.width, settings.height);
+  if (has_clip_control)
+    glClipControl(upper_left ? GL_UPPER_LEFT : GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
+  glDisable(GL_BLEND);
+  glDisable(GL_SCISSOR_TEST);
+  glDisable(GL_STENCIL_TEST);
+  if (multisample)
+    glEnable(GL_MULTISAMPLE);  // coverage and depth per sample, one shader invocation per pixel
+  else
+    glDisable(GL_MULTISAMPLE);
+  glDisable(GL_SAMPLE_SHADING);
+  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
+  glDisable(GL_DEPTH_CLAMP);
+  glDisable(GL_FRAMEBUFFER_SRGB);
+  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+  glDepthMask(GL_TRUE);
+  glDepthRange(0.0, 1.0);
+  glFrontFace(GL_CCW);  // counter-clockwise in NDC = front (glClipControl keeps this)
+  if (settings.cull_backfaces) {
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+  } else {
+    glDisable(GL_CULL_FACE);
+  }
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(reversed ? GL_GREATER : GL_LESS);
+  glProvokingVertex(GL_FIRST_VERTEX_CONVENTION);
+}
+
+// Background colour, background id, (0, 0) barycentrics, far depth.
+void clear_targets(const Vec3& background_color, bool reversed) {
+  const float background[4] = {background_color.x, background_color.y, background_color.z, 1.0f};
+  const GLuint background_id[4] = {kBackgroundId, 0, 0, 0};
+  const float zero[4] = {0, 0, 0, 0};
+  glClearBufferfv(GL_COLOR, 0, background);
+  glClearBufferuiv(GL_COLOR, 1, background_id);
+  glClearBufferfv(GL_COLOR, 2, zero);
+  const float clear_depth = reversed ? 0.0f : 1.0f;
+  glClearBufferfv(GL_DEPTH, 0, &clear_depth);
+}
+
+// A supersampling pass samples at pixel centre + subpixel_offset: core's setup subtracts
+// the offset from window coordinates (x right, y down), i.e. NDC moves by
+// (-2 dx / W, +2 dy / H), a translation applied after the projection.
+Mat4 sample_view_projection(const Camera& cam, const RenderSettings& settings, bool reversed) {
+  const float aspect = float(settings.width) / float(settings.height);
+  Mat4 sample_shift(1.0f);
+  sample_shift[3][0] = -2.0f * settings.subpixel_offset.x / float(settings.width);
+  sample_shift[3][1] = 2.0f * settings.subpixel_offset.y / float(settings.height);
+  const DepthConvention convention = reversed ? DepthConvention::reversed : DepthConvention::standard;
+  return sample_shift * projection_matrix(cam, aspect, convention) * view_matrix(cam);
+}
+
+// The uniforms that hold for the whole frame: eye, shading model, ambient, lights, texture
+// filter and core's per-frame pixel footprint.
+void set_frame_uniforms(GLuint program, const Camera& cam, const RenderSettings& settings, const Scene& scene) {
+  auto loc = [program](const char* name) { return glGetUniformLocation(program, name); };
+  glUniform3fv(loc("u_eye"), 1, &cam.position.x);
+  glUniform1i(loc("u_model"), int(settings.shading));
+  glUniform1i(loc("u_use_ambient"), settings.ambient ? 1 : 0);
+  const Vec3 ambient = settings.ambient_color.value_or(scene.ambient);
+  glUniform3fv(loc("u_ambient"), 1, &ambient.x);
+  std::vector<Vec4> light(scene.lights.size());
+  std::vector<Vec3> intensity(scene.lights.size());
+  for (size_t i = 0; i < scene.lights.size(); ++i) {
+    const Light& l = scene.lights[i];
+    // Directional: shading.h's -normalize(direction), computed here with the same glm call.
+    light[i] = l.type == LightType::directional ? Vec4(-glm::normalize(l.direction), 1.0f)
+                                                : Vec4(l.position, 0.0f);
+    intensity[i] = l.intensity;
+  }
+  glUniform1i(loc("u_light_count"), GLint(light.size()));
+  if (!light.empty()) {
+    glUniform4fv(loc("u_light"), GLsizei(light.size()), &light[0].x);
+    glUniform3fv(loc("u_light_intensity"), GLsizei(intensity.size()), &intensity[0].x);
+  }
+  glUniform1i(loc("u_texture"), 0);
+  glUniform1i(loc("u_filter"), int(settings.texture_filter));
+  const PixelFootprint footprint = pixel_footprint(cam, settings);  // core's, per frame
+  glUniform3fv(loc("u_fp_eye"), 1, &footprint.eye.x);
+  glUniform3fv(loc("u_fp_forward"), 1, &footprint.forward.x);
+  glUniform3fv(loc("u_fp_step_x"), 1, &footprint.step_x.x);
+  glUniform3fv(loc("u_fp_step_y"), 1, &footprint.step_y.x);
+}
+
+// GL's defaults for what draw() changed (clip control, provoking vertex, culling, depth func).
+void restore_default_state(bool has_clip_control) {
+  if (has_clip_control) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // GL's default back
+  glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
+  glDisable(GL_CULL_FACE);
+  glDepthFunc(GL_LESS);
+}
+
 }  // namespace
 
 Expected<std::unique_ptr<GpuRenderer>> GpuRenderer::create(GpuOptions options) {
@@ -138,31 +308,8 @@ Status GpuRenderer::set_scene(const Scene& scene) {
   if (n * 3 > size_t(std::numeric_limits<GLint>::max()))
     return make_error("scene: " + std::to_string(n) + " triangles are too many for one vertex buffer");
 
-  // Expand to three vertices per triangle with the triangle's geometric normal
-  // Ng = normalize((p1 - p0) x (p2 - p0)), (0, 0, 1) when degenerate, and its position and
-  // uv edges, as core/rlab/shading/shade_pass.cpp computes them (the texture footprint).
-  std::vector<Vertex> vertices(n * 3);
-  for (size_t t = 0; t < n; ++t) {
-    const glm::uvec3 tri = world.triangles[t];
-    const Vec3 p0 = world.positions[tri.x], p1 = world.positions[tri.y], p2 = world.positions[tri.z];
-    Vec3 ng = glm::cross(p1 - p0, p2 - p0);
-    float len = glm::length(ng);
-    ng = len > 0.0f ? ng / len : Vec3(0, 0, 1);
-    const Vec3 e1 = p1 - p0, e2 = p2 - p0;
-    const Vec2 uv0 = world.uvs[tri.x];
-    const Vec4 uv_edges(world.uvs[tri.y] - uv0, world.uvs[tri.z] - uv0);
-    for (int k = 0; k < 3; ++k) {
-      const uint32_t i = tri[k];
-      Vertex& v = vertices[t * 3 + size_t(k)];
-      std::memcpy(v.position, &world.positions[i], sizeof v.position);
-      std::memcpy(v.normal, &world.normals[i], sizeof v.normal);
-      std::memcpy(v.uv, &world.uvs[i], sizeof v.uv);
-      std::memcpy(v.face_normal, &ng, sizeof v.face_normal);
-      std::memcpy(v.edge1, &e1, sizeof v.edge1);
-      std::memcpy(v.edge2, &e2, sizeof v.edge2);
-      std::memcpy(v.uv_edges, &uv_edges, sizeof v.uv_edges);
-    }
-  }
+  // Expand to three vertices per triangle, with the triangle's normal and edges.
+  const std::vector<Vertex> vertices = expand_vertices(world);
 
   // One draw per run of consecutive triangles with the same material.
   draws_.clear();
@@ -178,21 +325,7 @@ Status GpuRenderer::set_scene(const Scene& scene) {
   if (!vbo_) glGenBuffers(1, &vbo_);
   glBindBuffer(GL_ARRAY_BUFFER, vbo_);
   glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(Vertex)), vertices.data(), GL_STATIC_DRAW);
-  const GLsizei stride = sizeof(Vertex);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, position)));
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, normal)));
-  glEnableVertexAttribArray(2);
-  glVertexAttribPointer(2, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, uv)));
-  glEnableVertexAttribArray(3);
-  glVertexAttribPointer(3, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, face_normal)));
-  glEnableVertexAttribArray(4);
-  glVertexAttribPointer(4, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, edge1)));
-  glEnableVertexAttribArray(5);
-  glVertexAttribPointer(5, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, edge2)));
-  glEnableVertexAttribArray(6);
-  glVertexAttribPointer(6, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(offsetof(Vertex, uv_edges)));
+  set_vertex_attributes();
   glBindVertexArray(0);
 
   // Upload the textures: RGB32F, linear, image row 0 first (uv (0, 0) = top-left, as
@@ -204,24 +337,8 @@ Status GpuRenderer::set_scene(const Scene& scene) {
   GLint max_size = 0;
   glGetIntegerv(GL_MAX_TEXTURE_SIZE, &max_size);
   for (size_t i = 0; i < scene.textures.size(); ++i) {
-    const ColorImage& img = scene.textures[i].texels;
-    if (img.width > max_size || img.height > max_size)
-      return make_error("texture '" + scene.textures[i].name + "': " + std::to_string(img.width) + "x" +
-                        std::to_string(img.height) + " exceeds GL_MAX_TEXTURE_SIZE " + std::to_string(max_size));
-    glGenTextures(1, &textures_[i]);
-    glBindTexture(GL_TEXTURE_2D, textures_[i]);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, img.width, img.height, 0, GL_RGB, GL_FLOAT, img.pixels.data());
-    const std::vector<ColorImage> built =
-        scene.textures[i].mips.empty() ? build_mip_chain(img) : std::vector<ColorImage>{};
-    const std::vector<ColorImage>& mips = scene.textures[i].mips.empty() ? built : scene.textures[i].mips;
-    for (size_t k = 0; k < mips.size(); ++k)
-      glTexImage2D(GL_TEXTURE_2D, GLint(k + 1), GL_RGB32F, mips[k].width, mips[k].height, 0, GL_RGB,
-                   GL_FLOAT, mips[k].pixels.data());
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, GLint(mips.size()));
-    texture_levels_wrap_[i] = Vec2(float(mips.size() + 1), scene.textures[i].wrap == Wrap::clamp ? 1.0f : 0.0f);
+    if (Status st = upload_texture(scene.textures[i], max_size, textures_[i], texture_levels_wrap_[i]); !st)
+      return st;
   }
   glBindTexture(GL_TEXTURE_2D, 0);
 
@@ -286,91 +403,24 @@ Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings, G
 
   // Fixed state: the window origin and depth range, facing, culling, depth test.
   glBindFramebuffer(GL_FRAMEBUFFER, target);
-  glViewport(0, 0, settings.width, settings.height);
-  if (has_clip_control_)
-    glClipControl(upper_left_ ? GL_UPPER_LEFT : GL_LOWER_LEFT, reversed ? GL_ZERO_TO_ONE : GL_NEGATIVE_ONE_TO_ONE);
-  glDisable(GL_BLEND);
-  glDisable(GL_SCISSOR_TEST);
-  glDisable(GL_STENCIL_TEST);
-  if (multisample)
-    glEnable(GL_MULTISAMPLE);  // coverage and depth per sample, one shader invocation per pixel
-  else
-    glDisable(GL_MULTISAMPLE);
-  glDisable(GL_SAMPLE_SHADING);
-  glDisable(GL_SAMPLE_ALPHA_TO_COVERAGE);
-  glDisable(GL_DEPTH_CLAMP);
-  glDisable(GL_FRAMEBUFFER_SRGB);
-  glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-  glDepthMask(GL_TRUE);
-  glDepthRange(0.0, 1.0);
-  glFrontFace(GL_CCW);  // counter-clockwise in NDC = front (glClipControl keeps this)
-  if (settings.cull_backfaces) {
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
-  } else {
-    glDisable(GL_CULL_FACE);
-  }
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(reversed ? GL_GREATER : GL_LESS);
-  glProvokingVertex(GL_FIRST_VERTEX_CONVENTION);
+  set_fixed_state(settings, upper_left_, has_clip_control_, reversed, multisample);
 
   // Clear: background colour, background id, (0, 0) barycentrics, far depth.
-  const float background[4] = {scene_.background.x, scene_.background.y, scene_.background.z, 1.0f};
-  const GLuint background_id[4] = {kBackgroundId, 0, 0, 0};
-  const float zero[4] = {0, 0, 0, 0};
-  glClearBufferfv(GL_COLOR, 0, background);
-  glClearBufferuiv(GL_COLOR, 1, background_id);
-  glClearBufferfv(GL_COLOR, 2, zero);
-  const float clear_depth = reversed ? 0.0f : 1.0f;
-  glClearBufferfv(GL_DEPTH, 0, &clear_depth);
+  clear_targets(scene_.background, reversed);
 
-  // Per-frame uniforms. A supersampling pass samples at pixel centre + subpixel_offset:
-  // core's setup subtracts the offset from window coordinates (x right, y down), i.e. NDC
-  // moves by (-2 dx / W, +2 dy / H), a translation applied after the projection.
+  // Per-frame uniforms: the view-projection shifted to the sample position, the lights.
   const Camera cam = effective_camera(camera, settings);
-  const float aspect = float(settings.width) / float(settings.height);
-  Mat4 sample_shift(1.0f);
-  sample_shift[3][0] = -2.0f * settings.subpixel_offset.x / float(settings.width);
-  sample_shift[3][1] = 2.0f * settings.subpixel_offset.y / float(settings.height);
-  const Mat4 view_projection =
-      sample_shift *
-      projection_matrix(cam, aspect, reversed ? DepthConvention::reversed : DepthConvention::standard) *
-      view_matrix(cam);
+  const Mat4 view_projection = sample_view_projection(cam, settings, reversed);
   auto linked = this->program(normal_variant(settings), settings.interpolation, multisample);
   if (!linked) return make_error(linked.error());
   const GLuint program = *linked;
   glUseProgram(program);
   auto loc = [program](const char* name) { return glGetUniformLocation(program, name); };
   glUniformMatrix4fv(loc("u_view_projection"), 1, GL_FALSE, &view_projection[0][0]);
-  glUniform3fv(loc("u_eye"), 1, &cam.position.x);
-  glUniform1i(loc("u_model"), int(settings.shading));
-  glUniform1i(loc("u_use_ambient"), settings.ambient ? 1 : 0);
-  const Vec3 ambient = settings.ambient_color.value_or(scene_.ambient);
-  glUniform3fv(loc("u_ambient"), 1, &ambient.x);
-  std::vector<Vec4> light(scene_.lights.size());
-  std::vector<Vec3> intensity(scene_.lights.size());
-  for (size_t i = 0; i < scene_.lights.size(); ++i) {
-    const Light& l = scene_.lights[i];
-    // Directional: shading.h's -normalize(direction), computed here with the same glm call.
-    light[i] = l.type == LightType::directional ? Vec4(-glm::normalize(l.direction), 1.0f)
-                                                : Vec4(l.position, 0.0f);
-    intensity[i] = l.intensity;
-  }
-  glUniform1i(loc("u_light_count"), GLint(light.size()));
-  if (!light.empty()) {
-    glUniform4fv(loc("u_light"), GLsizei(light.size()), &light[0].x);
-    glUniform3fv(loc("u_light_intensity"), GLsizei(intensity.size()), &intensity[0].x);
-  }
-  glUniform1i(loc("u_texture"), 0);
+  set_frame_uniforms(program, cam, settings, scene_);
   const GLint loc_diffuse = loc("u_diffuse"), loc_specular = loc("u_specular"),
               loc_shininess = loc("u_shininess"), loc_has_texture = loc("u_has_texture"),
               loc_id_base = loc("u_id_base"), loc_levels = loc("u_levels"), loc_wrap = loc("u_wrap");
-  glUniform1i(loc("u_filter"), int(settings.texture_filter));
-  const PixelFootprint footprint = pixel_footprint(cam, settings);  // core's, per frame
-  glUniform3fv(loc("u_fp_eye"), 1, &footprint.eye.x);
-  glUniform3fv(loc("u_fp_forward"), 1, &footprint.forward.x);
-  glUniform3fv(loc("u_fp_step_x"), 1, &footprint.step_x.x);
-  glUniform3fv(loc("u_fp_step_y"), 1, &footprint.step_y.x);
 
   // Draw the material runs in scene triangle order.
   glActiveTexture(GL_TEXTURE0);
@@ -395,10 +445,7 @@ Status GpuRenderer::draw(const Camera& camera, const RenderSettings& settings, G
   glBindTexture(GL_TEXTURE_2D, 0);
   glUseProgram(0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  if (has_clip_control_) glClipControl(GL_LOWER_LEFT, GL_NEGATIVE_ONE_TO_ONE);  // GL's default back
-  glProvokingVertex(GL_LAST_VERTEX_CONVENTION);
-  glDisable(GL_CULL_FACE);
-  glDepthFunc(GL_LESS);
+  restore_default_state(has_clip_control_);
   if (std::string e = take_gl_errors("GPU renderer: draw"); !e.empty()) return make_error(e);
   return ok_status();
 }
