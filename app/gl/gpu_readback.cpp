@@ -24,6 +24,22 @@ void flip_rows(Pixels& pixels, int width, int height) {
                      pixels.begin() + ptrdiff_t(height - 1 - y) * width);
 }
 
+// The colour and ids of a single-sample pass, row 0 at the top of the image.
+void read_color_and_ids(GLuint fbo, int w, int h, bool upper_left, std::vector<Vec3>& color,
+                        std::vector<uint32_t>& ids) {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo);
+  glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  glReadBuffer(GL_COLOR_ATTACHMENT0);
+  glReadPixels(0, 0, w, h, GL_RGB, GL_FLOAT, color.data());
+  glReadBuffer(GL_COLOR_ATTACHMENT1);
+  glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  if (!upper_left) {
+    flip_rows(color, w, h);
+    flip_rows(ids, w, h);
+  }
+}
+
 }  // namespace
 
 Frame GpuRenderer::read_frame(const RenderSettings& settings, bool multisample) const {
@@ -80,9 +96,9 @@ Expected<Frame> GpuRenderer::render_supersampled(const Camera& camera, const Ren
   RenderSettings pass = settings;
   pass.aa = AntiAliasing::none;
   pass.samples = 1;
-  // Each pass shades one of N samples spaced 1 / sqrt(N) of a pixel apart: core's per-sample
-  // texture footprint (RenderSettings::footprint_scale, as core/rlab/sampling/sampling.cpp
-  // sets it).
+  // Each pass shades one of N samples spaced 1 / sqrt(N) of a pixel apart: core's
+  // per-sample texture footprint (RenderSettings::footprint_scale, as
+  // core/rlab/sampling/sampling.cpp sets it).
   pass.footprint_scale = 1.0f / std::sqrt(float(positions.size()));
   if (Status st = prepare(camera, pass); !st) return make_error(st.error());
   const int w = settings.width, h = settings.height;
@@ -106,17 +122,7 @@ Expected<Frame> GpuRenderer::render_supersampled(const Camera& camera, const Ren
         c = result.color.pixels.data();
         id = result.ids.pixels.data();
       } else {
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
-        glPixelStorei(GL_PACK_ALIGNMENT, 4);
-        glReadBuffer(GL_COLOR_ATTACHMENT0);
-        glReadPixels(0, 0, w, h, GL_RGB, GL_FLOAT, color.data());
-        glReadBuffer(GL_COLOR_ATTACHMENT1);
-        glReadPixels(0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, ids.data());
-        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
-        if (!upper_left_) {
-          flip_rows(color, w, h);
-          flip_rows(ids, w, h);
-        }
+        read_color_and_ids(fbo_, w, h, upper_left_, color, ids);
       }
       for (size_t i = 0; i < n; ++i) {
         sum[i] += c[i];

@@ -223,6 +223,7 @@ template <InsideTest Inside, DepthFormat Format, DepthTest Test>
 void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool perspective,
                Target& target, BandCounters& k) {
   using Store = DepthStore<Format>;
+  // Set up the triangle once: edge functions, top-left fill-rule biases, 1 / area, corners.
   Edges edges;
   edges.set(t);
   int64_t bias[3];
@@ -294,6 +295,8 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
     bary[i] = scene_bary(t, corners, lambda, perspective);
     if (writes) writes[i] += 1.0f;
   };
+  // Draw the fragments: directly, or (a large triangle without a depth test) deferred to the
+  // band's resolve.
   const bool defer = Test == DepthTest::always &&
                      int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) >= kDeferArea;
   if (!defer) {
@@ -319,6 +322,7 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
       if (writes) writes[i] += 1.0f;
     });
   }
+  // Store the counters, once per triangle.
   k.tested += tested;
   k.inside += inside;
   k.passed += passed;

@@ -176,6 +176,7 @@ void batch_halfway(int count, Batch& o) {
 RLAB_VECTORISED
 bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int count, Vec3* out) const {
   if (gouraud_ || t.m.normal.level0 || t.m.bump.level0) return false;
+  // Gather the triangle's corners, vertex normals and the eye as plain arrays.
   GeometryIn g;
   for (int k = 0; k < 3; ++k) {
     g.p0[k] = t.p0[k], g.p1[k] = t.p1[k], g.p2[k] = t.p2[k], g.ng[k] = t.ng[k];
@@ -188,6 +189,7 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
                         (t.m.s.x > 0 || t.m.s.y > 0 || t.m.s.z > 0);
   const Vec3 ambient = setup_.use_ambient ? setup_.ambient : Vec3(0.0f);
   const TextureFilter filter = settings_.texture_filter;
+  // Gather the texture footprint's per-triangle terms and the corners' uvs.
   FootprintIn f{};
   for (int k = 0; k < 3; ++k) {
     f.eye[k] = footprint_.eye[k], f.forward[k] = footprint_.forward[k];
@@ -219,10 +221,12 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
   float b1[kBatch], b2[kBatch];
   for (int start = 0; start < count; start += kBatch) {
     const int n = std::min(kBatch, count - start);
+    // Interpolate the batch's positions and normals (view vectors, footprints as needed).
     for (int i = 0; i < n; ++i) b1[i] = bary[start + i].x, b2[i] = bary[start + i].y;
     batch_geometry(g, b1, b2, n, o);
     if (specular) batch_view(g.eye, n, o);
     if (trilinear) batch_footprint(f, n, o);
+    // Diffuse reflectance: d times the texel, or d.
     if (t.m.color.level0) {
       batch_uv(uv0, uv1, uv2, b1, b2, n, o);
       // mip_lambda = log2(rho), taken inside; nearest and bilinear do not read rho.
@@ -234,6 +238,7 @@ bool ShadeContext::shade_span(const TriangleCache& t, const Vec2* bary, int coun
     } else {
       for (int i = 0; i < n; ++i) o.dr[i] = t.m.d.x, o.dg[i] = t.m.d.y, o.db[i] = t.m.d.z;
     }
+    // Sum the ambient term and each light's diffuse and specular terms.
     for (int i = 0; i < n; ++i) o.cr[i] = ambient.x, o.cg[i] = ambient.y, o.cb[i] = ambient.z;
     if (setup_.model == ShadingModel::flat_color) {
       for (int i = 0; i < n; ++i) o.cr[i] += o.dr[i], o.cg[i] += o.dg[i], o.cb[i] += o.db[i];
