@@ -1,6 +1,10 @@
 // Scene files: glTF 2.0 (.gltf with external or data-URI buffers, .glb) through tinygltf,
 // Wavefront OBJ + MTL through tinyobjloader, into the plain rlab::Scene.
 //
+// Implementation: scene_io.cpp (the extension picks the loader; normals, defaults and
+// validate() for every format), gltf_loader.cpp, obj_loader.cpp, image_file.cpp (texture
+// images), sharing scene_io_internal.h.
+//
 // Sources: Khronos glTF 2.0 specification (sec. 3.5 node transforms, 3.6 accessors, 3.9
 // materials, 4.4 GLB layout); KHR_lights_punctual extension specification; Wavefront OBJ
 // and MTL file formats (Appendix B1 of the Advanced Visualizer manual).
