@@ -1,5 +1,5 @@
 // Ray casters against the z-buffer (ground truth: a second algorithm), on analytic scenes,
-// the built-in scenes and ../shared/models: ids agree on >= 99.9% of covered pixels, each
+// the built-in scenes and the course's meshes (assets/models): ids agree on >= 99.9% of covered pixels, each
 // disagreement lies on an edge (a sample moved by at most kEdgeDelta pixels changes the
 // ray-cast id to the z-buffer's), colour within 2/255 (8-bit sRGB) where the ids agree.
 // Also: determinism over thread counts, depth formats, near/far clipping, shadows.
@@ -111,7 +111,8 @@ Agreement compare_with_zbuffer(const Scene& scene, const Camera& camera_in, Rend
     }
     return f;
   };
-  const float depth_eps = settings.depth == DepthFormat::unorm16 ? 2.0f / 65535.0f : 4e-6f;
+  const float depth_eps =
+      settings.depth == DepthFormat::unorm16 ? 2.0f / depth_scale(settings.depth) : 4e-6f;
   for (int y = 0; y < settings.height; ++y) {
     for (int x = 0; x < settings.width; ++x) {
       uint32_t iz = z->ids.at(x, y), ir = r->ids.at(x, y);

@@ -1,5 +1,5 @@
 // scene_io: glTF and OBJ loading. Every file is generated here, at test time, into a temp
-// folder; the real meshes in ../shared/models are checked when present.
+// folder; the course's meshes in assets/models are checked too.
 #include <cmath>
 #include <cstring>
 #include <fstream>

@@ -4,9 +4,8 @@
 #include <rlab/base/camera.h>
 #include <rlab/base/render.h>
 #include <rlab/raycast/raycast.h>
+#include <rlab/base/timing.h>
 #include <rlab/shading/shade_pass.h>
-
-#include <chrono>
 
 namespace rlab::lab {
 
@@ -17,8 +16,6 @@ bool reference_intersect(const rc::Ray& ray, const rc::TrianglePoints& tri, floa
 
 Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera_in,
                                         const RenderSettings& settings, const RaycastLab& table) {
-  using Clock = std::chrono::steady_clock;
-  const auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   const auto start = Clock::now();
   if (!table.closest_hit || !table.intersect)
     return make_error("lab 01: the implementation has no closest_hit or intersect function");

@@ -22,14 +22,13 @@
 // into the bands its bounding box touches, in draw order; bands are rasterized in
 // parallel, each drawing its triangles in order. Every pixel therefore sees the same
 // sequence of fragments for any thread count.
+#include <rlab/base/parallel.h>
+#include <rlab/base/timing.h>
 #include <rlab/raster/barycentric.h>
 #include <rlab/raster/pipeline.h>
 
-#include <omp.h>
-
 #include <algorithm>
 #include <cassert>
-#include <chrono>
 
 namespace rlab::raster {
 
@@ -49,9 +48,7 @@ constexpr int kSpanSolveWidth = 16;  // pixels; below it rows are scanned whole
 template <DepthFormat F>
 struct DepthStore {
   static constexpr bool kReversed = F == DepthFormat::float32_reversed;
-  static constexpr float kScale = F == DepthFormat::unorm24   ? 16777215.0f
-                                  : F == DepthFormat::unorm16 ? 65535.0f
-                                                              : 1.0f;
+  static constexpr float kScale = depth_scale(F);
   static constexpr float kClear = kReversed ? 0.0f : kScale;
   static float quantize(float d) {
     if constexpr (F == DepthFormat::unorm24 || F == DepthFormat::unorm16)
@@ -226,6 +223,7 @@ template <InsideTest Inside, DepthFormat Format, DepthTest Test>
 void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool perspective,
                Target& target, BandCounters& k) {
   using Store = DepthStore<Format>;
+  // Set up the triangle once: edge functions, top-left fill-rule biases, 1 / area, corners.
   Edges edges;
   edges.set(t);
   int64_t bias[3];
@@ -297,6 +295,8 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
     bary[i] = scene_bary(t, corners, lambda, perspective);
     if (writes) writes[i] += 1.0f;
   };
+  // Draw the fragments: directly, or (a large triangle without a depth test) deferred to the
+  // band's resolve.
   const bool defer = Test == DepthTest::always &&
                      int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) >= kDeferArea;
   if (!defer) {
@@ -322,6 +322,7 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
       if (writes) writes[i] += 1.0f;
     });
   }
+  // Store the counters, once per triangle.
   k.tested += tested;
   k.inside += inside;
   k.passed += passed;
@@ -378,10 +379,6 @@ float clear_value(DepthFormat f) {
   }
 }
 
-float depth_scale(DepthFormat f) {
-  return f == DepthFormat::unorm24 ? 16777215.0f : f == DepthFormat::unorm16 ? 65535.0f : 1.0f;
-}
-
 // order is 0, 1, ..., order.size() - 1 (and no longer than the triangles).
 bool is_prefix_order(const std::vector<uint32_t>& order, size_t triangles) {
   if (order.size() > triangles) return false;
@@ -390,12 +387,50 @@ bool is_prefix_order(const std::vector<uint32_t>& order, size_t triangles) {
   return true;
 }
 
+// Drawing in a given order (the painters): the triangles gathered into it once (into
+// `ordered`), so that binning and drawing read them in sequence (a depth-sorted order jumps
+// around memory). No order, or one that is 0, 1, 2, ... (the naive painter's, which
+// projects its triangles sorted): the geometry's triangles as they are.
+const ScreenTriangles& in_draw_order(const ScreenGeometry& geometry, const std::vector<uint32_t>* order,
+                                     int threads, ScreenTriangles& ordered) {
+  if (!order || is_prefix_order(*order, geometry.triangles.size())) return geometry.triangles;
+  ordered.resize(order->size());
+  const int64_t n = int64_t(order->size());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int64_t k = 0; k < n; ++k) ordered[size_t(k)] = geometry.triangles[(*order)[size_t(k)]];
+  return ordered;
+}
+
+// The first `count` triangles binned into bands of kBandRows rows, each band's list in draw order.
+std::vector<std::vector<uint32_t>> bin_into_bands(const ScreenTriangles& triangles, size_t count,
+                                                  int band_count) {
+  std::vector<std::vector<uint32_t>> bands(static_cast<size_t>(band_count));
+  for (uint32_t index = 0; index < uint32_t(count); ++index) {
+    const ScreenTriangle& t = triangles[index];
+    for (int b = t.min_y / kBandRows; b <= t.max_y / kBandRows; ++b) bands[size_t(b)].push_back(index);
+  }
+  return bands;
+}
+
+// The set-up's counters plus every band's (pixels_covered: the painters only).
+Counters sum_counters(const Counters& setup, const std::vector<BandCounters>& bands, bool painter) {
+  Counters k = setup;
+  for (const BandCounters& c : bands) {
+    if (painter) k.pixels_covered += c.covered;
+    k.pixels_tested += c.tested;
+    k.pixels_inside += c.inside;
+    k.depth_passed += c.passed;
+    k.depth_failed += c.failed;
+  }
+  return k;
+}
+
 }  // namespace
 
 void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Frame& frame) {
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   const int w = geometry.width, h = geometry.height;
-  const int threads = options.threads > 0 ? options.threads : omp_get_max_threads();
+  const int threads = thread_count(options.threads);
   assert(geometry.triangles.size() < kDeferred);  // the deferred flag's bit is free
   frame.width = w;
   frame.height = h;
@@ -407,30 +442,12 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   if (options.writes) *options.writes = DepthImage::uninitialized(w, h);
   const float depth_clear = clear_value(options.depth);
 
-  // Drawing in a given order (the painters): the triangles gathered into it once, so that
-  // binning and drawing read them in sequence (a depth-sorted order jumps around memory).
-  // An order that is 0, 1, 2, ... (the naive painter's, which projects its triangles
-  // sorted) draws that prefix of the triangles as they are.
+  // Gather the triangles in draw order, then bin them into bands in that order.
   ScreenTriangles ordered;
-  const std::vector<uint32_t>* order_given = options.order;
-  const size_t draw_count = order_given ? order_given->size() : geometry.triangles.size();
-  if (order_given && is_prefix_order(*order_given, geometry.triangles.size())) order_given = nullptr;
-  if (order_given) {
-    const std::vector<uint32_t>& order = *order_given;
-    ordered.resize(order.size());
-    const int64_t n = int64_t(order.size());
-#pragma omp parallel for num_threads(threads) schedule(static)
-    for (int64_t k = 0; k < n; ++k) ordered[size_t(k)] = geometry.triangles[order[size_t(k)]];
-  }
-  const ScreenTriangles& triangles = order_given ? ordered : geometry.triangles;
-
-  // Bin triangles into bands, in draw order.
+  const size_t draw_count = options.order ? options.order->size() : geometry.triangles.size();
+  const ScreenTriangles& triangles = in_draw_order(geometry, options.order, threads, ordered);
   const int band_count = (h + kBandRows - 1) / kBandRows;
-  std::vector<std::vector<uint32_t>> bands(static_cast<size_t>(band_count));
-  for (uint32_t index = 0; index < uint32_t(draw_count); ++index) {
-    const ScreenTriangle& t = triangles[index];
-    for (int b = t.min_y / kBandRows; b <= t.max_y / kBandRows; ++b) bands[size_t(b)].push_back(index);
-  }
+  const std::vector<std::vector<uint32_t>> bands = bin_into_bands(triangles, draw_count, band_count);
 
   const DrawFunction draw = pick(options);
   const bool perspective = options.interpolation == Interpolation::perspective;
@@ -479,21 +496,10 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
   if (scale != 1.0f)
     for (float& d : frame.depth.pixels) d /= scale;
 
-  Counters& k = frame.counters;
-  k = geometry.counters;
-  uint64_t covered = 0;
-  for (const BandCounters& c : counters) covered += c.covered;
-  if (painter) frame.extra["covered_pixels_drawn"] = double(covered);
-  for (const BandCounters& c : counters) {
-    k.pixels_tested += c.tested;
-    k.pixels_inside += c.inside;
-    k.depth_passed += c.passed;
-    k.depth_failed += c.failed;
-  }
+  frame.counters = sum_counters(geometry.counters, counters, painter);
   frame.times.vertex_ms = geometry.vertex_ms;
   frame.times.setup_ms = geometry.setup_ms;
-  frame.times.raster_ms =
-      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  frame.times.raster_ms = ms_since(t0);
 }
 
 }  // namespace rlab::raster

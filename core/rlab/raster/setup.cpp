@@ -1,13 +1,12 @@
 // Vertex stage and triangle setup: model/world -> clip (camera.h), back-face culling,
 // clipping against the near plane and the guard band, perspective divide, viewport and
 // snapping to the 24.8 sub-pixel grid (pipeline.h gives the numeric contract).
+#include <rlab/base/parallel.h>
+#include <rlab/base/timing.h>
 #include <rlab/raster/clip.h>
 #include <rlab/raster/pipeline.h>
 
-#include <omp.h>
-
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace rlab::raster {
@@ -145,10 +144,6 @@ void setup_triangle(const SetupContext& ctx, const ProjectedVertex* vertices, co
   for (int i = 1; i + 1 < n; ++i) emit(ctx, poly[0], poly[i], poly[i + 1], id, out);
 }
 
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
-
 }  // namespace
 
 namespace {
@@ -181,35 +176,13 @@ bool setup_snapped(ScreenTriangle& t, uint32_t id, int width, int height) {
   return true;
 }
 
-}  // namespace
-
-bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float inv_w[3],
-                           const Vec3 bary[3], uint32_t id, int width, int height,
-                           ScreenTriangle& t) {
-  for (int i = 0; i < 3; ++i) {
-    t.x[i] = int32_t(std::lrint(window[i].x * float(kSubpixelScale)));  // nearest, ties to even
-    t.y[i] = int32_t(std::lrint(window[i].y * float(kSubpixelScale)));
-    t.z[i] = z[i];
-    t.inv_w[i] = inv_w[i];
-    t.bary[i] = bary[i];
-  }
-  return setup_snapped(t, id, width, height);
-}
-
-ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camera,
-                                 const RenderSettings& settings, const std::vector<uint32_t>* order) {
-  ScreenGeometry geometry;
-  geometry.width = settings.width;
-  geometry.height = settings.height;
-  const int threads = settings.threads > 0 ? settings.threads : omp_get_max_threads();
-  DepthConvention convention =
-      depth_is_reversed(settings.depth) ? DepthConvention::reversed : DepthConvention::standard;
-  float aspect = float(settings.width) / float(settings.height);
-  Mat4 view_projection = projection_matrix(camera, aspect, convention) * view_matrix(camera);
-
+// The set-up's constants: the frustum planes of the outcodes (x, y, near, far) and the
+// clipping planes (near and the guard band, in clip space).
+SetupContext setup_context(const Camera& camera, const RenderSettings& settings,
+                           DepthConvention convention) {
   const float guard_x = 2.0f * kGuardBandPixels / float(settings.width) - 1.0f;
   const float guard_y = 2.0f * kGuardBandPixels / float(settings.height) - 1.0f;
-  const SetupContext ctx{
+  return SetupContext{
       settings.width,
       settings.height,
       camera.near_plane,
@@ -230,9 +203,59 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
        {{1, 0, 0, guard_x}, 0},
        {{0, -1, 0, guard_y}, 0},
        {{0, 1, 0, guard_y}, 0}}};
+}
+
+// The chunks' triangles concatenated in chunk order (each chunk copied to its offset, in
+// parallel) and their counters summed into the geometry's.
+void concatenate(const std::vector<Chunk>& chunks, int threads, ScreenGeometry& geometry) {
+  const int64_t chunk_count = int64_t(chunks.size());
+  std::vector<size_t> offset(chunks.size() + 1, 0);
+  for (size_t c = 0; c < chunks.size(); ++c) offset[c + 1] = offset[c] + chunks[c].triangles.size();
+  geometry.triangles.resize(offset.back());
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int64_t c = 0; c < chunk_count; ++c)
+    std::copy(chunks[size_t(c)].triangles.begin(), chunks[size_t(c)].triangles.end(),
+              geometry.triangles.begin() + ptrdiff_t(offset[size_t(c)]));
+  Counters& k = geometry.counters;
+  for (const Chunk& c : chunks) {
+    k.triangles_culled += c.counters.triangles_culled;
+    k.triangles_degenerate += c.counters.triangles_degenerate;
+    k.triangles_outside += c.counters.triangles_outside;
+    k.triangles_clipped += c.counters.triangles_clipped;
+    k.triangles_rasterized += c.counters.triangles_rasterized;
+  }
+}
+
+}  // namespace
+
+bool setup_screen_triangle(const Vec2 window[3], const float z[3], const float inv_w[3],
+                           const Vec3 bary[3], uint32_t id, int width, int height,
+                           ScreenTriangle& t) {
+  for (int i = 0; i < 3; ++i) {
+    t.x[i] = int32_t(std::lrint(window[i].x * float(kSubpixelScale)));  // nearest, ties to even
+    t.y[i] = int32_t(std::lrint(window[i].y * float(kSubpixelScale)));
+    t.z[i] = z[i];
+    t.inv_w[i] = inv_w[i];
+    t.bary[i] = bary[i];
+  }
+  return setup_snapped(t, id, width, height);
+}
+
+ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camera,
+                                 const RenderSettings& settings, const std::vector<uint32_t>* order) {
+  ScreenGeometry geometry;
+  geometry.width = settings.width;
+  geometry.height = settings.height;
+  const int threads = thread_count(settings.threads);
+  DepthConvention convention =
+      depth_is_reversed(settings.depth) ? DepthConvention::reversed : DepthConvention::standard;
+  float aspect = float(settings.width) / float(settings.height);
+  Mat4 view_projection = projection_matrix(camera, aspect, convention) * view_matrix(camera);
+
+  const SetupContext ctx = setup_context(camera, settings, convention);
 
   // Vertex stage: clip position, outcodes, and the window position of unclipped vertices.
-  auto t0 = std::chrono::steady_clock::now();
+  auto t0 = Clock::now();
   std::vector<ProjectedVertex> vertices(world.positions.size());
   std::vector<Vec4> clip(world.positions.size());
   const int64_t vertex_count = int64_t(world.positions.size());
@@ -244,7 +267,7 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
   geometry.vertex_ms = ms_since(t0);
 
   // Triangle setup in fixed chunks, concatenated in order (deterministic for any thread count).
-  t0 = std::chrono::steady_clock::now();
+  t0 = Clock::now();
   const int64_t triangle_count = int64_t(order ? order->size() : world.triangles.size());
   constexpr int64_t kChunkSize = 4096;
   const int64_t chunk_count = (triangle_count + kChunkSize - 1) / kChunkSize;
@@ -268,22 +291,8 @@ ScreenGeometry project_triangles(const WorldGeometry& world, const Camera& camer
     }
   }
   // Concatenated in parallel, each chunk copied to its offset.
-  std::vector<size_t> offset(chunks.size() + 1, 0);
-  for (size_t c = 0; c < chunks.size(); ++c) offset[c + 1] = offset[c] + chunks[c].triangles.size();
-  geometry.triangles.resize(offset.back());
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int64_t c = 0; c < chunk_count; ++c)
-    std::copy(chunks[size_t(c)].triangles.begin(), chunks[size_t(c)].triangles.end(),
-              geometry.triangles.begin() + ptrdiff_t(offset[size_t(c)]));
-  Counters& k = geometry.counters;
-  k.triangles_in = uint64_t(triangle_count);
-  for (const Chunk& c : chunks) {
-    k.triangles_culled += c.counters.triangles_culled;
-    k.triangles_degenerate += c.counters.triangles_degenerate;
-    k.triangles_outside += c.counters.triangles_outside;
-    k.triangles_clipped += c.counters.triangles_clipped;
-    k.triangles_rasterized += c.counters.triangles_rasterized;
-  }
+  geometry.counters.triangles_in = uint64_t(triangle_count);
+  concatenate(chunks, threads, geometry);
   geometry.setup_ms = ms_since(t0);
   return geometry;
 }
