@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <01-raycast/lab01.h>
+#include <04-shading/lab04.h>
 
 #include <rlab/base/render.h>
 #include <rlab/scene/builtin_scenes.h>
@@ -48,4 +49,68 @@ TEST_CASE("LAB01 readable ray caster: an implementation that misses everywhere g
   REQUIRE(f.ok());
   for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   CHECK(!labs::lab01::table("mutant:nonexistent").ok());
+}
+
+// The fast pass shades spans in SIMD (shade_span.cpp) with shading.h's operations in the same
+// order and no fused multiply-adds, and the reference table performs exactly those, so the
+// colours are compared bit for bit, in every normal mode and shading model.
+TEST_CASE("LAB04 readable shading with the reference equals the z-buffer's shading pass bit for bit") {
+  Expected<labs::lab04::Table> table = labs::lab04::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  struct Variant {
+    const char* what;
+    NormalMode normals;
+    ShadingModel model;
+    bool ambient;
+  };
+  const Variant variants[] = {{"per-pixel normals, Blinn-Phong", NormalMode::pixel, ShadingModel::blinn_phong, true},
+                              {"flat normals, Lambert, no ambient", NormalMode::flat, ShadingModel::lambert, false},
+                              {"Gouraud, Blinn-Phong", NormalMode::vertex, ShadingModel::blinn_phong, true},
+                              {"flat colour", NormalMode::pixel, ShadingModel::flat_color, true}};
+  for (const char* name : {"shading", "showcase", "checker", "cycle"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    for (const Variant& v : variants) {
+      RenderSettings s;
+      s.width = 96;
+      s.height = 54;
+      s.algorithm = "zbuffer";
+      s.normals = v.normals;
+      s.shading = v.model;
+      s.ambient = v.ambient;
+      Expected<Frame> fast = render(*scene, camera, s);
+      Expected<Frame> readable = lab::render_shading_readable(*scene, camera, s, *table);
+      REQUIRE(fast.ok());
+      REQUIRE(readable.ok());
+      INFO(name << ", " << v.what);
+      size_t covered = 0;
+      for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+      CHECK(covered > 0);
+      CHECK(readable->ids.pixels == fast->ids.pixels);
+      CHECK(readable->bary.pixels == fast->bary.pixels);
+      CHECK(readable->depth.pixels == fast->depth.pixels);
+      CHECK(readable->color.pixels == fast->color.pixels);
+    }
+  }
+}
+
+TEST_CASE("LAB04 readable shading: the skeleton paints every visible pixel black and keeps the background") {
+  Expected<labs::lab04::Table> table = labs::lab04::table("student");  // the skeleton in the repo
+  REQUIRE(table.ok());
+  Expected<Scene> scene = make_builtin_scene("shading");
+  REQUIRE(scene.ok());
+  RenderSettings s;
+  s.width = 32;
+  s.height = 18;
+  Expected<Frame> f = lab::render_shading_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  REQUIRE(f.ok());
+  size_t covered = 0;
+  for (size_t i = 0; i < f->ids.pixels.size(); ++i) {
+    const bool background = f->ids.pixels[i] == kBackgroundId;
+    covered += !background;
+    CHECK(f->color.pixels[i] == (background ? scene->background : Vec3(0.0f)));
+  }
+  CHECK(covered > 0);
+  CHECK(!labs::lab04::table("mutant:nonexistent").ok());
 }
