@@ -5,10 +5,12 @@
 namespace rlab::labs {
 
 const Lab& lab01_raycast();  // labs/01-raycast/lab.cpp
+const Lab& lab04_shading();  // labs/04-shading/lab.cpp
 
 const std::vector<Lab>& all_labs() {
   static const std::vector<Lab> kLabs = {
       lab01_raycast(),
+      lab04_shading(),
   };
   return kLabs;
 }

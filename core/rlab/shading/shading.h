@@ -20,10 +20,10 @@
 
 namespace rlab {
 
-// LAB03.1 Lambert: max(0, n . l) for unit n and l.
+// LAB04.1 Lambert: max(0, n . l) for unit n and l.
 inline float lambert_factor(Vec3 n, Vec3 l) { return std::max(0.0f, glm::dot(n, l)); }
 
-// LAB03.2 halfway vector b = (l + v) / |l + v|; when l = -v (undefined) returns n-free
+// LAB04.2 halfway vector b = (l + v) / |l + v|; when l = -v (undefined) returns n-free
 // zero vector so the specular term vanishes.
 inline Vec3 halfway_vector(Vec3 l, Vec3 v) {
   Vec3 h = l + v;
@@ -31,12 +31,12 @@ inline Vec3 halfway_vector(Vec3 l, Vec3 v) {
   return len2 > 0.0f ? h / std::sqrt(len2) : Vec3(0.0f);
 }
 
-// LAB03.3 Blinn-Phong specular: max(0, n . b)^x.
+// LAB04.3 Blinn-Phong specular: max(0, n . b)^x.
 inline float blinn_phong_factor(Vec3 n, Vec3 b, float shininess) {
   return std::pow(std::max(0.0f, glm::dot(n, b)), shininess);
 }
 
-// Unit direction from point p toward the light.
+// LAB04.4 unit direction from point p toward the light.
 inline Vec3 direction_to_light(const Light& light, Vec3 p) {
   if (light.type == LightType::directional) return -glm::normalize(light.direction);
   Vec3 to = light.position - p;
@@ -59,7 +59,7 @@ struct LightTerms {
   Vec3 specular{0.0f};  // s I max(0, n . b)^x
 };
 
-// LAB03.4 the full model at one point: p (world), n (unit normal facing the viewer),
+// LAB04.5 the full model at one point: p (world), n (unit normal facing the viewer),
 // v (unit direction to the eye), material d, s, x. Bit i of light_mask clear: light i is
 // occluded (a shadow ray found something) and adds nothing.
 inline Vec3 shade(const ShadingSetup& setup, Vec3 p, Vec3 n, Vec3 v, Vec3 d, Vec3 s, float x,
