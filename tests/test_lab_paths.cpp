@@ -4,6 +4,7 @@
 
 #include <01-raycast/lab01.h>
 #include <04-shading/lab04.h>
+#include <08-zbuffer/lab08.h>
 
 #include <rlab/base/render.h>
 #include <rlab/scene/builtin_scenes.h>
@@ -113,4 +114,56 @@ TEST_CASE("LAB04 readable shading: the skeleton paints every visible pixel black
   }
   CHECK(covered > 0);
   CHECK(!labs::lab04::table("mutant:nonexistent").ok());
+}
+
+// The setup is the fast path's own (raster::project_triangles); the loop evaluates each edge
+// function directly where the fast path steps it (exact integers either way) and the same
+// float operations for lambda, z and the barycentrics, so everything is compared bit for bit.
+TEST_CASE("LAB08 readable z-buffer with the reference equals render_zbuffer bit for bit in every depth format") {
+  Expected<labs::lab08::Table> table = labs::lab08::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  for (const char* name : {"zfight", "intersect", "showcase", "cycle"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    for (DepthFormat format : {DepthFormat::float32, DepthFormat::unorm24, DepthFormat::unorm16,
+                               DepthFormat::float32_reversed}) {
+      for (InsideTest inside : {InsideTest::edge_function, InsideTest::barycentric}) {
+        RenderSettings s;
+        s.width = 96;
+        s.height = 54;
+        s.algorithm = "zbuffer";
+        s.depth = format;
+        s.inside = inside;
+        s.interpolation = format == DepthFormat::unorm16 ? Interpolation::affine : Interpolation::perspective;
+        Expected<Frame> fast = render(*scene, camera, s);
+        Expected<Frame> readable = lab::render_zbuffer_readable(*scene, camera, s, *table);
+        REQUIRE(fast.ok());
+        REQUIRE(readable.ok());
+        INFO(name << ", " << to_string(format) << ", " << to_string(inside));
+        size_t covered = 0;
+        for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+        CHECK(covered > 0);
+        CHECK(readable->ids.pixels == fast->ids.pixels);
+        CHECK(readable->bary.pixels == fast->bary.pixels);
+        CHECK(readable->depth.pixels == fast->depth.pixels);
+        CHECK(readable->color.pixels == fast->color.pixels);
+        CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
+      }
+    }
+  }
+}
+
+TEST_CASE("LAB08 readable z-buffer: the skeleton draws only the background") {
+  Expected<labs::lab08::Table> table = labs::lab08::table("student");  // the skeleton in the repo
+  REQUIRE(table.ok());
+  Expected<Scene> scene = make_builtin_scene("zfight");
+  REQUIRE(scene.ok());
+  RenderSettings s;
+  s.width = 32;
+  s.height = 18;
+  Expected<Frame> f = lab::render_zbuffer_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  REQUIRE(f.ok());
+  for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
+  CHECK(!labs::lab08::table("mutant:nonexistent").ok());
 }

@@ -6,11 +6,13 @@ namespace rlab::labs {
 
 const Lab& lab01_raycast();  // labs/01-raycast/lab.cpp
 const Lab& lab04_shading();  // labs/04-shading/lab.cpp
+const Lab& lab08_zbuffer();  // labs/08-zbuffer/lab.cpp
 
 const std::vector<Lab>& all_labs() {
   static const std::vector<Lab> kLabs = {
       lab01_raycast(),
       lab04_shading(),
+      lab08_zbuffer(),
   };
   return kLabs;
 }
