@@ -46,7 +46,7 @@ ColorImage reference_of(const Scene& scene, const Camera& camera, RenderSettings
 
 }  // namespace
 
-TEST_CASE("lab04.1 sample patterns lie inside the pixel and are what they claim") {
+TEST_CASE("lab10.1 sample patterns lie inside the pixel and are what they claim") {
   auto g = sample_positions(AntiAliasing::grid, 4, 1);
   REQUIRE(g.size() == 4);
   CHECK(g[0] == Vec2(-0.25f, -0.25f));

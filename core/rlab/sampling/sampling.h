@@ -23,7 +23,7 @@
 
 namespace rlab {
 
-// LAB04.1 the sample offsets of a pattern (validate() has checked the count).
+// LAB10.1 the sample offsets of a pattern (validate() has checked the count).
 std::vector<Vec2> sample_positions(AntiAliasing pattern, int samples, uint32_t seed);
 
 // Renders settings.aa with algorithm `render_one` (one call per sample position) and resolves.
