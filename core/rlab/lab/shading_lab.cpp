@@ -1,5 +1,6 @@
 // LAB04's readable path; see shading_lab.h. Lecture 8, "Lambertian Shading", "Blinn-Phong
 // Shading", "Ambient Shading".
+#include <rlab/base/timing.h>
 #include <rlab/lab/shading_lab.h>
 
 #include <rlab/base/camera.h>
@@ -8,7 +9,6 @@
 #include <rlab/shading/shade_cache.h>
 #include <rlab/shading/shading.h>
 
-#include <chrono>
 
 namespace rlab::lab {
 
@@ -55,8 +55,6 @@ std::vector<ShadeContext::VertexLight> vertex_sums(const Scene& scene, const Wor
 
 Expected<Frame> render_shading_readable(const Scene& scene, const Camera& camera_in,
                                         const RenderSettings& settings, const ShadingLab& table) {
-  using Clock = std::chrono::steady_clock;
-  const auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   const auto start = Clock::now();
   if (!table.lambert || !table.halfway || !table.blinn_phong || !table.to_light || !table.shade)
     return make_error("lab 04: the implementation lacks one of lambert, halfway, blinn_phong, to_light, shade");

@@ -1,5 +1,6 @@
 // LAB08's readable path; see zbuffer_lab.h. Lecture 8, "Depth-Buffer Algorithm" and
 // "Object-Order Rendering Pseudo-Code".
+#include <rlab/base/timing.h>
 #include <rlab/lab/zbuffer_lab.h>
 
 #include <rlab/base/render.h>
@@ -7,16 +8,10 @@
 #include <rlab/raster/pipeline.h>
 #include <rlab/shading/shade_pass.h>
 
-#include <chrono>
 
 namespace rlab::lab {
 
 namespace {
-
-// 2^b - 1 for the unorm formats, 1 for the float ones: stored / scale is window depth.
-float depth_scale(DepthFormat f) {
-  return f == DepthFormat::unorm24 ? 16777215.0f : f == DepthFormat::unorm16 ? 65535.0f : 1.0f;
-}
 
 // Barycentrics (b1, b2) in the scene triangle from the screen weights lambda:
 // perspective-correct (lambda_i / w_i, renormalised) or affine.
@@ -35,8 +30,6 @@ Vec2 scene_bary(const raster::ScreenTriangle& t, Vec3 lambda, bool perspective) 
 
 Expected<Frame> render_zbuffer_readable(const Scene& scene, const Camera& camera_in,
                                         const RenderSettings& settings, const ZbufferLab& table) {
-  using Clock = std::chrono::steady_clock;
-  const auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   const auto start = Clock::now();
   if (!table.clear_depth || !table.depth_passes || !table.store_depth)
     return make_error("lab 08: the implementation lacks one of clear_depth, depth_passes, store_depth");
