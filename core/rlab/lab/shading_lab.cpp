@@ -1,14 +1,13 @@
 // LAB04's readable path; see shading_lab.h. Lecture 8, "Lambertian Shading", "Blinn-Phong
 // Shading", "Ambient Shading".
-#include <rlab/base/timing.h>
 #include <rlab/lab/shading_lab.h>
 
 #include <rlab/base/camera.h>
 #include <rlab/base/render.h>
+#include <rlab/base/timing.h>
 #include <rlab/raster/zbuffer.h>
 #include <rlab/shading/shade_cache.h>
 #include <rlab/shading/shading.h>
-
 
 namespace rlab::lab {
 

@@ -1,13 +1,12 @@
 // LAB08's readable path; see zbuffer_lab.h. Lecture 8, "Depth-Buffer Algorithm" and
 // "Object-Order Rendering Pseudo-Code".
-#include <rlab/base/timing.h>
 #include <rlab/lab/zbuffer_lab.h>
 
 #include <rlab/base/render.h>
+#include <rlab/base/timing.h>
 #include <rlab/raster/barycentric.h>
 #include <rlab/raster/pipeline.h>
 #include <rlab/shading/shade_pass.h>
-
 
 namespace rlab::lab {
 
