@@ -15,7 +15,8 @@ mv "$AUTOGRADER_ROOT/source-zip/source" "$AUTOGRADER_ROOT/source"
 bash "$AUTOGRADER_ROOT/source-zip/setup.sh" >/dev/null
 echo "setup.sh builds renderlab-grade"
 
-top_score() { sed -n 's/^  "score": \([0-9.]*\).*/\1/p' "$AUTOGRADER_ROOT/results/results.json"; }
+# The top-level score: the first "score" key (nlohmann writes the keys sorted, "tests" last).
+top_score() { grep -o '"score": *[0-9.]*' "$AUTOGRADER_ROOT/results/results.json" | head -n 1 | sed 's/.*: *//'; }
 submit() {  # submit NAME: runs run_autograder on $AUTOGRADER_ROOT/submission
   bash "$AUTOGRADER_ROOT/source-zip/run_autograder" > "$work/$1.log" 2>&1
 }
@@ -44,5 +45,5 @@ submit broken
 broken=$(top_score)
 echo "a submission that does not compile: $broken"
 grep -q "does not compile" "$AUTOGRADER_ROOT/results/results.json" || { echo "FAILED: no compiler message"; exit 1; }
-[[ $broken == 0 ]] || { echo "FAILED: a broken submission should score 0"; exit 1; }
+[[ $broken == 0 || $broken == 0.0 ]] || { echo "FAILED: a broken submission should score 0"; exit 1; }
 echo "3 passed, 0 failed"
