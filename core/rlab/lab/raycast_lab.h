@@ -5,12 +5,19 @@
 //   for (each pixel in image) {                             render_raycast_readable
 //     Ray R = computeRayPassingThroughPixel(x, y);            rc::primary_ray
 //     ... the closest triangle R hits ...                    table.closest_hit   (LAB01.1)
+//     if (settings.shadows) for (each light)                  line_of_sight       (LAB02)
+//       the shadow ray from the hit toward the light            table.shadow_origin (LAB02.2)
+//       blocked when any triangle crosses it                    table.intersect     (LAB02.1)
 //     imageAtPixel(x, y) = triangleColorAtHitPoint(...);     shade_frame (the shared pass)
 //   }
 //
+// Lab 02 (ray-triangle intersection and line of sight) renders through the same loop: its
+// table (IntersectLab) supplies intersect and shadow_origin, lab 01's reference supplies
+// closest_hit, and its lab entry turns the shadow rays on.
+//
 // Contract: with the reference table, the frame equals render_raycast's (the fast brute
-// force, settings.intersect = watertight) bit for bit: ids, barycentrics, depth and colour
-// (tests/test_lab_paths.cpp).
+// force, settings.intersect = watertight) bit for bit: ids, barycentrics, depth and colour,
+// with and without settings.shadows (tests/test_lab_paths.cpp).
 #pragma once
 
 #include <rlab/base/expected.h>
@@ -35,17 +42,37 @@ using IntersectFunction = bool (*)(const rc::Ray& ray, const rc::TrianglePoints&
 using ClosestHitFunction = rc::Hit (*)(const std::vector<rc::TrianglePoints>& triangles,
                                        const rc::Ray& ray, IntersectFunction intersect);
 
+// LAB02.2's signature: the origin of a shadow ray leaving the surface point `p` (computed
+// from a hit's barycentrics, so within a few ulps of its triangle's plane, on either side)
+// on the side of the unit geometric normal `n`. Contract: a ray from the result in any
+// direction d with dot(d, n) > 0 never hits the triangle p lies on (no shadow acne), and the
+// result is within 1e-4 * max(1, max_i |p_i|) of p (contact shadows stay).
+using ShadowOriginFunction = Vec3 (*)(Vec3 p, Vec3 n);
+
 struct RaycastLab {
-  ClosestHitFunction closest_hit = nullptr;  // LAB01.1
-  IntersectFunction intersect = nullptr;     // LAB02.1 (the reference when lab 01 is graded)
+  ClosestHitFunction closest_hit = nullptr;    // LAB01.1
+  IntersectFunction intersect = nullptr;       // LAB02.1 (the reference when lab 01 is graded)
+  ShadowOriginFunction shadow_origin = nullptr;  // LAB02.2; null: the reference's
+};
+
+// Lab 02's table: its own type (the lab registry is keyed by the table's type), rendered by
+// building a RaycastLab with lab 01's reference closest_hit.
+struct IntersectLab {
+  IntersectFunction intersect = nullptr;         // LAB02.1
+  ShadowOriginFunction shadow_origin = nullptr;  // LAB02.2
 };
 
 // The reference intersection: Woop, Benthin and Wald's watertight test (intersect.h).
 bool reference_intersect(const rc::Ray& ray, const rc::TrianglePoints& tri, float tmax, float& t,
                          float& b1, float& b2);
 
+// The reference shadow-ray origin: Wachter and Binder's offset by float ulps
+// (rc::offset_ray_origin, intersect.h).
+Vec3 reference_shadow_origin(Vec3 p, Vec3 n);
+
 // The lecture's loop over pixels with the table's functions; one ray per pixel through
-// (x + 0.5, y + 0.5) + settings.subpixel_offset, then the shared shading pass.
+// (x + 0.5, y + 0.5) + settings.subpixel_offset; with settings.shadows the line-of-sight
+// test toward each light (raycast.h, "Shadow rays"); then the shared shading pass.
 Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera,
                                         const RenderSettings& settings, const RaycastLab& table);
 
