@@ -162,6 +162,34 @@ Scene scene_intersect() {
   return s;
 }
 
+// --- shadow -----------------------------------------------------------------------------
+// Lab 02's scene (line of sight): a floor quad (two triangles sharing the diagonal from
+// (-2 0 2) to (2 0 -2), through the middle of the image) and two floating triangles
+// ("cards") under a directional light from the upper left, each casting a shadow on the
+// floor. The left card faces the eye, so a shadow ray from the floor meets its back; the
+// right one is turned away (seen from its back), so a shadow ray meets its front. A ray
+// caster that culls back faces loses the right card and the left card's shadow; one with
+// no shadow-ray offset speckles the floor (acne); one that leaks at shared edges opens
+// the diagonal.
+Scene scene_shadow() {
+  Scene s;
+  s.name = "shadow";
+  int floor = add_material(s, "floor", {0.8f, 0.8f, 0.78f});
+  int facing = add_material(s, "card facing the eye", {0.95f, 0.55f, 0.15f});
+  int turned = add_material(s, "card turned away", {0.45f, 0.3f, 0.9f});
+  add_mesh(s, make_quad({-2.0f, 0.0f, 2.0f}, {2.0f, 0.0f, 2.0f}, {2.0f, 0.0f, -2.0f}, {-2.0f, 0.0f, -2.0f}), "floor",
+           floor);
+  // Counter-clockwise seen from the eye (normal up and toward +z).
+  add_mesh(s, make_triangle({-1.2f, 0.6f, 0.4f}, {-0.2f, 0.6f, 0.9f}, {-0.6f, 1.3f, -0.4f}), "card facing the eye",
+           facing);
+  // Clockwise seen from the eye (normal down and toward -z).
+  add_mesh(s, make_triangle({0.4f, 0.7f, 0.6f}, {0.9f, 1.4f, -0.5f}, {1.3f, 0.6f, 0.5f}), "card turned away", turned);
+  s.lights.push_back(directional_light({0.5f, -1.0f, -0.4f}, Vec3(0.85f)));
+  s.ambient = Vec3(0.15f);
+  s.camera = look_at({0.3f, 3.0f, 4.5f}, {0.0f, 0.3f, -0.2f}, {0, 1, 0}, 45.0f, 2.5f, 9.0f);
+  return s;
+}
+
 // --- zfight -----------------------------------------------------------------------------
 // Two floors kZfightGap apart, the eye kZfightEyeHeight above them: along every view ray
 // the two hits differ by 1e-4 of their eye depth w. The standard window depth
@@ -282,6 +310,10 @@ const std::vector<Entry>& entries() {
       {{"intersect",
         "two triangles that pierce each other: only per-pixel depth draws the crossing line"},
        scene_intersect},
+      {{"shadow",
+        "a floor quad and two floating triangles, one facing the eye and one turned away, under a "
+        "directional light: shadow rays, acne, back faces and a shared edge (lab 02)"},
+       scene_shadow},
       {{"zfight",
         "two floors 1e-4 of the eye height apart, near = 0.02: float32 depth resolves them "
         "close up and z-fights toward the horizon"},
