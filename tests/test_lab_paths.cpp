@@ -3,6 +3,7 @@
 #include "test_support.h"
 
 #include <01-raycast/lab01.h>
+#include <02-intersect/lab02.h>
 
 #include <rlab/base/render.h>
 #include <rlab/scene/builtin_scenes.h>
@@ -48,4 +49,70 @@ TEST_CASE("LAB01 readable ray caster: an implementation that misses everywhere g
   REQUIRE(f.ok());
   for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   CHECK(!labs::lab01::table("mutant:nonexistent").ok());
+}
+
+TEST_CASE("LAB02 readable ray caster with shadow rays and lab 02's reference equals the brute-force ray caster bit for bit") {
+  Expected<labs::lab02::Table> lab02 = labs::lab02::table("reference");
+  REQUIRE_MESSAGE(lab02.ok(), (lab02.ok() ? "" : lab02.error()));
+  Expected<lab::RaycastLab> table = labs::lab02::raycast_table(*lab02);
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  for (const char* name : {"shadow", "cycle", "intersect", "showcase"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    RenderSettings s;
+    s.width = 96;
+    s.height = 54;
+    s.algorithm = "raycast";
+    s.intersect = IntersectTest::watertight;
+    s = labs::lab02::lab_settings(s);
+    REQUIRE(s.shadows);
+    RenderSettings no_shadows = s;
+    no_shadows.shadows = false;
+    Expected<Frame> fast = render(*scene, camera, s);
+    Expected<Frame> unshadowed = render(*scene, camera, no_shadows);
+    Expected<Frame> readable = lab::render_raycast_readable(*scene, camera, s, *table);
+    REQUIRE(fast.ok());
+    REQUIRE(unshadowed.ok());
+    REQUIRE(readable.ok());
+    INFO(std::string(name));
+    CHECK(readable->ids.pixels == fast->ids.pixels);
+    CHECK(readable->bary.pixels == fast->bary.pixels);
+    CHECK(readable->depth.pixels == fast->depth.pixels);
+    CHECK(readable->color.pixels == fast->color.pixels);
+    CHECK(readable->extra.at("shadow_rays") == fast->extra.at("shadow_rays"));
+    // The lab's scene shows shadows: some pixels are darker with the shadow rays than without.
+    if (std::string(name) == "shadow") {
+      size_t darker = 0;
+      for (size_t i = 0; i < fast->color.pixels.size(); ++i)
+        darker += fast->color.pixels[i].x + 0.05f < unshadowed->color.pixels[i].x;
+      CHECK(darker > 50);  // 98 of 96x54: the two cards' shadows
+    }
+  }
+}
+
+TEST_CASE("LAB02 readable ray caster: the skeleton draws the background, a mutant with no offset darkens the lit floor") {
+  Expected<Scene> scene = make_builtin_scene("shadow");
+  REQUIRE(scene.ok());
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  RenderSettings s;
+  s.width = 48;
+  s.height = 27;
+  s = labs::lab02::lab_settings(s);
+  auto frame_of = [&](const char* impl) {
+    Expected<labs::lab02::Table> t = labs::lab02::table(impl);
+    REQUIRE(t.ok());
+    Expected<lab::RaycastLab> table = labs::lab02::raycast_table(*t);
+    REQUIRE(table.ok());
+    Expected<Frame> f = lab::render_raycast_readable(*scene, camera, s, *table);
+    REQUIRE(f.ok());
+    return *f;
+  };
+  const Frame skeleton = frame_of("student"), acne = frame_of("mutant:no_offset"), reference = frame_of("reference");
+  for (uint32_t id : skeleton.ids.pixels) CHECK(id == kBackgroundId);
+  CHECK(acne.ids.pixels == reference.ids.pixels);  // the reference's intersect: the same hits
+  size_t darker = 0;
+  for (size_t i = 0; i < acne.color.pixels.size(); ++i) darker += acne.color.pixels[i].x + 0.05f < reference.color.pixels[i].x;
+  CHECK(darker > 100);
+  CHECK(!labs::lab02::table("mutant:nonexistent").ok());
 }
