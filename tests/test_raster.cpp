@@ -29,7 +29,7 @@ Vec3 edge_barycentrics(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
 
 }  // namespace
 
-TEST_CASE("lab02.1 the lecture's barycentric formula matches edge functions on random triangles") {
+TEST_CASE("lab09.1 the lecture's barycentric formula matches edge functions on random triangles") {
   std::mt19937 rng(7);
   std::uniform_real_distribution<float> u(0.0f, 100.0f);
   double worst = 0;
@@ -55,7 +55,7 @@ TEST_CASE("lab02.1 the lecture's barycentric formula matches edge functions on r
   CHECK(centroid.z == doctest::Approx(1.0f / 3));
 }
 
-TEST_CASE("lab02.1 the lecture's formula loses precision on needle triangles (reported)") {
+TEST_CASE("lab09.1 the lecture's formula loses precision on needle triangles (reported)") {
   // A needle: 1000 px long, 1e-3 px wide; compare with double-precision edge functions.
   double worst_lecture = 0, worst_edge = 0;
   for (int k = 1; k < 100; ++k) {
@@ -77,7 +77,7 @@ TEST_CASE("lab02.1 the lecture's formula loses precision on needle triangles (re
   CHECK(worst_lecture > 10 * worst_edge);  // the dot-product form cancels catastrophically
 }
 
-TEST_CASE("lab02.3 top-left rule: two triangles tiling a square cover every pixel once") {
+TEST_CASE("lab09.3 top-left rule: two triangles tiling a square cover every pixel once") {
   // Corners on pixel centres, so the diagonal and the sides pass exactly through centres.
   const Vec2 a{10.5f, 10.5f}, b{40.5f, 10.5f}, c{40.5f, 40.5f}, d{10.5f, 40.5f};
   for (bool flip_diagonal : {false, true}) {
@@ -101,7 +101,7 @@ TEST_CASE("lab02.3 top-left rule: two triangles tiling a square cover every pixe
   }
 }
 
-TEST_CASE("lab02.3 a fan of 64 triangles around a pixel centre covers each pixel once") {
+TEST_CASE("lab09.3 a fan of 64 triangles around a pixel centre covers each pixel once") {
   const Vec2 centre{32.5f, 32.5f};
   std::vector<std::array<Vec2, 3>> fan;
   const float r = 20.0f;

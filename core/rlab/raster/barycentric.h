@@ -9,7 +9,7 @@
 
 namespace rlab {
 
-// LAB02.1 barycentric coordinates of p in the triangle (p1, p2, p3) by the lecture's dot-
+// LAB09.1 barycentric coordinates of p in the triangle (p1, p2, p3) by the lecture's dot-
 // product formula. Returns (alpha for p1, alpha for p2, alpha for p3), summing to 1.
 // With e1 = p2 - p1, e2 = p3 - p1, e3 = p - p1 and d_ij = e_i . e_j:
 //   s = 1 / (d11 d22 - d12^2),  beta2 = s (d22 d31 - d12 d32),  beta3 = s (d11 d32 - d12 d31),
@@ -31,7 +31,7 @@ inline Vec3 barycentric_lecture(Vec2 p, Vec2 p1, Vec2 p2, Vec2 p3) {
   return {1.0f - beta2 - beta3, beta2, beta3};
 }
 
-// LAB02.2 the 2D edge function of the directed edge a -> b at p: twice the signed area of
+// LAB09.3 the 2D edge function of the directed edge a -> b at p: twice the signed area of
 // (a, b, p). In window coordinates (y down) it is positive when p is to the right of
 // a -> b as seen on screen, i.e. inside a triangle whose vertices run clockwise on screen.
 inline int64_t edge_function(int64_t ax, int64_t ay, int64_t bx, int64_t by, int64_t px,
@@ -42,7 +42,7 @@ inline float edge_function(Vec2 a, Vec2 b, Vec2 p) {
   return (b.x - a.x) * (p.y - a.y) - (b.y - a.y) * (p.x - a.x);
 }
 
-// LAB02.3 top-left fill rule for the edge a -> b of a triangle with positive area (as
+// LAB09.3 top-left fill rule for the edge a -> b of a triangle with positive area (as
 // above): a top edge is horizontal with the triangle below it (dy == 0, dx > 0), a left
 // edge goes up the screen (dy < 0). Pixels exactly on such an edge are inside.
 inline bool is_top_left_edge(int64_t ax, int64_t ay, int64_t bx, int64_t by) {
