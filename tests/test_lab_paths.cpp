@@ -5,6 +5,8 @@
 #include <01-raycast/lab01.h>
 #include <02-intersect/lab02.h>
 
+#include <rlab/lab/zbuffer_lab.h>
+
 #include <rlab/base/render.h>
 #include <rlab/scene/builtin_scenes.h>
 
@@ -115,4 +117,35 @@ TEST_CASE("LAB02 readable ray caster: the skeleton draws the background, a mutan
   for (size_t i = 0; i < acne.color.pixels.size(); ++i) darker += acne.color.pixels[i].x + 0.05f < reference.color.pixels[i].x;
   CHECK(darker > 100);
   CHECK(!labs::lab02::table("mutant:nonexistent").ok());
+}
+
+TEST_CASE("LAB09 readable z-buffer with the reference functions equals the fast z-buffer bit for bit") {
+  const lab::BarycentricLab table{lab::reference_barycentric, lab::reference_bounding_box, lab::reference_covers};
+  for (const char* name : {"cycle", "intersect", "showcase", "checker", "zfight"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    for (int variant = 0; variant < 4; ++variant) {
+      RenderSettings s;
+      s.width = 96;
+      s.height = 54;
+      s.algorithm = "zbuffer";
+      if (variant == 1) s.inside = InsideTest::barycentric;
+      if (variant == 2) s.depth = DepthFormat::unorm16, s.interpolation = Interpolation::affine;
+      if (variant == 3) s.depth = DepthFormat::float32_reversed, s.inside = InsideTest::barycentric;
+      Expected<Frame> fast = render(*scene, camera, s);
+      Expected<Frame> readable = lab::render_zbuffer_readable(*scene, camera, s, table);
+      REQUIRE(fast.ok());
+      REQUIRE(readable.ok());
+      INFO(std::string(name) << " variant " << variant);
+      size_t covered = 0;
+      for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+      CHECK(covered > 0);
+      CHECK(readable->ids.pixels == fast->ids.pixels);
+      CHECK(readable->bary.pixels == fast->bary.pixels);
+      CHECK(readable->depth.pixels == fast->depth.pixels);
+      CHECK(readable->color.pixels == fast->color.pixels);
+      CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
+    }
+  }
 }
