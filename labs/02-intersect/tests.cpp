@@ -58,7 +58,7 @@ TEST_CASE("LAB02.1 rays just outside each of the three edges miss and rays insid
     ++wrong;
     parallelogram |= r.hit && c.x > 0.0f && c.y >= 0.0f;
     INFO("intersect(" << ray_text(ray) << ", " << tri_text(tri) << ") returned " << result_text(r) << "; expected "
-                      << (c.inside ? "a hit" : "a miss") << ", the point (" << c.x << " " << c.y << " -3) is "
+                      << std::string(c.inside ? "a hit" : "a miss") << ", the point (" << c.x << " " << c.y << " -3) is "
                       << c.where);
     CHECK(r.hit == c.inside);
   }

@@ -59,7 +59,7 @@ TEST_CASE("LAB02.1 rays exactly through the shared diagonal of a quad hit one of
     CHECK((ra.hit || rb.hit));
   }
   INFO(leaks << " of 9 rays through the diagonal (two of them through its end points) missed both triangles");
-  INFO("the ray through (0.5 -0.5 -2), inside " << tri_text(a) << ": " << (hits_inside ? "a hit" : "a miss (expected a hit)"));
+  INFO("the ray through (0.5 -0.5 -2), inside " << tri_text(a) << ": " << std::string(hits_inside ? "a hit" : "a miss (expected a hit)"));
   const std::string hint = leaks && hits_inside ? std::string(
       "classic mistake: strict inequalities (b1 > 0, b1 + b2 < 1) throw away the rays exactly on an edge: a crack "
       "between two triangles that share it.") : std::string();
@@ -117,7 +117,7 @@ TEST_CASE("LAB02.2 a blocker 0.001 above the surface still casts its shadow" * d
   float th, b1, b2;
   const bool shadowed = lab::reference_intersect(up, blocker, up.tmax, th, b1, b2);
   INFO("shadow_origin(p = " << vec_text(p) << ", n = (0 1 0)) returned " << vec_text(o)
-                            << "; the ray from there straight up " << (shadowed ? "hits" : "misses")
+                            << "; the ray from there straight up " << std::string(shadowed ? "hits" : "misses")
                             << " the blocker at y = 0.001 (tested with the reference's intersect)");
   INFO("expected an origin above the floor (y > 0), below the blocker, so the ray hits it");
   const std::string hint = !(o.y > 0.0f) ? std::string("classic mistake: no offset (or one along -n): the origin is not "
