@@ -4,6 +4,7 @@
 
 #include <01-raycast/lab01.h>
 #include <02-intersect/lab02.h>
+#include <09-barycentric/lab09.h>
 
 #include <rlab/lab/zbuffer_lab.h>
 
@@ -148,4 +149,25 @@ TEST_CASE("LAB09 readable z-buffer with the reference functions equals the fast 
       CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
     }
   }
+}
+
+TEST_CASE("LAB09 the lab's reference table is the readable z-buffer's reference, and the skeleton draws the background") {
+  Expected<labs::lab09::Table> reference = labs::lab09::table("reference"), skeleton = labs::lab09::table("student");
+  REQUIRE(reference.ok());
+  REQUIRE(skeleton.ok());
+  CHECK((reference->barycentric == &lab::reference_barycentric));
+  CHECK((reference->bounding_box == &lab::reference_bounding_box));
+  CHECK((reference->covers == &lab::reference_covers));
+  Expected<Scene> scene = make_builtin_scene("showcase");
+  REQUIRE(scene.ok());
+  for (InsideTest inside : {InsideTest::edge_function, InsideTest::barycentric}) {
+    RenderSettings s;
+    s.width = 48;
+    s.height = 27;
+    s.inside = inside;
+    Expected<Frame> f = lab::render_zbuffer_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *skeleton);
+    REQUIRE(f.ok());
+    for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
+  }
+  CHECK(!labs::lab09::table("mutant:nonexistent").ok());
 }

@@ -6,11 +6,13 @@ namespace rlab::labs {
 
 const Lab& lab01_raycast();  // labs/01-raycast/lab.cpp
 const Lab& lab02_intersect();  // labs/02-intersect/lab.cpp
+const Lab& lab09_barycentric();  // labs/09-barycentric/lab.cpp
 
 const std::vector<Lab>& all_labs() {
   static const std::vector<Lab> kLabs = {
       lab01_raycast(),
       lab02_intersect(),
+      lab09_barycentric(),
   };
   return kLabs;
 }

@@ -99,6 +99,10 @@ Expected<Frame> render_zbuffer_readable(const Scene& scene, const Camera& camera
   frame.ids = IdImage(w, h, kBackgroundId);
   frame.bary = Image<Vec2>(w, h, Vec2(0.0f));
   uint64_t tested = 0, inside = 0, passed = 0, failed = 0;
+  // maps["coverage"]: how many triangles each pixel centre is inside, before the depth test
+  // (the top-left rule gives a centre on a shared edge to one of the two triangles only).
+  DepthImage coverage;
+  if (settings.diagnostic_maps) coverage = DepthImage(w, h, 0.0f);
 
   const auto raster_start = Clock::now();
   for (const raster::ScreenTriangle& t : geometry.triangles) {  // process each triangle
@@ -130,6 +134,7 @@ Expected<Frame> render_zbuffer_readable(const Scene& scene, const Camera& camera
           if (!(lambda.x >= 0.0f && lambda.y >= 0.0f && lambda.z >= 0.0f)) continue;
         }
         ++inside;
+        if (settings.diagnostic_maps) coverage.at(x, y) += 1.0f;
         // z at the pixel centre; outside [0, 1] is the far-plane clip.
         const float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
         if (!(z >= 0.0f && z <= 1.0f)) continue;
@@ -149,6 +154,7 @@ Expected<Frame> render_zbuffer_readable(const Scene& scene, const Camera& camera
   }
   if (scale != 1.0f)
     for (float& d : frame.depth.pixels) d /= scale;
+  if (settings.diagnostic_maps) frame.maps["coverage"] = std::move(coverage);
   frame.times.raster_ms = ms_since(raster_start);
   // frameBuff(x, y) = surfCol(x, y): the shared shading pass.
   const auto shade_start = Clock::now();

@@ -10,6 +10,10 @@
 //       z at the pixel centre; if z < depthBuff(x, y): write      (the rasterizer's arithmetic)
 //   shade each pixel                                              shade_frame (the shared pass)
 //
+// With settings.diagnostic_maps, Frame::maps["coverage"] counts the triangles each pixel
+// centre is inside, before the depth test (the depth complexity); an inside test without the
+// top-left rule counts a centre exactly on a shared edge twice.
+//
 // settings.inside chooses the inside test, as for the fast z-buffer: edge_function (the
 // default) or barycentric (the lecture's formula).
 //
