@@ -6,7 +6,7 @@
 #include <02-intersect/lab02.h>
 #include <09-barycentric/lab09.h>
 
-#include <rlab/lab/zbuffer_lab.h>
+#include <rlab/lab/barycentric_lab.h>
 
 #include <rlab/base/render.h>
 #include <rlab/scene/builtin_scenes.h>
@@ -135,7 +135,7 @@ TEST_CASE("LAB09 readable z-buffer with the reference functions equals the fast 
       if (variant == 2) s.depth = DepthFormat::unorm16, s.interpolation = Interpolation::affine;
       if (variant == 3) s.depth = DepthFormat::float32_reversed, s.inside = InsideTest::barycentric;
       Expected<Frame> fast = render(*scene, camera, s);
-      Expected<Frame> readable = lab::render_zbuffer_readable(*scene, camera, s, table);
+      Expected<Frame> readable = lab::render_barycentric_readable(*scene, camera, s, table);
       REQUIRE(fast.ok());
       REQUIRE(readable.ok());
       INFO(std::string(name) << " variant " << variant);
@@ -165,7 +165,7 @@ TEST_CASE("LAB09 the lab's reference table is the readable z-buffer's reference,
     s.width = 48;
     s.height = 27;
     s.inside = inside;
-    Expected<Frame> f = lab::render_zbuffer_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *skeleton);
+    Expected<Frame> f = lab::render_barycentric_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *skeleton);
     REQUIRE(f.ok());
     for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   }

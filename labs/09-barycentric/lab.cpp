@@ -25,7 +25,7 @@ Expected<Frame> render(const std::string& implementation, const Scene& scene, co
                        const RenderSettings& settings) {
   Expected<Table> t = table(implementation);
   if (!t) return make_error(t.error());
-  return lab::render_zbuffer_readable(scene, camera, settings, *t);
+  return lab::render_barycentric_readable(scene, camera, settings, *t);
 }
 
 std::vector<ImplementationInfo> list() {

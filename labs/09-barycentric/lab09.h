@@ -1,12 +1,12 @@
 // LAB09 bounding boxes and barycentric coordinates: the lab's table, its implementations and
-// the readable path (core/rlab/lab/zbuffer_lab.h: the lecture's z-buffer loop over triangles
+// the readable path (core/rlab/lab/barycentric_lab.h: the lecture's z-buffer loop over triangles
 // and bounding-box pixels). Included by student.cpp, reference.cpp, mutants/*.cpp, tests.
 #pragma once
 
 #include "../framework/implementations.h"
 
 #include <rlab/base/expected.h>
-#include <rlab/lab/zbuffer_lab.h>
+#include <rlab/lab/barycentric_lab.h>
 
 #include <string>
 

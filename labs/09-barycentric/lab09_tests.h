@@ -132,8 +132,8 @@ inline ImageComparison compare_with_reference(const Table& table, const char* sc
   settings.shade = false;
   settings.diagnostic_maps = true;
   settings.inside = inside;
-  Expected<Frame> got = lab::render_zbuffer_readable(*scene, camera, settings, table);
-  Expected<Frame> want = lab::render_zbuffer_readable(*scene, camera, settings, reference());
+  Expected<Frame> got = lab::render_barycentric_readable(*scene, camera, settings, table);
+  Expected<Frame> want = lab::render_barycentric_readable(*scene, camera, settings, reference());
   REQUIRE_MESSAGE(got.ok(), (got.ok() ? "" : got.error()));
   REQUIRE(want.ok());
   ImageComparison c;

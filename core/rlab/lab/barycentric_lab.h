@@ -2,7 +2,7 @@
 // "Depth-Buffer Algorithm" and "Rendering Triangles and Pixels"), written to be read, serial,
 // with the lab's functions called through a table:
 //
-//   depthBuff(x, y) = far, frameBuff(x, y) = background         render_zbuffer_readable
+//   depthBuff(x, y) = far, frameBuff(x, y) = background         render_barycentric_readable
 //   for (each triangle, projected and snapped)                    raster::project_triangles
 //     for (each pixel (x, y) of its bounding box)                 table.bounding_box  (LAB09.2)
 //       inside?  edge functions with the top-left rule            table.covers        (LAB09.3)
@@ -69,7 +69,7 @@ PixelBox reference_bounding_box(Vec2 a, Vec2 b, Vec2 c, int width, int height);
 bool reference_covers(const int32_t x[3], const int32_t y[3], int px, int py);
 
 // The lecture's z-buffer loop with the table's functions; see above.
-Expected<Frame> render_zbuffer_readable(const Scene& scene, const Camera& camera,
+Expected<Frame> render_barycentric_readable(const Scene& scene, const Camera& camera,
                                         const RenderSettings& settings, const BarycentricLab& table);
 
 }  // namespace rlab::lab

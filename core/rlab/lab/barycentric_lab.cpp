@@ -1,7 +1,7 @@
-// LAB09's readable path; see zbuffer_lab.h. Lecture 8, "Depth-Buffer Algorithm", "Rendering
+// LAB09's readable path; see barycentric_lab.h. Lecture 8, "Depth-Buffer Algorithm", "Rendering
 // Triangles and Pixels" and "Barycentric Coordinates"; Pineda 1988, "A parallel algorithm for
 // polygon rasterization" (edge functions).
-#include <rlab/lab/zbuffer_lab.h>
+#include <rlab/lab/barycentric_lab.h>
 
 #include <rlab/base/render.h>
 #include <rlab/raster/barycentric.h>
@@ -73,7 +73,7 @@ Vec2 scene_barycentrics(const raster::ScreenTriangle& t, Vec3 lambda, bool persp
 
 }  // namespace
 
-Expected<Frame> render_zbuffer_readable(const Scene& scene, const Camera& camera_in,
+Expected<Frame> render_barycentric_readable(const Scene& scene, const Camera& camera_in,
                                         const RenderSettings& settings, const BarycentricLab& table) {
   using Clock = std::chrono::steady_clock;
   const auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
