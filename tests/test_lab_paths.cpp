@@ -3,10 +3,13 @@
 #include "test_support.h"
 
 #include <01-raycast/lab01.h>
+#include <02-intersect/lab02.h>
 #include <04-shading/lab04.h>
 #include <08-zbuffer/lab08.h>
+#include <09-barycentric/lab09.h>
 
 #include <rlab/base/render.h>
+#include <rlab/lab/barycentric_lab.h>
 #include <rlab/scene/builtin_scenes.h>
 
 using namespace rlab;
@@ -52,9 +55,72 @@ TEST_CASE("LAB01 readable ray caster: an implementation that misses everywhere g
   CHECK(!labs::lab01::table("mutant:nonexistent").ok());
 }
 
-// The fast pass shades spans in SIMD (shade_span.cpp) with shading.h's operations in the same
-// order and no fused multiply-adds, and the reference table performs exactly those, so the
-// colours are compared bit for bit, in every normal mode and shading model.
+TEST_CASE("LAB02 readable ray caster with shadow rays and lab 02's reference equals the brute-force ray caster bit for bit") {
+  Expected<labs::lab02::Table> lab02 = labs::lab02::table("reference");
+  REQUIRE_MESSAGE(lab02.ok(), (lab02.ok() ? "" : lab02.error()));
+  Expected<lab::RaycastLab> table = labs::lab02::raycast_table(*lab02);
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  for (const char* name : {"shadow", "cycle", "intersect", "showcase"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    RenderSettings s;
+    s.width = 96;
+    s.height = 54;
+    s.algorithm = "raycast";
+    s.intersect = IntersectTest::watertight;
+    s = labs::lab02::lab_settings(s);
+    REQUIRE(s.shadows);
+    RenderSettings no_shadows = s;
+    no_shadows.shadows = false;
+    Expected<Frame> fast = render(*scene, camera, s);
+    Expected<Frame> unshadowed = render(*scene, camera, no_shadows);
+    Expected<Frame> readable = lab::render_raycast_readable(*scene, camera, s, *table);
+    REQUIRE(fast.ok());
+    REQUIRE(unshadowed.ok());
+    REQUIRE(readable.ok());
+    INFO(std::string(name));
+    CHECK(readable->ids.pixels == fast->ids.pixels);
+    CHECK(readable->bary.pixels == fast->bary.pixels);
+    CHECK(readable->depth.pixels == fast->depth.pixels);
+    CHECK(readable->color.pixels == fast->color.pixels);
+    CHECK(readable->extra.at("shadow_rays") == fast->extra.at("shadow_rays"));
+    // The lab's scene shows shadows: some pixels are darker with the shadow rays than without.
+    if (std::string(name) == "shadow") {
+      size_t darker = 0;
+      for (size_t i = 0; i < fast->color.pixels.size(); ++i)
+        darker += fast->color.pixels[i].x + 0.05f < unshadowed->color.pixels[i].x;
+      CHECK(darker > 50);  // 98 of 96x54: the two cards' shadows
+    }
+  }
+}
+
+TEST_CASE("LAB02 readable ray caster: the skeleton draws the background, a mutant with no offset darkens the lit floor") {
+  Expected<Scene> scene = make_builtin_scene("shadow");
+  REQUIRE(scene.ok());
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  RenderSettings s;
+  s.width = 48;
+  s.height = 27;
+  s = labs::lab02::lab_settings(s);
+  auto frame_of = [&](const char* impl) {
+    Expected<labs::lab02::Table> t = labs::lab02::table(impl);
+    REQUIRE(t.ok());
+    Expected<lab::RaycastLab> table = labs::lab02::raycast_table(*t);
+    REQUIRE(table.ok());
+    Expected<Frame> f = lab::render_raycast_readable(*scene, camera, s, *table);
+    REQUIRE(f.ok());
+    return *f;
+  };
+  const Frame skeleton = frame_of("student"), acne = frame_of("mutant:no_offset"), reference = frame_of("reference");
+  for (uint32_t id : skeleton.ids.pixels) CHECK(id == kBackgroundId);
+  CHECK(acne.ids.pixels == reference.ids.pixels);  // the reference's intersect: the same hits
+  size_t darker = 0;
+  for (size_t i = 0; i < acne.color.pixels.size(); ++i) darker += acne.color.pixels[i].x + 0.05f < reference.color.pixels[i].x;
+  CHECK(darker > 100);
+  CHECK(!labs::lab02::table("mutant:nonexistent").ok());
+}
+
 TEST_CASE("LAB04 readable shading with the reference equals the z-buffer's shading pass bit for bit") {
   Expected<labs::lab04::Table> table = labs::lab04::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
@@ -119,6 +185,7 @@ TEST_CASE("LAB04 readable shading: the skeleton paints every visible pixel black
 // The setup is the fast path's own (raster::project_triangles); the loop evaluates each edge
 // function directly where the fast path steps it (exact integers either way) and the same
 // float operations for lambda, z and the barycentrics, so everything is compared bit for bit.
+
 TEST_CASE("LAB08 readable z-buffer with the reference equals render_zbuffer bit for bit in every depth format") {
   Expected<labs::lab08::Table> table = labs::lab08::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
@@ -166,4 +233,56 @@ TEST_CASE("LAB08 readable z-buffer: the skeleton draws only the background") {
   REQUIRE(f.ok());
   for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   CHECK(!labs::lab08::table("mutant:nonexistent").ok());
+}
+
+TEST_CASE("LAB09 readable z-buffer with the reference functions equals the fast z-buffer bit for bit") {
+  const lab::BarycentricLab table{lab::reference_barycentric, lab::reference_bounding_box, lab::reference_covers};
+  for (const char* name : {"cycle", "intersect", "showcase", "checker", "zfight"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    for (int variant = 0; variant < 4; ++variant) {
+      RenderSettings s;
+      s.width = 96;
+      s.height = 54;
+      s.algorithm = "zbuffer";
+      if (variant == 1) s.inside = InsideTest::barycentric;
+      if (variant == 2) s.depth = DepthFormat::unorm16, s.interpolation = Interpolation::affine;
+      if (variant == 3) s.depth = DepthFormat::float32_reversed, s.inside = InsideTest::barycentric;
+      Expected<Frame> fast = render(*scene, camera, s);
+      Expected<Frame> readable = lab::render_barycentric_readable(*scene, camera, s, table);
+      REQUIRE(fast.ok());
+      REQUIRE(readable.ok());
+      INFO(std::string(name) << " variant " << variant);
+      size_t covered = 0;
+      for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+      CHECK(covered > 0);
+      CHECK(readable->ids.pixels == fast->ids.pixels);
+      CHECK(readable->bary.pixels == fast->bary.pixels);
+      CHECK(readable->depth.pixels == fast->depth.pixels);
+      CHECK(readable->color.pixels == fast->color.pixels);
+      CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
+    }
+  }
+}
+
+TEST_CASE("LAB09 the lab's reference table is the readable z-buffer's reference, and the skeleton draws the background") {
+  Expected<labs::lab09::Table> reference = labs::lab09::table("reference"), skeleton = labs::lab09::table("student");
+  REQUIRE(reference.ok());
+  REQUIRE(skeleton.ok());
+  CHECK((reference->barycentric == &lab::reference_barycentric));
+  CHECK((reference->bounding_box == &lab::reference_bounding_box));
+  CHECK((reference->covers == &lab::reference_covers));
+  Expected<Scene> scene = make_builtin_scene("showcase");
+  REQUIRE(scene.ok());
+  for (InsideTest inside : {InsideTest::edge_function, InsideTest::barycentric}) {
+    RenderSettings s;
+    s.width = 48;
+    s.height = 27;
+    s.inside = inside;
+    Expected<Frame> f = lab::render_barycentric_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *skeleton);
+    REQUIRE(f.ok());
+    for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
+  }
+  CHECK(!labs::lab09::table("mutant:nonexistent").ok());
 }
