@@ -4,12 +4,12 @@
 #include <rlab/lab/barycentric_lab.h>
 
 #include <rlab/base/render.h>
+#include <rlab/base/timing.h>
 #include <rlab/raster/barycentric.h>
 #include <rlab/raster/pipeline.h>
 #include <rlab/shading/shade_pass.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 namespace rlab::lab {
@@ -43,12 +43,6 @@ bool reference_covers(const int32_t x[3], const int32_t y[3], int px, int py) {
 
 namespace {
 
-// Depth as stored: the unorm formats keep round(d * (2^bits - 1)) (OpenGL's conversion),
-// decoded to [0, 1] at the end, as the rasterizer does.
-float depth_scale(DepthFormat f) {
-  return f == DepthFormat::unorm24 ? 16777215.0f : f == DepthFormat::unorm16 ? 65535.0f : 1.0f;
-}
-
 // (b1, b2) in the scene triangle from the screen weights: perspective-correct (the weights
 // over w, renormalised) or affine. The rasterizer's scene_bary, with its shortcut for a
 // triangle whose corners are the scene triangle's own (in order or with 1 and 2 swapped).
@@ -75,8 +69,6 @@ Vec2 scene_barycentrics(const raster::ScreenTriangle& t, Vec3 lambda, bool persp
 
 Expected<Frame> render_barycentric_readable(const Scene& scene, const Camera& camera_in,
                                         const RenderSettings& settings, const BarycentricLab& table) {
-  using Clock = std::chrono::steady_clock;
-  const auto ms_since = [](Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); };
   const auto start = Clock::now();
   if (!table.barycentric || !table.bounding_box || !table.covers)
     return make_error("lab 09: the implementation has no barycentric, bounding_box or covers function");
