@@ -6,19 +6,13 @@
 namespace rlab::labs {
 namespace lab01 {
 
-Expected<Table> table(const std::string& implementation) {
-  const Implementation<Table>* impl = find_implementation<Table>(implementation);
-  const Implementation<Table>* reference = find_implementation<Table>("reference");
-  if (!impl) return make_error("lab 01: no implementation '" + implementation + "' (see --impl in renderlab render --help)");
-  if (!reference) return make_error("lab 01: the reference implementation is not linked in");
-  Table t = impl->make();
-  const Table r = reference->make();
+namespace {
+
+// The reference's function wherever the implementation has none.
+void fill_nulls(Table& t, const Table& r) {
   if (!t.closest_hit) t.closest_hit = r.closest_hit;
   if (!t.intersect) t.intersect = r.intersect;
-  return t;
 }
-
-namespace {
 
 Expected<Frame> render(const std::string& implementation, const Scene& scene, const Camera& camera,
                        const RenderSettings& settings) {
@@ -27,18 +21,17 @@ Expected<Frame> render(const std::string& implementation, const Scene& scene, co
   return lab::render_raycast_readable(scene, camera, settings, *t);
 }
 
-std::vector<ImplementationInfo> list() {
-  std::vector<ImplementationInfo> out;
-  for (const Implementation<Table>& impl : implementations<Table>()) out.push_back({impl.name, impl.mistake});
-  return out;
+}  // namespace
+
+Expected<Table> table(const std::string& implementation) {
+  return resolve_table<Table>("01", implementation, fill_nulls);
 }
 
-}  // namespace
 }  // namespace lab01
 
 const Lab& lab01_raycast() {
   static const Lab kLab{"01", "raycast", "Image-order ray casting: the closest hit", "cycle",
-                        lab01::render, lab01::list};
+                        lab01::render, implementation_infos<lab01::Table>};
   return kLab;
 }
 

@@ -4,7 +4,7 @@
 
 #include "lab01.h"
 
-#include "../framework/labs.h"
+#include "../framework/lab_test_support.h"
 
 #include <rlab/base/camera.h>
 #include <rlab/scene/builtin_scenes.h>
@@ -16,17 +16,9 @@
 
 namespace rlab::labs::lab01 {
 
-inline Table under_test() {
-  Expected<Table> t = table(implementation_under_test());
-  REQUIRE_MESSAGE(t.ok(), (t.ok() ? "" : t.error()));
-  return *t;
-}
+inline Table under_test() { return require_table(table(implementation_under_test())); }
 
-inline Table reference() {
-  Expected<Table> t = table("reference");
-  REQUIRE_MESSAGE(t.ok(), (t.ok() ? "" : t.error()));
-  return *t;
-}
+inline Table reference() { return require_table(table("reference")); }
 
 // A triangle facing +z at z = -distance whose point (0, 0, -distance) has barycentrics
 // (b1, b2) = (0.25, 0.5): (0, 0) = (-1, -1) + b1 (2, 0) + b2 (1, 2).

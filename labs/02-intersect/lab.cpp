@@ -7,16 +7,27 @@
 namespace rlab::labs {
 namespace lab02 {
 
-Expected<Table> table(const std::string& implementation) {
-  const Implementation<Table>* impl = find_implementation<Table>(implementation);
-  const Implementation<Table>* reference = find_implementation<Table>("reference");
-  if (!impl) return make_error("lab 02: no implementation '" + implementation + "' (see --impl in renderlab render --help)");
-  if (!reference) return make_error("lab 02: the reference implementation is not linked in");
-  Table t = impl->make();
-  const Table r = reference->make();
+namespace {
+
+// The reference's function wherever the implementation has none.
+void fill_nulls(Table& t, const Table& r) {
   if (!t.intersect) t.intersect = r.intersect;
   if (!t.shadow_origin) t.shadow_origin = r.shadow_origin;
-  return t;
+}
+
+Expected<Frame> render(const std::string& implementation, const Scene& scene, const Camera& camera,
+                       const RenderSettings& settings) {
+  Expected<Table> t = table(implementation);
+  if (!t) return make_error(t.error());
+  Expected<lab::RaycastLab> raycast = raycast_table(*t);
+  if (!raycast) return make_error(raycast.error());
+  return lab::render_raycast_readable(scene, camera, lab_settings(settings), *raycast);
+}
+
+}  // namespace
+
+Expected<Table> table(const std::string& implementation) {
+  return resolve_table<Table>("02", implementation, fill_nulls);
 }
 
 Expected<lab::RaycastLab> raycast_table(const Table& table) {
@@ -34,29 +45,11 @@ RenderSettings lab_settings(const RenderSettings& settings) {
   return s;
 }
 
-namespace {
-
-Expected<Frame> render(const std::string& implementation, const Scene& scene, const Camera& camera,
-                       const RenderSettings& settings) {
-  Expected<Table> t = table(implementation);
-  if (!t) return make_error(t.error());
-  Expected<lab::RaycastLab> raycast = raycast_table(*t);
-  if (!raycast) return make_error(raycast.error());
-  return lab::render_raycast_readable(scene, camera, lab_settings(settings), *raycast);
-}
-
-std::vector<ImplementationInfo> list() {
-  std::vector<ImplementationInfo> out;
-  for (const Implementation<Table>& impl : implementations<Table>()) out.push_back({impl.name, impl.mistake});
-  return out;
-}
-
-}  // namespace
 }  // namespace lab02
 
 const Lab& lab02_intersect() {
   static const Lab kLab{"02", "intersect", "Ray-triangle intersection and line of sight", "shadow",
-                        lab02::render, lab02::list};
+                        lab02::render, implementation_infos<lab02::Table>};
   return kLab;
 }
 

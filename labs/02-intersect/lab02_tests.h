@@ -5,7 +5,7 @@
 
 #include "lab02.h"
 
-#include "../framework/labs.h"
+#include "../framework/lab_test_support.h"
 
 #include <rlab/base/camera.h>
 #include <rlab/scene/builtin_scenes.h>
@@ -19,17 +19,9 @@
 
 namespace rlab::labs::lab02 {
 
-inline Table under_test() {
-  Expected<Table> t = table(implementation_under_test());
-  REQUIRE_MESSAGE(t.ok(), (t.ok() ? "" : t.error()));
-  return *t;
-}
+inline Table under_test() { return require_table(table(implementation_under_test())); }
 
-inline Table reference() {
-  Expected<Table> t = table("reference");
-  REQUIRE_MESSAGE(t.ok(), (t.ok() ? "" : t.error()));
-  return *t;
-}
+inline Table reference() { return require_table(table("reference")); }
 
 // A triangle facing +z (counter-clockwise seen from the origin) at z = -distance. Its point
 // (x, y, -distance) has barycentrics b2 = (y + 1) / 2, b1 = (x + 1 - b2) / 2:

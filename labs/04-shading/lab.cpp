@@ -6,22 +6,16 @@
 namespace rlab::labs {
 namespace lab04 {
 
-Expected<Table> table(const std::string& implementation) {
-  const Implementation<Table>* impl = find_implementation<Table>(implementation);
-  const Implementation<Table>* reference = find_implementation<Table>("reference");
-  if (!impl) return make_error("lab 04: no implementation '" + implementation + "' (see --impl in renderlab render --help)");
-  if (!reference) return make_error("lab 04: the reference implementation is not linked in");
-  Table t = impl->make();
-  const Table r = reference->make();
+namespace {
+
+// The reference's function wherever the implementation has none.
+void fill_nulls(Table& t, const Table& r) {
   if (!t.lambert) t.lambert = r.lambert;
   if (!t.halfway) t.halfway = r.halfway;
   if (!t.blinn_phong) t.blinn_phong = r.blinn_phong;
   if (!t.to_light) t.to_light = r.to_light;
   if (!t.shade) t.shade = r.shade;
-  return t;
 }
-
-namespace {
 
 Expected<Frame> render(const std::string& implementation, const Scene& scene, const Camera& camera,
                        const RenderSettings& settings) {
@@ -30,18 +24,17 @@ Expected<Frame> render(const std::string& implementation, const Scene& scene, co
   return lab::render_shading_readable(scene, camera, settings, *t);
 }
 
-std::vector<ImplementationInfo> list() {
-  std::vector<ImplementationInfo> out;
-  for (const Implementation<Table>& impl : implementations<Table>()) out.push_back({impl.name, impl.mistake});
-  return out;
+}  // namespace
+
+Expected<Table> table(const std::string& implementation) {
+  return resolve_table<Table>("04", implementation, fill_nulls);
 }
 
-}  // namespace
 }  // namespace lab04
 
 const Lab& lab04_shading() {
   static const Lab kLab{"04", "shading", "Shading: Lambert, Blinn-Phong and ambient over N lights", "shading",
-                        lab04::render, lab04::list};
+                        lab04::render, implementation_infos<lab04::Table>};
   return kLab;
 }
 

@@ -4,7 +4,7 @@
 
 #include "lab04.h"
 
-#include "../framework/labs.h"
+#include "../framework/lab_test_support.h"
 
 #include <rlab/base/camera.h>
 #include <rlab/scene/builtin_scenes.h>
@@ -17,17 +17,9 @@
 
 namespace rlab::labs::lab04 {
 
-inline Table under_test() {
-  Expected<Table> t = table(implementation_under_test());
-  REQUIRE_MESSAGE(t.ok(), (t.ok() ? "" : t.error()));
-  return *t;
-}
+inline Table under_test() { return require_table(table(implementation_under_test())); }
 
-inline Table reference() {
-  Expected<Table> t = table("reference");
-  REQUIRE_MESSAGE(t.ok(), (t.ok() ? "" : t.error()));
-  return *t;
-}
+inline Table reference() { return require_table(table("reference")); }
 
 inline std::string text(Vec3 v) {
   char s[96];

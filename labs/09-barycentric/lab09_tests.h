@@ -4,7 +4,7 @@
 
 #include "lab09.h"
 
-#include "../framework/labs.h"
+#include "../framework/lab_test_support.h"
 
 #include <rlab/base/camera.h>
 #include <rlab/raster/barycentric.h>
@@ -19,17 +19,9 @@
 
 namespace rlab::labs::lab09 {
 
-inline Table under_test() {
-  Expected<Table> t = table(implementation_under_test());
-  REQUIRE_MESSAGE(t.ok(), (t.ok() ? "" : t.error()));
-  return *t;
-}
+inline Table under_test() { return require_table(table(implementation_under_test())); }
 
-inline Table reference() {
-  Expected<Table> t = table("reference");
-  REQUIRE_MESSAGE(t.ok(), (t.ok() ? "" : t.error()));
-  return *t;
-}
+inline Table reference() { return require_table(table("reference")); }
 
 inline std::string v2(Vec2 v) {
   char text[64];

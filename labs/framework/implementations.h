@@ -10,6 +10,8 @@
 // reference (one lab's bug never costs points in another).
 #pragma once
 
+#include <rlab/base/expected.h>
+
 #include <string>
 #include <vector>
 
@@ -34,6 +36,36 @@ const Implementation<Table>* find_implementation(const std::string& name) {
   for (const Implementation<Table>& impl : implementations<Table>())
     if (impl.name == name) return &impl;
   return nullptr;
+}
+
+struct ImplementationInfo {
+  std::string name;     // "reference", "student", "mutant:NAME"
+  std::string mistake;  // mutants only
+};
+
+// Every implementation of the table type, by name and mistake (for listings).
+template <class Table>
+std::vector<ImplementationInfo> implementation_infos() {
+  std::vector<ImplementationInfo> out;
+  for (const Implementation<Table>& impl : implementations<Table>()) out.push_back({impl.name, impl.mistake});
+  return out;
+}
+
+// The table of the implementation `name` of lab `lab_id`, each null entry taken from the
+// reference's by `fill_nulls` (the lab's list of its entries); an error naming the lab and the
+// implementation when either is not registered.
+template <class Table>
+Expected<Table> resolve_table(const char* lab_id, const std::string& name,
+                              void (*fill_nulls)(Table& table, const Table& reference)) {
+  const Implementation<Table>* impl = find_implementation<Table>(name);
+  const Implementation<Table>* reference = find_implementation<Table>("reference");
+  if (!impl)
+    return make_error(std::string("lab ") + lab_id + ": no implementation '" + name +
+                      "' (renderlab-grade lab-test --impls lists them)");
+  if (!reference) return make_error(std::string("lab ") + lab_id + ": the reference implementation is not linked in");
+  Table table = impl->make();
+  fill_nulls(table, reference->make());
+  return table;
 }
 
 template <class Table>

@@ -2,6 +2,8 @@
 // them. labs/README.md says how a lab is laid out and how to add one.
 #pragma once
 
+#include "implementations.h"
+
 #include <rlab/base/expected.h>
 #include <rlab/base/frame.h>
 #include <rlab/scene/scene.h>
@@ -10,11 +12,6 @@
 #include <vector>
 
 namespace rlab::labs {
-
-struct ImplementationInfo {
-  std::string name;     // "reference", "student", "mutant:NAME"
-  std::string mistake;  // mutants only
-};
 
 struct Lab {
   const char* id;     // "01": the number in the lecture's order, and the tag prefix LAB01
