@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 #include <map>
@@ -134,4 +135,29 @@ TEST_CASE("labs: a crash or an endless loop costs only the tests it happens in")
     CHECK(stopped == int(g.results["tests"].size()) - 2);
     CHECK(g.results["score"].get<double>() == 25.0);
   }
+}
+
+TEST_CASE("labs: bad grader flags get a one-line error and exit 2, before any test runs") {
+  struct Bad {
+    const char* args;
+    const char* says;
+  };
+  for (const Bad& b : {Bad{"--lab 99", "no lab '99'"}, Bad{"--tests some", "neither visible nor all"},
+                       Bad{"--timeout abc", "not a number of seconds"}, Bad{"--timeout 0", "[0.1, 3600]"},
+                       Bad{"--frobnicate", "unknown option"}, Bad{"--impl", "needs a value"}}) {
+    const Graded g = grade(b.args, "bad");
+    INFO(std::string(b.args) << " -> " << g.out);
+    CHECK(g.exit_code == 2);
+    CHECK(g.out.find(b.says) != std::string::npos);
+    CHECK(std::count(g.out.begin(), g.out.end(), '\n') == 1);
+    CHECK(!g.results.is_object());  // nothing written
+  }
+  // An implementation that does not exist: graded (exit 0), every test failed with the reason.
+  const Graded g = grade("--lab 01 --impl mutant:nonexistent --quiet", "unknown_impl");
+  INFO(g.out);
+  CHECK(g.exit_code == 0);
+  REQUIRE(g.results.is_object());
+  CHECK(g.results["score"].get<double>() == 0.0);
+  for (const auto& t : g.results["tests"])
+    CHECK(t["output"].get<std::string>().find("no implementation 'mutant:nonexistent'") != std::string::npos);
 }

@@ -50,7 +50,7 @@ std::optional<GradeOptions> parse_grade_options(const std::vector<std::string>& 
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& a = args[i];
     auto value = [&](const char* flag) -> std::optional<std::string> {
-      if (i + 1 >= args.size()) {
+      if (i + 1 >= args.size() || args[i + 1].rfind("--", 0) == 0) {
         usage_error(std::string(flag) + " needs a value");
         return std::nullopt;
       }

@@ -193,6 +193,8 @@ TEST_CASE("bad input: one line naming the input, non-zero exit, no output files"
       {"--ambient 1,2", "--ambient", 2},
       {"--width", "--width", 2},
       {"--camera " + (dir / "nocamera.json").string(), "nocamera.json", 1},
+      {"--lab 99", "--lab", 2},
+      {"--lab 01 --impl mutant:nope", "mutant:nope", 1},
   };
   for (const Case& c : cases) {
     auto out = dir / "out";
@@ -235,6 +237,23 @@ TEST_CASE("degenerate triangles are skipped with a warning, not an error") {
   CHECK(other == 0);
 }
 
+TEST_CASE("--scene NAME finds the course's meshes in assets/ from any working directory") {
+  auto dir = test::temp_dir("cli_assets");
+  const std::string cmd = "cd " + dir.string() + " && " + test::renderlab_binary() +
+                          " render --scene spot --width 64 --height 36 --out out > /dev/null 2> err.txt";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  // The same mesh as the file in assets/models: the same ids as rendering that file.
+  auto direct = test::run_renderlab("render --scene " + std::string(RLAB_SOURCE_DIR) +
+                                    "/assets/models/spot.glb --width 64 --height 36 --out " + (dir / "direct").string());
+  REQUIRE(direct.exit_code == 0);
+  const std::string by_name = slurp(dir / "out" / "ids.u32"), by_path = slurp(dir / "direct" / "ids.u32");
+  CHECK(!by_name.empty());
+  CHECK(by_name == by_path);
+  size_t covered = 0;
+  for (size_t i = 0; i + 4 <= by_name.size(); i += 4) covered += by_name.compare(i, 4, std::string(4, '\xff')) != 0;
+  CHECK(covered > 100);
+}
+
 TEST_CASE("help and scenes list every flag and scene") {
   auto help = test::run_renderlab("render --help");
   CHECK(help.exit_code == 0);
@@ -243,7 +262,8 @@ TEST_CASE("help and scenes list every flag and scene") {
     CHECK(help.out.find(flag) != std::string::npos);
   auto scenes = test::run_renderlab("scenes");
   CHECK(scenes.exit_code == 0);
-  for (const char* s : {"shading", "cycle", "intersect", "zfight", "checker", "dense", "showcase"})
+  for (const char* s : {"shading", "cycle", "intersect", "zfight", "checker", "dense", "showcase", "stanford-bunny",
+                        "spot", "teapot", "suzanne", "cow", "fandisk"})
     CHECK(scenes.out.find(s) != std::string::npos);
   auto top = test::run_renderlab("--help");
   CHECK(top.out.find("zbuffer") != std::string::npos);
