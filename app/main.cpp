@@ -21,6 +21,9 @@ void print_help() {
       "  renderlab render [options]     render headless to files (see renderlab render --help)\n"
       "  renderlab scenes               list the built-in scenes\n"
       "  renderlab bench [CASE] [...]   run a benchmark (renderlab bench lists the cases)\n"
+      "  renderlab pano [options]       look around inside a panorama (equirectangular or cube map)\n"
+      "  renderlab pano-convert ...     equirectangular <-> cube map\n"
+      "  renderlab capture [options]    a photosphere of a scene: ray cast, or stitched from a rig of views\n"
       "  renderlab grade [options]      grade the labs (--lab NN|all --impl student|reference|mutant:NAME\n"
       "                                 --tests visible|all --out results.json --timeout S; labs/README.md)\n\n"
       "algorithms (--algo):\n");
@@ -50,9 +53,12 @@ int main(int argc, char** argv) {
     if (command == "render") return rlab::cli::run_render(rest);
     if (command == "scenes") return rlab::cli::run_scenes(rest);
     if (command == "bench") return rlab::cli::run_bench(rest);
+    if (command == "pano") return rlab::cli::run_pano(rest);
+    if (command == "pano-convert") return rlab::cli::run_pano_convert(rest);
+    if (command == "capture") return rlab::cli::run_capture(rest);
     if (command == "grade") return rlab::labs::run_grade(rest);
     if (command == "lab-test") return rlab::labs::run_lab_test(rest);
-    rlab::cli::print_error("'" + command + "' is not a command (render, scenes, bench, grade; see --help)");
+    rlab::cli::print_error("'" + command + "' is not a command (render, scenes, bench, grade, pano, pano-convert, capture; see --help)");
     return 2;
   }
   return rlab::cli::run_window(args);

@@ -63,6 +63,8 @@ int run_window(const std::vector<std::string>& args) {
   launch.inspect_x = options->inspect_x;
   launch.inspect_y = options->inspect_y;
   launch.error_vs_reference = options->error_vs_reference;
+  launch.photosphere = options->photosphere;
+  launch.panorama = options->panorama;
   if (!options->lab.empty()) {
     const labs::Lab* lab = labs::find_lab(options->lab);
     if (!lab) {

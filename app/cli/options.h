@@ -27,6 +27,8 @@ struct RenderOptions {
   int step = -1;                   // --step K: painters' step-through at K triangles drawn
   int inspect_x = -1, inspect_y = -1;  // --inspect X,Y
   bool error_vs_reference = false;     // --error-vs-reference
+  bool photosphere = false;            // --photosphere (or --panorama FILE)
+  std::string panorama;                // --panorama FILE
 };
 
 inline constexpr int kMaxFrames = 10000;

@@ -21,6 +21,8 @@ struct AppLaunch {
   int step = -1;                  // --step K: painters' step-through on, K triangles drawn
   int inspect_x = -1, inspect_y = -1;  // --inspect X,Y: the pinned pixel of the inspector
   bool error_vs_reference = false;     // --error-vs-reference: the AA panel's checkbox on
+  bool photosphere = false;            // --photosphere: A the scene, B its photosphere, |A - B|
+  std::string panorama;                // --panorama FILE: the photosphere's panorama
   std::string lab;                     // --lab NN: view A the implementation, B the reference
   std::string implementation = "student";  // --impl
 };

@@ -31,6 +31,8 @@ Status AppState::load_scene(const std::string& name_or_path, bool initial) {
   initial_camera = cli::scene_camera(*shared);
   camera = initial_camera;
   orbit_active = false;
+  photosphere.eye = initial_camera.position;
+  ++photosphere.version;
   set_scene(shared, name);
   if (!initial) set_status("opened " + name);
   return ok_status();

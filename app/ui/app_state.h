@@ -76,6 +76,10 @@ struct AppState {
   bool orbit_active = false;
   bool turntable = false;
 
+  // The "photosphere" algorithm's source: by default the scene captured at its initial camera
+  // position (set on every scene load); the Photosphere section moves it or names a file.
+  PhotosphereSource photosphere;
+
   uint64_t generation = 1;  // bumped whenever a render input changes
   std::array<Slot, 2> slots;
   PixelPick pick;

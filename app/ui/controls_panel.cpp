@@ -106,6 +106,7 @@ void ControlsPanel::draw() {
   draw_scene_section();
   draw_render_section();
   tools_.draw_section();
+  photosphere_.draw_section();
   draw_material_section();
   draw_lights_section();
   views_.draw_options();
@@ -206,6 +207,8 @@ void ControlsPanel::draw_algorithm_pickers() {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", a.description);
       }
       if (ImGui::Selectable("gl (GPU reference)", slot.is_gpu())) slot.algorithm = kGpuAlgorithm;
+      if (ImGui::Selectable(kPhotosphereAlgorithm, slot.algorithm == kPhotosphereAlgorithm)) slot.algorithm = kPhotosphereAlgorithm;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("the scene captured once in every direction (Photosphere section), re-sampled for the view");
       // The labs' implementations, through each lab's readable path (labs/README.md).
       for (const labs::Lab& lab : labs::all_labs())
         for (const labs::ImplementationInfo& impl : lab.implementations()) {

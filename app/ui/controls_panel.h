@@ -7,6 +7,7 @@
 
 #include "algorithm_tools.h"
 #include "app_state.h"
+#include "photosphere_panel.h"
 #include "reference_panel.h"
 #include "views_panel.h"
 #include "window_export.h"
@@ -18,8 +19,8 @@ namespace rlab::ui {
 class ControlsPanel {
  public:
   ControlsPanel(AppState& state, AlgorithmTools& tools, ReferencePanel& reference, ViewsPanel& views,
-                WindowExport& exporter)
-      : state_(state), tools_(tools), reference_(reference), views_(views), export_(exporter) {}
+                PhotospherePanel& photosphere, WindowExport& exporter)
+      : state_(state), tools_(tools), reference_(reference), views_(views), photosphere_(photosphere), export_(exporter) {}
   void draw();
   void focus_path_box() { focus_path_box_ = true; }  // Ctrl+O
   void open_dropped(const std::string& path);        // a file dropped onto the window
@@ -46,6 +47,7 @@ class ControlsPanel {
   AlgorithmTools& tools_;
   ReferencePanel& reference_;
   ViewsPanel& views_;
+  PhotospherePanel& photosphere_;
   WindowExport& export_;
   std::string path_box_;
   bool focus_path_box_ = false;

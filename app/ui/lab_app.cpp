@@ -55,8 +55,9 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch)
       rays_(state_),
       inspector_(state_, sample_view_, rays_),
       views_(state_, tools_),
+      photosphere_(state_, views_),
       stats_(state_, views_, inspector_),
-      controls_(state_, tools_, reference_, views_, export_) {
+      controls_(state_, tools_, reference_, views_, photosphere_, export_) {
   state_.settings = launch.settings;
   std::array<Slot, 2>& slots = state_.slots;
   slots[0].label = "A";
@@ -70,6 +71,7 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch)
     slots[1].algorithm = labs::lab_algorithm(*lab, "reference");
     views_.set_panels(Layout::grid, {ViewKind::a_color, ViewKind::b_color, ViewKind::diff, ViewKind::a_depth});
   }
+  if (launch.photosphere) photosphere_.show_beside_scene();
   state_.turntable = launch.turntable;
   start_time_ = last_frame_time_ = Clock::now();
 }
@@ -78,7 +80,11 @@ LabApp::~LabApp() = default;
 
 Status LabApp::init() {
   if (Status st = state_.load_scene(launch_.scene, true); !st) return st;
-  if (launch_.camera) state_.camera = state_.initial_camera = *launch_.camera;
+  if (launch_.camera) {
+    state_.camera = state_.initial_camera = *launch_.camera;
+    state_.photosphere.eye = state_.camera.position;
+  }
+  if (!launch_.panorama.empty()) state_.photosphere.file = launch_.panorama;
   if (launch_.inspect_x >= 0) {  // --inspect X,Y: pinned as if clicked
     state_.pick.pin_valid = true;
     state_.pick.pin_x = launch_.inspect_x;
@@ -99,8 +105,10 @@ void LabApp::detect_changes() {
   std::string algorithms = state_.slots[0].algorithm + "|" + state_.slots[1].algorithm;
   RenderSettings s = state_.render_settings();
   if (state_.scene_version != prev_scene_version_ || !same_settings(s, prev_settings_) ||
-      !same_camera(state_.camera, prev_camera_) || algorithms != prev_algorithms_) {
+      !same_camera(state_.camera, prev_camera_) || algorithms != prev_algorithms_ ||
+      state_.photosphere.version != prev_photosphere_version_) {
     ++state_.generation;
+    prev_photosphere_version_ = state_.photosphere.version;
     prev_scene_version_ = state_.scene_version;
     prev_settings_ = s;
     prev_camera_ = state_.camera;
@@ -117,7 +125,7 @@ void LabApp::schedule_renders() {
       slot.gpu_worker = slot.is_gpu();
     }
     slot.worker->submit(RenderJob{state_.generation, state_.scene, state_.world, state_.camera,
-                                  state_.slot_settings(slot)});
+                                  state_.slot_settings(slot), state_.photosphere});
     slot.requested = state_.generation;
   }
 }

@@ -25,6 +25,7 @@
 #include "controls_panel.h"
 #include "inspector_panel.h"
 #include "key_queue.h"
+#include "photosphere_panel.h"
 #include "ray_inspector.h"
 #include "reference_panel.h"
 #include "sample_view_panel.h"
@@ -83,6 +84,7 @@ class LabApp {
   RayInspector rays_;
   InspectorPanel inspector_;
   ViewsPanel views_;
+  PhotospherePanel photosphere_;
   StatsPanel stats_;
   ControlsPanel controls_;
 
@@ -95,6 +97,7 @@ class LabApp {
   RenderSettings prev_settings_;
   Camera prev_camera_;
   std::string prev_algorithms_;
+  uint64_t prev_photosphere_version_ = 0;
 
   // The loop and exit.
   Clock::time_point last_frame_time_;

@@ -2,6 +2,10 @@
 
 #include <framework/labs.h>
 #include <rlab/base/render.h>
+#include <rlab/base/timing.h>
+#include <rlab/panorama/capture.h>
+#include <rlab/panorama/panorama_io.h>
+#include <rlab/panorama/photosphere.h>
 
 #include <chrono>
 
@@ -12,10 +16,46 @@ namespace {
 class CoreBackend : public RenderBackend {
  public:
   Expected<Frame> render(const RenderJob& job) override {
+    if (job.settings.algorithm == kPhotosphereAlgorithm) return photosphere(job);
     if (labs::is_lab_algorithm(job.settings.algorithm))
       return labs::render_lab_algorithm(job.settings.algorithm, *job.scene, job.camera, job.settings);
     return rlab::render(*job.scene, job.camera, job.settings);
   }
+
+ private:
+  // The panorama of job.photosphere (captured once per source version and scene), then the
+  // view's lookup. extra: capture_ms (the capture's time, once), parallax (the eye's distance
+  // from the capture point: what a panorama cannot show).
+  Expected<Frame> photosphere(const RenderJob& job) {
+    const PhotosphereSource& source = job.photosphere;
+    if (!panorama_ || source.version != version_ || job.scene != scene_) {
+      const auto t0 = Clock::now();
+      Expected<pano::Panorama> loaded = make_error("");
+      if (!source.file.empty()) {
+        loaded = pano::load_panorama(source.file);
+      } else {
+        Expected<pano::ScenePanorama> captured = pano::raycast_equirect(*job.scene, source.eye, source.height, job.settings);
+        if (!captured.ok()) return make_error(captured.error());
+        loaded = pano::make_panorama(std::move(captured->color));
+      }
+      if (!loaded.ok()) return make_error(loaded.error());
+      panorama_ = std::make_shared<pano::Panorama>(std::move(*loaded));
+      capture_ms_ = ms_since(t0);
+      version_ = source.version;
+      scene_ = job.scene;
+    }
+    Expected<Frame> frame = pano::render_photosphere(*panorama_, effective_camera(job.camera, job.settings), job.settings);
+    if (!frame.ok()) return frame;
+    frame->extra["capture_ms"] = capture_ms_;
+    frame->extra["panorama_height"] = panorama_->height();
+    frame->extra["parallax"] = source.file.empty() ? double(glm::length(job.camera.position - source.eye)) : 0.0;
+    return frame;
+  }
+
+  std::shared_ptr<const pano::Panorama> panorama_;
+  uint64_t version_ = 0;
+  std::shared_ptr<const Scene> scene_;
+  double capture_ms_ = 0;
 };
 
 }  // namespace

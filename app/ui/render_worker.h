@@ -22,12 +22,24 @@
 
 namespace rlab::ui {
 
+// Where the "photosphere" algorithm's panorama comes from: a file, or a capture of the scene
+// with the spherical ray caster at `eye` (core/rlab/panorama/capture.h). The worker keeps the
+// panorama until `version` changes, so looking around only re-samples it.
+struct PhotosphereSource {
+  std::string file;  // empty: capture the scene
+  Vec3 eye{0.0f};
+  int height = 1024;  // of the captured equirectangular image (width = 2 height)
+  uint64_t version = 0;
+};
+inline constexpr const char* kPhotosphereAlgorithm = "photosphere";
+
 struct RenderJob {
   uint64_t generation = 0;  // the UI's counter of render-relevant changes
   std::shared_ptr<const Scene> scene;
   std::shared_ptr<const WorldGeometry> world;  // flatten(*scene), for the inspector
   Camera camera;            // before near/far overrides
   RenderSettings settings;  // settings.algorithm names the CPU algorithm
+  PhotosphereSource photosphere;  // for settings.algorithm == "photosphere"
 };
 
 struct RenderResult {

@@ -1,0 +1,71 @@
+#include "photosphere_panel.h"
+
+#include "ui_style.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <cstdio>
+
+namespace rlab::ui {
+
+void PhotospherePanel::show_beside_scene() {
+  state_.slots[0].algorithm = "zbuffer";
+  state_.slots[1].algorithm = kPhotosphereAlgorithm;
+  views_.set_panels(Layout::grid, {ViewKind::a_color, ViewKind::b_color, ViewKind::diff, ViewKind::a_depth});
+}
+
+void PhotospherePanel::draw_section() {
+  if (!ImGui::CollapsingHeader("Photosphere")) return;
+  PhotosphereSource& source = state_.photosphere;
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextColored(kDimColor, "The scene rendered once in every direction from one point, then only "
+                                "re-sampled as the view turns. Orbit to turn; the further the eye moves "
+                                "from the capture point, the larger the parallax error.");
+  ImGui::PopTextWrapPos();
+  if (ImGui::Button("Show beside the scene")) show_beside_scene();
+  if (source.file.empty())
+    ImGui::Text("source: the scene captured at (%.2f, %.2f, %.2f)", source.eye.x, source.eye.y, source.eye.z);
+  else
+    ImGui::Text("source: %s", source.file.c_str());
+  if (ImGui::Button("Capture at the camera")) {
+    source.file.clear();
+    source.eye = state_.camera.position;
+    ++source.version;
+  }
+  static constexpr int kHeights[] = {256, 512, 1024, 2048, 4096};
+  if (ImGui::BeginCombo("capture height", std::to_string(source.height).c_str())) {
+    for (int h : kHeights)
+      if (ImGui::Selectable(std::to_string(h).c_str(), h == source.height) && h != source.height) {
+        source.height = h;
+        if (source.file.empty()) ++source.version;
+      }
+    ImGui::EndCombo();
+  }
+  ImGui::InputText("panorama file", &path_box_);
+  ImGui::SameLine();
+  if (ImGui::Button("Load") && !path_box_.empty()) {
+    source.file = path_box_;
+    ++source.version;
+  }
+  // What it costs: the lookup against the other view's render.
+  for (const Slot& slot : state_.slots) {
+    if (slot.algorithm != kPhotosphereAlgorithm) continue;
+    if (!slot.error.empty()) {
+      ImGui::TextColored(kErrorColor, "%s", slot.error.c_str());
+      continue;
+    }
+    if (!slot.frame) continue;
+    const Frame& f = *slot.frame;
+    const Slot& other = state_.slots[&slot == &state_.slots[0] ? 1 : 0];
+    ImGui::Text("view %s re-samples in %.2f ms", slot.label, f.times.total_ms);
+    if (other.frame && other.algorithm != kPhotosphereAlgorithm)
+      ImGui::Text("view %s renders in %.2f ms (%.1fx)", other.label, other.frame->times.total_ms,
+                  other.frame->times.total_ms / std::max(1e-3, f.times.total_ms));
+    auto extra = [&](const char* key) { auto it = f.extra.find(key); return it == f.extra.end() ? 0.0 : it->second; };
+    ImGui::Text("capture: %.0f ms, %dx%d", extra("capture_ms"), 2 * int(extra("panorama_height")), int(extra("panorama_height")));
+    ImGui::Text("parallax: the eye is %.3f from the capture point", extra("parallax"));
+  }
+}
+
+}  // namespace rlab::ui

@@ -1,0 +1,289 @@
+// Panoramas and photospheres against ground truth: the equirectangular convention at the axes
+// and round trips within 1e-5; hand-computed bilinear lookups at texel centres, across the
+// u seam and at the clamped poles; mip levels against their box means; a panorama whose texels
+// encode their own direction, so that every lookup has an analytic answer (the photosphere
+// view, the cube-map conversions and the stitching of views); the fast photosphere against the
+// readable one; the ray-cast spherical camera against the perspective ray caster; bad files.
+#include "test_support.h"
+
+#include <rlab/base/render.h>
+#include <rlab/panorama/capture.h>
+#include <rlab/panorama/cubemap.h>
+#include <rlab/panorama/equirect.h>
+#include <rlab/panorama/panorama_io.h>
+#include <rlab/panorama/photosphere.h>
+#include <rlab/scene/builtin_scenes.h>
+
+#include <cmath>
+#include <fstream>
+#include <random>
+
+using namespace rlab;
+using namespace rlab::pano;
+
+namespace {
+
+bool near(Vec3 a, Vec3 b, float tolerance) { return glm::length(a - b) <= tolerance; }
+
+// The texel (i, j) of a W x H panorama holds 0.5 + 0.5 d, d the unit direction of its centre:
+// a lookup along d must give about 0.5 + 0.5 d (bilinear error: a texel is pi / H radians).
+ColorImage direction_image(int height) {
+  ColorImage image(2 * height, height);
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < 2 * height; ++i)
+      image.at(i, j) = 0.5f + 0.5f * equirect_to_direction(Vec2((i + 0.5f) / (2 * height), (j + 0.5f) / height));
+  return image;
+}
+
+Panorama direction_panorama(int height) {
+  Expected<Panorama> p = make_panorama(direction_image(height));
+  REQUIRE(p.ok());
+  return *p;
+}
+
+}  // namespace
+
+TEST_CASE("equirect: the convention at the axes (centre -Z, u toward +X, v = 0 at +Y, seam at +Z)") {
+  auto uv = [](Vec3 d) { return direction_to_equirect(d); };
+  CHECK(uv({0, 0, -1}).x == doctest::Approx(0.5));
+  CHECK(uv({0, 0, -1}).y == doctest::Approx(0.5));
+  CHECK(uv({1, 0, 0}).x == doctest::Approx(0.75));
+  CHECK(uv({-1, 0, 0}).x == doctest::Approx(0.25));
+  CHECK(uv({0, 0, 1}).x == doctest::Approx(0.0));  // the seam: u = 0, not 1
+  CHECK(uv({0, 1, 0}).y == doctest::Approx(0.0));
+  CHECK(uv({0, -1, 0}).y == doctest::Approx(1.0));
+  CHECK(uv({0, 3, -3}).y == doctest::Approx(0.25));  // 45 degrees up; length does not matter
+  CHECK(near(equirect_to_direction({0.5f, 0.5f}), {0, 0, -1}, 1e-6f));
+  CHECK(near(equirect_to_direction({0.75f, 0.5f}), {1, 0, 0}, 1e-6f));
+  CHECK(near(equirect_to_direction({1.75f, 0.5f}), {1, 0, 0}, 1e-6f));  // u wraps
+  CHECK(near(equirect_to_direction({0.3f, -0.2f}), {0, 1, 0}, 1e-6f));  // v clamps
+}
+
+TEST_CASE("equirect: direction -> (u, v) -> direction within 1e-5 on 100000 random directions") {
+  std::mt19937 rng(7);
+  std::normal_distribution<float> n;
+  float worst = 0.0f;
+  for (int k = 0; k < 100000; ++k) {
+    Vec3 d(n(rng), n(rng), n(rng));
+    if (glm::length(d) < 1e-3f) continue;
+    d = glm::normalize(d);
+    const Vec2 uv = direction_to_equirect(d);
+    REQUIRE(uv.x >= 0.0f);
+    REQUIRE(uv.x < 1.0f);
+    worst = std::max(worst, glm::length(equirect_to_direction(uv) - d));
+  }
+  INFO("largest |d' - d| = " << worst);
+  CHECK(worst < 1e-5f);
+}
+
+TEST_CASE("equirect: bilinear at texel centres, across the u seam, clamped at the poles") {
+  ColorImage image(4, 2);
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 4; ++i) image.at(i, j) = Vec3(float(i), float(j), float(10 * j + i));
+  CHECK(sample_equirect_bilinear(image, {0.375f, 0.25f}) == Vec3(1, 0, 1));  // centre of texel (1, 0)
+  // u = 0: halfway between the last column (3) and the first (0), across the seam.
+  const Vec3 seam = sample_equirect_bilinear(image, {0.0f, 0.25f});
+  CHECK(seam.x == doctest::Approx(1.5));
+  CHECK(seam.z == doctest::Approx(1.5));
+  // v = 0 (the north pole) clamps to the top row: no blend with the bottom row.
+  CHECK(sample_equirect_bilinear(image, {0.375f, 0.0f}) == Vec3(1, 0, 1));
+  CHECK(sample_equirect_bilinear(image, {0.375f, 1.0f}) == Vec3(1, 1, 11));
+  // Halfway between the rows.
+  CHECK(sample_equirect_bilinear(image, {0.375f, 0.5f}).y == doctest::Approx(0.5));
+}
+
+TEST_CASE("equirect: the mip chain's levels are box means and trilinear blends two of them") {
+  Panorama p = direction_panorama(8);
+  REQUIRE(p.levels.size() == 5);  // 16x8, 8x4, 4x2, 2x1, 1x1
+  CHECK(p.levels[1].width == 8);
+  const Vec3 mean = 0.25f * (p.levels[0].at(2, 2) + p.levels[0].at(3, 2) + p.levels[0].at(2, 3) + p.levels[0].at(3, 3));
+  CHECK(near(p.levels[1].at(1, 1), mean, 1e-6f));
+  const Vec2 uv(0.3f, 0.6f);
+  const Vec3 half = sample_equirect(p, uv, 0.5f);
+  const Vec3 expected = 0.5f * (sample_equirect_bilinear(p.levels[0], uv) + sample_equirect_bilinear(p.levels[1], uv));
+  CHECK(near(half, expected, 1e-6f));
+  CHECK(sample_equirect(p, uv, -3.0f) == sample_equirect_bilinear(p.levels[0], uv));
+  CHECK(sample_equirect(p, uv, 99.0f) == p.levels[4].at(0, 0));
+}
+
+TEST_CASE("equirect: a panorama that is not 2:1 gets a one-line error naming it") {
+  Expected<Panorama> p = make_panorama(ColorImage(300, 200), "wide.png");
+  REQUIRE(!p.ok());
+  CHECK(p.error() == "wide.png: an equirectangular panorama is 2:1 (width = 2 height), this image is 300x200");
+}
+
+TEST_CASE("photosphere: every pixel sees the direction of its ray (a panorama encoding directions)") {
+  const Panorama p = direction_panorama(256);
+  RenderSettings s;
+  s.width = 96;
+  s.height = 64;
+  for (const Camera& camera : {look_at(Vec3(0), {0, 0, -1}), look_at(Vec3(0), {0, 0, 1}),  // the seam
+                               look_at(Vec3(0), {0.2f, 1, 0}, {0, 0, -1}, 60.0f),          // the north pole
+                               look_at(Vec3(3, 4, 5), {0, -1, -0.1f}, {0, 0, -1}, 90.0f)}) {  // the south pole; position ignored
+    Expected<Frame> f = render_photosphere(p, camera, s);
+    REQUIRE(f.ok());
+    const ViewRays rays = view_rays(camera, s.width, s.height);
+    float worst = 0.0f;
+    for (int y = 0; y < s.height; ++y)
+      for (int x = 0; x < s.width; ++x) {
+        const Vec3 want = 0.5f + 0.5f * glm::normalize(pixel_ray(rays, x, y).direction);
+        worst = std::max(worst, glm::length(f->color.at(x, y) - want));
+      }
+    INFO("largest colour error " << worst << " (a texel is " << p.texel_angle() << " rad)");
+    // Interpolating a unit vector linearly between texels up to 3 apart (mip levels) shortens
+    // it by at most 1 - cos(3 pi / 256 / 2): the error is far below a texel's angle.
+    CHECK(worst < 0.02f);
+  }
+}
+
+TEST_CASE("photosphere: the fast lookup equals the readable one within 1e-3 per channel") {
+  // A panorama with detail at every texel, so a wrong u or v shows.
+  ColorImage image(512, 256);
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<float> u01;
+  for (Vec3& c : image.pixels) c = Vec3(u01(rng), u01(rng), u01(rng));
+  Expected<Panorama> p = make_panorama(image);
+  REQUIRE(p.ok());
+  RenderSettings s;
+  s.width = 200;
+  s.height = 120;
+  for (const Camera& camera : {look_at(Vec3(0), {0.3f, 0.1f, -1}), look_at(Vec3(0), {0, 0, 1}, {0, 1, 0}, 120.0f),
+                               look_at(Vec3(0), {0, 1, 0.01f}, {0, 0, -1}, 100.0f)}) {
+    Expected<Frame> fast = render_photosphere(*p, camera, s), readable = render_photosphere_readable(*p, camera, s);
+    REQUIRE(fast.ok());
+    REQUIRE(readable.ok());
+    float worst = 0.0f;
+    for (size_t i = 0; i < fast->color.pixels.size(); ++i) {
+      const Vec3 d = glm::abs(fast->color.pixels[i] - readable->color.pixels[i]);
+      worst = std::max({worst, d.x, d.y, d.z});
+    }
+    INFO("largest channel difference " << worst);
+    CHECK(worst < 1e-3f);
+  }
+}
+
+TEST_CASE("cube map: OpenGL's face selection and (s, t), and back") {
+  CubeCoord c = direction_to_cube({1.0f, 0.5f, 0.25f});  // +X: sc = -z, tc = -y
+  CHECK(c.face == kPosX);
+  CHECK(c.st.x == doctest::Approx(0.375));
+  CHECK(c.st.y == doctest::Approx(0.25));
+  c = direction_to_cube({0.2f, -0.4f, -2.0f});  // -Z: sc = -x, tc = -y
+  CHECK(c.face == kNegZ);
+  CHECK(c.st.x == doctest::Approx(0.45));
+  CHECK(c.st.y == doctest::Approx(0.6));
+  c = direction_to_cube({0.5f, 1.0f, -0.5f});  // +Y: sc = x, tc = z
+  CHECK(c.face == kPosY);
+  CHECK(c.st.x == doctest::Approx(0.75));
+  CHECK(c.st.y == doctest::Approx(0.25));
+  std::mt19937 rng(11);
+  std::normal_distribution<float> n;
+  float worst = 0.0f;
+  for (int k = 0; k < 20000; ++k) {
+    const Vec3 d = glm::normalize(Vec3(n(rng), n(rng), n(rng)));
+    const CubeCoord cc = direction_to_cube(d);
+    worst = std::max(worst, glm::length(cube_to_direction(cc.face, cc.st) - d));
+  }
+  CHECK(worst < 1e-6f);
+}
+
+TEST_CASE("cube map: equirect -> cube -> equirect keeps every direction's colour") {
+  const Panorama p = direction_panorama(128);
+  const CubeMap cube = equirect_to_cube(p, 64);
+  // Each face texel holds its own direction.
+  for (int f = 0; f < 6; ++f) {
+    const Vec3 want = 0.5f + 0.5f * cube_to_direction(f, {(10 + 0.5f) / 64, (50 + 0.5f) / 64});
+    CHECK(near(cube.faces[size_t(f)].at(10, 50), want, 0.02f));
+  }
+  const ColorImage back = cube_to_equirect(cube, 128);
+  CHECK(panorama_rmse(back, p.levels[0]) < 0.005);
+}
+
+TEST_CASE("cube map: faces of unequal sizes or not square get a one-line error naming the face") {
+  std::array<ColorImage, 6> faces;
+  for (ColorImage& f : faces) f = ColorImage(8, 8);
+  faces[3] = ColorImage(4, 4);
+  Expected<CubeMap> c = make_cube_map(faces, {"px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png"});
+  REQUIRE(!c.ok());
+  CHECK(c.error() == "ny.png: the cube map's faces differ in size (4 here, 8 for px.png)");
+  faces[3] = ColorImage(8, 6);
+  c = make_cube_map(faces, {"px.png", "nx.png", "py.png", "ny.png", "pz.png", "nz.png"});
+  REQUIRE(!c.ok());
+  CHECK(c.error() == "ny.png: a cube-map face is square, this one is 8x6");
+}
+
+TEST_CASE("panorama files: a PNG and an HDR round trip; missing, broken and non-2:1 files get one line") {
+  const auto dir = test::temp_dir("panorama_io");
+  const ColorImage image = direction_image(16);
+  REQUIRE(write_panorama_image((dir / "p.hdr").string(), image).ok());
+  REQUIRE(write_panorama_image((dir / "p.png").string(), image).ok());
+  Expected<Panorama> hdr = load_panorama((dir / "p.hdr").string());
+  REQUIRE(hdr.ok());
+  CHECK(near(hdr->levels[0].at(5, 7), image.at(5, 7), 0.01f));  // RGBE keeps 8 bits of mantissa
+  Expected<Panorama> png = load_panorama((dir / "p.png").string());
+  REQUIRE(png.ok());
+  CHECK(near(png->levels[0].at(5, 7), image.at(5, 7), 0.01f));  // 8-bit sRGB
+  CHECK(load_panorama((dir / "none.png").string()).error() == (dir / "none.png").string() + ": cannot open the file");
+  { std::ofstream((dir / "broken.png").string()) << "not a png at all"; }
+  Expected<Panorama> broken = load_panorama((dir / "broken.png").string());
+  REQUIRE(!broken.ok());
+  CHECK(broken.error().find((dir / "broken.png").string() + ": not an image") == 0);
+  REQUIRE(write_panorama_image((dir / "square.png").string(), ColorImage(16, 16)).ok());
+  Expected<Panorama> square = load_panorama((dir / "square.png").string());
+  REQUIRE(!square.ok());
+  CHECK(square.error().find("is 2:1") != std::string::npos);
+}
+
+TEST_CASE("capture: the spherical ray caster sees what the perspective ray caster sees through its centre pixel") {
+  Expected<Scene> scene = make_builtin_scene("showcase");
+  REQUIRE(scene.ok());
+  // Inside the scene, above the floor: the floor fills the lower half of the sphere.
+  const Vec3 eye = flatten(*scene).bounds.center() + Vec3(0.0f, 0.3f, 0.0f);
+  RenderSettings s;
+  s.algorithm = "raycast-bvh";
+  s.texture_filter = TextureFilter::bilinear;  // no mip level: the two cameras' footprints differ
+  s.width = s.height = 33;  // odd: pixel (16, 16)'s ray is the camera's forward
+  const int height = 256;
+  Expected<ScenePanorama> sphere = raycast_equirect(*scene, eye, height, s);
+  REQUIRE(sphere.ok());
+  int compared = 0, hits = 0;
+  for (int j = 20; j < height - 20; j += 23)
+    for (int i = 3; i < 2 * height; i += 37) {
+      const Vec3 d = equirect_to_direction(Vec2((i + 0.5f) / (2 * height), (j + 0.5f) / height));
+      const Camera camera = look_at(eye, eye + d, std::abs(d.y) > 0.99f ? Vec3(1, 0, 0) : Vec3(0, 1, 0), 20.0f, 0.01f, 1000.0f);
+      Expected<Frame> f = render(*scene, camera, s);
+      REQUIRE(f.ok());
+      ++compared;
+      const uint32_t want = f->ids.at(16, 16);
+      INFO("texel (" << i << ", " << j << ")");
+      CHECK(sphere->ids.at(i, j) == want);
+      if (want != kBackgroundId) {
+        ++hits;
+        CHECK(near(sphere->color.at(i, j), f->color.at(16, 16), 1e-3f));
+      }
+    }
+  CHECK(compared > 100);
+  CHECK(hits > compared / 4);  // the scene surrounds the eye enough to test something
+}
+
+TEST_CASE("capture: stitched views of an analytic world equal it, and more overlap does not leave holes") {
+  // The "scene" is the direction panorama itself: each view is its photosphere render, so the
+  // stitched result must give back each texel's direction.
+  const Panorama world = direction_panorama(256);
+  for (const auto& [rig, views, fov] : {std::tuple{"cube", 6, 90.0f}, std::tuple{"cube", 6, 110.0f}, std::tuple{"ring", 8, 100.0f}}) {
+    Expected<std::vector<Camera>> cameras = capture_cameras(rig, views, fov, Vec3(0.0f));
+    REQUIRE(cameras.ok());
+    RenderSettings s;
+    s.width = s.height = 128;
+    std::vector<ColorImage> images;
+    for (const Camera& c : *cameras) images.push_back(render_photosphere(world, c, s)->color);
+    const ScenePanorama stitched = stitch_views(*cameras, images, 64);
+    size_t holes = 0;
+    for (float c : stitched.coverage.pixels) holes += c == 0.0f;
+    INFO(rig << " " << views << " views of " << fov << " degrees");
+    CHECK(holes == 0);
+    CHECK(panorama_rmse(stitched.color, direction_image(64)) < 0.01);
+  }
+  CHECK(!capture_cameras("cube", 6, 80.0f, Vec3(0)).ok());
+  CHECK(!capture_cameras("ring", 3, 100.0f, Vec3(0)).ok());  // 120 degrees between views
+  CHECK(capture_cameras("sphere", 6, 90.0f, Vec3(0)).error() == "no capture rig 'sphere' (cube, ring)");
+}
