@@ -34,7 +34,7 @@ namespace {
 struct Options {
   std::string out = "bench-out/panorama";
   std::string scene = "showcase";
-  int width = 960, height = 540, rounds = 7, pano_height = 1024, threads = 0;
+  int width = 960, height = 540, rounds = 7, pano_height = 2048, threads = 0;
 };
 
 int usage_error(const std::string& message) {
@@ -127,8 +127,8 @@ int bench_panorama(const std::vector<std::string>& args) {
     };
     std::vector<Rig> rigs;
     for (float fov : {90.0f, 95.0f, 100.0f, 110.0f, 120.0f, 135.0f}) rigs.push_back({"cube", 6, fov});
-    for (int views : {4, 6, 8, 10})
-      for (float fov : {90.0f, 100.0f, 110.0f, 120.0f, 135.0f})
+    for (int views : {4, 6, 8, 12})
+      for (float fov : {95.0f, 100.0f, 110.0f, 120.0f, 135.0f})
         if (360.0f / float(views) <= fov) rigs.push_back({"ring", views, fov});
     std::printf("capture (rigs of z-buffer views, RMSE against the ray-cast panorama):\n");
     for (const Rig& rig : rigs) {

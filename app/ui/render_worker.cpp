@@ -37,6 +37,7 @@ class CoreBackend : public RenderBackend {
         Expected<pano::ScenePanorama> captured = pano::raycast_equirect(*job.scene, source.eye, source.height, job.settings);
         if (!captured.ok()) return make_error(captured.error());
         loaded = pano::make_panorama(std::move(captured->color));
+        if (loaded.ok()) loaded->ids = std::move(captured->ids);
       }
       if (!loaded.ok()) return make_error(loaded.error());
       panorama_ = std::make_shared<pano::Panorama>(std::move(*loaded));

@@ -28,7 +28,7 @@ namespace rlab::ui {
 struct PhotosphereSource {
   std::string file;  // empty: capture the scene
   Vec3 eye{0.0f};
-  int height = 1024;  // of the captured equirectangular image (width = 2 height)
+  int height = 2048;  // of the captured equirectangular image (width = 2 height)
   uint64_t version = 0;
 };
 inline constexpr const char* kPhotosphereAlgorithm = "photosphere";

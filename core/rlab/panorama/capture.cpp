@@ -97,12 +97,16 @@ Expected<std::vector<Camera>> capture_cameras(const std::string& rig, int views,
                camera({0, -1, 0}, {0, 0, -1}), camera({0, 0, 1}, {0, 1, 0}), camera({0, 0, -1}, {0, 1, 0})};
   } else if (rig == "ring") {
     if (views < 3 || views > 360) return make_error("a ring rig needs 3 to 360 views, not " + std::to_string(views));
-    // Holes: the ring's views must meet around the horizon (360 / views <= fov) and reach
-    // the up and down views (fov / 2 + fov / 2 >= 90 at the corners is not enough: the
-    // ring covers |pitch| <= fov / 2 only where the views meet, so fov >= 90 is asked).
-    if (360.0f / float(views) > fov || fov < 90.0f)
+    // Holes: the ring's views must meet around the horizon (360 / views <= fov), and above
+    // and below it they must meet the up and down views. Halfway between two ring views, at
+    // azimuth 180 / views from each, a view of 90 degrees reaches elevation
+    // atan(cos(180 / views)), exactly where the up view's edge is at that azimuth when
+    // 180 / views lies on one of its axes' diagonals' complements: the two only touch, and
+    // rounding leaves holes (measured: 8 views of 90 degrees, 7904 holes at 2048 x 1024).
+    // So a ring asks for more than 90 degrees.
+    if (360.0f / float(views) > fov || fov <= 90.0f)
       return make_error("a ring of " + std::to_string(views) + " views of " + std::to_string(fov) +
-                        " degrees leaves holes (each view must be >= 90 and >= 360 / views degrees wide)");
+                        " degrees leaves holes (each view must be wider than 90 and than 360 / views degrees)");
     for (int k = 0; k < views; ++k) {
       const double yaw = 2.0 * kPi * k / views;
       cameras.push_back(camera(Vec3(float(std::sin(yaw)), 0.0f, float(-std::cos(yaw))), {0, 1, 0}));

@@ -40,7 +40,8 @@ Expected<ScenePanorama> raycast_equirect(const Scene& scene, Vec3 eye, int heigh
 //           more overlaps the neighbours)
 //   "ring"  `views` views turned about the vertical axis (yaw 360 k / views) at pitch 0, plus
 //           one straight up and one straight down, each fov_degrees wide
-// An error for fov outside (0, 179), fewer than 3 ring views, or a ring that leaves holes.
+// An error for fov outside (0, 179), fewer than 3 ring views, a cube narrower than 90 degrees
+// or a ring of 90 degrees or less (it leaves holes).
 Expected<std::vector<Camera>> capture_cameras(const std::string& rig, int views, float fov_degrees, Vec3 eye);
 
 // Renders each camera with settings.algorithm at view_size x view_size, then stitches.

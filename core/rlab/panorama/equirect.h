@@ -34,6 +34,7 @@ Vec3 equirect_to_direction(Vec2 uv);
 // An equirectangular panorama: level 0 and its mip chain, linear RGB.
 struct Panorama {
   std::vector<ColorImage> levels;  // levels[0] is W x H with W = 2 H
+  IdImage ids;  // optional (captured panoramas), W x H: the triangle seen through each texel
   int width() const { return levels.empty() ? 0 : levels[0].width; }
   int height() const { return levels.empty() ? 0 : levels[0].height; }
   // Radians per texel of level 0 (pi / H).

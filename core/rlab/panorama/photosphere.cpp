@@ -74,6 +74,14 @@ inline float acos_fast(float c) {
   return atan2_fast(std::sqrt(std::max(0.0f, (1.0f - c) * (1.0f + c))), c);
 }
 
+// The id of the texel that contains uv (u wraps, v clamps).
+uint32_t nearest_id(const Panorama& pano, Vec2 uv) {
+  const int w = pano.ids.width, h = pano.ids.height;
+  const int i = wrap_index(int(std::floor(uv.x * float(w))), w, Wrap::repeat);
+  const int j = wrap_index(int(std::floor(uv.y * float(h))), h, Wrap::clamp);
+  return pano.ids.at(i, j);
+}
+
 }  // namespace
 
 Expected<Frame> render_photosphere_readable(const Panorama& pano, const Camera& camera, const RenderSettings& settings) {
@@ -85,8 +93,9 @@ Expected<Frame> render_photosphere_readable(const Panorama& pano, const Camera& 
     for (int x = 0; x < settings.width; ++x) {
       const PixelRay ray = pixel_ray(rays, x, y);
       frame.color.at(x, y) = sample_direction(pano, ray.direction, ray.angle);
+      if (!pano.ids.empty()) frame.ids.at(x, y) = nearest_id(pano, direction_to_equirect(ray.direction));
     }
-  frame.times.total_ms = ms_since(t0);
+  frame.times.total_ms = frame.times.shade_ms = ms_since(t0);
   frame.extra["resample_ms"] = frame.times.total_ms;
   return frame;
 }
@@ -98,6 +107,7 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
   const ViewRays rays = view_rays(camera, settings.width, settings.height);
   const float inv_texel = 1.0f / pano.texel_angle();
   const int threads = thread_count(settings.threads);
+  const bool has_ids = !pano.ids.empty();
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int y = 0; y < settings.height; ++y)
     for (int x = 0; x < settings.width; ++x) {
@@ -107,8 +117,9 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
       if (u >= 1.0f) u -= 1.0f;
       const float v = acos_fast(d.y / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z)) * (1.0f / kPi);
       frame.color.at(x, y) = sample_equirect(pano, Vec2(u, v), std::log2(ray.angle * inv_texel));
+      if (has_ids) frame.ids.at(x, y) = nearest_id(pano, Vec2(u, v));
     }
-  frame.times.total_ms = ms_since(t0);
+  frame.times.total_ms = frame.times.shade_ms = ms_since(t0);
   frame.extra["resample_ms"] = frame.times.total_ms;
   return frame;
 }
