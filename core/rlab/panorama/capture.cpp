@@ -98,12 +98,11 @@ Expected<std::vector<Camera>> capture_cameras(const std::string& rig, int views,
   } else if (rig == "ring") {
     if (views < 3 || views > 360) return make_error("a ring rig needs 3 to 360 views, not " + std::to_string(views));
     // Holes: the ring's views must meet around the horizon (360 / views <= fov), and above
-    // and below it they must meet the up and down views. Halfway between two ring views, at
-    // azimuth 180 / views from each, a view of 90 degrees reaches elevation
-    // atan(cos(180 / views)), exactly where the up view's edge is at that azimuth when
-    // 180 / views lies on one of its axes' diagonals' complements: the two only touch, and
-    // rounding leaves holes (measured: 8 views of 90 degrees, 7904 holes at 2048 x 1024).
-    // So a ring asks for more than 90 degrees.
+    // and below it they must meet the up and down views. Between two ring views of 90
+    // degrees the ring reaches elevation atan(cos(180 / views)); the up view's edge comes down
+    // to exactly that elevation at some azimuths, so the two only touch and rounding leaves
+    // holes (measured: 8 views of 90 degrees, 7904 holes at 2048 x 1024). So a ring asks for
+    // more than 90 degrees.
     if (360.0f / float(views) > fov || fov <= 90.0f)
       return make_error("a ring of " + std::to_string(views) + " views of " + std::to_string(fov) +
                         " degrees leaves holes (each view must be wider than 90 and than 360 / views degrees)");
