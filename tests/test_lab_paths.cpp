@@ -5,6 +5,7 @@
 #include <01-raycast/lab01.h>
 #include <02-intersect/lab02.h>
 #include <04-shading/lab04.h>
+#include <07-bsp/lab07.h>
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
 
@@ -285,4 +286,67 @@ TEST_CASE("LAB09 the lab's reference table is the readable z-buffer's reference,
     for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   }
   CHECK(!labs::lab09::table("mutant:nonexistent").ok());
+}
+
+// LAB07: the tree is core's build_bsp, the pieces are projected and painted by the painters'
+// shared pipeline; only the order comes from the table. With the reference table the order
+// is core's back_to_front, so the frame is painter-bsp's bit for bit (one thread or many:
+// the rasterizer's bands are disjoint).
+
+TEST_CASE("LAB07 readable BSP painter with the reference equals painter-bsp bit for bit") {
+  Expected<labs::lab07::Table> table = labs::lab07::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  for (const char* name : {"cycle", "intersect", "showcase", "shadow", "zfight"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    for (int variant = 0; variant < 3; ++variant) {
+      RenderSettings s;
+      s.width = 96;
+      s.height = 54;
+      s.algorithm = "painter-bsp";
+      if (variant == 1) s.depth = DepthFormat::unorm16, s.interpolation = Interpolation::affine;
+      if (variant == 2) s.depth = DepthFormat::float32_reversed, s.inside = InsideTest::barycentric;
+      Expected<Frame> fast = render(*scene, camera, s);
+      Expected<Frame> readable = lab::render_painter_bsp_readable(*scene, camera, s, *table);
+      REQUIRE(fast.ok());
+      REQUIRE(readable.ok());
+      INFO(std::string(name) << " variant " << variant);
+      size_t covered = 0;
+      for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+      CHECK(covered > 0);
+      CHECK(readable->ids.pixels == fast->ids.pixels);
+      CHECK(readable->bary.pixels == fast->bary.pixels);
+      CHECK(readable->depth.pixels == fast->depth.pixels);
+      CHECK(readable->color.pixels == fast->color.pixels);
+      CHECK(readable->extra.at("wrong_pixels") == fast->extra.at("wrong_pixels"));
+    }
+  }
+}
+
+TEST_CASE("LAB07 the reference's order is core's back_to_front from random eyes") {
+  Expected<labs::lab07::Table> table = labs::lab07::table("reference");
+  REQUIRE(table.ok());
+  Expected<Scene> scene = make_builtin_scene("showcase");
+  REQUIRE(scene.ok());
+  Expected<painter::BspTree> tree = painter::build_bsp(flatten(*scene));
+  REQUIRE(tree.ok());
+  for (int i = 0; i < 20; ++i) {
+    const Vec3 eye(float(i % 5) * 3.0f - 6.0f, float(i % 3) * 2.5f, 12.0f - float(i));
+    CHECK(lab::bsp_order_readable(*tree, eye, *table) == painter::back_to_front(*tree, eye));
+  }
+}
+
+TEST_CASE("LAB07 readable BSP painter: the skeleton draws only the background") {
+  Expected<labs::lab07::Table> table = labs::lab07::table("student");  // the skeleton in the repo
+  REQUIRE(table.ok());
+  Expected<Scene> scene = make_builtin_scene("cycle");
+  REQUIRE(scene.ok());
+  RenderSettings s;
+  s.width = 32;
+  s.height = 18;
+  Expected<Frame> f = lab::render_painter_bsp_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  REQUIRE(f.ok());
+  for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
+  CHECK(!labs::lab07::table("mutant:nonexistent").ok());
 }
