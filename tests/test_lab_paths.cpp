@@ -5,6 +5,7 @@
 #include <01-raycast/lab01.h>
 #include <02-intersect/lab02.h>
 #include <04-shading/lab04.h>
+#include <06-painter/lab06.h>
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
 
@@ -285,4 +286,72 @@ TEST_CASE("LAB09 the lab's reference table is the readable z-buffer's reference,
     for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   }
   CHECK(!labs::lab09::table("mutant:nonexistent").ok());
+}
+
+TEST_CASE("LAB06 readable painter with the reference equals render_painter (--sort far) bit for bit, counters and maps") {
+  Expected<labs::lab06::Table> table = labs::lab06::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  for (const char* name : {"cycle", "intersect", "showcase", "zfight", "checker"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    for (DepthFormat format : {DepthFormat::float32, DepthFormat::unorm16}) {
+      for (bool maps : {false, true}) {
+        RenderSettings s;
+        s.width = 96;
+        s.height = 54;
+        s.algorithm = "painter";
+        s.painter_sort = PainterSort::farthest;
+        s.depth = format;
+        s.diagnostic_maps = maps;
+        Expected<Frame> fast = render(*scene, camera, s);
+        Expected<Frame> readable = lab::render_painter_readable(*scene, camera, s, *table);
+        REQUIRE(fast.ok());
+        REQUIRE(readable.ok());
+        INFO(name << ", " << to_string(format) << ", diagnostic maps " << maps);
+        size_t covered = 0;
+        for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+        CHECK(covered > 0);
+        CHECK(readable->ids.pixels == fast->ids.pixels);
+        CHECK(readable->bary.pixels == fast->bary.pixels);
+        CHECK(readable->depth.pixels == fast->depth.pixels);
+        CHECK(readable->color.pixels == fast->color.pixels);
+        CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
+        CHECK(readable->counters.pixels_covered == fast->counters.pixels_covered);
+        // Every counter but the timings.
+        std::vector<std::string> keys_fast, keys_readable;
+        for (const auto& [key, value] : fast->extra) keys_fast.push_back(key);
+        for (const auto& [key, value] : readable->extra) keys_readable.push_back(key);
+        CHECK(keys_readable == keys_fast);
+        for (const auto& [key, value] : fast->extra) {
+          if (key.size() > 3 && key.compare(key.size() - 3, 3, "_ms") == 0) continue;
+          INFO(key);
+          CHECK(readable->extra.count(key) == 1);
+          if (readable->extra.count(key)) CHECK(readable->extra.at(key) == value);
+        }
+        REQUIRE(readable->maps.size() == fast->maps.size());
+        for (const auto& [key, map] : fast->maps) {
+          INFO("map " << key);
+          REQUIRE(readable->maps.count(key) == 1);
+          CHECK(readable->maps.at(key).pixels == map.pixels);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("LAB06 readable painter: the skeleton draws only the background and reports no cycle") {
+  Expected<labs::lab06::Table> table = labs::lab06::table("student");  // the skeleton in the repo
+  REQUIRE(table.ok());
+  Expected<Scene> scene = make_builtin_scene("cycle");
+  REQUIRE(scene.ok());
+  RenderSettings s;
+  s.width = 32;
+  s.height = 18;
+  Expected<Frame> f = lab::render_painter_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  REQUIRE(f.ok());
+  for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
+  CHECK(f->extra.at("cycles") == 0);
+  for (float v : f->maps.at("cycles").pixels) CHECK(v == 0.0f);
+  CHECK(!labs::lab06::table("mutant:nonexistent").ok());
 }
