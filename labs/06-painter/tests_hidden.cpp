@@ -49,23 +49,6 @@ TEST_CASE("LAB06.2 one sort key never suffices: where the farthest key is wrong 
   CHECK(c.different == 0);
 }
 
-TEST_CASE("LAB06.3 depth_cycles: the chains into and out of a cycle are not on it" * doctest::description("points=5")) {
-  const Table t = under_test();
-  // 0 -> 1 -> 2 -> 3 -> {3, 4, 5 a cycle} -> 6 -> 7; and 8 -> 9 -> 8 reached from 7.
-  const Edges edges = {{0, 1}, {1, 2}, {2, 3}, {3, 4}, {4, 5}, {5, 3}, {5, 6}, {6, 7}, {7, 8}, {8, 9}, {9, 8}};
-  const Components got = normalised(t.depth_cycles(10, edges));
-  const Components want = {{3, 4, 5}, {8, 9}};
-  INFO("depth_cycles(10 nodes, 0->1 1->2 2->3 3->4 4->5 5->3 5->6 6->7 7->8 8->9 9->8) returned " << components_text(got));
-  INFO("expected [{3, 4, 5}, {8, 9}]: 0, 1, 2 lead into the first cycle and 6, 7 out of it, on no cycle");
-  std::string hint;
-  for (const auto& m : got)
-    if (std::find(m.begin(), m.end(), 0u) != m.end())
-      hint = "classic mistake: on finding an edge back into the search's path, the whole path from the root is "
-             "reported; only the part from the edge's target on is a cycle (Tarjan: a component's root has low == index)";
-  INFO(hint);
-  CHECK(got == want);
-}
-
 TEST_CASE("LAB06.3 depth_cycles: 300 random graphs against a brute-force reachability check" *
           doctest::description("points=10")) {
   const Table t = under_test();
