@@ -5,6 +5,7 @@
 #include <01-raycast/lab01.h>
 #include <02-intersect/lab02.h>
 #include <04-shading/lab04.h>
+#include <05-texture/lab05.h>
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
 
@@ -285,4 +286,85 @@ TEST_CASE("LAB09 the lab's reference table is the readable z-buffer's reference,
     for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   }
   CHECK(!labs::lab09::table("mutant:nonexistent").ok());
+}
+
+// The reference performs texture.h's sampling operation for operation and the readable path
+// lights its surface point with the shade pass's own ShadeContext::light, so the frame is the
+// fast pass's (whose SIMD span sampler equals texture.h's scalar one) bit for bit.
+
+TEST_CASE("LAB05 readable texture path with the reference equals the z-buffer's shading pass bit for bit") {
+  Expected<labs::lab05::Table> table = labs::lab05::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  struct Variant {
+    const char* what;
+    TextureFilter filter;
+    NormalMode normals;
+    Interpolation interpolation;
+    int maps;  // 0 colour only, 1 the colour texture also as a normal map, 2 as a bump map
+    Wrap wrap;
+  };
+  const Variant variants[] = {
+      {"trilinear, per-pixel normals", TextureFilter::trilinear, NormalMode::pixel, Interpolation::perspective, 0, Wrap::repeat},
+      {"bilinear, flat normals", TextureFilter::bilinear, NormalMode::flat, Interpolation::perspective, 0, Wrap::repeat},
+      {"nearest, Gouraud", TextureFilter::nearest, NormalMode::vertex, Interpolation::perspective, 0, Wrap::repeat},
+      {"trilinear, Gouraud, clamp", TextureFilter::trilinear, NormalMode::vertex, Interpolation::perspective, 0, Wrap::clamp},
+      {"bilinear, affine, clamp", TextureFilter::bilinear, NormalMode::pixel, Interpolation::affine, 0, Wrap::clamp},
+      {"trilinear, normal map", TextureFilter::trilinear, NormalMode::pixel, Interpolation::perspective, 1, Wrap::repeat},
+      {"nearest, normal map", TextureFilter::nearest, NormalMode::pixel, Interpolation::perspective, 1, Wrap::repeat},
+      {"trilinear, bump map", TextureFilter::trilinear, NormalMode::pixel, Interpolation::perspective, 2, Wrap::repeat},
+      {"bilinear, bump map, clamp", TextureFilter::bilinear, NormalMode::flat, Interpolation::perspective, 2, Wrap::clamp}};
+  for (const char* name : {"checker", "showcase"}) {
+    for (const Variant& v : variants) {
+      Expected<Scene> scene = make_builtin_scene(name);
+      REQUIRE(scene.ok());
+      for (Texture& t : scene->textures) t.wrap = v.wrap;
+      for (Material& m : scene->materials) {
+        if (m.diffuse_texture < 0) continue;
+        if (v.maps == 1) m.normal_texture = m.diffuse_texture;
+        if (v.maps == 2) m.bump_texture = m.diffuse_texture, m.bump_scale = 0.02f;
+      }
+      const Camera camera = scene->camera.value_or(framing_camera(*scene));
+      RenderSettings s;
+      s.width = 120;
+      s.height = 68;
+      s.algorithm = "zbuffer";
+      s.texture_filter = v.filter;
+      s.normals = v.normals;
+      s.interpolation = v.interpolation;
+      Expected<Frame> fast = render(*scene, camera, s);
+      Expected<Frame> readable = lab::render_texture_readable(*scene, camera, s, *table);
+      REQUIRE(fast.ok());
+      REQUIRE(readable.ok());
+      INFO(name << ", " << v.what);
+      size_t covered = 0, differ = 0;
+      for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+      for (size_t i = 0; i < fast->color.pixels.size(); ++i) differ += !(readable->color.pixels[i] == fast->color.pixels[i]);
+      INFO(differ << " of " << fast->color.pixels.size() << " pixels differ in colour");
+      CHECK(covered > 0);
+      CHECK(readable->ids.pixels == fast->ids.pixels);
+      CHECK(readable->bary.pixels == fast->bary.pixels);
+      CHECK(readable->depth.pixels == fast->depth.pixels);
+      CHECK(differ == 0);
+    }
+  }
+}
+
+TEST_CASE("LAB05 readable texture path: the skeleton's black texels leave the textured floor at the ambient and keep the background") {
+  Expected<labs::lab05::Table> table = labs::lab05::table("student");  // the skeleton in the repo
+  REQUIRE(table.ok());
+  Expected<Scene> scene = make_builtin_scene("checker");
+  REQUIRE(scene.ok());
+  RenderSettings s;
+  s.width = 48;
+  s.height = 27;
+  Expected<Frame> f = lab::render_texture_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  REQUIRE(f.ok());
+  size_t covered = 0;
+  for (size_t i = 0; i < f->ids.pixels.size(); ++i) {
+    const bool background = f->ids.pixels[i] == kBackgroundId;
+    covered += !background;
+    CHECK(f->color.pixels[i] == (background ? scene->background : scene->ambient));
+  }
+  CHECK(covered > 0);
+  CHECK(!labs::lab05::table("mutant:nonexistent").ok());
 }

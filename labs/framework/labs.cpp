@@ -7,6 +7,7 @@ namespace rlab::labs {
 const Lab& lab01_raycast();  // labs/01-raycast/lab.cpp
 const Lab& lab02_intersect();  // labs/02-intersect/lab.cpp
 const Lab& lab04_shading();  // labs/04-shading/lab.cpp
+const Lab& lab05_texture();  // labs/05-texture/lab.cpp
 const Lab& lab08_zbuffer();  // labs/08-zbuffer/lab.cpp
 const Lab& lab09_barycentric();  // labs/09-barycentric/lab.cpp
 
@@ -15,6 +16,7 @@ const std::vector<Lab>& all_labs() {
       lab01_raycast(),
       lab02_intersect(),
       lab04_shading(),
+      lab05_texture(),
       lab08_zbuffer(),
       lab09_barycentric(),
   };

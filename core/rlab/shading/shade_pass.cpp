@@ -244,7 +244,10 @@ Vec3 ShadeContext::shade(uint32_t triangle, Vec2 bary, uint32_t light_mask) cons
 }
 
 Vec3 ShadeContext::shade(const TriangleCache& t, Vec2 bary, uint32_t light_mask) const {
-  const SurfacePoint sp = surface_point(t, bary);
+  return light(t, surface_point(t, bary), bary, light_mask);
+}
+
+Vec3 ShadeContext::light(const TriangleCache& t, const SurfacePoint& sp, Vec2 bary, uint32_t light_mask) const {
   if (!gouraud_)
     return rlab::shade(setup_, sp.position, sp.normal, sp.view, sp.diffuse, sp.specular,
                        sp.shininess, light_mask);

@@ -76,15 +76,20 @@ class ShadeContext {
   bool shade_span(const TriangleCache& cache, const Vec2* bary, int count, Vec3* out) const;
   Vec3 background() const { return scene_.background; }
 
+  // The two halves of shade(cache, bary), for readable paths that make the surface point
+  // themselves (lab 05 samples its textures with the student's functions):
+  // uv change to the next pixel centres right and down at p on the cached triangle's plane
+  // (PixelFootprint; +infinity beyond the horizon), and the light at a finished surface
+  // point: shade(cache, bary, mask) = light(cache, surface_point(cache, bary), bary, mask).
+  void footprint(const TriangleCache& cache, Vec3 p, Vec2& duv_dx, Vec2& duv_dy) const;
+  Vec3 light(const TriangleCache& cache, const SurfacePoint& point, Vec2 bary, uint32_t light_mask = ~0u) const;
+
   struct VertexLight {  // [0] with the vertex normal, [1] with its negation
     Vec3 diffuse[2];
     Vec3 specular[2];
   };
 
  private:
-  // uv change to the next pixel centres right and down at p (PixelFootprint).
-  void footprint(const TriangleCache& cache, Vec3 p, Vec2& duv_dx, Vec2& duv_dy) const;
-
   const Scene& scene_;
   const WorldGeometry& world_;
   const Camera& camera_;
