@@ -205,7 +205,7 @@ TEST_CASE("LAB05 the showcase scene and the checker scene at 200x120: every pixe
     std::string scene;
     TextureFilter filter;
   };
-  for (const Case f : {Case{"showcase", TextureFilter::trilinear}, Case{"showcase", TextureFilter::nearest},
+  for (const Case& f : {Case{"showcase", TextureFilter::trilinear}, Case{"showcase", TextureFilter::nearest},
                          Case{"checker", TextureFilter::trilinear}, Case{"checker", TextureFilter::bilinear}}) {
     const ImageComparison c = compare_with_reference(t, f.scene.c_str(), f.filter, 200, 120);
     INFO("the built-in scene '" << f.scene << "' at 200x120, --filter " << std::string(to_string(f.filter)) << ": " << describe(c));
