@@ -149,7 +149,7 @@ TEST_CASE("LAB05.2 bilinear: at u = 0 and u = -0.3 repeat blends across the bord
   // u = -0.3: x = -1.7, texels -2 (= 2, 0.4) and -1 (= 3, 0.8) with weight 0.3 on the second.
   const Probe probes[] = {{0.0f, Wrap::repeat, 0.45f}, {1.0f, Wrap::repeat, 0.45f}, {-0.3f, Wrap::repeat, 0.52f},
                           {0.0f, Wrap::clamp, 0.1f},   {1.0f, Wrap::clamp, 0.8f},   {-0.3f, Wrap::clamp, 0.1f}};
-  int wrong = 0, outside = 0;
+  int wrong = 0, outside = 0, black = 0;
   Vec3 got[6];
   for (int k = 0; k < 6; ++k) {
     const Probe& p = probes[k];
@@ -158,10 +158,11 @@ TEST_CASE("LAB05.2 bilinear: at u = 0 and u = -0.3 repeat blends across the bord
                                                          << text(got[k]) << ", expected grey " << text(p.expected));
     wrong += !near_grey(got[k], p.expected);
     outside += !(got[k].x >= 0.1f - 1e-5f && got[k].x <= 0.8f + 1e-5f);
+    black += got[k] == Vec3(0.0f);
     CHECK(near_grey(got[k], p.expected));
   }
   std::string hint;
-  if (outside)
+  if (outside && black < 6)  // (not the skeleton's black)
     hint = "classic mistake: int(x) truncates toward zero, so for x = -0.5 the left texel is 0 instead of -1 and the "
            "weight x - i0 is negative: a blend outside the texels' values; use std::floor";
   else if (near_grey(got[3], 0.45f) || near_grey(got[4], 0.45f))

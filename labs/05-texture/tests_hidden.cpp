@@ -105,7 +105,7 @@ TEST_CASE("LAB05.3 mip_lambda: on a 64x16 texture the footprint is counted in te
                                                                                << text(std::log2(10.0f)));
   INFO("mip_lambda(duv_dx = (0 0), duv_dy = (0 0), 64, 16) returned " << text(zero) << ", expected -infinity");
   std::string hint;
-  if (near(a, 0.0f) || near(b, 0.0f))
+  if ((near(a, 0.0f) || near(b, 0.0f)) && std::isinf(zero))
     hint = "classic mistake: the shorter footprint vector (min) instead of the longer (max)";
   else if (near(a, std::log2(6.0f)) || near(b, std::log2(11.0f)))
     hint = "classic mistake: the sum of the two footprint lengths instead of the longer one (max)";
