@@ -7,6 +7,7 @@
 #include <04-shading/lab04.h>
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
+#include <10-supersampling/lab10.h>
 
 #include <rlab/base/render.h>
 #include <rlab/lab/barycentric_lab.h>
@@ -285,4 +286,80 @@ TEST_CASE("LAB09 the lab's reference table is the readable z-buffer's reference,
     for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   }
   CHECK(!labs::lab09::table("mutant:nonexistent").ok());
+}
+
+// Lab 10's passes are core's own algorithm with core's per-pass settings, its offsets are
+// sample_positions' float expressions and its resolve sums in sample order and multiplies by
+// 1 / count as render_supersampled does, so the supersampled frame is compared bit for bit.
+
+TEST_CASE("LAB10 readable supersampling with the reference equals render --aa bit for bit") {
+  Expected<labs::lab10::Table> table = labs::lab10::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  struct Pattern {
+    AntiAliasing aa;
+    int samples;
+    uint32_t seed;
+  };
+  const Pattern patterns[] = {{AntiAliasing::none, 1, 1},     {AntiAliasing::grid, 4, 1},
+                              {AntiAliasing::grid, 9, 1},     {AntiAliasing::rotated, 4, 1},
+                              {AntiAliasing::jittered, 16, 3}};
+  for (const char* name : {"cycle", "showcase", "checker"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    for (const Pattern& p : patterns) {
+      for (const char* algorithm : {"zbuffer", "raycast-bvh"}) {
+        RenderSettings s;
+        s.width = 96;
+        s.height = 54;
+        s.algorithm = algorithm;
+        s.aa = p.aa;
+        s.samples = p.samples;
+        s.aa_seed = p.seed;
+        Expected<Frame> fast = render(*scene, camera, s);
+        Expected<Frame> readable = lab::render_supersampled_readable(*scene, camera, s, *table);
+        REQUIRE(fast.ok());
+        REQUIRE_MESSAGE(readable.ok(), (readable.ok() ? "" : readable.error()));
+        INFO(name << ", " << algorithm << ", --aa " << to_string(p.aa) << " --samples " << p.samples);
+        size_t covered = 0;
+        for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+        CHECK(covered > 0);
+        CHECK(readable->color.pixels == fast->color.pixels);
+        CHECK(readable->ids.pixels == fast->ids.pixels);
+        CHECK(readable->depth.pixels == fast->depth.pixels);
+        CHECK(readable->bary.pixels == fast->bary.pixels);
+        if (p.aa != AntiAliasing::none) {
+          REQUIRE(fast->maps.count("coverage"));
+          CHECK(readable->maps.at("coverage").pixels == fast->maps.at("coverage").pixels);
+          CHECK(readable->counters.pixels_covered == fast->counters.pixels_covered);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("LAB10 readable supersampling: the skeleton renders black without failing, msaa is refused") {
+  Expected<labs::lab10::Table> skeleton = labs::lab10::table("student"), reference = labs::lab10::table("reference");
+  REQUIRE(skeleton.ok());
+  REQUIRE(reference.ok());
+  Expected<Scene> scene = make_builtin_scene("cycle");
+  REQUIRE(scene.ok());
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  for (AntiAliasing aa : {AntiAliasing::grid, AntiAliasing::rotated, AntiAliasing::jittered}) {
+    RenderSettings s;
+    s.width = 48;
+    s.height = 27;
+    s.aa = aa;
+    s.samples = 4;
+    Expected<Frame> f = lab::render_supersampled_readable(*scene, camera, s, *skeleton);
+    REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+    for (const Vec3& c : f->color.pixels) CHECK(c == Vec3(0.0f));
+  }
+  RenderSettings msaa;
+  msaa.width = 48;
+  msaa.height = 27;
+  msaa.aa = AntiAliasing::msaa;
+  msaa.samples = 4;
+  CHECK(!lab::render_supersampled_readable(*scene, camera, msaa, *reference).ok());
+  CHECK(!labs::lab10::table("mutant:nonexistent").ok());
 }

@@ -9,6 +9,7 @@ const Lab& lab02_intersect();  // labs/02-intersect/lab.cpp
 const Lab& lab04_shading();  // labs/04-shading/lab.cpp
 const Lab& lab08_zbuffer();  // labs/08-zbuffer/lab.cpp
 const Lab& lab09_barycentric();  // labs/09-barycentric/lab.cpp
+const Lab& lab10_supersampling();  // labs/10-supersampling/lab.cpp
 
 const std::vector<Lab>& all_labs() {
   static const std::vector<Lab> kLabs = {
@@ -17,6 +18,7 @@ const std::vector<Lab>& all_labs() {
       lab04_shading(),
       lab08_zbuffer(),
       lab09_barycentric(),
+      lab10_supersampling(),
   };
   return kLabs;
 }

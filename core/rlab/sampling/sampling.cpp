@@ -12,14 +12,6 @@ namespace rlab {
 
 namespace {
 
-// PCG-style integer hash (O'Neill 2014) -> uniform float in [0, 1).
-float hash_unit(uint32_t seed, uint32_t index) {
-  uint32_t state = seed * 747796405u + index * 2891336453u + 1u;
-  uint32_t word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
-  word = (word >> 22u) ^ word;
-  return float(word >> 8) * (1.0f / 16777216.0f);
-}
-
 int grid_side(int samples) { return int(std::lround(std::sqrt(double(samples)))); }
 
 // Barycentrics (b1, b2) where the ray through the centre of pixel (x, y) meets the plane of
@@ -54,6 +46,14 @@ void add_counters(Counters& to, const Counters& c) {
 
 }  // namespace
 
+// PCG-style integer hash (O'Neill 2014) -> uniform float in [0, 1).
+float jitter_unit(uint32_t seed, uint32_t index) {
+  uint32_t state = seed * 747796405u + index * 2891336453u + 1u;
+  uint32_t word = ((state >> ((state >> 28u) + 4u)) ^ state) * 277803737u;
+  word = (word >> 22u) ^ word;
+  return float(word >> 8) * (1.0f / 16777216.0f);
+}
+
 std::vector<Vec2> sample_positions(AntiAliasing pattern, int samples, uint32_t seed) {
   std::vector<Vec2> out;
   if (pattern == AntiAliasing::none) return {Vec2(0.0f)};
@@ -65,8 +65,8 @@ std::vector<Vec2> sample_positions(AntiAliasing pattern, int samples, uint32_t s
       float u = 0.5f, v = 0.5f;
       if (pattern == AntiAliasing::jittered) {
         uint32_t k = uint32_t(j * n + i);
-        u = hash_unit(seed, 2 * k);
-        v = hash_unit(seed, 2 * k + 1);
+        u = jitter_unit(seed, 2 * k);
+        v = jitter_unit(seed, 2 * k + 1);
       }
       out.push_back({(float(i) + u) / float(n) - 0.5f, (float(j) + v) / float(n) - 0.5f});
     }

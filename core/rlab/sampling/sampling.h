@@ -26,6 +26,11 @@ namespace rlab {
 // LAB10.1 the sample offsets of a pattern (validate() has checked the count).
 std::vector<Vec2> sample_positions(AntiAliasing pattern, int samples, uint32_t seed);
 
+// The jittered pattern's random numbers: number `index` of the stream `seed`, uniform in
+// [0, 1) (a PCG-style integer hash, O'Neill 2014). Cell k = j n + i of the n x n grid draws
+// u = jitter_unit(seed, 2k) and v = jitter_unit(seed, 2k + 1). Lab 10 uses it too.
+float jitter_unit(uint32_t seed, uint32_t index);
+
 // Renders settings.aa with algorithm `render_one` (one call per sample position) and resolves.
 // The frame's depth, ids and barycentrics are those of the first sample; maps["coverage"]
 // holds the fraction of samples that hit geometry; counters and times are summed.
