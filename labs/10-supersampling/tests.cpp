@@ -200,7 +200,7 @@ TEST_CASE("LAB10.2 the edge scene: the column a white edge halves resolves to li
       hint = "classic mistake: dividing by a fixed 4 instead of the number of samples";
     else if (wrong)
       hint = "the sample offsets: with Direct3D's rotated grid or a centred grid exactly half of the samples are left of "
-             "the centre (a sample exactly on the edge belongs to the pixel right of it)";
+             "the centre (a sample exactly on the rectangle's right edge is outside it: the top-left rule)";
     INFO(hint);
     CHECK(wrong == 0);
     CHECK(f.color.at(kEdgeColumn - 1, kEdgeHeight / 2).x == 1.0f);

@@ -61,8 +61,10 @@ Expected<Frame> render_supersampled_readable(const Scene& scene, const Camera& c
   if (Status st = validate(scene); !st) return make_error(st.error());
   const Camera camera = effective_camera(camera_in, settings);
   if (Status st = validate(camera); !st) return make_error(st.error());
+  // The passes: settings.algorithm, or the z-buffer where it names no core algorithm (the
+  // app names a lab's view "lab10:student", ...).
   const AlgorithmInfo* algorithm = find_algorithm(settings.algorithm);
-  if (!algorithm) return make_error("lab 10: unknown algorithm '" + settings.algorithm + "'");
+  if (!algorithm) algorithm = find_algorithm("zbuffer");
 
   // offsets = the pattern's sample positions in the pixel (LAB10.1).
   Expected<std::vector<Vec2>> offsets = lab_sample_offsets(settings, table);

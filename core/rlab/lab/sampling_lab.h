@@ -72,7 +72,8 @@ struct SamplingLab {
 // centre alone); the error names the function when it returns the wrong number of them.
 Expected<std::vector<Vec2>> lab_sample_offsets(const RenderSettings& settings, const SamplingLab& table);
 
-// Supersampling as the lecture puts it, serial: one pass of settings.algorithm per offset,
+// Supersampling as the lecture puts it, serial: one pass of settings.algorithm (the z-buffer
+// when that names no core algorithm, as in the app's lab views) per offset,
 // then table.resolve_box per pixel. grid, rotated, jittered and none (one centred sample);
 // msaa is refused (multisampling shares shading between samples: core's, not this lab's).
 // It keeps every pass's colour until the resolve (samples x width x height x 12 bytes) and
