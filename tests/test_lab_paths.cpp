@@ -363,3 +363,40 @@ TEST_CASE("LAB10 readable supersampling: the skeleton renders black without fail
   CHECK(!lab::render_supersampled_readable(*scene, camera, msaa, *reference).ok());
   CHECK(!labs::lab10::table("mutant:nonexistent").ok());
 }
+
+TEST_CASE("LAB10 the reference's error against the 16 x 16 grid falls as samples grow and divide_by_four's does not") {
+  Expected<labs::lab10::Table> reference = labs::lab10::table("reference"), by_four = labs::lab10::table("mutant:divide_by_four");
+  REQUIRE(reference.ok());
+  REQUIRE(by_four.ok());
+  Expected<Scene> scene = make_builtin_scene("cycle");
+  REQUIRE(scene.ok());
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  RenderSettings s;
+  s.width = 96;
+  s.height = 54;
+  s.aa = AntiAliasing::grid;
+  s.samples = 256;
+  Expected<Frame> truth = render(*scene, camera, s);
+  REQUIRE(truth.ok());
+  auto error = [&](const labs::lab10::Table& t, int samples) {
+    RenderSettings p = s;
+    p.samples = samples;
+    Expected<Frame> f = lab::render_supersampled_readable(*scene, camera, p, t);
+    REQUIRE(f.ok());
+    double sum = 0.0;  // RMSE over linear colour
+    for (size_t i = 0; i < f->color.pixels.size(); ++i) {
+      const Vec3 d = glm::clamp(f->color.pixels[i], 0.0f, 1.0f) - glm::clamp(truth->color.pixels[i], 0.0f, 1.0f);
+      sum += double(glm::dot(d, d));
+    }
+    return std::sqrt(sum / (3.0 * double(f->color.pixels.size())));
+  };
+  const double r1 = error(*reference, 1), r4 = error(*reference, 4), r16 = error(*reference, 16), r64 = error(*reference, 64);
+  INFO("reference RMSE by samples 1, 4, 16, 64: " << r1 << ", " << r4 << ", " << r16 << ", " << r64);
+  CHECK(r4 < r1);
+  CHECK(r16 < r4);
+  CHECK(r64 < r16);
+  const double m4 = error(*by_four, 4), m16 = error(*by_four, 16);
+  INFO("divide_by_four RMSE at 4 and 16 samples: " << m4 << ", " << m16);
+  CHECK(m4 == r4);  // right for 4 samples only
+  CHECK(m16 > m4);
+}

@@ -14,7 +14,6 @@
 
 #include <rlab/sampling/sampling.h>  // jitter_unit(seed, index)
 
-#include <cmath>
 
 namespace rlab::labs::lab10 {
 namespace {
