@@ -10,6 +10,7 @@
 #include <07-bsp/lab07.h>
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
+#include <10-supersampling/lab10.h>
 
 #include <rlab/base/render.h>
 #include <rlab/lab/barycentric_lab.h>
@@ -500,4 +501,117 @@ TEST_CASE("LAB05 readable texture path: the skeleton's black texels leave the te
   }
   CHECK(covered > 0);
   CHECK(!labs::lab05::table("mutant:nonexistent").ok());
+}
+
+// Lab 10's passes are core's own algorithm with core's per-pass settings, its offsets are
+// sample_positions' float expressions and its resolve sums in sample order and multiplies by
+// 1 / count as render_supersampled does, so the supersampled frame is compared bit for bit.
+
+TEST_CASE("LAB10 readable supersampling with the reference equals render --aa bit for bit") {
+  Expected<labs::lab10::Table> table = labs::lab10::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  struct Pattern {
+    AntiAliasing aa;
+    int samples;
+    uint32_t seed;
+  };
+  const Pattern patterns[] = {{AntiAliasing::none, 1, 1},     {AntiAliasing::grid, 4, 1},
+                              {AntiAliasing::grid, 9, 1},     {AntiAliasing::rotated, 4, 1},
+                              {AntiAliasing::jittered, 16, 3}};
+  for (const char* name : {"cycle", "showcase", "checker"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    for (const Pattern& p : patterns) {
+      for (const char* algorithm : {"zbuffer", "raycast-bvh"}) {
+        RenderSettings s;
+        s.width = 96;
+        s.height = 54;
+        s.algorithm = algorithm;
+        s.aa = p.aa;
+        s.samples = p.samples;
+        s.aa_seed = p.seed;
+        Expected<Frame> fast = render(*scene, camera, s);
+        Expected<Frame> readable = lab::render_supersampled_readable(*scene, camera, s, *table);
+        REQUIRE(fast.ok());
+        REQUIRE_MESSAGE(readable.ok(), (readable.ok() ? "" : readable.error()));
+        INFO(name << ", " << algorithm << ", --aa " << to_string(p.aa) << " --samples " << p.samples);
+        size_t covered = 0;
+        for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+        CHECK(covered > 0);
+        CHECK(readable->color.pixels == fast->color.pixels);
+        CHECK(readable->ids.pixels == fast->ids.pixels);
+        CHECK(readable->depth.pixels == fast->depth.pixels);
+        CHECK(readable->bary.pixels == fast->bary.pixels);
+        if (p.aa != AntiAliasing::none) {
+          REQUIRE(fast->maps.count("coverage"));
+          CHECK(readable->maps.at("coverage").pixels == fast->maps.at("coverage").pixels);
+          CHECK(readable->counters.pixels_covered == fast->counters.pixels_covered);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("LAB10 readable supersampling: the skeleton renders black without failing, msaa is refused") {
+  Expected<labs::lab10::Table> skeleton = labs::lab10::table("student"), reference = labs::lab10::table("reference");
+  REQUIRE(skeleton.ok());
+  REQUIRE(reference.ok());
+  Expected<Scene> scene = make_builtin_scene("cycle");
+  REQUIRE(scene.ok());
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  for (AntiAliasing aa : {AntiAliasing::grid, AntiAliasing::rotated, AntiAliasing::jittered}) {
+    RenderSettings s;
+    s.width = 48;
+    s.height = 27;
+    s.aa = aa;
+    s.samples = 4;
+    Expected<Frame> f = lab::render_supersampled_readable(*scene, camera, s, *skeleton);
+    REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+    for (const Vec3& c : f->color.pixels) CHECK(c == Vec3(0.0f));
+  }
+  RenderSettings msaa;
+  msaa.width = 48;
+  msaa.height = 27;
+  msaa.aa = AntiAliasing::msaa;
+  msaa.samples = 4;
+  CHECK(!lab::render_supersampled_readable(*scene, camera, msaa, *reference).ok());
+  CHECK(!labs::lab10::table("mutant:nonexistent").ok());
+}
+
+TEST_CASE("LAB10 the reference's error against the 16 x 16 grid falls as samples grow and divide_by_four's does not") {
+  Expected<labs::lab10::Table> reference = labs::lab10::table("reference"), by_four = labs::lab10::table("mutant:divide_by_four");
+  REQUIRE(reference.ok());
+  REQUIRE(by_four.ok());
+  Expected<Scene> scene = make_builtin_scene("cycle");
+  REQUIRE(scene.ok());
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  RenderSettings s;
+  s.width = 96;
+  s.height = 54;
+  s.aa = AntiAliasing::grid;
+  s.samples = 256;
+  Expected<Frame> truth = render(*scene, camera, s);
+  REQUIRE(truth.ok());
+  auto error = [&](const labs::lab10::Table& t, int samples) {
+    RenderSettings p = s;
+    p.samples = samples;
+    Expected<Frame> f = lab::render_supersampled_readable(*scene, camera, p, t);
+    REQUIRE(f.ok());
+    double sum = 0.0;  // RMSE over linear colour
+    for (size_t i = 0; i < f->color.pixels.size(); ++i) {
+      const Vec3 d = glm::clamp(f->color.pixels[i], 0.0f, 1.0f) - glm::clamp(truth->color.pixels[i], 0.0f, 1.0f);
+      sum += double(glm::dot(d, d));
+    }
+    return std::sqrt(sum / (3.0 * double(f->color.pixels.size())));
+  };
+  const double r1 = error(*reference, 1), r4 = error(*reference, 4), r16 = error(*reference, 16), r64 = error(*reference, 64);
+  INFO("reference RMSE by samples 1, 4, 16, 64: " << r1 << ", " << r4 << ", " << r16 << ", " << r64);
+  CHECK(r4 < r1);
+  CHECK(r16 < r4);
+  CHECK(r64 < r16);
+  const double m4 = error(*by_four, 4), m16 = error(*by_four, 16);
+  INFO("divide_by_four RMSE at 4 and 16 samples: " << m4 << ", " << m16);
+  CHECK(m4 == r4);  // right for 4 samples only
+  CHECK(m16 > m4);
 }

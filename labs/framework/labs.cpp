@@ -12,6 +12,7 @@ const Lab& lab06_painter();  // labs/06-painter/lab.cpp
 const Lab& lab07_bsp();  // labs/07-bsp/lab.cpp
 const Lab& lab08_zbuffer();  // labs/08-zbuffer/lab.cpp
 const Lab& lab09_barycentric();  // labs/09-barycentric/lab.cpp
+const Lab& lab10_supersampling();  // labs/10-supersampling/lab.cpp
 
 const std::vector<Lab>& all_labs() {
   static const std::vector<Lab> kLabs = {
@@ -23,6 +24,7 @@ const std::vector<Lab>& all_labs() {
       lab07_bsp(),
       lab08_zbuffer(),
       lab09_barycentric(),
+      lab10_supersampling(),
   };
   return kLabs;
 }
