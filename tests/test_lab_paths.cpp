@@ -4,6 +4,7 @@
 
 #include <01-raycast/lab01.h>
 #include <02-intersect/lab02.h>
+#include <03-bvh/lab03.h>
 #include <04-shading/lab04.h>
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
@@ -285,4 +286,64 @@ TEST_CASE("LAB09 the lab's reference table is the readable z-buffer's reference,
     for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   }
   CHECK(!labs::lab09::table("mutant:nonexistent").ok());
+}
+
+TEST_CASE("LAB03 readable BVH ray caster with the reference equals the fast BVH ray caster bit for bit, with its work") {
+  Expected<labs::lab03::Table> table = labs::lab03::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  for (const char* name : {"dense", "showcase", "cycle", "shadow"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    RenderSettings s;
+    s.width = 96;
+    s.height = 54;
+    s.algorithm = "raycast-bvh";
+    s.intersect = IntersectTest::watertight;
+    Expected<Frame> fast = render(*scene, camera, s);
+    Expected<Frame> readable = lab::render_raycast_bvh_readable(*scene, camera, s, *table);
+    REQUIRE(fast.ok());
+    REQUIRE(readable.ok());
+    INFO(name);
+    size_t covered = 0;
+    for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
+    CHECK(covered > 0);
+    CHECK(readable->ids.pixels == fast->ids.pixels);
+    CHECK(readable->bary.pixels == fast->bary.pixels);
+    CHECK(readable->depth.pixels == fast->depth.pixels);
+    CHECK(readable->color.pixels == fast->color.pixels);
+    CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
+    // The same traversal: the same boxes and triangles tested, in every pixel.
+    CHECK(readable->extra["node_tests"] == fast->extra["node_tests"]);
+    CHECK(readable->extra["triangle_tests"] == fast->extra["triangle_tests"]);
+    CHECK(readable->maps["nodes"].pixels == fast->maps["nodes"].pixels);
+    CHECK(readable->maps["tests"].pixels == fast->maps["tests"].pixels);
+    CHECK(readable->extra["nodes_visited"] > 0);
+  }
+}
+
+TEST_CASE("LAB03 readable BVH ray caster: the skeleton gives the background, the far-child-first mutant the same picture with more work") {
+  Expected<labs::lab03::Table> skeleton = labs::lab03::table("student"), reference = labs::lab03::table("reference"),
+                               far_first = labs::lab03::table("mutant:far_first");
+  REQUIRE(skeleton.ok());
+  REQUIRE(reference.ok());
+  Expected<Scene> scene = make_builtin_scene("dense");
+  REQUIRE(scene.ok());
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  RenderSettings s;
+  s.width = 48;
+  s.height = 27;
+  Expected<Frame> f = lab::render_raycast_bvh_readable(*scene, camera, s, *skeleton);
+  REQUIRE(f.ok());
+  for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
+  CHECK(!labs::lab03::table("mutant:nonexistent").ok());
+  if (far_first.ok()) {  // (the mutants are staff-only: not in the students' hand-out)
+    Expected<Frame> good = lab::render_raycast_bvh_readable(*scene, camera, s, *reference);
+    Expected<Frame> slow = lab::render_raycast_bvh_readable(*scene, camera, s, *far_first);
+    REQUIRE(good.ok());
+    REQUIRE(slow.ok());
+    CHECK(slow->ids.pixels == good->ids.pixels);
+    CHECK(slow->extra["nodes_visited"] > good->extra["nodes_visited"]);
+    CHECK(slow->extra["triangle_tests"] > good->extra["triangle_tests"]);
+  }
 }

@@ -6,6 +6,7 @@ namespace rlab::labs {
 
 const Lab& lab01_raycast();  // labs/01-raycast/lab.cpp
 const Lab& lab02_intersect();  // labs/02-intersect/lab.cpp
+const Lab& lab03_bvh();  // labs/03-bvh/lab.cpp
 const Lab& lab04_shading();  // labs/04-shading/lab.cpp
 const Lab& lab08_zbuffer();  // labs/08-zbuffer/lab.cpp
 const Lab& lab09_barycentric();  // labs/09-barycentric/lab.cpp
@@ -14,6 +15,7 @@ const std::vector<Lab>& all_labs() {
   static const std::vector<Lab> kLabs = {
       lab01_raycast(),
       lab02_intersect(),
+      lab03_bvh(),
       lab04_shading(),
       lab08_zbuffer(),
       lab09_barycentric(),

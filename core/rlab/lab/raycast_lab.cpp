@@ -77,17 +77,31 @@ uint32_t visible_lights(const std::vector<rc::TrianglePoints>& triangles, const 
 
 }  // namespace
 
-Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera_in,
+Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera,
                                         const RenderSettings& settings, const RaycastLab& table) {
-  const auto start = Clock::now();
   if (!table.closest_hit || !table.intersect)
     return make_error("lab 01: the implementation has no closest_hit or intersect function");
+  // Every triangle, in id order (the student's LAB01.1).
+  auto prepare = [&table](const std::vector<rc::TrianglePoints>& triangles) -> PrimaryHitSearch {
+    return [&table, &triangles](const rc::Ray& ray, int, int) {
+      return table.closest_hit(triangles, ray, table.intersect);
+    };
+  };
+  return render_primary_hits(scene, camera, settings, prepare, table);
+}
+
+Expected<Frame> render_primary_hits(const Scene& scene, const Camera& camera_in, const RenderSettings& settings,
+                                    const std::function<PrimaryHitSearch(const std::vector<rc::TrianglePoints>&)>& prepare,
+                                    const RaycastLab& table) {
+  const auto start = Clock::now();
   RaycastLab lab = table;
+  if (!lab.intersect) lab.intersect = reference_intersect;
   if (!lab.shadow_origin) lab.shadow_origin = reference_shadow_origin;
   // The scene as the ray caster sees it: world-space triangles, indexed by triangle id.
   const Camera camera = effective_camera(camera_in, settings);
   const WorldGeometry world = flatten(scene);
   const std::vector<rc::TrianglePoints> triangles = rc::triangle_points(world);
+  const PrimaryHitSearch closest_hit = prepare(triangles);
   const int w = settings.width, h = settings.height;
   const rc::PrimaryRays rays = rc::primary_rays(camera, w, h);
   const bool reversed = depth_is_reversed(settings.depth);
@@ -114,7 +128,7 @@ Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera
       const rc::Ray ray = rc::primary_ray(rays, float(x) + 0.5f + settings.subpixel_offset.x,
                                           float(y) + 0.5f + settings.subpixel_offset.y);
       // The closest triangle the ray hits (the student's function).
-      const rc::Hit hit = lab.closest_hit(triangles, ray, lab.intersect);
+      const rc::Hit hit = closest_hit(ray, x, y);
       if (!hit.valid() || hit.triangle >= triangles.size()) continue;  // background
       // Record what the shading pass needs: which triangle, where on it, how deep.
       const rc::TrianglePoints& tri = triangles[hit.triangle];

@@ -26,6 +26,7 @@
 #include <rlab/raycast/ray.h>
 #include <rlab/scene/scene.h>
 
+#include <functional>
 #include <vector>
 
 namespace rlab::lab {
@@ -75,5 +76,16 @@ Vec3 reference_shadow_origin(Vec3 p, Vec3 n);
 // test toward each light (raycast.h, "Shadow rays"); then the shared shading pass.
 Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera,
                                         const RenderSettings& settings, const RaycastLab& table);
+
+// The closest hit of pixel (x, y)'s primary ray (the tie rule of ray.h; a miss is rc::Hit{}).
+using PrimaryHitSearch = std::function<rc::Hit(const rc::Ray& ray, int x, int y)>;
+
+// render_raycast_readable's pixel loop and shading pass with another search for the closest
+// hit: `prepare` gets the scene's world-space triangles (indexed by triangle id) once and
+// returns the search (lab 03 builds its BVH there). Shadow rays (settings.shadows) use
+// `table`'s intersect and shadow_origin, as render_raycast_readable does.
+Expected<Frame> render_primary_hits(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                                    const std::function<PrimaryHitSearch(const std::vector<rc::TrianglePoints>&)>& prepare,
+                                    const RaycastLab& table);
 
 }  // namespace rlab::lab

@@ -1,0 +1,71 @@
+// LAB03 mutant 'never_prunes': tests the boxes against the ray's tmax and pops every subtree: the right
+// hits, but it visits every box the ray crosses
+#include "../lab03.h"
+
+#include <vector>
+
+namespace rlab::labs::lab03 {
+namespace {
+
+rc::Hit closest_hit(const lab::BvhTraversal& tree) {
+  rc::Hit best;
+  best.t = tree.ray().tmax;  // tbest: nothing beyond the far end of the ray counts
+  if (tree.empty() || tree.box(lab::BvhTraversal::kRoot, best.t) == kInfinity) return rc::Hit{};
+  struct Pending {
+    uint32_t node;
+    float entry;
+  };
+  std::vector<Pending> stack;
+  uint32_t current = lab::BvhTraversal::kRoot;
+  for (;;) {
+    const rc::BvhNode& node = tree.visit(current);
+    if (node.count > 0) {
+      // Leaf: every triangle; each closer hit shrinks best.t for the tests after it.
+      for (uint32_t i = node.first; i < node.first + node.count; ++i) tree.triangle(i, best);
+    } else {
+      // Inner: both children's boxes within [tmin, best.t (+ margin)].
+      const float limit = tree.ray().tmax;  // the mistake: best.t never shrinks the search
+      const uint32_t left = node.first, right = node.first + 1;
+      const float tl = tree.box(left, limit), tr = tree.box(right, limit);
+      if (tl != kInfinity && tr != kInfinity) {
+        // Both: the nearer now, the farther later (the left one first when equal).
+        if (tr < tl) {
+          stack.push_back({left, tl});
+          current = right;
+        } else {
+          stack.push_back({right, tr});
+          current = left;
+        }
+        continue;
+      }
+      if (tl != kInfinity) {
+        current = left;
+        continue;
+      }
+      if (tr != kInfinity) {
+        current = right;
+        continue;
+      }
+    }
+    // Pop the next subtree that can still hold a hit as close as the best (<=, with the
+    // margin: an entry equal to best.t may hold an equal-t hit of a lower id).
+    for (;;) {
+      if (stack.empty()) return best.valid() ? best : rc::Hit{};
+      const Pending next = stack.back();
+      stack.pop_back();
+      if (next.entry <= tree.ray().tmax) {
+        current = next.node;
+        break;
+      }
+    }
+  }
+}
+
+Table make() { return Table{nullptr, closest_hit}; }
+
+}  // namespace
+}  // namespace rlab::labs::lab03
+
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab03::Table, "mutant:never_prunes",
+                        "never prunes: tests every box against ray.tmax and visits every popped subtree (right, but slow)",
+                        rlab::labs::lab03::make);
