@@ -30,7 +30,7 @@ Expected<Table> table(const std::string& implementation) {
 }  // namespace lab03
 
 const Lab& lab03_bvh() {
-  static const Lab kLab{"03", "bvh", "The BVH: closest-hit traversal", "dense", lab03::render,
+  static const Lab kLab{"03", "bvh", "The BVH: closest-hit traversal", "showcase", lab03::render,
                         implementation_infos<lab03::Table>};
   return kLab;
 }

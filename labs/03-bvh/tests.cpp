@@ -160,8 +160,8 @@ TEST_CASE("LAB03.2 the nearer box holds a farther triangle: the first leaf hit i
 
 TEST_CASE("LAB03 the lab scene: every pixel sees the fast BVH's triangle with the same work" *
           doctest::description("points=8")) {
-  const SceneComparison c = compare_with_fast(under_test(), "dense", 96, 54);
-  INFO("rendered the built-in scene 'dense' (131072 triangles) at 96x54 with your ray_box and closest_hit: "
+  const SceneComparison c = compare_with_fast(under_test(), "showcase", 96, 54);
+  INFO("rendered the built-in scene 'showcase' (11066 triangles) at 96x54 with your ray_box and closest_hit: "
        << c.different << " of " << c.pixels << " pixels see another triangle than the fast BVH ray caster's"
        << (c.different ? " (first at x = " + std::to_string(c.first_x) + ", y = " + std::to_string(c.first_y) + ": " +
                              std::to_string(c.first_got) + " instead of " + std::to_string(c.first_expected) + ")"
