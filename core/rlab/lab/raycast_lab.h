@@ -14,6 +14,8 @@
 // Lab 02 (ray-triangle intersection and line of sight) renders through the same loop: its
 // table (IntersectLab) supplies intersect and shadow_origin, lab 01's reference supplies
 // closest_hit, and its lab entry turns the shadow rays on.
+// Lab 03 (the BVH) renders through the same pixel loop and shading pass
+// (render_primary_hits) with its tree traversal in place of the loop over every triangle.
 //
 // Contract: with the reference table, the frame equals render_raycast's (the fast brute
 // force, settings.intersect = watertight) bit for bit: ids, barycentrics, depth and colour,
