@@ -6,6 +6,7 @@ namespace rlab::labs {
 
 const Lab& lab01_raycast();  // labs/01-raycast/lab.cpp
 const Lab& lab02_intersect();  // labs/02-intersect/lab.cpp
+const Lab& lab03_bvh();  // labs/03-bvh/lab.cpp
 const Lab& lab04_shading();  // labs/04-shading/lab.cpp
 const Lab& lab05_texture();  // labs/05-texture/lab.cpp
 const Lab& lab06_painter();  // labs/06-painter/lab.cpp
@@ -18,6 +19,7 @@ const std::vector<Lab>& all_labs() {
   static const std::vector<Lab> kLabs = {
       lab01_raycast(),
       lab02_intersect(),
+      lab03_bvh(),
       lab04_shading(),
       lab05_texture(),
       lab06_painter(),

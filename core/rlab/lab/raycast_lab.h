@@ -14,6 +14,8 @@
 // Lab 02 (ray-triangle intersection and line of sight) renders through the same loop: its
 // table (IntersectLab) supplies intersect and shadow_origin, lab 01's reference supplies
 // closest_hit, and its lab entry turns the shadow rays on.
+// Lab 03 (the BVH) renders through the same pixel loop and shading pass
+// (render_primary_hits) with its tree traversal in place of the loop over every triangle.
 //
 // Contract: with the reference table, the frame equals render_raycast's (the fast brute
 // force, settings.intersect = watertight) bit for bit: ids, barycentrics, depth and colour,
@@ -26,6 +28,7 @@
 #include <rlab/raycast/ray.h>
 #include <rlab/scene/scene.h>
 
+#include <functional>
 #include <vector>
 
 namespace rlab::lab {
@@ -75,5 +78,16 @@ Vec3 reference_shadow_origin(Vec3 p, Vec3 n);
 // test toward each light (raycast.h, "Shadow rays"); then the shared shading pass.
 Expected<Frame> render_raycast_readable(const Scene& scene, const Camera& camera,
                                         const RenderSettings& settings, const RaycastLab& table);
+
+// The closest hit of pixel (x, y)'s primary ray (the tie rule of ray.h; a miss is rc::Hit{}).
+using PrimaryHitSearch = std::function<rc::Hit(const rc::Ray& ray, int x, int y)>;
+
+// render_raycast_readable's pixel loop and shading pass with another search for the closest
+// hit: `prepare` gets the scene's world-space triangles (indexed by triangle id) once and
+// returns the search (lab 03 builds its BVH there). Shadow rays (settings.shadows) use
+// `table`'s intersect and shadow_origin, as render_raycast_readable does.
+Expected<Frame> render_primary_hits(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                                    const std::function<PrimaryHitSearch(const std::vector<rc::TrianglePoints>&)>& prepare,
+                                    const RaycastLab& table);
 
 }  // namespace rlab::lab
