@@ -3,6 +3,8 @@
 
 #include <doctest/doctest.h>
 
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 
@@ -23,9 +25,10 @@ inline std::string asset_model(const std::string& file) {
 inline constexpr int kSkipExitCode = 77;
 void skip(const std::string& reason);
 
-// A fresh, empty directory under the build tree's temp folder.
+// A fresh, empty directory under the system's temp folder, one per process (two test runs at
+// once, from two build trees, never share one).
 inline std::filesystem::path temp_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() / ("rlab_test_" + name);
+  auto dir = std::filesystem::temp_directory_path() / ("rlab_test_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;

@@ -127,7 +127,7 @@ TEST_CASE("LAB08 the lab scene in every depth format: every pixel sees the refer
   const Table t = under_test();
   for (DepthFormat format : {DepthFormat::float32, DepthFormat::unorm24, DepthFormat::unorm16, DepthFormat::float32_reversed}) {
     const ImageComparison c = compare_with_reference(t, "zfight", format, 160, 90);
-    INFO("rendered the built-in scene 'zfight' at 160x90 with the readable z-buffer, --depth " << to_string(format) << ": "
+    INFO("rendered the built-in scene 'zfight' at 160x90 with the readable z-buffer, --depth " << std::string(to_string(format)) << ": "
                                                                                              << describe(c));
     INFO("see it: renderlab --lab 08 (view A yours, view B the reference, and their difference; switch the depth format)");
     CHECK(c.covered > 0);

@@ -37,7 +37,7 @@ TEST_CASE("LAB08 two coplanar triangles: the one drawn first stays in every pixe
     REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
     int first = 0, second = 0;
     for (uint32_t id : f->ids.pixels) first += id == 0u, second += id == 1u;
-    INFO("two copies of a triangle at z = -3 (triangles 0 and 1, drawn in that order), --depth " << to_string(format)
+    INFO("two copies of a triangle at z = -3 (triangles 0 and 1, drawn in that order), --depth " << std::string(to_string(format))
                                                                                                << ": " << first << " pixels show triangle 0, " << second << " triangle 1");
     INFO("expected every covered pixel to show triangle 0 (the reference covers 600 or so)");
     const std::string hint = second > 0 ? std::string("classic mistake: a depth test with <= (>= for reversed-Z) lets the later "
@@ -76,7 +76,7 @@ TEST_CASE("LAB08 two triangles that pierce each other in every depth format: the
   const Table t = under_test();
   for (DepthFormat format : {DepthFormat::float32, DepthFormat::unorm24, DepthFormat::unorm16, DepthFormat::float32_reversed}) {
     const ImageComparison c = compare_with_reference(t, "intersect", format, 160, 90);
-    INFO("the built-in scene 'intersect' at 160x90, --depth " << to_string(format) << ": " << describe(c));
+    INFO("the built-in scene 'intersect' at 160x90, --depth " << std::string(to_string(format)) << ": " << describe(c));
     CHECK(c.covered > 0);
     CHECK(c.different == 0);
   }
