@@ -266,6 +266,12 @@ int run_capture(const std::vector<std::string>& args) {
     eye = *e;
   }
 
+  std::vector<Camera> cameras;
+  if (rig != "raycast") {
+    Expected<std::vector<Camera>> c = pano::capture_cameras(rig, *views, *fov, eye);
+    if (!c.ok()) return fail(c.error(), 2);
+    cameras = std::move(*c);
+  }
   Expected<pano::ScenePanorama> truth = pano::raycast_equirect(*scene, eye, *height, settings);
   if (!truth.ok()) return fail(truth.error(), 1);
   nlohmann::json j;
@@ -279,9 +285,7 @@ int run_capture(const std::vector<std::string>& args) {
   const pano::ScenePanorama* result = &*truth;
   Expected<pano::ScenePanorama> stitched = make_error("");
   if (rig != "raycast") {
-    Expected<std::vector<Camera>> cameras = pano::capture_cameras(rig, *views, *fov, eye);
-    if (!cameras.ok()) return fail(cameras.error(), 2);
-    stitched = pano::capture_equirect(*scene, *cameras, *view_size, *height, settings);
+    stitched = pano::capture_equirect(*scene, cameras, *view_size, *height, settings);
     if (!stitched.ok()) return fail(stitched.error(), 1);
     size_t holes = 0;
     for (float c : stitched->coverage.pixels) holes += c == 0.0f;

@@ -2,9 +2,10 @@
 // pixel's ray, its equirectangular (u, v) and its mip level exactly as
 // core/rlab/panorama/photosphere.h states them, and reads the panorama with textureLod
 // (GL_LINEAR_MIPMAP_LINEAR, u repeating, v clamped to the edge). The mip chain is core's
-// (uploaded level by level), so the two paths differ only in float rounding and in the GPU's
-// filtering weights (llvmpipe: 8 bits of sub-texel position), which tests/app/test_gpu.cpp
-// bounds.
+// (uploaded level by level), so the two paths differ only in the GPU's atan and acos (llvmpipe:
+// about 1.5e-4 rad, 0.025 texels of a 1024-wide panorama) and its filtering weights (8 bits
+// of sub-texel position); tests/app/test_gpu.cpp bounds both (smooth content within 1 sRGB
+// code, a hard edge within 0.05 of its step).
 #pragma once
 
 #include "gl_api.h"

@@ -269,3 +269,71 @@ TEST_CASE("help and scenes list every flag and scene") {
   CHECK(top.out.find("zbuffer") != std::string::npos);
   CHECK(test::run_renderlab("frobnicate").exit_code == 2);
 }
+
+TEST_CASE("pano and capture: a captured panorama, looked around in, and their bad input") {
+  const fs::path dir = test::temp_dir("cli_pano");
+  const std::string pano = (dir / "showcase.png").string();
+  test::RunResult r = test::run_renderlab("capture --height 128 --eye 0,1,2.5 --out " + pano + " --json " + (dir / "cap.json").string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  int w = 0, h = 0;
+  REQUIRE(read_png_rgb8(pano, &w, &h).ok());
+  CHECK(w == 256);
+  CHECK(h == 128);
+  CHECK(read_json(dir / "cap.json")["raycast_ms"].get<double>() > 0);
+  // A cube rig stitched against the ray cast: close, and no holes.
+  r = test::run_renderlab("capture --height 128 --eye 0,1,2.5 --rig cube --fov 100 --out " + (dir / "cube.png").string() +
+                          " --json " + (dir / "cube.json").string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const nlohmann::json cube = read_json(dir / "cube.json");
+  CHECK(cube["holes"] == 0);
+  CHECK(cube["rmse_vs_raycast"].get<double>() < 0.02);
+  // Looking around: yaw 180 faces +Z, the seam.
+  r = test::run_renderlab("pano --image " + pano + " --yaw 180 --width 64 --height 48 --out " + (dir / "view").string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  CHECK(fs::exists(dir / "view" / "color.png"));
+  const nlohmann::json j = read_json(dir / "view" / "render.json");
+  CHECK(j["panorama_width"] == 256);
+  CHECK(j["width"] == 64);
+  // The camera block reads back like a render's.
+  r = test::run_renderlab("pano --image " + pano + " --camera " + (dir / "view" / "render.json").string() +
+                          " --width 64 --height 48 --out " + (dir / "again").string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  CHECK(slurp(dir / "again" / "color.png") == slurp(dir / "view" / "color.png"));
+  // Conversion to a cube map and back.
+  r = test::run_renderlab("pano-convert --image " + pano + " --to-cube " + (dir / "cube").string() + " --face-size 32");
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  std::string faces;
+  for (const char* f : {"px", "nx", "py", "ny", "pz", "nz"}) faces += (faces.empty() ? "" : ",") + (dir / "cube" / (std::string(f) + ".png")).string();
+  r = test::run_renderlab("pano --cube " + faces + " --width 32 --height 32 --out " + (dir / "from_cube").string());
+  CHECK_MESSAGE(r.exit_code == 0, r.err);
+
+  // Bad input: one line, the input named, nothing written.
+  REQUIRE(write_png_srgb((dir / "square.png").string(), ColorImage(16, 16)).ok());
+  write_text(dir / "broken.png", "not a png");
+  struct Bad {
+    std::string args, message;
+    int code;
+  };
+  for (const Bad& b : {Bad{"pano --image " + (dir / "square.png").string(), "is 2:1", 1},
+                       Bad{"pano --image " + (dir / "broken.png").string(), "broken.png: not an image", 1},
+                       Bad{"pano --image " + (dir / "missing.png").string(), "missing.png: cannot open the file", 1},
+                       Bad{"pano --image " + pano + " --fov 500", "--fov: 500 is out of range", 2},
+                       Bad{"pano --image " + pano + " --yaw", "--yaw: needs a value", 2},
+                       Bad{"pano --cube a.png,b.png", "--cube: needs six files", 1},
+                       Bad{"pano --image " + pano + " --frobnicate 1", "unknown option '--frobnicate'", 2},
+                       Bad{"capture --rig ring --views 3 --fov 100", "leaves holes", 2},
+                       Bad{"capture --rig sphere", "--rig: 'sphere' is not raycast, cube or ring", 2}}) {
+    const fs::path out = dir / "bad";
+    fs::remove_all(out);
+    r = test::run_renderlab(b.args + " --out " + out.string());
+    INFO(b.args << " -> " << r.err);
+    CHECK(r.exit_code == b.code);
+    CHECK(test::line_count(r.err) == 1);
+    CHECK(r.err.find(b.message) != std::string::npos);
+    CHECK(!fs::exists(out / "color.png"));
+    CHECK(!fs::exists(out));
+  }
+  r = test::run_renderlab("pano-convert --image " + pano);
+  CHECK(r.exit_code == 2);
+  CHECK(r.err.find("give --to-cube DIR or --to-equirect FILE") != std::string::npos);
+}

@@ -14,9 +14,11 @@
 #include "gl/gpu_renderer.h"
 #include "gl/headless_context.h"
 #include "gl/multisample.h"
+#include "gl/photosphere_gl.h"
 
 #include <rlab/base/render.h>
 #include <rlab/image/metrics.h>
+#include <rlab/panorama/photosphere.h>
 #include <rlab/sampling/sampling.h>
 #include <rlab/scene/builtin_scenes.h>
 #include <rlab/scene/procedural.h>
@@ -1133,3 +1135,47 @@ TEST_CASE("gl msaa vs zbuffer msaa: sample 0's depth in every depth format") {
   }
 }
 
+
+// The photosphere's fragment-shader lookup (app/gl/photosphere_gl.h) against core's CPU lookup:
+// the same rays, levels and filters, so the pictures differ only by the GPU's filtering
+// weights (8 bits of sub-texel position in llvmpipe) and float rounding.
+TEST_CASE("gl photosphere: the GPU lookup equals the CPU one (seam, poles, magnified): smooth channels within 1 code, hard edges within 0.05 texel") {
+  RLAB_SKIP_UNLESS(gpu_available(), no_gpu_reason());
+  // Red: a hard checker of 16 texels (where the GPU's fixed-point filter weights show);
+  // green and blue: smooth ramps (where a wrong ray, u, v or level would show).
+  ColorImage image(1024, 512);
+  for (int j = 0; j < 512; ++j)
+    for (int i = 0; i < 1024; ++i)
+      image.at(i, j) = Vec3(float((i / 16 + j / 16) % 2), 0.5f + 0.5f * std::sin(i * 0.05f), float(j) / 511.0f);
+  Expected<pano::Panorama> panorama = pano::make_panorama(image);
+  REQUIRE(panorama.ok());
+  auto gpu_photosphere = gl::GpuPhotosphere::create();
+  REQUIRE_MESSAGE(gpu_photosphere.ok(), (gpu_photosphere.ok() ? "" : gpu_photosphere.error()));
+  REQUIRE((*gpu_photosphere)->set_panorama(*panorama).ok());
+  RenderSettings s;
+  s.width = 320;
+  s.height = 180;
+  for (const Camera& camera : {look_at(Vec3(0), {0, 0, -1}), look_at(Vec3(0), {0.1f, 0, 1}),  // the seam
+                               look_at(Vec3(0), {0, 1, 0.02f}, {0, 0, -1}, 100.0f),           // a pole
+                               look_at(Vec3(0), {1, -0.3f, 0}, {0, 1, 0}, 20.0f)}) {          // magnified
+    Expected<Frame> cpu = pano::render_photosphere(*panorama, camera, s);
+    Expected<Frame> gpu = (*gpu_photosphere)->render(camera, s);
+    REQUIRE(cpu.ok());
+    REQUIRE_MESSAGE(gpu.ok(), (gpu.ok() ? "" : gpu.error()));
+    float red_linear = 0.0f;
+    int smooth_codes = 0;
+    for (size_t i = 0; i < cpu->color.pixels.size(); ++i) {
+      const Vec3 a = cpu->color.pixels[i], b = gpu->color.pixels[i];
+      red_linear = std::max(red_linear, std::abs(a.x - b.x));
+      for (int c = 1; c < 3; ++c) smooth_codes = std::max(smooth_codes, std::abs(int(encode_srgb8(a[c])) - int(encode_srgb8(b[c]))));
+    }
+    INFO("smooth channels: largest difference " << smooth_codes << " sRGB codes; the checker: " << red_linear
+                                                << " in linear light across a 0 -> 1 edge");
+    CHECK(smooth_codes <= 1);
+    // Across a 0 -> 1 edge the difference is the GPU's position error in texels: llvmpipe's
+    // atan and acos are accurate to about 1.5e-4 rad (measured: 0.025 texels of this
+    // 1024-wide panorama), its filter weights to 8 bits (1/256). Half a tenth of a texel bounds both.
+    CHECK(red_linear <= 0.05f);
+  }
+  gpu_photosphere->reset();  // while the suite's context is current
+}
