@@ -12,6 +12,8 @@
 #include <rlab/panorama/equirect.h>
 #include <rlab/panorama/panorama_io.h>
 #include <rlab/panorama/photosphere.h>
+#include <rlab/panorama/reproject.h>
+#include <rlab/image/metrics.h>
 #include <rlab/scene/builtin_scenes.h>
 
 #include <cmath>
@@ -50,6 +52,7 @@ TEST_CASE("equirect: the convention at the axes (centre -Z, u toward +X, v = 0 a
   CHECK(uv({1, 0, 0}).x == doctest::Approx(0.75));
   CHECK(uv({-1, 0, 0}).x == doctest::Approx(0.25));
   CHECK(uv({0, 0, 1}).x == doctest::Approx(0.0));  // the seam: u = 0, not 1
+  CHECK(uv({1e-8f, 0, 1}).x < 1.0f);               // just on the +X side of it: rounds to the seam, not to 1
   CHECK(uv({0, 1, 0}).y == doctest::Approx(0.0));
   CHECK(uv({0, -1, 0}).y == doctest::Approx(1.0));
   CHECK(uv({0, 3, -3}).y == doctest::Approx(0.25));  // 45 degrees up; length does not matter
@@ -286,4 +289,59 @@ TEST_CASE("capture: stitched views of an analytic world equal it, and more overl
   CHECK(!capture_cameras("cube", 6, 80.0f, Vec3(0)).ok());
   CHECK(!capture_cameras("ring", 3, 100.0f, Vec3(0)).ok());  // 120 degrees between views
   CHECK(capture_cameras("sphere", 6, 90.0f, Vec3(0)).error() == "no capture rig 'sphere' (cube, ring)");
+}
+
+TEST_CASE("reprojection: with depth the moved eye's view is closer to the truth than the photosphere, and holes are counted") {
+  Expected<Scene> scene = make_builtin_scene("showcase");
+  REQUIRE(scene.ok());
+  const Vec3 eye(0.0f, 1.2f, 3.0f);
+  RenderSettings s;
+  s.texture_filter = TextureFilter::bilinear;
+  Expected<ScenePanorama> captured = raycast_equirect(*scene, eye, 512, s);
+  REQUIRE(captured.ok());
+  Expected<Panorama> sphere = make_panorama(captured->color);
+  REQUIRE(sphere.ok());
+  sphere->ids = captured->ids;
+  s.width = 160;
+  s.height = 90;
+  s.algorithm = "raycast-bvh";
+  const Camera at_capture = look_at(eye, Vec3(0.0f, 0.8f, 0.0f), {0, 1, 0}, 60.0f);
+  // At the capture point every iteration settles at once on the pixel's own ray.
+  Expected<Frame> same = reproject_panorama(*sphere, captured->distance, eye, at_capture, s);
+  REQUIRE(same.ok());
+  Expected<Frame> truth0 = render(*scene, at_capture, s);
+  REQUIRE(truth0.ok());
+  Expected<Frame> plain0 = render_photosphere(*sphere, at_capture, s);
+  REQUIRE(plain0.ok());
+  size_t same_ids = 0;
+  for (size_t i = 0; i < truth0->ids.pixels.size(); ++i) same_ids += same->ids.pixels[i] == truth0->ids.pixels[i];
+  const double rmse0 = color_error(same->color, truth0->color).rmse, plain_rmse0 = color_error(plain0->color, truth0->color).rmse;
+  INFO("at the capture point: RMSE " << rmse0 << " (the photosphere's lookup " << plain_rmse0 << "), same surface in "
+                                     << same_ids << " of " << truth0->ids.pixels.size() << " pixels, " << same->extra.at("holes") << " holes");
+  CHECK(std::abs(rmse0 - plain_rmse0) < 1e-4);  // at the capture point: the photosphere view itself
+  CHECK(same_ids > 0.9 * double(truth0->ids.pixels.size()));  // the nearest texel vs the pixel centre: tiny sphere triangles differ at their edges
+  CHECK(same->extra.at("holes") == 0);
+  // Moved sideways by 0.3: the plain photosphere has no parallax, the reprojection has.
+  Camera moved = at_capture;
+  moved.position += Vec3(0.3f, 0.0f, 0.0f);
+  Expected<Frame> truth = render(*scene, moved, s);
+  Expected<Frame> plain = render_photosphere(*sphere, moved, s);
+  Expected<Frame> depth = reproject_panorama(*sphere, captured->distance, eye, moved, s);
+  REQUIRE(truth.ok());
+  REQUIRE(plain.ok());
+  REQUIRE(depth.ok());
+  const double e_plain = color_error(plain->color, truth->color).rmse, e_depth = color_error(depth->color, truth->color).rmse;
+  // Ids: the surfaces seen, against the ray caster's.
+  size_t plain_ids = 0, depth_ids = 0;
+  for (size_t i = 0; i < truth->ids.pixels.size(); ++i) {
+    plain_ids += plain->ids.pixels[i] == truth->ids.pixels[i];
+    depth_ids += depth->ids.pixels[i] == truth->ids.pixels[i];
+  }
+  INFO("moved 0.3: RMSE " << e_plain << " plain, " << e_depth << " reprojected; same surface in " << plain_ids << " vs "
+                          << depth_ids << " of " << truth->ids.pixels.size() << " pixels; " << depth->extra.at("holes") << " holes");
+  MESSAGE("moved 0.3: RMSE " << e_plain << " plain, " << e_depth << " reprojected; same surface " << plain_ids << " vs " << depth_ids);
+  CHECK(e_depth < 0.6 * e_plain);
+  CHECK(depth_ids > plain_ids);
+  // Distances of another size than the colours are refused.
+  CHECK(!reproject_panorama(*sphere, DepthImage(8, 4), eye, moved, s).ok());
 }

@@ -6,8 +6,9 @@
 //             against the ray-cast panorama (the spherical camera), by rig, field of view and
 //             overlap: RMSE (solid-angle weighted), holes, time;
 //   parallax  the photosphere captured at the scene camera's eye, seen from eyes moved by d
-//             (along the view, sideways, up) against a true z-buffer render from the moved
-//             eye: RMSE against d, as a fraction of the scene's size.
+//             (along the view, sideways, up), plain and reprojected with its depth
+//             (reproject.h), against a true z-buffer render from the moved eye: RMSE against
+//             d, as a fraction of the scene's size.
 // Writes DIR/panorama_speed.csv, DIR/panorama_capture.csv, DIR/panorama_parallax.csv
 // (docs/charts/plot_panorama.py charts them).
 #include "bench.h"
@@ -20,6 +21,7 @@
 #include <rlab/image/metrics.h>
 #include <rlab/panorama/capture.h>
 #include <rlab/panorama/photosphere.h>
+#include <rlab/panorama/reproject.h>
 #include <rlab/scene/builtin_scenes.h>
 
 #include <cmath>
@@ -154,7 +156,7 @@ int bench_panorama(const std::vector<std::string>& args) {
   // 3. Parallax: the photosphere from moved eyes against the true render there.
   {
     std::ofstream csv(o.out + "/panorama_parallax.csv");
-    csv << "direction,distance,relative_distance,rmse\n";
+    csv << "direction,distance,relative_distance,rmse,rmse_reprojected,holes\n";
     const float size = glm::length(flatten(*scene).bounds.extent());
     const Vec3 dirs[3] = {camera_forward(camera), camera_right(camera), camera_up(camera)};
     const char* names[3] = {"forward", "sideways", "up"};
@@ -167,10 +169,14 @@ int bench_panorama(const std::vector<std::string>& args) {
         z.algorithm = "zbuffer";
         Expected<Frame> true_view = render(*scene, moved, z);
         Expected<Frame> shown = pano::render_photosphere(*sphere, moved, s);
-        if (!true_view.ok() || !shown.ok()) return usage_error("a render failed");
+        Expected<Frame> reprojected = pano::reproject_panorama(*sphere, truth->distance, camera.position, moved, s);
+        if (!true_view.ok() || !shown.ok() || !reprojected.ok()) return usage_error("a render failed");
         const double rmse = color_error(shown->color, true_view->color).rmse;
-        csv << names[k] << "," << fraction * size << "," << fraction << "," << rmse << "\n";
-        std::printf("  %-8s %.3f of the scene's size: RMSE %.4f\n", names[k], fraction, rmse);
+        const double rmse_depth = color_error(reprojected->color, true_view->color).rmse;
+        csv << names[k] << "," << fraction * size << "," << fraction << "," << rmse << "," << rmse_depth << ","
+            << reprojected->extra["holes"] << "\n";
+        std::printf("  %-8s %.3f of the scene's size: RMSE %.4f, reprojected with depth %.4f (%.0f holes filled)\n", names[k],
+                    fraction, rmse, rmse_depth, reprojected->extra["holes"]);
       }
   }
   std::printf("wrote %s/panorama_{speed,capture,parallax}.csv\n", o.out.c_str());

@@ -19,7 +19,9 @@ Vec2 direction_to_equirect(Vec3 d) {
   double u = 0.5 + std::atan2(x, -z) / (2.0 * kPi);
   if (u >= 1.0) u -= 1.0;  // atan2 = pi exactly (d along +Z with x = +0): the seam is u = 0
   const double v = std::acos(std::clamp(y / length, -1.0, 1.0)) / kPi;
-  return {float(u), float(v)};
+  // Within about 3e-8 of 1, u rounds to 1.0f: that is the seam too.
+  const float uf = float(u) < 1.0f ? float(u) : 0.0f;
+  return {uf, float(v)};
 }
 
 Vec3 equirect_to_direction(Vec2 uv) {
