@@ -12,9 +12,13 @@
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
 #include <10-supersampling/lab10.h>
+#include <13-photosphere/lab13.h>
+#include <framework/labs.h>
 
 #include <rlab/base/render.h>
 #include <rlab/lab/barycentric_lab.h>
+#include <rlab/panorama/capture.h>
+#include <rlab/panorama/photosphere.h>
 #include <rlab/scene/builtin_scenes.h>
 
 using namespace rlab;
@@ -675,4 +679,95 @@ TEST_CASE("LAB03 readable BVH ray caster: the skeleton gives the background, the
     CHECK(slow->extra["nodes_visited"] > good->extra["nodes_visited"]);
     CHECK(slow->extra["triangle_tests"] > good->extra["triangle_tests"]);
   }
+}
+
+namespace {
+
+// A 2:1 panorama whose every texel differs: red the column, green the row, a blue checker.
+pano::Panorama lab13_pattern(int height) {
+  ColorImage level0(2 * height, height);
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < 2 * height; ++i)
+      level0.at(i, j) = Vec3((float(i) + 0.5f) / float(2 * height), (float(j) + 0.5f) / float(height),
+                             ((i / 8 + j / 8) % 2) ? 0.9f : 0.1f);
+  Expected<pano::Panorama> p = pano::make_panorama(std::move(level0));
+  REQUIRE(p.ok());
+  return std::move(*p);
+}
+
+}  // namespace
+
+TEST_CASE("LAB13 readable photosphere with the reference equals pano::render_photosphere_readable bit for bit") {
+  Expected<labs::lab13::Table> table = labs::lab13::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  Expected<Scene> scene = make_builtin_scene("showcase");
+  REQUIRE(scene.ok());
+  const Camera scene_camera = scene->camera.value_or(framing_camera(*scene));
+  Expected<pano::ScenePanorama> captured = pano::raycast_equirect(*scene, scene_camera.position, 128, RenderSettings{});
+  REQUIRE(captured.ok());
+  Expected<pano::Panorama> showcase = pano::make_panorama(std::move(captured->color));
+  REQUIRE(showcase.ok());
+  showcase->ids = std::move(captured->ids);
+  const pano::Panorama pattern = lab13_pattern(64);
+  // The scene's own view, the seam (+Z), both poles, and an oblique one; magnified and minified.
+  const Camera cameras[] = {scene_camera, look_at({0, 0, 0}, {0, 0, 1}, {0, 1, 0}, 60.0f),
+                            look_at({0, 0, 0}, {0, 1, 0}, {0, 0, -1}, 90.0f), look_at({0, 0, 0}, {0, -1, 0}, {0, 0, -1}, 90.0f),
+                            look_at({1, 2, 3}, {1.7f, 2.4f, 3.9f}, {0, 1, 0}, 100.0f)};
+  for (const pano::Panorama* p : {static_cast<const pano::Panorama*>(&*showcase), &pattern})
+    for (const Camera& camera : cameras)
+      for (auto [w, h] : {std::pair{160, 90}, std::pair{40, 30}}) {
+        RenderSettings s;
+        s.width = w;
+        s.height = h;
+        Expected<Frame> core = pano::render_photosphere_readable(*p, camera, s);
+        Expected<Frame> readable = lab::render_photosphere_readable(*p, camera, s, *table);
+        REQUIRE(core.ok());
+        REQUIRE(readable.ok());
+        INFO((p == &pattern ? "pattern" : "showcase") << " " << w << "x" << h);
+        CHECK(readable->color.pixels == core->color.pixels);
+        CHECK(readable->ids.pixels == core->ids.pixels);
+        CHECK(readable->depth.pixels == core->depth.pixels);
+        CHECK(readable->depth_clear == core->depth_clear);
+      }
+  size_t seen = 0;
+  for (uint32_t id : showcase->ids.pixels) seen += id != kBackgroundId;
+  CHECK(seen > 0);
+}
+
+TEST_CASE("LAB13 the lab's view captures the scene once at the camera and looks it up as core does; the skeleton draws black") {
+  const labs::Lab* lab = labs::find_lab("13");
+  REQUIRE(lab);
+  Expected<Scene> scene = make_builtin_scene(lab->scene);
+  REQUIRE(scene.ok());
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  RenderSettings s;
+  s.width = 96;
+  s.height = 54;
+  Expected<pano::ScenePanorama> captured = pano::raycast_equirect(*scene, camera.position, lab::kLabPanoramaHeight, s);
+  REQUIRE(captured.ok());
+  Expected<pano::Panorama> p = pano::make_panorama(std::move(captured->color));
+  REQUIRE(p.ok());
+  p->ids = std::move(captured->ids);
+  Expected<Frame> core = pano::render_photosphere_readable(*p, camera, s);
+  Expected<Frame> view = lab->render("reference", *scene, camera, s);
+  REQUIRE(core.ok());
+  REQUIRE_MESSAGE(view.ok(), (view.ok() ? "" : view.error()));
+  CHECK(view->color.pixels == core->color.pixels);
+  CHECK(view->ids.pixels == core->ids.pixels);
+  // The capture is kept while the scene, the eye and the shading stay: the same panorama.
+  Expected<std::shared_ptr<const pano::Panorama>> a = lab::capture_photosphere(*scene, camera.position, 64, s);
+  Expected<std::shared_ptr<const pano::Panorama>> b = lab::capture_photosphere(*scene, camera.position, 64, s);
+  Expected<std::shared_ptr<const pano::Panorama>> c = lab::capture_photosphere(*scene, camera.position + Vec3(0.1f), 64, s);
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  REQUIRE(c.ok());
+  CHECK(a->get() == b->get());
+  CHECK(a->get() != c->get());
+  CHECK((*a)->height() == 64);
+  Expected<Frame> skeleton = lab->render("student", *scene, camera, s);
+  REQUIRE(skeleton.ok());
+  size_t black = 0;
+  for (const Vec3& colour : skeleton->color.pixels) black += colour == Vec3(0.0f);
+  CHECK(black == skeleton->color.pixels.size());
+  CHECK(!lab->render("mutant:nonexistent", *scene, camera, s).ok());
 }
