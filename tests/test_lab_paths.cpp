@@ -734,16 +734,20 @@ TEST_CASE("LAB13 readable photosphere with the reference equals pano::render_pho
   CHECK(seen > 0);
 }
 
-TEST_CASE("LAB13 the lab's view captures the scene once at the camera and looks it up as core does; the skeleton draws black") {
+TEST_CASE("LAB13 the lab's view captures the scene once at its camera's position and looks it up as core does; the skeleton draws black") {
   const labs::Lab* lab = labs::find_lab("13");
   REQUIRE(lab);
   Expected<Scene> scene = make_builtin_scene(lab->scene);
   REQUIRE(scene.ok());
-  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  REQUIRE(scene->camera.has_value());
+  CHECK(lab::photosphere_eye(*scene) == scene->camera->position);
+  // A view camera moved away and turned: the capture stays at the scene camera's position.
+  const Camera camera = look_at(scene->camera->position + Vec3(0.5f, 0.2f, 0.0f), {2.0f, 0.5f, 0.0f}, {0, 1, 0}, 50.0f);
   RenderSettings s;
   s.width = 96;
   s.height = 54;
-  Expected<pano::ScenePanorama> captured = pano::raycast_equirect(*scene, camera.position, lab::kLabPanoramaHeight, s);
+  Expected<pano::ScenePanorama> captured =
+      pano::raycast_equirect(*scene, scene->camera->position, lab::kLabPanoramaHeight, s);
   REQUIRE(captured.ok());
   Expected<pano::Panorama> p = pano::make_panorama(std::move(captured->color));
   REQUIRE(p.ok());
@@ -754,6 +758,7 @@ TEST_CASE("LAB13 the lab's view captures the scene once at the camera and looks 
   REQUIRE_MESSAGE(view.ok(), (view.ok() ? "" : view.error()));
   CHECK(view->color.pixels == core->color.pixels);
   CHECK(view->ids.pixels == core->ids.pixels);
+  CHECK(view->extra["parallax"] > 0.5);
   // The capture is kept while the scene, the eye and the shading stay: the same panorama.
   Expected<std::shared_ptr<const pano::Panorama>> a = lab::capture_photosphere(*scene, camera.position, 64, s);
   Expected<std::shared_ptr<const pano::Panorama>> b = lab::capture_photosphere(*scene, camera.position, 64, s);

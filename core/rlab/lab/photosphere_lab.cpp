@@ -108,17 +108,20 @@ Expected<std::shared_ptr<const pano::Panorama>> capture_photosphere(const Scene&
   return cached;
 }
 
+Vec3 photosphere_eye(const Scene& scene) { return scene.camera ? scene.camera->position : framing_camera(scene).position; }
+
 Expected<Frame> render_scene_photosphere(const Scene& scene, const Camera& camera, const RenderSettings& settings,
                                          const PhotosphereLab& table) {
   const auto start = Clock::now();
-  Expected<std::shared_ptr<const pano::Panorama>> pano =
-      capture_photosphere(scene, camera.position, kLabPanoramaHeight, settings);
+  const Vec3 eye = photosphere_eye(scene);
+  Expected<std::shared_ptr<const pano::Panorama>> pano = capture_photosphere(scene, eye, kLabPanoramaHeight, settings);
   if (!pano) return make_error(pano.error());
   const double capture_ms = ms_since(start);
   Expected<Frame> frame = render_photosphere_readable(**pano, camera, settings, table);
   if (!frame) return frame;
   frame->extra["capture_ms"] = capture_ms;  // about 0 when the last frame's capture was kept
   frame->extra["panorama_height"] = (*pano)->height();
+  frame->extra["parallax"] = double(glm::length(camera.position - eye));  // what the photosphere cannot show
   return frame;
 }
 

@@ -82,8 +82,15 @@ Expected<std::shared_ptr<const pano::Panorama>> capture_photosphere(const Scene&
                                                                     const RenderSettings& settings);
 inline constexpr int kLabPanoramaHeight = 512;  // 1024 x 512 texels, 0.35 degree each
 
-// The lab's view of a scene: capture_photosphere at the camera's position (kLabPanoramaHeight),
-// then render_photosphere_readable with the table.
+// Where the lab captures a scene: the position of the camera it opens with (its own, or the
+// framing camera). Fixed, so that the capture is made once per scene: moving the view's camera
+// only turns the view, as the lecture's photosphere does (no parallax).
+Vec3 photosphere_eye(const Scene& scene);
+
+// The lab's view of a scene: capture_photosphere at photosphere_eye (kLabPanoramaHeight), then
+// render_photosphere_readable with the table and the view's camera (its orientation and fov).
+// extra: capture_ms (about 0 when the capture was kept), panorama_height, parallax (the view
+// camera's distance from the capture point: what a panorama cannot show).
 Expected<Frame> render_scene_photosphere(const Scene& scene, const Camera& camera, const RenderSettings& settings,
                                          const PhotosphereLab& table);
 
