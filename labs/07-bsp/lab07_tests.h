@@ -136,7 +136,7 @@ inline std::string diagnose(const painter::BspTree& tree, Vec3 eye, const std::v
   if (got.empty() && !want.empty()) return "the order is empty: nothing is painted (the skeleton's return {})";
   struct Known {
     Walk how;
-    const char* mistake;
+    std::string mistake;
   };
   const Known known[] = {
       {Walk::near_first, "classic mistake: the eye's side first (front to back): at each node draw the far subtree, "

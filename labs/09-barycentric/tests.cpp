@@ -76,7 +76,7 @@ TEST_CASE("LAB09.2 the pixel box of a triangle inside and across the image borde
   struct Case {
     Vec2 a, b, c;
     lab::PixelBox want;
-    const char* why;
+    std::string why;
   };
   const Case cases[] = {
       {{2.2f, 3.7f}, {10.6f, 4.1f}, {5.0f, 9.5f}, {2, 4, 10, 9},

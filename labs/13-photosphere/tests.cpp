@@ -56,7 +56,7 @@ TEST_CASE("LAB13.1 direction_to_equirect: directions of any length and the latit
   struct Case {
     Vec3 d;
     Vec2 expected;
-    const char* why;
+    std::string why;
   };
   // v = acos(y / |d|) / pi: 45 degrees above the horizon is v = 0.25, 60 degrees below v = 5/6.
   const float s = std::sqrt(0.5f), c = std::sqrt(3.0f) / 2.0f;
@@ -122,7 +122,7 @@ TEST_CASE("LAB13.2 equirect_to_direction: u wraps around and v stops at the pole
   struct Case {
     Vec2 uv;
     Vec3 expected;
-    const char* why;
+    std::string why;
   };
   const Case cases[] = {
       {{1.75f, 0.5f}, {1.0f, 0.0f, 0.0f}, "(u = 1.75 is u = 0.75: +X)"},
@@ -186,7 +186,7 @@ TEST_CASE("LAB13.3 sample_bilinear: a 4x2 panorama at its texel centres and half
   struct Case {
     Vec2 uv;
     float expected;
-    const char* why;
+    std::string why;
   };
   const Case cases[] = {
       {{0.375f, 0.25f}, 0.2f, "(the centre of texel (1, 0))"},
@@ -221,7 +221,7 @@ TEST_CASE("LAB13.3 sample_bilinear: across the seam u = 0 = 1 the last and the f
   struct Case {
     Vec2 uv;
     float expected;
-    const char* why;
+    std::string why;
   };
   // Texel 3's centre is at u = 0.875, i.e. at -0.125 left of the seam; texel 0's at 0.125.
   const Case cases[] = {
@@ -258,7 +258,7 @@ TEST_CASE("LAB13.3 sample_bilinear: beyond the first and the last row's centres 
   struct Case {
     Vec2 uv;
     float expected;
-    const char* why;
+    std::string why;
   };
   const Case cases[] = {
       {{0.375f, 0.0f}, 0.2f, "(v = 0, the north pole: the top row alone)"},
