@@ -100,13 +100,17 @@ TEST_CASE("labs: the untouched skeleton scores 0 on every lab and the grader exi
   CHECK(g.out.find("crashed") == std::string::npos);
 }
 
-TEST_CASE("labs: every mutant loses points, and a failing test names the classic mistake") {
-  const std::vector<std::string> names = mutants();
-  CHECK(names.size() >= 3);
+// Every mutant of lab `lab` ("03") loses points, and a failing test names its mistake. One case
+// per lab, so that ctest runs them side by side (under ASan the whole set takes three minutes).
+static void check_mutants(const std::string& lab) {
+  std::vector<std::string> names;
+  for (const std::string& entry : mutants())
+    if (entry.compare(0, 5, "lab" + lab) == 0) names.push_back(entry);
+  REQUIRE_MESSAGE(names.size() >= 3, "lab " << lab << " has " << names.size() << " mutants, at least 3 are asked");
   for (const std::string& entry : names) {
-    const std::string lab = entry.substr(3, 2), impl = entry.substr(entry.find(' ') + 1);
+    const std::string impl = entry.substr(entry.find(' ') + 1);
     if (impl == "mutant:crash" || impl == "mutant:hang") continue;  // the grader's own checks, below
-    const Graded g = grade("--lab " + lab + " --impl " + impl + " --tests all --quiet", "mutant");
+    const Graded g = grade("--lab " + lab + " --impl " + impl + " --tests all --quiet", "mutant_" + lab);
     INFO(entry << "\n" << g.out);
     REQUIRE(g.exit_code == 0);
     REQUIRE(g.results.is_object());
@@ -117,6 +121,29 @@ TEST_CASE("labs: every mutant loses points, and a failing test names the classic
     CHECK_MESSAGE(named, "no failing test names the mistake");
   }
 }
+
+// The labs the cases below cover; a lab with mutants that is not listed fails this case.
+const char* const kMutantLabs[] = {"01", "02", "03", "04", "05", "06", "07", "08", "09", "10", "13"};
+
+TEST_CASE("labs: every lab with mutants has its mutant case below") {
+  for (const std::string& entry : mutants()) {
+    const std::string lab = entry.substr(3, 2);
+    CHECK_MESSAGE(std::find(std::begin(kMutantLabs), std::end(kMutantLabs), lab) != std::end(kMutantLabs),
+                  "lab " << lab << " has mutants but no case in tests/test_labs.cpp");
+  }
+}
+
+TEST_CASE("labs: lab 01's mutants lose points and name the mistake") { check_mutants("01"); }
+TEST_CASE("labs: lab 02's mutants lose points and name the mistake") { check_mutants("02"); }
+TEST_CASE("labs: lab 03's mutants lose points and name the mistake") { check_mutants("03"); }
+TEST_CASE("labs: lab 04's mutants lose points and name the mistake") { check_mutants("04"); }
+TEST_CASE("labs: lab 05's mutants lose points and name the mistake") { check_mutants("05"); }
+TEST_CASE("labs: lab 06's mutants lose points and name the mistake") { check_mutants("06"); }
+TEST_CASE("labs: lab 07's mutants lose points and name the mistake") { check_mutants("07"); }
+TEST_CASE("labs: lab 08's mutants lose points and name the mistake") { check_mutants("08"); }
+TEST_CASE("labs: lab 09's mutants lose points and name the mistake") { check_mutants("09"); }
+TEST_CASE("labs: lab 10's mutants lose points and name the mistake") { check_mutants("10"); }
+TEST_CASE("labs: lab 13's mutants lose points and name the mistake") { check_mutants("13"); }
 
 TEST_CASE("labs: a crash or an endless loop costs only the tests it happens in") {
   for (const char* impl : {"mutant:crash", "mutant:hang"}) {
