@@ -9,7 +9,7 @@ cd "$(dirname "$0")/.."
 BUILD_PACKAGES=(cmake ninja-build g++ pkg-config libglm-dev libtinygltf-dev libtinyobjloader-dev
   libstb-dev doctest-dev nlohmann-json3-dev libglfw3-dev libimgui-dev libegl-dev libgl-dev
   libegl1-mesa-dev libgl1-mesa-dri)
-TEST_PACKAGES=(xvfb xauth xdotool zip unzip)
+TEST_PACKAGES=(xvfb xauth xdotool zip unzip ccache)
 
 want=("${BUILD_PACKAGES[@]}")
 asan=0
@@ -38,9 +38,17 @@ if ((${#missing[@]})); then
 fi
 
 jobs=$(nproc)
-[[ -f build/CMakeCache.txt ]] || cmake --preset release >/dev/null
+# With ccache (a test package) the Release build fills build/ccache, paths relative to the
+# repository; the hand-out and autograder checks (tests/labs/) build core's sources again in
+# trees of their own and take them from there instead of compiling them twice more.
+launcher=()
+if command -v ccache >/dev/null; then
+  export CCACHE_DIR="$PWD/build/ccache" CCACHE_BASEDIR="$PWD"
+  launcher=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+[[ -f build/CMakeCache.txt ]] || cmake --preset release "${launcher[@]}" >/dev/null
 cmake --build --preset release -j "$jobs" "${targets[@]}"
 if ((asan)); then
-  [[ -f build-asan/CMakeCache.txt ]] || cmake --preset asan >/dev/null
+  [[ -f build-asan/CMakeCache.txt ]] || cmake --preset asan "${launcher[@]}" >/dev/null
   cmake --build --preset asan -j "$jobs"
 fi

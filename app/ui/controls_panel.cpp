@@ -209,6 +209,8 @@ void ControlsPanel::draw_algorithm_pickers() {
       if (ImGui::Selectable("gl (GPU reference)", slot.is_gpu())) slot.algorithm = kGpuAlgorithm;
       if (ImGui::Selectable(kPhotosphereAlgorithm, slot.algorithm == kPhotosphereAlgorithm)) slot.algorithm = kPhotosphereAlgorithm;
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("the scene captured once in every direction (Photosphere section), re-sampled for the view");
+      if (ImGui::Selectable(kPhotosphereDepthAlgorithm, slot.algorithm == kPhotosphereDepthAlgorithm)) slot.algorithm = kPhotosphereDepthAlgorithm;
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("the captured photosphere reprojected to the eye with its depth: parallax back, holes where the capture point saw nothing");
       // The labs' implementations, through each lab's readable path (labs/README.md).
       for (const labs::Lab& lab : labs::all_labs())
         for (const labs::ImplementationInfo& impl : lab.implementations()) {

@@ -24,6 +24,11 @@ void PhotospherePanel::draw_section() {
                                 "from the capture point, the larger the parallax error.");
   ImGui::PopTextWrapPos();
   if (ImGui::Button("Show beside the scene")) show_beside_scene();
+  ImGui::SameLine();
+  if (ImGui::Button("... reprojected with depth")) {
+    show_beside_scene();
+    state_.slots[1].algorithm = kPhotosphereDepthAlgorithm;
+  }
   if (source.file.empty())
     ImGui::Text("source: the scene captured at (%.2f, %.2f, %.2f)", source.eye.x, source.eye.y, source.eye.z);
   else
@@ -50,7 +55,7 @@ void PhotospherePanel::draw_section() {
   }
   // What it costs: the lookup against the other view's render.
   for (const Slot& slot : state_.slots) {
-    if (slot.algorithm != kPhotosphereAlgorithm) continue;
+    if (slot.algorithm != kPhotosphereAlgorithm && slot.algorithm != kPhotosphereDepthAlgorithm) continue;
     if (!slot.error.empty()) {
       ImGui::TextColored(kErrorColor, "%s", slot.error.c_str());
       continue;
@@ -59,12 +64,14 @@ void PhotospherePanel::draw_section() {
     const Frame& f = *slot.frame;
     const Slot& other = state_.slots[&slot == &state_.slots[0] ? 1 : 0];
     ImGui::Text("view %s re-samples in %.2f ms", slot.label, f.times.total_ms);
-    if (other.frame && other.algorithm != kPhotosphereAlgorithm)
+    if (other.frame && other.algorithm != kPhotosphereAlgorithm && other.algorithm != kPhotosphereDepthAlgorithm)
       ImGui::Text("view %s renders in %.2f ms (%.1fx)", other.label, other.frame->times.total_ms,
                   other.frame->times.total_ms / std::max(1e-3, f.times.total_ms));
     auto extra = [&](const char* key) { auto it = f.extra.find(key); return it == f.extra.end() ? 0.0 : it->second; };
     ImGui::Text("capture: %.0f ms, %dx%d", extra("capture_ms"), 2 * int(extra("panorama_height")), int(extra("panorama_height")));
     ImGui::Text("parallax: the eye is %.3f from the capture point", extra("parallax"));
+    if (f.extra.count("holes"))
+      ImGui::Text("reprojected with depth: %.0f holes (disocclusions), %.1f iterations a pixel", extra("holes"), extra("iterations"));
   }
 }
 

@@ -6,6 +6,7 @@
 #include <rlab/panorama/capture.h>
 #include <rlab/panorama/panorama_io.h>
 #include <rlab/panorama/photosphere.h>
+#include <rlab/panorama/reproject.h>
 
 #include <chrono>
 
@@ -16,21 +17,24 @@ namespace {
 class CoreBackend : public RenderBackend {
  public:
   Expected<Frame> render(const RenderJob& job) override {
-    if (job.settings.algorithm == kPhotosphereAlgorithm) return photosphere(job);
+    if (job.settings.algorithm == kPhotosphereAlgorithm || job.settings.algorithm == kPhotosphereDepthAlgorithm)
+      return photosphere(job);
     if (labs::is_lab_algorithm(job.settings.algorithm))
       return labs::render_lab_algorithm(job.settings.algorithm, *job.scene, job.camera, job.settings);
     return rlab::render(*job.scene, job.camera, job.settings);
   }
 
  private:
-  // The panorama of job.photosphere (captured once per source version and scene), then the
-  // view's lookup. extra: capture_ms (the capture's time, once), parallax (the eye's distance
-  // from the capture point: what a panorama cannot show).
+  // The panorama of job.photosphere (captured once per source version and scene, with its
+  // distances), then the view's lookup, or with "photosphere-depth" the reprojection to the
+  // camera's eye (reproject.h). extra: capture_ms (the capture's time, once), parallax (the
+  // eye's distance from the capture point: what a plain panorama cannot show).
   Expected<Frame> photosphere(const RenderJob& job) {
     const PhotosphereSource& source = job.photosphere;
     if (!panorama_ || source.version != version_ || job.scene != scene_) {
       const auto t0 = Clock::now();
       Expected<pano::Panorama> loaded = make_error("");
+      distance_.reset();
       if (!source.file.empty()) {
         loaded = pano::load_panorama(source.file);
       } else {
@@ -38,6 +42,7 @@ class CoreBackend : public RenderBackend {
         if (!captured.ok()) return make_error(captured.error());
         loaded = pano::make_panorama(std::move(captured->color));
         if (loaded.ok()) loaded->ids = std::move(captured->ids);
+        distance_ = std::make_shared<DepthImage>(std::move(captured->distance));
       }
       if (!loaded.ok()) return make_error(loaded.error());
       panorama_ = std::make_shared<pano::Panorama>(std::move(*loaded));
@@ -45,7 +50,14 @@ class CoreBackend : public RenderBackend {
       version_ = source.version;
       scene_ = job.scene;
     }
-    Expected<Frame> frame = pano::render_photosphere(*panorama_, effective_camera(job.camera, job.settings), job.settings);
+    const Camera camera = effective_camera(job.camera, job.settings);
+    Expected<Frame> frame = make_error("");
+    if (job.settings.algorithm == kPhotosphereDepthAlgorithm) {
+      if (!distance_) return make_error("photosphere-depth: a panorama file has no depth; capture the scene (Photosphere section)");
+      frame = pano::reproject_panorama(*panorama_, *distance_, source.eye, camera, job.settings);
+    } else {
+      frame = pano::render_photosphere(*panorama_, camera, job.settings);
+    }
     if (!frame.ok()) return frame;
     frame->extra["capture_ms"] = capture_ms_;
     frame->extra["panorama_height"] = panorama_->height();
@@ -54,6 +66,7 @@ class CoreBackend : public RenderBackend {
   }
 
   std::shared_ptr<const pano::Panorama> panorama_;
+  std::shared_ptr<const DepthImage> distance_;  // captured panoramas only
   uint64_t version_ = 0;
   std::shared_ptr<const Scene> scene_;
   double capture_ms_ = 0;

@@ -32,6 +32,7 @@ struct PhotosphereSource {
   uint64_t version = 0;
 };
 inline constexpr const char* kPhotosphereAlgorithm = "photosphere";
+inline constexpr const char* kPhotosphereDepthAlgorithm = "photosphere-depth";  // reprojected with the captured depth
 
 struct RenderJob {
   uint64_t generation = 0;  // the UI's counter of render-relevant changes

@@ -7,6 +7,12 @@
 set -euo pipefail
 repo=$1
 work=$2
+# ccache, when scripts/setup.sh found it: core's sources come from the cache the Release
+# build filled (build/ccache, paths relative to the repository, so the same relative paths
+# here hit it).
+if command -v ccache >/dev/null && [[ -d $repo/build/ccache ]]; then
+  export CMAKE_CXX_COMPILER_LAUNCHER=ccache CCACHE_DIR="$repo/build/ccache" CCACHE_BASEDIR="$repo"
+fi
 rm -rf "$work" && mkdir -p "$work/autograder"
 export AUTOGRADER_ROOT="$work/autograder"
 "$repo/scripts/make-autograder.sh" "$work/autograder.zip" >/dev/null

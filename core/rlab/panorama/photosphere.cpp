@@ -74,6 +74,24 @@ inline float acos_fast(float c) {
   return atan2_fast(std::sqrt(std::max(0.0f, (1.0f - c) * (1.0f + c))), c);
 }
 
+// sample_equirect_bilinear for u in [0, 1) and v in [0, 1] (what the fast lookup gives):
+// the column left of the first centre is -1 (the last), right of the last is W (the first).
+inline Vec3 bilinear_unit(const ColorImage& level, float u, float v) {
+  const int w = level.width, h = level.height;
+  const float x = u * float(w) - 0.5f, y = v * float(h) - 0.5f;
+  const float fx = floor_fast(x), fy = floor_fast(y);
+  const float ax = x - fx, ay = y - fy;
+  int i0 = int(fx), i1 = i0 + 1;
+  if (i0 < 0) i0 += w;
+  if (i1 >= w) i1 -= w;
+  const int j0 = std::clamp(int(fy), 0, h - 1), j1 = std::clamp(int(fy) + 1, 0, h - 1);
+  const Vec3* row0 = &level.pixels[size_t(j0) * size_t(w)];
+  const Vec3* row1 = &level.pixels[size_t(j1) * size_t(w)];
+  const Vec3 top = row0[i0] * (1.0f - ax) + row0[i1] * ax;
+  const Vec3 bottom = row1[i0] * (1.0f - ax) + row1[i1] * ax;
+  return top * (1.0f - ay) + bottom * ay;
+}
+
 // The id of the texel that contains uv (u wraps, v clamps).
 uint32_t nearest_id(const Panorama& pano, Vec2 uv) {
   const int w = pano.ids.width, h = pano.ids.height;
@@ -108,6 +126,10 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
   const float inv_texel = 1.0f / pano.texel_angle();
   const int threads = thread_count(settings.threads);
   const bool has_ids = !pano.ids.empty();
+  // The footprint is largest at the centre (s / sqrt(1 + a^2 + b^2)): when even that pixel
+  // magnifies (lambda <= 0), every pixel reads level 0 bilinearly, as sample_equirect would.
+  const bool magnified = !(std::log2(rays.step * inv_texel) > 0.0f);
+  const ColorImage& level0 = pano.levels[0];
 #pragma omp parallel for schedule(static) num_threads(threads)
   for (int y = 0; y < settings.height; ++y)
     for (int x = 0; x < settings.width; ++x) {
@@ -116,7 +138,8 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
       float u = 0.5f + atan2_fast(d.x, -d.z) * (0.5f / kPi);
       if (u >= 1.0f) u -= 1.0f;
       const float v = acos_fast(d.y / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z)) * (1.0f / kPi);
-      frame.color.at(x, y) = sample_equirect(pano, Vec2(u, v), std::log2(ray.angle * inv_texel));
+      frame.color.at(x, y) = magnified ? bilinear_unit(level0, u, v)
+                                       : sample_equirect(pano, Vec2(u, v), std::log2(ray.angle * inv_texel));
       if (has_ids) frame.ids.at(x, y) = nearest_id(pano, Vec2(u, v));
     }
   frame.times.total_ms = frame.times.shade_ms = ms_since(t0);
