@@ -45,6 +45,11 @@ Expected<Panorama> make_panorama(ColorImage level0, const std::string& name) {
   return pano;
 }
 
+TexelIndex texel_containing(Vec2 uv, int width, int height) {
+  return {wrap_index(int(std::floor(uv.x * float(width))), width, Wrap::repeat),
+          wrap_index(int(std::floor(uv.y * float(height))), height, Wrap::clamp)};
+}
+
 Vec3 sample_equirect_bilinear(const ColorImage& level, Vec2 uv) {
   // Texel centres at (i + 0.5) / W: the texel left of uv is floor(u W - 0.5).
   const float x = uv.x * float(level.width) - 0.5f, y = uv.y * float(level.height) - 0.5f;

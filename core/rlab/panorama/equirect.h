@@ -45,6 +45,13 @@ struct Panorama {
 // named in the error.
 Expected<Panorama> make_panorama(ColorImage level0, const std::string& name = "panorama");
 
+// The texel of a width x height image that contains uv: (floor(u W), floor(v H)), the column
+// wrapped and the row clamped (for per-texel data such as ids and distances: no filtering).
+struct TexelIndex {
+  int i, j;
+};
+TexelIndex texel_containing(Vec2 uv, int width, int height);
+
 // Bilinear between the four texel centres around uv, u wrapping and v clamped.
 Vec3 sample_equirect_bilinear(const ColorImage& level, Vec2 uv);
 // Trilinear: bilinear in levels floor(lambda) and floor(lambda) + 1, blended by the fraction

@@ -92,12 +92,9 @@ inline Vec3 bilinear_unit(const ColorImage& level, float u, float v) {
   return top * (1.0f - ay) + bottom * ay;
 }
 
-// The id of the texel that contains uv (u wraps, v clamps).
 uint32_t nearest_id(const Panorama& pano, Vec2 uv) {
-  const int w = pano.ids.width, h = pano.ids.height;
-  const int i = wrap_index(int(std::floor(uv.x * float(w))), w, Wrap::repeat);
-  const int j = wrap_index(int(std::floor(uv.y * float(h))), h, Wrap::clamp);
-  return pano.ids.at(i, j);
+  const TexelIndex t = texel_containing(uv, pano.ids.width, pano.ids.height);
+  return pano.ids.at(t.i, t.j);
 }
 
 }  // namespace

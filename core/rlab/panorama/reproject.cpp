@@ -3,7 +3,6 @@
 #include <rlab/base/parallel.h>
 #include <rlab/base/timing.h>
 #include <rlab/panorama/photosphere.h>
-#include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
@@ -15,14 +14,8 @@ namespace {
 constexpr int kMaxIterations = 16;
 constexpr float kSettled = 1e-4f;  // relative change of s that ends the iteration
 
-// The level-0 texel that contains direction d (u wraps, v clamps).
-struct Texel {
-  int i, j;
-};
-Texel texel_of(Vec3 d, int w, int h) {
-  const Vec2 uv = direction_to_equirect(d);
-  return {wrap_index(int(std::floor(uv.x * float(w))), w, Wrap::repeat), wrap_index(int(std::floor(uv.y * float(h))), h, Wrap::clamp)};
-}
+// The level-0 texel that contains direction d.
+TexelIndex texel_of(Vec3 d, int w, int h) { return texel_containing(direction_to_equirect(d), w, h); }
 
 }  // namespace
 
@@ -56,7 +49,7 @@ Expected<Frame> reproject_panorama(const Panorama& panorama, const DepthImage& d
     for (int x = 0; x < w; ++x) {
       const PixelRay ray = pixel_ray(rays, x, y);
       const Vec3 q = glm::normalize(ray.direction);
-      Texel t = texel_of(q, pw, ph);
+      TexelIndex t = texel_of(q, pw, ph);
       float s = distance.at(t.i, t.j);
       Vec3 dir = q;
       float r = s;
