@@ -165,6 +165,32 @@ TEST_CASE("photosphere: the fast lookup equals the readable one within 1e-3 per 
   }
 }
 
+TEST_CASE("photosphere: the RGBA copy of the levels gives the same bits as the RGB levels") {
+  ColorImage image(256, 128);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<float> u01;
+  for (Vec3& c : image.pixels) c = Vec3(u01(rng), u01(rng), u01(rng));
+  Expected<Panorama> p = make_panorama(image);
+  REQUIRE(p.ok());
+  REQUIRE(p->packed.size() == p->levels.size());
+  Panorama plain = *p;
+  plain.packed.clear();
+  RenderSettings s;
+  s.width = 150;
+  s.height = 90;
+  // Magnified (level 0 alone) and minified (two levels blended) views.
+  for (float fov : {40.0f, 150.0f}) {
+    const Camera camera = look_at(Vec3(0), {0.4f, -0.2f, -1}, {0, 1, 0}, fov);
+    Expected<Frame> a = render_photosphere(*p, camera, s), b = render_photosphere(plain, camera, s);
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    size_t differing = 0;
+    for (size_t i = 0; i < a->color.pixels.size(); ++i) differing += a->color.pixels[i] != b->color.pixels[i];
+    INFO("fov " << fov);
+    CHECK(differing == 0);
+  }
+}
+
 TEST_CASE("cube map: OpenGL's face selection and (s, t), and back") {
   CubeCoord c = direction_to_cube({1.0f, 0.5f, 0.25f});  // +X: sc = -z, tc = -y
   CHECK(c.face == kPosX);

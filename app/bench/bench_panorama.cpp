@@ -36,6 +36,7 @@ namespace {
 struct Options {
   std::string out = "bench-out/panorama";
   std::string scene = "showcase";
+  std::string only;  // "", speed, capture or parallax
   int width = 960, height = 540, rounds = 7, pano_height = 2048, threads = 0;
 };
 
@@ -52,7 +53,7 @@ int bench_panorama(const std::vector<std::string>& args) {
     const std::string& a = args[i];
     if (a == "--help") {
       std::printf("renderlab bench panorama [--out DIR] [--scene NAME] [--width W] [--height H] [--pano-height P]\n"
-                  "                         [--rounds N] [--threads N]\n"
+                  "                         [--rounds N] [--threads N] [--only speed|capture|parallax]\n"
                   "  photosphere re-sampling vs the z-buffer (speed), stitched rigs vs the ray-cast panorama\n"
                   "  (capture error by overlap) and the parallax error against the eye's distance, as CSV\n");
       return 0;
@@ -62,6 +63,11 @@ int bench_panorama(const std::vector<std::string>& args) {
     Expected<int> n = cli::parse_int(a, v);
     if (a == "--out") o.out = v;
     else if (a == "--scene") o.scene = v;
+    else if (a == "--only") {
+      if (v != "speed" && v != "capture" && v != "parallax")
+        return usage_error("--only: " + v + " is not a part (speed, capture or parallax)");
+      o.only = v;
+    }
     else if (a != "--width" && a != "--height" && a != "--rounds" && a != "--pano-height" && a != "--threads")
       return usage_error("bench panorama: unknown option " + a + " (see --help)");
     else if (!n.ok()) return usage_error(n.error());
@@ -89,9 +95,10 @@ int bench_panorama(const std::vector<std::string>& args) {
   Expected<pano::Panorama> sphere = pano::make_panorama(truth->color);
   if (!sphere.ok()) return usage_error(sphere.error());
 
+  const auto part = [&](const char* name) { return o.only.empty() || o.only == name; };
   // 1. Speed: medians of the same rounds, interleaved.
   std::vector<double> fast, readable, zbuffer;
-  for (int r = 0; r < o.rounds; ++r) {
+  for (int r = 0; r < o.rounds && part("speed"); ++r) {
     auto t0 = Clock::now();
     Expected<Frame> f = pano::render_photosphere(*sphere, camera, s);
     fast.push_back(ms_since(t0));
@@ -105,21 +112,21 @@ int bench_panorama(const std::vector<std::string>& args) {
     zbuffer.push_back(ms_since(t0));
     if (!f.ok() || !g.ok() || !h.ok()) return usage_error("a render failed");
   }
-  const double fast_ms = median(fast), readable_ms = median(readable), zbuffer_ms = median(zbuffer);
-  {
+  if (part("speed")) {
+    const double fast_ms = median(fast), readable_ms = median(readable), zbuffer_ms = median(zbuffer);
     std::ofstream csv(o.out + "/panorama_speed.csv");
     csv << "what,width,height,median_ms\n";
     csv << "photosphere," << o.width << "," << o.height << "," << fast_ms << "\n";
     csv << "photosphere-readable," << o.width << "," << o.height << "," << readable_ms << "\n";
     csv << "zbuffer " << o.scene << "," << o.width << "," << o.height << "," << zbuffer_ms << "\n";
-  }
-  std::printf("speed (%dx%d, median of %d): photosphere %.2f ms, readable %.2f ms, z-buffer %s %.2f ms: "
+    std::printf("speed (%dx%d, median of %d): photosphere %.2f ms, readable %.2f ms, z-buffer %s %.2f ms: "
               "the z-buffer takes %.1fx the photosphere's time\n",
               o.width, o.height, o.rounds, fast_ms, readable_ms, o.scene.c_str(), zbuffer_ms, zbuffer_ms / fast_ms);
+  }
   std::printf("  capture (ray cast, %dx%d): %.0f ms\n", 2 * o.pano_height, o.pano_height, truth->ms);
 
   // 2. Capture error by rig and overlap.
-  {
+  if (part("capture")) {
     std::ofstream csv(o.out + "/panorama_capture.csv");
     csv << "rig,views,fov,overlap_degrees,view_size,rmse,holes,ms\n";
     struct Rig {
@@ -154,7 +161,7 @@ int bench_panorama(const std::vector<std::string>& args) {
   }
 
   // 3. Parallax: the photosphere from moved eyes against the true render there.
-  {
+  if (part("parallax")) {
     std::ofstream csv(o.out + "/panorama_parallax.csv");
     csv << "direction,distance,relative_distance,rmse,rmse_reprojected,holes\n";
     const float size = glm::length(flatten(*scene).bounds.extent());

@@ -42,6 +42,14 @@ Expected<Panorama> make_panorama(ColorImage level0, const std::string& name) {
   pano.levels.reserve(mips.size() + 1);
   pano.levels.push_back(std::move(level0));
   for (ColorImage& level : mips) pano.levels.push_back(std::move(level));
+  for (const ColorImage& level : pano.levels) {
+    std::vector<float>& rgba = pano.packed.emplace_back(level.pixels.size() * 4, 0.0f);
+    for (size_t i = 0; i < level.pixels.size(); ++i) {
+      rgba[4 * i] = level.pixels[i].x;
+      rgba[4 * i + 1] = level.pixels[i].y;
+      rgba[4 * i + 2] = level.pixels[i].z;
+    }
+  }
   return pano;
 }
 

@@ -35,6 +35,10 @@ Vec3 equirect_to_direction(Vec2 uv);
 struct Panorama {
   std::vector<ColorImage> levels;  // levels[0] is W x H with W = 2 H
   IdImage ids;  // optional (captured panoramas), W x H: the triangle seen through each texel
+  // The levels again as RGBA floats (alpha 0), 16 bytes a texel, so that the fast lookup
+  // (photosphere.cpp) reads a texel with one SSE load; built by make_panorama. Empty: the
+  // lookup reads `levels`.
+  std::vector<std::vector<float>> packed;
   int width() const { return levels.empty() ? 0 : levels[0].width; }
   int height() const { return levels.empty() ? 0 : levels[0].height; }
   // Radians per texel of level 0 (pi / H).

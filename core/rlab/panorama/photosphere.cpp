@@ -1,11 +1,18 @@
 #include <rlab/panorama/photosphere.h>
 
 #include <rlab/base/parallel.h>
+#include <rlab/base/simd_dispatch.h>
 #include <rlab/base/timing.h>
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
+#include <cstdint>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 namespace rlab::pano {
 
@@ -50,32 +57,67 @@ Frame empty_frame(const RenderSettings& settings) {
 
 constexpr float kPi = 3.14159265358979f;
 
-// atan(t) for |t| <= 1: an odd polynomial of degree 11 (the coefficients common in shader
-// code); max error 1.7e-6 rad on [0, 1], checked in tests/test_panorama.cpp.
+// The fast lookup works on a row at a time in chunks: a first loop (vectorised, 8 pixels an
+// AVX2 instruction) turns each pixel's ray into (u, v) and its level of detail, branch-free;
+// a second loop gathers the texels. Along a row, the ray d = forward + a right + b up is
+// affine in x (a steps by a constant), which the first loop exploits.
+constexpr int kChunk = 64;
+
+struct ChunkCoords {
+  alignas(32) float u[kChunk];
+  alignas(32) float v[kChunk];
+  alignas(32) float lambda[kChunk];
+};
+
+// atan(t) for t in [0, 1]: an odd polynomial of degree 11 (the coefficients common in shader
+// code); max error 1.7e-6 rad on a dense sweep of [0, 1].
 inline float atan_unit(float t) {
   const float t2 = t * t;
   return t * (0.99997726f + t2 * (-0.33262347f + t2 * (0.19354346f + t2 * (-0.11643287f + t2 * (0.05265332f + t2 * -0.01172120f)))));
 }
 
+// atan2(y, x) without branches (selects), so that the loop vectorises; 0 at the origin.
 inline float atan2_fast(float y, float x) {
   const float ay = std::abs(y), ax = std::abs(x);
-  const bool swap = ay > ax;
-  const float denominator = swap ? ay : ax;
-  if (denominator == 0.0f) return 0.0f;
-  float r = atan_unit((swap ? ax : ay) / denominator);
-  if (swap) r = 0.5f * kPi - r;
-  if (x < 0.0f) r = kPi - r;
+  const float hi = std::max(ax, ay), lo = std::min(ax, ay);
+  const float t = hi > 0.0f ? lo / (hi > 0.0f ? hi : 1.0f) : 0.0f;
+  float r = atan_unit(t);
+  r = ay > ax ? 0.5f * kPi - r : r;
+  r = x < 0.0f ? kPi - r : r;
   return y < 0.0f ? -r : r;
 }
 
-// acos(c) = atan2(sqrt(1 - c^2), c), through the same polynomial.
-inline float acos_fast(float c) {
-  c = std::clamp(c, -1.0f, 1.0f);
-  return atan2_fast(std::sqrt(std::max(0.0f, (1.0f - c) * (1.0f + c))), c);
+// log2(x) for a positive normal float: the exponent from the bits, and for the mantissa m in
+// [1, 2) log2(m) = (2 / ln 2) atanh(s), s = (m - 1) / (m + 1) in [0, 1/3], by its series to
+// s^7 (error below 2e-5: a mip blend weight off by that moves a colour by less than 2e-5).
+inline float log2_fast(float x) {
+  const uint32_t bits = std::bit_cast<uint32_t>(x);
+  const float exponent = float(int((bits >> 23) & 0xFFu) - 127);
+  const float m = std::bit_cast<float>((bits & 0x007FFFFFu) | 0x3F800000u);
+  const float s = (m - 1.0f) / (m + 1.0f), s2 = s * s;
+  return exponent + 2.88539008f * s * (1.0f + s2 * (0.33333333f + s2 * (0.2f + s2 * 0.14285714f)));
 }
 
-// sample_equirect_bilinear for u in [0, 1) and v in [0, 1] (what the fast lookup gives):
-// the column left of the first centre is -1 (the last), right of the last is W (the first).
+// (u, v) and lambda of pixels x0 .. x0 + n - 1 of a row whose rays are base + x dx (x the
+// pixel index), with footprint step / |(a, b, 1)|, |(a, b, 1)| = |d| (forward, right and up
+// are orthonormal). The formulas of direction_to_equirect, in float.
+RLAB_VECTORISED void row_coords(Vec3 base, Vec3 dx, int x0, int n, float step_texels, ChunkCoords& out) {
+  for (int k = 0; k < n; ++k) {
+    const float fx = float(x0 + k);
+    const float x = base.x + fx * dx.x, y = base.y + fx * dx.y, z = base.z + fx * dx.z;
+    const float length = std::sqrt(x * x + y * y + z * z);
+    float u = 0.5f + atan2_fast(x, -z) * (0.5f / kPi);
+    u = u >= 1.0f ? u - 1.0f : u;
+    const float c = std::clamp(y / length, -1.0f, 1.0f);
+    const float v = atan2_fast(std::sqrt(std::max(0.0f, (1.0f - c) * (1.0f + c))), c) * (1.0f / kPi);
+    out.u[k] = u;
+    out.v[k] = v;
+    out.lambda[k] = log2_fast(step_texels / length);
+  }
+}
+
+// sample_equirect_bilinear for u in [0, 1) and v in [0, 1] (what row_coords gives): the
+// column left of the first centre is -1 (the last), right of the last is W (the first).
 inline Vec3 bilinear_unit(const ColorImage& level, float u, float v) {
   const int w = level.width, h = level.height;
   const float x = u * float(w) - 0.5f, y = v * float(h) - 0.5f;
@@ -92,9 +134,78 @@ inline Vec3 bilinear_unit(const ColorImage& level, float u, float v) {
   return top * (1.0f - ay) + bottom * ay;
 }
 
+#if defined(__SSE2__)
+// bilinear_unit for a chunk on the RGBA copy of the level: each texel one 16-byte load, the three channels
+// in one SSE multiply or add (in the scalar loop's order, so the same bits). (A version with
+// AVX2 gathers, 8 pixels at a time, measured 1.3x slower than the scalar loop on the
+// course's machine: its gathers are microcoded.)
+void bilinear_chunk_packed(const float* rgba, int w, int h, const ChunkCoords& c, int n, Vec3* color) {
+  const __m128 one = _mm_set1_ps(1.0f);
+  for (int k = 0; k < n; ++k) {
+    const float x = c.u[k] * float(w) - 0.5f, y = c.v[k] * float(h) - 0.5f;
+    const float fx = floor_fast(x), fy = floor_fast(y);
+    int i0 = int(fx), i1 = i0 + 1;
+    if (i0 < 0) i0 += w;
+    if (i1 >= w) i1 -= w;
+    const int j0 = std::clamp(int(fy), 0, h - 1), j1 = std::clamp(int(fy) + 1, 0, h - 1);
+    const float* row0 = rgba + 4 * size_t(j0) * size_t(w);
+    const float* row1 = rgba + 4 * size_t(j1) * size_t(w);
+    const __m128 ax = _mm_set1_ps(x - fx), ay = _mm_set1_ps(y - fy);
+    const __m128 bx = _mm_sub_ps(one, ax), by = _mm_sub_ps(one, ay);
+    const __m128 top = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(row0 + 4 * i0), bx), _mm_mul_ps(_mm_loadu_ps(row0 + 4 * i1), ax));
+    const __m128 bottom = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(row1 + 4 * i0), bx), _mm_mul_ps(_mm_loadu_ps(row1 + 4 * i1), ax));
+    alignas(16) float out[4];
+    _mm_store_ps(out, _mm_add_ps(_mm_mul_ps(top, by), _mm_mul_ps(bottom, ay)));
+    color[k] = Vec3(out[0], out[1], out[2]);
+  }
+}
+#endif
+
+// Level `level`'s bilinear for the chunk's (u, v), into color[0 .. n - 1].
+void bilinear_chunk(const Panorama& pano, int level, const ChunkCoords& c, int n, Vec3* color) {
+  const ColorImage& image = pano.levels[size_t(level)];
+#if defined(__SSE2__)
+  if (pano.packed.size() == pano.levels.size()) {
+    bilinear_chunk_packed(pano.packed[size_t(level)].data(), image.width, image.height, c, n, color);
+    return;
+  }
+#endif
+  for (int k = 0; k < n; ++k) color[k] = bilinear_unit(image, c.u[k], c.v[k]);
+}
+
+// sample_equirect, with the levels' bilinear above.
+inline Vec3 trilinear_unit(const Panorama& pano, float u, float v, float lambda) {
+  const int last = int(pano.levels.size()) - 1;
+  if (!(lambda > 0.0f)) return bilinear_unit(pano.levels[0], u, v);
+  if (lambda >= float(last)) return bilinear_unit(pano.levels[size_t(last)], u, v);
+  const int k = int(lambda);
+  const float f = lambda - float(k);
+  return bilinear_unit(pano.levels[size_t(k)], u, v) * (1.0f - f) + bilinear_unit(pano.levels[size_t(k) + 1], u, v) * f;
+}
+
 uint32_t nearest_id(const Panorama& pano, Vec2 uv) {
   const TexelIndex t = texel_containing(uv, pano.ids.width, pano.ids.height);
   return pano.ids.at(t.i, t.j);
+}
+
+// Trilinear for a chunk whose lambdas all lie in [k, k + 1) for one level k below the last
+// (the usual case: a view's footprint varies slowly): the two levels' bilinears a chunk at a
+// time, blended by the fractions as trilinear_unit does (a (1 - f) + b f, same bits).
+// Returns false (and writes nothing) for any other chunk.
+bool two_levels(const Panorama& pano, const ChunkCoords& c, int n, Vec3* color) {
+  const int last = int(pano.levels.size()) - 1;
+  if (!(c.lambda[0] > 0.0f) || !(c.lambda[0] < float(last))) return false;
+  const int level = int(c.lambda[0]);
+  for (int k = 0; k < n; ++k)
+    if (!(c.lambda[k] > 0.0f) || int(c.lambda[k]) != level || !(c.lambda[k] < float(last))) return false;
+  Vec3 next[kChunk];
+  bilinear_chunk(pano, level, c, n, color);
+  bilinear_chunk(pano, level + 1, c, n, next);
+  for (int k = 0; k < n; ++k) {
+    const float f = c.lambda[k] - float(level);
+    color[k] = color[k] * (1.0f - f) + next[k] * f;
+  }
+  return true;
 }
 
 }  // namespace
@@ -118,27 +229,49 @@ Expected<Frame> render_photosphere_readable(const Panorama& pano, const Camera& 
 Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, const RenderSettings& settings) {
   if (Status s = check(pano, camera, settings); !s.ok()) return make_error(s.error());
   const auto t0 = Clock::now();
-  Frame frame = empty_frame(settings);
+  // Every buffer is written once, by the loop below (no clear pass first).
+  Frame frame;
+  frame.width = settings.width;
+  frame.height = settings.height;
+  frame.depth_clear = depth_is_reversed(settings.depth) ? 0.0f : 1.0f;
+  frame.color = ColorImage::uninitialized(settings.width, settings.height);
+  frame.depth = DepthImage::uninitialized(settings.width, settings.height);
+  frame.ids = IdImage::uninitialized(settings.width, settings.height);
+  frame.bary = Image<Vec2>::uninitialized(settings.width, settings.height);
   const ViewRays rays = view_rays(camera, settings.width, settings.height);
-  const float inv_texel = 1.0f / pano.texel_angle();
+  const float step_texels = rays.step / pano.texel_angle();
   const int threads = thread_count(settings.threads);
   const bool has_ids = !pano.ids.empty();
   // The footprint is largest at the centre (s / sqrt(1 + a^2 + b^2)): when even that pixel
   // magnifies (lambda <= 0), every pixel reads level 0 bilinearly, as sample_equirect would.
-  const bool magnified = !(std::log2(rays.step * inv_texel) > 0.0f);
-  const ColorImage& level0 = pano.levels[0];
+  const bool magnified = !(std::log2(step_texels) > 0.0f);
+  const int width = settings.width;
+  // pixel_ray's a and b: a = (x + 0.5) da - tan_half aspect, b constant along a row.
+  const float da = 2.0f * rays.tan_half * rays.aspect / float(width);
+  const float a0 = 0.5f * da - rays.tan_half * rays.aspect;
+  const Vec3 dx = da * rays.right;
 #pragma omp parallel for schedule(static) num_threads(threads)
-  for (int y = 0; y < settings.height; ++y)
-    for (int x = 0; x < settings.width; ++x) {
-      const PixelRay ray = pixel_ray(rays, x, y);
-      const Vec3 d = ray.direction;
-      float u = 0.5f + atan2_fast(d.x, -d.z) * (0.5f / kPi);
-      if (u >= 1.0f) u -= 1.0f;
-      const float v = acos_fast(d.y / std::sqrt(d.x * d.x + d.y * d.y + d.z * d.z)) * (1.0f / kPi);
-      frame.color.at(x, y) = magnified ? bilinear_unit(level0, u, v)
-                                       : sample_equirect(pano, Vec2(u, v), std::log2(ray.angle * inv_texel));
-      if (has_ids) frame.ids.at(x, y) = nearest_id(pano, Vec2(u, v));
+  for (int y = 0; y < settings.height; ++y) {
+    const float b = (1.0f - 2.0f * (float(y) + 0.5f) / float(settings.height)) * rays.tan_half;
+    const Vec3 base = rays.forward + a0 * rays.right + b * rays.up;
+    const size_t row = size_t(y) * size_t(width);
+    ChunkCoords c;
+    for (int x0 = 0; x0 < width; x0 += kChunk) {
+      const int n = std::min(kChunk, width - x0);
+      row_coords(base, dx, x0, n, step_texels, c);
+      Vec3* color = &frame.color.pixels[row + size_t(x0)];
+      if (magnified) bilinear_chunk(pano, 0, c, n, color);
+      else if (!two_levels(pano, c, n, color))
+        for (int k = 0; k < n; ++k) color[k] = trilinear_unit(pano, c.u[k], c.v[k], c.lambda[k]);
+      uint32_t* ids = &frame.ids.pixels[row + size_t(x0)];
+      if (has_ids)
+        for (int k = 0; k < n; ++k) ids[k] = nearest_id(pano, Vec2(c.u[k], c.v[k]));
+      else
+        std::fill_n(ids, n, kBackgroundId);
     }
+    std::fill_n(&frame.depth.pixels[row], width, frame.depth_clear);
+    std::fill_n(&frame.bary.pixels[row], width, Vec2(0.0f));
+  }
   frame.times.total_ms = frame.times.shade_ms = ms_since(t0);
   frame.extra["resample_ms"] = frame.times.total_ms;
   return frame;
