@@ -139,7 +139,10 @@ Expected<HeadTrace> builtin_trace(const std::string& name) {
   for (const Builtin& b : builtins())
     if (name == b.name) return analytic_trace(b.name, b.pose);
   std::string names;
-  for (const Builtin& b : builtins()) names += (names.empty() ? "" : "|") + std::string(b.name);
+  for (const Builtin& b : builtins()) {
+    if (!names.empty()) names += '|';
+    names += b.name;
+  }
   return make_error("--trace: no built-in trace '" + name + "' (expected " + names + " or a .csv file)");
 }
 
