@@ -52,6 +52,7 @@ Expected<std::vector<FileContent>> latency_charts(const HeadTrace& trace, const 
                                                   const HorizonSweep& sweep, const std::string& dir) {
   namespace fs = std::filesystem;
   const LatencySettings& s = result.settings;
+  const std::string name = fs::path(trace.name).filename().string();  // a CSV's file name, not its path
   const std::string setup = fixed(s.display.refresh_hz, 0) + " Hz, render " + fixed(s.render_ms, 1) + " ms, tracker " +
                             fixed(s.tracker.rate_hz, 0) + " Hz + " + fixed(s.tracker.delay_ms, 1) + " ms";
   std::vector<plot::Canvas> charts;
@@ -60,7 +61,7 @@ Expected<std::vector<FileContent>> latency_charts(const HeadTrace& trace, const 
   // Error against the horizon, one line per predictor.
   {
     plot::LineChart c;
-    c.title = trace.name + ": mean error vs prediction horizon (mean latency " + fixed(result.summary.latency_ms.mean, 1) + " ms)";
+    c.title = name + ": mean error vs horizon (latency " + fixed(result.summary.latency_ms.mean, 1) + " ms)";
     c.x_label = "prediction horizon (ms)";
     c.y_label = "mean angular error (deg)";
     std::vector<PredictorKind> kinds = all_predictors();
@@ -109,11 +110,11 @@ Expected<std::vector<FileContent>> latency_charts(const HeadTrace& trace, const 
   const bool use_pitch = range(truth_pitch) > range(truth_yaw);
   const std::string pred = std::string(predictor_name(s.prediction.predictor)) +
                            (s.prediction.predictor == PredictorKind::none ? ""
-                            : s.prediction.auto_horizon                   ? " (auto horizon)"
-                                                                          : " (" + fixed(s.prediction.horizon_ms, 1) + " ms)");
+                            : s.prediction.auto_horizon                   ? ", auto horizon"
+                                                                          : ", " + fixed(s.prediction.horizon_ms, 1) + " ms");
   {
     plot::LineChart c;
-    c.title = trace.name + ": true and shown " + (use_pitch ? "pitch" : "yaw") + " at photon time, prediction " + pred;
+    c.title = name + ": true and shown " + (use_pitch ? "pitch" : "yaw") + ", predict " + pred;
     c.x_label = "time (s)";
     c.y_label = use_pitch ? "pitch (deg)" : "yaw (deg)";
     c.series.push_back({"true", t, use_pitch ? truth_pitch : truth_yaw, {40, 40, 40}, 2});
@@ -123,7 +124,7 @@ Expected<std::vector<FileContent>> latency_charts(const HeadTrace& trace, const 
   }
   {
     plot::LineChart c;
-    c.title = trace.name + ": angular error at photon time, prediction " + pred;
+    c.title = name + ": error at photon time, predict " + pred;
     c.x_label = "time (s)";
     c.y_label = "error (deg)";
     c.series.push_back({"error", t, err, plot::palette(0), 2});

@@ -167,7 +167,7 @@ std::vector<double> nice_ticks(double lo, double hi, int count) {
   const double raw = (hi - lo) / std::max(1, count - 1);
   const double mag = std::pow(10.0, std::floor(std::log10(raw)));
   const double r = raw / mag;
-  const double step = (r <= 1.0 ? 1.0 : r <= 2.0 ? 2.0 : r <= 5.0 ? 5.0 : 10.0) * mag;
+  const double step = (r < 1.5 ? 1.0 : r < 3.0 ? 2.0 : r < 7.0 ? 5.0 : 10.0) * mag;  // Heckbert's rounding
   std::vector<double> ticks;
   const double first = std::floor(lo / step + 1e-9) * step, last = std::ceil(hi / step - 1e-9) * step;
   for (double t = first; t <= last + step * 1e-6 && ticks.size() < 100; t += step)
