@@ -91,6 +91,16 @@ Status number(const std::map<std::string, std::string>& v, const std::string& fl
   return ok_status();
 }
 
+Status integer(const std::map<std::string, std::string>& v, const std::string& flag, int lo, int hi, int* out) {
+  if (!v.count(flag)) return ok_status();
+  Expected<int> n = parse_int(flag, v.at(flag));
+  if (!n.ok()) return make_error(n.error());
+  if (*n < lo || *n > hi)
+    return make_error(flag + ": " + v.at(flag) + " is out of range [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  *out = *n;
+  return ok_status();
+}
+
 // The renderer's frame time measured: the median of `frames` renders.
 Expected<double> measure_render_ms(const std::map<std::string, std::string>& v, std::string* source) {
   RenderSettings rs;
@@ -103,25 +113,24 @@ Expected<double> measure_render_ms(const std::map<std::string, std::string>& v, 
     }
     return make_error("--algo: unknown algorithm '" + rs.algorithm + "' (expected " + names + ")");
   }
-  double w = 960, h = 540, frames = 5;
-  if (Status s = number(v, "--width", 1, kMaxImageSide, &w); !s.ok()) return make_error(s.error());
-  if (Status s = number(v, "--height", 1, kMaxImageSide, &h); !s.ok()) return make_error(s.error());
-  if (Status s = number(v, "--frames", 1, 100, &frames); !s.ok()) return make_error(s.error());
-  rs.width = int(w), rs.height = int(h);
+  int frames = 5;
+  if (Status s = integer(v, "--width", 1, kMaxImageSide, &rs.width); !s.ok()) return make_error(s.error());
+  if (Status s = integer(v, "--height", 1, kMaxImageSide, &rs.height); !s.ok()) return make_error(s.error());
+  if (Status s = integer(v, "--frames", 1, 100, &frames); !s.ok()) return make_error(s.error());
   std::vector<std::string> warnings;
   const std::string scene_name = v.count("--scene") ? v.at("--scene") : "";
   Expected<Scene> scene = load_scene(scene_name, &warnings);
   if (!scene.ok()) return make_error(scene.error());
   const Camera camera = scene_camera(*scene);
   std::vector<double> times;
-  for (int i = 0; i < int(frames); ++i) {
+  for (int i = 0; i < frames; ++i) {
     Expected<Frame> f = render(*scene, camera, rs);
     if (!f.ok()) return make_error(f.error());
     times.push_back(f->times.total_ms);
   }
   const double ms = bench::median(times);
   *source = "measured: " + rs.algorithm + " on " + (scene_name.empty() ? scene->name : scene_name) + " at " +
-            std::to_string(rs.width) + "x" + std::to_string(rs.height) + ", median of " + std::to_string(int(frames)) + " renders";
+            std::to_string(rs.width) + "x" + std::to_string(rs.height) + ", median of " + std::to_string(frames) + " renders";
   return ms;
 }
 
