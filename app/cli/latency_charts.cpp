@@ -54,7 +54,8 @@ Expected<std::vector<FileContent>> latency_charts(const HeadTrace& trace, const 
   const LatencySettings& s = result.settings;
   const std::string name = fs::path(trace.name).filename().string();  // a CSV's file name, not its path
   const std::string setup = fixed(s.display.refresh_hz, 0) + " Hz, render " + fixed(s.render_ms, 1) + " ms, tracker " +
-                            fixed(s.tracker.rate_hz, 0) + " Hz + " + fixed(s.tracker.delay_ms, 1) + " ms";
+                            fixed(s.tracker.rate_hz, 0) + " Hz + " + fixed(s.tracker.delay_ms, 1) + " ms" +
+                            (s.vwg.synchronized ? "" : ", VWG " + fixed(s.vwg.rate_hz, 0) + " Hz");
   std::vector<plot::Canvas> charts;
   std::vector<std::string> names;
 

@@ -225,7 +225,10 @@ Canvas draw_stacked_bars(const StackedBars& chart, int width, int height) {
     top = std::max(top, sum);
   }
   for (double r : chart.reference_lines) top = std::max(top, r);
-  top *= 1.3;  // room for the legend above the bars
+  // Room for the legend above the bars: its box (20 px a row, 8 + 16 px of margins) over
+  // the plot area's height (the canvas less 48 + 62 px of margins).
+  const double legend_share = double(20 * chart.stages.size() + 24) / std::max(1, height - 110);
+  top /= std::max(0.2, 1.0 - legend_share);
   const double n = double(std::max<size_t>(1, chart.bars.size()));
   const Frame2D f = draw_axes(c, chart.title, chart.x_label, chart.y_label, chart.first_x - 0.5,
                               chart.first_x + n - 0.5, 0, top, false);
