@@ -313,6 +313,7 @@ TEST_CASE("CSV traces: each error names the line and the problem") {
   CHECK(err("0,1,0,0,0\n0.1,1,0,0,0,1,2,3\n") == "head.csv: line 2: 8 columns, but the first sample has 5");
   CHECK(err("0,1,0,0,0\n0.1,nan,0,0,0\n").find("line 2: column 2 'nan' is not finite") != std::string::npos);
   CHECK(err("t,w,x,y,z\n0,1,0,0,0\n") == "head.csv: 1 sample(s), a trace needs at least 2");
+  CHECK(err("# log\nabc,1,0,0,0\n0.1,1,0,0,0\n") == "head.csv: line 2: column 1 'abc' is not a number");  // not a header
   CHECK(load_trace_csv("/nonexistent/head.csv").error() == "/nonexistent/head.csv: cannot open the trace file");
   CHECK(builtin_trace("spin").error().find("no built-in trace 'spin'") != std::string::npos);
 }

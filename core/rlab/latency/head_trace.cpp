@@ -176,7 +176,11 @@ Expected<HeadTrace> parse_trace_csv(const std::string& text, const std::string& 
     const bool first = !seen_first;
     seen_first = true;
     double value = 0;
-    if (first && !fields.empty() && !parse_double(fields[0], &value)) continue;  // the header
+    if (first) {  // a header: every field a name, none a number
+      bool names = true;
+      for (const std::string& field : fields) names = names && !field.empty() && !parse_double(field, &value);
+      if (names) continue;
+    }
     if (fields.size() != 5 && fields.size() != 8)
       return make_error(where + std::to_string(fields.size()) + " columns, expected 5 (t,w,x,y,z) or 8 (t,w,x,y,z,px,py,pz)");
     double v[8];

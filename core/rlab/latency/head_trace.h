@@ -56,7 +56,7 @@ HeadTrace constant_yaw_rate_trace(double rate_deg_s);
 HeadTrace constant_yaw_acceleration_trace(double rate_deg_s, double accel_deg_s2);
 
 // The CSV form: one sample a line, "t,w,x,y,z" or "t,w,x,y,z,px,py,pz" (seconds, a unit
-// quaternion, metres); an optional header line (first line, non-numeric first field);
+// quaternion, metres); an optional header line (the first line, every field a name);
 // '#' starts a comment (to the end of the line); blank lines skipped. Errors name the
 // label, the line and the problem, one line: "head.csv: line 7: column 3 'abc' is not a
 // number". A quaternion within 1e-3 of unit length is normalised, otherwise refused.
