@@ -12,7 +12,7 @@
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
 #include <10-supersampling/lab10.h>
-#include <13-photosphere/lab13.h>
+#include <14-photosphere/lab14.h>
 #include <framework/labs.h>
 
 #include <rlab/base/render.h>
@@ -684,7 +684,7 @@ TEST_CASE("LAB03 readable BVH ray caster: the skeleton gives the background, the
 namespace {
 
 // A 2:1 panorama whose every texel differs: red the column, green the row, a blue checker.
-pano::Panorama lab13_pattern(int height) {
+pano::Panorama lab14_pattern(int height) {
   ColorImage level0(2 * height, height);
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < 2 * height; ++i)
@@ -697,8 +697,8 @@ pano::Panorama lab13_pattern(int height) {
 
 }  // namespace
 
-TEST_CASE("LAB13 readable photosphere with the reference equals pano::render_photosphere_readable bit for bit") {
-  Expected<labs::lab13::Table> table = labs::lab13::table("reference");
+TEST_CASE("LAB14 readable photosphere with the reference equals pano::render_photosphere_readable bit for bit") {
+  Expected<labs::lab14::Table> table = labs::lab14::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
   Expected<Scene> scene = make_builtin_scene("showcase");
   REQUIRE(scene.ok());
@@ -708,7 +708,7 @@ TEST_CASE("LAB13 readable photosphere with the reference equals pano::render_pho
   Expected<pano::Panorama> showcase = pano::make_panorama(std::move(captured->color));
   REQUIRE(showcase.ok());
   showcase->ids = std::move(captured->ids);
-  const pano::Panorama pattern = lab13_pattern(64);
+  const pano::Panorama pattern = lab14_pattern(64);
   // The scene's own view, the seam (+Z), both poles, and an oblique one; magnified and minified.
   const Camera cameras[] = {scene_camera, look_at({0, 0, 0}, {0, 0, 1}, {0, 1, 0}, 60.0f),
                             look_at({0, 0, 0}, {0, 1, 0}, {0, 0, -1}, 90.0f), look_at({0, 0, 0}, {0, -1, 0}, {0, 0, -1}, 90.0f),
@@ -734,8 +734,8 @@ TEST_CASE("LAB13 readable photosphere with the reference equals pano::render_pho
   CHECK(seen > 0);
 }
 
-TEST_CASE("LAB13 the lab's view captures the scene once at its camera's position and looks it up as core does; the skeleton draws black") {
-  const labs::Lab* lab = labs::find_lab("13");
+TEST_CASE("LAB14 the lab's view captures the scene once at its camera's position and looks it up as core does; the skeleton draws black") {
+  const labs::Lab* lab = labs::find_lab("14");
   REQUIRE(lab);
   Expected<Scene> scene = make_builtin_scene(lab->scene);
   REQUIRE(scene.ok());

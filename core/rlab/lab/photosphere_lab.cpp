@@ -1,4 +1,4 @@
-// LAB13's readable path; see photosphere_lab.h. Lecture, "Immersive Photos and Videos" and
+// LAB14's readable path; see photosphere_lab.h. Lecture, "Immersive Photos and Videos" and
 // "Two Methods to Capture Photospheres"; OpenGL 4.6 sec. 8.14; Williams 1983.
 #include <rlab/lab/photosphere_lab.h>
 
@@ -38,7 +38,7 @@ uint32_t nearest_id(const pano::Panorama& pano, Vec2 uv) {
 Expected<Frame> render_photosphere_readable(const pano::Panorama& pano, const Camera& camera,
                                             const RenderSettings& settings, const PhotosphereLab& table) {
   if (!table.direction_to_equirect || !table.equirect_to_direction || !table.sample_bilinear || !table.mip_lambda)
-    return make_error("lab 13: the implementation lacks one of direction_to_equirect, equirect_to_direction, "
+    return make_error("lab 14: the implementation lacks one of direction_to_equirect, equirect_to_direction, "
                       "sample_bilinear, mip_lambda");
   if (pano.levels.empty()) return make_error("the panorama is empty");
   if (Status s = validate(camera); !s.ok()) return make_error(s.error());
@@ -58,9 +58,9 @@ Expected<Frame> render_photosphere_readable(const pano::Panorama& pano, const Ca
   for (int y = 0; y < settings.height; ++y)  // for (each pixel)
     for (int x = 0; x < settings.width; ++x) {
       const pano::PixelRay ray = pano::pixel_ray(rays, x, y);      // d = forward + a right + b up, not unit
-      const Vec2 uv = table.direction_to_equirect(ray.direction);  // LAB13.1
-      const float lambda = table.mip_lambda(ray.angle, pano.height());  // LAB13.4
-      frame.color.at(x, y) = sample_trilinear_with(table, pano, uv, lambda);  // LAB13.3 in each level
+      const Vec2 uv = table.direction_to_equirect(ray.direction);  // LAB14.1
+      const float lambda = table.mip_lambda(ray.angle, pano.height());  // LAB14.4
+      frame.color.at(x, y) = sample_trilinear_with(table, pano, uv, lambda);  // LAB14.3 in each level
       if (!pano.ids.empty()) frame.ids.at(x, y) = nearest_id(pano, uv);
     }
   frame.times.total_ms = frame.times.shade_ms = ms_since(start);

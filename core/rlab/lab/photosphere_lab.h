@@ -1,4 +1,4 @@
-// LAB13 photospheres: the lecture's last part, "Immersive Photos and Videos" to "Two Methods to
+// LAB14 photospheres: the lecture's last part, "Immersive Photos and Videos" to "Two Methods to
 // Capture Photospheres": a photosphere (a 360-degree panorama) is mapped onto a sphere around
 // the viewer, rendered (or photographed) once, and each frame only re-samples it as the view
 // turns. Storage: the equirectangular projection (latitude and longitude on a 2:1 image; Greene
@@ -9,12 +9,12 @@
 //
 //   capture: for (each texel (i, j) of a 2H x H image)     pano::raycast_equirect (core, once,
 //     d = the direction of its centre ((i + 0.5) / W, (j + 0.5) / H)      cached; its directions
-//     texel = the ray cast from the eye along d                           are LAB13.2's)
+//     texel = the ray cast from the eye along d                           are LAB14.2's)
 //   view: for (each pixel (x, y))                          render_photosphere_readable
 //     d, angle = pixel_ray(x, y)     the pinhole camera's ray and its angular footprint
-//     (u, v) = direction_to_equirect(d)                    table.direction_to_equirect (LAB13.1)
-//     lambda = log2(angle / (pi / H))                      table.mip_lambda            (LAB13.4)
-//     colour = trilinear(levels floor(lambda), + 1, each  table.sample_bilinear       (LAB13.3)
+//     (u, v) = direction_to_equirect(d)                    table.direction_to_equirect (LAB14.1)
+//     lambda = log2(angle / (pi / H))                      table.mip_lambda            (LAB14.4)
+//     colour = trilinear(levels floor(lambda), + 1, each  table.sample_bilinear       (LAB14.3)
 //              bilinear with u wrapped and v clamped)
 //
 // Conventions (rlab/panorama/equirect.h): u = 0.5 + atan2(d.x, -d.z) / (2 pi) in [0, 1) (the
@@ -40,26 +40,26 @@
 
 namespace rlab::lab {
 
-// LAB13.1 the (u, v) of a direction d of any length > 0: u = 0.5 + atan2(d.x, -d.z) / (2 pi),
+// LAB14.1 the (u, v) of a direction d of any length > 0: u = 0.5 + atan2(d.x, -d.z) / (2 pi),
 // wrapped into [0, 1) (+Z, atan2 = pi, gives u = 0, not 1), v = acos(d.y / |d|) / pi in [0, 1].
 using DirectionToEquirectFunction = Vec2 (*)(Vec3 d);
-// LAB13.2 the unit direction of (u, v): phi = 2 pi (u - 0.5) (any u: sin and cos wrap it),
+// LAB14.2 the unit direction of (u, v): phi = 2 pi (u - 0.5) (any u: sin and cos wrap it),
 // theta = pi clamp(v, 0, 1), d = (sin theta sin phi, cos theta, -sin theta cos phi).
 using EquirectToDirectionFunction = Vec3 (*)(Vec2 uv);
-// LAB13.3 bilinear in one level of a W x H panorama: x = u W - 0.5, y = v H - 0.5,
+// LAB14.3 bilinear in one level of a W x H panorama: x = u W - 0.5, y = v H - 0.5,
 // i0 = floor(x), j0 = floor(y), a = x - i0, b = y - j0; columns i0, i0 + 1 taken modulo W (u
 // wraps across the seam), rows j0, j0 + 1 clamped to 0 .. H - 1 (v stops at the poles);
 // top = T(i0, j0) (1 - a) + T(i1, j0) a, bottom likewise, result = top (1 - b) + bottom b.
 using SampleEquirectBilinearFunction = Vec3 (*)(const ColorImage& level, Vec2 uv);
-// LAB13.4 the mip level of a pixel seeing `pixel_angle` radians of a panorama `height` texels
+// LAB14.4 the mip level of a pixel seeing `pixel_angle` radians of a panorama `height` texels
 // high: lambda = log2(pixel_angle / (pi / height)), pi / height being a texel's angle.
 using PanoramaLambdaFunction = float (*)(float pixel_angle, int height);
 
 struct PhotosphereLab {
-  DirectionToEquirectFunction direction_to_equirect = nullptr;  // LAB13.1
-  EquirectToDirectionFunction equirect_to_direction = nullptr;  // LAB13.2
-  SampleEquirectBilinearFunction sample_bilinear = nullptr;     // LAB13.3
-  PanoramaLambdaFunction mip_lambda = nullptr;                  // LAB13.4
+  DirectionToEquirectFunction direction_to_equirect = nullptr;  // LAB14.1
+  EquirectToDirectionFunction equirect_to_direction = nullptr;  // LAB14.2
+  SampleEquirectBilinearFunction sample_bilinear = nullptr;     // LAB14.3
+  PanoramaLambdaFunction mip_lambda = nullptr;                  // LAB14.4
 };
 
 // Trilinear with the table's bilinear (equirect.h sample_equirect): lambda <= 0 or NaN reads

@@ -1,21 +1,21 @@
-// LAB13 hidden tests (staff only): random directions of random length, random (u v) far
+// LAB14 hidden tests (staff only): random directions of random length, random (u v) far
 // outside [0, 1], random lookups on a panorama whose texels all differ, and two whole views
 // where the classic mistakes show: looking at the seam (+Z) and looking at the poles. Ground
 // truth: core's equirect.h (the readable functions the app's view is tested against) and the
 // reference's view.
-#include "lab13.h"
-#include "lab13_tests.h"
+#include "lab14.h"
+#include "lab14_tests.h"
 
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <random>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 
-TEST_SUITE("lab13 hidden") {
+TEST_SUITE("lab14 hidden") {
 
-TEST_CASE("LAB13.1 direction_to_equirect: 2000 random directions of lengths 0.001 to 1000 equal core's (u v) within 1e-6" *
+TEST_CASE("LAB14.1 direction_to_equirect: 2000 random directions of lengths 0.001 to 1000 equal core's (u v) within 1e-6" *
           doctest::description("points=8")) {
   const Table t = under_test();
   std::mt19937 rng(13001);
@@ -41,7 +41,7 @@ TEST_CASE("LAB13.1 direction_to_equirect: 2000 random directions of lengths 0.00
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13.2 equirect_to_direction: 1000 random (u v) with u in -2 to 3 and v in -0.5 to 1.5 equal core's directions" *
+TEST_CASE("LAB14.2 equirect_to_direction: 1000 random (u v) with u in -2 to 3 and v in -0.5 to 1.5 equal core's directions" *
           doctest::description("points=6")) {
   const Table t = under_test();
   std::mt19937 rng(13002);
@@ -64,7 +64,7 @@ TEST_CASE("LAB13.2 equirect_to_direction: 1000 random (u v) with u in -2 to 3 an
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13.3 sample_bilinear: 1000 random uv on a 6x3 panorama whose texels all differ equal core's lookup" *
+TEST_CASE("LAB14.3 sample_bilinear: 1000 random uv on a 6x3 panorama whose texels all differ equal core's lookup" *
           doctest::description("points=6")) {
   const Table t = under_test();
   ColorImage p(6, 3);
@@ -94,7 +94,7 @@ TEST_CASE("LAB13.3 sample_bilinear: 1000 random uv on a 6x3 panorama whose texel
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13 the seam view: looking toward +Z on a 128x64 panorama every pixel has the reference's colour" *
+TEST_CASE("LAB14 the seam view: looking toward +Z on a 128x64 panorama every pixel has the reference's colour" *
           doctest::description("points=5")) {
   const Table t = under_test();
   const pano::Panorama p = make_pano(pattern_panorama(64));
@@ -111,7 +111,7 @@ TEST_CASE("LAB13 the seam view: looking toward +Z on a 128x64 panorama every pix
   }
 }
 
-TEST_CASE("LAB13 the pole views: looking straight up and straight down every pixel has the reference's colour" *
+TEST_CASE("LAB14 the pole views: looking straight up and straight down every pixel has the reference's colour" *
           doctest::description("points=5")) {
   const Table t = under_test();
   const pano::Panorama p = make_pano(pattern_panorama(64));
@@ -127,4 +127,4 @@ TEST_CASE("LAB13 the pole views: looking straight up and straight down every pix
 
 }  // TEST_SUITE
 
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14

@@ -1,12 +1,12 @@
-// LAB13 mutant 'seam_clamped': bilinear clamps u instead of wrapping it: the first and last columns are not blended, a line at the back (+Z)
-#include "../lab13.h"
+// LAB14 mutant 'seam_clamped': bilinear clamps u instead of wrapping it: the first and last columns are not blended, a line at the back (+Z)
+#include "../lab14.h"
 
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 namespace {
 
 Vec3 sample_bilinear(const ColorImage& level, Vec2 uv) {
@@ -23,7 +23,7 @@ Vec3 sample_bilinear(const ColorImage& level, Vec2 uv) {
 Table make() { return Table{nullptr, nullptr, sample_bilinear, nullptr}; }
 
 }  // namespace
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
 
-RLAB_LAB_IMPLEMENTATION(rlab::labs::lab13::Table, "mutant:seam_clamped",
-                        "bilinear clamps u instead of wrapping it: the first and last columns are not blended, a line at the back (+Z)", rlab::labs::lab13::make);
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab14::Table, "mutant:seam_clamped",
+                        "bilinear clamps u instead of wrapping it: the first and last columns are not blended, a line at the back (+Z)", rlab::labs::lab14::make);

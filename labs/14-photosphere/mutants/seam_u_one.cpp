@@ -1,12 +1,12 @@
-// LAB13 mutant 'seam_u_one': u = 1 along +Z: the atan2 = pi case not wrapped to u = 0, so u leaves [0, 1)
-#include "../lab13.h"
+// LAB14 mutant 'seam_u_one': u = 1 along +Z: the atan2 = pi case not wrapped to u = 0, so u leaves [0, 1)
+#include "../lab14.h"
 
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -22,7 +22,7 @@ Vec2 direction_to_equirect(Vec3 d) {
 Table make() { return Table{direction_to_equirect, nullptr, nullptr, nullptr}; }
 
 }  // namespace
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
 
-RLAB_LAB_IMPLEMENTATION(rlab::labs::lab13::Table, "mutant:seam_u_one",
-                        "u = 1 along +Z: the atan2 = pi case not wrapped to u = 0, so u leaves [0, 1)", rlab::labs::lab13::make);
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab14::Table, "mutant:seam_u_one",
+                        "u = 1 along +Z: the atan2 = pi case not wrapped to u = 0, so u leaves [0, 1)", rlab::labs::lab14::make);

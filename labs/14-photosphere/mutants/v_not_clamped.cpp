@@ -1,12 +1,12 @@
-// LAB13 mutant 'v_not_clamped': equirect_to_direction without clamping v: a v past a pole walks over it to the other side
-#include "../lab13.h"
+// LAB14 mutant 'v_not_clamped': equirect_to_direction without clamping v: a v past a pole walks over it to the other side
+#include "../lab14.h"
 
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -21,7 +21,7 @@ Vec3 equirect_to_direction(Vec2 uv) {
 Table make() { return Table{nullptr, equirect_to_direction, nullptr, nullptr}; }
 
 }  // namespace
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
 
-RLAB_LAB_IMPLEMENTATION(rlab::labs::lab13::Table, "mutant:v_not_clamped",
-                        "equirect_to_direction without clamping v: a v past a pole walks over it to the other side", rlab::labs::lab13::make);
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab14::Table, "mutant:v_not_clamped",
+                        "equirect_to_direction without clamping v: a v past a pole walks over it to the other side", rlab::labs::lab14::make);

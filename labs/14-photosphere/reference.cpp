@@ -1,20 +1,20 @@
-// LAB13 reference solution. Not in the student hand-out (scripts/make-handout.sh compiles it
+// LAB14 reference solution. Not in the student hand-out (scripts/make-handout.sh compiles it
 // into a library instead). The same operations in the same order as core's equirect.h
 // (double-precision atan2 and acos, float blends a (1 - t) + b t), so the lab's view equals
 // core's render_photosphere_readable bit for bit.
-#include "lab13.h"
+#include "lab14.h"
 
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// LAB13.1 (contracts in student.cpp): atan2(x, -z) is 0 down -Z and +-pi toward +Z, so
+// LAB14.1 (contracts in student.cpp): atan2(x, -z) is 0 down -Z and +-pi toward +Z, so
 // 0.5 + atan2 / (2 pi) puts -Z at the image centre and the seam at +Z. atan2 returns +pi for
 // x = +0, which would make u = 1: the seam belongs to u = 0. v divides y by the length first,
 // since d is any length (a pixel's ray is not unit), and clamps for rounding.
@@ -27,7 +27,7 @@ Vec2 direction_to_equirect(Vec3 d) {
   return {float(u), float(v)};
 }
 
-// LAB13.2: the inverse. Any u is fine (sin and cos repeat every 2 pi); v is clamped, or a v
+// LAB14.2: the inverse. Any u is fine (sin and cos repeat every 2 pi); v is clamped, or a v
 // past a pole would walk over it onto the other side of the sphere.
 Vec3 equirect_to_direction(Vec2 uv) {
   const double phi = 2.0 * kPi * (double(uv.x) - 0.5);
@@ -36,7 +36,7 @@ Vec3 equirect_to_direction(Vec2 uv) {
   return {float(s * std::sin(phi)), float(std::cos(theta)), float(-s * std::cos(phi))};
 }
 
-// LAB13.3: texel centres at (i + 0.5) / W, so in centre units x = u W - 0.5 the column left
+// LAB14.3: texel centres at (i + 0.5) / W, so in centre units x = u W - 0.5 the column left
 // of uv is floor(x). Columns wrap (the first and the last are neighbours across the seam),
 // rows clamp (beyond the top row is the pole, not the bottom row).
 Vec3 sample_bilinear(const ColorImage& level, Vec2 uv) {
@@ -50,7 +50,7 @@ Vec3 sample_bilinear(const ColorImage& level, Vec2 uv) {
   return top * (1.0f - b) + bottom * b;
 }
 
-// LAB13.4: a texel of level 0 spans pi / H radians (H rows over 180 degrees); a pixel seeing
+// LAB14.4: a texel of level 0 spans pi / H radians (H rows over 180 degrees); a pixel seeing
 // 2^k texels reads level k.
 float mip_lambda(float pixel_angle, int height) {
   const float texel_angle = height > 0 ? float(kPi / height) : 0.0f;
@@ -60,6 +60,6 @@ float mip_lambda(float pixel_angle, int height) {
 Table make() { return Table{direction_to_equirect, equirect_to_direction, sample_bilinear, mip_lambda}; }
 
 }  // namespace
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
 
-RLAB_LAB_IMPLEMENTATION(rlab::labs::lab13::Table, "reference", "", rlab::labs::lab13::make);
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab14::Table, "reference", "", rlab::labs::lab14::make);

@@ -1,12 +1,12 @@
-// LAB13 mutant 'atan2_plus_z': atan2(x, z) instead of atan2(x, -z): the panorama seen mirrored front to back, -Z at the seam
-#include "../lab13.h"
+// LAB14 mutant 'atan2_plus_z': atan2(x, z) instead of atan2(x, -z): the panorama seen mirrored front to back, -Z at the seam
+#include "../lab14.h"
 
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -23,7 +23,7 @@ Vec2 direction_to_equirect(Vec3 d) {
 Table make() { return Table{direction_to_equirect, nullptr, nullptr, nullptr}; }
 
 }  // namespace
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
 
-RLAB_LAB_IMPLEMENTATION(rlab::labs::lab13::Table, "mutant:atan2_plus_z",
-                        "atan2(x, z) instead of atan2(x, -z): the panorama seen mirrored front to back, -Z at the seam", rlab::labs::lab13::make);
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab14::Table, "mutant:atan2_plus_z",
+                        "atan2(x, z) instead of atan2(x, -z): the panorama seen mirrored front to back, -Z at the seam", rlab::labs::lab14::make);

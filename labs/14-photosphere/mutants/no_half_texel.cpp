@@ -1,12 +1,12 @@
-// LAB13 mutant 'no_half_texel': bilinear without the half-texel offset: x = u W instead of u W - 0.5, the panorama shifted by half a texel
-#include "../lab13.h"
+// LAB14 mutant 'no_half_texel': bilinear without the half-texel offset: x = u W instead of u W - 0.5, the panorama shifted by half a texel
+#include "../lab14.h"
 
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 namespace {
 
 Vec3 sample_bilinear(const ColorImage& level, Vec2 uv) {
@@ -23,7 +23,7 @@ Vec3 sample_bilinear(const ColorImage& level, Vec2 uv) {
 Table make() { return Table{nullptr, nullptr, sample_bilinear, nullptr}; }
 
 }  // namespace
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
 
-RLAB_LAB_IMPLEMENTATION(rlab::labs::lab13::Table, "mutant:no_half_texel",
-                        "bilinear without the half-texel offset: x = u W instead of u W - 0.5, the panorama shifted by half a texel", rlab::labs::lab13::make);
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab14::Table, "mutant:no_half_texel",
+                        "bilinear without the half-texel offset: x = u W instead of u W - 0.5, the panorama shifted by half a texel", rlab::labs::lab14::make);

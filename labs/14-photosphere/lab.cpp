@@ -1,10 +1,10 @@
-// LAB13's entry in the list of labs (labs/framework/labs.h).
-#include "lab13.h"
+// LAB14's entry in the list of labs (labs/framework/labs.h).
+#include "lab14.h"
 
 #include "../framework/labs.h"
 
 namespace rlab::labs {
-namespace lab13 {
+namespace lab14 {
 
 namespace {
 
@@ -28,15 +28,15 @@ Expected<Frame> render(const std::string& implementation, const Scene& scene, co
 }  // namespace
 
 Expected<Table> table(const std::string& implementation) {
-  return resolve_table<Table>("13", implementation, fill_nulls);
+  return resolve_table<Table>("14", implementation, fill_nulls);
 }
 
-}  // namespace lab13
+}  // namespace lab14
 
-const Lab& lab13_photosphere() {
-  static const Lab kLab{"13", "photosphere",
+const Lab& lab14_photosphere() {
+  static const Lab kLab{"14", "photosphere",
                         "Photospheres: direction to equirectangular and back, and the photosphere lookup", "showcase",
-                        lab13::render, implementation_infos<lab13::Table>};
+                        lab14::render, implementation_infos<lab14::Table>};
   return kLab;
 }
 

@@ -1,4 +1,4 @@
-// LAB13 photospheres: the lab's table, its implementations and the readable path
+// LAB14 photospheres: the lab's table, its implementations and the readable path
 // (core/rlab/lab/photosphere_lab.h). Included by student.cpp, reference.cpp, mutants/*.cpp, tests.
 #pragma once
 
@@ -9,7 +9,7 @@
 
 #include <string>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 
 using Table = lab::PhotosphereLab;
 
@@ -18,4 +18,4 @@ using Table = lab::PhotosphereLab;
 // such implementation is registered.
 Expected<Table> table(const std::string& implementation);
 
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14

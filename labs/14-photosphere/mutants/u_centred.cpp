@@ -1,12 +1,12 @@
-// LAB13 mutant 'u_centred': u = atan2(x, -z) / (2 pi) without the + 0.5: u in (-0.5, 0.5], the view turned half around
-#include "../lab13.h"
+// LAB14 mutant 'u_centred': u = atan2(x, -z) / (2 pi) without the + 0.5: u in (-0.5, 0.5], the view turned half around
+#include "../lab14.h"
 
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -22,7 +22,7 @@ Vec2 direction_to_equirect(Vec3 d) {
 Table make() { return Table{direction_to_equirect, nullptr, nullptr, nullptr}; }
 
 }  // namespace
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
 
-RLAB_LAB_IMPLEMENTATION(rlab::labs::lab13::Table, "mutant:u_centred",
-                        "u = atan2(x, -z) / (2 pi) without the + 0.5: u in (-0.5, 0.5], the view turned half around", rlab::labs::lab13::make);
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab14::Table, "mutant:u_centred",
+                        "u = atan2(x, -z) / (2 pi) without the + 0.5: u in (-0.5, 0.5], the view turned half around", rlab::labs::lab14::make);

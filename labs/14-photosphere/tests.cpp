@@ -1,20 +1,20 @@
-// LAB13 visible tests: what `renderlab grade --lab 13` runs on your student.cpp, and their
+// LAB14 visible tests: what `renderlab grade --lab 14` runs on your student.cpp, and their
 // points (the description). Each test says what it called, what came back, what was expected
 // and, where a classic mistake explains the difference, which. Expected values are computed by
 // hand (README.md shows how) or are the reference's view of the same panorama.
-#include "lab13.h"
-#include "lab13_tests.h"
+#include "lab14.h"
+#include "lab14_tests.h"
 
 #include <doctest/doctest.h>
 
 #include <cmath>
 #include <random>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 
-TEST_SUITE("lab13 visible") {
+TEST_SUITE("lab14 visible") {
 
-TEST_CASE("LAB13.1 direction_to_equirect: the six axes land where the convention puts them and +Z on u = 0" *
+TEST_CASE("LAB14.1 direction_to_equirect: the six axes land where the convention puts them and +Z on u = 0" *
           doctest::description("points=10")) {
   const Table t = under_test();
   const Vec2 minus_z = t.direction_to_equirect({0.0f, 0.0f, -1.0f}), plus_x = t.direction_to_equirect({1.0f, 0.0f, 0.0f}),
@@ -50,7 +50,7 @@ TEST_CASE("LAB13.1 direction_to_equirect: the six axes land where the convention
   CHECK(near(minus_y.y, 1.0f));
 }
 
-TEST_CASE("LAB13.1 direction_to_equirect: directions of any length and the latitudes between the poles" *
+TEST_CASE("LAB14.1 direction_to_equirect: directions of any length and the latitudes between the poles" *
           doctest::description("points=8")) {
   const Table t = under_test();
   struct Case {
@@ -86,7 +86,7 @@ TEST_CASE("LAB13.1 direction_to_equirect: directions of any length and the latit
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13.2 equirect_to_direction: the image centre the quarters the seam and the poles give the axes of unit length" *
+TEST_CASE("LAB14.2 equirect_to_direction: the image centre the quarters the seam and the poles give the axes of unit length" *
           doctest::description("points=8")) {
   const Table t = under_test();
   const float s = std::sqrt(0.5f);
@@ -117,7 +117,7 @@ TEST_CASE("LAB13.2 equirect_to_direction: the image centre the quarters the seam
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13.2 equirect_to_direction: u wraps around and v stops at the poles" * doctest::description("points=6")) {
+TEST_CASE("LAB14.2 equirect_to_direction: u wraps around and v stops at the poles" * doctest::description("points=6")) {
   const Table t = under_test();
   struct Case {
     Vec2 uv;
@@ -148,7 +148,7 @@ TEST_CASE("LAB13.2 equirect_to_direction: u wraps around and v stops at the pole
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13.2 round trips: 1000 random directions to (u v) and back and 1000 random (u v) to directions and back within 1e-5" *
+TEST_CASE("LAB14.2 round trips: 1000 random directions to (u v) and back and 1000 random (u v) to directions and back within 1e-5" *
           doctest::description("points=8")) {
   const Table t = under_test();
   std::mt19937 rng(1322);
@@ -179,7 +179,7 @@ TEST_CASE("LAB13.2 round trips: 1000 random directions to (u v) and back and 100
   CHECK(wrong_uv == 0);
 }
 
-TEST_CASE("LAB13.3 sample_bilinear: a 4x2 panorama at its texel centres and halfway between them" *
+TEST_CASE("LAB14.3 sample_bilinear: a 4x2 panorama at its texel centres and halfway between them" *
           doctest::description("points=6")) {
   const Table t = under_test();
   const ColorImage p = pano4x2();
@@ -214,7 +214,7 @@ TEST_CASE("LAB13.3 sample_bilinear: a 4x2 panorama at its texel centres and half
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13.3 sample_bilinear: across the seam u = 0 = 1 the last and the first column are blended" *
+TEST_CASE("LAB14.3 sample_bilinear: across the seam u = 0 = 1 the last and the first column are blended" *
           doctest::description("points=8")) {
   const Table t = under_test();
   const ColorImage p = pano4x2();
@@ -251,7 +251,7 @@ TEST_CASE("LAB13.3 sample_bilinear: across the seam u = 0 = 1 the last and the f
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13.3 sample_bilinear: beyond the first and the last row's centres v stops at the poles" *
+TEST_CASE("LAB14.3 sample_bilinear: beyond the first and the last row's centres v stops at the poles" *
           doctest::description("points=6")) {
   const Table t = under_test();
   const ColorImage p = pano4x2();
@@ -289,7 +289,7 @@ TEST_CASE("LAB13.3 sample_bilinear: beyond the first and the last row's centres 
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13.4 mip_lambda: one texel per pixel is level 0 and each doubling one level more" *
+TEST_CASE("LAB14.4 mip_lambda: one texel per pixel is level 0 and each doubling one level more" *
           doctest::description("points=5")) {
   const Table t = under_test();
   struct Case {
@@ -322,17 +322,17 @@ TEST_CASE("LAB13.4 mip_lambda: one texel per pixel is level 0 and each doubling 
   CHECK(wrong == 0);
 }
 
-TEST_CASE("LAB13 the showcase photosphere seen from its camera: every pixel has the reference's colour" *
+TEST_CASE("LAB14 the showcase photosphere seen from its camera: every pixel has the reference's colour" *
           doctest::description("points=5")) {
   const Table t = under_test();
   Camera camera;
   const pano::Panorama p = captured_pano("showcase", 128, &camera);
   const ViewComparison c = compare_view(t, p, camera, 160, 90);
   INFO("the built-in scene 'showcase' captured 256x128 from its camera, seen at 160x90: " << describe(c));
-  INFO("the tests of LAB13.1 (where the view looks), LAB13.3 (the lookup) and LAB13.4 (the level) say more");
+  INFO("the tests of LAB14.1 (where the view looks), LAB14.3 (the lookup) and LAB14.4 (the level) say more");
   CHECK(c.different == 0);
 }
 
 }  // TEST_SUITE
 
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14

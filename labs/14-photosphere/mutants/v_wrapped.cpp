@@ -1,12 +1,12 @@
-// LAB13 mutant 'v_wrapped': bilinear wraps v like u: the top row is blended with the bottom row, the other pole
-#include "../lab13.h"
+// LAB14 mutant 'v_wrapped': bilinear wraps v like u: the top row is blended with the bottom row, the other pole
+#include "../lab14.h"
 
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 namespace {
 
 Vec3 sample_bilinear(const ColorImage& level, Vec2 uv) {
@@ -23,7 +23,7 @@ Vec3 sample_bilinear(const ColorImage& level, Vec2 uv) {
 Table make() { return Table{nullptr, nullptr, sample_bilinear, nullptr}; }
 
 }  // namespace
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
 
-RLAB_LAB_IMPLEMENTATION(rlab::labs::lab13::Table, "mutant:v_wrapped",
-                        "bilinear wraps v like u: the top row is blended with the bottom row, the other pole", rlab::labs::lab13::make);
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab14::Table, "mutant:v_wrapped",
+                        "bilinear wraps v like u: the top row is blended with the bottom row, the other pole", rlab::labs::lab14::make);

@@ -1,12 +1,12 @@
-// LAB13 mutant 'y_not_normalised': v = acos(d.y) / pi without dividing d.y by |d|: wrong latitudes for the non-unit rays of the pixels
-#include "../lab13.h"
+// LAB14 mutant 'y_not_normalised': v = acos(d.y) / pi without dividing d.y by |d|: wrong latitudes for the non-unit rays of the pixels
+#include "../lab14.h"
 
 #include <rlab/texture/texture.h>
 
 #include <algorithm>
 #include <cmath>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -24,7 +24,7 @@ Vec2 direction_to_equirect(Vec3 d) {
 Table make() { return Table{direction_to_equirect, nullptr, nullptr, nullptr}; }
 
 }  // namespace
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
 
-RLAB_LAB_IMPLEMENTATION(rlab::labs::lab13::Table, "mutant:y_not_normalised",
-                        "v = acos(d.y) / pi without dividing d.y by |d|: wrong latitudes for the non-unit rays of the pixels", rlab::labs::lab13::make);
+RLAB_LAB_IMPLEMENTATION(rlab::labs::lab14::Table, "mutant:y_not_normalised",
+                        "v = acos(d.y) / pi without dividing d.y by |d|: wrong latitudes for the non-unit rays of the pixels", rlab::labs::lab14::make);

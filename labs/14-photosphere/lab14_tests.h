@@ -1,9 +1,9 @@
-// What LAB13's tests share: the implementation under test, the reference, tiny panoramas with
+// What LAB14's tests share: the implementation under test, the reference, tiny panoramas with
 // hand-picked texels, printing, the directions of the axes, and the comparison of a whole view
 // with the reference's.
 #pragma once
 
-#include "lab13.h"
+#include "lab14.h"
 
 #include "../framework/lab_test_support.h"
 
@@ -20,7 +20,7 @@
 #include <initializer_list>
 #include <string>
 
-namespace rlab::labs::lab13 {
+namespace rlab::labs::lab14 {
 
 inline Table under_test() { return require_table(table(implementation_under_test())); }
 
@@ -148,4 +148,4 @@ inline std::string describe(const ViewComparison& c) {
   return s;
 }
 
-}  // namespace rlab::labs::lab13
+}  // namespace rlab::labs::lab14
