@@ -176,8 +176,35 @@ void LabApp::handle_shortcuts() {
       if (k.key == GLFW_KEY_C) export_.copy_command_line();
       continue;
     }
-    handle_key(k.key);
+    if (!walk(k.key, (k.mods & GLFW_MOD_SHIFT) != 0)) handle_key(k.key);
   }
+}
+
+// Arrow keys walk the eye (and the orbit's target with it) in the horizontal plane of the
+// view, Page Up / Page Down lift it: 1 % of the scene's size a press, 10 % with Shift. The
+// way to leave a photosphere's capture point and watch the parallax grow in |A - B|.
+bool LabApp::walk(int key, bool shift) {
+  Vec3 step(0.0f);
+  const Vec3 forward = camera_forward(state_.camera);
+  Vec3 ahead(forward.x, 0.0f, forward.z);
+  ahead = glm::length(ahead) > 1e-6f ? glm::normalize(ahead) : Vec3(0.0f, 0.0f, -1.0f);
+  const Vec3 right = glm::normalize(glm::cross(ahead, Vec3(0, 1, 0)));
+  switch (key) {
+    case GLFW_KEY_UP: step = ahead; break;
+    case GLFW_KEY_DOWN: step = -ahead; break;
+    case GLFW_KEY_RIGHT: step = right; break;
+    case GLFW_KEY_LEFT: step = -right; break;
+    case GLFW_KEY_PAGE_UP: step = Vec3(0, 1, 0); break;
+    case GLFW_KEY_PAGE_DOWN: step = Vec3(0, -1, 0); break;
+    default: return false;
+  }
+  const Aabb b = state_.world->bounds;
+  const float size = b.empty() ? 1.0f : glm::length(b.extent());
+  state_.ensure_orbit();
+  state_.orbit.target += step * (shift ? 0.1f : 0.01f) * size;
+  state_.camera = camera_from_orbit(state_.orbit, state_.camera);
+  state_.turntable = false;
+  return true;
 }
 
 void LabApp::handle_key(int key) {

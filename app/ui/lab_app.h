@@ -68,6 +68,7 @@ class LabApp {
   void build_ui();
   void handle_shortcuts();
   void handle_key(int key);  // one key without modifiers
+  bool walk(int key, bool shift);  // the arrows and Page Up / Down move the eye; false: not such a key
   void present(int* width, int* height);
   void print_summary();
 

@@ -20,8 +20,9 @@ void PhotospherePanel::draw_section() {
   PhotosphereSource& source = state_.photosphere;
   ImGui::PushTextWrapPos(0.0f);
   ImGui::TextColored(kDimColor, "The scene rendered once in every direction from one point, then only "
-                                "re-sampled as the view turns. Orbit to turn; the further the eye moves "
-                                "from the capture point, the larger the parallax error.");
+                                "re-sampled as the view turns. Orbit to turn; walk with the arrow keys and "
+                                "Page Up / Down: the further the eye moves from the capture point, the "
+                                "larger the parallax error.");
   ImGui::PopTextWrapPos();
   if (ImGui::Button("Show beside the scene")) show_beside_scene();
   ImGui::SameLine();

@@ -156,6 +156,8 @@ TEST_CASE("app: the window shows the scene, reacts to a key, and keeps the scene
   if (input) {
     // 's' cycles the shading model: blinn-phong -> flat.
     script += interactive_run("key.png", "xdotool key s\n");
+    // Shift+Up twice walks the eye forward by 20 % of the scene's size.
+    script += interactive_run("walk.png", "xdotool key shift+Up\nsleep 0.3\nxdotool key shift+Up\n");
     // Ctrl+O focuses the path box; type the bad file and press Enter. (The pauses let a
     // slow frame loop, e.g. llvmpipe on a busy machine, focus the box before the typing.)
     script += interactive_run("bad.png", "xdotool key ctrl+o\nsleep 2\nxdotool type --delay 40 \"" +
@@ -221,7 +223,16 @@ TEST_CASE("app: the window shows the scene, reacts to a key, and keeps the scene
   CHECK(depth_change < 0.5);
   CHECK(region_stats(key, kAColor).colourful < colour.colourful / 2);  // flat: no coloured highlights
 
-  // 3. The bad file: the error is shown in the controls, the scene is still the showcase.
+  // 3. After walking forward: the depth buffer changed (everything is nearer), the shading
+  //    model did not (still colourful).
+  REQUIRE(fs::exists(dir / "walk.png"));
+  Shot walk = load_shot(dir / "walk.png");
+  const double walk_depth = mean_abs_diff(start, walk, kADepth);
+  MESSAGE("after walking forward: depth mean |diff| " << walk_depth);
+  CHECK(walk_depth > 3.0);
+  CHECK(region_stats(walk, kAColor).colourful > 2000);
+
+  // 4. The bad file: the error is shown in the controls, the scene is still the showcase.
   REQUIRE(fs::exists(dir / "bad.png"));
   Shot bad = load_shot(dir / "bad.png");
   uint64_t red = error_red_pixels(bad, kControls);
