@@ -11,11 +11,13 @@
 #include <rlab/panorama/cubemap.h>
 #include <rlab/panorama/equirect.h>
 #include <rlab/panorama/panorama_io.h>
+#include <rlab/panorama/moviesphere.h>
 #include <rlab/panorama/photosphere.h>
 #include <rlab/panorama/reproject.h>
 #include <rlab/image/metrics.h>
 #include <rlab/scene/builtin_scenes.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <random>
@@ -370,4 +372,66 @@ TEST_CASE("reprojection: with depth the moved eye's view is closer to the truth 
   CHECK(depth_ids > plain_ids);
   // Distances of another size than the colours are refused.
   CHECK(!reproject_panorama(*sphere, DepthImage(8, 4), eye, moved, s).ok());
+}
+
+TEST_CASE("moviesphere: the animated showcase turns its bar about the cube at the stated rate") {
+  Expected<AnimatedScene> movie = animated_scene("showcase");
+  REQUIRE(movie.ok());
+  Expected<Scene> still = make_builtin_scene("showcase");
+  REQUIRE(still.ok());
+  const Scene at0 = (*movie)(0.0), at1 = (*movie)(1.0);
+  REQUIRE(at0.meshes.size() == still->meshes.size());
+  for (size_t m = 0; m < at0.meshes.size(); ++m) CHECK(at0.meshes[m].model == still->meshes[m].model);
+  // After one second the bar has turned kShowcaseBarDegreesPerSecond about the vertical axis
+  // through the cube's centre (0, 1, -5): (x, z) relative to it rotate, y stays.
+  const auto bar = std::find_if(at0.meshes.begin(), at0.meshes.end(), [](const Mesh& m) { return m.name == "bar"; });
+  REQUIRE(bar != at0.meshes.end());
+  const size_t index = size_t(bar - at0.meshes.begin());
+  const Vec3 p0 = world_position(at0.meshes[index].model, at0.meshes[index].positions[0]);
+  const Vec3 p1 = world_position(at1.meshes[index].model, at1.meshes[index].positions[0]);
+  const double a = glm::radians(kShowcaseBarDegreesPerSecond);
+  const double rx = p0.x - 0.0, rz = p0.z + 5.0;
+  // glm::rotate about +Y by a: x' = x cos a + z sin a, z' = -x sin a + z cos a.
+  CHECK(p1.x == doctest::Approx(rx * std::cos(a) + rz * std::sin(a)).epsilon(1e-5));
+  CHECK(p1.z + 5.0 == doctest::Approx(-rx * std::sin(a) + rz * std::cos(a)).epsilon(1e-5));
+  CHECK(p1.y == doctest::Approx(p0.y));
+  CHECK(!animated_scene("teapot").ok());
+  CHECK(animated_scene("teapot").error() == "no animated scene 'teapot' (showcase)");
+}
+
+TEST_CASE("moviesphere: a rig sees one instant, a turned camera tears the moving bar") {
+  Expected<AnimatedScene> movie = animated_scene("showcase");
+  REQUIRE(movie.ok());
+  const Vec3 eye = (*movie)(0.0).camera->position;
+  RenderSettings s;
+  s.algorithm = "zbuffer";
+  MovieSettings m;
+  m.frames = 2;
+  m.fps = 2.0;
+  m.height = 48;
+  m.method = MovieMethod::rig;
+  Expected<Moviesphere> rig = capture_moviesphere(*movie, eye, m, s);
+  REQUIRE(rig.ok());
+  REQUIRE(rig->frames.size() == 2);
+  CHECK(rig->times[1] == doctest::Approx(0.5));
+  // A turned camera with no dwell is the rig: the same views, stitched the same way.
+  m.method = MovieMethod::turned;
+  m.dwell = 0.0;
+  Expected<Moviesphere> still = capture_moviesphere(*movie, eye, m, s);
+  REQUIRE(still.ok());
+  CHECK(still->frames[1].pixels == rig->frames[1].pixels);
+  // A quarter second per view: the bar has turned 22.5 degrees a view, the row moved.
+  m.dwell = 0.25;
+  Expected<Moviesphere> turned = capture_moviesphere(*movie, eye, m, s);
+  REQUIRE(turned.ok());
+  INFO("rig RMSE " << rig->rmse[0] << ", " << rig->rmse[1] << "; turned " << turned->rmse[0] << ", " << turned->rmse[1]);
+  CHECK(turned->rmse[0] > 1.5 * rig->rmse[0]);
+  CHECK(turned->rmse[1] > 1.5 * rig->rmse[1]);
+  // Bad settings.
+  m.frames = 0;
+  CHECK(capture_moviesphere(*movie, eye, m, s).error() == "a moviesphere of 0 frames (1 to 10000)");
+  m.frames = 1;
+  m.fps = 0.0;
+  CHECK(!capture_moviesphere(*movie, eye, m, s).ok());
+  CHECK(parse_movie_method("film").error() == "no capture method 'film' (raycast, rig, turned)");
 }

@@ -181,6 +181,13 @@ const std::vector<Flag>& flags() {
        [](O& o, S) { o.photosphere = true; return ok_status(); }},
       {"--panorama", "FILE", "window: the photosphere view looks around inside FILE (equirectangular PNG, JPEG or .hdr)", true,
        [](O& o, S v) { o.photosphere = true; o.panorama = v; return ok_status(); }},
+      {"--moviesphere", "METHOD", "window: a moviesphere of the animated showcase playing in view B (METHOD rig or turned: one camera turned over time), the scene at the same instant in A", true,
+       [](O& o, S v) -> Status {
+         if (v != "rig" && v != "turned") return make_error("--moviesphere: '" + v + "' is not rig or turned");
+         o.photosphere = true;
+         o.moviesphere = v;
+         return ok_status();
+       }},
       {"--quit-after-frames", "N", "window: quit after N frames (after the screenshot)", true,
        [](O& o, S v) { return assign(parse_int("--quit-after-frames", v), o.quit_after_frames); }},
       {"--step", "K", "window: painters' step-through at K triangles drawn (painter-bsp: the K-th one's splitting planes outlined)", true,

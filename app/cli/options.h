@@ -29,6 +29,7 @@ struct RenderOptions {
   bool error_vs_reference = false;     // --error-vs-reference
   bool photosphere = false;            // --photosphere (or --panorama FILE)
   std::string panorama;                // --panorama FILE
+  std::string moviesphere;             // --moviesphere rig|turned
 };
 
 inline constexpr int kMaxFrames = 10000;

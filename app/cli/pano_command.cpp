@@ -12,6 +12,7 @@
 #include <rlab/image/image.h>
 #include <rlab/panorama/capture.h>
 #include <rlab/panorama/cubemap.h>
+#include <rlab/panorama/moviesphere.h>
 #include <rlab/panorama/panorama_io.h>
 #include <rlab/panorama/photosphere.h>
 
@@ -227,18 +228,96 @@ namespace {
 const char* kCaptureHelp =
     "usage: renderlab capture [--scene NAME|FILE] [--eye X,Y,Z] [--rig raycast|cube|ring] [--views N]\n"
     "                         [--fov DEG] [--view-size S] [--height H] [--algo A] [--threads N]\n"
-    "                         [--out FILE.png|FILE.hdr] [--json FILE]\n\n"
+    "                         [--out FILE.png|FILE.hdr] [--json FILE]\n"
+    "       renderlab capture --frames N [--fps F] [--turned] [--dwell MS] [the options above] --out DIR\n\n"
     "A photosphere of a scene from the point --eye: 'raycast' casts one ray per texel (the ground truth);\n"
     "'cube' (six views) and 'ring' (N views about the vertical axis plus up and down) render perspective\n"
     "views of fov DEG at SxS with --algo and stitch them with feathered blending. The JSON holds the\n"
     "time, the views, the holes and, for a rig, the RMSE against the ray-cast panorama.\n"
-    "Defaults: showcase, the scene camera's position, raycast, 8 views, fov 100, view size = height, height 512.\n";
+    "Defaults: showcase, the scene camera's position, raycast, 8 views, fov 100, view size = height, height 512.\n\n"
+    "A moviesphere (--frames N): the animated showcase (its bar turning at 90 deg/s, its spheres gliding)\n"
+    "captured N times at F fps (default 12), each frame by the rig at once or, with --turned, by one camera\n"
+    "turned through the rig's directions, MS milliseconds a view (default: one turn a frame): the world moves\n"
+    "while it turns. Writes DIR/frame_0000.png ... and DIR/movie.json (times, capture time, each frame's RMSE\n"
+    "against the ray-cast panorama of its instant); `renderlab --moviesphere rig|turned` plays one.\n";
 }
 
-int run_capture(const std::vector<std::string>& args) {
-  for (const std::string& a : args)
+namespace {
+
+// capture --frames N: a moviesphere of the animated showcase into the directory `out`.
+int capture_movie(const std::map<std::string, std::string>& v, bool turned, Vec3 eye, int height, int view_size,
+                  int views, float fov, const RenderSettings& settings) {
+  const std::string rig = v.count("--rig") ? v.at("--rig") : "raycast";
+  if (turned && rig == "raycast") return fail("--turned: turns a camera through a rig's directions; give --rig cube or ring", 2);
+  if (v.count("--dwell") && !turned) return fail("--dwell: the time per view of a turned camera; add --turned", 2);
+  auto frames = int_in(v, "--frames", 24, 1, 10000);
+  auto fps = float_in(v, "--fps", 12.0f, 0.01f, 1000.0f);
+  auto dwell = float_in(v, "--dwell", -1.0f, 0.0f, 10000.0f);
+  if (!frames.ok()) return fail(frames.error(), 2);
+  if (!fps.ok()) return fail(fps.error(), 2);
+  if (!dwell.ok()) return fail(dwell.error(), 2);
+  const std::string scene_name = v.count("--scene") ? v.at("--scene") : "showcase";
+  Expected<pano::AnimatedScene> animated = pano::animated_scene(scene_name);
+  if (!animated.ok()) return fail("--frames: " + animated.error(), 2);
+  if (!v.count("--out")) return fail("--frames: needs --out DIR (a folder for frame_0000.png ...)", 2);
+  const std::string out = v.at("--out");
+  pano::MovieSettings m;
+  m.frames = *frames;
+  m.fps = *fps;
+  m.method = rig == "raycast" ? pano::MovieMethod::raycast : turned ? pano::MovieMethod::turned : pano::MovieMethod::rig;
+  m.rig = rig == "raycast" ? "cube" : rig;
+  m.views = views;
+  m.fov = fov;
+  m.view_size = view_size;
+  m.height = height;
+  m.dwell = *dwell < 0.0f ? -1.0 : *dwell / 1000.0;
+  Expected<pano::Moviesphere> movie = pano::capture_moviesphere(*animated, eye, m, settings);
+  if (!movie.ok()) return fail(movie.error(), 1);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) return fail(out + ": cannot create the folder (" + ec.message() + ")", 1);
+  nlohmann::json j;
+  j["command"] = "capture";
+  j["scene"] = scene_name;
+  j["eye"] = {eye.x, eye.y, eye.z};
+  j["method"] = rig == "raycast" ? "raycast" : turned ? "turned" : "rig";
+  j["rig"] = rig;
+  j["frames"] = movie->frames.size();
+  j["fps"] = movie->fps;
+  j["dwell_ms"] = movie->dwell * 1000.0;
+  j["width"] = 2 * height;
+  j["height"] = height;
+  j["capture_ms"] = movie->ms;
+  j["times"] = movie->times;
+  j["rmse_vs_raycast"] = movie->rmse;
+  double mean = 0.0;
+  for (double r : movie->rmse) mean += r / double(movie->rmse.size());
+  j["mean_rmse_vs_raycast"] = mean;
+  for (size_t f = 0; f < movie->frames.size(); ++f) {
+    char name[32];
+    std::snprintf(name, sizeof name, "/frame_%04zu.png", f);
+    if (Status s = pano::write_panorama_image(out + name, movie->frames[f]); !s.ok()) return fail(s.error(), 1);
+  }
+  const std::string text = j.dump(2) + "\n";
+  if (Status s = write_file_atomic(out + "/movie.json", text.data(), text.size()); !s.ok()) return fail(s.error(), 1);
+  std::printf("%s/movie.json\n", out.c_str());
+  std::fprintf(stderr, "renderlab: moviesphere: %zu frames at %.3g fps (%s), mean RMSE %.5f against the ray cast, %.0f ms\n",
+               movie->frames.size(), movie->fps, j["method"].get<std::string>().c_str(), mean, movie->ms);
+  return 0;
+}
+
+}  // namespace
+
+int run_capture(const std::vector<std::string>& all_args) {
+  std::vector<std::string> args;
+  bool turned = false;
+  for (const std::string& a : all_args) {
     if (a == "--help" || a == "-h") return std::printf("%s", kCaptureHelp), 0;
-  auto v = flag_values("capture", args, {"--scene", "--eye", "--rig", "--views", "--fov", "--view-size", "--height", "--algo", "--threads", "--out", "--json"});
+    if (a == "--turned") turned = true;
+    else args.push_back(a);
+  }
+  auto v = flag_values("capture", args, {"--scene", "--eye", "--rig", "--views", "--fov", "--view-size", "--height", "--algo", "--threads", "--out", "--json",
+                                         "--frames", "--fps", "--dwell"});
   if (!v.ok()) return fail(v.error(), 2);
   auto height = int_in(*v, "--height", 512, 2, kMaxImageSide / 2);
   auto views = int_in(*v, "--views", 8, 3, 360);
@@ -266,6 +345,9 @@ int run_capture(const std::vector<std::string>& args) {
     eye = *e;
   }
 
+  if (v->count("--frames")) return capture_movie(*v, turned, eye, *height, *view_size, *views, *fov, settings);
+  if (turned || v->count("--fps") || v->count("--dwell"))
+    return fail("--turned, --fps and --dwell are for a moviesphere: add --frames N", 2);
   std::vector<Camera> cameras;
   if (rig != "raycast") {
     Expected<std::vector<Camera>> c = pano::capture_cameras(rig, *views, *fov, eye);

@@ -85,6 +85,8 @@ Status LabApp::init() {
     state_.photosphere.eye = state_.camera.position;
   }
   if (!launch_.panorama.empty()) state_.photosphere.file = launch_.panorama;
+  if (!launch_.moviesphere.empty())
+    photosphere_.start_movie(launch_.moviesphere == "turned" ? pano::MovieMethod::turned : pano::MovieMethod::rig);
   if (launch_.inspect_x >= 0) {  // --inspect X,Y: pinned as if clicked
     state_.pick.pin_valid = true;
     state_.pick.pin_x = launch_.inspect_x;
@@ -106,8 +108,10 @@ void LabApp::detect_changes() {
   RenderSettings s = state_.render_settings();
   if (state_.scene_version != prev_scene_version_ || !same_settings(s, prev_settings_) ||
       !same_camera(state_.camera, prev_camera_) || algorithms != prev_algorithms_ ||
-      state_.photosphere.version != prev_photosphere_version_) {
+      state_.photosphere.version != prev_photosphere_version_ ||
+      state_.photosphere.movie_frame != prev_movie_frame_) {
     ++state_.generation;
+    prev_movie_frame_ = state_.photosphere.movie_frame;
     prev_photosphere_version_ = state_.photosphere.version;
     prev_scene_version_ = state_.scene_version;
     prev_settings_ = s;
@@ -237,7 +241,7 @@ void LabApp::wait_or_poll() {
   // Poll while something moves (input in the last moments, the turntable,
   // --quit-after-frames); otherwise sleep until an event or a frame arrives (the workers
   // post an empty event), so an idle window leaves the cores to rendering.
-  bool active = state_.turntable || quit_requested_ || launch_.quit_after_frames >= 0 ||
+  bool active = state_.turntable || photosphere_.playing() || quit_requested_ || launch_.quit_after_frames >= 0 ||
                 Clock::now() < state_.active_until || ImGui::IsAnyMouseDown();
   if (active) {
     glfwPollEvents();
@@ -265,6 +269,7 @@ void LabApp::advance_clock() {
   float dt = std::chrono::duration<float>(now - last_frame_time_).count();
   last_frame_time_ = now;
   if (frames_ > 0) stats_.record_frame(dt);
+  photosphere_.advance(dt);
   if (state_.turntable) {
     state_.ensure_orbit();
     state_.orbit.yaw += std::min(dt, 0.1f) * 0.6f;

@@ -99,6 +99,7 @@ class LabApp {
   Camera prev_camera_;
   std::string prev_algorithms_;
   uint64_t prev_photosphere_version_ = 0;
+  int prev_movie_frame_ = 0;
 
   // The loop and exit.
   Clock::time_point last_frame_time_;

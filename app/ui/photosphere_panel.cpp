@@ -5,6 +5,9 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include <rlab/panorama/moviesphere.h>
+
+#include <algorithm>
 #include <cstdio>
 
 namespace rlab::ui {
@@ -13,6 +16,68 @@ void PhotospherePanel::show_beside_scene() {
   state_.slots[0].algorithm = "zbuffer";
   state_.slots[1].algorithm = kPhotosphereAlgorithm;
   views_.set_panels(Layout::grid, {ViewKind::a_color, ViewKind::b_color, ViewKind::diff, ViewKind::a_depth});
+}
+
+void PhotospherePanel::advance(float dt) {
+  PhotosphereSource& source = state_.photosphere;
+  if (!playing_ || source.movie_frames <= 0) return;
+  movie_time_ += std::min(dt, 0.25f);
+  const int frame = int(movie_time_ * source.movie_fps) % source.movie_frames;
+  if (frame == source.movie_frame) return;
+  source.movie_frame = frame;
+  show_scene_at(frame);
+}
+
+void PhotospherePanel::show_scene_at(int frame) {
+  if (state_.scene_name != "showcase") return;
+  static const Expected<pano::AnimatedScene> animated = pano::animated_scene("showcase");
+  if (!animated.ok()) return;
+  state_.scene = std::make_shared<const Scene>((*animated)(double(frame) / state_.photosphere.movie_fps));
+  state_.world = std::make_shared<const WorldGeometry>(flatten(*state_.scene));
+  ++state_.scene_version;
+}
+
+void PhotospherePanel::start_movie(pano::MovieMethod method) {
+  PhotosphereSource& source = state_.photosphere;
+  method_box_ = int(method);
+  source.file.clear();
+  source.eye = state_.camera.position;
+  source.movie_frames = movie_frames_box_;
+  source.movie_method = method;
+  source.movie_frame = 0;
+  movie_time_ = 0.0;
+  playing_ = true;
+  ++source.version;
+  show_scene_at(0);
+}
+
+// The moviesphere: the animated showcase captured frame by frame (a rig at once, or one
+// camera turned over time, which tears what moves), played at its frame rate.
+void PhotospherePanel::draw_movie() {
+  PhotosphereSource& source = state_.photosphere;
+  ImGui::Separator();
+  ImGui::TextUnformatted("Moviesphere");
+  ImGui::SetNextItemWidth(120.0f);
+  ImGui::InputInt("frames", &movie_frames_box_);
+  movie_frames_box_ = std::clamp(movie_frames_box_, 1, 240);
+  static const char* kMethods[] = {"ray cast (truth)", "rig of 6 at once", "one camera turned"};
+  ImGui::SetNextItemWidth(160.0f);
+  ImGui::Combo("method", &method_box_, kMethods, 3);
+  if (ImGui::Button("Capture the moviesphere")) start_movie(pano::MovieMethod(method_box_));
+  if (source.movie_frames > 0) {
+    ImGui::SameLine();
+    if (ImGui::Button(playing_ ? "Pause" : "Play")) playing_ = !playing_;
+    ImGui::SameLine();
+    if (ImGui::Button("Still")) {
+      source.movie_frames = 0;
+      playing_ = false;
+      ++source.version;
+    }
+    ImGui::Text("frame %d of %d at %.0f fps (%s)", source.movie_frame + 1, source.movie_frames, source.movie_fps,
+                kMethods[int(source.movie_method)]);
+    if (state_.scene_name != "showcase")
+      ImGui::TextColored(kDimColor, "view A stays still: only the showcase is animated");
+  }
 }
 
 void PhotospherePanel::draw_section() {
@@ -48,6 +113,7 @@ void PhotospherePanel::draw_section() {
       }
     ImGui::EndCombo();
   }
+  draw_movie();
   ImGui::InputText("panorama file", &path_box_);
   ImGui::SameLine();
   if (ImGui::Button("Load") && !path_box_.empty()) {

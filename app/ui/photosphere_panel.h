@@ -18,11 +18,23 @@ class PhotospherePanel {
   void draw_section();
   // View A the scene (z-buffer), view B its photosphere, and their difference (--photosphere).
   void show_beside_scene();
+  // While a moviesphere plays: advance its clock by dt seconds; when the frame changes, show
+  // it and put the scene (view A) in the same instant of the animation.
+  void advance(float dt);
+  bool playing() const { return playing_; }
+  // Captures the moviesphere at the camera (movie_frames_box_ frames) and plays it.
+  void start_movie(pano::MovieMethod method);
 
  private:
   AppState& state_;
   ViewsPanel& views_;
+  void draw_movie();
+  void show_scene_at(int frame);
   std::string path_box_;
+  bool playing_ = false;
+  double movie_time_ = 0.0;
+  int movie_frames_box_ = 24;
+  int method_box_ = 1;  // MovieMethod: raycast, rig, turned
 };
 
 }  // namespace rlab::ui

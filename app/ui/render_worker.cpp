@@ -31,7 +31,10 @@ class CoreBackend : public RenderBackend {
   // eye's distance from the capture point: what a plain panorama cannot show).
   Expected<Frame> photosphere(const RenderJob& job) {
     const PhotosphereSource& source = job.photosphere;
-    if (!panorama_ || source.version != version_ || job.scene != scene_) {
+    if (source.movie_frames > 0 && source.file.empty()) {
+      if (Status s = capture_movie(job); !s.ok()) return make_error(s.error());
+    } else if (!panorama_ || source.version != version_ || job.scene != scene_ || !movie_.empty()) {
+      movie_.clear();
       const auto t0 = Clock::now();
       Expected<pano::Panorama> loaded = make_error("");
       distance_.reset();
@@ -53,18 +56,54 @@ class CoreBackend : public RenderBackend {
     const Camera camera = effective_camera(job.camera, job.settings);
     Expected<Frame> frame = make_error("");
     if (job.settings.algorithm == kPhotosphereDepthAlgorithm) {
-      if (!distance_) return make_error("photosphere-depth: a panorama file has no depth; capture the scene (Photosphere section)");
+      if (!distance_ || !movie_.empty()) return make_error("photosphere-depth: a panorama file or a moviesphere has no depth; capture the scene (Photosphere section)");
       frame = pano::reproject_panorama(*panorama_, *distance_, source.eye, camera, job.settings);
     } else {
       frame = pano::render_photosphere(*panorama_, camera, job.settings);
     }
     if (!frame.ok()) return frame;
+    if (!movie_.empty()) frame->extra["movie_frame"] = double(size_t(std::max(0, source.movie_frame)) % movie_.size());
     frame->extra["capture_ms"] = capture_ms_;
     frame->extra["panorama_height"] = panorama_->height();
+    if (panorama_->ids.empty()) frame->extra["no_ids"] = 1.0;  // the difference view marks no ids
     frame->extra["parallax"] = source.file.empty() ? double(glm::length(job.camera.position - source.eye)) : 0.0;
     return frame;
   }
 
+  // The moviesphere of job.photosphere (captured once per version, the scene's own motion:
+  // the animated showcase), and panorama_ pointed at the frame to show.
+  Status capture_movie(const RenderJob& job) {
+    const PhotosphereSource& source = job.photosphere;
+    if (movie_.empty() || source.version != version_) {
+      movie_.clear();
+      distance_.reset();
+      const auto t0 = Clock::now();
+      Expected<pano::AnimatedScene> animated = pano::animated_scene("showcase");
+      if (!animated.ok()) return make_error(animated.error());
+      pano::MovieSettings m;
+      m.frames = source.movie_frames;
+      m.fps = source.movie_fps;
+      m.height = source.movie_height;
+      m.method = source.movie_method;
+      m.measure = false;
+      RenderSettings settings = job.settings;
+      settings.algorithm = "zbuffer";
+      Expected<pano::Moviesphere> movie = pano::capture_moviesphere(*animated, source.eye, m, settings);
+      if (!movie.ok()) return make_error(movie.error());
+      for (ColorImage& image : movie->frames) {
+        Expected<pano::Panorama> p = pano::make_panorama(std::move(image));
+        if (!p.ok()) return make_error(p.error());
+        movie_.push_back(std::make_shared<const pano::Panorama>(std::move(*p)));
+      }
+      capture_ms_ = ms_since(t0);
+      version_ = source.version;
+      scene_ = job.scene;
+    }
+    panorama_ = movie_[size_t(std::max(0, source.movie_frame)) % movie_.size()];
+    return ok_status();
+  }
+
+  std::vector<std::shared_ptr<const pano::Panorama>> movie_;
   std::shared_ptr<const pano::Panorama> panorama_;
   std::shared_ptr<const DepthImage> distance_;  // captured panoramas only
   uint64_t version_ = 0;

@@ -11,6 +11,7 @@
 #include <rlab/base/frame.h>
 #include "latest_job.h"
 #include <rlab/base/settings.h>
+#include <rlab/panorama/moviesphere.h>
 #include <rlab/scene/scene.h>
 
 #include <cstdint>
@@ -30,6 +31,14 @@ struct PhotosphereSource {
   Vec3 eye{0.0f};
   int height = 2048;  // of the captured equirectangular image (width = 2 height)
   uint64_t version = 0;
+  // A moviesphere instead (movie_frames > 0, no file): the animated showcase captured
+  // frame by frame at `eye` (core/rlab/panorama/moviesphere.h), at movie_height; the worker
+  // keeps the frames until `version` changes and shows frame movie_frame.
+  int movie_frames = 0;
+  double movie_fps = 12.0;
+  int movie_height = 512;
+  pano::MovieMethod movie_method = pano::MovieMethod::rig;
+  int movie_frame = 0;
 };
 inline constexpr const char* kPhotosphereAlgorithm = "photosphere";
 inline constexpr const char* kPhotosphereDepthAlgorithm = "photosphere-depth";  // reprojected with the captured depth

@@ -37,7 +37,10 @@ void ViewPictures::update(const AppState& state, const VisiblePictures& visible)
   const auto& a = state.slots[0].frame;
   const auto& b = state.slots[1].frame;
   if ((diff_a_ != a || diff_b_ != b) && a && b && visible.diff) {
-    diff = diff_frames(*a, *b, diff_amplify, diff_tolerance, diff_mark_ids);
+    // A frame without triangle ids (a panorama that has none: a file, a stitched capture)
+    // would mark every covered pixel of the other: mark ids only where both have them.
+    const bool ids = !a->extra.count("no_ids") && !b->extra.count("no_ids");
+    diff = diff_frames(*a, *b, diff_amplify, diff_tolerance, diff_mark_ids && ids);
     if (!diff.image.empty()) diff_tex.upload(diff.image);
     diff_a_ = a;
     diff_b_ = b;

@@ -307,6 +307,20 @@ TEST_CASE("pano and capture: a captured panorama, looked around in, and their ba
   r = test::run_renderlab("pano --cube " + faces + " --width 32 --height 32 --out " + (dir / "from_cube").string());
   CHECK_MESSAGE(r.exit_code == 0, r.err);
 
+  // A moviesphere: the rig against one camera turned over time (a quarter second a view).
+  r = test::run_renderlab("capture --rig cube --frames 2 --fps 2 --height 64 --out " + (dir / "movie_rig").string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  r = test::run_renderlab("capture --rig cube --turned --dwell 250 --frames 2 --fps 2 --height 64 --out " + (dir / "movie_turned").string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  const nlohmann::json rig = read_json(dir / "movie_rig" / "movie.json"), turned = read_json(dir / "movie_turned" / "movie.json");
+  CHECK(rig["frames"] == 2);
+  CHECK(turned["dwell_ms"].get<double>() == doctest::Approx(250.0));
+  CHECK(turned["times"][1].get<double>() == doctest::Approx(0.5));
+  CHECK(read_png_rgb8((dir / "movie_turned" / "frame_0001.png").string(), &w, &h).ok());
+  CHECK(w == 128);
+  INFO("rig RMSE " << rig["mean_rmse_vs_raycast"] << ", turned " << turned["mean_rmse_vs_raycast"]);
+  CHECK(turned["mean_rmse_vs_raycast"].get<double>() > 1.5 * rig["mean_rmse_vs_raycast"].get<double>());
+
   // Bad input: one line, the input named, nothing written.
   REQUIRE(write_png_srgb((dir / "square.png").string(), ColorImage(16, 16)).ok());
   write_text(dir / "broken.png", "not a png");
@@ -322,7 +336,11 @@ TEST_CASE("pano and capture: a captured panorama, looked around in, and their ba
                        Bad{"pano --cube a.png,b.png", "--cube: needs six files", 1},
                        Bad{"pano --image " + pano + " --frobnicate 1", "unknown option '--frobnicate'", 2},
                        Bad{"capture --rig ring --views 3 --fov 100", "leaves holes", 2},
-                       Bad{"capture --rig sphere", "--rig: 'sphere' is not raycast, cube or ring", 2}}) {
+                       Bad{"capture --rig sphere", "--rig: 'sphere' is not raycast, cube or ring", 2},
+                       Bad{"capture --frames 2 --scene teapot", "--frames: no animated scene 'teapot' (showcase)", 2},
+                       Bad{"capture --frames 2 --turned", "give --rig cube or ring", 2},
+                       Bad{"capture --frames 0", "--frames: 0 is out of range", 2},
+                       Bad{"capture --dwell 5", "add --frames N", 2}}) {
     const fs::path out = dir / "bad";
     fs::remove_all(out);
     r = test::run_renderlab(b.args + " --out " + out.string());
