@@ -24,6 +24,7 @@ void print_help() {
       "  renderlab pano [options]       look around inside a panorama (equirectangular or cube map)\n"
       "  renderlab pano-convert ...     equirectangular <-> cube map\n"
       "  renderlab capture [options]    a photosphere of a scene: ray cast, or stitched from a rig of views\n"
+      "  renderlab simplify MESH ...    quadric-error simplification to an OBJ (renderlab simplify --help)\n"
       "  renderlab grade [options]      grade the labs (--lab NN|all --impl student|reference|mutant:NAME\n"
       "                                 --tests visible|all --out results.json --timeout S; labs/README.md)\n\n"
       "algorithms (--algo):\n");
@@ -56,9 +57,10 @@ int main(int argc, char** argv) {
     if (command == "pano") return rlab::cli::run_pano(rest);
     if (command == "pano-convert") return rlab::cli::run_pano_convert(rest);
     if (command == "capture") return rlab::cli::run_capture(rest);
+    if (command == "simplify") return rlab::cli::run_simplify(rest);
     if (command == "grade") return rlab::labs::run_grade(rest);
     if (command == "lab-test") return rlab::labs::run_lab_test(rest);
-    rlab::cli::print_error("'" + command + "' is not a command (render, scenes, bench, grade, pano, pano-convert, capture; see --help)");
+    rlab::cli::print_error("'" + command + "' is not a command (render, scenes, bench, grade, pano, pano-convert, capture, simplify; see --help)");
     return 2;
   }
   return rlab::cli::run_window(args);

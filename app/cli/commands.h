@@ -12,6 +12,7 @@ int run_bench(const std::vector<std::string>& args);   // renderlab bench
 int run_pano(const std::vector<std::string>& args);          // renderlab pano
 int run_pano_convert(const std::vector<std::string>& args);  // renderlab pano-convert
 int run_capture(const std::vector<std::string>& args);       // renderlab capture
+int run_simplify(const std::vector<std::string>& args);      // renderlab simplify
 int run_window(const std::vector<std::string>& args);  // renderlab (no subcommand)
 
 // One line on stderr, "renderlab: error: ...".

@@ -1,0 +1,58 @@
+// The quadric error metric of Garland & Heckbert 1997, "Surface Simplification Using
+// Quadric Error Metrics" (SIGGRAPH 97), sec. 4 and 5.
+//
+// A plane n.x + d = 0 with |n| = 1 gives the fundamental quadric K_p = p p^T, p = (n, d), so
+// that v^T K_p v (v = (x, 1)) is the squared distance of x to the plane. A vertex's quadric is
+// the sum of the quadrics of the planes around it, each scaled by a weight (the triangle's
+// area, as G&H suggest at the end of sec. 6; a large factor for the boundary constraint
+// planes, sec. 6). Numeric contract:
+//   - everything in double: a quadric holds squares of coordinates, which float loses first;
+//   - `weight` is the sum of the plane weights, so error(Q, x) / weight is the weighted mean
+//     squared distance of x to Q's planes (a length squared, independent of the mesh's
+//     triangle density); the collapse loop orders by it and reports its square root;
+//   - optimal_position solves A x = -b (A the 3x3 part, b the linear part, G&H sec. 4) and
+//     falls back to the best of the two endpoints and the midpoint when A is singular (a
+//     flat or straight neighbourhood: every point of a plane or line is optimal) or the
+//     solution lies far from the edge (an almost singular A).
+#pragma once
+
+#include <rlab/base/math.h>
+
+namespace rlab::simp {
+
+struct Quadric {
+  // Symmetric 4x4 [A b; b^T c] stored as its upper triangle:
+  //   a00 a01 a02 | b0
+  //       a11 a12 | b1
+  //           a22 | b2
+  //               | c
+  double a00 = 0, a01 = 0, a02 = 0, a11 = 0, a12 = 0, a22 = 0;
+  double b0 = 0, b1 = 0, b2 = 0, c = 0;
+  double weight = 0;  // sum of the plane weights
+
+  Quadric& operator+=(const Quadric& q);
+};
+
+// weight * (plane through `point` with unit normal `normal`)^2.
+Quadric plane_quadric(const glm::dvec3& normal, const glm::dvec3& point, double weight);
+
+// The quadric of a triangle's plane weighted by its area; zero for a degenerate triangle.
+Quadric triangle_quadric(const Vec3& p0, const Vec3& p1, const Vec3& p2);
+
+// G&H sec. 6: the plane through the edge (p0, p1) perpendicular to the face with unit normal
+// face_normal, weighted by weight * |p1 - p0|^2 (scaled like an area, so the constraint
+// keeps the same strength at every level of detail).
+Quadric boundary_quadric(const Vec3& p0, const Vec3& p1, const Vec3& face_normal, double weight);
+
+// v^T Q v: the weighted sum of squared distances (>= 0 up to rounding; clamped to 0).
+double quadric_error(const Quadric& q, const glm::dvec3& x);
+
+// error / weight: the weighted mean squared distance (0 for an empty quadric).
+double quadric_mean_error(const Quadric& q, const glm::dvec3& x);
+
+// The position minimising Q on the collapse of the edge (a, b): the solution of A x = -b when
+// A is invertible (|det A| above a small fraction of its scale) and the solution lies within
+// |b - a| of the midpoint; else the best of a, b and (a + b) / 2.
+glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b);
+
+}  // namespace rlab::simp
