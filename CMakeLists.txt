@@ -13,6 +13,7 @@ option(RLAB_BUILD_TESTS "Build the doctest suites" ON)
 option(RLAB_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(RLAB_SIMD_CLONES "Compile the vectorised loops for AVX2 too, picked at run time (core/rlab/base/simd_dispatch.h)" ON)
 option(RLAB_WITH_EMBREE "Build the Embree comparison into renderlab bench (optional)" OFF)
+option(RLAB_WITH_MESHOPTIMIZER "Build the meshoptimizer comparison into renderlab bench lod (optional)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 

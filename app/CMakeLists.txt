@@ -20,3 +20,10 @@ if(RLAB_WITH_EMBREE)
   target_link_libraries(renderlab PRIVATE embree)
   target_compile_definitions(renderlab PRIVATE RLAB_HAVE_EMBREE)
 endif()
+
+# Optional: meshoptimizer's meshopt_simplify in `renderlab bench lod` (Debian libmeshoptimizer-dev).
+if(RLAB_WITH_MESHOPTIMIZER)
+  find_package(meshoptimizer REQUIRED)
+  target_link_libraries(renderlab PRIVATE meshoptimizer::meshoptimizer)
+  target_compile_definitions(renderlab PRIVATE RLAB_HAVE_MESHOPTIMIZER)
+endif()

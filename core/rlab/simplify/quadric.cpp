@@ -38,7 +38,9 @@ Quadric boundary_quadric(const Vec3& p0, const Vec3& p1, const Vec3& face_normal
   glm::dvec3 m = glm::cross(e, glm::dvec3(face_normal));
   double len = glm::length(m);
   if (!(len > 0)) return {};
-  return plane_quadric(m / len, a, weight * glm::dot(e, e));
+  Quadric q = plane_quadric(m / len, a, weight * glm::dot(e, e));
+  q.weight = 0;  // a constraint, not surface: the mean error stays a mean over the surface's planes
+  return q;
 }
 
 double quadric_error(const Quadric& q, const glm::dvec3& v) {

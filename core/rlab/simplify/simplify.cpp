@@ -7,7 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <unordered_map>
+
 
 namespace rlab::simp {
 
@@ -23,12 +23,60 @@ struct Candidate {
   double cost;  // mean squared distance to the quadric's planes
 };
 
+// 16 bytes. Versions only grow, so version[a] + version[b] equals the sum stored at push time
+// exactly when neither endpoint changed since.
 struct HeapEntry {
   float cost;
   uint32_t a, b;
-  uint32_t version_a, version_b;
-  uint8_t option;  // index into the edge's candidates, cheapest first
+  uint32_t stamp_option;  // (version[a] + version[b]) << 2 | the candidate's index, cheapest first
+  uint32_t stamp() const { return stamp_option >> 2; }
+  int option() const { return int(stamp_option & 3); }
   bool operator>(const HeapEntry& o) const { return cost > o.cost; }
+};
+
+// A 4-ary min-heap on cost (children of i at 4 i + 1 .. 4 i + 4): half the depth of a binary
+// heap, and a node's children share one or two cache lines, which is what a pop waits on.
+struct MinHeap {
+  std::vector<HeapEntry> v;
+  bool empty() const { return v.empty(); }
+  const HeapEntry& top() const { return v.front(); }
+  void sift_down(size_t i) {
+    HeapEntry e = v[i];
+    size_t n = v.size();
+    for (;;) {
+      size_t first = 4 * i + 1;
+      if (first >= n) break;
+      size_t best = first;
+      for (size_t c = first + 1; c < std::min(first + 4, n); ++c)
+        if (v[c].cost < v[best].cost) best = c;
+      if (!(v[best].cost < e.cost)) break;
+      v[i] = v[best];
+      i = best;
+    }
+    v[i] = e;
+  }
+  void push(const HeapEntry& e) {
+    size_t i = v.size();
+    v.push_back(e);
+    while (i > 0) {
+      size_t parent = (i - 1) / 4;
+      if (!(e.cost < v[parent].cost)) break;
+      v[i] = v[parent];
+      i = parent;
+    }
+    v[i] = e;
+  }
+  HeapEntry pop() {
+    HeapEntry top = v.front();
+    v.front() = v.back();
+    v.pop_back();
+    if (!v.empty()) sift_down(0);
+    return top;
+  }
+  void build() {
+    for (size_t i = v.size() / 4 + 1; i-- > 0;)
+      if (i < v.size()) sift_down(i);
+  }
 };
 
 uint64_t edge_key(uint32_t a, uint32_t b) {
@@ -70,29 +118,46 @@ struct Simplifier {
   std::vector<Quadric> quadric;
   std::vector<Kind> kind;
   std::vector<uint32_t> version;
-  std::vector<uint8_t> alive_pos;
+  std::vector<uint32_t> merged_into;  // union-find: a removed position's survivor, else itself
   std::vector<std::array<uint32_t, 2>> border_nbr;  // border vertices: the two border neighbours
-  std::vector<std::vector<uint32_t>> tris_of;       // triangles at each position (some dead)
+  std::vector<uint32_t> head;  // each position's first corner (list through corner_next)
   // Wedges (the input vertices).
-  std::vector<uint32_t> wedge_pos;
   std::vector<Vec3> normal;
   std::vector<Vec2> uv;
-  // Triangles.
-  std::vector<std::array<uint32_t, 3>> tri;  // wedges
-  std::vector<uint8_t> alive_tri;
+  // Corners: corner 3 t + i is triangle t's i-th; its wedge and position (cp[3 t] = kNone:
+  // triangle t is gone).
+  std::vector<uint32_t> cw, cp, corner_next;
   std::vector<glm::dvec3> source_normal;  // unit normal of the input triangle
   size_t alive_count = 0;
-  std::vector<HeapEntry> heap;
+  MinHeap heap;
   // Scratch.
   std::vector<uint32_t> nbr_a, nbr_b, shared, opposite;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
 
-  uint32_t p(uint32_t t, int i) const { return wedge_pos[tri[t][i]]; }
-  bool has(uint32_t t, uint32_t q) const { return p(t, 0) == q || p(t, 1) == q || p(t, 2) == q; }
+  uint32_t find(uint32_t v) {
+    while (merged_into[v] != v) v = merged_into[v] = merged_into[merged_into[v]];  // path halving
+    return v;
+  }
+  bool alive(uint32_t t) const { return cp[3 * t] != kNone; }
+  bool has(uint32_t t, uint32_t q) const { return cp[3 * t] == q || cp[3 * t + 1] == q || cp[3 * t + 2] == q; }
   bool is_border_edge(uint32_t a, uint32_t b) const {
     if (kind[a] == Kind::border) return border_nbr[a][0] == b || border_nbr[a][1] == b;
     if (kind[b] == Kind::border) return border_nbr[b][0] == a || border_nbr[b][1] == a;
     return false;  // both locked or interior: never collapsed along a border anyway
+  }
+  // Calls f(t) for each live triangle at v, unlinking the corners of dead ones on the way.
+  template <class F>
+  void each_triangle(uint32_t v, F&& f) {
+    uint32_t* link = &head[v];
+    while (*link != kNone) {
+      uint32_t c = *link;
+      if (!alive(c / 3)) {
+        *link = corner_next[c];
+        continue;
+      }
+      f(c / 3);
+      link = &corner_next[c];
+    }
   }
 
   // The candidates of edge (a, b), cheapest first (empty: neither end may move).
@@ -110,64 +175,65 @@ struct Simplifier {
     }
     if (can_move(a)) out[n++] = {Move::a_onto_b, pos[b], quadric_mean_error(q, pos[b])};
     if (can_move(b)) out[n++] = {Move::b_onto_a, pos[a], quadric_mean_error(q, pos[a])};
-    std::stable_sort(out, out + n, [](const Candidate& x, const Candidate& y) { return x.cost < y.cost; });
+    for (int i = 1; i < n; ++i)  // insertion sort of at most 3, stable
+      for (int j = i; j > 0 && out[j].cost < out[j - 1].cost; --j) std::swap(out[j], out[j - 1]);
     return n;
   }
 
+  // Adds edge (a, b)'s candidate `option` to the heap.
   void push(uint32_t a, uint32_t b, int option) {
     Candidate c[3];
     int n = candidates(a, b, c);
     if (option >= n) return;
-    heap.push_back({float(c[option].cost), a, b, version[a], version[b], uint8_t(option)});
-    std::push_heap(heap.begin(), heap.end(), std::greater<>());
+    heap.push({float(c[option].cost), a, b, ((version[a] + version[b]) << 2 | uint32_t(option))});
   }
 
   // The positions around v (not v), sorted, from its live triangles.
-  void neighbours(uint32_t v, std::vector<uint32_t>& out) const {
+  void neighbours(uint32_t v, std::vector<uint32_t>& out) {
     out.clear();
-    for (uint32_t t : tris_of[v]) {
-      if (!alive_tri[t]) continue;
+    each_triangle(v, [&](uint32_t t) {
       for (int i = 0; i < 3; ++i)
-        if (p(t, i) != v) out.push_back(p(t, i));
-    }
+        if (cp[3 * t + i] != v) out.push_back(cp[3 * t + i]);
+    });
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
   }
 
   // Would moving the triangles of v (except those on the edge with `other`) to v at x flip or
   // degenerate one?
-  bool folds(uint32_t v, uint32_t other, const glm::dvec3& x) const {
-    for (uint32_t t : tris_of[v]) {
-      if (!alive_tri[t] || has(t, other)) continue;
+  bool folds(uint32_t v, uint32_t other, const glm::dvec3& x) {
+    bool bad = false;
+    each_triangle(v, [&](uint32_t t) {
+      if (bad || has(t, other)) return;
       glm::dvec3 q[3], r[3];
-      for (int i = 0; i < 3; ++i) q[i] = r[i] = pos[p(t, i)];
+      for (int i = 0; i < 3; ++i) q[i] = r[i] = pos[cp[3 * t + i]];
       for (int i = 0; i < 3; ++i)
-        if (p(t, i) == v) r[i] = x;
+        if (cp[3 * t + i] == v) r[i] = x;
       glm::dvec3 n0 = glm::cross(q[1] - q[0], q[2] - q[0]);
       glm::dvec3 n1 = glm::cross(r[1] - r[0], r[2] - r[0]);
       double longest = std::max({glm::dot(r[1] - r[0], r[1] - r[0]), glm::dot(r[2] - r[1], r[2] - r[1]),
                                  glm::dot(r[0] - r[2], r[0] - r[2])});
       double len1 = glm::length(n1);
-      if (!(len1 > 1e-6 * longest)) return true;      // (almost) degenerate
-      if (glm::dot(n0, n1) <= 0.0) return true;        // turned by 90 degrees or more
-      if (glm::dot(source_normal[t], n1) <= 0.0) return true;  // folded against its source
-    }
-    return false;
+      bad = !(len1 > 1e-6 * longest)                 // (almost) degenerate
+            || glm::dot(n0, n1) <= 0.0               // turned by 90 degrees or more
+            || glm::dot(source_normal[t], n1) <= 0.0;  // folded against its source
+    });
+    return bad;
   }
 
-  // Tries candidate `option` of (a, b); true when collapsed.
+  // Tries candidate c of (a, b); true when collapsed.
   bool collapse(uint32_t a, uint32_t b, const Candidate& c) {
     uint32_t r = c.move == Move::b_onto_a ? b : a;  // removed
     uint32_t k = r == a ? b : a;                    // kept
     // The triangles on the edge and their opposite positions.
     shared.clear();
     opposite.clear();
-    for (uint32_t t : tris_of[r])
-      if (alive_tri[t] && has(t, k)) {
-        shared.push_back(t);
-        for (int i = 0; i < 3; ++i)
-          if (p(t, i) != r && p(t, i) != k) opposite.push_back(p(t, i));
-      }
+    each_triangle(r, [&](uint32_t t) {
+      if (!has(t, k)) return;
+      shared.push_back(t);
+      for (int i = 0; i < 3; ++i)
+        if (cp[3 * t + i] != r && cp[3 * t + i] != k) opposite.push_back(cp[3 * t + i]);
+    });
     if (shared.empty()) return false;  // no longer an edge
     std::sort(opposite.begin(), opposite.end());
     opposite.erase(std::unique(opposite.begin(), opposite.end()), opposite.end());
@@ -185,24 +251,22 @@ struct Simplifier {
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
     wedge_map.clear();
-    for (uint32_t t : tris_of[r]) {
-      if (!alive_tri[t]) continue;
-      for (int i = 0; i < 3; ++i) {
-        uint32_t w = tri[t][i];
-        if (wedge_pos[w] != r) continue;
-        bool known = false;
-        for (auto& m : wedge_map) known |= m.first == w;
-        if (known) continue;
-        uint32_t match = kNone;
-        for (uint32_t s : shared)
-          for (int j = 0; j < 3; ++j)
-            if (tri[s][j] == w)
-              for (int l = 0; l < 3; ++l)
-                if (wedge_pos[tri[s][l]] == k) match = tri[s][l];
-        if (match == kNone) return false;
-        wedge_map.push_back({w, match});
-      }
+    bool unmatched = false;
+    for (uint32_t cr = head[r]; cr != kNone; cr = corner_next[cr]) {  // dead ones already unlinked
+      uint32_t w = cw[cr];
+      bool known = false;
+      for (auto& m : wedge_map) known |= m.first == w;
+      if (known) continue;
+      uint32_t match = kNone;
+      for (uint32_t s : shared)
+        for (int j = 0; j < 3; ++j)
+          if (cw[3 * s + j] == w)
+            for (int l = 0; l < 3; ++l)
+              if (cp[3 * s + l] == k) match = cw[3 * s + l];
+      if (match == kNone) unmatched = true;
+      wedge_map.push_back({w, match});
     }
+    if (unmatched) return false;
     if (folds(r, k, c.position)) return false;
     if (c.move == Move::both && folds(k, r, c.position)) return false;
 
@@ -219,16 +283,23 @@ struct Simplifier {
         if (!uv.empty()) uv[wk] = glm::mix(uv[wk], uv[wr], float(s));
       }
     }
-    for (uint32_t t : shared) alive_tri[t] = 0, --alive_count;
-    for (uint32_t t : tris_of[r]) {
-      if (!alive_tri[t]) continue;
-      for (int i = 0; i < 3; ++i)
-        for (auto [wr, wk] : wedge_map)
-          if (tri[t][i] == wr) tri[t][i] = wk;
-      tris_of[k].push_back(t);
+    for (uint32_t t : shared) cp[3 * t] = kNone, --alive_count;
+    // r's corners move to k: new wedge and position, then r's list is put in front of k's.
+    uint32_t* link = &head[r];
+    while (*link != kNone) {
+      uint32_t cr = *link;
+      if (!alive(cr / 3)) {
+        *link = corner_next[cr];
+        continue;
+      }
+      for (auto [wr, wk] : wedge_map)
+        if (cw[cr] == wr) cw[cr] = wk;
+      cp[cr] = k;
+      link = &corner_next[cr];
     }
-    std::vector<uint32_t>().swap(tris_of[r]);
-    std::erase_if(tris_of[k], [&](uint32_t t) { return !alive_tri[t]; });
+    *link = head[k];
+    head[k] = head[r];
+    head[r] = kNone;
     // Border bookkeeping: r's border neighbours now border k.
     if (kind[r] == Kind::border) {
       for (uint32_t n : border_nbr[r]) {
@@ -243,11 +314,8 @@ struct Simplifier {
     }
     quadric[k] += quadric[r];
     pos[k] = c.position;
-    alive_pos[r] = 0;
     ++version[k];
-    ++version[r];
-    neighbours(k, nbr_b);
-    for (uint32_t n : nbr_b) push(k, n, 0);
+    merged_into[r] = k;  // the heap's entries naming r now mean k (found when popped)
     return true;
   }
 };
@@ -264,107 +332,119 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   out.diagonal = glm::length(box.hi - box.lo);
 
   Simplifier S;
-  // Weld bit-identical positions.
+  // Weld bit-identical positions (-0 counts as +0): sort the vertices by their bits.
+  std::vector<uint32_t> wedge_pos(mesh.positions.size());
   {
-    std::unordered_map<std::string, uint32_t> index;  // the 12 bytes of a position
-    index.reserve(mesh.positions.size());
-    S.wedge_pos.resize(mesh.positions.size());
-    for (size_t i = 0; i < mesh.positions.size(); ++i) {
-      Vec3 v = mesh.positions[i] + Vec3(0.0f);  // -0 -> +0
-      auto [it, added] = index.emplace(std::string(reinterpret_cast<const char*>(&v), sizeof(Vec3)), uint32_t(S.pos.size()));
-      if (added) S.pos.push_back(glm::dvec3(v));
-      S.wedge_pos[i] = it->second;
+    size_t nv = mesh.positions.size();
+    std::vector<std::array<uint32_t, 4>> keys(nv);  // x, y, z bits, vertex
+    for (size_t i = 0; i < nv; ++i) {
+      Vec3 v = mesh.positions[i] + Vec3(0.0f);
+      std::memcpy(keys[i].data(), &v, sizeof v);
+      keys[i][3] = uint32_t(i);
+    }
+    std::sort(keys.begin(), keys.end());
+    for (size_t i = 0; i < nv; ++i) {
+      if (i == 0 || std::memcmp(keys[i].data(), keys[i - 1].data(), 12) != 0)
+        S.pos.push_back(glm::dvec3(mesh.positions[keys[i][3]] + Vec3(0.0f)));
+      wedge_pos[keys[i][3]] = uint32_t(S.pos.size() - 1);
     }
   }
   size_t np = S.pos.size();
   S.normal = mesh.normals;
   S.uv = mesh.uvs;
   std::vector<int> material;
+  material.reserve(n_in);
+  S.cw.reserve(3 * n_in);
+  S.cp.reserve(3 * n_in);
+  out.source_triangle.reserve(n_in);
   for (size_t t = 0; t < n_in; ++t) {
-    std::array<uint32_t, 3> w = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-    uint32_t a = S.wedge_pos[w[0]], b = S.wedge_pos[w[1]], c = S.wedge_pos[w[2]];
+    uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
+    uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
     if (a == b || b == c || c == a) {
       ++out.dropped_degenerate;
       continue;
     }
-    S.tri.push_back(w);
+    S.cw.insert(S.cw.end(), {w[0], w[1], w[2]});
+    S.cp.insert(S.cp.end(), {a, b, c});
     out.source_triangle.push_back(uint32_t(t));
     material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
   }
-  size_t nt = S.tri.size();
-  S.alive_tri.assign(nt, 1);
+  uint32_t nt = uint32_t(S.cp.size() / 3);
   S.alive_count = nt;
   S.quadric.assign(np, Quadric{});
   S.kind.assign(np, Kind::interior);
   S.version.assign(np, 0);
-  S.alive_pos.assign(np, 1);
   S.border_nbr.assign(np, {kNone, kNone});
-  S.tris_of.assign(np, {});
+  S.merged_into.resize(np);
+  for (uint32_t v = 0; v < np; ++v) S.merged_into[v] = v;
+  S.head.assign(np, kNone);
+  S.corner_next.resize(3 * size_t(nt));
+  for (uint32_t c = 3 * nt; c-- > 0;) S.corner_next[c] = S.head[S.cp[c]], S.head[S.cp[c]] = c;  // lists in corner order
   S.source_normal.resize(nt);
   for (uint32_t t = 0; t < nt; ++t) {
-    glm::dvec3 q[3] = {S.pos[S.p(t, 0)], S.pos[S.p(t, 1)], S.pos[S.p(t, 2)]};
+    glm::dvec3 q[3] = {S.pos[S.cp[3 * t]], S.pos[S.cp[3 * t + 1]], S.pos[S.cp[3 * t + 2]]};
     glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
     double len = glm::length(n);
     S.source_normal[t] = len > 0 ? n / len : glm::dvec3(0.0);
     Quadric fq = triangle_quadric(Vec3(q[0]), Vec3(q[1]), Vec3(q[2]));
-    for (int i = 0; i < 3; ++i) {
-      S.quadric[S.p(t, i)] += fq;
-      S.tris_of[S.p(t, i)].push_back(t);
-    }
+    for (int i = 0; i < 3; ++i) S.quadric[S.cp[3 * t + i]] += fq;
   }
-  // Edges: sorted (key, triangle, corner) so each position pair's triangles are adjacent.
-  struct EdgeUse {
-    uint64_t key;
-    uint32_t t;
-    uint8_t i;  // the edge from corner i to corner i + 1
-  };
-  std::vector<EdgeUse> uses;
-  uses.reserve(3 * nt);
-  for (uint32_t t = 0; t < nt; ++t)
-    for (uint8_t i = 0; i < 3; ++i) uses.push_back({edge_key(S.p(t, i), S.p(t, (i + 1) % 3)), t, i});
-  std::sort(uses.begin(), uses.end(), [](const EdgeUse& x, const EdgeUse& y) { return x.key < y.key || (x.key == y.key && x.t < y.t); });
+  // Edges: each found once, from the lowest-numbered triangle on it, by walking the triangles
+  // at one end for those that also hold the other.
   std::vector<uint32_t> border_count(np, 0);
   std::vector<uint8_t> nonmanifold(np, 0);
-  std::vector<std::pair<uint32_t, uint32_t>> edges;
-  for (size_t s = 0; s < uses.size();) {
-    size_t e = s;
-    while (e < uses.size() && uses[e].key == uses[s].key) ++e;
-    uint32_t a = uint32_t(uses[s].key >> 32), b = uint32_t(uses[s].key);
-    edges.push_back({a, b});
-    bool border = false;
-    if (e - s >= 3) {
-      ++out.nonmanifold_edges;
-      nonmanifold[a] = nonmanifold[b] = 1;
-    } else if (e - s == 1) {
-      border = true;
-    } else {
-      const EdgeUse &u = uses[s], &v = uses[s + 1];
-      uint32_t u0 = S.tri[u.t][u.i], u1 = S.tri[u.t][(u.i + 1) % 3];
-      uint32_t v0 = S.tri[v.t][v.i], v1 = S.tri[v.t][(v.i + 1) % 3];
-      // Consistently wound neighbours traverse the edge in opposite directions: u0 ~ v1.
-      bool opposite = S.wedge_pos[u0] == S.wedge_pos[v1];
-      border = !opposite || u0 != v1 || u1 != v0 || material[u.t] != material[v.t];
-    }
-    if (border) {
-      for (size_t j = s; j < e; ++j) {
-        const EdgeUse& u = uses[j];
-        Quadric bq = boundary_quadric(Vec3(S.pos[a]), Vec3(S.pos[b]), Vec3(S.source_normal[u.t]), options.boundary_weight);
-        S.quadric[a] += bq;
-        S.quadric[b] += bq;
+  std::vector<uint32_t> on_edge;
+  for (uint32_t t = 0; t < nt; ++t)
+    for (int i = 0; i < 3; ++i) {
+      uint32_t a = S.cp[3 * t + i], b = S.cp[3 * t + (i + 1) % 3];
+      on_edge.clear();
+      bool first = true;
+      for (uint32_t c = S.head[a]; c != kNone; c = S.corner_next[c])
+        if (S.has(c / 3, b)) {
+          on_edge.push_back(c / 3);
+          first &= c / 3 >= t;
+        }
+      if (!first) continue;
+      bool border = false;
+      if (on_edge.size() >= 3) {
+        ++out.nonmanifold_edges;
+        nonmanifold[a] = nonmanifold[b] = 1;
+      } else if (on_edge.size() == 1) {
+        border = true;
+      } else {
+        uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
+        int j = S.cp[3 * u] == a ? 0 : S.cp[3 * u + 1] == a ? 1 : 2;
+        // Consistently wound neighbours run the edge in opposite directions: b -> a in u.
+        bool opposite = S.cp[3 * u + (j + 2) % 3] == b;
+        int jb = opposite ? (j + 2) % 3 : (j + 1) % 3;
+        border = !opposite || S.cw[3 * u + j] != S.cw[3 * t + i] || S.cw[3 * u + jb] != S.cw[3 * t + (i + 1) % 3] ||
+                 material[u] != material[t];
       }
-      for (auto [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
-        if (border_count[v] < 2) S.border_nbr[v][border_count[v]] = w;
-        ++border_count[v];
+      if (border) {
+        for (uint32_t u : on_edge) {
+          Quadric bq = boundary_quadric(Vec3(S.pos[a]), Vec3(S.pos[b]), Vec3(S.source_normal[u]), options.boundary_weight);
+          S.quadric[a] += bq;
+          S.quadric[b] += bq;
+        }
+        for (auto [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
+          if (border_count[v] < 2) S.border_nbr[v][border_count[v]] = w;
+          ++border_count[v];
+        }
       }
+      S.heap.v.push_back({0.0f, a, b, 0});  // evaluated once the kinds are known
     }
-    s = e;
-  }
   for (uint32_t v = 0; v < np; ++v) {
     if (nonmanifold[v] || (border_count[v] != 0 && border_count[v] != 2)) S.kind[v] = Kind::locked;
     else if (border_count[v] == 2) S.kind[v] = Kind::border;
     out.locked_positions += S.kind[v] == Kind::locked;
   }
-  for (auto [a, b] : edges) S.push(a, b, 0);
+  for (HeapEntry& h : S.heap.v) {
+    Candidate c[3];
+    int n = S.candidates(h.a, h.b, c);
+    h.cost = n ? float(c[0].cost) : INFINITY;
+  }
+  std::erase_if(S.heap.v, [](const HeapEntry& h) { return h.cost == INFINITY; });  // neither end may move
+  S.heap.build();
 
   // The stops.
   size_t target = 0;
@@ -373,19 +453,32 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   double max_cost = options.max_error ? std::pow(*options.max_error * out.diagonal, 2) : INFINITY;
   double worst = 0;
   while (!S.heap.empty() && S.alive_count > target) {
-    std::pop_heap(S.heap.begin(), S.heap.end(), std::greater<>());
-    HeapEntry h = S.heap.back();
-    S.heap.pop_back();
-    if (!S.alive_pos[h.a] || !S.alive_pos[h.b] || S.version[h.a] != h.version_a || S.version[h.b] != h.version_b) continue;
+    HeapEntry h = S.heap.pop();
+    // Lazy invalidation: an entry whose endpoints changed since it was pushed (a version moved
+    // on, or an endpoint was merged away) is evaluated again and pushed back; only an
+    // up-to-date entry collapses. Edges survive collapses (r's edges become k's), so the
+    // entries of r's edges stand for the new edges of k.
+    uint32_t a = S.find(h.a), b = S.find(h.b);
+    if (a == b) continue;
     Candidate c[3];
-    int n = S.candidates(h.a, h.b, c);
-    if (h.option >= n) continue;
-    if (c[h.option].cost > max_cost) break;  // the heap holds nothing cheaper
-    if (S.collapse(h.a, h.b, c[h.option])) {
+    int n = S.candidates(a, b, c);
+    int option = h.option();
+    if (a != h.a || b != h.b || S.version[a] + S.version[b] != h.stamp()) {
+      // Stale: collapse now only if its fresh cost still comes first, else push it back.
+      if (n == 0) continue;
+      option = 0;
+      if (!S.heap.empty() && float(c[0].cost) > S.heap.top().cost) {
+        S.heap.push({float(c[0].cost), a, b, (S.version[a] + S.version[b]) << 2});
+        continue;
+      }
+    }
+    if (option >= n) continue;
+    if (c[option].cost > max_cost) break;  // the heap holds nothing cheaper
+    if (S.collapse(a, b, c[option])) {
       ++out.collapses;
-      worst = std::max(worst, c[h.option].cost);
+      worst = std::max(worst, c[option].cost);
     } else {
-      S.push(h.a, h.b, h.option + 1);  // the next candidate of this edge, at its own cost
+      S.push(a, b, option + 1);  // the next candidate of this edge, at its own cost
     }
   }
   out.error = out.diagonal > 0 ? std::sqrt(worst) / out.diagonal : 0.0;
@@ -397,11 +490,12 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   std::vector<uint32_t> remap(mesh.positions.size(), kNone);
   std::vector<uint32_t> source;
   for (uint32_t t = 0; t < nt; ++t) {
-    if (!S.alive_tri[t]) continue;
-    for (uint32_t w : S.tri[t]) {
+    if (!S.alive(t)) continue;
+    for (int i = 0; i < 3; ++i) {
+      uint32_t w = S.cw[3 * t + i];
       if (remap[w] == kNone) {
         remap[w] = uint32_t(out.mesh.positions.size());
-        out.mesh.positions.push_back(Vec3(S.pos[S.wedge_pos[w]]));
+        out.mesh.positions.push_back(Vec3(S.pos[S.cp[3 * t + i]]));
         if (!S.normal.empty()) out.mesh.normals.push_back(S.normal[w]);
         if (!S.uv.empty()) out.mesh.uvs.push_back(S.uv[w]);
       }

@@ -22,8 +22,11 @@
 //    interpolated), or a onto b / b onto a (half-edge collapse, attributes of the kept
 //    wedges). The cost of a candidate at x is the mean quadric error (Qa + Qb)(x) /
 //    (Qa + Qb).weight, a squared distance; the cheapest candidate of every edge sits in a
-//    min-heap with the versions of both endpoints (a changed endpoint makes the entry stale:
-//    lazy invalidation).
+//    min-heap with the versions of both endpoints. Lazy invalidation: a collapse pushes
+//    nothing; an entry popped with a changed endpoint (its version moved on, or it was merged
+//    into another position) is evaluated afresh and pushed back, and only an up-to-date entry
+//    collapses. The order is therefore that of the costs as they were when pushed, which the
+//    re-evaluation corrects before anything collapses.
 //  - A collapse is refused when it would break manifoldness (the link condition: the two
 //    positions share exactly the neighbours of the triangles on the edge), turn any
 //    remaining triangle by 90 degrees or more (against its current normal and against the
