@@ -23,12 +23,12 @@ struct Candidate {
   double cost;  // mean squared distance to the quadric's planes
 };
 
-// 16 bytes. Versions only grow, so version[a] + version[b] equals the sum stored at push time
+// 16 bytes. Versions only grow, so version(a) + version(b) equals the sum stored at push time
 // exactly when neither endpoint changed since.
 struct HeapEntry {
   float cost;
   uint32_t a, b;
-  uint32_t stamp_option;  // (version[a] + version[b]) << 2 | the candidate's index, cheapest first
+  uint32_t stamp_option;  // (version(a) + version(b)) << 2 | the candidate's index, cheapest first
   uint32_t stamp() const { return stamp_option >> 2; }
   int option() const { return int(stamp_option & 3); }
   bool operator>(const HeapEntry& o) const { return cost > o.cost; }
@@ -113,20 +113,30 @@ Status check_input(const Mesh& m, const SimplifyOptions& o, const std::vector<in
 
 // The working state of one simplification.
 struct Simplifier {
-  // Positions (welded vertices).
-  std::vector<glm::dvec3> pos;
-  std::vector<Quadric> quadric;
-  std::vector<Kind> kind;
+  // Positions (welded vertices), what a candidate's evaluation reads kept together (one
+  // position's fields share 2 or 3 cache lines instead of 7 separate arrays).
+  struct Vertex {
+    Quadric quadric;
+    glm::dvec3 pos;
+    uint32_t head = kNone;     // the first corner at it (a list through Corner::next)
+    std::array<uint32_t, 2> border_nbr{kNone, kNone};  // border vertices: the two border neighbours
+    Kind kind = Kind::interior;
+  };
+  std::vector<Vertex> vx;
+  // Apart, as they are read for every heap entry popped: 4 bytes a position.
   std::vector<uint32_t> version;
   std::vector<uint32_t> merged_into;  // union-find: a removed position's survivor, else itself
-  std::vector<std::array<uint32_t, 2>> border_nbr;  // border vertices: the two border neighbours
-  std::vector<uint32_t> head;  // each position's first corner (list through corner_next)
   // Wedges (the input vertices).
   std::vector<Vec3> normal;
   std::vector<Vec2> uv;
-  // Corners: corner 3 t + i is triangle t's i-th; its wedge and position (cp[3 t] = kNone:
+  // Corners: corner 3 t + i is triangle t's i-th; its wedge and position (cor[3 t].p = kNone:
   // triangle t is gone).
-  std::vector<uint32_t> cw, cp, corner_next;
+  struct Corner {
+    uint32_t p;     // position
+    uint32_t w;     // wedge
+    uint32_t next;  // the next corner at the same position, or kNone
+  };
+  std::vector<Corner> cor;  // a triangle's three corners share one or two cache lines
   std::vector<glm::dvec3> source_normal;  // unit normal of the input triangle
   size_t alive_count = 0;
   MinHeap heap;
@@ -138,43 +148,43 @@ struct Simplifier {
     while (merged_into[v] != v) v = merged_into[v] = merged_into[merged_into[v]];  // path halving
     return v;
   }
-  bool alive(uint32_t t) const { return cp[3 * t] != kNone; }
-  bool has(uint32_t t, uint32_t q) const { return cp[3 * t] == q || cp[3 * t + 1] == q || cp[3 * t + 2] == q; }
+  bool alive(uint32_t t) const { return cor[3 * t].p != kNone; }
+  bool has(uint32_t t, uint32_t q) const { return cor[3 * t].p == q || cor[3 * t + 1].p == q || cor[3 * t + 2].p == q; }
   bool is_border_edge(uint32_t a, uint32_t b) const {
-    if (kind[a] == Kind::border) return border_nbr[a][0] == b || border_nbr[a][1] == b;
-    if (kind[b] == Kind::border) return border_nbr[b][0] == a || border_nbr[b][1] == a;
+    if (vx[a].kind == Kind::border) return vx[a].border_nbr[0] == b || vx[a].border_nbr[1] == b;
+    if (vx[b].kind == Kind::border) return vx[b].border_nbr[0] == a || vx[b].border_nbr[1] == a;
     return false;  // both locked or interior: never collapsed along a border anyway
   }
   // Calls f(t) for each live triangle at v, unlinking the corners of dead ones on the way.
   template <class F>
   void each_triangle(uint32_t v, F&& f) {
-    uint32_t* link = &head[v];
+    uint32_t* link = &vx[v].head;
     while (*link != kNone) {
       uint32_t c = *link;
       if (!alive(c / 3)) {
-        *link = corner_next[c];
+        *link = cor[c].next;
         continue;
       }
       f(c / 3);
-      link = &corner_next[c];
+      link = &cor[c].next;
     }
   }
 
   // The candidates of edge (a, b), cheapest first (empty: neither end may move).
   int candidates(uint32_t a, uint32_t b, Candidate out[3]) const {
-    Quadric q = quadric[a];
-    q += quadric[b];
+    Quadric q = vx[a].quadric;
+    q += vx[b].quadric;
     bool border = is_border_edge(a, b);
     auto can_move = [&](uint32_t v) {
-      return kind[v] == Kind::interior || (kind[v] == Kind::border && border);
+      return vx[v].kind == Kind::interior || (vx[v].kind == Kind::border && border);
     };
     int n = 0;
-    if (can_move(a) && can_move(b) && kind[a] == kind[b]) {
-      glm::dvec3 x = optimal_position(q, pos[a], pos[b]);
+    if (can_move(a) && can_move(b) && vx[a].kind == vx[b].kind) {
+      glm::dvec3 x = optimal_position(q, vx[a].pos, vx[b].pos);
       out[n++] = {Move::both, x, quadric_mean_error(q, x)};
     }
-    if (can_move(a)) out[n++] = {Move::a_onto_b, pos[b], quadric_mean_error(q, pos[b])};
-    if (can_move(b)) out[n++] = {Move::b_onto_a, pos[a], quadric_mean_error(q, pos[a])};
+    if (can_move(a)) out[n++] = {Move::a_onto_b, vx[b].pos, quadric_mean_error(q, vx[b].pos)};
+    if (can_move(b)) out[n++] = {Move::b_onto_a, vx[a].pos, quadric_mean_error(q, vx[a].pos)};
     for (int i = 1; i < n; ++i)  // insertion sort of at most 3, stable
       for (int j = i; j > 0 && out[j].cost < out[j - 1].cost; --j) std::swap(out[j], out[j - 1]);
     return n;
@@ -193,7 +203,7 @@ struct Simplifier {
     out.clear();
     each_triangle(v, [&](uint32_t t) {
       for (int i = 0; i < 3; ++i)
-        if (cp[3 * t + i] != v) out.push_back(cp[3 * t + i]);
+        if (cor[3 * t + i].p != v) out.push_back(cor[3 * t + i].p);
     });
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());
@@ -206,9 +216,9 @@ struct Simplifier {
     each_triangle(v, [&](uint32_t t) {
       if (bad || has(t, other)) return;
       glm::dvec3 q[3], r[3];
-      for (int i = 0; i < 3; ++i) q[i] = r[i] = pos[cp[3 * t + i]];
+      for (int i = 0; i < 3; ++i) q[i] = r[i] = vx[cor[3 * t + i].p].pos;
       for (int i = 0; i < 3; ++i)
-        if (cp[3 * t + i] == v) r[i] = x;
+        if (cor[3 * t + i].p == v) r[i] = x;
       glm::dvec3 n0 = glm::cross(q[1] - q[0], q[2] - q[0]);
       glm::dvec3 n1 = glm::cross(r[1] - r[0], r[2] - r[0]);
       double longest = std::max({glm::dot(r[1] - r[0], r[1] - r[0]), glm::dot(r[2] - r[1], r[2] - r[1]),
@@ -232,7 +242,7 @@ struct Simplifier {
       if (!has(t, k)) return;
       shared.push_back(t);
       for (int i = 0; i < 3; ++i)
-        if (cp[3 * t + i] != r && cp[3 * t + i] != k) opposite.push_back(cp[3 * t + i]);
+        if (cor[3 * t + i].p != r && cor[3 * t + i].p != k) opposite.push_back(cor[3 * t + i].p);
     });
     if (shared.empty()) return false;  // no longer an edge
     std::sort(opposite.begin(), opposite.end());
@@ -252,17 +262,17 @@ struct Simplifier {
     // along its seam, each side onto its own side).
     wedge_map.clear();
     bool unmatched = false;
-    for (uint32_t cr = head[r]; cr != kNone; cr = corner_next[cr]) {  // dead ones already unlinked
-      uint32_t w = cw[cr];
+    for (uint32_t cr = vx[r].head; cr != kNone; cr = cor[cr].next) {  // dead ones already unlinked
+      uint32_t w = cor[cr].w;
       bool known = false;
       for (auto& m : wedge_map) known |= m.first == w;
       if (known) continue;
       uint32_t match = kNone;
       for (uint32_t s : shared)
         for (int j = 0; j < 3; ++j)
-          if (cw[3 * s + j] == w)
+          if (cor[3 * s + j].w == w)
             for (int l = 0; l < 3; ++l)
-              if (cp[3 * s + l] == k) match = cw[3 * s + l];
+              if (cor[3 * s + l].p == k) match = cor[3 * s + l].w;
       if (match == kNone) unmatched = true;
       wedge_map.push_back({w, match});
     }
@@ -272,8 +282,8 @@ struct Simplifier {
 
     // Apply.
     if (c.move == Move::both) {  // interpolate the matched wedges' attributes
-      glm::dvec3 e = pos[r] - pos[k];
-      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      glm::dvec3 e = vx[r].pos - vx[k].pos;
+      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - vx[k].pos, e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
       for (auto [wr, wk] : wedge_map) {
         if (!normal.empty()) {
           Vec3 n = glm::mix(normal[wk], normal[wr], float(s));
@@ -283,37 +293,37 @@ struct Simplifier {
         if (!uv.empty()) uv[wk] = glm::mix(uv[wk], uv[wr], float(s));
       }
     }
-    for (uint32_t t : shared) cp[3 * t] = kNone, --alive_count;
+    for (uint32_t t : shared) cor[3 * t].p = kNone, --alive_count;
     // r's corners move to k: new wedge and position, then r's list is put in front of k's.
-    uint32_t* link = &head[r];
+    uint32_t* link = &vx[r].head;
     while (*link != kNone) {
       uint32_t cr = *link;
       if (!alive(cr / 3)) {
-        *link = corner_next[cr];
+        *link = cor[cr].next;
         continue;
       }
       for (auto [wr, wk] : wedge_map)
-        if (cw[cr] == wr) cw[cr] = wk;
-      cp[cr] = k;
-      link = &corner_next[cr];
+        if (cor[cr].w == wr) cor[cr].w = wk;
+      cor[cr].p = k;
+      link = &cor[cr].next;
     }
-    *link = head[k];
-    head[k] = head[r];
-    head[r] = kNone;
+    *link = vx[k].head;
+    vx[k].head = vx[r].head;
+    vx[r].head = kNone;
     // Border bookkeeping: r's border neighbours now border k.
-    if (kind[r] == Kind::border) {
-      for (uint32_t n : border_nbr[r]) {
+    if (vx[r].kind == Kind::border) {
+      for (uint32_t n : vx[r].border_nbr) {
         if (n == k) continue;
-        if (kind[n] == Kind::border)
-          for (uint32_t& m : border_nbr[n])
+        if (vx[n].kind == Kind::border)
+          for (uint32_t& m : vx[n].border_nbr)
             if (m == r) m = k;
-        if (kind[k] == Kind::border)
-          for (uint32_t& m : border_nbr[k])
+        if (vx[k].kind == Kind::border)
+          for (uint32_t& m : vx[k].border_nbr)
             if (m == r) m = n;
       }
     }
-    quadric[k] += quadric[r];
-    pos[k] = c.position;
+    vx[k].quadric += vx[r].quadric;
+    vx[k].pos = c.position;
     ++version[k];
     merged_into[r] = k;  // the heap's entries naming r now mean k (found when popped)
     return true;
@@ -332,7 +342,10 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   out.diagonal = glm::length(box.hi - box.lo);
 
   Simplifier S;
-  // Weld bit-identical positions (-0 counts as +0): sort the vertices by their bits.
+  // Weld bit-identical positions (-0 counts as +0): sort the vertices by their bits, then
+  // number the positions in the order of their first vertex, so positions keep the input's
+  // locality (the order of the vertex array, which follows the triangles in a mesh made for
+  // rendering); numbered by coordinate, every pass over the triangles would miss the cache.
   std::vector<uint32_t> wedge_pos(mesh.positions.size());
   {
     size_t nv = mesh.positions.size();
@@ -343,19 +356,26 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       keys[i][3] = uint32_t(i);
     }
     std::sort(keys.begin(), keys.end());
+    std::vector<uint32_t> first(nv);  // each vertex's group's first (lowest) vertex
+    for (size_t i = 0, g = 0; i < nv; ++i) {
+      if (i == 0 || std::memcmp(keys[i].data(), keys[i - 1].data(), 12) != 0) g = keys[i][3];
+      first[keys[i][3]] = uint32_t(g);
+    }
     for (size_t i = 0; i < nv; ++i) {
-      if (i == 0 || std::memcmp(keys[i].data(), keys[i - 1].data(), 12) != 0)
-        S.pos.push_back(glm::dvec3(mesh.positions[keys[i][3]] + Vec3(0.0f)));
-      wedge_pos[keys[i][3]] = uint32_t(S.pos.size() - 1);
+      if (first[i] == i) {
+        wedge_pos[i] = uint32_t(S.vx.size());
+        S.vx.push_back({.pos = glm::dvec3(mesh.positions[i] + Vec3(0.0f))});
+      } else {
+        wedge_pos[i] = wedge_pos[first[i]];
+      }
     }
   }
-  size_t np = S.pos.size();
+  size_t np = S.vx.size();
   S.normal = mesh.normals;
   S.uv = mesh.uvs;
   std::vector<int> material;
   material.reserve(n_in);
-  S.cw.reserve(3 * n_in);
-  S.cp.reserve(3 * n_in);
+  S.cor.reserve(3 * n_in);
   out.source_triangle.reserve(n_in);
   for (size_t t = 0; t < n_in; ++t) {
     uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
@@ -364,30 +384,24 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       ++out.dropped_degenerate;
       continue;
     }
-    S.cw.insert(S.cw.end(), {w[0], w[1], w[2]});
-    S.cp.insert(S.cp.end(), {a, b, c});
+    S.cor.insert(S.cor.end(), {{a, w[0], kNone}, {b, w[1], kNone}, {c, w[2], kNone}});
     out.source_triangle.push_back(uint32_t(t));
     material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
   }
-  uint32_t nt = uint32_t(S.cp.size() / 3);
+  uint32_t nt = uint32_t(S.cor.size() / 3);
   S.alive_count = nt;
-  S.quadric.assign(np, Quadric{});
-  S.kind.assign(np, Kind::interior);
   S.version.assign(np, 0);
-  S.border_nbr.assign(np, {kNone, kNone});
   S.merged_into.resize(np);
   for (uint32_t v = 0; v < np; ++v) S.merged_into[v] = v;
-  S.head.assign(np, kNone);
-  S.corner_next.resize(3 * size_t(nt));
-  for (uint32_t c = 3 * nt; c-- > 0;) S.corner_next[c] = S.head[S.cp[c]], S.head[S.cp[c]] = c;  // lists in corner order
+  for (uint32_t c = 3 * nt; c-- > 0;) S.cor[c].next = S.vx[S.cor[c].p].head, S.vx[S.cor[c].p].head = c;  // lists in corner order
   S.source_normal.resize(nt);
   for (uint32_t t = 0; t < nt; ++t) {
-    glm::dvec3 q[3] = {S.pos[S.cp[3 * t]], S.pos[S.cp[3 * t + 1]], S.pos[S.cp[3 * t + 2]]};
+    glm::dvec3 q[3] = {S.vx[S.cor[3 * t].p].pos, S.vx[S.cor[3 * t + 1].p].pos, S.vx[S.cor[3 * t + 2].p].pos};
     glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
     double len = glm::length(n);
     S.source_normal[t] = len > 0 ? n / len : glm::dvec3(0.0);
     Quadric fq = triangle_quadric(Vec3(q[0]), Vec3(q[1]), Vec3(q[2]));
-    for (int i = 0; i < 3; ++i) S.quadric[S.cp[3 * t + i]] += fq;
+    for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
   }
   // Edges: each found once, from the lowest-numbered triangle on it, by walking the triangles
   // at one end for those that also hold the other.
@@ -396,10 +410,10 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   std::vector<uint32_t> on_edge;
   for (uint32_t t = 0; t < nt; ++t)
     for (int i = 0; i < 3; ++i) {
-      uint32_t a = S.cp[3 * t + i], b = S.cp[3 * t + (i + 1) % 3];
+      uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
       on_edge.clear();
       bool first = true;
-      for (uint32_t c = S.head[a]; c != kNone; c = S.corner_next[c])
+      for (uint32_t c = S.vx[a].head; c != kNone; c = S.cor[c].next)
         if (S.has(c / 3, b)) {
           on_edge.push_back(c / 3);
           first &= c / 3 >= t;
@@ -413,30 +427,30 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
         border = true;
       } else {
         uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
-        int j = S.cp[3 * u] == a ? 0 : S.cp[3 * u + 1] == a ? 1 : 2;
+        int j = S.cor[3 * u].p == a ? 0 : S.cor[3 * u + 1].p == a ? 1 : 2;
         // Consistently wound neighbours run the edge in opposite directions: b -> a in u.
-        bool opposite = S.cp[3 * u + (j + 2) % 3] == b;
+        bool opposite = S.cor[3 * u + (j + 2) % 3].p == b;
         int jb = opposite ? (j + 2) % 3 : (j + 1) % 3;
-        border = !opposite || S.cw[3 * u + j] != S.cw[3 * t + i] || S.cw[3 * u + jb] != S.cw[3 * t + (i + 1) % 3] ||
+        border = !opposite || S.cor[3 * u + j].w != S.cor[3 * t + i].w || S.cor[3 * u + jb].w != S.cor[3 * t + (i + 1) % 3].w ||
                  material[u] != material[t];
       }
       if (border) {
         for (uint32_t u : on_edge) {
-          Quadric bq = boundary_quadric(Vec3(S.pos[a]), Vec3(S.pos[b]), Vec3(S.source_normal[u]), options.boundary_weight);
-          S.quadric[a] += bq;
-          S.quadric[b] += bq;
+          Quadric bq = boundary_quadric(Vec3(S.vx[a].pos), Vec3(S.vx[b].pos), Vec3(S.source_normal[u]), options.boundary_weight);
+          S.vx[a].quadric += bq;
+          S.vx[b].quadric += bq;
         }
         for (auto [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
-          if (border_count[v] < 2) S.border_nbr[v][border_count[v]] = w;
+          if (border_count[v] < 2) S.vx[v].border_nbr[border_count[v]] = w;
           ++border_count[v];
         }
       }
       S.heap.v.push_back({0.0f, a, b, 0});  // evaluated once the kinds are known
     }
   for (uint32_t v = 0; v < np; ++v) {
-    if (nonmanifold[v] || (border_count[v] != 0 && border_count[v] != 2)) S.kind[v] = Kind::locked;
-    else if (border_count[v] == 2) S.kind[v] = Kind::border;
-    out.locked_positions += S.kind[v] == Kind::locked;
+    if (nonmanifold[v] || (border_count[v] != 0 && border_count[v] != 2)) S.vx[v].kind = Kind::locked;
+    else if (border_count[v] == 2) S.vx[v].kind = Kind::border;
+    out.locked_positions += S.vx[v].kind == Kind::locked;
   }
   for (HeapEntry& h : S.heap.v) {
     Candidate c[3];
@@ -492,10 +506,10 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   for (uint32_t t = 0; t < nt; ++t) {
     if (!S.alive(t)) continue;
     for (int i = 0; i < 3; ++i) {
-      uint32_t w = S.cw[3 * t + i];
+      uint32_t w = S.cor[3 * t + i].w;
       if (remap[w] == kNone) {
         remap[w] = uint32_t(out.mesh.positions.size());
-        out.mesh.positions.push_back(Vec3(S.pos[S.cp[3 * t + i]]));
+        out.mesh.positions.push_back(Vec3(S.vx[S.cor[3 * t + i].p].pos));
         if (!S.normal.empty()) out.mesh.normals.push_back(S.normal[w]);
         if (!S.uv.empty()) out.mesh.uvs.push_back(S.uv[w]);
       }
