@@ -20,7 +20,8 @@ enum class Move : uint8_t { both, a_onto_b, b_onto_a };
 struct Candidate {
   Move move;
   glm::dvec3 position;
-  double cost;  // mean squared distance to the quadric's planes
+  double cost;   // the heap's order: error + the normal penalty
+  double error;  // mean squared distance to the quadric's planes
 };
 
 // 16 bytes. Versions only grow, so version(a) + version(b) equals the sum stored at push time
@@ -121,7 +122,9 @@ struct Simplifier {
     uint32_t head = kNone;     // the first corner at it (a list through Corner::next)
     std::array<uint32_t, 2> border_nbr{kNone, kNone};  // border vertices: the two border neighbours
     Kind kind = Kind::interior;
+    Vec3 normal{0.0f};  // the normal of the position's first wedge (the normal penalty's)
   };
+  double normal_weight = 0;
   std::vector<Vertex> vx;
   // Apart, as they are read for every heap entry popped: 4 bytes a position.
   std::vector<uint32_t> version;
@@ -178,13 +181,25 @@ struct Simplifier {
     auto can_move = [&](uint32_t v) {
       return vx[v].kind == Kind::interior || (vx[v].kind == Kind::border && border);
     };
+    // The normal penalty: normal_weight |n_a - n_b|^2 |a - b|^2, a squared length like the
+    // error, large where a collapse would stretch one normal over a crease.
+    glm::dvec3 e = vx[a].pos - vx[b].pos;
+    Vec3 dn = vx[a].normal - vx[b].normal;
+    double penalty = normal_weight * double(glm::dot(dn, dn)) * glm::dot(e, e);
     int n = 0;
     if (can_move(a) && can_move(b) && vx[a].kind == vx[b].kind) {
       glm::dvec3 x = optimal_position(q, vx[a].pos, vx[b].pos);
-      out[n++] = {Move::both, x, quadric_mean_error(q, x)};
+      double err = quadric_mean_error(q, x);
+      out[n++] = {Move::both, x, err + penalty, err};
     }
-    if (can_move(a)) out[n++] = {Move::a_onto_b, vx[b].pos, quadric_mean_error(q, vx[b].pos)};
-    if (can_move(b)) out[n++] = {Move::b_onto_a, vx[a].pos, quadric_mean_error(q, vx[a].pos)};
+    if (can_move(a)) {
+      double err = quadric_mean_error(q, vx[b].pos);
+      out[n++] = {Move::a_onto_b, vx[b].pos, err + penalty, err};
+    }
+    if (can_move(b)) {
+      double err = quadric_mean_error(q, vx[a].pos);
+      out[n++] = {Move::b_onto_a, vx[a].pos, err + penalty, err};
+    }
     for (int i = 1; i < n; ++i)  // insertion sort of at most 3, stable
       for (int j = i; j > 0 && out[j].cost < out[j - 1].cost; --j) std::swap(out[j], out[j - 1]);
     return n;
@@ -322,6 +337,12 @@ struct Simplifier {
             if (m == r) m = n;
       }
     }
+    if (c.move == Move::both) {
+      glm::dvec3 e = vx[r].pos - vx[k].pos;
+      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - vx[k].pos, e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      Vec3 nn = glm::mix(vx[k].normal, vx[r].normal, float(s));
+      if (glm::length(nn) > 0) vx[k].normal = glm::normalize(nn);
+    }
     vx[k].quadric += vx[r].quadric;
     vx[k].pos = c.position;
     ++version[k];
@@ -364,7 +385,9 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     for (size_t i = 0; i < nv; ++i) {
       if (first[i] == i) {
         wedge_pos[i] = uint32_t(S.vx.size());
-        S.vx.push_back({.pos = glm::dvec3(mesh.positions[i] + Vec3(0.0f))});
+        S.vx.emplace_back();
+        S.vx.back().pos = glm::dvec3(mesh.positions[i] + Vec3(0.0f));
+        if (!mesh.normals.empty()) S.vx.back().normal = mesh.normals[i];
       } else {
         wedge_pos[i] = wedge_pos[first[i]];
       }
@@ -372,6 +395,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   }
   size_t np = S.vx.size();
   S.normal = mesh.normals;
+  S.normal_weight = mesh.normals.empty() ? 0.0 : options.normal_weight;
   S.uv = mesh.uvs;
   std::vector<int> material;
   material.reserve(n_in);
@@ -487,10 +511,10 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       }
     }
     if (option >= n) continue;
-    if (c[option].cost > max_cost) break;  // the heap holds nothing cheaper
+    if (c[option].error > max_cost) break;  // (nearly: the order includes the normal penalty)
     if (S.collapse(a, b, c[option])) {
       ++out.collapses;
-      worst = std::max(worst, c[option].cost);
+      worst = std::max(worst, c[option].error);
     } else {
       S.push(a, b, option + 1);  // the next candidate of this edge, at its own cost
     }

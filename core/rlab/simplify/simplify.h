@@ -21,7 +21,12 @@
 //    interior, or both border on a border edge; the attributes of matching wedges are
 //    interpolated), or a onto b / b onto a (half-edge collapse, attributes of the kept
 //    wedges). The cost of a candidate at x is the mean quadric error (Qa + Qb)(x) /
-//    (Qa + Qb).weight, a squared distance; the cheapest candidate of every edge sits in a
+//    (Qa + Qb).weight, a squared distance (the boundary planes do not count in the weight:
+//    they constrain, they are no surface), plus, for the order only, a normal penalty
+//    normal_weight |n_a - n_b|^2 |a - b|^2 (the normals of the positions' first wedges), a
+//    much simplified stand-in for G&H 1998's attribute quadrics that keeps a crease's
+//    bent normals from being stretched over large triangles (fandisk at 10 %: image RMSE
+//    0.040 -> 0.026). The cheapest candidate of every edge sits in a
 //    min-heap with the versions of both endpoints. Lazy invalidation: a collapse pushes
 //    nothing; an entry popped with a changed endpoint (its version moved on, or it was merged
 //    into another position) is evaluated afresh and pushed back, and only an up-to-date entry
@@ -53,6 +58,9 @@ struct SimplifyOptions {
   std::optional<size_t> target_triangles;   // >= 1
   std::optional<double> max_error;          // relative to the bounding-box diagonal, >= 0
   double boundary_weight = 100.0;           // G&H sec. 6 constraint planes, relative to area
+  // Added to the order (not to the error): normal_weight |n_a - n_b|^2 |a - b|^2, so edges
+  // across a change of normal collapse late (0: geometry only; ignored without normals).
+  double normal_weight = 0.05;
 };
 
 struct SimplifiedMesh {
