@@ -239,6 +239,31 @@ TEST_CASE("source ids: every output triangle names an input triangle nearby with
   CHECK(parts[0].indices.size() + parts[1].indices.size() == s->mesh.indices.size());
 }
 
+TEST_CASE("normals: recomputed when the input's are the area-weighted ones, else kept") {
+  Mesh analytic = closed_sphere(32, 16);  // normals = the sphere's, not area-weighted
+  Mesh computed = analytic;
+  compute_vertex_normals(computed);
+  SimplifyOptions o;
+  o.ratio = 0.3;
+  auto a = simplify(analytic, o), c = simplify(computed, o);
+  REQUIRE(a);
+  REQUIRE(c);
+  CHECK_FALSE(a->normals_recomputed);
+  CHECK(c->normals_recomputed);
+  Mesh expect = c->mesh;
+  compute_vertex_normals(expect);
+  for (size_t i = 0; i < expect.normals.size(); ++i) CHECK(c->mesh.normals[i] == expect.normals[i]);
+  // Kept normals stay unit vectors of the analytic field near their vertex.
+  for (size_t i = 0; i < a->mesh.normals.size(); ++i) {
+    CHECK(std::abs(glm::length(a->mesh.normals[i]) - 1.0f) < 1e-5f);
+    CHECK(glm::dot(a->mesh.normals[i], glm::normalize(a->mesh.positions[i])) > 0.9f);
+  }
+  o.normals = rlab::simp::NormalMode::keep;
+  auto k = simplify(computed, o);
+  REQUIRE(k);
+  CHECK_FALSE(k->normals_recomputed);
+}
+
 TEST_CASE("bad input: empty mesh, ratio 0 or above 1, NaN, no stop; non-manifold edges lock") {
   Mesh m = grid_square(2);
   SimplifyOptions o;

@@ -14,7 +14,10 @@
 //    mesh from the same camera: colour RMSE (linear, clamped, over every pixel of every view)
 //    and silhouette pixels (background in one image and not in the other), per view.
 // meshopt_simplify is called with target_error = 1 (no error stop), options 0, on the same
-// index and position arrays; it keeps the wedges' attributes (it only removes vertices).
+// index and position arrays; it keeps the wedges' attributes (it only removes vertices). Its
+// level gets the same normals policy as ours: recomputed area-weighted when ours were
+// (simplify.h NormalMode::automatic: the mesh's normals were the loader's area-weighted
+// ones), so the image error compares the geometry the two chose.
 #include "bench.h"
 
 #include "cli/assets.h"
@@ -223,6 +226,7 @@ int bench_lod(const std::vector<std::string>& args) {
 
     for (double ratio : o.ratios) {
       size_t target = std::max<size_t>(1, size_t(std::llround(ratio * double(n))));
+      bool recomputed = false;  // whether our level's normals were recomputed
       auto measure = [&](const std::string& method, const simp::SimplifiedMesh& result, std::vector<double>& wall,
                          std::vector<double>& cpu) {
         Row row;
@@ -245,6 +249,7 @@ int bench_lod(const std::vector<std::string>& args) {
         so.target_triangles = target;
         std::vector<double> wall, cpu;
         std::optional<simp::SimplifiedMesh> result;
+        recomputed = false;
         for (int r = 0; r < o.runs; ++r) {
           double c0 = thread_cpu_ms();
           auto t0 = Clock::now();
@@ -257,6 +262,7 @@ int bench_lod(const std::vector<std::string>& args) {
           }
           result = std::move(*s);
         }
+        recomputed = result->normals_recomputed;
         if (!measure("ours", *result, wall, cpu)) return 1;
       }
 #ifdef RLAB_HAVE_MESHOPTIMIZER
@@ -277,6 +283,10 @@ int bench_lod(const std::vector<std::string>& args) {
         mo.mesh.indices.assign(out.begin(), out.begin() + long(count));
         for (size_t t = 0; t < count / 3; ++t) mo.triangle_material.push_back(vertex_material[out[3 * t]]);
         mo.source_triangle.assign(count / 3, 0);
+        if (recomputed) {  // the same normals policy as ours (simplify.h NormalMode::automatic)
+          mo.mesh.normals.clear();
+          compute_vertex_normals(mo.mesh);
+        }
         if (!measure("meshopt", mo, wall, cpu)) return 1;
       }
 #endif

@@ -543,6 +543,23 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     out.triangle_material.push_back(material[t]);
   }
   out.source_triangle = std::move(source);
+  // Normals: recomputed when the input's are the area-weighted ones (what the loaders compute
+  // for a file without normals), so the level is shaded as its file would be; else kept.
+  bool recompute = options.normals == NormalMode::recompute;
+  if (options.normals == NormalMode::automatic && !mesh.normals.empty()) {
+    Mesh computed;
+    computed.positions = mesh.positions;
+    computed.indices = mesh.indices;
+    compute_vertex_normals(computed);
+    recompute = true;
+    for (size_t i = 0; i < mesh.normals.size() && recompute; ++i)
+      recompute = glm::dot(mesh.normals[i], computed.normals[i]) > 0.9999f;
+  }
+  if (recompute && !out.mesh.normals.empty()) {
+    out.mesh.normals.clear();
+    compute_vertex_normals(out.mesh);
+  }
+  out.normals_recomputed = recompute && !out.mesh.normals.empty();
   return out;
 }
 

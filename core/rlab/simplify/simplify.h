@@ -52,6 +52,13 @@
 
 namespace rlab::simp {
 
+// What the output's normals are: the input's (interpolated where both ends of an edge moved),
+// or recomputed area-weighted from the simplified triangles (compute_vertex_normals, per
+// wedge). automatic: recomputed when the input's normals are themselves the area-weighted
+// ones (what the loaders compute for a file without normals: every course mesh but
+// suzanne), so a level is shaded as its own file would be.
+enum class NormalMode { automatic, keep, recompute };
+
 struct SimplifyOptions {
   // The stops; at least one must be given, the first reached ends the simplification.
   std::optional<double> ratio;              // target triangles = ratio * input, in (0, 1]
@@ -61,6 +68,7 @@ struct SimplifyOptions {
   // Added to the order (not to the error): normal_weight |n_a - n_b|^2 |a - b|^2, so edges
   // across a change of normal collapse late (0: geometry only; ignored without normals).
   double normal_weight = 0.05;
+  NormalMode normals = NormalMode::automatic;
 };
 
 struct SimplifiedMesh {
@@ -74,6 +82,7 @@ struct SimplifiedMesh {
   size_t locked_positions = 0;   // corners of borders and seams, non-manifold edges' ends
   size_t nonmanifold_edges = 0;  // edges with 3 or more triangles (their ends are locked)
   size_t dropped_degenerate = 0; // input triangles with a repeated position
+  bool normals_recomputed = false;
 };
 
 // Errors (one line naming the mesh): no triangles, indices not a multiple of 3 or out of
