@@ -126,7 +126,8 @@ int run_simplify(const std::vector<std::string>& args) {
                       {"collapses", result->collapses},
                       {"locked_positions", result->locked_positions},
                       {"nonmanifold_edges", result->nonmanifold_edges},
-                      {"dropped_degenerate", result->dropped_degenerate}};
+                      {"dropped_degenerate", result->dropped_degenerate},
+                      {"normals_recomputed", result->normals_recomputed}};
   if (!json_path.empty()) {
     std::string text_json = j.dump(2) + "\n";
     files.push_back({json_path, Bytes(text_json.begin(), text_json.end())});
