@@ -25,21 +25,24 @@
 //    they constrain, they are no surface), plus, for the order only, a normal penalty
 //    normal_weight |n_a - n_b|^2 |a - b|^2 (the normals of the positions' first wedges), a
 //    much simplified stand-in for G&H 1998's attribute quadrics that keeps a crease's
-//    bent normals from being stretched over large triangles (fandisk at 10 %: image RMSE
-//    0.040 -> 0.026). The cheapest candidate of every edge sits in a
+//    bent normals from being stretched over large triangles (fandisk at 10 % with its normals
+//    kept: image RMSE 0.040 -> 0.026). The cheapest candidate of every edge sits in a
 //    min-heap with the versions of both endpoints. Lazy invalidation: a collapse pushes
 //    nothing; an entry popped with a changed endpoint (its version moved on, or it was merged
-//    into another position) is evaluated afresh and pushed back, and only an up-to-date entry
-//    collapses. The order is therefore that of the costs as they were when pushed, which the
-//    re-evaluation corrects before anything collapses.
+//    into another position) is evaluated afresh: it collapses at once if its fresh cost still
+//    comes first, else it is pushed back. Nothing collapses on an out-of-date cost.
 //  - A collapse is refused when it would break manifoldness (the link condition: the two
 //    positions share exactly the neighbours of the triangles on the edge), turn any
 //    remaining triangle by 90 degrees or more (against its current normal and against the
 //    normal of its source triangle) or leave it with (almost) zero area (|cross| below 1e-6 of
 //    its longest edge squared).
 //  - Stop: when the triangle count reaches the target (or falls below it by one collapse's
-//    worth), or before the first collapse whose error sqrt(cost) exceeds max_error *
-//    bounding-box diagonal, or when no legal collapse is left.
+//    worth), or before the first collapse whose error (the distance part of the cost, square
+//    rooted) exceeds max_error * bounding-box diagonal, or when no legal collapse is left.
+//    SimplifiedMesh::error is the largest such error of the collapses done: it measures how
+//    far vertices moved from the input's planes, not the triangles' interiors, so it is below
+//    the measured Hausdorff distance (mesh_distance.h), by a factor of about 1.5 to 10 on the course
+//    meshes.
 //  - Input triangles with two vertices at one position are dropped on input.
 #pragma once
 
