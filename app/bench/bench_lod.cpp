@@ -226,7 +226,7 @@ int bench_lod(const std::vector<std::string>& args) {
 
     for (double ratio : o.ratios) {
       size_t target = std::max<size_t>(1, size_t(std::llround(ratio * double(n))));
-      bool recomputed = false;  // whether our level's normals were recomputed
+      [[maybe_unused]] bool recomputed = false;  // whether our level's normals were recomputed (for meshopt's)
       auto measure = [&](const std::string& method, const simp::SimplifiedMesh& result, std::vector<double>& wall,
                          std::vector<double>& cpu) {
         Row row;
