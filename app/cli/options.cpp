@@ -163,6 +163,26 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { return assign_opt(parse_float("--far", v), o.settings.far_plane); }},
       {"--camera", "FILE", "take the camera from a render.json written by `renderlab render`", false,
        [](O& o, S v) { o.camera_file = v; return ok_status(); }},
+      {"--warp-from", "FILE", "post-rendering warp: render at the camera of FILE (a render.json) with the overscan, warp to --camera's view", false,
+       [](O& o, S v) { o.warp_from = v; return ok_status(); }},
+      {"--warp", "rotation|depth", "with --warp-from: rotation only (homography) or depth-based reprojection (parallax, holes); default rotation", false,
+       [](O& o, S v) {
+         if (v != "rotation" && v != "depth") return Status(make_error("--warp: unknown method '" + v + "' (expected rotation|depth)"));
+         o.warp = v;
+         return ok_status();
+       }},
+      {"--overscan", "F", "with --warp-from: margin rendered on each side, a fraction of the width and height in [0, 2]; default 0.1", false,
+       [](O& o, S v) {
+         auto f = parse_float("--overscan", v);
+         if (!f) return Status(make_error(f.error()));
+         if (*f < 0.0f || *f > 2.0f) return Status(make_error("--overscan: " + v + " is out of range [0, 2]"));
+         o.overscan = *f;
+         return ok_status();
+       }},
+      {"--warp-fill", nullptr, "with --warp depth: fill the disocclusion holes from the farther neighbour on the row (counted all the same)", false,
+       [](O& o, S) { o.warp_fill = true; return ok_status(); }},
+      {"--compare", nullptr, "with --warp-from: also render fresh at the target view and record the warp's RMSE, pixels off and holes", false,
+       [](O& o, S) { o.compare = true; return ok_status(); }},
       {"--threads", "N", "worker threads, 0 = all cores (the output is identical for any N)", false,
        [](O& o, S v) { return assign(parse_int("--threads", v), o.settings.threads); }},
       {"--frames", "N", "render N times and report the median frame time; default 1", false,
@@ -214,6 +234,12 @@ Expected<RenderOptions> parse_options(const std::vector<std::string>& args, bool
     if (Status st = flag->apply(options, value); !st) return make_error(st.error());
   }
   if (Status st = validate(options.settings); !st) return make_error(st.error());
+  if (options.warp_from.empty() && (!options.warp.empty() || options.compare || options.warp_fill))
+    return make_error(std::string(!options.warp.empty() ? "--warp" : options.compare ? "--compare" : "--warp-fill") +
+                      ": needs --warp-from FILE (the camera the frame is rendered at)");
+  if (!options.warp_from.empty() && options.warp.empty()) options.warp = "rotation";
+  if (options.warp_fill && options.warp != "depth") return make_error("--warp-fill: only with --warp depth");
+  if (window && !options.warp_from.empty()) return make_error("--warp-from: `renderlab render` only, not the window");
   if (window && options.quit_after_frames < -1)
     return make_error("--quit-after-frames: must be >= 0");
   return options;

@@ -20,6 +20,13 @@ struct RenderOptions {
   std::string out_dir = "out";     // --out DIR
   std::string lab;                 // --lab NN: the lab's readable path instead of --algo
   std::string implementation = "student";  // --impl: the lab functions' implementation
+  // Post-rendering warp (core/rlab/warp): render at --warp-from's camera with the overscan
+  // margin, warp to --camera's (or the scene's) view.
+  std::string warp_from;           // --warp-from render.json: camera A
+  std::string warp;                // --warp rotation|depth (rotation when only --warp-from is given)
+  float overscan = 0.1f;           // --overscan F: fraction of the width / height added on each side
+  bool warp_fill = false;          // --warp-fill: the depth warp fills its holes
+  bool compare = false;            // --compare: a fresh render at the target view, and the errors
   // The window only:
   std::string screenshot;          // --screenshot FILE
   int quit_after_frames = -1;      // --quit-after-frames N

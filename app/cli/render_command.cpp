@@ -10,6 +10,9 @@
 #include <rlab/base/render.h>
 #include <rlab/image/depth_view.h>
 #include <rlab/sampling/sampling.h>
+#include <rlab/warp/depth_warp.h>
+#include <rlab/warp/rotation_warp.h>
+#include <rlab/warp/warp_error.h>
 
 #include <bench/bench.h>
 #include <framework/labs.h>
@@ -78,7 +81,7 @@ Expected<Camera> render_camera(const Scene& scene, const RenderOptions& o) {
 // render.json: what was rendered (scene, settings, camera), the frame's times and counters,
 // and the command line that renders it again.
 nlohmann::json render_json(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                           const Frame& frame) {
+                           const Frame& frame, const nlohmann::json& warp) {
   nlohmann::json j;
   j["renderlab"] = "render";
   j["scene"] = scene_label;
@@ -96,12 +99,23 @@ nlohmann::json render_json(const RenderOptions& o, const std::string& scene_labe
   if (o.settings.algorithm == "gl" && o.settings.aa == AntiAliasing::msaa && o.settings.samples > 1)
     j["multisample"] = gl_multisample_json(frame, o.settings);
   j["command"] = command_line(scene_label, o.settings);
+  if (!warp.is_null()) {
+    j["warp"] = warp;
+    j["warp_ms"] = warp["warp_ms"];
+    j["holes"] = warp["holes"];
+    j["source_render_ms"] = warp["source_render_ms"];
+    std::string c = command_line(scene_label, o.settings, o.camera_file) + " --warp-from " + o.warp_from + " --warp " + o.warp +
+                    " --overscan " + std::to_string(o.overscan);
+    if (o.warp_fill) c += " --warp-fill";
+    if (o.compare) c += " --compare";
+    j["command"] = c;
+  }
   return j;
 }
 
 // Encodes every output file, then writes all of them or none (write_files_atomic).
 Status write_outputs(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                     const Frame& frame) {
+                     const Frame& frame, const nlohmann::json& warp = nullptr) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
@@ -109,7 +123,7 @@ Status write_outputs(const RenderOptions& o, const std::string& scene_label, con
   auto color_png = encode_png_srgb(frame.color);
   auto depth_png = encode_png_srgb(visualize_depth(frame, used, {}));
   if (!color_png || !depth_png) return make_error(color_png ? depth_png.error() : color_png.error());
-  std::string json_text = render_json(o, scene_label, used, frame).dump(2) + "\n";
+  std::string json_text = render_json(o, scene_label, used, frame, warp).dump(2) + "\n";
   fs::path dir(o.out_dir);
   std::vector<FileContent> files = {
       {(dir / "color.png").string(), std::move(*color_png)},
@@ -118,6 +132,72 @@ Status write_outputs(const RenderOptions& o, const std::string& scene_label, con
       {(dir / "ids.u32").string(), encode_u32(frame.ids)},
       {(dir / "render.json").string(), Bytes(json_text.begin(), json_text.end())}};
   return write_files_atomic(files);
+}
+
+// --warp-from A.json: renders at camera A with the overscan margin, warps to `target` (the
+// --camera view), --frames times (the median warp time); --compare renders fresh at the
+// target and unwarped at A for the errors. The returned frame is the warped one; `record`
+// gets render.json's "warp" block.
+Expected<Frame> render_warped(const Scene& scene, const Camera& target, const RenderOptions& o, nlohmann::json& record) {
+  auto camera_a = read_camera_file(o.warp_from);
+  if (!camera_a) return make_error("--warp-from: " + camera_a.error());
+  const warp::View view_b{effective_camera(target, o.settings), o.settings.width, o.settings.height};
+  const warp::View view_a{effective_camera(*camera_a, o.settings), o.settings.width, o.settings.height};
+  if (Status st = warp::validate_view(view_a, o.warp_from.c_str()); !st) return make_error(st.error());
+  auto over = warp::overscan_view(view_a, o.overscan);
+  if (!over) return make_error(over.error());
+  RenderOptions source_options = o;
+  source_options.settings.width = over->view.width;
+  source_options.settings.height = over->view.height;
+  auto source = render_frames(scene, over->view.camera, source_options);
+  if (!source) return source;
+  const DepthConvention conv = depth_is_reversed(o.settings.depth) ? DepthConvention::reversed : DepthConvention::standard;
+  warp::WarpOptions wo;
+  wo.fill_holes = o.warp_fill;
+  wo.threads = o.settings.threads;
+  const bool depth = o.warp == "depth";
+  std::vector<double> times;
+  Expected<Frame> out = make_error("no frame");
+  for (int i = 0; i < o.frames; ++i) {
+    out = depth ? warp::warp_depth(*source, over->view, conv, view_b, wo)
+                : warp::warp_rotation(*source, over->view, conv, view_b, wo);
+    if (!out) return out;
+    times.push_back(out->extra.at("warp_ms"));
+  }
+  const double warp_ms = bench::median(times);
+  out->extra["warp_ms"] = warp_ms;
+  out->times.total_ms = warp_ms;
+  out->extra["source_render_ms"] = source->times.total_ms;
+  out->counters = source->counters;
+  record = {{"method", o.warp},
+            {"overscan", o.overscan},
+            {"margin_px", {over->margin_x, over->margin_y}},
+            {"source", {{"width", over->view.width}, {"height", over->view.height},
+                        {"camera", camera_json(over->view.camera, source_options.settings)}, {"camera_file", o.warp_from}}},
+            {"source_render_ms", source->times.total_ms},
+            {"warp_ms", warp_ms},
+            {"holes", uint64_t(out->extra.at("holes"))},
+            {"fill_holes", o.warp_fill},
+            {"depth_convention", conv == DepthConvention::standard ? "standard" : "reversed"}};
+  if (o.compare) {
+    auto fresh = render(scene, view_b.camera, o.settings);
+    if (!fresh) return make_error(fresh.error());
+    auto unwarped = render(scene, view_a.camera, o.settings);
+    if (!unwarped) return make_error(unwarped.error());
+    auto e = warp::warp_error(*out, *fresh);
+    auto u = warp::warp_error(*unwarped, *fresh);
+    if (!e || !u) return make_error(e ? u.error() : e.error());
+    record["compare"] = {{"fresh_render_ms", fresh->times.total_ms},
+                         {"rmse", e->rmse},
+                         {"pixels_off", e->pixels_off},
+                         {"holes", e->holes},
+                         {"unwarped_rmse", u->rmse},
+                         {"unwarped_pixels_off", u->pixels_off},
+                         {"pixels", e->pixels},
+                         {"rmse_is", "metrics.h color_error of linear colour clamped to [0,1], every pixel, holes in the hole colour"},
+                         {"unwarped_is", "the frame rendered at --warp-from's camera shown as is"}};
+  }
+  return out;
 }
 
 }  // namespace
@@ -170,15 +250,26 @@ int run_render(const std::vector<std::string>& args) {
     return 1;
   }
 
-  // Render, then write the files.
-  auto frame = render_frames(*scene, *camera, o);
+  // Render (or render at --warp-from's camera and warp), then write the files.
+  nlohmann::json warp_record;
+  auto frame = o.warp_from.empty() ? render_frames(*scene, *camera, o) : render_warped(*scene, *camera, o, warp_record);
   if (!frame) {
     print_error(frame.error());
     return 1;
   }
   const Camera used = effective_camera(*camera, o.settings);
   const std::string scene_label = o.scene.empty() ? scene->name : o.scene;
-  if (Status st = write_outputs(o, scene_label, used, *frame); !st) {
+  if (!warp_record.is_null()) {
+    std::fprintf(stderr, "renderlab: %s warp from %s (source %.2f ms): %.3f ms, %llu hole(s)", o.warp.c_str(),
+                 o.warp_from.c_str(), frame->extra["source_render_ms"], frame->extra["warp_ms"],
+                 (unsigned long long)frame->extra["holes"]);
+    if (warp_record.contains("compare"))
+      std::fprintf(stderr, "; vs a fresh render: RMSE %.5f (unwarped %.5f), %llu pixel(s) off",
+                   warp_record["compare"]["rmse"].get<double>(), warp_record["compare"]["unwarped_rmse"].get<double>(),
+                   (unsigned long long)warp_record["compare"]["pixels_off"].get<uint64_t>());
+    std::fprintf(stderr, "\n");
+  }
+  if (Status st = write_outputs(o, scene_label, used, *frame, warp_record); !st) {
     print_error(st.error());
     return 1;
   }

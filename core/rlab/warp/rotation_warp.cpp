@@ -58,7 +58,11 @@ Expected<Frame> warp_rotation(const Frame& source, const View& a, DepthConventio
   const DMat3 back = intrinsics(a) * glm::transpose(rotation(a.camera)) * rotation(b.camera) *
                      glm::inverse(intrinsics(b));
   const DMat3 a_to_b = glm::transpose(rotation(b.camera)) * rotation(a.camera);  // camera A -> camera B
-  const DMat3 ka_inv = glm::inverse(intrinsics(a));
+  // w_B of the point at eye depth w_A seen through A's pixel centre q: the camera-A point is
+  // K_A^-1 (q, 1) w_A (K_A^-1 (q, 1) has z = -1), so w_B = w_A (g . (q, 1)) with g the third
+  // row of -(a_to_b K_A^-1).
+  const DMat3 g_m = a_to_b * glm::inverse(intrinsics(a));
+  const DVec3 g(-g_m[0][2], -g_m[1][2], -g_m[2][2]);
   const float clear = depth == DepthConvention::standard ? 1.0f : 0.0f;
   // The same orientation, near and far: the source's stored depth is B's (no round trip).
   const bool same_depth = a.camera.orientation == b.camera.orientation && a.camera.near_plane == b.camera.near_plane &&
@@ -70,18 +74,22 @@ Expected<Frame> warp_rotation(const Frame& source, const View& a, DepthConventio
   out.color = ColorImage::uninitialized(w, h);
   out.depth = DepthImage::uninitialized(w, h);
   out.ids = IdImage::uninitialized(w, h);
-  out.bary = Image<Vec2>(w, h, Vec2(0.0f));
+  out.bary = Image<Vec2>::uninitialized(w, h);
   out.depth_clear = clear;
-  DepthImage holes(w, h, 0.0f);
+  DepthImage holes = DepthImage::uninitialized(w, h);
   uint64_t hole_count = 0;
 
 #pragma omp parallel for num_threads(thread_count(options.threads)) schedule(static) reduction(+ : hole_count)
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
+    // p = back (x + 0.5, y + 0.5, 1): affine in x, stepped by back's first column.
+    DVec3 p = back * DVec3(0.5, double(y) + 0.5, 1.0);
+    const DVec3 step = back[0];
+    for (int x = 0; x < w; ++x, p += step) {
       const size_t o = size_t(y) * size_t(w) + size_t(x);
-      const DVec3 p = back * DVec3(double(x) + 0.5, double(y) + 0.5, 1.0);
+      out.bary.pixels[o] = Vec2(0.0f);
       // p.z = -Z_A times a positive factor: the ray is in front of A when p.z > 0.
-      const double u = p.x / p.z, v = p.y / p.z;
+      const double inv = 1.0 / p.z;
+      const double u = p.x * inv, v = p.y * inv;
       if (!(p.z > 0.0) || !(u >= 0.0 && u <= double(wa) && v >= 0.0 && v <= double(ha))) {
         out.color.pixels[o] = options.hole_color;
         out.depth.pixels[o] = clear;
@@ -90,6 +98,7 @@ Expected<Frame> warp_rotation(const Frame& source, const View& a, DepthConventio
         ++hole_count;
         continue;
       }
+      holes.pixels[o] = 0.0f;
       int i, j;
       double fx, fy;
       split(u, i, fx);
@@ -115,9 +124,7 @@ Expected<Frame> warp_rotation(const Frame& source, const View& a, DepthConventio
         out.depth.pixels[o] = source.depth.at(ni, nj);
       } else {
         const double wa_eye = eye_depth_from_window(source.depth.at(ni, nj), a.camera, depth);
-        DVec3 d = ka_inv * DVec3(double(ni) + 0.5, double(nj) + 0.5, 1.0);  // camera-A direction, d.z < 0
-        d *= wa_eye / -d.z;
-        const double wb = -(a_to_b * d).z;
+        const double wb = wa_eye * glm::dot(g, DVec3(double(ni) + 0.5, double(nj) + 0.5, 1.0));
         out.depth.pixels[o] = wb > 0.0 ? window_depth_of(wb, b.camera, depth) : clear;
       }
     }
