@@ -93,6 +93,15 @@ Status set_inspect(RenderOptions& o, const std::string& v) {
   return ok_status();
 }
 
+Status set_gaze(RenderOptions& o, const std::string& v) {
+  const size_t comma = v.find(',');
+  if (comma == std::string::npos) return Status(make_error("--gaze: '" + v + "' is not X,Y"));
+  auto x = parse_float("--gaze", v.substr(0, comma)), y = parse_float("--gaze", v.substr(comma + 1));
+  if (!x || !y) return Status(make_error("--gaze: '" + v + "' is not X,Y (two numbers, pixels)"));
+  o.settings.gaze = Vec2(*x, *y);
+  return ok_status();
+}
+
 Status set_step(RenderOptions& o, const std::string& v) {
   auto k = parse_int("--step", v);
   if (!k) return Status(make_error(k.error()));
@@ -145,8 +154,18 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { return assign(parse_intersect_test(v), o.settings.intersect); }},
       {"--shadows", nullptr, "ray casters: shadow rays toward every light (the rasterizers show no shadows)", false,
        [](O& o, S) { o.settings.shadows = true; return ok_status(); }},
-      {"--aa", "none|grid|rotated|jittered|msaa", "anti-aliasing pattern (supersampling, or msaa: shade once per pixel)", false,
-       [](O& o, S v) { return assign(parse_anti_aliasing(v), o.settings.aa); }},
+      {"--aa", "none|grid|rotated|jittered|msaa|foveated", "anti-aliasing pattern (supersampling, msaa: shade once per pixel, foveated: 16/4/1 samples by eccentricity from --gaze)", false,
+       [](O& o, S v) {
+         Status st = assign(parse_anti_aliasing(v), o.settings.aa);
+         if (st && o.settings.aa == AntiAliasing::foveated) o.settings.samples = 16;  // its fixed rates
+         return st;
+       }},
+      {"--gaze", "X,Y", "--aa foveated: the gaze point in pixels; default the image centre", false,
+       set_gaze},
+      {"--fovea", "DEG", "--aa foveated: angular radius of the 16-sample fovea around the gaze ray; default 5", false,
+       [](O& o, S v) { return assign(parse_float("--fovea", v), o.settings.fovea_degrees); }},
+      {"--fovea-ring", "DEG", "--aa foveated: outer angular radius of the 4-sample ring; beyond it 1 sample; default 10", false,
+       [](O& o, S v) { return assign(parse_float("--fovea-ring", v), o.settings.fovea_ring_degrees); }},
       {"--samples", "N", "samples per pixel, 1..256 (a square for grid and jittered, 4 for rotated; --algo gl --aa msaa: the GPU's counts, 4 on llvmpipe)", false,
        [](O& o, S v) { return assign(parse_int("--samples", v), o.settings.samples); }},
       {"--aa-seed", "N", "seed of the jittered pattern", false,
@@ -293,6 +312,10 @@ std::string command_line(const std::string& scene, const RenderSettings& s,
   if (s.shadows) c << " --shadows";
   if (s.aa != d.aa) c << " --aa " << to_string(s.aa) << " --samples " << s.samples;
   if (s.aa == AntiAliasing::jittered && s.aa_seed != d.aa_seed) c << " --aa-seed " << s.aa_seed;
+  if (s.aa == AntiAliasing::foveated) {
+    if (s.gaze) c << " --gaze " << s.gaze->x << "," << s.gaze->y;
+    c << " --fovea " << s.fovea_degrees << " --fovea-ring " << s.fovea_ring_degrees;
+  }
   if (s.texture_filter != d.texture_filter) c << " --filter " << to_string(s.texture_filter);
   if (!s.textures) c << " --no-texture";
   if (!s.normal_maps) c << " --no-normal-maps";

@@ -226,6 +226,10 @@ int run_render(const std::vector<std::string>& args) {
     }
     if (o.scene.empty()) o.scene = lab->scene;
   }
+  if (o.settings.algorithm == "gl" && o.settings.aa == AntiAliasing::foveated) {
+    print_error("--aa foveated: not with --algo gl (core's algorithms only)");
+    return 2;
+  }
   if (o.settings.algorithm != "gl" && !find_algorithm(o.settings.algorithm)) {
     std::string names = "gl";
     for (const AlgorithmInfo& a : algorithms()) names += std::string("|") + a.name;

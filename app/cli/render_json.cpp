@@ -43,6 +43,11 @@ json settings_json(const RenderSettings& s) {
   j["ambient_color"] = s.ambient_color ? vec(*s.ambient_color) : json(nullptr);
   j["near"] = s.near_plane ? json(*s.near_plane) : json(nullptr);
   j["far"] = s.far_plane ? json(*s.far_plane) : json(nullptr);
+  if (s.aa == AntiAliasing::foveated) {
+    j["gaze"] = s.gaze ? json::array({s.gaze->x, s.gaze->y}) : json(nullptr);
+    j["fovea_degrees"] = s.fovea_degrees;
+    j["fovea_ring_degrees"] = s.fovea_ring_degrees;
+  }
   return j;
 }
 

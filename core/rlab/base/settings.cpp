@@ -29,11 +29,12 @@ constexpr NameTable<IntersectTest, 2> kIntersectNames{
 constexpr NameTable<PainterSort, 3> kPainterSortNames{{{PainterSort::farthest, "far"},
                                                        {PainterSort::nearest, "near"},
                                                        {PainterSort::centroid, "centroid"}}};
-constexpr NameTable<AntiAliasing, 5> kAntiAliasingNames{{{AntiAliasing::none, "none"},
+constexpr NameTable<AntiAliasing, 6> kAntiAliasingNames{{{AntiAliasing::none, "none"},
                                                          {AntiAliasing::grid, "grid"},
                                                          {AntiAliasing::rotated, "rotated"},
                                                          {AntiAliasing::jittered, "jittered"},
-                                                         {AntiAliasing::msaa, "msaa"}}};
+                                                         {AntiAliasing::msaa, "msaa"},
+                                                         {AntiAliasing::foveated, "foveated"}}};
 
 constexpr NameTable<TextureFilter, 3> kTextureFilterNames{{{TextureFilter::nearest, "nearest"},
                                                           {TextureFilter::bilinear, "bilinear"},
@@ -122,6 +123,18 @@ Status validate(const RenderSettings& s) {
     return make_error("--samples: the rotated grid has exactly 4 samples");
   if (s.aa == AntiAliasing::msaa && !square && s.samples != 4)
     return make_error("--samples: msaa takes 4 (rotated grid) or a square number");
+  if (s.aa == AntiAliasing::foveated) {
+    if (s.samples != 16)
+      return make_error("--samples: foveated supersampling takes 16 (the fovea's 4 x 4 grid; 4 in the ring, 1 outside)");
+    if (!(std::isfinite(s.fovea_degrees) && s.fovea_degrees >= 0.0f && s.fovea_degrees <= 180.0f))
+      return make_error("--fovea: must be a finite number of degrees in [0, 180]");
+    if (!(std::isfinite(s.fovea_ring_degrees) && s.fovea_ring_degrees >= s.fovea_degrees && s.fovea_ring_degrees <= 180.0f))
+      return make_error("--fovea-ring: must be a finite number of degrees in [--fovea, 180]");
+    if (s.gaze && !(std::isfinite(s.gaze->x) && std::isfinite(s.gaze->y)))
+      return make_error("--gaze: must be two finite numbers (pixels)");
+    if (s.shadows)
+      return make_error("--aa foveated: --shadows is not supported (the foveated pass shades outside the ray caster)");
+  }
   if (s.shininess && !(std::isfinite(*s.shininess) && *s.shininess >= 0 && *s.shininess <= 1e6f))
     return make_error("--shininess: must be a finite number in [0, 1e6]");
   if (s.specular && !finite_non_negative(*s.specular))

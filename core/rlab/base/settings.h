@@ -22,8 +22,9 @@ enum class IntersectTest { moller, watertight };  // ray casters: Moller-Trumbor
 enum class PainterSort { farthest, nearest, centroid };  // painter's sort key: --sort far|near|centroid
 // Anti-aliasing: supersampling with an n x n ordered grid, the 4-sample rotated grid or a
 // jittered stratified grid (every sample shaded), or multisampling (coverage and depth per
-// sample, shading once per pixel and triangle). See sampling.h.
-enum class AntiAliasing { none, grid, rotated, jittered, msaa };
+// sample, shading once per pixel and triangle), or foveated: variable-rate supersampling by
+// eccentricity from a gaze point (16 / 4 / 1 samples a pixel; sampling/foveated.h).
+enum class AntiAliasing { none, grid, rotated, jittered, msaa, foveated };
 // Texture minification/magnification filter (texture.h): nearest texel, bilinear on the
 // full-size image (GL_LINEAR), or trilinear between mip levels (GL_LINEAR_MIPMAP_LINEAR).
 enum class TextureFilter { nearest, bilinear, trilinear };
@@ -55,6 +56,13 @@ struct RenderSettings {
   AntiAliasing aa = AntiAliasing::none;
   int samples = 1;         // samples per pixel (a square number for grid / jittered)
   uint32_t aa_seed = 1;    // jittered pattern seed
+  // Foveated supersampling (aa foveated, samples 16; sampling/foveated.h): the gaze point in
+  // pixels (unset: the image centre) and the angular radii, in degrees from the gaze ray, of
+  // the fovea (16 samples a pixel, the 4 x 4 grid) and of the ring around it (4 samples, the
+  // rotated grid); beyond the ring one sample at the pixel centre.
+  std::optional<Vec2> gaze;
+  float fovea_degrees = 5.0f;
+  float fovea_ring_degrees = 10.0f;
 
   bool textures = true;  // false: materials use their flat colour (--no-texture)
   bool normal_maps = true;  // false: normal and bump maps off, colour textures kept (--no-normal-maps)

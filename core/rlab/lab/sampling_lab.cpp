@@ -45,6 +45,8 @@ Expected<std::vector<Vec2>> lab_sample_offsets(const RenderSettings& settings, c
     case AntiAliasing::msaa:
       return make_error("lab 10 supersamples (--aa grid|rotated|jittered); msaa shades once per pixel: "
                         "render it without --lab");
+    case AntiAliasing::foveated:
+      return make_error("lab 10 supersamples (--aa grid|rotated|jittered); foveated: render it without --lab");
   }
   if (offsets.size() != expected)
     return make_error("lab 10: " + std::string(function) + " returned " + std::to_string(offsets.size()) +

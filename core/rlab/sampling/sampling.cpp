@@ -2,6 +2,7 @@
 #include <rlab/sampling/sampling.h>
 
 #include <rlab/base/parallel.h>
+#include <rlab/sampling/foveated.h>
 #include <rlab/base/timing.h>
 #include <rlab/shading/shade_pass.h>
 
@@ -75,6 +76,7 @@ std::vector<Vec2> sample_positions(AntiAliasing pattern, int samples, uint32_t s
 
 Expected<Frame> render_supersampled(RenderFunction render_one, const Scene& scene,
                                     const Camera& camera, const RenderSettings& settings) {
+  if (settings.aa == AntiAliasing::foveated) return render_foveated(render_one, scene, camera, settings);
   auto t0 = Clock::now();
   const std::vector<Vec2> positions = sample_positions(settings.aa, settings.samples, settings.aa_seed);
   const bool msaa = settings.aa == AntiAliasing::msaa;
