@@ -11,6 +11,7 @@ int bench_raycast(const std::vector<std::string>& args);        // bench_raycast
 int bench_quality(const std::vector<std::string>& args);        // bench_quality.cpp
 int bench_raycast_failures(const std::vector<std::string>& args);  // bench_raycast_failures.cpp
 int bench_panorama(const std::vector<std::string>& args);       // bench_panorama.cpp
+int bench_warp(const std::vector<std::string>& args);           // bench_warp.cpp
 
 const std::vector<BenchCase>& bench_cases() {
   // One line per case, in listing order.
@@ -24,6 +25,7 @@ const std::vector<BenchCase>& bench_cases() {
        bench_raycast_failures},
       {"quality", "time per frame vs RMSE/PSNR against a 16x16 reference: algorithms x AA patterns x texture filters, CSV/JSON", bench_quality},
       {"panorama", "photospheres: re-sampling vs the z-buffer, stitched rigs vs the ray-cast panorama, parallax vs distance", bench_panorama},
+      {"warp", "post-rendering warps (rotation, depth) vs a z-buffer frame: cost, error for turned and moved heads; foveated vs full 16x", bench_warp},
       {"painter", "painters vs z-buffer: BSP build/splits, draw times, wrong pixels on a mesh; sweep 1k..1M triangles", bench_painter},
   };
   return kCases;
