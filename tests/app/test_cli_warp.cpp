@@ -138,3 +138,28 @@ TEST_CASE("render --warp flags: bad input is one line, exit 2 or 1, no files") {
   CHECK(r.err.find("camera: near 200") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out" / "render.json"));
 }
+
+TEST_CASE("render --aa foveated: the rates recorded in render.json, and their bad input") {
+  auto dir = test::temp_dir("cli_foveated");
+  auto r = test::run_renderlab("render --scene showcase --width 96 --height 54 --aa foveated --gaze 30,20 --fovea 4 "
+                               "--fovea-ring 9 --out " + dir.string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  nlohmann::json j = read_json(dir / "render.json");
+  CHECK(j["settings"]["aa"] == "foveated");
+  CHECK(j["settings"]["samples"] == 16);
+  CHECK(j["settings"]["gaze"][0] == 30.0);
+  const double f = j["extra"]["pixels_fovea"].get<double>(), g = j["extra"]["pixels_ring"].get<double>(),
+               o = j["extra"]["pixels_outside"].get<double>();
+  CHECK(f + g + o == 96.0 * 54.0);
+  CHECK(f > 0.0);
+  CHECK(j["extra"]["samples_shaded"].get<double>() == 16.0 * f + 4.0 * g + o);
+  CHECK(j["command"].get<std::string>().find("--aa foveated --samples 16 --gaze 30,20 --fovea 4 --fovea-ring 9") !=
+        std::string::npos);
+  r = test::run_renderlab("render --aa foveated --samples 4 --out " + (dir / "x").string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "renderlab: error: --samples: foveated supersampling takes 16 (the fovea's 4 x 4 grid; 4 in the ring, 1 outside)\n");
+  r = test::run_renderlab("render --aa foveated --fovea 20 --fovea-ring 10 --out " + (dir / "x").string());
+  CHECK(r.exit_code == 2);
+  CHECK(r.err == "renderlab: error: --fovea-ring: must be a finite number of degrees in [--fovea, 180]\n");
+  CHECK_FALSE(fs::exists(dir / "x"));
+}
