@@ -109,6 +109,18 @@ Expected<Frame> warp_depth(const Frame& source, const View& a, DepthConvention d
       if (!(std::abs(p.u) < 1e6 && std::abs(p.v) < 1e6)) p.kind = kInvalid;
     }
 
+  // The range of B rows each source row's points reach (rows with none: an empty range),
+  // so a band visits only the source rows that can touch it.
+  std::vector<double> row_lo(size_t(ha), 1e300), row_hi(size_t(ha), -1e300);
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int y = 0; y < ha; ++y)
+    for (int x = 0; x < wa; ++x) {
+      const Projected& p = proj[size_t(y) * size_t(wa) + size_t(x)];
+      if (p.kind == kInvalid) continue;
+      row_lo[size_t(y)] = std::min(row_lo[size_t(y)], p.v);
+      row_hi[size_t(y)] = std::max(row_hi[size_t(y)], p.v);
+    }
+
   // 2. Reconstruct: the mesh, then the points, band by band of B's rows.
   Target t{w, h, std::vector<double>(size_t(w) * size_t(h), -1.0), ColorImage(w, h), IdImage(w, h, kBackgroundId)};
   const double ratio = 1.0 + double(options.discontinuity);
@@ -117,7 +129,10 @@ Expected<Frame> warp_depth(const Frame& source, const View& a, DepthConvention d
   for (int band = 0; band < bands; ++band) {
     const int y0 = int(int64_t(h) * band / bands), y1 = int(int64_t(h) * (band + 1) / bands);
     const double lo = y0 - 64.0, hi = y1 + 64.0;  // rows of vertices that can reach the band
-    for (int y = 0; y + 1 < ha; ++y)
+    for (int y = 0; y + 1 < ha; ++y) {
+      if (std::max(row_hi[size_t(y)], row_hi[size_t(y) + 1]) < double(y0) ||
+          std::min(row_lo[size_t(y)], row_lo[size_t(y) + 1]) > double(y1))
+        continue;  // no triangle of these two rows covers a pixel centre of the band
       for (int x = 0; x + 1 < wa; ++x) {
         const size_t i00 = size_t(y) * size_t(wa) + size_t(x), i10 = i00 + 1, i01 = i00 + size_t(wa), i11 = i01 + 1;
         const Projected& p00 = proj[i00];
@@ -138,7 +153,15 @@ Expected<Frame> warp_depth(const Frame& source, const View& a, DepthConvention d
         const uint32_t* t1i[3] = {&source.ids.pixels[i00], &source.ids.pixels[i11], &source.ids.pixels[i01]};
         draw_triangle(t1v, t1c, t1i, t, y0, y1);
       }
+    }
     for (size_t i = 0; i < proj.size(); ++i) {
+      if (i % size_t(wa) == 0) {  // skip the source rows whose points all land outside the band
+        const size_t row = i / size_t(wa);
+        if (row_hi[row] < double(y0) || row_lo[row] >= double(y1)) {
+          i += size_t(wa) - 1;
+          continue;
+        }
+      }
       const Projected& p = proj[i];
       if (p.kind == kInvalid) continue;
       const int px = int(std::floor(p.u)), py = int(std::floor(p.v));
