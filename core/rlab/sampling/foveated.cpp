@@ -78,10 +78,18 @@ Expected<Frame> render_foveated(RenderFunction render_one, const Scene& scene, c
   std::vector<uint8_t> rate(size_t(w) * size_t(h));
   std::vector<int32_t> ring_index(rate.size(), -1);
   uint64_t n_fovea = 0, n_ring = 0, n_out = 0;
+  // Bounding boxes (x0, y0, x1, y1 inclusive) of the fovea's pixels and of the fovea's and
+  // the ring's: a pass that only they need shades only there.
+  int fovea_box[4] = {w, h, -1, -1}, ring_box[4] = {w, h, -1, -1};
+  auto grow = [](int* box, int x, int y) {
+    box[0] = std::min(box[0], x), box[1] = std::min(box[1], y), box[2] = std::max(box[2], x), box[3] = std::max(box[3], y);
+  };
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
       const size_t i = size_t(y) * size_t(w) + size_t(x);
       const int r = rate_of(ecc, x, y);
+      if (r == 16) grow(fovea_box, x, y);
+      if (r >= 4) grow(ring_box, x, y);
       rate[i] = uint8_t(r);
       if (r == 16) ++n_fovea;
       if (r == 4) ring_index[i] = int32_t(n_ring++);
@@ -127,10 +135,12 @@ Expected<Frame> render_foveated(RenderFunction render_one, const Scene& scene, c
     for (const auto& [name, value] : frame->extra) extra[name] += value;
     const auto t_shade = Clock::now();
     const int slot = s < 16 ? rotated_slot[size_t(s)] : -1;
+    const int full_box[4] = {0, 0, w - 1, h - 1};
+    const int* box = s == 16 ? full_box : slot >= 0 ? ring_box : fovea_box;
 #pragma omp parallel for num_threads(threads) schedule(static)
-    for (int y = 0; y < h; ++y) {
+    for (int y = box[1]; y <= box[3]; ++y) {
       ShadeContext::TriangleCache cache16, cache4, cache1;
-      for (int x = 0; x < w; ++x) {
+      for (int x = box[0]; x <= box[2]; ++x) {
         const size_t i = size_t(y) * size_t(w) + size_t(x);
         const uint32_t id = frame->ids.pixels[i];
         const Vec2 bary = frame->bary.pixels[i];
