@@ -239,3 +239,26 @@ TEST_CASE("warp inputs: another resolution maps through the intrinsics, bad came
     CHECK_FALSE(overscan_view(wide, 1.0f));
   }
 }
+
+TEST_CASE("the fast colour-only rotation warp matches the readable one") {
+  const View a = base_view(320, 180);
+  auto over = overscan_view(a, 0.15f);
+  REQUIRE(over);
+  const Frame big = render_view(over->view);
+  for (float degrees : {0.0f, 2.0f, 5.0f, 20.0f}) {
+    CAPTURE(degrees);
+    const View b = turned(a, degrees);
+    auto readable = warp_rotation(big, over->view, DepthConvention::standard, b);
+    REQUIRE(readable);
+    ColorImage fast;
+    auto holes = warp_rotation_color(big, over->view, b, fast);
+    REQUIRE(holes);
+    CHECK(double(*holes) == doctest::Approx(readable->extra.at("holes")).epsilon(0.001));
+    size_t far = 0;
+    for (size_t i = 0; i < fast.pixels.size(); ++i) {
+      const Vec3 d = glm::abs(fast.pixels[i] - readable->color.pixels[i]);
+      far += std::max({d.x, d.y, d.z}) > 1e-4f;
+    }
+    CHECK(far <= fast.pixels.size() / 1000);  // a position within rounding of a pixel edge may pick the other pair
+  }
+}

@@ -1,6 +1,7 @@
 // Post-rendering warps and foveated supersampling measured (issue 16, items 4 and 6; the
 // lecture's slides "Post-Rendering Image Warp" and "VRSS"):
-//   cost        the rotation warp and the depth warp of an overscan frame against a z-buffer
+//   cost        the rotation warp (the readable one with ids and depth, and the fast
+//               colour-only one) and the depth warp of an overscan frame against a z-buffer
 //               frame at the same size (issue 16's target: the warp >= 10x cheaper), same
 //               run, medians of --rounds;
 //   rotation    heads turned 1..5 degrees (yaw, with half as much pitch): RMSE against a
@@ -126,21 +127,26 @@ int bench_warp(const std::vector<std::string>& args) {
 
   // Cost.
   const warp::View b3 = turned(a, 3.0f);
-  double zb = 0, zb_over = 0, rot = 0, dep = 0;
+  double zb = 0, zb_over = 0, rot = 0, dep = 0, fast = 0;
   {
-    std::vector<double> tz, to, tr, td;
+    std::vector<double> tz, to, tr, td, tf;
+    ColorImage fast_out;
     for (int r = 0; r < o.rounds; ++r) {  // interleaved, so load changes hit every method alike
       auto f = render_at(b3.camera, s);
       auto g = render_at(over->view.camera, so);
       auto w1 = warp::warp_rotation(*src, over->view, DepthConvention::standard, b3, wo);
       auto w2 = warp::warp_depth(*src, over->view, DepthConvention::standard, b3, wo);
+      const auto t_fast = Clock::now();
+      auto w3 = warp::warp_rotation_color(*src, over->view, b3, fast_out, wo);
+      tf.push_back(ms_since(t_fast));
+      if (!w3.ok()) return usage_error(w3.error());
       if (!f.ok() || !g.ok() || !w1.ok() || !w2.ok()) return usage_error("bench warp: a render or warp failed");
       tz.push_back(f->times.total_ms);
       to.push_back(g->times.total_ms);
       tr.push_back(w1->extra.at("warp_ms"));
       td.push_back(w2->extra.at("warp_ms"));
     }
-    zb = median(tz), zb_over = median(to), rot = median(tr), dep = median(td);
+    zb = median(tz), zb_over = median(to), rot = median(tr), dep = median(td), fast = median(tf);
   }
   std::printf("warp cost, %s %dx%d (source %dx%d, overscan %.2f), medians of %d rounds\n", o.scene.c_str(), o.width,
               o.height, over->view.width, over->view.height, double(o.overscan), o.rounds);
@@ -148,6 +154,7 @@ int bench_warp(const std::vector<std::string>& args) {
   std::printf("  %-34s %10.3f %14s\n", "z-buffer frame (target size)", zb, "1.00");
   std::printf("  %-34s %10.3f %14.2f\n", "z-buffer frame (overscan size)", zb_over, zb / zb_over);
   std::printf("  %-34s %10.3f %14.2f\n", "rotation warp", rot, zb / rot);
+  std::printf("  %-34s %10.3f %14.2f\n", "rotation warp, colour only (fast)", fast, zb / fast);
   std::printf("  %-34s %10.3f %14.2f\n", "depth warp", dep, zb / dep);
   {
     std::ofstream csv(dir / "warp_cost.csv");
@@ -155,6 +162,7 @@ int bench_warp(const std::vector<std::string>& args) {
         << "zbuffer," << zb << ",1\n"
         << "zbuffer_overscan," << zb_over << "," << zb / zb_over << "\n"
         << "rotation_warp," << rot << "," << zb / rot << "\n"
+        << "rotation_warp_color_only," << fast << "," << zb / fast << "\n"
         << "depth_warp," << dep << "," << zb / dep << "\n";
   }
 

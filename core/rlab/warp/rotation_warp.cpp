@@ -137,3 +137,46 @@ Expected<Frame> warp_rotation(const Frame& source, const View& a, DepthConventio
 }
 
 }  // namespace rlab::warp
+
+namespace rlab::warp {
+
+Expected<uint64_t> warp_rotation_color(const Frame& source, const View& a, const View& b, ColorImage& out,
+                                       const WarpOptions& options) {
+  if (Status st = validate_warp_input(source, a, b); !st) return make_error(st.error());
+  const int w = b.width, h = b.height, wa = a.width, ha = a.height;
+  const DMat3 back = intrinsics(a) * glm::transpose(rotation(a.camera)) * rotation(b.camera) *
+                     glm::inverse(intrinsics(b));
+  if (out.width != w || out.height != h) out = ColorImage::uninitialized(w, h);
+  const Vec3 step = Vec3(back[0]);
+  const float max_u = float(wa), max_v = float(ha);
+  const Vec3* src = source.color.pixels.data();
+  uint64_t hole_count = 0;
+#pragma omp parallel for num_threads(thread_count(options.threads)) schedule(static) reduction(+ : hole_count)
+  for (int y = 0; y < h; ++y) {
+    const Vec3 p0 = Vec3(back * DVec3(0.5, double(y) + 0.5, 1.0));
+    Vec3* row = &out.pixels[size_t(y) * size_t(w)];
+    for (int x = 0; x < w; ++x) {
+      const Vec3 p = p0 + float(x) * step;
+      const float inv = 1.0f / p.z;
+      const float u = p.x * inv, v = p.y * inv;
+      if (!(p.z > 0.0f) || !(u >= 0.0f && u <= max_u && v >= 0.0f && v <= max_v)) {
+        row[x] = options.hole_color;
+        ++hole_count;
+        continue;
+      }
+      // cu, cv >= -0.5 here, so truncating cu + 1 floors cu (no call to floor()).
+      const float cu = u - 0.5f, cv = v - 0.5f;
+      const int i = int(cu + 1.0f) - 1, j = int(cv + 1.0f) - 1;
+      const float ax = cu - float(i), ay = cv - float(j);
+      const int i0 = std::max(i, 0), i1 = std::min(i + 1, wa - 1), j0 = std::max(j, 0), j1 = std::min(j + 1, ha - 1);
+      const Vec3* r0 = src + size_t(j0) * size_t(wa);
+      const Vec3* r1 = src + size_t(j1) * size_t(wa);
+      const Vec3 top = r0[i0] * (1.0f - ax) + r0[std::max(i1, 0)] * ax;
+      const Vec3 bottom = r1[i0] * (1.0f - ax) + r1[std::max(i1, 0)] * ax;
+      row[x] = top * (1.0f - ay) + bottom * ay;
+    }
+  }
+  return hole_count;
+}
+
+}  // namespace rlab::warp

@@ -31,3 +31,15 @@ Status validate_warp_input(const Frame& source, const View& a, const View& b);
 float window_depth_of(double w, const Camera& c, DepthConvention depth);
 
 }  // namespace rlab::warp
+
+namespace rlab::warp {
+
+// The fast path of a display's last-moment warp: the colour only (no ids, depth or maps),
+// in float, each row's homography evaluated as p0 + x step (no accumulation). Equal to
+// warp_rotation's colour within 1e-4 of a unit (and the same holes) where the source
+// position is not within rounding of a pixel edge; tested against it. Holes get
+// options.hole_color; the return value is their count, or an error as warp_rotation's.
+Expected<uint64_t> warp_rotation_color(const Frame& source, const View& a, const View& b, ColorImage& out,
+                                       const WarpOptions& options = {});
+
+}  // namespace rlab::warp
