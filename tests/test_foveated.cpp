@@ -23,8 +23,8 @@ const Scene& showcase() {
 
 RenderSettings small(AntiAliasing aa, int samples) {
   RenderSettings s;
-  s.width = 120;
-  s.height = 68;
+  s.width = 96;
+  s.height = 54;
   s.aa = aa;
   s.samples = samples;
   return s;
@@ -55,7 +55,7 @@ double eccentricity_degrees(const Camera& c, const RenderSettings& s, double x, 
 
 TEST_CASE("foveated: the fovea is the 16-sample grid, the ring the rotated grid, outside 1 spp, bit for bit") {
   RenderSettings fov = small(AntiAliasing::foveated, 16);
-  fov.gaze = Vec2(40.0f, 30.0f);
+  fov.gaze = Vec2(32.0f, 24.0f);
   fov.fovea_degrees = 6.0f;
   fov.fovea_ring_degrees = 12.0f;
   const Frame f = render_with(fov);
@@ -97,7 +97,7 @@ TEST_CASE("foveated: samples shaded = 16 n_fovea + 4 n_ring + n_outside, counted
   }
   SUBCASE("a gaze off-centre: the count by eccentricity from unprojected rays") {
     RenderSettings s = small(AntiAliasing::foveated, 16);
-    s.gaze = Vec2(80.0f, 20.0f);
+    s.gaze = Vec2(64.0f, 16.0f);
     s.fovea_degrees = 4.5f;
     s.fovea_ring_degrees = 11.5f;
     double expected = 0, fovea = 0, ring = 0;
