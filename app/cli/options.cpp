@@ -93,6 +93,15 @@ Status set_inspect(RenderOptions& o, const std::string& v) {
   return ok_status();
 }
 
+Status set_gaze(RenderOptions& o, const std::string& v) {
+  const size_t comma = v.find(',');
+  if (comma == std::string::npos) return Status(make_error("--gaze: '" + v + "' is not X,Y"));
+  auto x = parse_float("--gaze", v.substr(0, comma)), y = parse_float("--gaze", v.substr(comma + 1));
+  if (!x || !y) return Status(make_error("--gaze: '" + v + "' is not X,Y (two numbers, pixels)"));
+  o.settings.gaze = Vec2(*x, *y);
+  return ok_status();
+}
+
 Status set_step(RenderOptions& o, const std::string& v) {
   auto k = parse_int("--step", v);
   if (!k) return Status(make_error(k.error()));
@@ -145,8 +154,18 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { return assign(parse_intersect_test(v), o.settings.intersect); }},
       {"--shadows", nullptr, "ray casters: shadow rays toward every light (the rasterizers show no shadows)", false,
        [](O& o, S) { o.settings.shadows = true; return ok_status(); }},
-      {"--aa", "none|grid|rotated|jittered|msaa", "anti-aliasing pattern (supersampling, or msaa: shade once per pixel)", false,
-       [](O& o, S v) { return assign(parse_anti_aliasing(v), o.settings.aa); }},
+      {"--aa", "none|grid|rotated|jittered|msaa|foveated", "anti-aliasing pattern (supersampling, msaa: shade once per pixel, foveated: 16/4/1 samples by eccentricity from --gaze)", false,
+       [](O& o, S v) {
+         Status st = assign(parse_anti_aliasing(v), o.settings.aa);
+         if (st && o.settings.aa == AntiAliasing::foveated) o.settings.samples = 16;  // its fixed rates
+         return st;
+       }},
+      {"--gaze", "X,Y", "--aa foveated: the gaze point in pixels; default the image centre", false,
+       set_gaze},
+      {"--fovea", "DEG", "--aa foveated: angular radius of the 16-sample fovea around the gaze ray; default 5", false,
+       [](O& o, S v) { return assign(parse_float("--fovea", v), o.settings.fovea_degrees); }},
+      {"--fovea-ring", "DEG", "--aa foveated: outer angular radius of the 4-sample ring; beyond it 1 sample; default 10", false,
+       [](O& o, S v) { return assign(parse_float("--fovea-ring", v), o.settings.fovea_ring_degrees); }},
       {"--samples", "N", "samples per pixel, 1..256 (a square for grid and jittered, 4 for rotated; --algo gl --aa msaa: the GPU's counts, 4 on llvmpipe)", false,
        [](O& o, S v) { return assign(parse_int("--samples", v), o.settings.samples); }},
       {"--aa-seed", "N", "seed of the jittered pattern", false,
@@ -163,6 +182,26 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { return assign_opt(parse_float("--far", v), o.settings.far_plane); }},
       {"--camera", "FILE", "take the camera from a render.json written by `renderlab render`", false,
        [](O& o, S v) { o.camera_file = v; return ok_status(); }},
+      {"--warp-from", "FILE", "post-rendering warp: render at the camera of FILE (a render.json) with the overscan, warp to --camera's view", false,
+       [](O& o, S v) { o.warp_from = v; return ok_status(); }},
+      {"--warp", "rotation|depth", "with --warp-from: rotation only (homography) or depth-based reprojection (parallax, holes); default rotation", false,
+       [](O& o, S v) {
+         if (v != "rotation" && v != "depth") return Status(make_error("--warp: unknown method '" + v + "' (expected rotation|depth)"));
+         o.warp = v;
+         return ok_status();
+       }},
+      {"--overscan", "F", "with --warp-from: margin rendered on each side, a fraction of the width and height in [0, 2]; default 0.1", false,
+       [](O& o, S v) {
+         auto f = parse_float("--overscan", v);
+         if (!f) return Status(make_error(f.error()));
+         if (*f < 0.0f || *f > 2.0f) return Status(make_error("--overscan: " + v + " is out of range [0, 2]"));
+         o.overscan = *f;
+         return ok_status();
+       }},
+      {"--warp-fill", nullptr, "with --warp depth: fill the disocclusion holes from the farther neighbour on the row (counted all the same)", false,
+       [](O& o, S) { o.warp_fill = true; return ok_status(); }},
+      {"--compare", nullptr, "with --warp-from: also render fresh at the target view and record the warp's RMSE, pixels off and holes", false,
+       [](O& o, S) { o.compare = true; return ok_status(); }},
       {"--threads", "N", "worker threads, 0 = all cores (the output is identical for any N)", false,
        [](O& o, S v) { return assign(parse_int("--threads", v), o.settings.threads); }},
       {"--frames", "N", "render N times and report the median frame time; default 1", false,
@@ -221,6 +260,12 @@ Expected<RenderOptions> parse_options(const std::vector<std::string>& args, bool
     if (Status st = flag->apply(options, value); !st) return make_error(st.error());
   }
   if (Status st = validate(options.settings); !st) return make_error(st.error());
+  if (options.warp_from.empty() && (!options.warp.empty() || options.compare || options.warp_fill))
+    return make_error(std::string(!options.warp.empty() ? "--warp" : options.compare ? "--compare" : "--warp-fill") +
+                      ": needs --warp-from FILE (the camera the frame is rendered at)");
+  if (!options.warp_from.empty() && options.warp.empty()) options.warp = "rotation";
+  if (options.warp_fill && options.warp != "depth") return make_error("--warp-fill: only with --warp depth");
+  if (window && !options.warp_from.empty()) return make_error("--warp-from: `renderlab render` only, not the window");
   if (window && options.quit_after_frames < -1)
     return make_error("--quit-after-frames: must be >= 0");
   return options;
@@ -274,6 +319,10 @@ std::string command_line(const std::string& scene, const RenderSettings& s,
   if (s.shadows) c << " --shadows";
   if (s.aa != d.aa) c << " --aa " << to_string(s.aa) << " --samples " << s.samples;
   if (s.aa == AntiAliasing::jittered && s.aa_seed != d.aa_seed) c << " --aa-seed " << s.aa_seed;
+  if (s.aa == AntiAliasing::foveated) {
+    if (s.gaze) c << " --gaze " << s.gaze->x << "," << s.gaze->y;
+    c << " --fovea " << s.fovea_degrees << " --fovea-ring " << s.fovea_ring_degrees;
+  }
   if (s.texture_filter != d.texture_filter) c << " --filter " << to_string(s.texture_filter);
   if (!s.textures) c << " --no-texture";
   if (!s.normal_maps) c << " --no-normal-maps";
