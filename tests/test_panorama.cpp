@@ -317,6 +317,15 @@ TEST_CASE("capture: stitched views of an analytic world equal it, and more overl
   CHECK(!capture_cameras("cube", 6, 80.0f, Vec3(0)).ok());
   CHECK(!capture_cameras("ring", 3, 100.0f, Vec3(0)).ok());  // 120 degrees between views
   CHECK(capture_cameras("sphere", 6, 90.0f, Vec3(0)).error() == "no capture rig 'sphere' (cube, ring)");
+  // A real rig: each lens `radius` out along its own view direction.
+  Expected<std::vector<Camera>> rig = capture_cameras("cube", 6, 100.0f, Vec3(1, 2, 3), 0.25f);
+  REQUIRE(rig.ok());
+  for (const Camera& c : *rig) {
+    const Vec3 offset = c.position - Vec3(1, 2, 3);
+    CHECK(glm::length(offset) == doctest::Approx(0.25f));
+    CHECK(glm::dot(glm::normalize(offset), camera_forward(c)) == doctest::Approx(1.0f));
+  }
+  CHECK(!capture_cameras("cube", 6, 100.0f, Vec3(0), -1.0f).ok());
 }
 
 TEST_CASE("reprojection: with depth the moved eye's view is closer to the truth than the photosphere, and holes are counted") {

@@ -228,12 +228,13 @@ namespace {
 const char* kCaptureHelp =
     "usage: renderlab capture [--scene NAME|FILE] [--eye X,Y,Z] [--rig raycast|cube|ring] [--views N]\n"
     "                         [--fov DEG] [--view-size S] [--height H] [--algo A] [--threads N]\n"
-    "                         [--out FILE.png|FILE.hdr] [--json FILE]\n"
+    "                         [--rig-radius R] [--out FILE.png|FILE.hdr] [--json FILE]\n"
     "       renderlab capture --frames N [--fps F] [--turned] [--dwell MS] [the options above] --out DIR\n\n"
     "A photosphere of a scene from the point --eye: 'raycast' casts one ray per texel (the ground truth);\n"
     "'cube' (six views) and 'ring' (N views about the vertical axis plus up and down) render perspective\n"
     "views of fov DEG at SxS with --algo and stitch them with feathered blending. The JSON holds the\n"
-    "time, the views, the holes and, for a rig, the RMSE against the ray-cast panorama.\n"
+    "time, the views, the holes and, for a rig, the RMSE against the ray-cast panorama. --rig-radius R puts\n"
+    "each camera R out from the eye along its view, as on a real rig: the views disagree where they overlap.\n"
     "Defaults: showcase, the scene camera's position, raycast, 8 views, fov 100, view size = height, height 512.\n\n"
     "A moviesphere (--frames N): the animated showcase (its bar turning at 90 deg/s, its spheres gliding)\n"
     "captured N times at F fps (default 12), each frame by the rig at once or, with --turned, by one camera\n"
@@ -317,7 +318,7 @@ int run_capture(const std::vector<std::string>& all_args) {
     else args.push_back(a);
   }
   auto v = flag_values("capture", args, {"--scene", "--eye", "--rig", "--views", "--fov", "--view-size", "--height", "--algo", "--threads", "--out", "--json",
-                                         "--frames", "--fps", "--dwell"});
+                                         "--frames", "--fps", "--dwell", "--rig-radius"});
   if (!v.ok()) return fail(v.error(), 2);
   auto height = int_in(*v, "--height", 512, 2, kMaxImageSide / 2);
   auto views = int_in(*v, "--views", 8, 3, 360);
@@ -350,7 +351,9 @@ int run_capture(const std::vector<std::string>& all_args) {
     return fail("--turned, --fps and --dwell are for a moviesphere: add --frames N", 2);
   std::vector<Camera> cameras;
   if (rig != "raycast") {
-    Expected<std::vector<Camera>> c = pano::capture_cameras(rig, *views, *fov, eye);
+    auto radius = float_in(*v, "--rig-radius", 0.0f, 0.0f, 10.0f);
+    if (!radius.ok()) return fail(radius.error(), 2);
+    Expected<std::vector<Camera>> c = pano::capture_cameras(rig, *views, *fov, eye, *radius);
     if (!c.ok()) return fail(c.error(), 2);
     cameras = std::move(*c);
   }

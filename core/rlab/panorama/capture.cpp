@@ -84,11 +84,12 @@ Expected<ScenePanorama> raycast_equirect(const Scene& scene, Vec3 eye, int heigh
   return out;
 }
 
-Expected<std::vector<Camera>> capture_cameras(const std::string& rig, int views, float fov, Vec3 eye) {
+Expected<std::vector<Camera>> capture_cameras(const std::string& rig, int views, float fov, Vec3 eye, float radius) {
   if (!(fov > 0.0f && fov < 179.0f)) return make_error("capture field of view " + std::to_string(fov) + " is outside (0, 179) degrees");
+  if (!(radius >= 0.0f && radius <= 10.0f)) return make_error("capture rig radius " + std::to_string(radius) + " is outside [0, 10]");
   auto camera = [&](Vec3 forward, Vec3 up) {
-    Camera c = look_at(eye, eye + forward, up, fov, 0.05f, 100.0f);
-    return c;
+    const Vec3 centre = eye + radius * glm::normalize(forward);
+    return look_at(centre, centre + forward, up, fov, 0.05f, 100.0f);
   };
   std::vector<Camera> cameras;
   if (rig == "cube") {

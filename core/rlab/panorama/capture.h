@@ -42,7 +42,13 @@ Expected<ScenePanorama> raycast_equirect(const Scene& scene, Vec3 eye, int heigh
 //           one straight up and one straight down, each fov_degrees wide
 // An error for fov outside (0, 179), fewer than 3 ring views, a cube narrower than 90 degrees
 // or a ring of 90 degrees or less (it leaves holes).
-Expected<std::vector<Camera>> capture_cameras(const std::string& rig, int views, float fov_degrees, Vec3 eye);
+// radius > 0 is a real rig: each camera sits `radius` out from `eye` along its own view
+// direction, as the lenses of a rig sit on a sphere around its centre; the views then see
+// nearby objects from different points and disagree in their overlaps (parallax between the
+// cameras), which the blending spreads over the overlap. radius 0: one centre of
+// projection (a single camera turned about its nodal point).
+Expected<std::vector<Camera>> capture_cameras(const std::string& rig, int views, float fov_degrees, Vec3 eye,
+                                              float radius = 0.0f);
 
 // Renders each camera with settings.algorithm at view_size x view_size, then stitches.
 Expected<ScenePanorama> capture_equirect(const Scene& scene, const std::vector<Camera>& cameras, int view_size,
