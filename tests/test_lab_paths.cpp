@@ -12,6 +12,7 @@
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
 #include <10-supersampling/lab10.h>
+#include <12-latency/lab12.h>
 #include <13-photosphere/lab13.h>
 #include <framework/labs.h>
 
@@ -774,5 +775,120 @@ TEST_CASE("LAB13 the lab's view captures the scene once at its camera's position
   size_t black = 0;
   for (const Vec3& colour : skeleton->color.pixels) black += colour == Vec3(0.0f);
   CHECK(black == skeleton->color.pixels.size());
+  CHECK(!lab->render("mutant:nonexistent", *scene, camera, s).ok());
+}
+
+// LAB12: the readable pipeline with the reference table is core's simulate(), every record
+// field and the summary, bit for bit (the same operations in the same order), over the
+// built-in traces, synchronised and free-running VWGs, vsync on and off, tracker noise and
+// every predictor (acceleration and filter through core's Predictor).
+namespace {
+void check_same_latency(const rlab::latency::LatencyResult& a, const rlab::latency::LatencyResult& b) {
+  REQUIRE(a.frames.size() == b.frames.size());
+  for (size_t i = 0; i < a.frames.size(); ++i) {
+    const rlab::latency::FrameRecord &x = a.frames[i], &y = b.frames[i];
+    INFO("refresh " << y.refresh);
+    CHECK(x.refresh == y.refresh);
+    CHECK(x.frame == y.frame);
+    CHECK(x.repeated == y.repeated);
+    CHECK(x.photon_s == y.photon_s);
+    CHECK(x.sample_s == y.sample_s);
+    CHECK(x.snapshot_s == y.snapshot_s);
+    CHECK(x.render_start_s == y.render_start_s);
+    CHECK(x.render_end_s == y.render_end_s);
+    CHECK(x.horizon_ms == y.horizon_ms);
+    CHECK(x.vwg_wait_ms == y.vwg_wait_ms);
+    CHECK(x.vsync_wait_ms == y.vsync_wait_ms);
+    CHECK(x.scanout_ms == y.scanout_ms);
+    CHECK(x.latency_ms == y.latency_ms);
+    CHECK(x.error_deg == y.error_deg);
+    CHECK(x.shown == y.shown);
+  }
+  const rlab::latency::LatencySummary &s = a.summary, &t = b.summary;
+  CHECK(s.latency_ms.mean == t.latency_ms.mean);
+  CHECK(s.error_deg.mean == t.error_deg.mean);
+  CHECK(s.error_deg.p99 == t.error_deg.p99);
+  CHECK(s.renders == t.renders);
+  CHECK(s.repeated_frames == t.repeated_frames);
+  CHECK(s.dropped_frames == t.dropped_frames);
+  CHECK(s.stale_snapshots == t.stale_snapshots);
+  CHECK(s.repeated_snapshots == t.repeated_snapshots);
+  CHECK(s.skipped_snapshots == t.skipped_snapshots);
+  CHECK(s.judder_deg == t.judder_deg);
+}
+}  // namespace
+
+TEST_CASE("lab paths: LAB12's pipeline with the reference is core's simulate() bit for bit") {
+  using namespace rlab::latency;
+  Expected<rlab::labs::lab12::Table> ref = rlab::labs::lab12::table("reference");
+  REQUIRE(ref.ok());
+  int runs = 0;
+  for (const std::string& name : builtin_trace_names()) {
+    Expected<HeadTrace> trace = builtin_trace(name);
+    REQUIRE(trace.ok());
+    for (PredictorKind p : all_predictors())
+      for (int variant = 0; variant < 3; ++variant) {
+        LatencySettings s;
+        s.duration_s = 1.5;
+        s.prediction.predictor = p;
+        if (variant == 1) {  // a free-running VWG, a 60 Hz display, slow renders, noise
+          s.vwg.synchronized = false;
+          s.vwg.rate_hz = 45;
+          s.display.refresh_hz = 60;
+          s.render_ms = 21;
+          s.tracker.noise_deg = 0.05;
+        } else if (variant == 2) {  // no vsync, a slow tracker, a fixed horizon
+          s.display.vsync = false;
+          s.tracker.rate_hz = 250;
+          s.tracker.delay_ms = 7;
+          s.prediction.auto_horizon = false;
+          s.prediction.horizon_ms = 18;
+        }
+        Expected<LatencyResult> core = simulate(*trace, s);
+        Expected<LatencyResult> lab = rlab::lab::simulate_readable(*trace, s, *ref);
+        REQUIRE(core.ok());
+        REQUIRE_MESSAGE(lab.ok(), (lab.ok() ? "" : lab.error()));
+        INFO(name << ", predictor " << predictor_name(p) << ", variant " << variant);
+        check_same_latency(*lab, *core);
+        ++runs;
+      }
+  }
+  CHECK(runs == 48);
+}
+
+TEST_CASE("lab paths: LAB12's view is the scene at the pose shown; the skeleton's is safe and stale") {
+  const rlab::labs::Lab* lab = rlab::labs::find_lab("12");
+  REQUIRE(lab);
+  Expected<Scene> scene = make_builtin_scene(lab->scene);
+  REQUIRE(scene.ok());
+  const Camera camera = *scene->camera;
+  RenderSettings s;
+  s.width = 160;
+  s.height = 90;
+  // The reference's view: the z-buffer at the camera turned by core's pose for that refresh.
+  const rlab::lab::LatencyView view;
+  Expected<rlab::latency::HeadTrace> trace = rlab::latency::builtin_trace(view.trace_name);
+  REQUIRE(trace.ok());
+  Expected<rlab::latency::LatencyResult> sim = rlab::latency::simulate(*trace, view.settings);
+  REQUIRE(sim.ok());
+  const rlab::latency::FrameRecord* rec = &sim->frames.front();
+  for (const auto& r : sim->frames)
+    if (r.photon_s <= view.show_s) rec = &r;
+  Camera turned = camera;
+  turned.orientation = glm::normalize(camera.orientation * Quat(float(rec->shown.w), float(rec->shown.x),
+                                                                 float(rec->shown.y), float(rec->shown.z)));
+  RenderSettings zs = s;
+  zs.algorithm = "zbuffer";
+  Expected<Frame> want = render(*scene, turned, zs);
+  Expected<Frame> got = lab->render("reference", *scene, camera, s);
+  REQUIRE(want.ok());
+  REQUIRE_MESSAGE(got.ok(), (got.ok() ? "" : got.error()));
+  CHECK(got->color.pixels == want->color.pixels);
+  CHECK(got->extra["error_deg"] == rec->error_deg);
+  CHECK(got->extra["error_deg"] < 0.5);  // velocity prediction on fast-yaw: a fraction of a degree
+  // The skeleton: no prediction and the first pose for every render: it renders, and differs.
+  Expected<Frame> skeleton = lab->render("student", *scene, camera, s);
+  REQUIRE_MESSAGE(skeleton.ok(), (skeleton.ok() ? "" : skeleton.error()));
+  CHECK(skeleton->color.pixels != want->color.pixels);
   CHECK(!lab->render("mutant:nonexistent", *scene, camera, s).ok());
 }

@@ -65,6 +65,7 @@ int run_window(const std::vector<std::string>& args) {
   launch.error_vs_reference = options->error_vs_reference;
   launch.photosphere = options->photosphere;
   launch.panorama = options->panorama;
+  launch.latency = options->latency;
   if (!options->lab.empty()) {
     const labs::Lab* lab = labs::find_lab(options->lab);
     if (!lab) {

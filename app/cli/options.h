@@ -29,6 +29,7 @@ struct RenderOptions {
   bool error_vs_reference = false;     // --error-vs-reference
   bool photosphere = false;            // --photosphere (or --panorama FILE)
   std::string panorama;                // --panorama FILE
+  std::string latency;                 // --latency TRACE (built-in, FILE.csv or mouse)
 };
 
 inline constexpr int kMaxFrames = 10000;

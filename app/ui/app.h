@@ -23,6 +23,7 @@ struct AppLaunch {
   bool error_vs_reference = false;     // --error-vs-reference: the AA panel's checkbox on
   bool photosphere = false;            // --photosphere: A the scene, B its photosphere, |A - B|
   std::string panorama;                // --panorama FILE: the photosphere's panorama
+  std::string latency;                 // --latency TRACE: the Latency section playing TRACE
   std::string lab;                     // --lab NN: view A the implementation, B the reference
   std::string implementation = "student";  // --impl
 };

@@ -15,6 +15,7 @@
 #include <chrono>
 #include <deque>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,6 +43,9 @@ struct Slot {
   double wall_ms = 0;
   uint64_t finished = 0;
   std::deque<float> fps_history;  // 1000 / total_ms of each finished frame
+  // The Latency section's head orientation while it plays: the slot's camera is the
+  // scene camera turned by it (camera.orientation * head), about the same position.
+  std::optional<Quat> head;
 
   bool is_gpu() const { return algorithm == kGpuAlgorithm; }
   Camera camera() const;  // effective camera of the shown frame

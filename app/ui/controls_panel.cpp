@@ -103,10 +103,13 @@ void ControlsPanel::draw() {
   }
   ImGui::Separator();
   ImGui::PushItemWidth(-150.0f * state_.ui_scale);
+  const bool latency_on_top = latency_.active();  // playing: on top, where its numbers show
+  if (latency_on_top) latency_.draw_section();
   draw_scene_section();
   draw_render_section();
   tools_.draw_section();
   photosphere_.draw_section();
+  if (!latency_on_top) latency_.draw_section();
   draw_material_section();
   draw_lights_section();
   views_.draw_options();

@@ -56,8 +56,9 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch)
       inspector_(state_, sample_view_, rays_),
       views_(state_, tools_),
       photosphere_(state_, views_),
+      latency_(state_, views_),
       stats_(state_, views_, inspector_),
-      controls_(state_, tools_, reference_, views_, photosphere_, export_) {
+      controls_(state_, tools_, reference_, views_, photosphere_, latency_, export_) {
   state_.settings = launch.settings;
   std::array<Slot, 2>& slots = state_.slots;
   slots[0].label = "A";
@@ -85,6 +86,8 @@ Status LabApp::init() {
     state_.photosphere.eye = state_.camera.position;
   }
   if (!launch_.panorama.empty()) state_.photosphere.file = launch_.panorama;
+  if (!launch_.latency.empty())
+    if (Status st = latency_.start(launch_.latency); !st) return st;
   if (launch_.inspect_x >= 0) {  // --inspect X,Y: pinned as if clicked
     state_.pick.pin_valid = true;
     state_.pick.pin_x = launch_.inspect_x;
@@ -103,10 +106,12 @@ void LabApp::on_drop(int count, const char** paths) {
 
 void LabApp::detect_changes() {
   std::string algorithms = state_.slots[0].algorithm + "|" + state_.slots[1].algorithm;
+  const std::array<std::optional<Quat>, 2> heads{state_.slots[0].head, state_.slots[1].head};
   RenderSettings s = state_.render_settings();
   if (state_.scene_version != prev_scene_version_ || !same_settings(s, prev_settings_) ||
       !same_camera(state_.camera, prev_camera_) || algorithms != prev_algorithms_ ||
-      state_.photosphere.version != prev_photosphere_version_) {
+      state_.photosphere.version != prev_photosphere_version_ || heads != prev_heads_) {
+    prev_heads_ = heads;
     ++state_.generation;
     prev_photosphere_version_ = state_.photosphere.version;
     prev_scene_version_ = state_.scene_version;
@@ -124,7 +129,9 @@ void LabApp::schedule_renders() {
                                                    slot.is_gpu() ? BackendFactory(make_gpu_backend) : nullptr);
       slot.gpu_worker = slot.is_gpu();
     }
-    slot.worker->submit(RenderJob{state_.generation, state_.scene, state_.world, state_.camera,
+    Camera camera = state_.camera;
+    if (slot.head) camera.orientation = glm::normalize(camera.orientation * *slot.head);
+    slot.worker->submit(RenderJob{state_.generation, state_.scene, state_.world, camera,
                                   state_.slot_settings(slot), state_.photosphere});
     slot.requested = state_.generation;
   }
@@ -238,6 +245,7 @@ void LabApp::advance_clock() {
   float dt = std::chrono::duration<float>(now - last_frame_time_).count();
   last_frame_time_ = now;
   if (frames_ > 0) stats_.record_frame(dt);
+  latency_.update(frames_ > 0 ? dt : 0.0);
   if (state_.turntable) {
     state_.ensure_orbit();
     state_.orbit.yaw += std::min(dt, 0.1f) * 0.6f;
@@ -287,6 +295,7 @@ int LabApp::run() {
     views_.update_pictures();
     if (quit_requested_) {
       state_.turntable = false;  // let the views catch up with a camera that stays put
+      latency_.freeze();
       // Draw one more frame once every view shows the current settings, then save and quit.
       if (ready_to_quit(now)) final_frame = true;
     }
@@ -329,6 +338,7 @@ void LabApp::print_summary() {
     std::printf("\n");
   }
   reference_.print_summary();
+  latency_.print_summary();
   if (!state_.scene_error.empty())
     std::printf("renderlab app: scene error shown: %s\n", state_.scene_error.c_str());
   std::fflush(stdout);

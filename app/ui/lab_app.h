@@ -25,6 +25,7 @@
 #include "controls_panel.h"
 #include "inspector_panel.h"
 #include "key_queue.h"
+#include "latency_panel.h"
 #include "photosphere_panel.h"
 #include "ray_inspector.h"
 #include "reference_panel.h"
@@ -85,6 +86,7 @@ class LabApp {
   InspectorPanel inspector_;
   ViewsPanel views_;
   PhotospherePanel photosphere_;
+  LatencyPanel latency_;
   StatsPanel stats_;
   ControlsPanel controls_;
 
@@ -98,6 +100,7 @@ class LabApp {
   Camera prev_camera_;
   std::string prev_algorithms_;
   uint64_t prev_photosphere_version_ = 0;
+  std::array<std::optional<Quat>, 2> prev_heads_;
 
   // The loop and exit.
   Clock::time_point last_frame_time_;

@@ -14,6 +14,7 @@ const Lab& lab07_bsp();  // labs/07-bsp/lab.cpp
 const Lab& lab08_zbuffer();  // labs/08-zbuffer/lab.cpp
 const Lab& lab09_barycentric();  // labs/09-barycentric/lab.cpp
 const Lab& lab10_supersampling();  // labs/10-supersampling/lab.cpp
+const Lab& lab12_latency();  // labs/12-latency/lab.cpp
 const Lab& lab13_photosphere();  // labs/13-photosphere/lab.cpp
 
 const std::vector<Lab>& all_labs() {
@@ -28,6 +29,7 @@ const std::vector<Lab>& all_labs() {
       lab08_zbuffer(),
       lab09_barycentric(),
       lab10_supersampling(),
+      lab12_latency(),
       lab13_photosphere(),
   };
   return kLabs;

@@ -1,0 +1,26 @@
+// LAB12 latency: the lab's table, its implementations and the readable path
+// (core/rlab/lab/latency_lab.h). Included by student.cpp, reference.cpp, mutants/*.cpp, tests.
+#pragma once
+
+#include "../framework/implementations.h"
+
+#include <rlab/base/expected.h>
+#include <rlab/lab/latency_lab.h>
+
+#include <string>
+
+namespace rlab::labs::lab12 {
+
+using Table = lab::LatencyLab;
+using lab::DisplayModel;
+using lab::DQuat;
+using lab::DVec3;
+using lab::TimedOrientation;
+using lab::VwgModel;
+
+// The table of `implementation` ("reference", "student", "mutant:NAME"), with the
+// reference's function wherever it has none; an error naming the implementation when no
+// such implementation is registered.
+Expected<Table> table(const std::string& implementation);
+
+}  // namespace rlab::labs::lab12
