@@ -181,7 +181,7 @@ const std::vector<Flag>& flags() {
        [](O& o, S) { o.photosphere = true; return ok_status(); }},
       {"--panorama", "FILE", "window: the photosphere view looks around inside FILE (equirectangular PNG, JPEG or .hdr)", true,
        [](O& o, S v) { o.photosphere = true; o.panorama = v; return ok_status(); }},
-      {"--latency", "TRACE", "window: the Latency section playing head trace TRACE (slow-pan|fast-yaw|quick-turns|nod, FILE.csv, or mouse): view A the pose shown, B the true pose", true,
+      {"--latency", "TRACE", "window: the Latency section playing head trace TRACE (slow-pan|fast-yaw|quick-turns|nod, FILE.csv, or mouse; TRACE@S: paused at S seconds): view A the pose shown, B the true pose", true,
        [](O& o, S v) { o.latency = v; return ok_status(); }},
       {"--quit-after-frames", "N", "window: quit after N frames (after the screenshot)", true,
        [](O& o, S v) { return assign(parse_int("--quit-after-frames", v), o.quit_after_frames); }},

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 
 namespace rlab::ui {
 
@@ -22,7 +23,7 @@ constexpr double kMouseWindowS = 3.0;  // the mouse trace keeps this much histor
 constexpr ImU32 kStageColors[] = {IM_COL32(120, 120, 220, 255), IM_COL32(220, 170, 60, 255),
                                   IM_COL32(90, 190, 90, 255), IM_COL32(200, 90, 90, 255),
                                   IM_COL32(160, 160, 160, 255)};
-constexpr const char* kStageNames[] = {"tracker", "VWG wait", "render", "vsync wait", "scan-out"};
+constexpr const char* kStageNames[] = {"tracker", "VWG", "render", "vsync", "scan-out"};
 
 Quat to_float(const DQuat& q) { return glm::normalize(Quat(float(q.w), float(q.x), float(q.y), float(q.z))); }
 
@@ -33,10 +34,28 @@ DQuat yaw_pitch(double yaw_deg, double pitch_deg) {
 
 }  // namespace
 
-Status LatencyPanel::start(const std::string& trace) {
-  if (trace == kMouse) return load(Source::mouse, trace);
-  if (trace.size() > 4 && trace.substr(trace.size() - 4) == ".csv") return load(Source::file, trace);
-  return load(Source::builtin, trace);
+Status LatencyPanel::start(const std::string& spec) {
+  // TRACE, or TRACE@SECONDS: paused at that playback time (for screenshots and tests).
+  std::string trace = spec;
+  std::optional<double> at;
+  if (const size_t k = spec.rfind('@'); k != std::string::npos) {
+    trace = spec.substr(0, k);
+    const std::string t = spec.substr(k + 1);
+    char* end = nullptr;
+    const double v = std::strtod(t.c_str(), &end);
+    if (t.empty() || end != t.c_str() + t.size() || !std::isfinite(v) || v < 0)
+      return make_error("--latency: '" + t + "' after @ is not a time in seconds >= 0");
+    at = v;
+  }
+  Status st = trace == kMouse ? load(Source::mouse, trace)
+              : trace.size() > 4 && trace.substr(trace.size() - 4) == ".csv" ? load(Source::file, trace)
+                                                                              : load(Source::builtin, trace);
+  if (!st) return st;
+  if (at && source_ != Source::mouse) {
+    t_ = std::fmod(*at, loop_s_);
+    playing_ = false;
+  }
+  return ok_status();
 }
 
 Status LatencyPanel::load(Source source, const std::string& name) {

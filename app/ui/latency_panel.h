@@ -25,8 +25,9 @@ namespace rlab::ui {
 class LatencyPanel {
  public:
   LatencyPanel(AppState& state, ViewsPanel& views) : state_(state), views_(views) {}
-  // --latency TRACE (a built-in name, a .csv path, or "mouse"): open with the panel playing.
-  Status start(const std::string& trace);
+  // --latency TRACE (a built-in name, a .csv path, or "mouse"): open with the panel playing;
+  // TRACE@SECONDS: paused at that playback time.
+  Status start(const std::string& spec);
   // Once per UI frame before the renders are scheduled: advance the playback, re-run the
   // model when an input changed, set the slots' head orientations.
   void update(double dt_s);

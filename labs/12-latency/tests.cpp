@@ -60,7 +60,7 @@ TEST_CASE("LAB12.2 angle_between_deg: known rotations and q against -q" * doctes
   struct Case {
     DQuat a, b;
     double want;
-    const char* what;
+    std::string what;
   };
   const DQuat tilted = rotation({1, 2, 3}, 37);
   const Case cases[] = {
@@ -97,7 +97,7 @@ TEST_CASE("LAB12.2 angle_between_deg: tiny angles stay exact and a dot a hair ab
     const double got = t.angle_between_deg(a, b);
     INFO("angle_between_deg(a, a turned by " << deg << " deg) returned " << text(got) << ", expected " << deg
                                              << " to 1e-3 relative");
-    INFO((std::isnan(got) || std::abs(got - deg) > 1e-3 * deg
+    INFO(std::string(std::isnan(got) || std::abs(got - deg) > 1e-3 * deg
               ? "classic mistake: 2 acos(|a . b|): near 1 acos loses half the digits (a dot of 1 - 4e-17 rounds to 1: "
                 "0 degrees); use 2 atan2(|v|, |w|) of a^-1 b"
               : ""));
@@ -112,7 +112,7 @@ TEST_CASE("LAB12.2 angle_between_deg: tiny angles stay exact and a dot a hair ab
     const double got = t.angle_between_deg(q, q);
     INFO("angle_between_deg(q, q) with q " << text(q) << " (q . q = 1 + " << (glm::dot(q, q) - 1.0) << ") returned "
                                            << text(got) << ", expected 0");
-    INFO((std::isnan(got) ? "classic mistake: acos of a dot slightly above 1 is NaN: rounding makes a . a exceed 1 "
+    INFO(std::string(std::isnan(got) ? "classic mistake: acos of a dot slightly above 1 is NaN: rounding makes a . a exceed 1 "
                             "for unit quaternions; clamp, or better use atan2"
                           : ""));
     CHECK(std::abs(got) < 1e-6);
@@ -126,7 +126,7 @@ TEST_CASE("LAB12.3 snapshot_time: synchronised a fresh snapshot and free-running
   struct Case {
     VwgModel vwg;
     double t0, request, want;
-    const char* why;
+    std::string why;
   };
   const Case cases[] = {
       {{true, 60}, 0.0, 0.0123, 0.0123, "synchronised: the snapshot is taken at the request"},
@@ -138,7 +138,7 @@ TEST_CASE("LAB12.3 snapshot_time: synchronised a fresh snapshot and free-running
   };
   for (const Case& k : cases) {
     const double got = t.snapshot_time(k.vwg, k.t0, k.request);
-    INFO("snapshot_time(" << (k.vwg.synchronized ? "synchronised" : "free-running at ") << (k.vwg.synchronized ? "" : text(k.vwg.rate_hz) + " Hz")
+    INFO("snapshot_time(" << std::string(k.vwg.synchronized ? "synchronised" : "free-running at ") << (k.vwg.synchronized ? "" : text(k.vwg.rate_hz) + " Hz")
                           << ", t0 " << k.t0 << ", request " << k.request << ") returned " << text(got) << ", expected "
                           << text(k.want) << " (" << k.why << ")");
     std::string hint;
@@ -168,14 +168,14 @@ TEST_CASE("LAB12.3 snapshot_time: a request on a tick up to rounding takes that 
     const double got = t.snapshot_time(vwg, t0, request);
     INFO("snapshot_time(90 Hz, t0 0.3, request " << text(request) << " = the tick " << j << ") returned " << text(got)
                                                 << ", expected the tick itself " << text(want)
-                                                << ((got < want - 1e-6) ? " (floor without the 1e-9 slack gives the tick before)" : ""));
+                                                << std::string(got < want - 1e-6 ? " (floor without the 1e-9 slack gives the tick before)" : ""));
     CHECK(std::abs(got - want) < 1e-12);
   }
   REQUIRE(found > 0);
   // And between ticks the newest before: 0.3 + 10.5 / 90 takes tick 10.
   const double got = t.snapshot_time(vwg, t0, t0 + 10.5 / 90.0);
   INFO("snapshot_time(90 Hz, t0 0.3, request 0.3 + 10.5/90) returned " << text(got) << ", expected 0.3 + 10/90");
-  INFO((got > t0 + 10.5 / 90.0 ? "classic mistake: the nearest tick (round) instead of the newest at or before (floor)" : ""));
+  INFO(std::string(got > t0 + 10.5 / 90.0 ? "classic mistake: the nearest tick (round) instead of the newest at or before (floor)" : ""));
   CHECK(std::abs(got - (t0 + 10.0 / 90.0)) < 1e-12);
 }
 
@@ -185,7 +185,7 @@ TEST_CASE("LAB12.4 swap_time: a finished frame waits for the next vsync; without
   struct Case {
     DisplayModel display;
     double t0, end, want;
-    const char* why;
+    std::string why;
   };
   const Case cases[] = {
       {{90, true, 0.5}, 0.0, 0.005, 1.0 / 90, "90 Hz vsyncs at 0, 11.1, 22.2 ms: a render ending at 5 ms waits for 11.1"},
@@ -196,7 +196,7 @@ TEST_CASE("LAB12.4 swap_time: a finished frame waits for the next vsync; without
   };
   for (const Case& k : cases) {
     const double got = t.swap_time(k.display, k.t0, k.end);
-    INFO("swap_time(" << k.display.refresh_hz << " Hz, vsync " << (k.display.vsync ? "on" : "off") << ", t0 " << k.t0
+    INFO("swap_time(" << k.display.refresh_hz << " Hz, vsync " << std::string(k.display.vsync ? "on" : "off") << ", t0 " << k.t0
                       << ", render end " << k.end << ") returned " << text(got) << ", expected " << text(k.want) << " ("
                       << k.why << ")");
     std::string hint;
@@ -226,7 +226,7 @@ TEST_CASE("LAB12.4 swap_time: a render ending on a vsync up to rounding makes th
     const double got = t.swap_time(display, t0, end);
     INFO("swap_time(90 Hz vsync, t0 0.25, render end " << text(end) << " = vsync " << m << " up to rounding) returned "
                                                        << text(got) << ", expected " << text(want));
-    INFO((got > want + 1e-6 ? "classic mistake: ceil without the 1e-9 slack: a render ending on a vsync waits a whole "
+    INFO(std::string(got > want + 1e-6 ? "classic mistake: ceil without the 1e-9 slack: a render ending on a vsync waits a whole "
                               "refresh for the next"
                             : ""));
     CHECK(std::abs(got - want) < 1e-12);

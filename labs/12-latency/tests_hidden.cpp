@@ -51,7 +51,7 @@ TEST_CASE("LAB12.1 predict_constant_velocity: horizon 0 and one step back and a 
   const DQuat got = t.predict_constant_velocity(a, nb, 0.02);
   INFO("with b given as -b: returned " << text(got) << ", expected " << text(want) << " (off by " << off_deg(got, want)
                                        << " deg)");
-  INFO((off_deg(got, want) > 1 ? "the log of a quaternion with w < 0 must be taken of -q (the shorter way round), "
+  INFO(std::string(off_deg(got, want) > 1 ? "the log of a quaternion with w < 0 must be taken of -q (the shorter way round), "
                                  "or the step is the long way round the sphere"
                                : ""));
   CHECK(off_deg(got, want) < 1e-7);
@@ -78,8 +78,8 @@ TEST_CASE("LAB12.2 angle_between_deg: random pairs of either sign in both orders
     const bool ok = std::abs(ab - want) < 1e-7 && std::abs(ba - want) < 1e-7;
     if (!ok && wrong++ < 3) {
       INFO("angle_between_deg(" << text(a) << ", " << text(b) << ") returned " << text(ab) << " (swapped: " << text(ba)
-                                << "), expected " << text(want) << (i % 2 ? " (b negated)" : ""));
-      INFO((std::abs(ab - (360 - want)) < 1e-6 ? "classic mistake: no absolute value: q and -q (the same orientation) "
+                                << "), expected " << text(want) << std::string(i % 2 ? " (b negated)" : ""));
+      INFO(std::string(std::abs(ab - (360 - want)) < 1e-6 ? "classic mistake: no absolute value: q and -q (the same orientation) "
                                                  "measured the long way round"
                                                : ""));
       CHECK(ok);
@@ -101,11 +101,11 @@ TEST_CASE("LAB12.3 the pipeline with your snapshot_time: synchronised never stal
     s.duration_s = 1.0;
     s.prediction.predictor = latency::PredictorKind::velocity;
     const BothRuns r = run_both(*trace, s, t, "");
-    INFO((sync ? "synchronised" : "free-running 60 Hz") << " VWG, 90 Hz display: stale snapshots " << r.lab.summary.stale_snapshots
+    INFO(std::string(sync ? "synchronised" : "free-running 60 Hz") << " VWG, 90 Hz display: stale snapshots " << r.lab.summary.stale_snapshots
                                                          << " (core " << r.core.summary.stale_snapshots << "), repeated "
                                                          << r.lab.summary.repeated_snapshots << " (core "
                                                          << r.core.summary.repeated_snapshots << ")");
-    INFO((sync && r.lab.summary.stale_snapshots > 0
+    INFO(std::string(sync && r.lab.summary.stale_snapshots > 0
               ? "classic mistake: stale snapshot: synchronised, every render must take a fresh snapshot at its request"
               : ""));
     CHECK(r.lab.summary.stale_snapshots == r.core.summary.stale_snapshots);
@@ -119,7 +119,7 @@ TEST_CASE("LAB12.3 the pipeline with your snapshot_time: synchronised never stal
         INFO("refresh " << w.refresh << ": the render requested at " << text(g.render_start_s) << " used the snapshot at "
                         << text(g.snapshot_s) << " (sample " << text(g.sample_s) << "), expected " << text(w.snapshot_s)
                         << " (sample " << text(w.sample_s) << ")");
-        INFO((g.snapshot_s > g.render_start_s + 1e-12
+        INFO(std::string(g.snapshot_s > g.render_start_s + 1e-12
                   ? "classic mistake: the nearest tick instead of the newest at or before the request: from the future"
                   : (sync && g.snapshot_s < g.render_start_s - 1e-12 ? "classic mistake: stale snapshot: synchronised, "
                                                                        "the snapshot is taken at the request"

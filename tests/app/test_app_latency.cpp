@@ -68,9 +68,10 @@ TEST_CASE("app: --latency plays a head trace; the refresh on screen has core's l
   const std::string common = "timeout 180 \"$RL\" --scene showcase --width 320 --height 180 ";
   std::string out;
   const int code = run_in_xvfb(dir,
-                               common + "--latency fast-yaw --screenshot fast.png --quit-after-frames 12 > fast.log 2>&1\n" +
+                               common + "--latency fast-yaw@0.56 --screenshot fast.png --quit-after-frames 8 > fast.log 2>&1\n" +
                                    common + "--latency mouse --screenshot mouse.png --quit-after-frames 6 > mouse.log 2>&1\n" +
-                                   common + "--latency no-such-trace --quit-after-frames 2 > bad.log 2>&1; echo \"bad=$?\"\n",
+                                   common + "--latency no-such-trace --quit-after-frames 2 > bad.log 2>&1; echo \"bad=$?\"\n" +
+                                   common + "--latency fast-yaw@soon --quit-after-frames 2 > at.log 2>&1; echo \"at=$?\"\n",
                                &out);
   const std::string log = read_text(dir / "fast.log");
   INFO("xvfb-run output:\n" << out << "\nfast.log:\n" << log);
@@ -80,29 +81,31 @@ TEST_CASE("app: --latency plays a head trace; the refresh on screen has core's l
   const std::string tag = "latency fast-yaw at t ";
   const int refresh = int(number_after(log, tag, "refresh "));
   REQUIRE(refresh >= 0);
-  Expected<rlab::latency::HeadTrace> trace = rlab::latency::builtin_trace("fast-yaw");
+  rlab::Expected<rlab::latency::HeadTrace> trace = rlab::latency::builtin_trace("fast-yaw");
   REQUIRE(trace.ok());
   rlab::latency::LatencySettings s;
   s.duration_s = 10;
-  Expected<rlab::latency::LatencyResult> sim = rlab::latency::simulate(*trace, s);
+  rlab::Expected<rlab::latency::LatencyResult> sim = rlab::latency::simulate(*trace, s);
   REQUIRE(sim.ok());
   const rlab::latency::FrameRecord* rec = nullptr;
   for (const auto& r : sim->frames)
-    if (r.refresh == refresh) rec = &r;
+    if (r.photon_s <= 0.56) rec = &r;  // paused at 0.56 s: the refresh on screen then
   REQUIRE(rec);
+  CHECK(refresh == rec->refresh);
   MESSAGE("refresh " << refresh << ": core's latency " << rec->latency_ms << " ms, error " << rec->error_deg << " deg");
-  CHECK(number_after(log, tag, "latency ") == doctest::Approx(rec->latency_ms).epsilon(1e-6));
+  CHECK(number_after(log, tag, ", latency ") == doctest::Approx(rec->latency_ms).epsilon(1e-6));
   CHECK(number_after(log, tag, "error ") == doctest::Approx(rec->error_deg).epsilon(1e-5));
-  CHECK(number_after(log, tag, "t ") == doctest::Approx(rec->photon_s).epsilon(1e-6));
+  CHECK(number_after(log, "latency fast-yaw", " at t ") == doctest::Approx(rec->photon_s).epsilon(1e-6));
 
   // View A (the shown pose) and view B (the truth) differ wherever the error is not tiny.
   int w = 0, h = 0;
-  Expected<std::vector<uint8_t>> rgb = rlab::read_png_rgb8((dir / "fast.png").string(), &w, &h);
+  rlab::Expected<std::vector<uint8_t>> rgb = rlab::read_png_rgb8((dir / "fast.png").string(), &w, &h);
   REQUIRE(rgb.ok());
   REQUIRE(w == 1600);
   const double diff = region_difference(*rgb, w, 380, 804, 40, 410, 400);
   MESSAGE("mean |A - B| over the framebuffers: " << diff << " (error " << rec->error_deg << " deg)");
-  if (rec->error_deg > 1.0) CHECK(diff > 2.0);
+  CHECK(rec->error_deg > 1.0);  // 0.56 s: the sweep through the middle, about 280 deg/s
+  CHECK(diff > 2.0);
 
   // The mouse as the head runs (the pointer does not move: a still head, no error), and a
   // trace that does not exist is one line naming it.
@@ -113,4 +116,8 @@ TEST_CASE("app: --latency plays a head trace; the refresh on screen has core's l
   INFO("bad.log:\n" << bad);
   CHECK(out.find("bad=1") != std::string::npos);
   CHECK(bad.find("no-such-trace") != std::string::npos);
+  const std::string at = read_text(dir / "at.log");
+  INFO("at.log:\n" << at);
+  CHECK(out.find("at=1") != std::string::npos);
+  CHECK(at.find("'soon' after @ is not a time") != std::string::npos);
 }
