@@ -17,7 +17,7 @@ void fill_nulls(Table& t, const Table& r) {
 }
 
 // The fast-yaw head trace through the pipeline with the table (velocity prediction, 90 Hz,
-// 5 ms renders); the scene seen at the orientation the refresh on screen at 0.75 s shows.
+// 5 ms renders); the scene seen at the orientation the refresh on screen at 0.562 s shows.
 // The reference's view is the pose a correct pipeline puts on screen: a difference from it is
 // the table's mistake, in pixels.
 Expected<Frame> render(const std::string& implementation, const Scene& scene, const Camera& camera,

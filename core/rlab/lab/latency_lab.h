@@ -68,7 +68,7 @@ Expected<latency::LatencyResult> simulate_readable(const latency::HeadTrace& tra
 // "latency_ms", "photon_s".
 struct LatencyView {
   std::string trace_name = "fast-yaw";
-  double show_s = 0.75;
+  double show_s = 0.562;  // mid-sweep (about 280 deg/s); the render shown started between two 60 Hz VWG ticks
   latency::LatencySettings settings;  // the lab's defaults: velocity prediction, 90 Hz, 5 ms
   LatencyView();
 };
