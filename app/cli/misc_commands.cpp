@@ -66,6 +66,7 @@ int run_window(const std::vector<std::string>& args) {
   launch.photosphere = options->photosphere;
   launch.panorama = options->panorama;
   launch.latency = options->latency;
+  launch.moviesphere = options->moviesphere;
   if (!options->lab.empty()) {
     const labs::Lab* lab = labs::find_lab(options->lab);
     if (!lab) {

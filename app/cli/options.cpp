@@ -183,6 +183,13 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { o.photosphere = true; o.panorama = v; return ok_status(); }},
       {"--latency", "TRACE", "window: the Latency section playing head trace TRACE (slow-pan|fast-yaw|quick-turns|nod, FILE.csv, or mouse; TRACE@S: paused at S seconds): view A the pose shown, B the true pose", true,
        [](O& o, S v) { o.latency = v; return ok_status(); }},
+      {"--moviesphere", "METHOD", "window: a moviesphere of the animated showcase playing in view B (METHOD rig or turned: one camera turned over time), the scene at the same instant in A", true,
+       [](O& o, S v) -> Status {
+         if (v != "rig" && v != "turned") return make_error("--moviesphere: '" + v + "' is not rig or turned");
+         o.photosphere = true;
+         o.moviesphere = v;
+         return ok_status();
+       }},
       {"--quit-after-frames", "N", "window: quit after N frames (after the screenshot)", true,
        [](O& o, S v) { return assign(parse_int("--quit-after-frames", v), o.quit_after_frames); }},
       {"--step", "K", "window: painters' step-through at K triangles drawn (painter-bsp: the K-th one's splitting planes outlined)", true,

@@ -30,6 +30,7 @@ struct RenderOptions {
   bool photosphere = false;            // --photosphere (or --panorama FILE)
   std::string panorama;                // --panorama FILE
   std::string latency;                 // --latency TRACE (built-in, FILE.csv or mouse)
+  std::string moviesphere;             // --moviesphere rig|turned
 };
 
 inline constexpr int kMaxFrames = 10000;

@@ -69,6 +69,7 @@ class LabApp {
   void build_ui();
   void handle_shortcuts();
   void handle_key(int key);  // one key without modifiers
+  bool walk(int key, bool shift);  // the arrows and Page Up / Down move the eye; false: not such a key
   void present(int* width, int* height);
   void print_summary();
 
@@ -101,6 +102,7 @@ class LabApp {
   std::string prev_algorithms_;
   uint64_t prev_photosphere_version_ = 0;
   std::array<std::optional<Quat>, 2> prev_heads_;
+  int prev_movie_frame_ = 0;
 
   // The loop and exit.
   Clock::time_point last_frame_time_;

@@ -1,0 +1,562 @@
+// The collapse loop of quadric-error simplification (Garland & Heckbert 1997): see simplify.h.
+#include <rlab/simplify/simplify.h>
+
+#include <rlab/simplify/quadric.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstring>
+
+
+namespace rlab::simp {
+
+namespace {
+
+constexpr uint32_t kNone = 0xFFFFFFFFu;
+enum class Kind : uint8_t { interior, border, locked };
+enum class Move : uint8_t { both, a_onto_b, b_onto_a };
+
+struct Candidate {
+  Move move;
+  glm::dvec3 position;
+  double cost;   // the heap's order: error + the normal penalty
+  double error;  // mean squared distance to the quadric's planes
+};
+
+// 16 bytes. Versions only grow, so version(a) + version(b) equals the sum stored at push time
+// exactly when neither endpoint changed since.
+struct HeapEntry {
+  float cost;
+  uint32_t a, b;
+  uint32_t stamp_option;  // (version(a) + version(b)) << 2 | the candidate's index, cheapest first
+  uint32_t stamp() const { return stamp_option >> 2; }
+  int option() const { return int(stamp_option & 3); }
+  bool operator>(const HeapEntry& o) const { return cost > o.cost; }
+};
+
+// A 4-ary min-heap on cost (children of i at 4 i + 1 .. 4 i + 4): half the depth of a binary
+// heap, and a node's children share one or two cache lines, which is what a pop waits on.
+struct MinHeap {
+  std::vector<HeapEntry> v;
+  bool empty() const { return v.empty(); }
+  const HeapEntry& top() const { return v.front(); }
+  void sift_down(size_t i) {
+    HeapEntry e = v[i];
+    size_t n = v.size();
+    for (;;) {
+      size_t first = 4 * i + 1;
+      if (first >= n) break;
+      size_t best = first;
+      for (size_t c = first + 1; c < std::min(first + 4, n); ++c)
+        if (v[c].cost < v[best].cost) best = c;
+      if (!(v[best].cost < e.cost)) break;
+      v[i] = v[best];
+      i = best;
+    }
+    v[i] = e;
+  }
+  void push(const HeapEntry& e) {
+    size_t i = v.size();
+    v.push_back(e);
+    while (i > 0) {
+      size_t parent = (i - 1) / 4;
+      if (!(e.cost < v[parent].cost)) break;
+      v[i] = v[parent];
+      i = parent;
+    }
+    v[i] = e;
+  }
+  HeapEntry pop() {
+    HeapEntry top = v.front();
+    v.front() = v.back();
+    v.pop_back();
+    if (!v.empty()) sift_down(0);
+    return top;
+  }
+  void build() {
+    for (size_t i = v.size() / 4 + 1; i-- > 0;)
+      if (i < v.size()) sift_down(i);
+  }
+};
+
+Status check_input(const Mesh& m, const SimplifyOptions& o, const std::vector<int>* material) {
+  std::string name = "mesh '" + m.name + "'";
+  if (m.indices.empty()) return make_error(name + ": no triangles to simplify");
+  if (m.indices.size() % 3) return make_error(name + ": " + std::to_string(m.indices.size()) + " indices, not a multiple of 3");
+  for (size_t i = 0; i < m.indices.size(); ++i)
+    if (m.indices[i] >= m.positions.size())
+      return make_error(name + ": index " + std::to_string(i) + " is " + std::to_string(m.indices[i]) + ", but there are " +
+                        std::to_string(m.positions.size()) + " vertices");
+  for (size_t i = 0; i < m.positions.size(); ++i)
+    if (!std::isfinite(m.positions[i].x) || !std::isfinite(m.positions[i].y) || !std::isfinite(m.positions[i].z))
+      return make_error(name + ": vertex " + std::to_string(i) + " has a non-finite position");
+  if (!m.normals.empty() && m.normals.size() != m.positions.size())
+    return make_error(name + ": " + std::to_string(m.normals.size()) + " normals for " + std::to_string(m.positions.size()) + " vertices");
+  if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
+    return make_error(name + ": " + std::to_string(m.uvs.size()) + " uvs for " + std::to_string(m.positions.size()) + " vertices");
+  if (material && material->size() != m.indices.size() / 3)
+    return make_error(name + ": " + std::to_string(material->size()) + " triangle materials for " +
+                      std::to_string(m.indices.size() / 3) + " triangles");
+  if (!o.ratio && !o.target_triangles && !o.max_error) return make_error("simplify: no stop given (a ratio, a triangle count or an error)");
+  if (o.ratio && !(*o.ratio > 0.0 && *o.ratio <= 1.0))
+    return make_error("simplify: ratio " + std::to_string(*o.ratio) + " is not in (0, 1]");
+  if (o.target_triangles && *o.target_triangles < 1) return make_error("simplify: a target of 0 triangles");
+  if (o.max_error && !(*o.max_error >= 0.0 && std::isfinite(*o.max_error)))
+    return make_error("simplify: error " + std::to_string(*o.max_error) + " is not a finite number >= 0");
+  if (!(o.boundary_weight >= 0.0 && std::isfinite(o.boundary_weight))) return make_error("simplify: bad boundary weight");
+  return ok_status();
+}
+
+// The working state of one simplification.
+struct Simplifier {
+  // Positions (welded vertices), what a candidate's evaluation reads kept together (one
+  // position's fields share 2 or 3 cache lines instead of 7 separate arrays).
+  struct Vertex {
+    Quadric quadric;
+    glm::dvec3 pos;
+    uint32_t head = kNone;     // the first corner at it (a list through Corner::next)
+    std::array<uint32_t, 2> border_nbr{kNone, kNone};  // border vertices: the two border neighbours
+    Kind kind = Kind::interior;
+    Vec3 normal{0.0f};  // the normal of the position's first wedge (the normal penalty's)
+  };
+  double normal_weight = 0;
+  std::vector<Vertex> vx;
+  // Apart, as they are read for every heap entry popped: 4 bytes a position.
+  std::vector<uint32_t> version;
+  std::vector<uint32_t> merged_into;  // union-find: a removed position's survivor, else itself
+  // Wedges (the input vertices).
+  std::vector<Vec3> normal;
+  std::vector<Vec2> uv;
+  // Corners: corner 3 t + i is triangle t's i-th; its wedge and position (cor[3 t].p = kNone:
+  // triangle t is gone).
+  struct Corner {
+    uint32_t p;     // position
+    uint32_t w;     // wedge
+    uint32_t next;  // the next corner at the same position, or kNone
+  };
+  std::vector<Corner> cor;  // a triangle's three corners share one or two cache lines
+  std::vector<glm::dvec3> source_normal;  // unit normal of the input triangle
+  size_t alive_count = 0;
+  MinHeap heap;
+  // Scratch.
+  std::vector<uint32_t> nbr_a, nbr_b, shared, opposite;
+  std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
+
+  uint32_t find(uint32_t v) {
+    while (merged_into[v] != v) v = merged_into[v] = merged_into[merged_into[v]];  // path halving
+    return v;
+  }
+  bool alive(uint32_t t) const { return cor[3 * t].p != kNone; }
+  bool has(uint32_t t, uint32_t q) const { return cor[3 * t].p == q || cor[3 * t + 1].p == q || cor[3 * t + 2].p == q; }
+  bool is_border_edge(uint32_t a, uint32_t b) const {
+    if (vx[a].kind == Kind::border) return vx[a].border_nbr[0] == b || vx[a].border_nbr[1] == b;
+    if (vx[b].kind == Kind::border) return vx[b].border_nbr[0] == a || vx[b].border_nbr[1] == a;
+    return false;  // both locked or interior: never collapsed along a border anyway
+  }
+  // Calls f(t) for each live triangle at v, unlinking the corners of dead ones on the way.
+  template <class F>
+  void each_triangle(uint32_t v, F&& f) {
+    uint32_t* link = &vx[v].head;
+    while (*link != kNone) {
+      uint32_t c = *link;
+      if (!alive(c / 3)) {
+        *link = cor[c].next;
+        continue;
+      }
+      f(c / 3);
+      link = &cor[c].next;
+    }
+  }
+
+  // The candidates of edge (a, b), cheapest first (empty: neither end may move).
+  int candidates(uint32_t a, uint32_t b, Candidate out[3]) const {
+    Quadric q = vx[a].quadric;
+    q += vx[b].quadric;
+    bool border = is_border_edge(a, b);
+    auto can_move = [&](uint32_t v) {
+      return vx[v].kind == Kind::interior || (vx[v].kind == Kind::border && border);
+    };
+    // The normal penalty: normal_weight |n_a - n_b|^2 |a - b|^2, a squared length like the
+    // error, large where a collapse would stretch one normal over a crease.
+    glm::dvec3 e = vx[a].pos - vx[b].pos;
+    Vec3 dn = vx[a].normal - vx[b].normal;
+    double penalty = normal_weight * double(glm::dot(dn, dn)) * glm::dot(e, e);
+    int n = 0;
+    if (can_move(a) && can_move(b) && vx[a].kind == vx[b].kind) {
+      glm::dvec3 x = optimal_position(q, vx[a].pos, vx[b].pos);
+      double err = quadric_mean_error(q, x);
+      out[n++] = {Move::both, x, err + penalty, err};
+    }
+    if (can_move(a)) {
+      double err = quadric_mean_error(q, vx[b].pos);
+      out[n++] = {Move::a_onto_b, vx[b].pos, err + penalty, err};
+    }
+    if (can_move(b)) {
+      double err = quadric_mean_error(q, vx[a].pos);
+      out[n++] = {Move::b_onto_a, vx[a].pos, err + penalty, err};
+    }
+    for (int i = 1; i < n; ++i)  // insertion sort of at most 3, stable
+      for (int j = i; j > 0 && out[j].cost < out[j - 1].cost; --j) std::swap(out[j], out[j - 1]);
+    return n;
+  }
+
+  // Adds edge (a, b)'s candidate `option` to the heap.
+  void push(uint32_t a, uint32_t b, int option) {
+    Candidate c[3];
+    int n = candidates(a, b, c);
+    if (option >= n) return;
+    heap.push({float(c[option].cost), a, b, ((version[a] + version[b]) << 2 | uint32_t(option))});
+  }
+
+  // The positions around v (not v), sorted, from its live triangles.
+  void neighbours(uint32_t v, std::vector<uint32_t>& out) {
+    out.clear();
+    each_triangle(v, [&](uint32_t t) {
+      for (int i = 0; i < 3; ++i)
+        if (cor[3 * t + i].p != v) out.push_back(cor[3 * t + i].p);
+    });
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+
+  // Would moving the triangles of v (except those on the edge with `other`) to v at x flip or
+  // degenerate one?
+  bool folds(uint32_t v, uint32_t other, const glm::dvec3& x) {
+    bool bad = false;
+    each_triangle(v, [&](uint32_t t) {
+      if (bad || has(t, other)) return;
+      glm::dvec3 q[3], r[3];
+      for (int i = 0; i < 3; ++i) q[i] = r[i] = vx[cor[3 * t + i].p].pos;
+      for (int i = 0; i < 3; ++i)
+        if (cor[3 * t + i].p == v) r[i] = x;
+      glm::dvec3 n0 = glm::cross(q[1] - q[0], q[2] - q[0]);
+      glm::dvec3 n1 = glm::cross(r[1] - r[0], r[2] - r[0]);
+      double longest = std::max({glm::dot(r[1] - r[0], r[1] - r[0]), glm::dot(r[2] - r[1], r[2] - r[1]),
+                                 glm::dot(r[0] - r[2], r[0] - r[2])});
+      double len1 = glm::length(n1);
+      bad = !(len1 > 1e-6 * longest)                 // (almost) degenerate
+            || glm::dot(n0, n1) <= 0.0               // turned by 90 degrees or more
+            || glm::dot(source_normal[t], n1) <= 0.0;  // folded against its source
+    });
+    return bad;
+  }
+
+  // Tries candidate c of (a, b); true when collapsed.
+  bool collapse(uint32_t a, uint32_t b, const Candidate& c) {
+    uint32_t r = c.move == Move::b_onto_a ? b : a;  // removed
+    uint32_t k = r == a ? b : a;                    // kept
+    // The triangles on the edge and their opposite positions.
+    shared.clear();
+    opposite.clear();
+    each_triangle(r, [&](uint32_t t) {
+      if (!has(t, k)) return;
+      shared.push_back(t);
+      for (int i = 0; i < 3; ++i)
+        if (cor[3 * t + i].p != r && cor[3 * t + i].p != k) opposite.push_back(cor[3 * t + i].p);
+    });
+    if (shared.empty()) return false;  // no longer an edge
+    std::sort(opposite.begin(), opposite.end());
+    opposite.erase(std::unique(opposite.begin(), opposite.end()), opposite.end());
+    // Link condition (Dey et al. 1999; Hoppe et al. 1993): the common neighbours of r and k
+    // are exactly the opposite positions of the edge's triangles.
+    neighbours(r, nbr_a);
+    neighbours(k, nbr_b);
+    size_t common = 0;
+    for (size_t i = 0, j = 0; i < nbr_a.size() && j < nbr_b.size();) {
+      if (nbr_a[i] < nbr_b[j]) ++i;
+      else if (nbr_b[j] < nbr_a[i]) ++j;
+      else ++common, ++i, ++j;
+    }
+    if (common != opposite.size()) return false;
+    // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
+    // along its seam, each side onto its own side).
+    wedge_map.clear();
+    bool unmatched = false;
+    for (uint32_t cr = vx[r].head; cr != kNone; cr = cor[cr].next) {  // dead ones already unlinked
+      uint32_t w = cor[cr].w;
+      bool known = false;
+      for (auto& m : wedge_map) known |= m.first == w;
+      if (known) continue;
+      uint32_t match = kNone;
+      for (uint32_t s : shared)
+        for (int j = 0; j < 3; ++j)
+          if (cor[3 * s + j].w == w)
+            for (int l = 0; l < 3; ++l)
+              if (cor[3 * s + l].p == k) match = cor[3 * s + l].w;
+      if (match == kNone) unmatched = true;
+      wedge_map.push_back({w, match});
+    }
+    if (unmatched) return false;
+    if (folds(r, k, c.position)) return false;
+    if (c.move == Move::both && folds(k, r, c.position)) return false;
+
+    // Apply.
+    if (c.move == Move::both) {  // interpolate the matched wedges' attributes
+      glm::dvec3 e = vx[r].pos - vx[k].pos;
+      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - vx[k].pos, e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      for (auto [wr, wk] : wedge_map) {
+        if (!normal.empty()) {
+          Vec3 n = glm::mix(normal[wk], normal[wr], float(s));
+          float len = glm::length(n);
+          normal[wk] = len > 0 ? n / len : normal[wk];
+        }
+        if (!uv.empty()) uv[wk] = glm::mix(uv[wk], uv[wr], float(s));
+      }
+    }
+    for (uint32_t t : shared) cor[3 * t].p = kNone, --alive_count;
+    // r's corners move to k: new wedge and position, then r's list is put in front of k's.
+    uint32_t* link = &vx[r].head;
+    while (*link != kNone) {
+      uint32_t cr = *link;
+      if (!alive(cr / 3)) {
+        *link = cor[cr].next;
+        continue;
+      }
+      for (auto [wr, wk] : wedge_map)
+        if (cor[cr].w == wr) cor[cr].w = wk;
+      cor[cr].p = k;
+      link = &cor[cr].next;
+    }
+    *link = vx[k].head;
+    vx[k].head = vx[r].head;
+    vx[r].head = kNone;
+    // Border bookkeeping: r's border neighbours now border k.
+    if (vx[r].kind == Kind::border) {
+      for (uint32_t n : vx[r].border_nbr) {
+        if (n == k) continue;
+        if (vx[n].kind == Kind::border)
+          for (uint32_t& m : vx[n].border_nbr)
+            if (m == r) m = k;
+        if (vx[k].kind == Kind::border)
+          for (uint32_t& m : vx[k].border_nbr)
+            if (m == r) m = n;
+      }
+    }
+    if (c.move == Move::both) {
+      glm::dvec3 e = vx[r].pos - vx[k].pos;
+      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - vx[k].pos, e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      Vec3 nn = glm::mix(vx[k].normal, vx[r].normal, float(s));
+      if (glm::length(nn) > 0) vx[k].normal = glm::normalize(nn);
+    }
+    vx[k].quadric += vx[r].quadric;
+    vx[k].pos = c.position;
+    ++version[k];
+    merged_into[r] = k;  // the heap's entries naming r now mean k (found when popped)
+    return true;
+  }
+};
+
+}  // namespace
+
+Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& options, const std::vector<int>* triangle_material) {
+  if (Status st = check_input(mesh, options, triangle_material); !st) return make_error(st.error());
+  SimplifiedMesh out;
+  size_t n_in = mesh.indices.size() / 3;
+  out.triangles_in = n_in;
+  Aabb box;
+  for (const Vec3& v : mesh.positions) box.extend(v);
+  out.diagonal = glm::length(box.hi - box.lo);
+
+  Simplifier S;
+  // Weld bit-identical positions (-0 counts as +0): sort the vertices by their bits, then
+  // number the positions in the order of their first vertex, so positions keep the input's
+  // locality (the order of the vertex array, which follows the triangles in a mesh made for
+  // rendering); numbered by coordinate, every pass over the triangles would miss the cache.
+  std::vector<uint32_t> wedge_pos(mesh.positions.size());
+  {
+    size_t nv = mesh.positions.size();
+    std::vector<std::array<uint32_t, 4>> keys(nv);  // x, y, z bits, vertex
+    for (size_t i = 0; i < nv; ++i) {
+      Vec3 v = mesh.positions[i] + Vec3(0.0f);
+      std::memcpy(keys[i].data(), &v, sizeof v);
+      keys[i][3] = uint32_t(i);
+    }
+    std::sort(keys.begin(), keys.end());
+    std::vector<uint32_t> first(nv);  // each vertex's group's first (lowest) vertex
+    for (size_t i = 0, g = 0; i < nv; ++i) {
+      if (i == 0 || std::memcmp(keys[i].data(), keys[i - 1].data(), 12) != 0) g = keys[i][3];
+      first[keys[i][3]] = uint32_t(g);
+    }
+    for (size_t i = 0; i < nv; ++i) {
+      if (first[i] == i) {
+        wedge_pos[i] = uint32_t(S.vx.size());
+        S.vx.emplace_back();
+        S.vx.back().pos = glm::dvec3(mesh.positions[i] + Vec3(0.0f));
+        if (!mesh.normals.empty()) S.vx.back().normal = mesh.normals[i];
+      } else {
+        wedge_pos[i] = wedge_pos[first[i]];
+      }
+    }
+  }
+  size_t np = S.vx.size();
+  S.normal = mesh.normals;
+  S.normal_weight = mesh.normals.empty() ? 0.0 : options.normal_weight;
+  S.uv = mesh.uvs;
+  std::vector<int> material;
+  material.reserve(n_in);
+  S.cor.reserve(3 * n_in);
+  out.source_triangle.reserve(n_in);
+  for (size_t t = 0; t < n_in; ++t) {
+    uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
+    uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
+    if (a == b || b == c || c == a) {
+      ++out.dropped_degenerate;
+      continue;
+    }
+    S.cor.insert(S.cor.end(), {{a, w[0], kNone}, {b, w[1], kNone}, {c, w[2], kNone}});
+    out.source_triangle.push_back(uint32_t(t));
+    material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
+  }
+  uint32_t nt = uint32_t(S.cor.size() / 3);
+  S.alive_count = nt;
+  S.version.assign(np, 0);
+  S.merged_into.resize(np);
+  for (uint32_t v = 0; v < np; ++v) S.merged_into[v] = v;
+  for (uint32_t c = 3 * nt; c-- > 0;) S.cor[c].next = S.vx[S.cor[c].p].head, S.vx[S.cor[c].p].head = c;  // lists in corner order
+  S.source_normal.resize(nt);
+  for (uint32_t t = 0; t < nt; ++t) {
+    glm::dvec3 q[3] = {S.vx[S.cor[3 * t].p].pos, S.vx[S.cor[3 * t + 1].p].pos, S.vx[S.cor[3 * t + 2].p].pos};
+    glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
+    double len = glm::length(n);
+    S.source_normal[t] = len > 0 ? n / len : glm::dvec3(0.0);
+    Quadric fq = triangle_quadric(Vec3(q[0]), Vec3(q[1]), Vec3(q[2]));
+    for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
+  }
+  // Edges: each found once, from the lowest-numbered triangle on it, by walking the triangles
+  // at one end for those that also hold the other.
+  std::vector<uint32_t> border_count(np, 0);
+  std::vector<uint8_t> nonmanifold(np, 0);
+  std::vector<uint32_t> on_edge;
+  for (uint32_t t = 0; t < nt; ++t)
+    for (int i = 0; i < 3; ++i) {
+      uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
+      on_edge.clear();
+      bool first = true;
+      for (uint32_t c = S.vx[a].head; c != kNone; c = S.cor[c].next)
+        if (S.has(c / 3, b)) {
+          on_edge.push_back(c / 3);
+          first &= c / 3 >= t;
+        }
+      if (!first) continue;
+      bool border = false;
+      if (on_edge.size() >= 3) {
+        ++out.nonmanifold_edges;
+        nonmanifold[a] = nonmanifold[b] = 1;
+      } else if (on_edge.size() == 1) {
+        border = true;
+      } else {
+        uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
+        int j = S.cor[3 * u].p == a ? 0 : S.cor[3 * u + 1].p == a ? 1 : 2;
+        // Consistently wound neighbours run the edge in opposite directions: b -> a in u.
+        bool opposite = S.cor[3 * u + (j + 2) % 3].p == b;
+        int jb = opposite ? (j + 2) % 3 : (j + 1) % 3;
+        border = !opposite || S.cor[3 * u + j].w != S.cor[3 * t + i].w || S.cor[3 * u + jb].w != S.cor[3 * t + (i + 1) % 3].w ||
+                 material[u] != material[t];
+      }
+      if (border) {
+        for (uint32_t u : on_edge) {
+          Quadric bq = boundary_quadric(Vec3(S.vx[a].pos), Vec3(S.vx[b].pos), Vec3(S.source_normal[u]), options.boundary_weight);
+          S.vx[a].quadric += bq;
+          S.vx[b].quadric += bq;
+        }
+        for (auto [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
+          if (border_count[v] < 2) S.vx[v].border_nbr[border_count[v]] = w;
+          ++border_count[v];
+        }
+      }
+      S.heap.v.push_back({0.0f, a, b, 0});  // evaluated once the kinds are known
+    }
+  for (uint32_t v = 0; v < np; ++v) {
+    if (nonmanifold[v] || (border_count[v] != 0 && border_count[v] != 2)) S.vx[v].kind = Kind::locked;
+    else if (border_count[v] == 2) S.vx[v].kind = Kind::border;
+    out.locked_positions += S.vx[v].kind == Kind::locked;
+  }
+  for (HeapEntry& h : S.heap.v) {
+    Candidate c[3];
+    int n = S.candidates(h.a, h.b, c);
+    h.cost = n ? float(c[0].cost) : INFINITY;
+  }
+  std::erase_if(S.heap.v, [](const HeapEntry& h) { return h.cost == INFINITY; });  // neither end may move
+  S.heap.build();
+
+  // The stops.
+  size_t target = 0;
+  if (options.ratio) target = std::max<size_t>(1, size_t(std::llround(*options.ratio * double(n_in))));
+  if (options.target_triangles) target = std::max(target, *options.target_triangles);
+  double max_cost = options.max_error ? std::pow(*options.max_error * out.diagonal, 2) : INFINITY;
+  double worst = 0;
+  while (!S.heap.empty() && S.alive_count > target) {
+    HeapEntry h = S.heap.pop();
+    // Lazy invalidation: an entry whose endpoints changed since it was pushed (a version moved
+    // on, or an endpoint was merged away) is evaluated again and pushed back; only an
+    // up-to-date entry collapses. Edges survive collapses (r's edges become k's), so the
+    // entries of r's edges stand for the new edges of k.
+    uint32_t a = S.find(h.a), b = S.find(h.b);
+    if (a == b) continue;
+    Candidate c[3];
+    int n = S.candidates(a, b, c);
+    int option = h.option();
+    if (a != h.a || b != h.b || S.version[a] + S.version[b] != h.stamp()) {
+      // Stale: collapse now only if its fresh cost still comes first, else push it back.
+      if (n == 0) continue;
+      option = 0;
+      if (!S.heap.empty() && float(c[0].cost) > S.heap.top().cost) {
+        S.heap.push({float(c[0].cost), a, b, (S.version[a] + S.version[b]) << 2});
+        continue;
+      }
+    }
+    if (option >= n) continue;
+    if (c[option].error > max_cost) break;  // (nearly: the order includes the normal penalty)
+    if (S.collapse(a, b, c[option])) {
+      ++out.collapses;
+      worst = std::max(worst, c[option].error);
+    } else {
+      S.push(a, b, option + 1);  // the next candidate of this edge, at its own cost
+    }
+  }
+  out.error = out.diagonal > 0 ? std::sqrt(worst) / out.diagonal : 0.0;
+
+  // The output: live triangles in input order, used wedges renumbered in order of use.
+  out.mesh.name = mesh.name;
+  out.mesh.material = mesh.material;
+  out.mesh.model = mesh.model;
+  std::vector<uint32_t> remap(mesh.positions.size(), kNone);
+  std::vector<uint32_t> source;
+  for (uint32_t t = 0; t < nt; ++t) {
+    if (!S.alive(t)) continue;
+    for (int i = 0; i < 3; ++i) {
+      uint32_t w = S.cor[3 * t + i].w;
+      if (remap[w] == kNone) {
+        remap[w] = uint32_t(out.mesh.positions.size());
+        out.mesh.positions.push_back(Vec3(S.vx[S.cor[3 * t + i].p].pos));
+        if (!S.normal.empty()) out.mesh.normals.push_back(S.normal[w]);
+        if (!S.uv.empty()) out.mesh.uvs.push_back(S.uv[w]);
+      }
+      out.mesh.indices.push_back(remap[w]);
+    }
+    source.push_back(out.source_triangle[t]);
+    out.triangle_material.push_back(material[t]);
+  }
+  out.source_triangle = std::move(source);
+  // Normals: recomputed when the input's are the area-weighted ones (what the loaders compute
+  // for a file without normals), so the level is shaded as its file would be; else kept.
+  bool recompute = options.normals == NormalMode::recompute;
+  if (options.normals == NormalMode::automatic && !mesh.normals.empty()) {
+    Mesh computed;
+    computed.positions = mesh.positions;
+    computed.indices = mesh.indices;
+    compute_vertex_normals(computed);
+    recompute = true;
+    for (size_t i = 0; i < mesh.normals.size() && recompute; ++i)
+      recompute = glm::dot(mesh.normals[i], computed.normals[i]) > 0.9999f;
+  }
+  if (recompute && !out.mesh.normals.empty()) {
+    out.mesh.normals.clear();
+    compute_vertex_normals(out.mesh);
+  }
+  out.normals_recomputed = recompute && !out.mesh.normals.empty();
+  return out;
+}
+
+}  // namespace rlab::simp
