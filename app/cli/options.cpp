@@ -220,6 +220,8 @@ const std::vector<Flag>& flags() {
        [](O& o, S) { o.photosphere = true; return ok_status(); }},
       {"--panorama", "FILE", "window: the photosphere view looks around inside FILE (equirectangular PNG, JPEG or .hdr)", true,
        [](O& o, S v) { o.photosphere = true; o.panorama = v; return ok_status(); }},
+      {"--latency", "TRACE", "window: the Latency section playing head trace TRACE (slow-pan|fast-yaw|quick-turns|nod, FILE.csv, or mouse; TRACE@S: paused at S seconds): view A the pose shown, B the true pose", true,
+       [](O& o, S v) { o.latency = v; return ok_status(); }},
       {"--moviesphere", "METHOD", "window: a moviesphere of the animated showcase playing in view B (METHOD rig or turned: one camera turned over time), the scene at the same instant in A", true,
        [](O& o, S v) -> Status {
          if (v != "rig" && v != "turned") return make_error("--moviesphere: '" + v + "' is not rig or turned");

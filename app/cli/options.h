@@ -36,6 +36,7 @@ struct RenderOptions {
   bool error_vs_reference = false;     // --error-vs-reference
   bool photosphere = false;            // --photosphere (or --panorama FILE)
   std::string panorama;                // --panorama FILE
+  std::string latency;                 // --latency TRACE (built-in, FILE.csv or mouse)
   std::string moviesphere;             // --moviesphere rig|turned
 };
 
