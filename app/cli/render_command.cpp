@@ -9,6 +9,7 @@
 
 #include <rlab/base/render.h>
 #include <rlab/image/depth_view.h>
+#include <rlab/raycast/accel_cache.h>
 #include <rlab/sampling/sampling.h>
 
 #include <bench/bench.h>
@@ -26,18 +27,43 @@ void print_error(const std::string& message) {
 
 namespace {
 
-Expected<Frame> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o) {
-  if (o.settings.algorithm == "gl" && o.lab.empty()) return gl::render_headless(scene, camera, o.settings, o.frames);
-  const labs::Lab* lab = o.lab.empty() ? nullptr : labs::find_lab(o.lab);
-  std::vector<double> totals;
-  Expected<Frame> frame = make_error("no frame");
-  for (int i = 0; i < o.frames; ++i) {
-    frame = lab ? lab->render(o.implementation, scene, camera, o.settings) : render(scene, camera, o.settings);
-    if (!frame) return frame;
-    totals.push_back(frame->times.total_ms);
+// The frames of `--frames N` share one acceleration structure (rc::AccelCache): the ray
+// casters build their BVH or kd-tree in the first frame and reuse it in the others, as the
+// app does while the camera moves. FrameRun::build_ms is that build (once), and
+// median_ms the median frame without it.
+struct FrameRun {
+  Frame frame;          // the last frame
+  double median_ms = 0;  // median over the frames of total - build
+  double build_ms = 0;   // summed over the frames (one build: the first frame's)
+  int builds = 0;        // frames (or supersampling passes) that built the structure
+};
+
+Expected<FrameRun> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o) {
+  FrameRun run;
+  if (o.settings.algorithm == "gl" && o.lab.empty()) {
+    Expected<Frame> frame = gl::render_headless(scene, camera, o.settings, o.frames);
+    if (!frame) return make_error(frame.error());
+    run.frame = std::move(*frame);
+    run.median_ms = run.frame.times.total_ms;
+    return run;
   }
-  frame->times.total_ms = bench::median(totals);
-  return frame;
+  const labs::Lab* lab = o.lab.empty() ? nullptr : labs::find_lab(o.lab);
+  rc::AccelCache cache;
+  std::vector<double> totals;
+  for (int i = 0; i < o.frames; ++i) {
+    Expected<Frame> frame = lab ? lab->render(o.implementation, scene, camera, o.settings)
+                                : render(scene, camera, o.settings, cache);
+    if (!frame) return make_error(frame.error());
+    const auto built = frame->extra.find("build_ms");
+    const double build = built != frame->extra.end() ? built->second : 0.0;
+    if (build > 0.0) run.builds++;
+    run.build_ms += build;
+    totals.push_back(frame->times.total_ms - build);
+    run.frame = std::move(*frame);
+  }
+  run.median_ms = bench::median(totals);
+  run.frame.times.total_ms = run.median_ms;
+  return run;
 }
 
 nlohmann::json offsets_json(const std::vector<Vec2>& offsets) {
@@ -78,7 +104,8 @@ Expected<Camera> render_camera(const Scene& scene, const RenderOptions& o) {
 // render.json: what was rendered (scene, settings, camera), the frame's times and counters,
 // and the command line that renders it again.
 nlohmann::json render_json(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                           const Frame& frame) {
+                           const FrameRun& run) {
+  const Frame& frame = run.frame;
   nlohmann::json j;
   j["renderlab"] = "render";
   j["scene"] = scene_label;
@@ -87,7 +114,13 @@ nlohmann::json render_json(const RenderOptions& o, const std::string& scene_labe
   j["height"] = o.settings.height;
   j["frames"] = o.frames;
   j["camera"] = camera_json(used, o.settings);
-  j["median_frame_ms"] = frame.times.total_ms;
+  j["median_frame_ms"] = run.median_ms;
+  if (frame.extra.count("build_ms")) {
+    // The acceleration structure's build, once for the N frames (the frames' times and
+    // median_frame_ms are without it; times_ms is the last frame's, with the structure reused).
+    j["build_ms"] = run.build_ms;
+    j["builds"] = run.builds;
+  }
   nlohmann::json fj = frame_json(frame);
   j["times_ms"] = fj["times_ms"];
   j["counters"] = fj["counters"];
@@ -101,7 +134,8 @@ nlohmann::json render_json(const RenderOptions& o, const std::string& scene_labe
 
 // Encodes every output file, then writes all of them or none (write_files_atomic).
 Status write_outputs(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                     const Frame& frame) {
+                     const FrameRun& run) {
+  const Frame& frame = run.frame;
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
@@ -109,7 +143,7 @@ Status write_outputs(const RenderOptions& o, const std::string& scene_label, con
   auto color_png = encode_png_srgb(frame.color);
   auto depth_png = encode_png_srgb(visualize_depth(frame, used, {}));
   if (!color_png || !depth_png) return make_error(color_png ? depth_png.error() : color_png.error());
-  std::string json_text = render_json(o, scene_label, used, frame).dump(2) + "\n";
+  std::string json_text = render_json(o, scene_label, used, run).dump(2) + "\n";
   fs::path dir(o.out_dir);
   std::vector<FileContent> files = {
       {(dir / "color.png").string(), std::move(*color_png)},
@@ -171,22 +205,24 @@ int run_render(const std::vector<std::string>& args) {
   }
 
   // Render, then write the files.
-  auto frame = render_frames(*scene, *camera, o);
-  if (!frame) {
-    print_error(frame.error());
+  auto run = render_frames(*scene, *camera, o);
+  if (!run) {
+    print_error(run.error());
     return 1;
   }
   const Camera used = effective_camera(*camera, o.settings);
   const std::string scene_label = o.scene.empty() ? scene->name : o.scene;
-  if (Status st = write_outputs(o, scene_label, used, *frame); !st) {
+  if (Status st = write_outputs(o, scene_label, used, *run); !st) {
     print_error(st.error());
     return 1;
   }
   const std::filesystem::path dir(o.out_dir);
   std::printf("%s\n", (dir / "color.png").string().c_str());
-  std::fprintf(stderr, "renderlab: %s %dx%d, %s, median %.2f ms over %d frame(s); wrote %s/{color.png,depth.pfm,depth.png,ids.u32,render.json}\n",
+  char build[64] = "";
+  if (run->frame.extra.count("build_ms")) std::snprintf(build, sizeof build, ", build %.1f ms once", run->build_ms);
+  std::fprintf(stderr, "renderlab: %s %dx%d, %s, median %.2f ms over %d frame(s)%s; wrote %s/{color.png,depth.pfm,depth.png,ids.u32,render.json}\n",
                scene_label.c_str(), o.settings.width, o.settings.height,
-               o.settings.algorithm.c_str(), frame->times.total_ms, o.frames, o.out_dir.c_str());
+               o.settings.algorithm.c_str(), run->median_ms, o.frames, build, o.out_dir.c_str());
   return 0;
 }
 

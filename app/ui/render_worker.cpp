@@ -7,6 +7,7 @@
 #include <rlab/panorama/panorama_io.h>
 #include <rlab/panorama/photosphere.h>
 #include <rlab/panorama/reproject.h>
+#include <rlab/raycast/accel_cache.h>
 
 #include <chrono>
 
@@ -21,7 +22,7 @@ class CoreBackend : public RenderBackend {
       return photosphere(job);
     if (labs::is_lab_algorithm(job.settings.algorithm))
       return labs::render_lab_algorithm(job.settings.algorithm, *job.scene, job.camera, job.settings);
-    return rlab::render(*job.scene, job.camera, job.settings);
+    return rlab::render(*job.scene, job.camera, job.settings, accel_);
   }
 
  private:
@@ -65,6 +66,11 @@ class CoreBackend : public RenderBackend {
     return frame;
   }
 
+  // The ray casters' BVH and kd-tree, built once per scene geometry and reused while the
+  // camera, lights, shading or other settings change. Keyed on the flattened triangles
+  // themselves (accel_cache.h), so a new scene or moved geometry rebuilds it and nothing
+  // (a light edit copies the scene) rebuilds it needlessly.
+  rc::AccelCache accel_;
   std::shared_ptr<const pano::Panorama> panorama_;
   std::shared_ptr<const DepthImage> distance_;  // captured panoramas only
   uint64_t version_ = 0;

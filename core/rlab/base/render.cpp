@@ -18,8 +18,10 @@ const std::vector<AlgorithmInfo>& algorithms() {
       {"painter-newell", "object order: Newell-Newell-Sancha depth sort with overlap tests, splitting where no order exists", render_painter_newell},
       {"painter-bsp", "object order: BSP tree (Fuchs-Kedem-Naylor 1980) walked back to front from the eye, spanning triangles split", render_painter_bsp},
       {"raycast", "image order: a ray per pixel tested against every triangle (brute force)", render_raycast},
-      {"raycast-bvh", "image order: rays through a bounding volume hierarchy (binned SAH)", render_raycast_bvh},
-      {"raycast-kd", "image order: rays through a kd-tree (axis-aligned BSP, SAH)", render_raycast_kd},
+      {"raycast-bvh", "image order: rays through a bounding volume hierarchy (binned SAH)", render_raycast_bvh,
+       render_raycast_bvh_cached},
+      {"raycast-kd", "image order: rays through a kd-tree (axis-aligned BSP, SAH)", render_raycast_kd,
+       render_raycast_kd_cached},
   };
   return kAlgorithms;
 }
@@ -37,7 +39,9 @@ Camera effective_camera(const Camera& camera, const RenderSettings& settings) {
   return c;
 }
 
-Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+namespace {
+Expected<Frame> render_with(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                            rc::AccelCache* cache) {
   if (Status st = validate(settings); !st) return make_error(st.error());
   if (Status st = validate(scene); !st) return make_error(st.error());
   Camera c = effective_camera(camera, settings);
@@ -51,8 +55,26 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
     }
     return make_error("--algo: unknown algorithm '" + settings.algorithm + "' (expected " + names + ")");
   }
+  if (cache && algo->render_cached) {
+    const CachedRenderFunction cached = algo->render_cached;
+    auto one = [cached, cache](const Scene& s, const Camera& cam, const RenderSettings& r) {
+      return cached(s, cam, r, *cache);
+    };
+    if (settings.aa != AntiAliasing::none) return render_supersampled(one, scene, c, settings);
+    return one(scene, c, settings);
+  }
   if (settings.aa != AntiAliasing::none) return render_supersampled(algo->render, scene, c, settings);
   return algo->render(scene, c, settings);
+}
+}  // namespace
+
+Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+  return render_with(scene, camera, settings, nullptr);
+}
+
+Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                       rc::AccelCache& cache) {
+  return render_with(scene, camera, settings, &cache);
 }
 
 }  // namespace rlab

@@ -2,6 +2,8 @@
 // rays through the pixel centres and optional shadow rays; see raycast.h for the contract.
 #include <rlab/raycast/raycast.h>
 
+#include <rlab/raycast/accel_cache.h>
+
 #include <rlab/base/parallel.h>
 #include <rlab/base/render.h>
 #include <rlab/base/timing.h>
@@ -231,31 +233,34 @@ void trace(const Accel& a, const Scene& scene, const Camera& camera, const Rende
 }
 
 template <Kind K>
-Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSettings& settings) {
+Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                       AccelCache* cache) {
   const auto t0 = Clock::now();
   const int threads = thread_count(settings.threads);
   const WorldGeometry world = flatten(scene);
   const std::vector<TrianglePoints> triangles = triangle_points(world);
   const double vertex_ms = ms_since(t0);
 
-  // Build the acceleration structure.
+  // The acceleration structure: the cached one when it was built from these triangles
+  // (accel_cache.h), else built now. build_ms is the time this frame spent building.
   const auto t1 = Clock::now();
+  AccelCache fresh;
+  AccelCache& structures = cache ? *cache : fresh;
+  double built_ms = 0.0;
   Accel accel;
   accel.triangles = &triangles;
-  Bvh bvh;
-  KdTree kd;
   Frame frame;
   if constexpr (K == Kind::bvh) {
     BvhBuildOptions options;
     options.threads = threads;
-    bvh = build_bvh(triangles, options);
+    const Bvh& bvh = structures.bvh(triangles, options, built_ms);
     accel.bvh = &bvh;
     frame.extra["accel_bytes_per_triangle"] = bvh.bytes_per_triangle();
     frame.extra["bvh_bytes_per_triangle"] = bvh.bytes_per_triangle();
     frame.extra["tree_depth"] = bvh.depth;
     frame.extra["tree_nodes"] = double(bvh.nodes.size());
   } else if constexpr (K == Kind::kd) {
-    kd = build_kdtree(triangles);
+    const KdTree& kd = structures.kd(triangles, built_ms);
     accel.kd = &kd;
     frame.extra["accel_bytes_per_triangle"] = kd.bytes_per_triangle();
     frame.extra["kd_bytes_per_triangle"] = kd.bytes_per_triangle();
@@ -264,6 +269,8 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
     frame.extra["tree_depth"] = kd.depth;
     frame.extra["tree_nodes"] = double(kd.nodes.size());
   }
+  if constexpr (K != Kind::brute) frame.extra["accel_reused"] = built_ms > 0.0 ? 0.0 : 1.0;
+  // The setup stage: the build, or the key comparison when the structure is reused.
   const double build_ms = ms_since(t1);
 
   // Cast the primary (and shadow) rays.
@@ -300,7 +307,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
   frame.extra["shadow_rays"] = double(totals.shadow);
   frame.extra["triangle_tests"] = double(totals.triangle_tests);
   frame.extra["node_tests"] = double(totals.node_tests);
-  frame.extra["build_ms"] = build_ms;
+  frame.extra["build_ms"] = built_ms;  // 0 when the cached structure was reused
   frame.extra["trace_ms"] = trace_ms;
   frame.extra["mrays_per_s"] = trace_ms > 0 ? double(totals.primary + totals.shadow) / (trace_ms * 1e3) : 0.0;
   frame.times.total_ms = ms_since(t0);
@@ -310,13 +317,21 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
 }  // namespace
 
 Expected<Frame> render_raycast(const Scene& s, const Camera& c, const RenderSettings& r) {
-  return render<Kind::brute>(s, c, r);
+  return render<Kind::brute>(s, c, r, nullptr);
 }
 Expected<Frame> render_raycast_bvh(const Scene& s, const Camera& c, const RenderSettings& r) {
-  return render<Kind::bvh>(s, c, r);
+  return render<Kind::bvh>(s, c, r, nullptr);
 }
 Expected<Frame> render_raycast_kd(const Scene& s, const Camera& c, const RenderSettings& r) {
-  return render<Kind::kd>(s, c, r);
+  return render<Kind::kd>(s, c, r, nullptr);
+}
+Expected<Frame> render_raycast_bvh_cached(const Scene& s, const Camera& c, const RenderSettings& r,
+                                          rc::AccelCache& cache) {
+  return render<Kind::bvh>(s, c, r, &cache);
+}
+Expected<Frame> render_raycast_kd_cached(const Scene& s, const Camera& c, const RenderSettings& r,
+                                         rc::AccelCache& cache) {
+  return render<Kind::kd>(s, c, r, &cache);
 }
 
 namespace rc {

@@ -19,8 +19,10 @@
 //
 // Per-pixel maps: maps["tests"] triangle tests and maps["nodes"] node tests of the
 // pixel's rays (primary and shadow). Frame::extra: rays, primary_rays, shadow_rays,
-// triangle_tests, node_tests, build_ms, trace_ms, mrays_per_s, accel_bytes_per_triangle,
-// tree_depth, tree_nodes.
+// triangle_tests, node_tests, build_ms (the time this frame spent building the BVH or
+// kd-tree: 0 when a cached one was reused), accel_reused (1 when it was), trace_ms,
+// mrays_per_s, accel_bytes_per_triangle, tree_depth, tree_nodes. Frame::times.setup_ms is
+// the build, or with a reused structure the cache's key comparison (accel_cache.h).
 //
 // Shadow rays (settings.shadows): the lecture's line-of-sight test between the hit point
 // and each light (the first 32). The origin is offset along the geometric normal on the
@@ -42,6 +44,16 @@ namespace rlab {
 Expected<Frame> render_raycast(const Scene& scene, const Camera& camera, const RenderSettings& settings);
 Expected<Frame> render_raycast_bvh(const Scene& scene, const Camera& camera, const RenderSettings& settings);
 Expected<Frame> render_raycast_kd(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+
+namespace rc {
+class AccelCache;
+}
+// The same frames, bit for bit, with the BVH or kd-tree taken from `cache` and built only
+// when the scene's triangles differ from the ones it was built from (accel_cache.h).
+Expected<Frame> render_raycast_bvh_cached(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                                          rc::AccelCache& cache);
+Expected<Frame> render_raycast_kd_cached(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                                         rc::AccelCache& cache);
 
 namespace rc {
 

@@ -73,7 +73,7 @@ std::vector<Vec2> sample_positions(AntiAliasing pattern, int samples, uint32_t s
   return out;
 }
 
-Expected<Frame> render_supersampled(RenderFunction render_one, const Scene& scene,
+Expected<Frame> render_supersampled(const SampleRenderFunction& render_one, const Scene& scene,
                                     const Camera& camera, const RenderSettings& settings) {
   auto t0 = Clock::now();
   const std::vector<Vec2> positions = sample_positions(settings.aa, settings.samples, settings.aa_seed);

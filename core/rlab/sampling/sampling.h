@@ -19,6 +19,7 @@
 #include <rlab/base/render.h>
 #include <rlab/base/settings.h>
 
+#include <functional>
 #include <vector>
 
 namespace rlab {
@@ -34,7 +35,8 @@ float jitter_unit(uint32_t seed, uint32_t index);
 // Renders settings.aa with algorithm `render_one` (one call per sample position) and resolves.
 // The frame's depth, ids and barycentrics are those of the first sample; maps["coverage"]
 // holds the fraction of samples that hit geometry; counters and times are summed.
-Expected<Frame> render_supersampled(RenderFunction render_one, const Scene& scene,
+using SampleRenderFunction = std::function<Expected<Frame>(const Scene&, const Camera&, const RenderSettings&)>;
+Expected<Frame> render_supersampled(const SampleRenderFunction& render_one, const Scene& scene,
                                     const Camera& camera, const RenderSettings& settings);
 
 }  // namespace rlab
