@@ -3,12 +3,19 @@
 // rtcIntersect1 on the same rays in the same run (rounds interleaved so both sides see the
 // same machine load). Reports rays/s, build times, bytes per triangle, and with --sweep the
 // time per frame of brute force, BVH and kd-tree against the triangle count (1k..1M).
+// Two loops are timed for core: the render path (render() with --algo raycast-bvh, the BVH
+// built once and reused as `renderlab render --frames N` and the app do; its trace stage,
+// which also writes ids, barycentrics, depth and the per-pixel counters), which is what
+// users run and what the Embree ratio is for, and a lean loop over precomputed rays that
+// keeps only the id (the traversal alone).
 #include "bench.h"
+#include "cli/options.h"
 #include "cli/scene_source.h"
 
 #include <rlab/base/parallel.h>
 #include <rlab/base/render.h>
 #include <rlab/base/timing.h>
+#include <rlab/raycast/accel_cache.h>
 #include <rlab/raycast/raycast.h>
 #include <rlab/scene/builtin_scenes.h>
 #include <rlab/scene/procedural.h>
@@ -114,24 +121,64 @@ Expected<Options> parse(const std::vector<std::string>& args) {
   Options o;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& f = args[i];
-    if (i + 1 >= args.size()) return make_error("bench raycast: " + f + ": unknown option or missing value");
+    const bool known = f == "--scene" || f == "--sweep" || f == "--width" || f == "--height" || f == "--rounds" ||
+                       f == "--threads";
+    if (!known)
+      return make_error("bench raycast: unknown option " + f +
+                        " (--scene FILE|NAME --width W --height H --rounds N --threads N --sweep CSV)");
+    if (i + 1 >= args.size()) return make_error("bench raycast: " + f + ": missing value");
     const std::string& v = args[++i];
-    try {
-      if (f == "--scene") o.scene = v;
-      else if (f == "--sweep") o.sweep_csv = v;
-      else if (f == "--width") o.width = std::stoi(v);
-      else if (f == "--height") o.height = std::stoi(v);
-      else if (f == "--rounds") o.rounds = std::stoi(v);
-      else if (f == "--threads") o.threads = std::stoi(v);
-      else return make_error("bench raycast: unknown option " + f +
-                             " (--scene FILE|NAME --width --height --rounds --threads --sweep CSV)");
-    } catch (...) {
-      return make_error("bench raycast: " + f + ": '" + v + "' is not a number");
+    if (f == "--scene") {
+      o.scene = v;
+      continue;
     }
+    if (f == "--sweep") {
+      o.sweep_csv = v;
+      continue;
+    }
+    Expected<int> n = cli::parse_int(f, v);
+    if (!n) return make_error("bench raycast: " + n.error());
+    int& field = f == "--width" ? o.width : f == "--height" ? o.height : f == "--rounds" ? o.rounds : o.threads;
+    const int lo = f == "--threads" ? 0 : 1;
+    const int hi = f == "--rounds" ? 1000 : f == "--threads" ? kMaxThreads : kMaxResolution;
+    if (*n < lo || *n > hi)
+      return make_error("bench raycast: " + f + ": " + v + " is out of range [" + std::to_string(lo) + ", " +
+                        std::to_string(hi) + "]");
+    field = *n;
   }
-  if (o.width < 1 || o.height < 1 || o.rounds < 1) return make_error("bench raycast: sizes and rounds must be >= 1");
   return o;
 }
+
+// The render path: render() with --algo raycast-bvh and the default settings (shading on),
+// the BVH from one cache (built in a warm-up frame, reused in every timed one). Per round:
+// the trace stage (Frame::extra trace_ms: primary rays, their ids, barycentrics, depth
+// and counters) and the whole frame.
+struct RenderPath {
+  rc::AccelCache cache;
+  RenderSettings settings;
+  std::vector<double> trace_ms, frame_ms;
+  double build_ms = 0;
+  std::vector<uint32_t> ids;
+
+  Status warm_up(const Scene& scene, const Camera& camera, const Options& o) {
+    settings.algorithm = "raycast-bvh";
+    settings.width = o.width;
+    settings.height = o.height;
+    settings.threads = o.threads;
+    Expected<Frame> f = render(scene, camera, settings, cache);
+    if (!f) return make_error(f.error());
+    build_ms = f->extra.at("build_ms");
+    return ok_status();
+  }
+  Status round(const Scene& scene, const Camera& camera) {
+    Expected<Frame> f = render(scene, camera, settings, cache);
+    if (!f) return make_error(f.error());
+    trace_ms.push_back(f->extra.at("trace_ms"));
+    frame_ms.push_back(f->times.total_ms);
+    ids.assign(f->ids.pixels.begin(), f->ids.pixels.end());
+    return ok_status();
+  }
+};
 
 // The sweep: uv spheres from 1k to 1M triangles seen whole, time per frame of each caster.
 int sweep(const Options& o, int threads) {
@@ -241,17 +288,17 @@ struct CoreRuns {
 int bench_raycast(const std::vector<std::string>& args) {
   auto opt = parse(args);
   if (!opt) {
-    std::fprintf(stderr, "%s\n", opt.error().c_str());
+    std::fprintf(stderr, "renderlab: error: %s\n", opt.error().c_str());
     return 2;
   }
   const Options& o = *opt;
   const int threads = thread_count(o.threads);
   Expected<Scene> scene = cli::load_scene(o.scene, nullptr);
   if (!scene) {
-    std::fprintf(stderr, "bench raycast: %s\n", scene.error().c_str());
+    std::fprintf(stderr, "renderlab: error: bench raycast: %s\n", scene.error().c_str());
     return 1;
   }
-  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  const Camera camera = cli::scene_camera(*scene);
   const auto tris = rc::triangle_points(flatten(*scene));
   const auto rays = make_rays(camera, o.width, o.height);
   std::printf("bench raycast: %s, %zu triangles, %dx%d = %zu primary rays, %d threads, %d rounds (median)\n",
@@ -260,6 +307,11 @@ int bench_raycast(const std::vector<std::string>& args) {
   // Builds.
   CoreRuns core;
   core.build(tris, threads, o.rounds);
+  RenderPath path;
+  if (Status st = path.warm_up(*scene, camera, o); !st) {
+    std::fprintf(stderr, "renderlab: error: bench raycast: %s\n", st.error().c_str());
+    return 1;
+  }
 #ifdef RLAB_HAVE_EMBREE
   std::vector<double> embree_hq_build, embree_build;
   for (int r = 0; r < o.rounds; ++r) {
@@ -275,6 +327,10 @@ int bench_raycast(const std::vector<std::string>& args) {
 
   // Traversal, rounds interleaved.
   for (int r = 0; r < o.rounds; ++r) {
+    if (Status st = path.round(*scene, camera); !st) {
+      std::fprintf(stderr, "renderlab: error: bench raycast: %s\n", st.error().c_str());
+      return 1;
+    }
     core.trace_round(rays, threads);
 #ifdef RLAB_HAVE_EMBREE
     embree_ms.push_back(trace_all(rays, ids_embree, threads, 1, [&](const rc::Ray& ray) {
@@ -287,6 +343,13 @@ int bench_raycast(const std::vector<std::string>& args) {
 
   // Results.
   core.print(rays.size(), tris.size());
+  const double mrays_all = double(rays.size()) / 1e3;
+  size_t path_same = 0;
+  for (size_t i = 0; i < rays.size() && i < path.ids.size(); ++i) path_same += path.ids[i] == core.ids_bvh[i];
+  std::printf("%-34s %10.2f %12.2f %14.2f   (the loop users run; frame %.2f ms, BVH built once, reused)\n",
+              "render path raycast-bvh (trace)", path.build_ms, median(path.trace_ms), mrays_all / median(path.trace_ms),
+              median(path.frame_ms));
+  std::printf("render path ids equal to the lean loop's: %zu of %zu\n", path_same, rays.size());
 #ifdef RLAB_HAVE_EMBREE
   size_t embree_same = 0;
   for (size_t i = 0; i < rays.size(); ++i) embree_same += ids_embree[i] == core.ids_bvh[i];
@@ -294,8 +357,9 @@ int bench_raycast(const std::vector<std::string>& args) {
   std::printf("%-34s %10.2f %12.2f %14.2f\n", "Embree 3 rtcIntersect1 (high q.)", median(embree_hq_build), median(embree_ms),
               mrays / median(embree_ms));
   std::printf("%-34s %10.2f\n", "Embree 3 build (medium quality)", median(embree_build));
-  std::printf("ratios: BVH rays/s = %.2fx Embree's (target >= 0.5); BVH build = %.2fx Embree's high-quality build (target <= 2)\n",
-              median(embree_ms) / median(core.bvh_ms), median(core.bvh_build) / median(embree_hq_build));
+  std::printf("ratios: render path rays/s = %.2fx Embree's (issue 18: >= 0.8); lean loop = %.2fx; BVH build = %.2fx Embree's high-quality build (target <= 2)\n",
+              median(embree_ms) / median(path.trace_ms), median(embree_ms) / median(core.bvh_ms),
+              median(core.bvh_build) / median(embree_hq_build));
   std::printf("Embree ids equal to BVH ids: %zu of %zu (%.4f%%)\n", embree_same, rays.size(),
               100.0 * double(embree_same) / double(rays.size()));
 #else

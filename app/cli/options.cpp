@@ -2,6 +2,7 @@
 
 #include <rlab/base/render.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <functional>
@@ -131,25 +132,25 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { return assign_opt(parse_vec3("--diffuse", v), o.settings.diffuse); }},
       {"--normals", "flat|vertex|pixel", "shading normals: face, per vertex (Gouraud), per pixel; default pixel", false,
        [](O& o, S v) { return assign(parse_normal_mode(v), o.settings.normals); }},
-      {"--inside", "edge|barycentric", "inside test: edge functions (top-left rule) or the lecture's barycentric formula", false,
+      {"--inside", "edge|barycentric", "rasterizers: inside test, edge functions (top-left rule) or the lecture's barycentric formula; default edge", false,
        [](O& o, S v) { return assign(parse_inside_test(v), o.settings.inside); }},
       {"--depth", "float32|unorm24|unorm16|reversed", "depth buffer format; default float32", false,
        [](O& o, S v) { return assign(parse_depth_format(v), o.settings.depth); }},
-      {"--interp", "perspective|affine", "attribute interpolation; default perspective", false,
+      {"--interp", "perspective|affine", "rasterizers: attribute interpolation; default perspective", false,
        [](O& o, S v) { return assign(parse_interpolation(v), o.settings.interpolation); }},
-      {"--cull", nullptr, "cull back faces (off by default: both faces are drawn)", false,
+      {"--cull", nullptr, "rasterizers: cull back faces (off by default: both faces are drawn)", false,
        [](O& o, S) { o.settings.cull_backfaces = true; return ok_status(); }},
-      {"--sort", "far|near|centroid", "painter: sort key, the farthest vertex, the nearest vertex or the centroid", false,
+      {"--sort", "far|near|centroid", "painter: sort key, the farthest vertex, the nearest vertex or the centroid; default far", false,
        [](O& o, S v) { return assign(parse_painter_sort(v), o.settings.painter_sort); }},
-      {"--intersect", "moller|watertight", "ray casters: Moller-Trumbore or the watertight test (Woop et al. 2013)", false,
+      {"--intersect", "moller|watertight", "ray casters: Moller-Trumbore or the watertight test (Woop et al. 2013); default watertight", false,
        [](O& o, S v) { return assign(parse_intersect_test(v), o.settings.intersect); }},
       {"--shadows", nullptr, "ray casters: shadow rays toward every light (the rasterizers show no shadows)", false,
        [](O& o, S) { o.settings.shadows = true; return ok_status(); }},
-      {"--aa", "none|grid|rotated|jittered|msaa", "anti-aliasing pattern (supersampling, or msaa: shade once per pixel)", false,
+      {"--aa", "none|grid|rotated|jittered|msaa", "anti-aliasing pattern (supersampling, or msaa: shade once per pixel); default none; 4 samples unless --samples", false,
        [](O& o, S v) { return assign(parse_anti_aliasing(v), o.settings.aa); }},
-      {"--samples", "N", "samples per pixel, 1..256 (a square for grid and jittered, 4 for rotated; --algo gl --aa msaa: the GPU's counts, 4 on llvmpipe)", false,
+      {"--samples", "N", "with --aa: samples per pixel, 1..256; default 4 (grid and jittered 2x2, rotated 4, msaa 4); a square for grid and jittered, 4 for rotated, 4 or a square for msaa (--algo gl: the GPU's counts, 4 on llvmpipe)", false,
        [](O& o, S v) { return assign(parse_int("--samples", v), o.settings.samples); }},
-      {"--aa-seed", "N", "seed of the jittered pattern", false,
+      {"--aa-seed", "N", "seed of the jittered pattern (--aa jittered); default 1", false,
        set_aa_seed},
       {"--filter", "nearest|bilinear|trilinear", "texture filter: nearest texel, bilinear, or trilinear between mipmaps; default trilinear", false,
        [](O& o, S v) { return assign(parse_texture_filter(v), o.settings.texture_filter); }},
@@ -212,11 +213,47 @@ Expected<RenderOptions> parse_options(const std::vector<std::string>& args, bool
       return make_error(name + ": takes no value");
     }
     if (Status st = flag->apply(options, value); !st) return make_error(st.error());
+    options.given.push_back(name);
   }
+  const auto given = [&](const char* flag) {
+    return std::find(options.given.begin(), options.given.end(), flag) != options.given.end();
+  };
+  // A pattern without --samples takes its natural count (4): `--aa rotated` alone works.
+  if (!given("--samples")) options.settings.samples = natural_samples(options.settings.aa);
   if (Status st = validate(options.settings); !st) return make_error(st.error());
+  if (given("--impl") && options.lab.empty())
+    return make_error("--impl: needs --lab NN (the lab whose functions it picks; labs/README.md)");
   if (window && options.quit_after_frames < -1)
     return make_error("--quit-after-frames: must be >= 0");
   return options;
+}
+
+std::vector<std::string> unused_flag_warnings(const RenderOptions& o) {
+  std::vector<std::string> out;
+  if (!o.lab.empty()) return out;
+  const std::string& a = o.settings.algorithm;
+  const bool raycast = a == "raycast" || a == "raycast-bvh" || a == "raycast-kd";
+  const bool rasterizer = a == "zbuffer" || a == "painter" || a == "painter-newell" || a == "painter-bsp";
+  struct Use {
+    const char* flag;
+    bool used;
+    const char* by;
+  } uses[] = {
+      {"--shadows", raycast, "raycast, raycast-bvh, raycast-kd"},
+      {"--intersect", raycast, "raycast, raycast-bvh, raycast-kd"},
+      {"--sort", a == "painter", "painter"},
+      {"--cull", !raycast, "zbuffer, the painters, gl"},
+      {"--inside", rasterizer, "zbuffer, painter, painter-newell, painter-bsp"},
+      {"--interp", rasterizer || a == "gl", "zbuffer, the painters, gl"},
+      {"--aa-seed", o.settings.aa == AntiAliasing::jittered, "--aa jittered"},
+  };
+  for (const Use& u : uses) {
+    if (u.used || std::find(o.given.begin(), o.given.end(), u.flag) == o.given.end()) continue;
+    const std::string what = std::string(u.flag) == "--aa-seed" ? std::string("--aa ") + to_string(o.settings.aa)
+                                                                : "--algo " + a;
+    out.push_back(std::string(u.flag) + ": ignored: " + what + " does not use it (used by " + u.by + ")");
+  }
+  return out;
 }
 
 std::string flags_help(bool window, bool window_only) {

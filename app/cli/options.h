@@ -29,6 +29,7 @@ struct RenderOptions {
   bool error_vs_reference = false;     // --error-vs-reference
   bool photosphere = false;            // --photosphere (or --panorama FILE)
   std::string panorama;                // --panorama FILE
+  std::vector<std::string> given;      // the flags on the command line, in order (names only)
 };
 
 inline constexpr int kMaxFrames = 10000;
@@ -36,6 +37,12 @@ inline constexpr int kMaxFrames = 10000;
 // Parses args (without the program and subcommand names). `window` accepts the window-only
 // flags. Errors name the flag and the problem, e.g. "--width: 'abc' is not an integer".
 Expected<RenderOptions> parse_options(const std::vector<std::string>& args, bool window);
+
+// One line per flag given that the chosen algorithm does not use (--shadows with the
+// z-buffer, --sort with a ray caster, ...), for the CLI to print as warnings: the flag is
+// accepted (the app's command lines carry every setting) but would otherwise be ignored
+// silently. Empty with --lab (a lab's readable path picks its own algorithm).
+std::vector<std::string> unused_flag_warnings(const RenderOptions& options);
 
 // The flags table as help text, one flag a line; window_only: only the window's own flags.
 std::string flags_help(bool window, bool window_only = false);

@@ -187,6 +187,8 @@ int run_render(const std::vector<std::string>& args) {
     return 2;
   }
 
+  for (const std::string& w : unused_flag_warnings(o)) std::fprintf(stderr, "renderlab: warning: %s\n", w.c_str());
+
   // Load the scene and its camera.
   std::vector<std::string> warnings;
   auto scene = load_scene(o.scene, &warnings);
@@ -202,6 +204,21 @@ int run_render(const std::vector<std::string>& args) {
   if (!camera) {
     print_error(camera.error());
     return 1;
+  }
+
+  // --near / --far against the other plane (the camera's when only one is given).
+  if (o.settings.near_plane || o.settings.far_plane) {
+    const Camera c = effective_camera(*camera, o.settings);
+    if (!(c.near_plane < c.far_plane)) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%s: the near plane %g must be closer than the far plane %g%s",
+                    o.settings.near_plane ? "--near" : "--far", double(c.near_plane), double(c.far_plane),
+                    o.settings.near_plane && o.settings.far_plane ? " (--far)"
+                    : o.settings.near_plane                      ? " (the camera's; see --far)"
+                                                                 : " (the camera's near; see --near)");
+      print_error(line);
+      return 2;
+    }
   }
 
   // Render, then write the files.

@@ -195,6 +195,14 @@ TEST_CASE("bad input: one line naming the input, non-zero exit, no output files"
       {"--camera " + (dir / "nocamera.json").string(), "nocamera.json", 1},
       {"--lab 99", "--lab", 2},
       {"--lab 01 --impl mutant:nope", "mutant:nope", 1},
+      {"--impl student", "--impl", 2},                      // without --lab it would do nothing
+      {"--aa rotated --samples 8", "--samples", 2},
+      {"--aa grid --samples 8", "--samples", 2},
+      {"--samples 4", "--aa", 2},                           // samples need a pattern
+      {"--near 10 --far 1", "--near", 2},
+      {"--near 1e30", "--near", 2},                         // beyond the camera's far plane
+      {"--far 1e-6", "--far", 2},                           // before the camera's near plane
+      {"--aa-seed -1", "--aa-seed", 2},
   };
   for (const Case& c : cases) {
     auto out = dir / "out";
@@ -336,4 +344,88 @@ TEST_CASE("pano and capture: a captured panorama, looked around in, and their ba
   r = test::run_renderlab("pano-convert --image " + pano);
   CHECK(r.exit_code == 2);
   CHECK(r.err.find("give --to-cube DIR or --to-equirect FILE") != std::string::npos);
+}
+
+TEST_CASE("render --frames N: the ray casters build their BVH or kd-tree once, reported as build_ms") {
+  const fs::path one = test::temp_dir("cli_build_one"), three = test::temp_dir("cli_build_three");
+  for (const char* algo : {"raycast-bvh", "raycast-kd"}) {
+    CAPTURE(algo);
+    const std::string args = std::string("render --scene showcase --algo ") + algo + " --width 96 --height 54 --shadows";
+    auto r1 = test::run_renderlab(args + " --frames 1 --out " + one.string());
+    auto r3 = test::run_renderlab(args + " --frames 3 --out " + three.string());
+    REQUIRE(r1.exit_code == 0);
+    REQUIRE(r3.exit_code == 0);
+    CHECK(r3.err.find("ms once") != std::string::npos);
+    const auto j1 = read_json(one / "render.json"), j3 = read_json(three / "render.json");
+    // One build in both runs; the frames after the first reuse it (the last frame's extra).
+    CHECK(j1["builds"] == 1);
+    CHECK(j3["builds"] == 1);
+    CHECK(j3["build_ms"].get<double>() > 0.0);
+    CHECK(j3["extra"]["accel_reused"] == 1.0);
+    CHECK(j3["extra"]["build_ms"] == 0.0);
+    CHECK(j1["extra"]["accel_reused"] == 0.0);
+    CHECK(j1["extra"]["build_ms"].get<double>() == j1["build_ms"].get<double>());
+    CHECK(j3["median_frame_ms"].get<double>() > 0.0);
+    for (const char* stage : {"vertex", "setup", "raster", "shade", "total"}) CHECK(j3["times_ms"].contains(stage));
+    // The reused structure draws the fresh one's frame, bit for bit.
+    CHECK(slurp(one / "ids.u32") == slurp(three / "ids.u32"));
+    CHECK(slurp(one / "depth.pfm") == slurp(three / "depth.pfm"));
+    CHECK(slurp(one / "color.png") == slurp(three / "color.png"));
+  }
+  // Algorithms without an acceleration structure report no build.
+  auto z = test::run_renderlab("render --scene cycle --width 32 --height 18 --frames 2 --out " + one.string());
+  REQUIRE(z.exit_code == 0);
+  CHECK_FALSE(read_json(one / "render.json").contains("build_ms"));
+}
+
+TEST_CASE("--aa PATTERN alone takes the pattern's natural 4 samples; --samples overrides it") {
+  const fs::path dir = test::temp_dir("cli_aa_defaults");
+  for (const char* pattern : {"grid", "rotated", "jittered", "msaa"}) {
+    CAPTURE(pattern);
+    auto r = test::run_renderlab(std::string("render --scene cycle --width 32 --height 18 --aa ") + pattern +
+                                 " --out " + dir.string());
+    REQUIRE(r.exit_code == 0);
+    CHECK(r.err.find("warning") == std::string::npos);
+    const auto j = read_json(dir / "render.json");
+    CHECK(j["settings"]["samples"] == 4);
+    CHECK(j["extra"]["samples"] == 4.0);
+    // The command render.json records renders the same thing again.
+    CHECK(j["command"].get<std::string>().find(std::string("--aa ") + pattern + " --samples 4") != std::string::npos);
+  }
+  auto nine = test::run_renderlab("render --scene cycle --width 32 --height 18 --aa grid --samples 9 --out " + dir.string());
+  REQUIRE(nine.exit_code == 0);
+  CHECK(read_json(dir / "render.json")["settings"]["samples"] == 9);
+  auto none = test::run_renderlab("render --scene cycle --width 32 --height 18 --aa none --out " + dir.string());
+  REQUIRE(none.exit_code == 0);
+  CHECK(read_json(dir / "render.json")["settings"]["samples"] == 1);
+  CHECK(test::run_renderlab("render --help").out.find("default 4") != std::string::npos);
+}
+
+TEST_CASE("a flag the chosen algorithm does not use is a one-line warning, not a silent no-op") {
+  const fs::path dir = test::temp_dir("cli_unused_flags");
+  struct Case {
+    std::string args, flag;
+  } cases[] = {
+      {"--algo zbuffer --shadows", "--shadows"},
+      {"--algo painter-bsp --intersect moller", "--intersect"},
+      {"--algo raycast-bvh --sort near", "--sort"},
+      {"--algo raycast --cull", "--cull"},
+      {"--algo raycast-kd --inside barycentric", "--inside"},
+      {"--algo raycast-bvh --interp affine", "--interp"},
+      {"--aa grid --aa-seed 7", "--aa-seed"},
+  };
+  for (const Case& c : cases) {
+    CAPTURE(c.args);
+    auto r = test::run_renderlab("render --scene cycle --width 32 --height 18 " + c.args + " --out " + dir.string());
+    CHECK(r.exit_code == 0);
+    CHECK(r.err.find("renderlab: warning: " + c.flag + ": ignored") != std::string::npos);
+  }
+  // Used flags warn about nothing.
+  for (const char* used : {"--algo raycast-bvh --shadows --intersect moller", "--algo painter --sort near --cull",
+                           "--algo zbuffer --inside barycentric --interp affine", "--aa jittered --aa-seed 7"}) {
+    CAPTURE(used);
+    auto r = test::run_renderlab(std::string("render --scene cycle --width 32 --height 18 ") + used + " --out " + dir.string());
+    CHECK(r.exit_code == 0);
+    CHECK(r.err.find("warning") == std::string::npos);
+  }
 }

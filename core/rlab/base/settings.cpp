@@ -100,6 +100,8 @@ Expected<PainterSort> parse_painter_sort(const std::string& s) {
 
 bool depth_is_reversed(DepthFormat f) { return f == DepthFormat::float32_reversed; }
 
+int natural_samples(AntiAliasing v) { return v == AntiAliasing::none ? 1 : 4; }
+
 Status validate(const RenderSettings& s) {
   auto range = [](const char* name, int v, int lo, int hi) -> Status {
     if (v < lo || v > hi)
@@ -119,7 +121,7 @@ Status validate(const RenderSettings& s) {
     return make_error("--samples: " + std::to_string(s.samples) + " is not a square number (1, 4, 9, 16, 64, 256) as --aa " +
                       to_string(s.aa) + " needs");
   if (s.aa == AntiAliasing::rotated && s.samples != 4)
-    return make_error("--samples: the rotated grid has exactly 4 samples");
+    return make_error("--samples: " + std::to_string(s.samples) + ": the rotated grid has exactly 4 samples (leave --samples out for 4)");
   if (s.aa == AntiAliasing::msaa && !square && s.samples != 4)
     return make_error("--samples: msaa takes 4 (rotated grid) or a square number");
   if (s.shininess && !(std::isfinite(*s.shininess) && *s.shininess >= 0 && *s.shininess <= 1e6f))

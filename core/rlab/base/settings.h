@@ -53,7 +53,7 @@ struct RenderSettings {
   std::optional<float> far_plane;
 
   AntiAliasing aa = AntiAliasing::none;
-  int samples = 1;         // samples per pixel (a square number for grid / jittered)
+  int samples = 1;         // samples per pixel (a square number for grid / jittered); see natural_samples
   uint32_t aa_seed = 1;    // jittered pattern seed
 
   bool textures = true;  // false: materials use their flat colour (--no-texture)
@@ -91,6 +91,10 @@ const char* to_string(Interpolation v);
 const char* to_string(IntersectTest v);
 const char* to_string(PainterSort v);
 const char* to_string(AntiAliasing v);
+// A pattern's natural sample count, what `--aa PATTERN` alone gives: 4 for every pattern
+// (grid 2x2, the rotated grid's 4, jittered 2x2 strata, msaa 4x as GPUs default to),
+// so the patterns compare at the same cost; 1 for none.
+int natural_samples(AntiAliasing v);
 const char* to_string(TextureFilter v);
 Expected<ShadingModel> parse_shading_model(const std::string& s);
 Expected<NormalMode> parse_normal_mode(const std::string& s);
