@@ -11,3 +11,9 @@ endforeach()
 target_sources(test_sample_view PRIVATE ${PROJECT_SOURCE_DIR}/app/ui/sample_view.cpp
                                         ${PROJECT_SOURCE_DIR}/app/ui/reference_error.cpp)
 target_include_directories(test_sample_view PRIVATE ${PROJECT_SOURCE_DIR}/app/ui)
+
+# The render worker (app/ui/render_worker.cpp: core's render() off the UI thread, the labs'
+# readable paths, the photosphere) with core and the labs, no window.
+target_sources(test_render_worker PRIVATE ${PROJECT_SOURCE_DIR}/app/ui/render_worker.cpp)
+target_include_directories(test_render_worker PRIVATE ${PROJECT_SOURCE_DIR}/app/ui)
+target_link_libraries(test_render_worker PRIVATE rlab_lab_impls)
