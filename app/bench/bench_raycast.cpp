@@ -286,6 +286,15 @@ struct CoreRuns {
 }  // namespace
 
 int bench_raycast(const std::vector<std::string>& args) {
+  for (const std::string& a : args)
+    if (a == "--help" || a == "-h") {
+      std::printf("usage: renderlab bench raycast [--scene FILE|NAME] [--width W] [--height H] [--rounds N]\n"
+                  "       [--threads N] [--sweep CSV]\n"
+                  "defaults: stanford-bunny (assets/models), 1280x720, 5 rounds (medians), every core;\n"
+                  "rows: the render path (render() with --algo raycast-bvh, the BVH built once and reused: the\n"
+                  "loop users run), the lean loops over precomputed rays (BVH, kd-tree), Embree 3 if built in\n");
+      return 0;
+    }
   auto opt = parse(args);
   if (!opt) {
     std::fprintf(stderr, "renderlab: error: %s\n", opt.error().c_str());
