@@ -85,6 +85,8 @@ Status LabApp::init() {
     state_.photosphere.eye = state_.camera.position;
   }
   if (!launch_.panorama.empty()) state_.photosphere.file = launch_.panorama;
+  if (!launch_.moviesphere.empty())
+    photosphere_.start_movie(launch_.moviesphere == "turned" ? pano::MovieMethod::turned : pano::MovieMethod::rig);
   if (launch_.inspect_x >= 0) {  // --inspect X,Y: pinned as if clicked
     state_.pick.pin_valid = true;
     state_.pick.pin_x = launch_.inspect_x;
@@ -106,8 +108,10 @@ void LabApp::detect_changes() {
   RenderSettings s = state_.render_settings();
   if (state_.scene_version != prev_scene_version_ || !same_settings(s, prev_settings_) ||
       !same_camera(state_.camera, prev_camera_) || algorithms != prev_algorithms_ ||
-      state_.photosphere.version != prev_photosphere_version_) {
+      state_.photosphere.version != prev_photosphere_version_ ||
+      state_.photosphere.movie_frame != prev_movie_frame_) {
     ++state_.generation;
+    prev_movie_frame_ = state_.photosphere.movie_frame;
     prev_photosphere_version_ = state_.photosphere.version;
     prev_scene_version_ = state_.scene_version;
     prev_settings_ = s;
@@ -176,8 +180,35 @@ void LabApp::handle_shortcuts() {
       if (k.key == GLFW_KEY_C) export_.copy_command_line();
       continue;
     }
-    handle_key(k.key);
+    if (!walk(k.key, (k.mods & GLFW_MOD_SHIFT) != 0)) handle_key(k.key);
   }
+}
+
+// Arrow keys walk the eye (and the orbit's target with it) in the horizontal plane of the
+// view, Page Up / Page Down lift it: 1 % of the scene's size a press, 10 % with Shift. The
+// way to leave a photosphere's capture point and watch the parallax grow in |A - B|.
+bool LabApp::walk(int key, bool shift) {
+  Vec3 step(0.0f);
+  const Vec3 forward = camera_forward(state_.camera);
+  Vec3 ahead(forward.x, 0.0f, forward.z);
+  ahead = glm::length(ahead) > 1e-6f ? glm::normalize(ahead) : Vec3(0.0f, 0.0f, -1.0f);
+  const Vec3 right = glm::normalize(glm::cross(ahead, Vec3(0, 1, 0)));
+  switch (key) {
+    case GLFW_KEY_UP: step = ahead; break;
+    case GLFW_KEY_DOWN: step = -ahead; break;
+    case GLFW_KEY_RIGHT: step = right; break;
+    case GLFW_KEY_LEFT: step = -right; break;
+    case GLFW_KEY_PAGE_UP: step = Vec3(0, 1, 0); break;
+    case GLFW_KEY_PAGE_DOWN: step = Vec3(0, -1, 0); break;
+    default: return false;
+  }
+  const Aabb b = state_.world->bounds;
+  const float size = b.empty() ? 1.0f : glm::length(b.extent());
+  state_.ensure_orbit();
+  state_.orbit.target += step * (shift ? 0.1f : 0.01f) * size;
+  state_.camera = camera_from_orbit(state_.orbit, state_.camera);
+  state_.turntable = false;
+  return true;
 }
 
 void LabApp::handle_key(int key) {
@@ -210,7 +241,7 @@ void LabApp::wait_or_poll() {
   // Poll while something moves (input in the last moments, the turntable,
   // --quit-after-frames); otherwise sleep until an event or a frame arrives (the workers
   // post an empty event), so an idle window leaves the cores to rendering.
-  bool active = state_.turntable || quit_requested_ || launch_.quit_after_frames >= 0 ||
+  bool active = state_.turntable || photosphere_.playing() || quit_requested_ || launch_.quit_after_frames >= 0 ||
                 Clock::now() < state_.active_until || ImGui::IsAnyMouseDown();
   if (active) {
     glfwPollEvents();
@@ -238,6 +269,7 @@ void LabApp::advance_clock() {
   float dt = std::chrono::duration<float>(now - last_frame_time_).count();
   last_frame_time_ = now;
   if (frames_ > 0) stats_.record_frame(dt);
+  photosphere_.advance(dt);
   if (state_.turntable) {
     state_.ensure_orbit();
     state_.orbit.yaw += std::min(dt, 0.1f) * 0.6f;

@@ -68,6 +68,7 @@ class LabApp {
   void build_ui();
   void handle_shortcuts();
   void handle_key(int key);  // one key without modifiers
+  bool walk(int key, bool shift);  // the arrows and Page Up / Down move the eye; false: not such a key
   void present(int* width, int* height);
   void print_summary();
 
@@ -98,6 +99,7 @@ class LabApp {
   Camera prev_camera_;
   std::string prev_algorithms_;
   uint64_t prev_photosphere_version_ = 0;
+  int prev_movie_frame_ = 0;
 
   // The loop and exit.
   Clock::time_point last_frame_time_;
