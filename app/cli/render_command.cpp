@@ -9,6 +9,7 @@
 
 #include <rlab/base/render.h>
 #include <rlab/image/depth_view.h>
+#include <rlab/raycast/accel_cache.h>
 #include <rlab/sampling/sampling.h>
 #include <rlab/warp/depth_warp.h>
 #include <rlab/warp/rotation_warp.h>
@@ -29,18 +30,43 @@ void print_error(const std::string& message) {
 
 namespace {
 
-Expected<Frame> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o) {
-  if (o.settings.algorithm == "gl" && o.lab.empty()) return gl::render_headless(scene, camera, o.settings, o.frames);
-  const labs::Lab* lab = o.lab.empty() ? nullptr : labs::find_lab(o.lab);
-  std::vector<double> totals;
-  Expected<Frame> frame = make_error("no frame");
-  for (int i = 0; i < o.frames; ++i) {
-    frame = lab ? lab->render(o.implementation, scene, camera, o.settings) : render(scene, camera, o.settings);
-    if (!frame) return frame;
-    totals.push_back(frame->times.total_ms);
+// The frames of `--frames N` share one acceleration structure (rc::AccelCache): the ray
+// casters build their BVH or kd-tree in the first frame and reuse it in the others, as the
+// app does while the camera moves. FrameRun::build_ms is that build (once), and
+// median_ms the median frame without it.
+struct FrameRun {
+  Frame frame;          // the last frame
+  double median_ms = 0;  // median over the frames of total - build
+  double build_ms = 0;   // summed over the frames (one build: the first frame's)
+  int builds = 0;        // frames (or supersampling passes) that built the structure
+};
+
+Expected<FrameRun> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o) {
+  FrameRun run;
+  if (o.settings.algorithm == "gl" && o.lab.empty()) {
+    Expected<Frame> frame = gl::render_headless(scene, camera, o.settings, o.frames);
+    if (!frame) return make_error(frame.error());
+    run.frame = std::move(*frame);
+    run.median_ms = run.frame.times.total_ms;
+    return run;
   }
-  frame->times.total_ms = bench::median(totals);
-  return frame;
+  const labs::Lab* lab = o.lab.empty() ? nullptr : labs::find_lab(o.lab);
+  rc::AccelCache cache;
+  std::vector<double> totals;
+  for (int i = 0; i < o.frames; ++i) {
+    Expected<Frame> frame = lab ? lab->render(o.implementation, scene, camera, o.settings)
+                                : render(scene, camera, o.settings, cache);
+    if (!frame) return make_error(frame.error());
+    const auto built = frame->extra.find("build_ms");
+    const double build = built != frame->extra.end() ? built->second : 0.0;
+    if (build > 0.0) run.builds++;
+    run.build_ms += build;
+    totals.push_back(frame->times.total_ms - build);
+    run.frame = std::move(*frame);
+  }
+  run.median_ms = bench::median(totals);
+  run.frame.times.total_ms = run.median_ms;
+  return run;
 }
 
 nlohmann::json offsets_json(const std::vector<Vec2>& offsets) {
@@ -81,7 +107,8 @@ Expected<Camera> render_camera(const Scene& scene, const RenderOptions& o) {
 // render.json: what was rendered (scene, settings, camera), the frame's times and counters,
 // and the command line that renders it again.
 nlohmann::json render_json(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                           const Frame& frame, const nlohmann::json& warp) {
+                           const FrameRun& run, const nlohmann::json& warp) {
+  const Frame& frame = run.frame;
   nlohmann::json j;
   j["renderlab"] = "render";
   j["scene"] = scene_label;
@@ -90,7 +117,13 @@ nlohmann::json render_json(const RenderOptions& o, const std::string& scene_labe
   j["height"] = o.settings.height;
   j["frames"] = o.frames;
   j["camera"] = camera_json(used, o.settings);
-  j["median_frame_ms"] = frame.times.total_ms;
+  j["median_frame_ms"] = run.median_ms;
+  if (frame.extra.count("build_ms")) {
+    // The acceleration structure's build, once for the N frames (the frames' times and
+    // median_frame_ms are without it; times_ms is the last frame's, with the structure reused).
+    j["build_ms"] = run.build_ms;
+    j["builds"] = run.builds;
+  }
   nlohmann::json fj = frame_json(frame);
   j["times_ms"] = fj["times_ms"];
   j["counters"] = fj["counters"];
@@ -115,7 +148,8 @@ nlohmann::json render_json(const RenderOptions& o, const std::string& scene_labe
 
 // Encodes every output file, then writes all of them or none (write_files_atomic).
 Status write_outputs(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                     const Frame& frame, const nlohmann::json& warp = nullptr) {
+                     const FrameRun& run, const nlohmann::json& warp = nullptr) {
+  const Frame& frame = run.frame;
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
@@ -123,7 +157,7 @@ Status write_outputs(const RenderOptions& o, const std::string& scene_label, con
   auto color_png = encode_png_srgb(frame.color);
   auto depth_png = encode_png_srgb(visualize_depth(frame, used, {}));
   if (!color_png || !depth_png) return make_error(color_png ? depth_png.error() : color_png.error());
-  std::string json_text = render_json(o, scene_label, used, frame, warp).dump(2) + "\n";
+  std::string json_text = render_json(o, scene_label, used, run, warp).dump(2) + "\n";
   fs::path dir(o.out_dir);
   std::vector<FileContent> files = {
       {(dir / "color.png").string(), std::move(*color_png)},
@@ -138,7 +172,7 @@ Status write_outputs(const RenderOptions& o, const std::string& scene_label, con
 // --camera view), --frames times (the median warp time); --compare renders fresh at the
 // target and unwarped at A for the errors. The returned frame is the warped one; `record`
 // gets render.json's "warp" block.
-Expected<Frame> render_warped(const Scene& scene, const Camera& target, const RenderOptions& o, nlohmann::json& record) {
+Expected<FrameRun> render_warped(const Scene& scene, const Camera& target, const RenderOptions& o, nlohmann::json& record) {
   auto camera_a = read_camera_file(o.warp_from);
   if (!camera_a) return make_error("--warp-from: " + camera_a.error());
   const warp::View view_b{effective_camera(target, o.settings), o.settings.width, o.settings.height};
@@ -149,8 +183,9 @@ Expected<Frame> render_warped(const Scene& scene, const Camera& target, const Re
   RenderOptions source_options = o;
   source_options.settings.width = over->view.width;
   source_options.settings.height = over->view.height;
-  auto source = render_frames(scene, over->view.camera, source_options);
-  if (!source) return source;
+  auto source_run = render_frames(scene, over->view.camera, source_options);
+  if (!source_run) return make_error(source_run.error());
+  const Frame* source = &source_run->frame;
   const DepthConvention conv = depth_is_reversed(o.settings.depth) ? DepthConvention::reversed : DepthConvention::standard;
   warp::WarpOptions wo;
   wo.fill_holes = o.warp_fill;
@@ -161,7 +196,7 @@ Expected<Frame> render_warped(const Scene& scene, const Camera& target, const Re
   for (int i = 0; i < o.frames; ++i) {
     out = depth ? warp::warp_depth(*source, over->view, conv, view_b, wo)
                 : warp::warp_rotation(*source, over->view, conv, view_b, wo);
-    if (!out) return out;
+    if (!out) return make_error(out.error());
     times.push_back(out->extra.at("warp_ms"));
   }
   const double warp_ms = bench::median(times);
@@ -197,7 +232,12 @@ Expected<Frame> render_warped(const Scene& scene, const Camera& target, const Re
                          {"rmse_is", "metrics.h color_error of linear colour clamped to [0,1], every pixel, holes in the hole colour"},
                          {"unwarped_is", "the frame rendered at --warp-from's camera shown as is"}};
   }
-  return out;
+  FrameRun run;
+  run.frame = std::move(*out);
+  run.median_ms = warp_ms;
+  run.build_ms = source_run->build_ms;
+  run.builds = source_run->builds;
+  return run;
 }
 
 }  // namespace
@@ -237,6 +277,8 @@ int run_render(const std::vector<std::string>& args) {
     return 2;
   }
 
+  for (const std::string& w : unused_flag_warnings(o)) std::fprintf(stderr, "renderlab: warning: %s\n", w.c_str());
+
   // Load the scene and its camera.
   std::vector<std::string> warnings;
   auto scene = load_scene(o.scene, &warnings);
@@ -254,16 +296,32 @@ int run_render(const std::vector<std::string>& args) {
     return 1;
   }
 
+  // --near / --far against the other plane (the camera's when only one is given).
+  if (o.settings.near_plane || o.settings.far_plane) {
+    const Camera c = effective_camera(*camera, o.settings);
+    if (!(c.near_plane < c.far_plane)) {
+      char line[256];
+      std::snprintf(line, sizeof line, "%s: the near plane %g must be closer than the far plane %g%s",
+                    o.settings.near_plane ? "--near" : "--far", double(c.near_plane), double(c.far_plane),
+                    o.settings.near_plane && o.settings.far_plane ? " (--far)"
+                    : o.settings.near_plane                      ? " (the camera's; see --far)"
+                                                                 : " (the camera's near; see --near)");
+      print_error(line);
+      return 2;
+    }
+  }
+
   // Render (or render at --warp-from's camera and warp), then write the files.
   nlohmann::json warp_record;
-  auto frame = o.warp_from.empty() ? render_frames(*scene, *camera, o) : render_warped(*scene, *camera, o, warp_record);
-  if (!frame) {
-    print_error(frame.error());
+  auto run = o.warp_from.empty() ? render_frames(*scene, *camera, o) : render_warped(*scene, *camera, o, warp_record);
+  if (!run) {
+    print_error(run.error());
     return 1;
   }
   const Camera used = effective_camera(*camera, o.settings);
   const std::string scene_label = o.scene.empty() ? scene->name : o.scene;
   if (!warp_record.is_null()) {
+    Frame* frame = &run->frame;
     std::fprintf(stderr, "renderlab: %s warp from %s (source %.2f ms): %.3f ms, %llu hole(s)", o.warp.c_str(),
                  o.warp_from.c_str(), frame->extra["source_render_ms"], frame->extra["warp_ms"],
                  (unsigned long long)frame->extra["holes"]);
@@ -273,15 +331,17 @@ int run_render(const std::vector<std::string>& args) {
                    (unsigned long long)warp_record["compare"]["pixels_off"].get<uint64_t>());
     std::fprintf(stderr, "\n");
   }
-  if (Status st = write_outputs(o, scene_label, used, *frame, warp_record); !st) {
+  if (Status st = write_outputs(o, scene_label, used, *run, warp_record); !st) {
     print_error(st.error());
     return 1;
   }
   const std::filesystem::path dir(o.out_dir);
   std::printf("%s\n", (dir / "color.png").string().c_str());
-  std::fprintf(stderr, "renderlab: %s %dx%d, %s, median %.2f ms over %d frame(s); wrote %s/{color.png,depth.pfm,depth.png,ids.u32,render.json}\n",
+  char build[64] = "";
+  if (run->frame.extra.count("build_ms")) std::snprintf(build, sizeof build, ", build %.1f ms once", run->build_ms);
+  std::fprintf(stderr, "renderlab: %s %dx%d, %s, median %.2f ms over %d frame(s)%s; wrote %s/{color.png,depth.pfm,depth.png,ids.u32,render.json}\n",
                scene_label.c_str(), o.settings.width, o.settings.height,
-               o.settings.algorithm.c_str(), frame->times.total_ms, o.frames, o.out_dir.c_str());
+               o.settings.algorithm.c_str(), run->median_ms, o.frames, build, o.out_dir.c_str());
   return 0;
 }
 

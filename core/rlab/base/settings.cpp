@@ -101,6 +101,12 @@ Expected<PainterSort> parse_painter_sort(const std::string& s) {
 
 bool depth_is_reversed(DepthFormat f) { return f == DepthFormat::float32_reversed; }
 
+// none 1; foveated 16 (its fixed rates, sampling/foveated.h); every other pattern 4.
+int natural_samples(AntiAliasing v) {
+  if (v == AntiAliasing::none) return 1;
+  return v == AntiAliasing::foveated ? 16 : 4;
+}
+
 Status validate(const RenderSettings& s) {
   auto range = [](const char* name, int v, int lo, int hi) -> Status {
     if (v < lo || v > hi)
@@ -120,7 +126,7 @@ Status validate(const RenderSettings& s) {
     return make_error("--samples: " + std::to_string(s.samples) + " is not a square number (1, 4, 9, 16, 64, 256) as --aa " +
                       to_string(s.aa) + " needs");
   if (s.aa == AntiAliasing::rotated && s.samples != 4)
-    return make_error("--samples: the rotated grid has exactly 4 samples");
+    return make_error("--samples: " + std::to_string(s.samples) + ": the rotated grid has exactly 4 samples (leave --samples out for 4)");
   if (s.aa == AntiAliasing::msaa && !square && s.samples != 4)
     return make_error("--samples: msaa takes 4 (rotated grid) or a square number");
   if (s.aa == AntiAliasing::foveated) {

@@ -54,7 +54,7 @@ struct RenderSettings {
   std::optional<float> far_plane;
 
   AntiAliasing aa = AntiAliasing::none;
-  int samples = 1;         // samples per pixel (a square number for grid / jittered)
+  int samples = 1;         // samples per pixel (a square number for grid / jittered); see natural_samples
   uint32_t aa_seed = 1;    // jittered pattern seed
   // Foveated supersampling (aa foveated, samples 16; sampling/foveated.h): the gaze point in
   // pixels (unset: the image centre) and the angular radii, in degrees from the gaze ray, of
@@ -99,6 +99,10 @@ const char* to_string(Interpolation v);
 const char* to_string(IntersectTest v);
 const char* to_string(PainterSort v);
 const char* to_string(AntiAliasing v);
+// A pattern's natural sample count, what `--aa PATTERN` alone gives: 4 for every pattern
+// (grid 2x2, the rotated grid's 4, jittered 2x2 strata, msaa 4x as GPUs default to),
+// so the patterns compare at the same cost; 1 for none.
+int natural_samples(AntiAliasing v);
 const char* to_string(TextureFilter v);
 Expected<ShadingModel> parse_shading_model(const std::string& s);
 Expected<NormalMode> parse_normal_mode(const std::string& s);

@@ -59,7 +59,7 @@ int foveated_rate(const Camera& camera, const RenderSettings& settings, int x, i
   return rate_of(eccentricity(camera, settings), x, y);
 }
 
-Expected<Frame> render_foveated(RenderFunction render_one, const Scene& scene, const Camera& camera,
+Expected<Frame> render_foveated(const SampleRenderFunction& render_one, const Scene& scene, const Camera& camera,
                                 const RenderSettings& settings) {
   const auto t0 = Clock::now();
   const int w = settings.width, h = settings.height;

@@ -29,13 +29,18 @@
 #include <rlab/base/render.h>
 #include <rlab/base/settings.h>
 
+#include <functional>
+
 namespace rlab {
 
 // The samples a pixel gets at settings' gaze and radii (16, 4 or 1), for camera.
 int foveated_rate(const Camera& camera, const RenderSettings& settings, int x, int y);
 
+// The sampling driver's per-pass renderer (sampling.h declares the same alias).
+using SampleRenderFunction = std::function<Expected<Frame>(const Scene&, const Camera&, const RenderSettings&)>;
+
 // settings.aa == foveated (validate() has checked the rest); render_one as the driver's.
-Expected<Frame> render_foveated(RenderFunction render_one, const Scene& scene, const Camera& camera,
+Expected<Frame> render_foveated(const SampleRenderFunction& render_one, const Scene& scene, const Camera& camera,
                                 const RenderSettings& settings);
 
 }  // namespace rlab
