@@ -12,6 +12,7 @@ int bench_quality(const std::vector<std::string>& args);        // bench_quality
 int bench_raycast_failures(const std::vector<std::string>& args);  // bench_raycast_failures.cpp
 int bench_panorama(const std::vector<std::string>& args);       // bench_panorama.cpp
 int bench_lod(const std::vector<std::string>& args);            // bench_lod.cpp
+int bench_lod_scene(const std::vector<std::string>& args);      // bench_lod_scene.cpp
 
 const std::vector<BenchCase>& bench_cases() {
   // One line per case, in listing order.
@@ -27,6 +28,8 @@ const std::vector<BenchCase>& bench_cases() {
       {"panorama", "photospheres: re-sampling vs the z-buffer, stitched rigs vs the ray-cast panorama, parallax vs distance", bench_panorama},
       {"lod", "simplification vs meshoptimizer: time, Hausdorff/mean distance, image RMSE and silhouette over 8 views, CSV",
        bench_lod},
+      {"lod-scene", "lod-field at 960x540: CPU ms/FPS and RMSE with LOD off, per level, auto by pixel error, within 11.1 ms; CSV, PNG",
+       bench_lod_scene},
       {"painter", "painters vs z-buffer: BSP build/splits, draw times, wrong pixels on a mesh; sweep 1k..1M triangles", bench_painter},
   };
   return kCases;

@@ -3,6 +3,7 @@
 #include "commands.h"
 #include "options.h"
 #include "render_json.h"
+#include "scene_source.h"
 
 #include <rlab/scene/builtin_scenes.h>
 
@@ -29,6 +30,8 @@ int run_scenes(const std::vector<std::string>& args) {
     std::printf("\n(no assets folder found: set RLAB_ASSETS to the repository's assets/)\n");
     return 0;
   }
+  std::printf("%-12s %s\n", kLodFieldName,
+              "120 bunnies and spot cows from 2 to 60 m: levels of detail (--lod auto, --frame-budget)");
   std::printf("\nmeshes in %s/models (--scene NAME):\n", dir->c_str());
   for (const AssetModel& m : asset_models())
     std::printf("%-16s %s\n", m.name.c_str(), std::filesystem::path(m.path).filename().c_str());

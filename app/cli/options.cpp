@@ -169,6 +169,29 @@ const std::vector<Flag>& flags() {
        set_frames},
       {"--out", "DIR", "output folder for color.png, depth.pfm, depth.png, ids.u32, render.json; default out", false,
        [](O& o, S v) { o.out_dir = v; return ok_status(); }},
+      {"--lod", "auto|N", "levels of detail (lod-field): auto by projected pixel error, or level N (0 full .. 4 at 6.25 %) for every object", false,
+       [](O& o, S v) -> Status {
+         if (v != "auto") {
+           auto n = parse_int("--lod", v);
+           if (!n || *n < 0 || *n > 4) return make_error("--lod: '" + v + "' is not auto or a level 0..4");
+         }
+         o.lod = v;
+         return ok_status();
+       }},
+      {"--lod-error", "PIXELS", "--lod auto: the largest projected error of a level, in pixels; default 1", false,
+       [](O& o, S v) -> Status {
+         auto f = parse_float("--lod-error", v);
+         if (!f || *f < 0 || *f > 1000) return make_error("--lod-error: '" + v + "' is not a pixel count in [0, 1000]");
+         o.lod_error_px = *f;
+         return ok_status();
+       }},
+      {"--frame-budget", "MS", "levels of detail within MS per frame at the least pixel error (cost model fitted per scene); e.g. 11.1", false,
+       [](O& o, S v) -> Status {
+         auto f = parse_float("--frame-budget", v);
+         if (!f || *f <= 0 || *f > 100000) return make_error("--frame-budget: '" + v + "' is not a time in (0, 100000] ms");
+         o.frame_budget_ms = *f;
+         return ok_status();
+       }},
       {"--screenshot", "FILE", "window: save a screenshot of the window to FILE (PNG)", true,
        [](O& o, S v) { o.screenshot = v; return ok_status(); }},
       {"--turntable", nullptr, "window: orbit the camera continuously (frame-rate demos)", true,

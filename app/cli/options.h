@@ -20,6 +20,11 @@ struct RenderOptions {
   std::string out_dir = "out";     // --out DIR
   std::string lab;                 // --lab NN: the lab's readable path instead of --algo
   std::string implementation = "student";  // --impl: the lab functions' implementation
+  // Levels of detail (core/rlab/simplify/lod.h): lod "" off, "auto" by pixel error, or a
+  // level index for every object; frame_budget_ms > 0: the budget mode (implies lod).
+  std::string lod;                 // --lod auto|N
+  double lod_error_px = 1.0;       // --lod-error PIXELS
+  double frame_budget_ms = 0;      // --frame-budget MS
   // The window only:
   std::string screenshot;          // --screenshot FILE
   int quit_after_frames = -1;      // --quit-after-frames N

@@ -1,5 +1,6 @@
 // `renderlab render`: a headless render to files (colour, depth, ids, render.json).
 #include "commands.h"
+#include "lod_render.h"
 #include "options.h"
 #include "render_json.h"
 #include "scene_source.h"
@@ -26,17 +27,76 @@ void print_error(const std::string& message) {
 
 namespace {
 
-Expected<Frame> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o) {
-  if (o.settings.algorithm == "gl" && o.lab.empty()) return gl::render_headless(scene, camera, o.settings, o.frames);
+Expected<Frame> render_once(const Scene& scene, const Camera& camera, const RenderOptions& o, int frames) {
+  if (o.settings.algorithm == "gl" && o.lab.empty()) return gl::render_headless(scene, camera, o.settings, frames);
   const labs::Lab* lab = o.lab.empty() ? nullptr : labs::find_lab(o.lab);
-  std::vector<double> totals;
+  return lab ? lab->render(o.implementation, scene, camera, o.settings) : render(scene, camera, o.settings);
+}
+
+// With levels of detail: the chains are built once (and the budget's cost model fitted once,
+// from frames at uniform levels); each frame selects, then renders the selected levels. The
+// selection's time is reported apart from the frame's (lod_json).
+Expected<Frame> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o, nlohmann::json* lod) {
+  const LodMode mode = lod_mode(o.lod, o.lod_error_px, o.frame_budget_ms);
+  if (mode.kind == LodMode::off) {
+    if (o.settings.algorithm == "gl" && o.lab.empty()) return render_once(scene, camera, o, o.frames);
+    std::vector<double> totals;
+    Expected<Frame> frame = make_error("no frame");
+    for (int i = 0; i < o.frames; ++i) {
+      frame = render_once(scene, camera, o, 1);
+      if (!frame) return frame;
+      totals.push_back(frame->times.total_ms);
+    }
+    frame->times.total_ms = bench::median(totals);
+    return frame;
+  }
+  const FrameTimer timer = [&](const Scene& s) -> Expected<double> {
+    auto f = render_once(s, camera, o, 1);
+    if (!f) return make_error(f.error());
+    return f->times.total_ms;
+  };
+  auto r = make_lod_renderer(scene, mode.kind == LodMode::budget ? &timer : nullptr);
+  if (!r) return make_error(r.error());
+  const Camera used = effective_camera(camera, o.settings);
+  std::vector<double> totals, selects;
   Expected<Frame> frame = make_error("no frame");
   for (int i = 0; i < o.frames; ++i) {
-    frame = lab ? lab->render(o.implementation, scene, camera, o.settings) : render(scene, camera, o.settings);
+    select_lod(*r, scene, used, o.settings.height, mode);
+    selects.push_back(r->select_ms);
+    frame = render_once(r->work, camera, o, 1);
     if (!frame) return frame;
     totals.push_back(frame->times.total_ms);
   }
   frame->times.total_ms = bench::median(totals);
+  const simp::LodSelection& sel = r->selection;
+  nlohmann::json histogram = nlohmann::json::array(), levels = nlohmann::json::array();
+  for (int level : sel.level) {
+    if (size_t(level) >= histogram.size()) histogram.insert(histogram.end(), size_t(level) + 1 - histogram.size(), 0);
+    histogram[size_t(level)] = histogram[size_t(level)].get<int>() + 1;
+    levels.push_back(level);
+  }
+  nlohmann::json& j = *lod;
+  j["mode"] = to_string(mode);
+  if (mode.kind == LodMode::by_error) j["error_px"] = mode.error_px;
+  if (mode.kind == LodMode::budget) {
+    j["budget_ms"] = mode.budget_ms;
+    j["cost_model"] = {{"base_ms", r->cost.base_ms}, {"ms_per_triangle", r->cost.ms_per_triangle},
+                       {"fitted_from", "frames at uniform levels 0, 2, 4 (times_ms.total)"}};
+    j["predicted_ms"] = sel.predicted_ms;
+    j["over_budget"] = sel.over_budget;
+    j["calibrate_ms"] = r->calibrate_ms;
+  }
+  j["triangles_full"] = triangle_count(scene);
+  j["triangles_drawn"] = sel.triangles;
+  j["objects"] = sel.level.size();
+  j["level_histogram"] = histogram;
+  j["levels"] = levels;
+  j["total_error_px"] = sel.total_error_px;
+  j["max_error_px"] = sel.max_error_px;
+  j["error_is"] = "sampled Hausdorff distance of each level to the full mesh, projected to pixels";
+  j["chain_build_ms"] = r->set.build_ms;
+  j["median_select_ms"] = bench::median(selects);
+  j["select_is"] = "per frame, not in median_frame_ms: the projection of every level's error, the choice and the copy of the chosen meshes";
   return frame;
 }
 
@@ -78,7 +138,7 @@ Expected<Camera> render_camera(const Scene& scene, const RenderOptions& o) {
 // render.json: what was rendered (scene, settings, camera), the frame's times and counters,
 // and the command line that renders it again.
 nlohmann::json render_json(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                           const Frame& frame) {
+                           const Frame& frame, const nlohmann::json& lod) {
   nlohmann::json j;
   j["renderlab"] = "render";
   j["scene"] = scene_label;
@@ -95,13 +155,17 @@ nlohmann::json render_json(const RenderOptions& o, const std::string& scene_labe
   j["depth_clear"] = frame.depth_clear;
   if (o.settings.algorithm == "gl" && o.settings.aa == AntiAliasing::msaa && o.settings.samples > 1)
     j["multisample"] = gl_multisample_json(frame, o.settings);
+  if (!lod.is_null()) j["lod"] = lod;
   j["command"] = command_line(scene_label, o.settings);
+  if (!o.lod.empty()) j["command"] = j["command"].get<std::string>() + " --lod " + o.lod;
+  if (o.lod == "auto") j["command"] = j["command"].get<std::string>() + " --lod-error " + std::to_string(o.lod_error_px);
+  if (o.frame_budget_ms > 0) j["command"] = j["command"].get<std::string>() + " --frame-budget " + std::to_string(o.frame_budget_ms);
   return j;
 }
 
 // Encodes every output file, then writes all of them or none (write_files_atomic).
 Status write_outputs(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                     const Frame& frame) {
+                     const Frame& frame, const nlohmann::json& lod) {
   namespace fs = std::filesystem;
   std::error_code ec;
   fs::create_directories(o.out_dir, ec);
@@ -109,7 +173,7 @@ Status write_outputs(const RenderOptions& o, const std::string& scene_label, con
   auto color_png = encode_png_srgb(frame.color);
   auto depth_png = encode_png_srgb(visualize_depth(frame, used, {}));
   if (!color_png || !depth_png) return make_error(color_png ? depth_png.error() : color_png.error());
-  std::string json_text = render_json(o, scene_label, used, frame).dump(2) + "\n";
+  std::string json_text = render_json(o, scene_label, used, frame, lod).dump(2) + "\n";
   fs::path dir(o.out_dir);
   std::vector<FileContent> files = {
       {(dir / "color.png").string(), std::move(*color_png)},
@@ -171,14 +235,15 @@ int run_render(const std::vector<std::string>& args) {
   }
 
   // Render, then write the files.
-  auto frame = render_frames(*scene, *camera, o);
+  nlohmann::json lod;
+  auto frame = render_frames(*scene, *camera, o, &lod);
   if (!frame) {
     print_error(frame.error());
     return 1;
   }
   const Camera used = effective_camera(*camera, o.settings);
   const std::string scene_label = o.scene.empty() ? scene->name : o.scene;
-  if (Status st = write_outputs(o, scene_label, used, *frame); !st) {
+  if (Status st = write_outputs(o, scene_label, used, *frame, lod); !st) {
     print_error(st.error());
     return 1;
   }
@@ -187,6 +252,11 @@ int run_render(const std::vector<std::string>& args) {
   std::fprintf(stderr, "renderlab: %s %dx%d, %s, median %.2f ms over %d frame(s); wrote %s/{color.png,depth.pfm,depth.png,ids.u32,render.json}\n",
                scene_label.c_str(), o.settings.width, o.settings.height,
                o.settings.algorithm.c_str(), frame->times.total_ms, o.frames, o.out_dir.c_str());
+  if (!lod.is_null())
+    std::fprintf(stderr, "renderlab: lod %s: %zu of %zu triangles, chains built in %.0f ms, selection %.3f ms/frame\n",
+                 lod["mode"].get<std::string>().c_str(), lod["triangles_drawn"].get<size_t>(),
+                 lod["triangles_full"].get<size_t>(), lod["chain_build_ms"].get<double>(),
+                 lod["median_select_ms"].get<double>());
   return 0;
 }
 

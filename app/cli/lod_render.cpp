@@ -1,0 +1,77 @@
+#include "lod_render.h"
+
+#include <chrono>
+
+namespace rlab::cli {
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+}  // namespace
+
+LodMode lod_mode(const std::string& lod, double error_px, double budget_ms) {
+  LodMode m;
+  m.error_px = error_px;
+  if (budget_ms > 0) {
+    m.kind = LodMode::budget;
+    m.budget_ms = budget_ms;
+  } else if (lod == "auto") {
+    m.kind = LodMode::by_error;
+  } else if (!lod.empty()) {
+    m.kind = LodMode::fixed;
+    m.level = std::stoi(lod);
+  }
+  return m;
+}
+
+std::string to_string(const LodMode& m) {
+  switch (m.kind) {
+    case LodMode::off: return "off";
+    case LodMode::fixed: return "level " + std::to_string(m.level);
+    case LodMode::by_error: return "auto";
+    case LodMode::budget: return "budget";
+  }
+  return "off";
+}
+
+Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* timer) {
+  LodRenderer r;
+  auto set = simp::build_lod_set(scene);
+  if (!set) return make_error(scene.name + ": " + set.error());
+  r.set = std::move(*set);
+  r.work = scene;
+  if (!timer) return r;
+  const auto t0 = std::chrono::steady_clock::now();
+  std::vector<size_t> triangles;
+  std::vector<double> ms;
+  for (int level : {0, 2, 4}) {
+    std::vector<int> levels(scene.meshes.size(), level);
+    simp::apply_lod(scene, r.set, levels, r.work);
+    auto t = (*timer)(r.work);
+    if (!t) return make_error(t.error());
+    triangles.push_back(triangle_count(r.work));
+    ms.push_back(*t);
+  }
+  auto cost = simp::fit_cost_model(triangles, ms);
+  if (!cost) return make_error(scene.name + ": " + cost.error());
+  r.cost = *cost;
+  r.has_cost = true;
+  r.calibrate_ms = ms_since(t0);
+  return r;
+}
+
+void select_lod(LodRenderer& r, const Scene& scene, const Camera& camera, int image_height, const LodMode& mode) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const simp::LodProblem p = simp::lod_problem(scene, r.set, camera, image_height);
+  switch (mode.kind) {
+    case LodMode::off: r.selection = simp::select_uniform(p, 0); break;
+    case LodMode::fixed: r.selection = simp::select_uniform(p, mode.level); break;
+    case LodMode::by_error: r.selection = simp::select_by_error(p, mode.error_px); break;
+    case LodMode::budget: r.selection = simp::select_by_budget(p, r.cost, mode.budget_ms); break;
+  }
+  simp::apply_lod(scene, r.set, r.selection.level, r.work);
+  r.select_ms = ms_since(t0);
+}
+
+}  // namespace rlab::cli
