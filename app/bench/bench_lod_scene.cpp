@@ -50,10 +50,11 @@ int bench_lod_scene(const std::vector<std::string>& args) {
   settings.threads = 1;
   int frames = 3;
   double budget_ms = 11.1;
+  int levels = 5;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--help") {
-      std::printf("renderlab bench lod-scene [--out DIR] [--frames N] [--threads N] [--budget MS]\n"
-                  "  lod-field at 960x540, z-buffer: LOD off, level 1..4, auto 0.5/1/2/4 px, budget MS (11.1):\n"
+      std::printf("renderlab bench lod-scene [--out DIR] [--frames N] [--threads N] [--budget MS] [--levels N]\n"
+                  "  lod-field at 960x540, z-buffer: LOD off, each level (N: 5 = 100..6.25 %%, each more halves), auto 0.5/1/2/4 px, budget MS (11.1):\n"
                   "  CPU ms per frame (process CPU time, --threads 1 by default), FPS, RMSE against off;\n"
                   "  writes DIR/lod_scene.csv and DIR/lod_scene.png\n");
       return 0;
@@ -69,6 +70,7 @@ int bench_lod_scene(const std::vector<std::string>& args) {
       else if (a == "--frames") frames = std::clamp(std::stoi(v), 1, 100);
       else if (a == "--threads") settings.threads = std::clamp(std::stoi(v), 0, 256);
       else if (a == "--budget") budget_ms = std::clamp(std::stod(v), 0.1, 1e5);
+      else if (a == "--levels") levels = std::clamp(std::stoi(v), 2, 10);
       else {
         std::fprintf(stderr, "renderlab: error: unknown option %s (see --help)\n", a.c_str());
         return 2;
@@ -98,7 +100,7 @@ int bench_lod_scene(const std::vector<std::string>& args) {
     return c1 - c0;
   };
   const cli::FrameTimer timer = [&](const Scene& s) { return time_frame(s, nullptr); };
-  auto lod = cli::make_lod_renderer(*scene, &timer);
+  auto lod = cli::make_lod_renderer(*scene, &timer, levels);
   if (!lod) {
     std::fprintf(stderr, "renderlab: error: %s\n", lod.error().c_str());
     return 1;
@@ -112,7 +114,7 @@ int bench_lod_scene(const std::vector<std::string>& args) {
     cli::LodMode mode;
   };
   std::vector<Config> configs = {{"off", {}}};
-  for (int k = 1; k <= 4; ++k) configs.push_back({"level " + std::to_string(k), {cli::LodMode::fixed, k}});
+  for (int k = 1; k < levels; ++k) configs.push_back({"level " + std::to_string(k), {cli::LodMode::fixed, k}});
   for (double px : {0.5, 1.0, 2.0, 4.0})
     configs.push_back({"auto " + plot::tick_label(px, 0.5) + " px", {cli::LodMode::by_error, 0, px}});
   configs.push_back({"budget " + plot::tick_label(budget_ms, 0.1) + " ms", {cli::LodMode::budget, 0, 1.0, budget_ms}});
@@ -160,7 +162,7 @@ int bench_lod_scene(const std::vector<std::string>& args) {
                 ") against RMSE vs LOD off";
   chart.x_label = "CPU ms per frame";
   chart.y_label = "RMSE vs LOD off";
-  plot::Series uniform{"off, level 1..4", {}, {}, plot::palette(0)}, autos{"auto 0.5..4 px", {}, {}, plot::palette(1)},
+  plot::Series uniform{"off, level 1.." + std::to_string(levels - 1), {}, {}, plot::palette(0)}, autos{"auto 0.5..4 px", {}, {}, plot::palette(1)},
       budget{"budget", {}, {}, plot::palette(2), 6};
   double y_max = 0;
   for (const Row& r : rows) {

@@ -1,5 +1,6 @@
 #include "lod_render.h"
 
+#include <algorithm>
 #include <chrono>
 
 namespace rlab::cli {
@@ -35,19 +36,25 @@ std::string to_string(const LodMode& m) {
   return "off";
 }
 
-Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* timer) {
+Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* timer, int levels) {
   LodRenderer r;
-  auto set = simp::build_lod_set(scene);
+  simp::LodOptions options;
+  options.ratios = {1.0};
+  for (int k = 1; k < std::max(levels, 1); ++k) options.ratios.push_back(options.ratios.back() / 2);
+  auto set = simp::build_lod_set(scene, options);
   if (!set) return make_error(scene.name + ": " + set.error());
   r.set = std::move(*set);
   r.work = scene;
+  r.applied.assign(scene.meshes.size(), 0);
   if (!timer) return r;
   const auto t0 = std::chrono::steady_clock::now();
   std::vector<size_t> triangles;
   std::vector<double> ms;
-  for (int level : {0, 2, 4}) {
-    std::vector<int> levels(scene.meshes.size(), level);
-    simp::apply_lod(scene, r.set, levels, r.work);
+  const int coarsest = int(options.ratios.size()) - 1;
+  for (int level : {0, coarsest / 2, coarsest}) {
+    std::vector<int> uniform(scene.meshes.size(), level);
+    simp::apply_lod(scene, r.set, uniform, r.work, &r.applied);
+    r.applied = uniform;
     auto t = (*timer)(r.work);
     if (!t) return make_error(t.error());
     triangles.push_back(triangle_count(r.work));
@@ -70,7 +77,8 @@ void select_lod(LodRenderer& r, const Scene& scene, const Camera& camera, int im
     case LodMode::by_error: r.selection = simp::select_by_error(p, mode.error_px); break;
     case LodMode::budget: r.selection = simp::select_by_budget(p, r.cost, mode.budget_ms); break;
   }
-  simp::apply_lod(scene, r.set, r.selection.level, r.work);
+  simp::apply_lod(scene, r.set, r.selection.level, r.work, &r.applied);
+  r.applied = r.selection.level;
   r.select_ms = ms_since(t0);
 }
 

@@ -36,10 +36,12 @@ struct LodRenderer {
   Scene work;                // the scene with the selected levels (apply_lod)
   simp::LodSelection selection;
   double select_ms = 0;      // the last selection, wall, apply_lod's copies included
+  std::vector<int> applied;  // the levels r.work holds (only changed objects are copied)
 };
 
-// Builds the chains; with timer, fits the cost model from frames at uniform levels 0, 2, 4.
-Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* timer);
+// Builds the chains (levels: 5 is lod.h's default 100..6.25 %; each more halves again);
+// with timer, fits the cost model from frames at uniform levels 0, middle and coarsest.
+Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* timer, int levels = 5);
 
 // Selects the levels for camera and image height, then fills r.work. off: level 0.
 void select_lod(LodRenderer& r, const Scene& scene, const Camera& camera, int image_height, const LodMode& mode);

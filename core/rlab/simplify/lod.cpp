@@ -209,11 +209,14 @@ LodSelection select_by_budget(const LodProblem& p, const LodCostModel& cost, dou
   return best;
 }
 
-void apply_lod(const Scene& scene, const LodSet& set, const std::vector<int>& level, Scene& out) {
+void apply_lod(const Scene& scene, const LodSet& set, const std::vector<int>& level, Scene& out,
+               const std::vector<int>* previous) {
+  if (out.meshes.size() != scene.meshes.size()) previous = nullptr;
   out.meshes.resize(scene.meshes.size());
   for (size_t i = 0; i < scene.meshes.size(); ++i) {
     const LodChain& chain = set.chains[size_t(set.chain_of_object[i])];
     const int k = std::clamp(i < level.size() ? level[i] : 0, 0, int(chain.levels.size()) - 1);
+    if (previous && i < previous->size() && (*previous)[i] == k) continue;
     Mesh& m = out.meshes[i];
     m = chain.levels[size_t(k)].mesh;
     m.name = scene.meshes[i].name;

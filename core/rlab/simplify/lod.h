@@ -106,7 +106,9 @@ LodSelection select_by_budget(const LodProblem& p, const LodCostModel& cost, dou
 
 // out.meshes := every object's selected level (model, material, name of the scene's mesh);
 // the rest of out is left alone: copy the scene into it once (textures are not re-copied per
-// frame).
-void apply_lod(const Scene& scene, const LodSet& set, const std::vector<int>& level, Scene& out);
+// frame). previous (optional): the levels out already holds; objects at the same level are
+// not copied again.
+void apply_lod(const Scene& scene, const LodSet& set, const std::vector<int>& level, Scene& out,
+               const std::vector<int>* previous = nullptr);
 
 }  // namespace rlab::simp
