@@ -69,6 +69,9 @@ int run_window(const std::vector<std::string>& args) {
   launch.photosphere = options->photosphere;
   launch.panorama = options->panorama;
   launch.moviesphere = options->moviesphere;
+  launch.lod = options->lod;
+  launch.lod_error_px = options->lod_error_px;
+  launch.frame_budget_ms = options->frame_budget_ms;
   if (!options->lab.empty()) {
     const labs::Lab* lab = labs::find_lab(options->lab);
     if (!lab) {

@@ -24,6 +24,9 @@ struct AppLaunch {
   bool photosphere = false;            // --photosphere: A the scene, B its photosphere, |A - B|
   std::string panorama;                // --panorama FILE: the photosphere's panorama
   std::string moviesphere;             // --moviesphere rig|turned: capture and play a moviesphere
+  std::string lod;                     // --lod auto|N: view A levels of detail, B the full scene
+  double lod_error_px = 1.0;           // --lod-error PIXELS
+  double frame_budget_ms = 0;          // --frame-budget MS
   std::string lab;                     // --lab NN: view A the implementation, B the reference
   std::string implementation = "student";  // --impl
 };

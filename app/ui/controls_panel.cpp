@@ -107,6 +107,7 @@ void ControlsPanel::draw() {
   draw_render_section();
   tools_.draw_section();
   photosphere_.draw_section();
+  lod_.draw_section();
   draw_material_section();
   draw_lights_section();
   views_.draw_options();

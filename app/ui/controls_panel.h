@@ -7,6 +7,7 @@
 
 #include "algorithm_tools.h"
 #include "app_state.h"
+#include "lod_panel.h"
 #include "photosphere_panel.h"
 #include "reference_panel.h"
 #include "views_panel.h"
@@ -19,8 +20,9 @@ namespace rlab::ui {
 class ControlsPanel {
  public:
   ControlsPanel(AppState& state, AlgorithmTools& tools, ReferencePanel& reference, ViewsPanel& views,
-                PhotospherePanel& photosphere, WindowExport& exporter)
-      : state_(state), tools_(tools), reference_(reference), views_(views), photosphere_(photosphere), export_(exporter) {}
+                PhotospherePanel& photosphere, LodPanel& lod, WindowExport& exporter)
+      : state_(state), tools_(tools), reference_(reference), views_(views), photosphere_(photosphere), lod_(lod),
+        export_(exporter) {}
   void draw();
   void focus_path_box() { focus_path_box_ = true; }  // Ctrl+O
   void open_dropped(const std::string& path);        // a file dropped onto the window
@@ -48,6 +50,7 @@ class ControlsPanel {
   ReferencePanel& reference_;
   ViewsPanel& views_;
   PhotospherePanel& photosphere_;
+  LodPanel& lod_;
   WindowExport& export_;
   std::string path_box_;
   bool focus_path_box_ = false;

@@ -56,8 +56,9 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch)
       inspector_(state_, sample_view_, rays_),
       views_(state_, tools_),
       photosphere_(state_, views_),
+      lod_(state_, views_),
       stats_(state_, views_, inspector_),
-      controls_(state_, tools_, reference_, views_, photosphere_, export_) {
+      controls_(state_, tools_, reference_, views_, photosphere_, lod_, export_) {
   state_.settings = launch.settings;
   std::array<Slot, 2>& slots = state_.slots;
   slots[0].label = "A";
@@ -85,6 +86,7 @@ Status LabApp::init() {
     state_.photosphere.eye = state_.camera.position;
   }
   if (!launch_.panorama.empty()) state_.photosphere.file = launch_.panorama;
+  lod_.launch(cli::lod_mode(launch_.lod, launch_.lod_error_px, launch_.frame_budget_ms));
   if (!launch_.moviesphere.empty())
     photosphere_.start_movie(launch_.moviesphere == "turned" ? pano::MovieMethod::turned : pano::MovieMethod::rig);
   if (launch_.inspect_x >= 0) {  // --inspect X,Y: pinned as if clicked
@@ -109,8 +111,9 @@ void LabApp::detect_changes() {
   if (state_.scene_version != prev_scene_version_ || !same_settings(s, prev_settings_) ||
       !same_camera(state_.camera, prev_camera_) || algorithms != prev_algorithms_ ||
       state_.photosphere.version != prev_photosphere_version_ ||
-      state_.photosphere.movie_frame != prev_movie_frame_) {
+      state_.photosphere.movie_frame != prev_movie_frame_ || lod_.version() != prev_lod_version_) {
     ++state_.generation;
+    prev_lod_version_ = lod_.version();
     prev_movie_frame_ = state_.photosphere.movie_frame;
     prev_photosphere_version_ = state_.photosphere.version;
     prev_scene_version_ = state_.scene_version;
@@ -128,7 +131,8 @@ void LabApp::schedule_renders() {
                                                    slot.is_gpu() ? BackendFactory(make_gpu_backend) : nullptr);
       slot.gpu_worker = slot.is_gpu();
     }
-    slot.worker->submit(RenderJob{state_.generation, state_.scene, state_.world, state_.camera,
+    const int i = int(&slot - state_.slots.data());
+    slot.worker->submit(RenderJob{state_.generation, lod_.scene_for(i), lod_.world_for(i), state_.camera,
                                   state_.slot_settings(slot), state_.photosphere});
     slot.requested = state_.generation;
   }
@@ -312,6 +316,7 @@ int LabApp::run() {
     const Clock::time_point now = last_frame_time_;
 
     // Start the renders the inputs need; take the finished frames and their pictures.
+    lod_.update();
     detect_changes();
     schedule_renders();
     collect_results();

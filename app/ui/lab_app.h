@@ -25,6 +25,7 @@
 #include "controls_panel.h"
 #include "inspector_panel.h"
 #include "key_queue.h"
+#include "lod_panel.h"
 #include "photosphere_panel.h"
 #include "ray_inspector.h"
 #include "reference_panel.h"
@@ -86,6 +87,7 @@ class LabApp {
   InspectorPanel inspector_;
   ViewsPanel views_;
   PhotospherePanel photosphere_;
+  LodPanel lod_;
   StatsPanel stats_;
   ControlsPanel controls_;
 
@@ -99,6 +101,7 @@ class LabApp {
   Camera prev_camera_;
   std::string prev_algorithms_;
   uint64_t prev_photosphere_version_ = 0;
+  uint64_t prev_lod_version_ = 0;
   int prev_movie_frame_ = 0;
 
   // The loop and exit.
