@@ -162,21 +162,29 @@ int bench_lod_scene(const std::vector<std::string>& args) {
                 ") against RMSE vs LOD off";
   chart.x_label = "CPU ms per frame";
   chart.y_label = "RMSE vs LOD off";
-  plot::Series uniform{"off, level 1.." + std::to_string(levels - 1), {}, {}, plot::palette(0)}, autos{"auto 0.5..4 px", {}, {}, plot::palette(1)},
+  plot::Series uniform{"one level for all", {}, {}, plot::palette(0)}, autos{"auto 0.5..4 px", {}, {}, plot::palette(1)},
       budget{"budget", {}, {}, plot::palette(2), 6};
+  // The axis ends at 5x the budget (where the choices lie); slower rows are left out and the
+  // full scene's time is given in the title.
+  const double x_max = 5 * budget_ms;
+  chart.title += "; LOD off: " + plot::tick_label(rows[0].cpu_ms, 0.1) + " ms";
   double y_max = 0;
   for (const Row& r : rows) {
+    if (r.cpu_ms > x_max) continue;
     plot::Series& s = r.mode == "auto" ? autos : r.mode == "budget" ? budget : uniform;
     s.x.push_back(r.cpu_ms);
     s.y.push_back(r.rmse);
     y_max = std::max(y_max, r.rmse);
   }
-  budget.x.push_back(budget.x.back() * 1.01);  // a visible dot
-  budget.y.push_back(budget.y.back());
+  if (!budget.x.empty()) {
+    budget.x.push_back(budget.x.back() * 1.01);  // a visible dot
+    budget.y.push_back(budget.y.back());
+  }
   plot::Series line{plot::tick_label(budget_ms, 0.1) + " ms (90 FPS)", {budget_ms, budget_ms}, {0, y_max * 1.05},
                     plot::palette(3), 1};
   chart.series = {uniform, autos, budget, line};
   chart.x_min = 0;
+  chart.x_max = x_max;
   if (Status st = plot::draw_line_chart(chart).write_png(png); !st) {
     std::fprintf(stderr, "renderlab: error: %s\n", st.error().c_str());
     return 1;

@@ -51,7 +51,9 @@ Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* ti
   std::vector<size_t> triangles;
   std::vector<double> ms;
   const int coarsest = int(options.ratios.size()) - 1;
-  for (int level : {0, coarsest / 2, coarsest}) {
+  // The three coarsest levels: where the budget decides (a line through level 0 as well is
+  // bent by the full scene's super-linear cost: lod-field 559 ms at 4.5M, 25 ms at 282k).
+  for (int level : {std::max(coarsest - 2, 0), std::max(coarsest - 1, 0), coarsest}) {
     std::vector<int> uniform(scene.meshes.size(), level);
     simp::apply_lod(scene, r.set, uniform, r.work, &r.applied);
     r.applied = uniform;
