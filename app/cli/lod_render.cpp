@@ -57,10 +57,16 @@ Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* ti
     std::vector<int> uniform(scene.meshes.size(), level);
     simp::apply_lod(scene, r.set, uniform, r.work, &r.applied);
     r.applied = uniform;
-    auto t = (*timer)(r.work);
-    if (!t) return make_error(t.error());
+    // Three frames per level, the fastest kept: the first frame of a scene pays for
+    // first-touch page faults and caches (lod-field: 158 ms against 29 ms at 282k triangles).
+    double best = 0;
+    for (int i = 0; i < 3; ++i) {
+      auto t = (*timer)(r.work);
+      if (!t) return make_error(t.error());
+      best = i == 0 ? *t : std::min(best, *t);
+    }
     triangles.push_back(triangle_count(r.work));
-    ms.push_back(*t);
+    ms.push_back(best);
   }
   auto cost = simp::fit_cost_model(triangles, ms);
   if (!cost) return make_error(scene.name + ": " + cost.error());

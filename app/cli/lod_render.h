@@ -40,7 +40,8 @@ struct LodRenderer {
 };
 
 // Builds the chains (levels: 5 is lod.h's default 100..6.25 %; each more halves again);
-// with timer, fits the cost model from frames at the three coarsest uniform levels.
+// with timer, fits the cost model from frames at the three coarsest uniform levels (the
+// fastest of three each).
 Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* timer, int levels = 5);
 
 // Selects the levels for camera and image height, then fills r.work. off: level 0.

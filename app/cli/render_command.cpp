@@ -81,7 +81,7 @@ Expected<Frame> render_frames(const Scene& scene, const Camera& camera, const Re
   if (mode.kind == LodMode::budget) {
     j["budget_ms"] = mode.budget_ms;
     j["cost_model"] = {{"base_ms", r->cost.base_ms}, {"ms_per_triangle", r->cost.ms_per_triangle},
-                       {"fitted_from", "frames at uniform levels 2, 3, 4 (times_ms.total)"}};
+                       {"fitted_from", "the fastest of 3 frames at each of the uniform levels 2, 3, 4 (times_ms.total)"}};
     j["predicted_ms"] = sel.predicted_ms;
     j["over_budget"] = sel.over_budget;
     j["calibrate_ms"] = r->calibrate_ms;
