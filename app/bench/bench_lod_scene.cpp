@@ -5,7 +5,8 @@
 // against RMSE, the 11.1 ms line).
 //
 // Timing: the machine is shared, so a frame's time is the process CPU time
-// (CLOCK_PROCESS_CPUTIME_ID) of the render at --threads 1 (default): the work, not the wait.
+// (CLOCK_PROCESS_CPUTIME_ID) of the render divided by the threads (--threads 1 by default):
+// the work, not the wait; with more threads it assumes they share the work perfectly.
 // The budget's cost model is fitted from the same clock. The median of --frames renders.
 #include "bench.h"
 
@@ -22,6 +23,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 
 namespace rlab::bench {
 
@@ -87,6 +89,7 @@ int bench_lod_scene(const std::vector<std::string>& args) {
     return 1;
   }
   const Camera camera = effective_camera(*scene->camera, settings);
+  const int threads = settings.threads > 0 ? settings.threads : int(std::max(1u, std::thread::hardware_concurrency()));
   // One frame's CPU ms and wall ms (the colour kept for the RMSE).
   ColorImage last;
   auto time_frame = [&](const Scene& s, double* wall) -> Expected<double> {
@@ -97,7 +100,7 @@ int bench_lod_scene(const std::vector<std::string>& args) {
     if (!f) return make_error(f.error());
     if (wall) *wall = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - w0).count();
     last = std::move(f->color);
-    return c1 - c0;
+    return (c1 - c0) / double(threads);  // per thread: the time on one core of an unloaded machine
   };
   const cli::FrameTimer timer = [&](const Scene& s) { return time_frame(s, nullptr); };
   auto lod = cli::make_lod_renderer(*scene, &timer, levels);
@@ -160,7 +163,7 @@ int bench_lod_scene(const std::vector<std::string>& args) {
   plot::LineChart chart;
   chart.title = "lod-field 960x540 z-buffer: CPU ms per frame (threads " + std::to_string(settings.threads) +
                 ") against RMSE vs LOD off";
-  chart.x_label = "CPU ms per frame";
+  chart.x_label = "CPU ms per frame / threads";
   chart.y_label = "RMSE vs LOD off";
   plot::Series uniform{"one level for all", {}, {}, plot::palette(0)}, autos{"auto 0.5..4 px", {}, {}, plot::palette(1)},
       budget{"budget", {}, {}, plot::palette(2), 6};

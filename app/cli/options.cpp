@@ -169,7 +169,7 @@ const std::vector<Flag>& flags() {
        set_frames},
       {"--out", "DIR", "output folder for color.png, depth.pfm, depth.png, ids.u32, render.json; default out", false,
        [](O& o, S v) { o.out_dir = v; return ok_status(); }},
-      {"--lod", "auto|N", "levels of detail (lod-field): auto by projected pixel error, or level N (0 full .. 4 at 6.25 %) for every object", false,
+      {"--lod", "auto|N", "levels of detail per mesh (chains of 100..6.25 %): auto by projected pixel error, or level N (0 full .. 4) for every object", false,
        [](O& o, S v) -> Status {
          if (v != "auto") {
            auto n = parse_int("--lod", v);
