@@ -1,5 +1,6 @@
 #include "controls_panel.h"
 
+#include <cli/scene_source.h>
 #include <framework/labs.h>
 
 #include "gl/shaders.h"
@@ -164,6 +165,14 @@ void ControlsPanel::draw_scene_picker() {
       }
       if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", info.description);
     }
+    // Built from the course's meshes by the CLI (cli/scene_source.h), not by core.
+    if (ImGui::Selectable(cli::kLodFieldName, state_.scene_name == cli::kLodFieldName)) {
+      if (Status st = state_.load_scene(cli::kLodFieldName, false); !st)
+        state_.scene_error = st.error();
+      else
+        state_.scene_error.clear();
+    }
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("120 bunnies and spot cows from 2 to 60 m: the LOD section's scene");
     ImGui::EndCombo();
   }
   for (const BuiltinSceneInfo& info : scenes)
