@@ -13,6 +13,7 @@ int bench_raycast_failures(const std::vector<std::string>& args);  // bench_rayc
 int bench_panorama(const std::vector<std::string>& args);       // bench_panorama.cpp
 int bench_lod(const std::vector<std::string>& args);            // bench_lod.cpp
 int bench_warp(const std::vector<std::string>& args);           // bench_warp.cpp
+int bench_lod_scene(const std::vector<std::string>& args);      // bench_lod_scene.cpp
 
 const std::vector<BenchCase>& bench_cases() {
   // One line per case, in listing order.
@@ -29,6 +30,8 @@ const std::vector<BenchCase>& bench_cases() {
       {"lod", "simplification vs meshoptimizer: time, Hausdorff/mean distance, image RMSE and silhouette over 8 views, CSV",
        bench_lod},
       {"warp", "post-rendering warps (rotation, depth) vs a z-buffer frame: cost, error for turned and moved heads; foveated vs full 16x", bench_warp},
+      {"lod-scene", "lod-field at 960x540: CPU ms/FPS and RMSE with LOD off, per level, auto by pixel error, within 11.1 ms; CSV, PNG",
+       bench_lod_scene},
       {"painter", "painters vs z-buffer: BSP build/splits, draw times, wrong pixels on a mesh; sweep 1k..1M triangles", bench_painter},
   };
   return kCases;

@@ -27,6 +27,11 @@ struct RenderOptions {
   float overscan = 0.1f;           // --overscan F: fraction of the width / height added on each side
   bool warp_fill = false;          // --warp-fill: the depth warp fills its holes
   bool compare = false;            // --compare: a fresh render at the target view, and the errors
+  // Levels of detail (core/rlab/simplify/lod.h): lod "" off, "auto" by pixel error, or a
+  // level index for every object; frame_budget_ms > 0: the budget mode (implies lod).
+  std::string lod;                 // --lod auto|N
+  double lod_error_px = 1.0;       // --lod-error PIXELS
+  double frame_budget_ms = 0;      // --frame-budget MS
   // The window only:
   std::string screenshot;          // --screenshot FILE
   int quit_after_frames = -1;      // --quit-after-frames N

@@ -1,5 +1,6 @@
 // `renderlab render`: a headless render to files (colour, depth, ids, render.json).
 #include "commands.h"
+#include "lod_render.h"
 #include "options.h"
 #include "render_json.h"
 #include "scene_source.h"
@@ -41,31 +42,95 @@ struct FrameRun {
   int builds = 0;        // frames (or supersampling passes) that built the structure
 };
 
-Expected<FrameRun> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o) {
+Expected<Frame> render_once(const Scene& scene, const Camera& camera, const RenderOptions& o, rc::AccelCache& cache) {
+  const labs::Lab* lab = o.lab.empty() ? nullptr : labs::find_lab(o.lab);
+  return lab ? lab->render(o.implementation, scene, camera, o.settings) : render(scene, camera, o.settings, cache);
+}
+
+// One frame into the run: its build (if it built) apart from its time.
+void add_frame(FrameRun& run, Frame frame, std::vector<double>& totals) {
+  const auto built = frame.extra.find("build_ms");
+  const double build = built != frame.extra.end() ? built->second : 0.0;
+  if (build > 0.0) run.builds++;
+  run.build_ms += build;
+  totals.push_back(frame.times.total_ms - build);
+  run.frame = std::move(frame);
+}
+
+// With levels of detail (lod given, and --lod or --frame-budget): the chains are built once
+// (and the budget's cost model fitted once, from frames at uniform levels); each frame
+// selects, then renders the selected levels. The selection's time is reported apart from the
+// frame's (render.json's "lod").
+Expected<FrameRun> render_frames(const Scene& scene, const Camera& camera, const RenderOptions& o,
+                                 nlohmann::json* lod = nullptr) {
   FrameRun run;
-  if (o.settings.algorithm == "gl" && o.lab.empty()) {
+  const LodMode mode = lod ? lod_mode(o.lod, o.lod_error_px, o.frame_budget_ms) : LodMode{};
+  if (o.settings.algorithm == "gl" && o.lab.empty() && mode.kind == LodMode::off) {
     Expected<Frame> frame = gl::render_headless(scene, camera, o.settings, o.frames);
     if (!frame) return make_error(frame.error());
     run.frame = std::move(*frame);
     run.median_ms = run.frame.times.total_ms;
     return run;
   }
-  const labs::Lab* lab = o.lab.empty() ? nullptr : labs::find_lab(o.lab);
   rc::AccelCache cache;
   std::vector<double> totals;
+  if (mode.kind == LodMode::off) {
+    for (int i = 0; i < o.frames; ++i) {
+      Expected<Frame> frame = render_once(scene, camera, o, cache);
+      if (!frame) return make_error(frame.error());
+      add_frame(run, std::move(*frame), totals);
+    }
+    run.median_ms = bench::median(totals);
+    run.frame.times.total_ms = run.median_ms;
+    return run;
+  }
+  const FrameTimer timer = [&](const Scene& s) -> Expected<double> {
+    auto f = render_once(s, camera, o, cache);
+    if (!f) return make_error(f.error());
+    return f->times.total_ms;
+  };
+  auto r = make_lod_renderer(scene, mode.kind == LodMode::budget ? &timer : nullptr);
+  if (!r) return make_error(r.error());
+  const Camera used = effective_camera(camera, o.settings);
+  std::vector<double> selects;
   for (int i = 0; i < o.frames; ++i) {
-    Expected<Frame> frame = lab ? lab->render(o.implementation, scene, camera, o.settings)
-                                : render(scene, camera, o.settings, cache);
+    select_lod(*r, scene, used, o.settings.height, mode);
+    selects.push_back(r->select_ms);
+    Expected<Frame> frame = render_once(r->work, camera, o, cache);
     if (!frame) return make_error(frame.error());
-    const auto built = frame->extra.find("build_ms");
-    const double build = built != frame->extra.end() ? built->second : 0.0;
-    if (build > 0.0) run.builds++;
-    run.build_ms += build;
-    totals.push_back(frame->times.total_ms - build);
-    run.frame = std::move(*frame);
+    add_frame(run, std::move(*frame), totals);
   }
   run.median_ms = bench::median(totals);
   run.frame.times.total_ms = run.median_ms;
+  const simp::LodSelection& sel = r->selection;
+  nlohmann::json histogram = nlohmann::json::array(), levels = nlohmann::json::array();
+  for (int level : sel.level) {
+    if (size_t(level) >= histogram.size()) histogram.insert(histogram.end(), size_t(level) + 1 - histogram.size(), 0);
+    histogram[size_t(level)] = histogram[size_t(level)].get<int>() + 1;
+    levels.push_back(level);
+  }
+  nlohmann::json& j = *lod;
+  j["mode"] = to_string(mode);
+  if (mode.kind == LodMode::by_error) j["error_px"] = mode.error_px;
+  if (mode.kind == LodMode::budget) {
+    j["budget_ms"] = mode.budget_ms;
+    j["cost_model"] = {{"base_ms", r->cost.base_ms}, {"ms_per_triangle", r->cost.ms_per_triangle},
+                       {"fitted_from", "the fastest of 3 frames at each of the uniform levels 2, 3, 4 (times_ms.total)"}};
+    j["predicted_ms"] = sel.predicted_ms;
+    j["over_budget"] = sel.over_budget;
+    j["calibrate_ms"] = r->calibrate_ms;
+  }
+  j["triangles_full"] = triangle_count(scene);
+  j["triangles_drawn"] = sel.triangles;
+  j["objects"] = sel.level.size();
+  j["level_histogram"] = histogram;
+  j["levels"] = levels;
+  j["total_error_px"] = sel.total_error_px;
+  j["max_error_px"] = sel.max_error_px;
+  j["error_is"] = "sampled Hausdorff distance of each level to the full mesh, projected to pixels";
+  j["chain_build_ms"] = r->set.build_ms;
+  j["median_select_ms"] = bench::median(selects);
+  j["select_is"] = "per frame, not in median_frame_ms: the projection of every level's error, the choice and the copy of the chosen meshes";
   return run;
 }
 
@@ -107,7 +172,7 @@ Expected<Camera> render_camera(const Scene& scene, const RenderOptions& o) {
 // render.json: what was rendered (scene, settings, camera), the frame's times and counters,
 // and the command line that renders it again.
 nlohmann::json render_json(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                           const FrameRun& run, const nlohmann::json& warp) {
+                           const FrameRun& run, const nlohmann::json& warp, const nlohmann::json& lod) {
   const Frame& frame = run.frame;
   nlohmann::json j;
   j["renderlab"] = "render";
@@ -131,6 +196,7 @@ nlohmann::json render_json(const RenderOptions& o, const std::string& scene_labe
   j["depth_clear"] = frame.depth_clear;
   if (o.settings.algorithm == "gl" && o.settings.aa == AntiAliasing::msaa && o.settings.samples > 1)
     j["multisample"] = gl_multisample_json(frame, o.settings);
+  if (!lod.is_null()) j["lod"] = lod;
   j["command"] = command_line(scene_label, o.settings);
   if (!warp.is_null()) {
     j["warp"] = warp;
@@ -143,12 +209,17 @@ nlohmann::json render_json(const RenderOptions& o, const std::string& scene_labe
     if (o.compare) c += " --compare";
     j["command"] = c;
   }
+  if (!lod.is_null()) {
+    if (!o.lod.empty()) j["command"] = j["command"].get<std::string>() + " --lod " + o.lod;
+    if (o.lod == "auto") j["command"] = j["command"].get<std::string>() + " --lod-error " + std::to_string(o.lod_error_px);
+    if (o.frame_budget_ms > 0) j["command"] = j["command"].get<std::string>() + " --frame-budget " + std::to_string(o.frame_budget_ms);
+  }
   return j;
 }
 
 // Encodes every output file, then writes all of them or none (write_files_atomic).
 Status write_outputs(const RenderOptions& o, const std::string& scene_label, const Camera& used,
-                     const FrameRun& run, const nlohmann::json& warp = nullptr) {
+                     const FrameRun& run, const nlohmann::json& warp, const nlohmann::json& lod) {
   const Frame& frame = run.frame;
   namespace fs = std::filesystem;
   std::error_code ec;
@@ -157,7 +228,7 @@ Status write_outputs(const RenderOptions& o, const std::string& scene_label, con
   auto color_png = encode_png_srgb(frame.color);
   auto depth_png = encode_png_srgb(visualize_depth(frame, used, {}));
   if (!color_png || !depth_png) return make_error(color_png ? depth_png.error() : color_png.error());
-  std::string json_text = render_json(o, scene_label, used, run, warp).dump(2) + "\n";
+  std::string json_text = render_json(o, scene_label, used, run, warp, lod).dump(2) + "\n";
   fs::path dir(o.out_dir);
   std::vector<FileContent> files = {
       {(dir / "color.png").string(), std::move(*color_png)},
@@ -313,7 +384,12 @@ int run_render(const std::vector<std::string>& args) {
 
   // Render (or render at --warp-from's camera and warp), then write the files.
   nlohmann::json warp_record;
-  auto run = o.warp_from.empty() ? render_frames(*scene, *camera, o) : render_warped(*scene, *camera, o, warp_record);
+  nlohmann::json lod;
+  if (!o.warp_from.empty() && (!o.lod.empty() || o.frame_budget_ms > 0)) {
+    print_error("--warp-from: renders the full scene; leave out --lod and --frame-budget");
+    return 2;
+  }
+  auto run = o.warp_from.empty() ? render_frames(*scene, *camera, o, &lod) : render_warped(*scene, *camera, o, warp_record);
   if (!run) {
     print_error(run.error());
     return 1;
@@ -331,7 +407,7 @@ int run_render(const std::vector<std::string>& args) {
                    (unsigned long long)warp_record["compare"]["pixels_off"].get<uint64_t>());
     std::fprintf(stderr, "\n");
   }
-  if (Status st = write_outputs(o, scene_label, used, *run, warp_record); !st) {
+  if (Status st = write_outputs(o, scene_label, used, *run, warp_record, lod); !st) {
     print_error(st.error());
     return 1;
   }
@@ -342,6 +418,11 @@ int run_render(const std::vector<std::string>& args) {
   std::fprintf(stderr, "renderlab: %s %dx%d, %s, median %.2f ms over %d frame(s)%s; wrote %s/{color.png,depth.pfm,depth.png,ids.u32,render.json}\n",
                scene_label.c_str(), o.settings.width, o.settings.height,
                o.settings.algorithm.c_str(), run->median_ms, o.frames, build, o.out_dir.c_str());
+  if (!lod.is_null())
+    std::fprintf(stderr, "renderlab: lod %s: %zu of %zu triangles, chains built in %.0f ms, selection %.3f ms/frame\n",
+                 lod["mode"].get<std::string>().c_str(), lod["triangles_drawn"].get<size_t>(),
+                 lod["triangles_full"].get<size_t>(), lod["chain_build_ms"].get<double>(),
+                 lod["median_select_ms"].get<double>());
   return 0;
 }
 

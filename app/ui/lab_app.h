@@ -26,6 +26,7 @@
 #include "inspector_panel.h"
 #include "key_queue.h"
 #include "latency_panel.h"
+#include "lod_panel.h"
 #include "photosphere_panel.h"
 #include "ray_inspector.h"
 #include "reference_panel.h"
@@ -88,6 +89,7 @@ class LabApp {
   ViewsPanel views_;
   PhotospherePanel photosphere_;
   LatencyPanel latency_;
+  LodPanel lod_;
   StatsPanel stats_;
   ControlsPanel controls_;
 
@@ -102,6 +104,7 @@ class LabApp {
   std::string prev_algorithms_;
   uint64_t prev_photosphere_version_ = 0;
   std::array<std::optional<Quat>, 2> prev_heads_;
+  uint64_t prev_lod_version_ = 0;
   int prev_movie_frame_ = 0;
 
   // The loop and exit.
