@@ -14,6 +14,7 @@ const Lab& lab07_bsp();  // labs/07-bsp/lab.cpp
 const Lab& lab08_zbuffer();  // labs/08-zbuffer/lab.cpp
 const Lab& lab09_barycentric();  // labs/09-barycentric/lab.cpp
 const Lab& lab10_supersampling();  // labs/10-supersampling/lab.cpp
+const Lab& lab11_simplify();  // labs/11-simplify/lab.cpp
 const Lab& lab14_photosphere();  // labs/14-photosphere/lab.cpp
 
 const std::vector<Lab>& all_labs() {
@@ -28,6 +29,7 @@ const std::vector<Lab>& all_labs() {
       lab08_zbuffer(),
       lab09_barycentric(),
       lab10_supersampling(),
+      lab11_simplify(),
       lab14_photosphere(),
   };
   return kLabs;
