@@ -12,6 +12,7 @@
 #include <08-zbuffer/lab08.h>
 #include <09-barycentric/lab09.h>
 #include <10-supersampling/lab10.h>
+#include <11-simplify/lab11.h>
 #include <14-photosphere/lab14.h>
 #include <framework/labs.h>
 
@@ -20,6 +21,9 @@
 #include <rlab/panorama/capture.h>
 #include <rlab/panorama/photosphere.h>
 #include <rlab/scene/builtin_scenes.h>
+#include <rlab/scene/procedural.h>
+#include <rlab/simplify/mesh_distance.h>
+#include <rlab/simplify/simplify.h>
 
 using namespace rlab;
 
@@ -774,5 +778,73 @@ TEST_CASE("LAB14 the lab's view captures the scene once at its camera's position
   size_t black = 0;
   for (const Vec3& colour : skeleton->color.pixels) black += colour == Vec3(0.0f);
   CHECK(black == skeleton->color.pixels.size());
+  CHECK(!lab->render("mutant:nonexistent", *scene, camera, s).ok());
+}
+
+TEST_CASE("LAB11 readable simplification with the reference matches core's simplify on the lab's meshes") {
+  // Not bit for bit: the readable loop takes the globally cheapest legal collapse (exact
+  // double costs, a linear scan), core pops float costs from a lazily updated heap, so ties
+  // and near-ties go in another order. Asserted: the same triangle count within one
+  // collapse's worth (1 or 2), both within 30 % of each other's distance to the input
+  // (sampled Hausdorff), and no farther from each other than 1.6 x that distance.
+  Expected<labs::lab11::Table> table = labs::lab11::table("reference");
+  REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
+  Expected<Scene> scene = make_builtin_scene("simplify");
+  REQUIRE(scene.ok());
+  std::vector<Mesh> meshes = scene->meshes;
+  meshes.push_back(make_uv_sphere(1.0f, 20, 10));
+  meshes.push_back(make_noise_terrain(12, 2.0f, 0.35f, 11u, 3));
+  for (const Mesh& m : meshes) {
+    const Mesh welded = lab::weld_for_simplify(m);
+    Expected<lab::LabSimplified> readable = lab::simplify_readable(m, 0.1, lab::kLabBoundaryWeight, *table);
+    simp::SimplifyOptions o;
+    o.ratio = 0.1;
+    o.boundary_weight = lab::kLabBoundaryWeight;
+    o.normals = simp::NormalMode::recompute;
+    Expected<simp::SimplifiedMesh> core = simp::simplify(welded, o);
+    REQUIRE(readable.ok());
+    REQUIRE(core.ok());
+    const size_t nr = readable->mesh.indices.size() / 3, nc = core->mesh.indices.size() / 3;
+    Expected<simp::MeshDistance> dr = simp::mesh_distance(welded, readable->mesh, 20000, 1);
+    Expected<simp::MeshDistance> dc = simp::mesh_distance(welded, core->mesh, 20000, 1);
+    Expected<simp::MeshDistance> between = simp::mesh_distance(core->mesh, readable->mesh, 20000, 1);
+    REQUIRE(dr.ok());
+    REQUIRE(dc.ok());
+    REQUIRE(between.ok());
+    const double diag = dr->diagonal;
+    INFO(m.name << ": readable " << nr << " triangles, Hausdorff " << dr->hausdorff / diag << "; core " << nc << ", "
+                << dc->hausdorff / diag << "; between them " << between->hausdorff / diag << " of the diagonal");
+    CHECK(nr + 2 >= nc);
+    CHECK(nc + 2 >= nr);
+    CHECK(dr->hausdorff <= 1.3 * dc->hausdorff + 1e-4 * diag);
+    CHECK(dc->hausdorff <= 1.3 * dr->hausdorff + 1e-4 * diag);
+    // Between them: the sphere's symmetric ties (every ring alike) are broken another way, so
+    // the two meshes differ by about their own distance to the input (sphere: 0.055 of the
+    // diagonal against 0.035 and 0.040); the meshes without such ties agree closely.
+    CHECK(between->hausdorff <= 1.6 * std::max(dr->hausdorff, dc->hausdorff) + 1e-4 * diag);
+  }
+}
+
+TEST_CASE("LAB11 the lab's view: the reference simplifies to 10 %, the skeleton renders without crashing") {
+  const labs::Lab* lab = labs::find_lab("11");
+  REQUIRE(lab != nullptr);
+  Expected<Scene> scene = make_builtin_scene(lab->scene);
+  REQUIRE(scene.ok());
+  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  RenderSettings s;
+  s.width = 96;
+  s.height = 54;
+  Expected<Frame> view = lab->render("reference", *scene, camera, s);
+  REQUIRE_MESSAGE(view.ok(), (view.ok() ? "" : view.error()));
+  const double in = view->extra["triangles_in"], out = view->extra["triangles_out"];
+  CHECK(in == double(triangle_count(*scene)));
+  CHECK(out <= 0.1 * in + 4);
+  CHECK(out >= 0.1 * in - 4);
+  size_t drawn = 0;
+  for (uint32_t id : view->ids.pixels) drawn += id != kBackgroundId;
+  CHECK(drawn > view->ids.pixels.size() / 10);
+  Expected<Frame> skeleton = lab->render("student", *scene, camera, s);
+  REQUIRE(skeleton.ok());
+  for (const Vec3& c : skeleton->color.pixels) REQUIRE(std::isfinite(c.x + c.y + c.z));
   CHECK(!lab->render("mutant:nonexistent", *scene, camera, s).ok());
 }

@@ -23,9 +23,10 @@
 // collapses is not: this loop scans every edge for the cheapest collapse in exact double,
 // core keeps float costs in a heap that is updated lazily (an edge whose neighbourhood moved
 // keeps its old place until it is popped). On the lab's meshes the two results have the same
-// triangle count within one (a collapse removes one or two triangles; both stop at the first
-// count at or below the target), their distances to the input agree within 30 %, and they
-// lie within 1 % of the diagonal of each other (tests/test_lab_paths.cpp).
+// triangle count within one collapse (2 triangles), the same sampled Hausdorff distance to the
+// input within 30 % (equal on three of the four test meshes), and two of the four test meshes
+// come out the same (3e-7 of the diagonal apart); the sphere's symmetric ties are broken
+// another way (tests/test_lab_paths.cpp).
 #pragma once
 
 #include <rlab/base/expected.h>
