@@ -298,13 +298,13 @@ Scene scene_simplify() {
   s.name = "simplify";
   int ground = add_material(s, "terrain", {0.55f, 0.5f, 0.42f}, Vec3(0.08f), 16.0f);
   int ball = add_material(s, "sphere", {0.3f, 0.45f, 0.8f}, Vec3(0.3f), 48.0f);
-  add_mesh(s, make_noise_terrain(16, 3.0f, 0.5f, 7u, 4), "terrain patch", ground, translation({-1.7f, 0.0f, 0.0f}));
-  add_mesh(s, make_uv_sphere(1.0f, 24, 12), "sphere", ball, translation({1.6f, 0.6f, 0.0f}));
+  add_mesh(s, make_noise_terrain(16, 3.0f, 0.5f, 7u, 4), "terrain patch", ground, translation({-1.5f, 0.0f, 0.0f}));
+  add_mesh(s, make_uv_sphere(1.0f, 24, 12), "sphere", ball, translation({1.4f, 0.6f, 0.0f}));
   s.lights.push_back(directional_light({-0.6f, -1.0f, -0.5f}, {1.0f, 0.95f, 0.85f}));
   s.lights.push_back(directional_light({0.7f, -0.4f, 0.6f}, {0.2f, 0.22f, 0.3f}));
   s.ambient = Vec3(0.05f);
   s.background = Vec3(0.3f, 0.42f, 0.6f);
-  s.camera = look_at({0.0f, 2.6f, 5.2f}, {0.0f, 0.2f, 0.0f}, {0, 1, 0}, 45.0f, 0.5f, 30.0f);
+  s.camera = look_at({0.0f, 3.6f, 3.4f}, {0.0f, 0.1f, 0.0f}, {0, 1, 0}, 45.0f, 0.5f, 30.0f);
   return s;
 }
 
