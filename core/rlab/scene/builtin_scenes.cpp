@@ -304,7 +304,7 @@ Scene scene_simplify() {
   s.lights.push_back(directional_light({0.7f, -0.4f, 0.6f}, {0.2f, 0.22f, 0.3f}));
   s.ambient = Vec3(0.05f);
   s.background = Vec3(0.3f, 0.42f, 0.6f);
-  s.camera = look_at({0.0f, 3.6f, 3.4f}, {0.0f, 0.1f, 0.0f}, {0, 1, 0}, 45.0f, 0.5f, 30.0f);
+  s.camera = look_at({0.0f, 3.6f, 3.4f}, {0.0f, 0.1f, 0.0f}, {0, 1, 0}, 45.0f, 0.5f, 10.0f);
   return s;
 }
 
