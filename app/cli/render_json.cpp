@@ -1,6 +1,8 @@
 #include "render_json.h"
 
+#include <cmath>
 #include <fstream>
+#include <iterator>
 
 namespace rlab::cli {
 
@@ -80,29 +82,44 @@ json frame_json(const Frame& f) {
   return j;
 }
 
-Expected<Camera> read_camera_file(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return make_error(path + ": cannot open camera file");
-  json j = json::parse(in, nullptr, false);
+Expected<Camera> parse_camera_json(const std::string& text, const std::string& path) {
+  json j = json::parse(text, nullptr, false);
   if (j.is_discarded()) return make_error(path + ": not valid JSON");
-  if (j.contains("camera")) j = j["camera"];
+  if (j.is_object() && j.contains("camera")) j = j["camera"];
+  if (!j.is_object()) return make_error(path + ": the camera is not a JSON object");
   try {
     Camera c;
     auto p = j.at("position");
     auto q = j.at("orientation_wxyz");
-    if (p.size() != 3 || q.size() != 4)
+    if (!p.is_array() || !q.is_array() || p.size() != 3 || q.size() != 4)
       return make_error(path + ": camera position needs 3 numbers and orientation_wxyz 4");
     c.position = {p[0].get<float>(), p[1].get<float>(), p[2].get<float>()};
-    c.orientation = glm::normalize(Quat(q[0].get<float>(), q[1].get<float>(), q[2].get<float>(), q[3].get<float>()));
+    Quat raw(q[0].get<float>(), q[1].get<float>(), q[2].get<float>(), q[3].get<float>());
     c.fov_y_degrees = j.at("fov_y_degrees").get<float>();
     c.near_plane = j.at("near").get<float>();
     c.far_plane = j.at("far").get<float>();
-    if (!is_finite(c.position) || !std::isfinite(c.orientation.w) || !std::isfinite(c.fov_y_degrees))
+    float qlen = glm::length(raw);
+    if (!is_finite(c.position) || !std::isfinite(qlen) || !std::isfinite(c.fov_y_degrees) ||
+        !std::isfinite(c.near_plane) || !std::isfinite(c.far_plane))
       return make_error(path + ": camera has a NaN or infinite value");
+    if (!(qlen > 0.0f)) return make_error(path + ": camera orientation_wxyz is the zero quaternion");
+    c.orientation = glm::normalize(raw);
+    if (!(c.fov_y_degrees > 0.0f && c.fov_y_degrees < 180.0f))
+      return make_error(path + ": camera fov_y_degrees " + std::to_string(c.fov_y_degrees) + " is not in (0, 180)");
+    if (!(c.near_plane > 0.0f && c.far_plane > c.near_plane))
+      return make_error(path + ": camera needs 0 < near < far (near " + std::to_string(c.near_plane) + ", far " +
+                        std::to_string(c.far_plane) + ")");
     return c;
   } catch (const json::exception& e) {
     return make_error(path + ": camera block is incomplete (" + std::string(e.what()) + ")");
   }
+}
+
+Expected<Camera> read_camera_file(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return make_error(path + ": cannot open camera file");
+  std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  return parse_camera_json(text, path);
 }
 
 }  // namespace rlab::cli

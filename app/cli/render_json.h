@@ -18,7 +18,11 @@ nlohmann::json settings_json(const RenderSettings& settings);
 nlohmann::json camera_json(const Camera& camera, const RenderSettings& settings);
 nlohmann::json frame_json(const Frame& frame);  // timings, counters, extra
 
-// Reads the "camera" block of a render.json (or a bare camera object).
+// Reads the "camera" block of a render.json (or a bare camera object). Errors name the file:
+// not JSON, a missing or non-numeric field, NaN or infinity, a zero quaternion, a field of
+// view outside (0, 180) degrees, not 0 < near < far.
 Expected<Camera> read_camera_file(const std::string& path);
+// The same from the file's text; `path` starts every message.
+Expected<Camera> parse_camera_json(const std::string& text, const std::string& path);
 
 }  // namespace rlab::cli

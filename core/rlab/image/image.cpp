@@ -1,4 +1,5 @@
 #include <rlab/image/image.h>
+#include <rlab/image/image_decode.h>
 
 #include <stb_image.h>
 #include <stb_image_write.h>
@@ -182,13 +183,17 @@ Expected<IdImage> read_u32(const std::string& path, int width, int height) {
 }
 
 Expected<ColorImage> read_image_linear(const std::string& path) {
+  Expected<Bytes> bytes = read_file_bytes_limited(path);
+  if (!bytes) return Error{bytes.error()};
+  Expected<EncodedImageInfo> info = inspect_encoded_image(bytes->data(), bytes->size());
+  if (!info) return make_error(path + ": " + info.error());
   int w = 0, h = 0, channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 3);
+  unsigned char* data = stbi_load_from_memory(bytes->data(), int(bytes->size()), &w, &h, &channels, 3);
   if (!data) {
     const char* why = stbi_failure_reason();
     return make_error(path + ": cannot read image (" + (why ? why : "unknown") + ")");
   }
-  ColorImage image(w, h);
+  ColorImage image = ColorImage::uninitialized(w, h);
   float table[256];
   for (int i = 0; i < 256; ++i) table[i] = srgb_to_linear(float(i) / 255.0f);
   for (size_t i = 0; i < image.pixels.size(); ++i)
@@ -198,8 +203,12 @@ Expected<ColorImage> read_image_linear(const std::string& path) {
 }
 
 Expected<std::vector<uint8_t>> read_png_rgb8(const std::string& path, int* width, int* height) {
+  Expected<Bytes> bytes = read_file_bytes_limited(path);
+  if (!bytes) return make_error(path + ": cannot read PNG");
+  Expected<EncodedImageInfo> info = inspect_encoded_image(bytes->data(), bytes->size());
+  if (!info) return make_error(path + ": cannot read PNG (" + info.error() + ")");
   int channels = 0;
-  unsigned char* data = stbi_load(path.c_str(), width, height, &channels, 3);
+  unsigned char* data = stbi_load_from_memory(bytes->data(), int(bytes->size()), width, height, &channels, 3);
   if (!data) return make_error(path + ": cannot read PNG");
   std::vector<uint8_t> rgb(data, data + size_t(*width) * size_t(*height) * 3);
   stbi_image_free(data);

@@ -1,5 +1,7 @@
 #include <rlab/panorama/panorama_io.h>
 
+#include <rlab/image/image_decode.h>
+
 #include <stb_image.h>
 #include <stb_image_write.h>
 
@@ -17,40 +19,34 @@ bool ends_with(const std::string& s, const char* suffix) {
 }
 }  // namespace
 
-Expected<ColorImage> read_linear_image(const std::string& path) {
-  FILE* file = std::fopen(path.c_str(), "rb");
-  if (!file) return make_error(path + ": cannot open the file");
+Expected<ColorImage> decode_linear_image(const unsigned char* bytes, size_t size, const std::string& name) {
+  Expected<EncodedImageInfo> info = inspect_encoded_image(bytes, size);
+  if (!info) return make_error(name + ": " + info.error());
+  // The linear image is allocated once stb_image has decoded the pixels (a header that
+  // passed the checks may still belong to a file cut short).
   int w = 0, h = 0, channels = 0;
-  if (!stbi_info_from_file(file, &w, &h, &channels)) {
-    std::fclose(file);
-    const char* why = stbi_failure_reason();
-    return make_error(path + ": not an image stb_image can read (" + (why ? why : "unknown format") + ")");
-  }
-  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide) {
-    std::fclose(file);
-    return make_error(path + ": " + std::to_string(w) + "x" + std::to_string(h) + " exceeds " +
-                      std::to_string(kMaxImageSide) + " pixels per side");
-  }
-  std::fseek(file, 0, SEEK_SET);
-  ColorImage image(w, h);
-  if (stbi_is_hdr_from_file(file)) {
-    std::fseek(file, 0, SEEK_SET);
-    float* data = stbi_loadf_from_file(file, &w, &h, &channels, 3);
-    std::fclose(file);
-    if (!data) return make_error(path + ": cannot decode the HDR image (" + std::string(stbi_failure_reason()) + ")");
+  if (info->hdr) {
+    float* data = stbi_loadf_from_memory(bytes, int(size), &w, &h, &channels, 3);
+    if (!data) return make_error(name + ": cannot decode the HDR image (" + std::string(stbi_failure_reason()) + ")");
+    ColorImage image = ColorImage::uninitialized(w, h);
     for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = {data[3 * i], data[3 * i + 1], data[3 * i + 2]};
     stbi_image_free(data);
     return image;
   }
-  std::fseek(file, 0, SEEK_SET);
-  stbi_us* data = stbi_load_from_file_16(file, &w, &h, &channels, 3);  // 8-bit files widen exactly (x 257)
-  std::fclose(file);
-  if (!data) return make_error(path + ": cannot decode the image (" + std::string(stbi_failure_reason()) + ")");
+  stbi_us* data = stbi_load_16_from_memory(bytes, int(size), &w, &h, &channels, 3);  // 8-bit files widen exactly (x 257)
+  if (!data) return make_error(name + ": cannot decode the image (" + std::string(stbi_failure_reason()) + ")");
+  ColorImage image = ColorImage::uninitialized(w, h);
   for (size_t i = 0; i < image.pixels.size(); ++i)
     image.pixels[i] = {srgb_to_linear(float(data[3 * i]) / 65535.0f), srgb_to_linear(float(data[3 * i + 1]) / 65535.0f),
                        srgb_to_linear(float(data[3 * i + 2]) / 65535.0f)};
   stbi_image_free(data);
   return image;
+}
+
+Expected<ColorImage> read_linear_image(const std::string& path) {
+  Expected<Bytes> bytes = read_file_bytes_limited(path);
+  if (!bytes) return make_error(bytes.error() == path + ": cannot open" ? path + ": cannot open the file" : bytes.error());
+  return decode_linear_image(bytes->data(), bytes->size(), path);
 }
 
 Expected<Panorama> load_panorama(const std::string& path) {

@@ -4,7 +4,7 @@
 // Robustness contract: a missing or undecodable file, an image larger than kMaxImageSide, a
 // panorama that is not 2:1, cube faces that are not square or not of one size: a one-line
 // error naming the file and the problem, checked before the pixels are decoded where the
-// header tells.
+// header tells (image_decode.h: the sides, and no more pixels than the bytes can hold).
 #pragma once
 
 #include <rlab/base/expected.h>
@@ -18,6 +18,8 @@ namespace rlab::pano {
 
 // Any image stb_image reads, as linear RGB (HDR as it is, others sRGB-decoded).
 Expected<ColorImage> read_linear_image(const std::string& path);
+// The same from the file's bytes; `name` starts every error message.
+Expected<ColorImage> decode_linear_image(const unsigned char* bytes, size_t size, const std::string& name);
 
 Expected<Panorama> load_panorama(const std::string& path);
 

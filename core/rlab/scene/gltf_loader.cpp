@@ -607,24 +607,24 @@ struct GltfLoader {
 // GLB layout (glTF 2.0 sec. 4.4), all little-endian uint32: header {magic 'glTF', version 2,
 // length}, then chunks {length, type, data[length]}, JSON first, then an optional BIN.
 // Checked here so a truncated file gets a message that says so.
-Status check_glb(const std::string& path, const std::vector<unsigned char>& b) {
+Status check_glb(const std::string& path, const unsigned char* data, size_t size) {
   auto u32 = [&](size_t at) {
     uint32_t v;
-    std::memcpy(&v, b.data() + at, 4);
+    std::memcpy(&v, data + at, 4);
     return v;
   };
-  if (b.size() < 12)
-    return make_error(path + ": truncated .glb: " + std::to_string(b.size()) +
+  if (size < 12)
+    return make_error(path + ": truncated .glb: " + std::to_string(size) +
                       " bytes, shorter than the 12-byte header");
-  if (std::memcmp(b.data(), "glTF", 4) != 0)
+  if (std::memcmp(data, "glTF", 4) != 0)
     return make_error(path + ": not a binary glTF file (magic is not 'glTF')");
   if (u32(4) != 2)
     return make_error(path + ": binary glTF version " + std::to_string(u32(4)) +
                       " is not supported (only 2)");
   uint64_t length = u32(8);
-  if (length > b.size())
+  if (length > size)
     return make_error(path + ": truncated .glb: the header says " + std::to_string(length) +
-                      " bytes, the file has " + std::to_string(b.size()));
+                      " bytes, the file has " + std::to_string(size));
   if (length < 20) return make_error(path + ": truncated .glb: no JSON chunk");
   uint64_t json_len = u32(12);
   if (u32(16) != 0x4E4F534Au) return make_error(path + ": the first .glb chunk is not JSON");
@@ -674,18 +674,15 @@ Status check_json_depth(const std::string& path, const unsigned char* text, size
 
 }  // namespace
 
-Status load_gltf(const std::string& path, bool binary, Scene& scene,
-                 std::vector<std::string>* warnings) {
-  auto bytes = read_file_bytes(path);
-  if (!bytes) return Error{bytes.error()};
-  if (bytes->empty()) return make_error(path + ": empty file");
+Status load_gltf(const std::string& path, const unsigned char* data, size_t size, bool binary,
+                 Scene& scene, std::vector<std::string>* warnings) {
   if (binary) {
-    if (Status s = check_glb(path, *bytes); !s) return s;
+    if (Status s = check_glb(path, data, size); !s) return s;
     uint32_t json_len;
-    std::memcpy(&json_len, bytes->data() + 12, 4);
-    if (Status s = check_json_depth(path, bytes->data() + 20, json_len); !s) return s;
+    std::memcpy(&json_len, data + 12, 4);
+    if (Status s = check_json_depth(path, data + 20, json_len); !s) return s;
   } else {
-    if (Status s = check_json_depth(path, bytes->data(), bytes->size()); !s) return s;
+    if (Status s = check_json_depth(path, data, size); !s) return s;
   }
 
   tinygltf::TinyGLTF loader;
@@ -693,11 +690,10 @@ Status load_gltf(const std::string& path, bool binary, Scene& scene,
   tinygltf::Model model;
   std::string err, warn;
   std::string base_dir = fs::path(path).parent_path().string();
-  bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, bytes->data(),
-                                                 unsigned(bytes->size()), base_dir)
+  bool ok = binary ? loader.LoadBinaryFromMemory(&model, &err, &warn, data, unsigned(size), base_dir)
                    : loader.LoadASCIIFromString(&model, &err, &warn,
-                                                reinterpret_cast<const char*>(bytes->data()),
-                                                unsigned(bytes->size()), base_dir);
+                                                reinterpret_cast<const char*>(data),
+                                                unsigned(size), base_dir);
   add_warnings(warnings, path, warn);
   if (!ok) {
     std::string why = one_line(err);

@@ -5,32 +5,28 @@
 // glTF 2.0 specification sec. 3.9.2 (baseColorTexture is sRGB-encoded, normalTexture is
 // linear data).
 //
-// Robustness contract: the bytes are untrusted; the size and the image's sides are checked
-// (kMaxImageSide) before anything is decoded.
+// Robustness contract: the bytes are untrusted; the header is checked (image_decode.h: the
+// sides, the pixel count against the bytes) before anything is decoded.
+#include <rlab/image/image_decode.h>
 #include <rlab/scene/scene_io_internal.h>
 
 #include <stb_image.h>
 
-#include <limits>
 
 namespace rlab::scene_io_detail {
 
 Expected<ColorImage> decode_srgb_image(const unsigned char* bytes, size_t size, bool srgb) {
   auto decode = [srgb](float c) { return srgb ? srgb_to_linear(c) : c; };
-  if (size == 0 || size > size_t(std::numeric_limits<int>::max()))
-    return make_error("no image data");
+  Expected<EncodedImageInfo> info = inspect_encoded_image(bytes, size);
+  if (!info) return Error{info.error()};
+  // The texels are allocated once stb_image has decoded the pixels: a header that passed
+  // the checks can still belong to a file cut short, which fails below without a 12-byte
+  // per pixel image reserved for it.
   int w = 0, h = 0, channels = 0;
-  if (!stbi_info_from_memory(bytes, int(size), &w, &h, &channels)) {
-    const char* why = stbi_failure_reason();
-    return make_error(std::string("cannot decode image (") + (why ? why : "unknown format") + ")");
-  }
-  if (w < 1 || h < 1 || w > kMaxImageSide || h > kMaxImageSide)
-    return make_error(std::to_string(w) + "x" + std::to_string(h) + " image exceeds " +
-                      std::to_string(kMaxImageSide) + " pixels per side");
-  ColorImage image(w, h);
-  if (stbi_is_16_bit_from_memory(bytes, int(size))) {
+  if (info->sixteen_bit) {
     stbi_us* data = stbi_load_16_from_memory(bytes, int(size), &w, &h, &channels, 3);
     if (!data) return make_error("cannot decode 16-bit image");
+    ColorImage image = ColorImage::uninitialized(w, h);
     for (size_t i = 0; i < image.pixels.size(); ++i)
       image.pixels[i] = {decode(float(data[3 * i]) / 65535.0f),
                          decode(float(data[3 * i + 1]) / 65535.0f),
@@ -45,6 +41,7 @@ Expected<ColorImage> decode_srgb_image(const unsigned char* bytes, size_t size, 
   }
   float table[256];
   for (int i = 0; i < 256; ++i) table[i] = decode(float(i) / 255.0f);
+  ColorImage image = ColorImage::uninitialized(w, h);
   for (size_t i = 0; i < image.pixels.size(); ++i)
     image.pixels[i] = {table[data[3 * i]], table[data[3 * i + 1]], table[data[3 * i + 2]]};
   stbi_image_free(data);

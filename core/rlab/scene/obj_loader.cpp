@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 namespace rlab::scene_io_detail {
@@ -71,8 +72,8 @@ struct ObjMeshBuilder {
 // tinyobjloader reads "nan" and "inf" as 0 (its number parser knows digits only), so a
 // vertex written with them would load as a silently wrong, finite point. Scan the vertex
 // lines first and name the line.
-Status check_obj_vertex_numbers(const std::string& path) {
-  std::ifstream in(path);
+Status check_obj_vertex_numbers(const std::string& path, const std::string& text) {
+  std::istringstream in(text);
   std::string line;
   for (size_t number = 1; std::getline(in, line); ++number) {
     if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
@@ -97,15 +98,16 @@ struct ObjFile {
 // Parses the file and its MTL files (relative to `folder`). tinyobjloader's warnings are
 // passed on, except the index-range ones: check_face_indices reports those as errors,
 // naming the face.
-Status parse_obj(const std::string& path, const fs::path& folder, ObjFile& obj,
-                 std::vector<std::string>* warnings) {
+Status parse_obj(const std::string& path, const std::string& text, const fs::path& folder,
+                 ObjFile& obj, std::vector<std::string>* warnings) {
   std::string warn, err;
   std::string mtl_dir = folder.empty() ? std::string() : folder.string() + "/";
+  std::istringstream in(text);
+  tinyobj::MaterialFileReader mtl_reader(mtl_dir);
   // triangulate = false: we triangulate (and check every index) ourselves, since
   // tinyobjloader silently drops quads with bad indices and keeps bad triangles.
-  bool ok = tinyobj::LoadObj(&obj.attrib, &obj.shapes, &obj.materials, &warn, &err, path.c_str(),
-                             mtl_dir.c_str(),
-                             /*triangulate=*/false, /*default_vcols_fallback=*/false);
+  bool ok = tinyobj::LoadObj(&obj.attrib, &obj.shapes, &obj.materials, &warn, &err, &in,
+                             &mtl_reader, /*triangulate=*/false, /*default_vcols_fallback=*/false);
   if (!ok) {
     std::string why = one_line(err);
     return make_error(path + ": " + (why.empty() ? "cannot parse OBJ" : why));
@@ -285,16 +287,14 @@ Status add_shape(const std::string& path, const ObjFile& obj, const tinyobj::sha
 
 }  // namespace
 
-Status load_obj(const std::string& path, Scene& scene, std::vector<std::string>* warnings) {
+Status load_obj(const std::string& path, const unsigned char* bytes, size_t size, Scene& scene,
+                std::vector<std::string>* warnings) {
   // Check the file, then parse it.
-  std::error_code ec;
-  auto size = fs::file_size(path, ec);
-  if (ec) return make_error(path + ": cannot open");
-  if (size == 0) return make_error(path + ": empty file");
-  if (Status st = check_obj_vertex_numbers(path); !st) return st;
+  const std::string text(reinterpret_cast<const char*>(bytes), size);
+  if (Status st = check_obj_vertex_numbers(path, text); !st) return st;
   const fs::path folder = fs::path(path).parent_path();
   ObjFile obj;
-  if (Status st = parse_obj(path, folder, obj, warnings); !st) return st;
+  if (Status st = parse_obj(path, text, folder, obj, warnings); !st) return st;
 
   // Materials and their textures.
   ObjTextureMaps maps{path, folder, scene, warnings, {}};

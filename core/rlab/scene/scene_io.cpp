@@ -112,25 +112,24 @@ namespace {
 using namespace scene_io_detail;
 namespace fs = std::filesystem;
 
-Expected<Scene> load_scene_file_impl(const std::string& path, std::vector<std::string>* warnings) {
-  std::error_code ec;
-  fs::path p(path);
-  if (path.empty()) return make_error("(empty path): no file name given");
-  if (!fs::exists(p, ec)) return make_error(path + ": no such file");
-  if (fs::is_directory(p, ec)) return make_error(path + ": is a directory, not a scene file");
-  std::string ext = lower(p.extension().string());
+// The format by extension: 'g' glTF, 'b' GLB, 'o' OBJ; an error names the path otherwise.
+Expected<char> scene_format(const std::string& path) {
+  std::string ext = lower(fs::path(path).extension().string());
+  if (ext == ".gltf") return 'g';
+  if (ext == ".glb") return 'b';
+  if (ext == ".obj") return 'o';
+  return make_error(path + ": unknown extension '" + ext + "' (expected .gltf, .glb or .obj)");
+}
 
+Expected<Scene> load_scene_bytes_impl(const std::string& path, char format, const unsigned char* bytes,
+                                      size_t size, std::vector<std::string>* warnings) {
+  if (size == 0) return make_error(path + ": empty file");
+  if (uint64_t(size) >= kMaxFileBytes)
+    return make_error(path + ": " + std::to_string(size) + " bytes is too large (limit 2 GiB)");
   Scene scene;
-  scene.name = p.filename().string();
-  Status loaded = ok_status();
-  if (ext == ".gltf")
-    loaded = load_gltf(path, false, scene, warnings);
-  else if (ext == ".glb")
-    loaded = load_gltf(path, true, scene, warnings);
-  else if (ext == ".obj")
-    loaded = load_obj(path, scene, warnings);
-  else
-    return make_error(path + ": unknown extension '" + ext + "' (expected .gltf, .glb or .obj)");
+  scene.name = fs::path(path).filename().string();
+  Status loaded = format == 'o' ? load_obj(path, bytes, size, scene, warnings)
+                                : load_gltf(path, bytes, size, format == 'b', scene, warnings);
   if (!loaded) return Error{loaded.error()};
 
   // Finish: normals, default material and lights, then the checks every algorithm needs.
@@ -153,16 +152,44 @@ Expected<Scene> load_scene_file_impl(const std::string& path, std::vector<std::s
   return scene;
 }
 
-}  // namespace
+Expected<Scene> load_scene_file_impl(const std::string& path, std::vector<std::string>* warnings) {
+  std::error_code ec;
+  fs::path p(path);
+  if (path.empty()) return make_error("(empty path): no file name given");
+  if (!fs::exists(p, ec)) return make_error(path + ": no such file");
+  if (fs::is_directory(p, ec)) return make_error(path + ": is a directory, not a scene file");
+  Expected<char> format = scene_format(path);
+  if (!format) return Error{format.error()};
+  auto bytes = read_file_bytes(path);
+  if (!bytes) return Error{bytes.error()};
+  return load_scene_bytes_impl(path, *format, bytes->data(), bytes->size(), warnings);
+}
 
-Expected<Scene> load_scene_file(const std::string& path, std::vector<std::string>* warnings) {
-  size_t first_warning = warnings ? warnings->size() : 0;
-  Expected<Scene> scene = load_scene_file_impl(path, warnings);
+// Messages are one line and printable, whatever bytes the file's names hold.
+Expected<Scene> finish_messages(Expected<Scene> scene, std::vector<std::string>* warnings,
+                                size_t first_warning) {
   if (warnings)
     for (size_t i = first_warning; i < warnings->size(); ++i)
       (*warnings)[i] = printable(std::move((*warnings)[i]));
   if (!scene) return make_error(printable(scene.error()));
   return scene;
+}
+
+}  // namespace
+
+Expected<Scene> load_scene_file(const std::string& path, std::vector<std::string>* warnings) {
+  size_t first_warning = warnings ? warnings->size() : 0;
+  return finish_messages(load_scene_file_impl(path, warnings), warnings, first_warning);
+}
+
+Expected<Scene> load_scene_memory(const std::string& name, const unsigned char* bytes, size_t size,
+                                  std::vector<std::string>* warnings) {
+  size_t first_warning = warnings ? warnings->size() : 0;
+  if (name.empty()) return make_error("(empty name): no file name given");
+  Expected<char> format = scene_format(name);
+  if (!format) return finish_messages(Error{format.error()}, warnings, first_warning);
+  return finish_messages(load_scene_bytes_impl(name, *format, bytes, size, warnings), warnings,
+                         first_warning);
 }
 
 }  // namespace rlab

@@ -70,6 +70,12 @@ namespace rlab {
 Expected<Scene> load_scene_file(const std::string& path,
                                 std::vector<std::string>* warnings = nullptr);
 
+// The same from a file's bytes already in memory (the fuzz harnesses in fuzz/ use it):
+// `name` stands for the path: its extension picks the format, it starts every message, and
+// its folder is where relative resources (external buffers, MTL files, textures) are read.
+Expected<Scene> load_scene_memory(const std::string& name, const unsigned char* bytes, size_t size,
+                                  std::vector<std::string>* warnings = nullptr);
+
 // The lights a scene without any gets: a key, a fill and a rim directional light, all
 // slightly warm/cool white, summing to about 1.35 at most so a d = 0.8 surface facing the
 // key stays below 1 (the key alone gives 0.8 * 0.9 = 0.72).

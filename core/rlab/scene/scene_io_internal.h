@@ -20,9 +20,12 @@ inline constexpr float kMaxShininess = 1000.0f;
 // The loaders, one per format (gltf_loader.cpp, obj_loader.cpp). They fill `scene` (meshes,
 // materials, textures, camera, lights); load_scene_file() does the rest (normals, defaults,
 // validate()). Errors name the path.
-Status load_gltf(const std::string& path, bool binary, Scene& scene,
-                 std::vector<std::string>* warnings);
-Status load_obj(const std::string& path, Scene& scene, std::vector<std::string>* warnings);
+// `bytes` is the whole file (non-empty, under kMaxFileBytes); `path` names it in messages
+// and its folder holds the relative resources.
+Status load_gltf(const std::string& path, const unsigned char* bytes, size_t size, bool binary,
+                 Scene& scene, std::vector<std::string>* warnings);
+Status load_obj(const std::string& path, const unsigned char* bytes, size_t size, Scene& scene,
+                std::vector<std::string>* warnings);
 
 // Messages are one line: names from the file (mesh, material, image) may hold any byte.
 std::string printable(std::string s);

@@ -1,0 +1,44 @@
+// Encoded image bytes from an untrusted source (PNG, JPEG, Radiance HDR, ... as stb_image
+// reads them): the header is read and checked before any pixel buffer is allocated.
+//
+// Sources: stb_image 2.x (stbi_info_from_memory parses the header alone); RFC 1951 (deflate
+// expands at most 1032:1, which bounds how many pixels a PNG's bytes can describe).
+//
+// The numeric contract (checked by inspect_encoded_image, no pixel decoded yet):
+//  - both sides in 1..kMaxImageSide;
+//  - at most kMaxPixelsPerByte pixels per byte of input. The densest file stb_image reads
+//    is a 1-bit PNG of one colour: 8 pixels a byte behind deflate's 1032:1, about 8256
+//    pixels a byte (Softimage PIC runs: at most about 13100). A header that declares more
+//    (a 100-byte PNG claiming 16384 x 16384) cannot be honest and is refused, so a short
+//    hostile file never makes the decoder reserve gigabytes.
+// Messages carry no file name: the caller prefixes its own ("path: ..." or the texture's).
+#pragma once
+
+#include <rlab/base/expected.h>
+#include <rlab/image/image.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace rlab {
+
+inline constexpr uint64_t kMaxPixelsPerByte = 16384;
+
+struct EncodedImageInfo {
+  int width = 0;
+  int height = 0;
+  int channels = 0;        // as stored in the file (1..4)
+  bool hdr = false;        // Radiance HDR: linear floats
+  bool sixteen_bit = false;
+};
+
+// Errors: "not an image stb_image can read (reason)", "WxH image exceeds 16384 pixels per side",
+// "header declares WxH pixels, more than N bytes can hold (truncated or corrupt file?)".
+Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size);
+
+// The whole file, for the decoders above: "path: cannot open", "path: N bytes is too large
+// for an image (limit 2 GiB)", "path: read error".
+Expected<Bytes> read_file_bytes_limited(const std::string& path);
+
+}  // namespace rlab
