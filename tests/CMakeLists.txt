@@ -25,6 +25,23 @@ foreach(src ${RLAB_TEST_SOURCES})
   rlab_add_suite(${name} core)
 endforeach()
 
+# The fuzz harnesses (fuzz/) replayed over their seed corpora and the inputs of past
+# findings (tests/data/fuzz/TARGET): each input once through LLVMFuzzerTestOneInput, built
+# by GCC without libFuzzer (CI replays, it does not fuzz; scripts/fuzz.sh fuzzes). In an
+# empty working folder, so the relative resources an input names are never found.
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz-replay)
+foreach(t obj gltf glb image camera cli panorama)
+  if(TARGET fuzz_replay_${t})
+    set(inputs ${PROJECT_SOURCE_DIR}/fuzz/corpus/${t})
+    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz/${t})
+      list(APPEND inputs ${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz/${t})
+    endif()
+    add_test(NAME "fuzz replay: ${t}" COMMAND fuzz_replay_${t} ${inputs}
+             WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz-replay)
+    set_tests_properties("fuzz replay: ${t}" PROPERTIES LABELS core TIMEOUT 300)
+  endif()
+endforeach()
+
 # The labs: test_lab_paths checks the readable paths with the reference implementations;
 # test_labs runs the grader, renderlab-grade.
 target_link_libraries(test_lab_paths PRIVATE rlab_lab_impls)

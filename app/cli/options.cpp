@@ -2,7 +2,9 @@
 
 #include <rlab/base/render.h>
 
+#include <cctype>
 #include <charconv>
+#include <cstring>
 #include <cmath>
 #include <functional>
 #include <sstream>
@@ -232,13 +234,21 @@ std::string flags_help(bool window, bool window_only) {
 }
 
 namespace {
-std::string vec3_text(Vec3 v) {
-  std::ostringstream s;
-  s << v.x << "," << v.y << "," << v.z;
-  return s.str();
+// The shortest text that parses back to the same float (std::to_chars), so that the
+// command line reproduces the settings exactly (0.1f is "0.1", not "0.100000001").
+std::string float_text(float v) {
+  char buf[32];
+  auto [end, ec] = std::to_chars(buf, buf + sizeof buf, v);
+  return ec == std::errc() ? std::string(buf, end) : std::to_string(v);
 }
+std::string vec3_text(Vec3 v) { return float_text(v.x) + "," + float_text(v.y) + "," + float_text(v.z); }
+// One shell word: as is when every character is safe in a POSIX shell, else single-quoted
+// (an empty string too).
 std::string quoted(const std::string& s) {
-  if (s.find_first_of(" \t'\"$\\") == std::string::npos) return s;
+  bool safe = !s.empty();
+  for (char c : s)
+    if (!(std::isalnum(static_cast<unsigned char>(c)) || (c != 0 && std::strchr("_./,:=+@%-", c)))) safe = false;
+  if (safe) return s;
   std::string q = "'";
   for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return q + "'";
@@ -249,12 +259,13 @@ std::string command_line(const std::string& scene, const RenderSettings& s,
                          const std::string& camera_file) {
   const RenderSettings d;
   std::ostringstream c;
-  c << "build/bin/renderlab render --scene " << quoted(scene) << " --algo " << s.algorithm
-    << " --width " << s.width << " --height " << s.height;
+  c << "build/bin/renderlab render";
+  if (!scene.empty()) c << " --scene " << quoted(scene);  // empty: the default scene
+  c << " --algo " << quoted(s.algorithm) << " --width " << s.width << " --height " << s.height;
   if (s.shading != d.shading) c << " --shading " << to_string(s.shading);
   if (!s.ambient) c << " --no-ambient";
   if (s.ambient_color) c << " --ambient " << vec3_text(*s.ambient_color);
-  if (s.shininess) c << " --shininess " << *s.shininess;
+  if (s.shininess) c << " --shininess " << float_text(*s.shininess);
   if (s.specular) c << " --specular " << vec3_text(*s.specular);
   if (s.diffuse) c << " --diffuse " << vec3_text(*s.diffuse);
   if (s.normals != d.normals) c << " --normals " << to_string(s.normals);
@@ -270,8 +281,8 @@ std::string command_line(const std::string& scene, const RenderSettings& s,
   if (s.texture_filter != d.texture_filter) c << " --filter " << to_string(s.texture_filter);
   if (!s.textures) c << " --no-texture";
   if (!s.normal_maps) c << " --no-normal-maps";
-  if (s.near_plane) c << " --near " << *s.near_plane;
-  if (s.far_plane) c << " --far " << *s.far_plane;
+  if (s.near_plane) c << " --near " << float_text(*s.near_plane);
+  if (s.far_plane) c << " --far " << float_text(*s.far_plane);
   if (!camera_file.empty()) c << " --camera " << quoted(camera_file);
   return c.str();
 }
