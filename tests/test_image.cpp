@@ -2,6 +2,7 @@
 #include "test_support.h"
 
 #include <rlab/image/image.h>
+#include <rlab/image/image_decode.h>
 
 #include <filesystem>
 #include <fstream>
@@ -70,4 +71,51 @@ TEST_CASE("write_files_atomic writes all files or none") {
   files.pop_back();
   CHECK(write_files_atomic(files));
   CHECK(std::filesystem::file_size(dir / "a.bin") == 3);
+}
+
+namespace {
+// A PNG signature and IHDR chunk declaring w x h 8-bit RGB, and nothing after it.
+Bytes png_header(uint32_t w, uint32_t h) {
+  Bytes b = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  for (uint32_t v : {w, h})
+    for (int k = 3; k >= 0; --k) b.push_back(uint8_t(v >> (8 * k)));
+  b.insert(b.end(), {8, 2, 0, 0, 0, 0, 0, 0, 0});
+  return b;
+}
+}  // namespace
+
+TEST_CASE("image headers: sides over 16384 and more pixels than the bytes can hold are refused before decoding") {
+  auto dir = test::temp_dir("image_bounded");
+  // 17000 x 17000: over the side limit (stb_image alone would reserve 867 MB for it).
+  Bytes wide = png_header(17000, 17000);
+  Expected<EncodedImageInfo> info = inspect_encoded_image(wide.data(), wide.size());
+  REQUIRE(!info);
+  CHECK(info.error() == "17000x17000 image exceeds 16384 pixels per side");
+  // 16384 x 16384 in 33 bytes: 2^28 pixels, more than 33 * 16384 = 540672.
+  Bytes dense = png_header(16384, 16384);
+  info = inspect_encoded_image(dense.data(), dense.size());
+  REQUIRE(!info);
+  CHECK(info.error() == "header declares 16384x16384 pixels, more than 33 bytes can hold (truncated or corrupt file?)");
+  // The bound is exact: 33 bytes may declare 540672 pixels (the stream then fails to decode).
+  Bytes edge = png_header(540672 / 64, 64);
+  info = inspect_encoded_image(edge.data(), edge.size());
+  REQUIRE_MESSAGE(info.ok(), info.error());
+  CHECK(info->width == 8448);
+  Bytes over = png_header(540672 / 64 + 1, 64);
+  CHECK(!inspect_encoded_image(over.data(), over.size()).ok());
+  // Through the file reader (OBJ's map_Kd): the path, then the problem.
+  for (auto& [name, bytes] : {std::pair{"wide.png", wide}, std::pair{"dense.png", dense}}) {
+    std::ofstream((dir / name).string(), std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+    Expected<ColorImage> image = read_image_linear((dir / name).string());
+    REQUIRE(!image);
+    CHECK(image.error().rfind((dir / name).string() + ": ", 0) == 0);
+    CHECK(image.error().find('\n') == std::string::npos);
+  }
+  // An honest dense file passes: a 1024 x 1024 black PNG from our own encoder.
+  std::vector<uint8_t> black(size_t(1024) * 1024 * 3, 0);
+  REQUIRE(write_png_rgb8((dir / "black.png").string(), 1024, 1024, black).ok());
+  Expected<ColorImage> image = read_image_linear((dir / "black.png").string());
+  REQUIRE_MESSAGE(image.ok(), image.error());
+  CHECK(image->width == 1024);
+  CHECK(image->at(1023, 1023) == Vec3(0.0f));
 }

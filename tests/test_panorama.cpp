@@ -345,3 +345,22 @@ TEST_CASE("reprojection: with depth the moved eye's view is closer to the truth 
   // Distances of another size than the colours are refused.
   CHECK(!reproject_panorama(*sphere, DepthImage(8, 4), eye, moved, s).ok());
 }
+
+TEST_CASE("panorama files: an HDR header declaring 16384 x 8192 or 100000 x 50000 is refused before any pixel is allocated") {
+  const auto dir = test::temp_dir("panorama_bounded");
+  // Before the header check, 16384 x 8192 allocated its 1.6 GB linear image, then failed to decode.
+  const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n";
+  { std::ofstream((dir / "dense.hdr").string(), std::ios::binary) << header << "-Y 8192 +X 16384\n"; }
+  Expected<Panorama> dense = load_panorama((dir / "dense.hdr").string());
+  REQUIRE(!dense.ok());
+  CHECK(dense.error().rfind((dir / "dense.hdr").string() + ": header declares 16384x8192 pixels, more than", 0) == 0);
+  { std::ofstream((dir / "huge.hdr").string(), std::ios::binary) << header << "-Y 50000 +X 100000\n"; }
+  Expected<Panorama> huge = load_panorama((dir / "huge.hdr").string());
+  REQUIRE(!huge.ok());
+  CHECK(huge.error() == (dir / "huge.hdr").string() + ": 100000x50000 image exceeds 16384 pixels per side");
+  // The same bytes from memory, as the fuzz target decodes them.
+  const std::string bytes = header + "-Y 8192 +X 16384\n";
+  Expected<ColorImage> image = decode_linear_image(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), "mem.hdr");
+  REQUIRE(!image.ok());
+  CHECK(image.error().rfind("mem.hdr: header declares", 0) == 0);
+}

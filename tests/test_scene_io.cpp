@@ -5,6 +5,7 @@
 #include <fstream>
 #include <limits>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include <rlab/scene/scene_io.h>
@@ -812,4 +813,124 @@ TEST_CASE("scene_io bad input: OBJ face indices (tinyobjloader only warns)") {
   write_text(dir / "garbage.obj", garbage);
   std::string garbage_msg = load_error(dir / "garbage.obj");
   CHECK_MESSAGE(contains(garbage_msg, "no triangles"), garbage_msg);
+}
+
+// ---- bounded resources: declared sizes checked before anything that large is allocated ----
+
+namespace {
+
+// The first 33 bytes of a PNG: signature and an IHDR chunk declaring w x h 8-bit RGB (stb_image
+// reads the header without checking the CRC). No pixel data follows.
+std::vector<uint8_t> png_header(uint32_t w, uint32_t h) {
+  std::vector<uint8_t> b = {0x89, 'P', 'N', 'G', 0x0d, 0x0a, 0x1a, 0x0a, 0, 0, 0, 13, 'I', 'H', 'D', 'R'};
+  for (uint32_t v : {w, h})
+    for (int k = 3; k >= 0; --k) b.push_back(uint8_t(v >> (8 * k)));
+  b.insert(b.end(), {8, 2, 0, 0, 0, 0, 0, 0, 0});  // depth 8, RGB, deflate, no filter, no interlace, CRC
+  return b;
+}
+
+// two_node_gltf with a baseColorTexture whose image is these bytes (a data URI).
+std::string gltf_with_image(const std::vector<uint8_t>& image) {
+  auto buf = triangle_buffer();
+  std::string json = two_node_gltf(data_uri(buf), buf.size());
+  json.replace(json.find(R"("pbrMetallicRoughness": {)"), std::strlen(R"("pbrMetallicRoughness": {)"),
+               R"("pbrMetallicRoughness": {"baseColorTexture": {"index": 0},)");
+  return json.substr(0, json.rfind('}')) + R"(, "textures": [{"source": 0}], "images": [{"uri": "data:image/png;base64,)" +
+         base64(image) + R"("}]})";
+}
+
+}  // namespace
+
+TEST_CASE("scene_io bounded resources: absurd counts and sizes are refused before allocation, in one line") {
+  auto dir = test::temp_dir("io_bounded");
+  auto buf = triangle_buffer();
+
+  SUBCASE("an accessor of 2^31 elements in a 36-byte bufferView") {
+    std::string json = two_node_gltf(data_uri(buf), buf.size());
+    json.replace(json.find("\"count\": 3"), 10, "\"count\": 2147483648");
+    write_text(dir / "count31.gltf", json);
+    std::string e = load_error(dir / "count31.gltf");
+    CHECK_MESSAGE(contains(e, "2147483648 elements of 12 bytes"), e);
+    CHECK_MESSAGE(contains(e, "do not fit in bufferView 0 of 36 bytes"), e);
+  }
+  SUBCASE("a buffer whose byteLength runs past the file") {
+    // GLB: the buffer claims 1 GB, the BIN chunk holds 44 bytes.
+    std::string json = two_node_gltf("", 1000000000);
+    json.replace(json.find(R"("uri": "", )"), std::strlen(R"("uri": "", )"), "");
+    write_bytes(dir / "bytelength.glb", make_glb(json, buf));
+    std::string e = load_error(dir / "bytelength.glb");
+    CHECK_MESSAGE(contains(e, "byteLength"), e);
+    // .gltf with a data URI: 2^40 declared, 44 bytes encoded.
+    write_text(dir / "bytelength.gltf", two_node_gltf(data_uri(buf), size_t(1) << 40));
+    load_error(dir / "bytelength.gltf");
+    // .gltf with an external file shorter than its byteLength.
+    write_bytes(dir / "short.bin", buf);
+    write_text(dir / "external_short.gltf", two_node_gltf("short.bin", size_t(1) << 33));
+    load_error(dir / "external_short.gltf");
+  }
+  SUBCASE("a texture whose header declares 100000 x 100000, 17000 x 17000, or 16384 x 16384 in 33 bytes") {
+    // stb_image itself refuses more than 2^30 bytes of pixels (100000^2 x 3); below that the
+    // loader's side limit and its pixels-per-byte bound (image_decode.h) do.
+    for (auto [file, w, what] : {std::tuple{"huge_texture.gltf", 100000u, "not an image stb_image can read"},
+                                 std::tuple{"wide_texture.gltf", 17000u, "17000x17000 image exceeds 16384 pixels per side"},
+                                 std::tuple{"dense_texture.gltf", 16384u, "header declares 16384x16384 pixels, more than 33 bytes can hold"}}) {
+      write_text(dir / file, gltf_with_image(png_header(w, w)));
+      std::vector<std::string> warnings;
+      auto scene = load_scene_file((dir / file).string(), &warnings);
+      REQUIRE_MESSAGE(scene.ok(), scene.error());  // a bad texture falls back to the flat colour
+      CHECK(scene->textures.empty());
+      REQUIRE(warnings.size() == 1);
+      CHECK_MESSAGE(contains(warnings[0], file), warnings[0]);
+      CHECK_MESSAGE(contains(warnings[0], what), warnings[0]);
+    }
+    // OBJ map_Kd reads through read_image_linear: the same header check, before stb_image.
+    write_bytes(dir / "huge.png", png_header(17000, 17000));
+    write_text(dir / "huge.mtl", "newmtl m\nKd 1 1 1\nmap_Kd huge.png\n");
+    write_text(dir / "huge_map.obj", "mtllib huge.mtl\nusemtl m\nv 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/1\n");
+    std::vector<std::string> warnings;
+    auto scene = load_scene_file((dir / "huge_map.obj").string(), &warnings);
+    REQUIRE_MESSAGE(scene.ok(), scene.error());
+    CHECK(scene->textures.empty());
+    REQUIRE(warnings.size() == 1);
+    CHECK_MESSAGE(contains(warnings[0], "huge.png: 17000x17000 image exceeds 16384 pixels per side"), warnings[0]);
+  }
+  SUBCASE("an OBJ face index far out of range") {
+    write_text(dir / "far_index.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 2000000000\n");
+    std::string e = load_error(dir / "far_index.obj");
+    CHECK_MESSAGE(contains(e, "face 1 has vertex index 2000000000, but the file has 3 vertices"), e);
+  }
+  SUBCASE("a hierarchy that instances one mesh past 2^25 triangles") {
+    // 3300 triangles over 3 vertices (ushort indices), instanced 128 x 128 = 16384 times:
+    // 54 million triangles from a 20 KB file. Refused by the counting pass, before a copy.
+    ByteWriter b;
+    b.vec3({0, 0, 0});
+    b.vec3({1, 0, 0});
+    b.vec3({0, 1, 0});
+    for (int i = 0; i < 3300 * 3; ++i) b.u16(uint16_t(i % 3));
+    b.pad4();
+    std::string children;
+    for (int i = 0; i < 128; ++i) children += std::string(i ? "," : "") + "%";
+    auto list = [&](int node) {
+      std::string c = children;
+      for (size_t at; (at = c.find('%')) != std::string::npos;) c.replace(at, 1, std::to_string(node));
+      return c;
+    };
+    std::string json = R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}],
+      "nodes": [{"children": [)" + list(1) + R"(]}, {"children": [)" + list(2) + R"(]}, {"mesh": 0}],
+      "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 1}]}],
+      "buffers": [{"uri": ")" + data_uri(b.data) + R"(", "byteLength": )" + std::to_string(b.data.size()) + R"(}],
+      "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36},
+                      {"buffer": 0, "byteOffset": 36, "byteLength": 19800}],
+      "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                    {"bufferView": 1, "componentType": 5123, "count": 9900, "type": "SCALAR"}]})";
+    write_text(dir / "instanced.gltf", json);
+    std::string e = load_error(dir / "instanced.gltf");
+    CHECK_MESSAGE(contains(e, "the scene instances more than 33554432 triangles (mesh 0 declares 3300 triangles"), e);
+    // 128 instances (one level) load: 422400 triangles.
+    json.replace(json.find(R"({"children": [)" + list(2) + "]}"), (R"({"children": [)" + list(2) + "]}").size(), R"({"mesh": 0})");
+    write_text(dir / "instanced_ok.gltf", json);
+    auto scene = load_scene_file((dir / "instanced_ok.gltf").string());
+    REQUIRE_MESSAGE(scene.ok(), scene.error());
+    CHECK(triangle_count(*scene) == 128u * 3300u);
+  }
 }

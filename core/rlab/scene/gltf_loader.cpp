@@ -109,6 +109,10 @@ struct GltfLoader {
   std::vector<std::pair<int, Mat4>> light_nodes;
   size_t visits = 0;
   bool warned_skin = false, warned_targets = false;
+  // The first traversal only counts what the hierarchy instances (counting = true), against
+  // kMaxSceneTriangles / kMaxSceneVertices, before any vertex is copied.
+  bool counting = false;
+  uint64_t instanced_triangles = 0, instanced_vertices = 0;
 
   Error fail(const std::string& what) const { return make_error(path + ": " + what); }
   void warn(const std::string& what) const {
@@ -423,6 +427,46 @@ struct GltfLoader {
     return ok_status();
   }
 
+  // The elements an accessor declares (0 when it does not exist: load_primitive reports it).
+  uint64_t declared_count(int accessor) const {
+    if (accessor < 0 || size_t(accessor) >= model.accessors.size()) return 0;
+    return uint64_t(model.accessors[size_t(accessor)].count);
+  }
+
+  // Adds one instance of mesh `mesh_index` to the running totals; an error once over a cap.
+  // The accessors are bounds-checked first (view()), so a count the buffers cannot hold gets
+  // that message, and the caps only ever meet real, instanced data.
+  Status count_instance(int mesh_index, const std::string& where) {
+    const tinygltf::Mesh& gm = model.meshes[size_t(mesh_index)];
+    for (size_t p = 0; p < gm.primitives.size(); ++p) {
+      const tinygltf::Primitive& prim = gm.primitives[p];
+      std::string prim_where = "mesh " + std::to_string(mesh_index) + " primitive " + std::to_string(p);
+      auto it = prim.attributes.find("POSITION");
+      uint64_t positions = 0, corners = 0;
+      if (it != prim.attributes.end()) {
+        auto v = view(it->second, prim_where + " POSITION");
+        if (!v) return Error{v.error()};
+        positions = corners = v->count;
+      }
+      if (prim.indices >= 0) {
+        auto v = view(prim.indices, prim_where + " indices");
+        if (!v) return Error{v.error()};
+        corners = v->count;
+      }
+      instanced_vertices += positions;
+      instanced_triangles += corners / 3;
+      if (instanced_triangles > kMaxSceneTriangles || instanced_vertices > kMaxSceneVertices) {
+        bool tris = instanced_triangles > kMaxSceneTriangles;
+        return fail(where + ": the scene instances more than " +
+                    std::to_string(tris ? kMaxSceneTriangles : kMaxSceneVertices) +
+                    (tris ? " triangles" : " vertices") + " (mesh " + std::to_string(mesh_index) +
+                    " declares " + std::to_string(corners / 3) + " triangles and " +
+                    std::to_string(positions) + " vertices), more than this loader holds");
+      }
+    }
+    return ok_status();
+  }
+
   static Mat4 local_matrix(const tinygltf::Node& node) {
     if (node.matrix.size() == 16) {
       Mat4 m;
@@ -477,17 +521,22 @@ struct GltfLoader {
         warn(where + ": skinning is ignored (the mesh is loaded in its bind pose)");
       }
       const tinygltf::Mesh& gm = model.meshes[size_t(node.mesh)];
-      for (size_t p = 0; p < gm.primitives.size(); ++p)
-        if (Status s = load_primitive(node.mesh, p, world); !s) return s;
+      if (counting) {
+        if (Status s = count_instance(node.mesh, where); !s) return s;
+      } else {
+        for (size_t p = 0; p < gm.primitives.size(); ++p)
+          if (Status s = load_primitive(node.mesh, p, world); !s) return s;
+      }
     }
-    if (node.camera >= 0) {
+    if (node.camera >= 0 && !counting) {
       if (size_t(node.camera) >= model.cameras.size())
         return fail(where + " refers to camera " + std::to_string(node.camera) +
                     ", which does not exist");
       if (!camera_node && model.cameras[size_t(node.camera)].type == "perspective")
         camera_node = std::make_pair(node.camera, world);
     }
-    if (auto it = node.extensions.find("KHR_lights_punctual"); it != node.extensions.end()) {
+    if (auto it = node.extensions.find("KHR_lights_punctual");
+        !counting && it != node.extensions.end()) {
       const tinygltf::Value& ext = it->second;
       int light = -1;
       if (ext.IsObject() && ext.Has("light") && ext.Get("light").IsNumber())
@@ -520,8 +569,12 @@ struct GltfLoader {
         if (!is_child[i]) roots.push_back(int(i));
     }
     std::vector<char> on_path(model.nodes.size(), 0);
-    for (int r : roots)
-      if (Status s = visit(r, Mat4(1.0f), on_path, 0); !s) return s;
+    for (bool count_first : {true, false}) {
+      counting = count_first;
+      visits = 0;
+      for (int r : roots)
+        if (Status s = visit(r, Mat4(1.0f), on_path, 0); !s) return s;
+    }
     return ok_status();
   }
 

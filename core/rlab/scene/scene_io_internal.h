@@ -13,6 +13,12 @@ namespace rlab::scene_io_detail {
 
 // tinygltf takes sizes as unsigned int; 2 GiB is far above any lab scene.
 inline constexpr uint64_t kMaxFileBytes = uint64_t(1) << 31;
+// What one loaded scene may hold, over every instance of every mesh (glTF nodes may share a
+// mesh: a few hundred bytes of hierarchy can instance it a million times). 2^25 is over three
+// times the 10-million-triangle scenes the renderers are sized for; a Mesh costs about 32
+// bytes a vertex and 12 a triangle, so the cap keeps a scene near 2 GiB.
+inline constexpr uint64_t kMaxSceneTriangles = uint64_t(1) << 25;
+inline constexpr uint64_t kMaxSceneVertices = uint64_t(1) << 25;
 // Blinn-Phong exponent range for loaded materials (glTF's mapping and OBJ's Ns).
 inline constexpr float kMinShininess = 1.0f;
 inline constexpr float kMaxShininess = 1000.0f;
