@@ -89,6 +89,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (!again) fail(line + " does not parse: " + again.error());  // a command line the app offers must run
   rlab::RenderSettings a = options->settings, b = again->settings;
   a.threads = b.threads = 0;  // not part of the command line
+  // The seed only steers the jittered pattern; command_line writes it for that pattern alone.
+  if (a.aa != rlab::AntiAliasing::jittered) a.aa_seed = b.aa_seed;
   if (rlab::cli::settings_json(a) != rlab::cli::settings_json(b) || again->scene != options->scene ||
       again->camera_file != options->camera_file)
     fail(line + " parses to other settings: " + rlab::cli::settings_json(a).dump() + " vs " +

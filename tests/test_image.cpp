@@ -119,3 +119,31 @@ TEST_CASE("image headers: sides over 16384 and more pixels than the bytes can ho
   CHECK(image->width == 1024);
   CHECK(image->at(1023, 1023) == Vec3(0.0f));
 }
+
+TEST_CASE("JPEG Huffman tables of more than 256 codes are refused before stb_image builds them (fuzz_image finding)") {
+  // stb_image (Debian 12) writes one byte per declared code into a 257-byte table: 255 + 2
+  // codes wrote past it (UBSan: index 257 out of bounds in stbi__build_huffman).
+  Bytes jpeg = {0xFF, 0xD8, 0xFF, 0xC4, 0x00, 0x13, 0x00, 255, 2};
+  jpeg.resize(jpeg.size() + 14, 0);  // L3..L16
+  Expected<EncodedImageInfo> info = inspect_encoded_image(jpeg.data(), jpeg.size());
+  REQUIRE(!info);
+  CHECK(info.error() == "corrupt JPEG: a Huffman table declares 257 codes (at most 256)");
+  // 256 codes is the limit T.81 allows: not refused by this check (stb_image then fails on the
+  // missing frame).
+  jpeg[8] = 1;
+  info = inspect_encoded_image(jpeg.data(), jpeg.size());
+  REQUIRE(!info);
+  CHECK(info.error().rfind("not an image stb_image can read", 0) == 0);
+  // The fuzzer's input, as committed; it reached the table through a JFIF header.
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/image/jpeg_huffman_257.jpg";
+  Expected<ColorImage> image = read_image_linear(found);
+  REQUIRE(!image);
+  CHECK(image.error() == found + ": corrupt JPEG: a Huffman table declares 605 codes (at most 256)");
+  // Real JPEGs (baseline, progressive, 4:2:0, greyscale; the fuzz seeds) still decode.
+  for (const char* name : {"rgb.jpg", "progressive.jpg", "sub420.jpg", "grey.jpg"}) {
+    Expected<ColorImage> ok = read_image_linear(std::string(RLAB_SOURCE_DIR) + "/fuzz/corpus/image/" + name);
+    REQUIRE_MESSAGE(ok.ok(), ok.error());
+    CHECK(ok->width == 16);
+    CHECK(ok->height == 8);
+  }
+}

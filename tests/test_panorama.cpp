@@ -364,3 +364,13 @@ TEST_CASE("panorama files: an HDR header declaring 16384 x 8192 or 100000 x 5000
   REQUIRE(!image.ok());
   CHECK(image.error().rfind("mem.hdr: header declares", 0) == 0);
 }
+
+TEST_CASE("panorama files: a JPEG with a 257-code Huffman table gets one line (fuzz_panorama finding)") {
+  // The fuzzer's input reached stb_image's table builder through stbi_load_16 (an
+  // out-of-bounds write in Debian's stb_image); refused by the header check now.
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/jpeg_huffman_257.jpg";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error().rfind(found + ": corrupt JPEG: a Huffman table declares ", 0) == 0);
+  CHECK(p.error().find("codes (at most 256)") != std::string::npos);
+}

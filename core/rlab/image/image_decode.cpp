@@ -9,10 +9,61 @@
 
 namespace rlab {
 
+namespace {
+
+// ITU-T T.81 (JPEG), B.2.4.2: a DHT segment holds Huffman tables, each a class/id byte, the
+// counts L1..L16 of the codes of each length, then their values; sum Li <= 256. stb_image
+// (Debian 12's, git 2022-09) writes one byte per code into a 257-byte array without this
+// check: a table declaring more codes writes past it (found by fuzz_image). The markers are
+// followed the way stb_image follows them: stray bytes between segments skipped, 0xFF fill
+// bytes skipped, entropy-coded data after SOS until a 0xFF that is not stuffing (FF 00) or a
+// restart marker; a DHT's tables may run past the segment, as stb_image reads them.
+Status check_jpeg_huffman_tables(const unsigned char* b, size_t n) {
+  size_t i = 0;
+  bool entropy = false;
+  while (i < n) {
+    if (b[i] != 0xFF) {  // entropy-coded data, or a stray byte stb_image skips
+      ++i;
+      continue;
+    }
+    size_t j = i + 1;
+    while (j < n && b[j] == 0xFF) ++j;
+    if (j >= n) break;
+    const unsigned marker = b[j];
+    i = j + 1;
+    if (entropy && (marker == 0x00 || (marker >= 0xD0 && marker <= 0xD7))) continue;
+    entropy = false;
+    if (marker == 0x00 || marker == 0x01 || marker == 0xD8 || marker == 0xD9 ||
+        (marker >= 0xD0 && marker <= 0xD7))
+      continue;  // no length follows
+    if (i + 2 > n) break;
+    const size_t length = (size_t(b[i]) << 8) | b[i + 1];
+    if (length < 2) break;  // stb_image stops here
+    if (marker == 0xC4) {
+      for (size_t k = i + 2; k < i + length && k < n;) {
+        unsigned codes = 0;
+        for (size_t c = k + 1; c < k + 17; ++c) codes += c < n ? b[c] : 0;
+        if (codes > 256)
+          return make_error("corrupt JPEG: a Huffman table declares " + std::to_string(codes) +
+                            " codes (at most 256)");
+        k += 17 + codes;
+      }
+    }
+    i += length;
+    if (marker == 0xDA) entropy = true;  // start of scan: entropy-coded data follows
+  }
+  return ok_status();
+}
+
+}  // namespace
+
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size) {
   if (!bytes || size == 0) return make_error("no image data");
   if (size > size_t(std::numeric_limits<int>::max()))
     return make_error(std::to_string(size) + " bytes is too large for an image (limit 2 GiB)");
+  if (bytes[0] == 0xFF) {  // stb_image takes any FF..FF D8 start for a JPEG
+    if (Status s = check_jpeg_huffman_tables(bytes, size); !s) return Error{s.error()};
+  }
   EncodedImageInfo info;
   if (!stbi_info_from_memory(bytes, int(size), &info.width, &info.height, &info.channels)) {
     const char* why = stbi_failure_reason();

@@ -2,7 +2,8 @@
 // reads them): the header is read and checked before any pixel buffer is allocated.
 //
 // Sources: stb_image 2.x (stbi_info_from_memory parses the header alone); RFC 1951 (deflate
-// expands at most 1032:1, which bounds how many pixels a PNG's bytes can describe).
+// expands at most 1032:1, which bounds how many pixels a PNG's bytes can describe); ITU-T
+// T.81 (JPEG) B.2.4.2 (the DHT segment).
 //
 // The numeric contract (checked by inspect_encoded_image, no pixel decoded yet):
 //  - both sides in 1..kMaxImageSide;
@@ -11,6 +12,8 @@
 //    pixels a byte (Softimage PIC runs: at most about 13100). A header that declares more
 //    (a 100-byte PNG claiming 16384 x 16384) cannot be honest and is refused, so a short
 //    hostile file never makes the decoder reserve gigabytes.
+//  - JPEG Huffman tables of at most 256 codes (T.81 B.2.4.2), which Debian's stb_image
+//    does not check before writing them into a 257-byte table.
 // Messages carry no file name: the caller prefixes its own ("path: ..." or the texture's).
 #pragma once
 
@@ -34,7 +37,8 @@ struct EncodedImageInfo {
 };
 
 // Errors: "not an image stb_image can read (reason)", "WxH image exceeds 16384 pixels per side",
-// "header declares WxH pixels, more than N bytes can hold (truncated or corrupt file?)".
+// "header declares WxH pixels, more than N bytes can hold (truncated or corrupt file?)",
+// "corrupt JPEG: a Huffman table declares N codes (at most 256)".
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size);
 
 // The whole file, for the decoders above: "path: cannot open", "path: N bytes is too large
