@@ -934,3 +934,22 @@ TEST_CASE("scene_io bounded resources: absurd counts and sizes are refused befor
     CHECK(triangle_count(*scene) == 128u * 3300u);
   }
 }
+
+TEST_CASE("scene_io OBJ: skin-weight lines are ignored, not converted (fuzz_obj finding); lines split as tinyobjloader splits them") {
+  auto dir = test::temp_dir("io_obj_vw");
+  // tinyobjloader converted the joint id 4.7e14 to int: undefined behaviour (UBSan). The
+  // weights are not used: the lines are commented out before parsing.
+  write_text(dir / "weights.obj", "v 0 0 0\nv 2 0 0\nv 0 3 0\nvw 0 474836147483647 0.5\n\tvw 1 -1e30 1\nf 1 2 3\n");
+  auto scene = load_scene_file((dir / "weights.obj").string());
+  REQUIRE_MESSAGE(scene.ok(), scene.error());
+  REQUIRE(triangle_count(*scene) == 1);
+  CHECK(near3(scene->meshes[0].positions[1], {2, 0, 0}));
+  CHECK(near3(scene->meshes[0].positions[2], {0, 3, 0}));
+  // The fuzzer's input, as committed: no triangle, so one line saying so.
+  const fs::path found = fs::path(RLAB_SOURCE_DIR) / "tests/data/fuzz/obj/vw_joint_overflow.obj";
+  CHECK_MESSAGE(contains(load_error(found), "contains no triangles"), load_error(found));
+  // A NaN vertex after leading blanks, and on a line ended by a lone \r, is still caught and
+  // its line (tinyobjloader's count) named.
+  write_text(dir / "blank_nan.obj", "v 0 0 0\r  v nan 1 0\r\nv 0 1 0\nf 1 2 3\n");
+  CHECK_MESSAGE(contains(load_error(dir / "blank_nan.obj"), "line 2: vertex has a NaN"), load_error(dir / "blank_nan.obj"));
+}

@@ -5,7 +5,8 @@
 // manual).
 //
 // Robustness contract: the input is untrusted. Vertex lines are scanned for NaN and
-// infinity first (tinyobjloader reads them as 0); face indices are checked against the
+// infinity first (tinyobjloader reads them as 0), its skin-weight lines are commented out
+// (prepare_obj_text); face indices are checked against the
 // attribute counts (tinyobjloader only warns) before a vertex is read.
 #include <rlab/scene/scene_io_internal.h>
 
@@ -69,21 +70,34 @@ struct ObjMeshBuilder {
   }
 };
 
-// tinyobjloader reads "nan" and "inf" as 0 (its number parser knows digits only), so a
-// vertex written with them would load as a silently wrong, finite point. Scan the vertex
-// lines first and name the line.
-Status check_obj_vertex_numbers(const std::string& path, const std::string& text) {
-  std::istringstream in(text);
-  std::string line;
-  for (size_t number = 1; std::getline(in, line); ++number) {
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
-    for (size_t i = 2; i < line.size(); ++i) {
-      char c = char(std::tolower(static_cast<unsigned char>(line[i])));
-      if (c == 'n' || c == 'i')  // the first letter of nan or inf: no other OBJ number has one
-        return make_error(path + ": line " + std::to_string(number) +
-                          ": vertex has a NaN or infinite coordinate");
-      if (c == '#') break;
+// One pass over the lines as tinyobjloader splits them (at \n, \r\n or a lone \r; leading
+// blanks skipped), before it parses them:
+//  - it reads "nan" and "inf" as 0 (its number parser knows digits only), so a vertex
+//    written with them would load as a silently wrong, finite point: an error naming the line;
+//  - its "vw" lines (skin weights, which we do not use) convert a float joint id to int
+//    unchecked (undefined behaviour past 2^31: found by fuzz_obj): turned into comments.
+Status prepare_obj_text(const std::string& path, std::string& text) {
+  size_t number = 0;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find_first_of("\r\n", start);
+    if (end == std::string::npos) end = text.size();
+    ++number;
+    size_t p = text.find_first_not_of(" \t", start);
+    if (p != std::string::npos && p < end && text[p] == 'v') {
+      char next = p + 1 < end ? text[p + 1] : '\0';
+      if (next == 'w' && p + 2 < end && (text[p + 2] == ' ' || text[p + 2] == '\t')) {
+        text[p] = '#';
+      } else if (next == ' ' || next == '\t') {
+        for (size_t i = p + 2; i < end; ++i) {
+          char c = char(std::tolower(static_cast<unsigned char>(text[i])));
+          if (c == 'n' || c == 'i')  // the first letter of nan or inf: no other OBJ number has one
+            return make_error(path + ": line " + std::to_string(number) +
+                              ": vertex has a NaN or infinite coordinate");
+          if (c == '#') break;
+        }
+      }
     }
+    start = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
   }
   return ok_status();
 }
@@ -290,8 +304,8 @@ Status add_shape(const std::string& path, const ObjFile& obj, const tinyobj::sha
 Status load_obj(const std::string& path, const unsigned char* bytes, size_t size, Scene& scene,
                 std::vector<std::string>* warnings) {
   // Check the file, then parse it.
-  const std::string text(reinterpret_cast<const char*>(bytes), size);
-  if (Status st = check_obj_vertex_numbers(path, text); !st) return st;
+  std::string text(reinterpret_cast<const char*>(bytes), size);
+  if (Status st = prepare_obj_text(path, text); !st) return st;
   const fs::path folder = fs::path(path).parent_path();
   ObjFile obj;
   if (Status st = parse_obj(path, text, folder, obj, warnings); !st) return st;
