@@ -953,3 +953,24 @@ TEST_CASE("scene_io OBJ: skin-weight lines are ignored, not converted (fuzz_obj 
   write_text(dir / "blank_nan.obj", "v 0 0 0\r  v nan 1 0\r\nv 0 1 0\nf 1 2 3\n");
   CHECK_MESSAGE(contains(load_error(dir / "blank_nan.obj"), "line 2: vertex has a NaN"), load_error(dir / "blank_nan.obj"));
 }
+
+TEST_CASE("scene_io OBJ: mtllib names only regular files (a device would be read forever); folders may hold ':'") {
+  auto dir = test::temp_dir("io_obj_mtl");
+  // "mtllib /dev/zero": tinyobjloader's reader read an endless line. Now a warning.
+  write_text(dir / "zero.obj", "mtllib /dev/zero\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  std::vector<std::string> warnings;
+  auto scene = load_scene_file((dir / "zero.obj").string(), &warnings);
+  REQUIRE_MESSAGE(scene.ok(), scene.error());
+  REQUIRE(!warnings.empty());  // and tinyobjloader's "Failed to load material file(s)"
+  CHECK_MESSAGE(contains(warnings[0], "/dev/zero not found or not a regular file"), warnings[0]);
+  // tinyobjloader split its MTL folder at ':'; the OBJ's folder is used as one path now.
+  fs::create_directories(dir / "a:b");
+  write_text(dir / "a:b" / "m.mtl", "newmtl red\nKd 1 0 0\n");
+  write_text(dir / "a:b" / "m.obj", "mtllib m.mtl\nusemtl red\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  warnings.clear();
+  auto colon = load_scene_file((dir / "a:b" / "m.obj").string(), &warnings);
+  REQUIRE_MESSAGE(colon.ok(), colon.error());
+  CHECK(warnings.empty());
+  REQUIRE(colon->materials.size() == 1);
+  CHECK(near3(colon->materials[0].diffuse, {1, 0, 0}));
+}

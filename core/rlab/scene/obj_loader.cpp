@@ -109,15 +109,39 @@ struct ObjFile {
   std::vector<tinyobj::material_t> materials;
 };
 
+// MTL files for tinyobjloader, relative to the OBJ's folder: only a regular file, read whole
+// under kMaxFileBytes (its own reader would follow "mtllib /dev/zero" forever, and it splits
+// the folder at ':').
+struct MtlFileReader : tinyobj::MaterialReader {
+  fs::path folder;
+  explicit MtlFileReader(fs::path f) : folder(std::move(f)) {}
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* names, std::string* warn, std::string* err) override {
+    const fs::path file = fs::path(name).is_absolute() || folder.empty() ? fs::path(name) : folder / name;
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+      if (warn) *warn += "material file " + file.string() + " not found or not a regular file\n";
+      return false;
+    }
+    auto bytes = read_file_bytes(file.string());
+    if (!bytes) {
+      if (warn) *warn += bytes.error() + "\n";
+      return false;
+    }
+    std::istringstream in(std::string(bytes->begin(), bytes->end()));
+    tinyobj::LoadMtl(names, materials, &in, warn, err);
+    return true;
+  }
+};
+
 // Parses the file and its MTL files (relative to `folder`). tinyobjloader's warnings are
 // passed on, except the index-range ones: check_face_indices reports those as errors,
 // naming the face.
 Status parse_obj(const std::string& path, const std::string& text, const fs::path& folder,
                  ObjFile& obj, std::vector<std::string>* warnings) {
   std::string warn, err;
-  std::string mtl_dir = folder.empty() ? std::string() : folder.string() + "/";
   std::istringstream in(text);
-  tinyobj::MaterialFileReader mtl_reader(mtl_dir);
+  MtlFileReader mtl_reader(folder);
   // triangulate = false: we triangulate (and check every index) ourselves, since
   // tinyobjloader silently drops quads with bad indices and keeps bad triangles.
   bool ok = tinyobj::LoadObj(&obj.attrib, &obj.shapes, &obj.materials, &warn, &err, &in,
