@@ -48,8 +48,9 @@ if(RLAB_BUILD_APP)
 endif()
 # The students' hand-out (scripts/make-handout.sh) has no tests/: it grades with renderlab grade.
 # The fuzz harnesses (fuzz/CMakeLists.txt): libFuzzer executables with RLAB_FUZZ, replay
-# executables for the tests otherwise. The hand-out has no fuzz/.
-if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt AND (RLAB_FUZZ OR RLAB_BUILD_TESTS))
+# executables for tests/ otherwise (the hand-out, which has no tests/, builds neither).
+if(EXISTS ${PROJECT_SOURCE_DIR}/fuzz/CMakeLists.txt AND
+   (RLAB_FUZZ OR (RLAB_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)))
   add_subdirectory(fuzz)
 endif()
 if(RLAB_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/CMakeLists.txt)
