@@ -169,6 +169,11 @@ TEST_CASE("bad input: one line naming the input, non-zero exit, no output files"
   glb.append(reinterpret_cast<const char*>(header), 8);
   glb += std::string(20, '\0');
   write_text(dir / "truncated.glb", glb);
+  // Cameras --camera must refuse (each was accepted before, and rendered nothing useful).
+  const std::string cam_ok = R"("position": [0, 0, 3], "fov_y_degrees": 45, "far": 100)";
+  write_text(dir / "zero_quat.json", "{" + cam_ok + R"(, "orientation_wxyz": [0, 0, 0, 0], "near": 0.1})");
+  write_text(dir / "near_zero.json", "{" + cam_ok + R"(, "orientation_wxyz": [1, 0, 0, 0], "near": 0})");
+  write_text(dir / "fov.json", R"({"camera": {"position": [0, 0, 3], "fov_y_degrees": 180, "far": 100, "orientation_wxyz": [1, 0, 0, 0], "near": 0.1}})");
   struct Case {
     std::string args, must_name;
     int exit_code;
@@ -193,6 +198,9 @@ TEST_CASE("bad input: one line naming the input, non-zero exit, no output files"
       {"--ambient 1,2", "--ambient", 2},
       {"--width", "--width", 2},
       {"--camera " + (dir / "nocamera.json").string(), "nocamera.json", 1},
+      {"--camera " + (dir / "zero_quat.json").string(), "zero_quat.json: camera orientation_wxyz is the zero quaternion", 1},
+      {"--camera " + (dir / "near_zero.json").string(), "near_zero.json: camera needs 0 < near < far", 1},
+      {"--camera " + (dir / "fov.json").string(), "fov.json: camera fov_y_degrees 180.000000 is not in (0, 180)", 1},
       {"--lab 99", "--lab", 2},
       {"--lab 01 --impl mutant:nope", "mutant:nope", 1},
   };
