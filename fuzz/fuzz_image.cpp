@@ -16,7 +16,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     rlab::Expected<rlab::ColorImage> image = decode_srgb_image(data, size, srgb);
     if (image.ok() && !info.ok()) std::abort();  // decoded what the header check refused
     if (!image) {
-      if (image.error().find('\n') != std::string::npos) std::abort();
+      for (char c : image.error())
+        if (static_cast<unsigned char>(c) < 0x20) std::abort();  // one printable line
       continue;
     }
     if (image->width != info->width || image->height != info->height) std::abort();

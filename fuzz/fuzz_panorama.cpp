@@ -13,7 +13,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   const std::string name = "input.hdr";
   rlab::Expected<rlab::ColorImage> image = rlab::pano::decode_linear_image(data, size, name);
   if (!image) {
-    if (image.error().rfind(name + ": ", 0) != 0 || image.error().find('\n') != std::string::npos) std::abort();
+    if (image.error().rfind(name + ": ", 0) != 0) std::abort();
+    for (char c : image.error())
+      if (static_cast<unsigned char>(c) < 0x20) std::abort();  // one printable line
     return 0;
   }
   if (image->pixels.size() != size_t(image->width) * size_t(image->height)) std::abort();

@@ -147,3 +147,14 @@ TEST_CASE("JPEG Huffman tables of more than 256 codes are refused before stb_ima
     CHECK(ok->height == 8);
   }
 }
+
+TEST_CASE("stb_image's failure reasons are printed as one line (fuzz_image finding)") {
+  // An unknown critical PNG chunk: stb_image's reason quotes the chunk's type bytes, here a
+  // newline and control bytes, which broke the one-line error.
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/image/png_chunk_type_newline.png";
+  Expected<ColorImage> image = read_image_linear(found);
+  REQUIRE(!image);
+  CHECK(image.error().find('\n') == std::string::npos);
+  CHECK(image.error().rfind(found + ": cannot read image (", 0) == 0);
+  for (char c : image.error()) CHECK(static_cast<unsigned char>(c) >= 0x20);
+}

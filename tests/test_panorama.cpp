@@ -374,3 +374,11 @@ TEST_CASE("panorama files: a JPEG with a 257-code Huffman table gets one line (f
   CHECK(p.error().rfind(found + ": corrupt JPEG: a Huffman table declares ", 0) == 0);
   CHECK(p.error().find("codes (at most 256)") != std::string::npos);
 }
+
+TEST_CASE("panorama files: a PNG whose unknown chunk type holds control bytes gets one printable line (fuzz_panorama finding)") {
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/png_chunk_type_control.png";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error().rfind(found + ": cannot decode the image (", 0) == 0);
+  for (char c : p.error()) CHECK(static_cast<unsigned char>(c) >= 0x20);
+}

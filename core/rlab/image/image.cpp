@@ -190,8 +190,7 @@ Expected<ColorImage> read_image_linear(const std::string& path) {
   int w = 0, h = 0, channels = 0;
   unsigned char* data = stbi_load_from_memory(bytes->data(), int(bytes->size()), &w, &h, &channels, 3);
   if (!data) {
-    const char* why = stbi_failure_reason();
-    return make_error(path + ": cannot read image (" + (why ? why : "unknown") + ")");
+    return make_error(path + ": cannot read image (" + decoder_failure_reason() + ")");
   }
   ColorImage image = ColorImage::uninitialized(w, h);
   float table[256];

@@ -66,8 +66,7 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
   }
   EncodedImageInfo info;
   if (!stbi_info_from_memory(bytes, int(size), &info.width, &info.height, &info.channels)) {
-    const char* why = stbi_failure_reason();
-    return make_error(std::string("not an image stb_image can read (") + (why ? why : "unknown format") + ")");
+    return make_error("not an image stb_image can read (" + decoder_failure_reason() + ")");
   }
   const std::string dims = std::to_string(info.width) + "x" + std::to_string(info.height);
   if (info.width < 1 || info.height < 1 || info.width > kMaxImageSide || info.height > kMaxImageSide)
@@ -79,6 +78,14 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
   info.hdr = stbi_is_hdr_from_memory(bytes, int(size)) != 0;
   info.sixteen_bit = stbi_is_16_bit_from_memory(bytes, int(size)) != 0;
   return info;
+}
+
+std::string decoder_failure_reason() {
+  const char* why = stbi_failure_reason();
+  std::string text = why ? why : "unknown";
+  for (char& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
+  return text;
 }
 
 Expected<Bytes> read_file_bytes_limited(const std::string& path) {

@@ -41,6 +41,11 @@ struct EncodedImageInfo {
 // "corrupt JPEG: a Huffman table declares N codes (at most 256)".
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size);
 
+// stb_image's last failure reason as printable text ("unknown" when it has none). Some
+// reasons quote bytes of the file (an unknown PNG chunk's type: fuzz_image found one with a
+// newline in it); those are shown as '?', so a message stays one line.
+std::string decoder_failure_reason();
+
 // The whole file, for the decoders above: "path: cannot open", "path: N bytes is too large
 // for an image (limit 2 GiB)", "path: read error".
 Expected<Bytes> read_file_bytes_limited(const std::string& path);

@@ -27,14 +27,14 @@ Expected<ColorImage> decode_linear_image(const unsigned char* bytes, size_t size
   int w = 0, h = 0, channels = 0;
   if (info->hdr) {
     float* data = stbi_loadf_from_memory(bytes, int(size), &w, &h, &channels, 3);
-    if (!data) return make_error(name + ": cannot decode the HDR image (" + std::string(stbi_failure_reason()) + ")");
+    if (!data) return make_error(name + ": cannot decode the HDR image (" + decoder_failure_reason() + ")");
     ColorImage image = ColorImage::uninitialized(w, h);
     for (size_t i = 0; i < image.pixels.size(); ++i) image.pixels[i] = {data[3 * i], data[3 * i + 1], data[3 * i + 2]};
     stbi_image_free(data);
     return image;
   }
   stbi_us* data = stbi_load_16_from_memory(bytes, int(size), &w, &h, &channels, 3);  // 8-bit files widen exactly (x 257)
-  if (!data) return make_error(name + ": cannot decode the image (" + std::string(stbi_failure_reason()) + ")");
+  if (!data) return make_error(name + ": cannot decode the image (" + decoder_failure_reason() + ")");
   ColorImage image = ColorImage::uninitialized(w, h);
   for (size_t i = 0; i < image.pixels.size(); ++i)
     image.pixels[i] = {srgb_to_linear(float(data[3 * i]) / 65535.0f), srgb_to_linear(float(data[3 * i + 1]) / 65535.0f),

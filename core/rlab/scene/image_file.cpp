@@ -36,8 +36,7 @@ Expected<ColorImage> decode_srgb_image(const unsigned char* bytes, size_t size, 
   }
   unsigned char* data = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 3);
   if (!data) {
-    const char* why = stbi_failure_reason();
-    return make_error(std::string("cannot decode image (") + (why ? why : "unknown") + ")");
+    return make_error("cannot decode image (" + decoder_failure_reason() + ")");
   }
   float table[256];
   for (int i = 0; i < 256; ++i) table[i] = decode(float(i) / 255.0f);
