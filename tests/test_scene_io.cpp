@@ -974,3 +974,27 @@ TEST_CASE("scene_io OBJ: mtllib names only regular files (a device would be read
   REQUIRE(colon->materials.size() == 1);
   CHECK(near3(colon->materials[0].diffuse, {1, 0, 0}));
 }
+
+TEST_CASE("scene_io OBJ: an exponent tinyobjloader would overflow is refused, naming the line (fuzz_obj finding)") {
+  auto dir = test::temp_dir("io_obj_exponent");
+  // tinyobjloader accumulated "-2147483648" into an int exponent: signed overflow (UBSan).
+  const fs::path found = fs::path(RLAB_SOURCE_DIR) / "tests/data/fuzz/obj/exponent_overflow.obj";
+  CHECK_MESSAGE(contains(load_error(found), "line 1: a number's exponent has 10 or more digits"), load_error(found));
+  write_text(dir / "vt.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 1e+2147483649\nf 1 2 3\n");
+  CHECK(contains(load_error(dir / "vt.obj"), "line 4: a number's exponent has 10 or more digits"));
+  // Leading zeros are not significant; nine digits pass (the value is then 0 or infinite,
+  // as a float must make it).
+  write_text(dir / "zeros.obj", "v 0 0 0\nv 1e0000000000000 0 0\nv 0 1e-999999999 1\nf 1 2 3\n");
+  auto scene = load_scene_file((dir / "zeros.obj").string());
+  REQUIRE_MESSAGE(scene.ok(), scene.error());
+  CHECK(near3(scene->meshes[0].positions[1], {1, 0, 0}));
+  CHECK(near3(scene->meshes[0].positions[2], {0, 0, 1}));
+  // In an MTL file: a warning, the material file ignored (a default material), no crash.
+  write_text(dir / "e.mtl", "newmtl e1234567890\nKd 1e-2147483648 1 1\n");
+  write_text(dir / "e.obj", "mtllib e.mtl\nusemtl e1234567890\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n");
+  std::vector<std::string> warnings;
+  auto mtl = load_scene_file((dir / "e.obj").string(), &warnings);
+  REQUIRE_MESSAGE(mtl.ok(), mtl.error());
+  REQUIRE(!warnings.empty());
+  CHECK_MESSAGE(contains(warnings[0], "e.mtl: line 2: a number's exponent has 10 or more digits"), warnings[0]);
+}

@@ -13,7 +13,9 @@
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -70,24 +72,53 @@ struct ObjMeshBuilder {
   }
 };
 
+// tinyobjloader's number parser accumulates an exponent in an int, checked against
+// INT_MAX / 10 before each digit but not after adding it: "1e2147483648" overflows
+// (undefined behaviour, found by fuzz_obj). An exponent of 10 or more significant digits
+// (after a digit or '.' of the mantissa) is refused before it is parsed; any such number is
+// infinite or zero as a float anyway.
+bool has_overlong_exponent(const std::string& text, size_t begin, size_t end) {
+  for (size_t i = begin + 1; i < end; ++i) {
+    if ((text[i] != 'e' && text[i] != 'E') ||
+        !(std::isdigit(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '.'))
+      continue;
+    size_t j = i + 1;
+    if (j < end && (text[j] == '+' || text[j] == '-')) ++j;
+    while (j < end && text[j] == '0') ++j;
+    size_t digits = 0;
+    while (j < end && std::isdigit(static_cast<unsigned char>(text[j]))) ++j, ++digits;
+    if (digits >= 10) return true;
+  }
+  return false;
+}
+
 // One pass over the lines as tinyobjloader splits them (at \n, \r\n or a lone \r; leading
 // blanks skipped), before it parses them:
 //  - it reads "nan" and "inf" as 0 (its number parser knows digits only), so a vertex
 //    written with them would load as a silently wrong, finite point: an error naming the line;
 //  - its "vw" lines (skin weights, which we do not use) convert a float joint id to int
-//    unchecked (undefined behaviour past 2^31: found by fuzz_obj): turned into comments.
-Status prepare_obj_text(const std::string& path, std::string& text) {
+//    unchecked (undefined behaviour past 2^31: found by fuzz_obj): turned into comments;
+//  - number lines (v, vt, vn, vp, t; every MTL line but newmtl) with an exponent it would
+//    overflow: an error naming the line.
+// `mtl`: the text is an MTL file (no vertex checks; numbers on every line but newmtl).
+Status prepare_obj_text(const std::string& path, std::string& text, bool mtl = false) {
   size_t number = 0;
   for (size_t start = 0; start < text.size();) {
     size_t end = text.find_first_of("\r\n", start);
     if (end == std::string::npos) end = text.size();
     ++number;
     size_t p = text.find_first_not_of(" \t", start);
-    if (p != std::string::npos && p < end && text[p] == 'v') {
-      char next = p + 1 < end ? text[p + 1] : '\0';
-      if (next == 'w' && p + 2 < end && (text[p + 2] == ' ' || text[p + 2] == '\t')) {
+    if (p != std::string::npos && p < end) {
+      auto word = [&](const char* w) {
+        size_t n = std::strlen(w);
+        return text.compare(p, n, w) == 0 && (p + n == end || text[p + n] == ' ' || text[p + n] == '\t');
+      };
+      bool numbers = mtl ? !word("newmtl")
+                         : word("v") || word("vt") || word("vn") || word("vp") || word("t");
+      if (!mtl && word("vw")) {
         text[p] = '#';
-      } else if (next == ' ' || next == '\t') {
+        numbers = false;
+      } else if (!mtl && word("v")) {
         for (size_t i = p + 2; i < end; ++i) {
           char c = char(std::tolower(static_cast<unsigned char>(text[i])));
           if (c == 'n' || c == 'i')  // the first letter of nan or inf: no other OBJ number has one
@@ -96,6 +127,9 @@ Status prepare_obj_text(const std::string& path, std::string& text) {
           if (c == '#') break;
         }
       }
+      if (numbers && has_overlong_exponent(text, p, end))
+        return make_error(path + ": line " + std::to_string(number) +
+                          ": a number's exponent has 10 or more digits");
     }
     start = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
   }
@@ -128,7 +162,12 @@ struct MtlFileReader : tinyobj::MaterialReader {
       if (warn) *warn += bytes.error() + "\n";
       return false;
     }
-    std::istringstream in(std::string(bytes->begin(), bytes->end()));
+    std::string text(bytes->begin(), bytes->end());
+    if (Status s = prepare_obj_text(file.string(), text, /*mtl=*/true); !s) {
+      if (warn) *warn += s.error() + "\n";
+      return false;
+    }
+    std::istringstream in(text);
     tinyobj::LoadMtl(names, materials, &in, warn, err);
     return true;
   }
