@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 using namespace rlab;
 
@@ -157,4 +158,14 @@ TEST_CASE("stb_image's failure reasons are printed as one line (fuzz_image findi
   CHECK(image.error().find('\n') == std::string::npos);
   CHECK(image.error().rfind(found + ": cannot read image (", 0) == 0);
   for (char c : image.error()) CHECK(static_cast<unsigned char>(c) >= 0x20);
+}
+
+TEST_CASE("HDR run-length scanlines with a count of 0 are refused: stb_image looped forever on them (fuzz_image finding)") {
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/image/hdr_rle_zero_count.hdr";
+  std::ifstream in(found, std::ios::binary);
+  Bytes bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  REQUIRE(bytes.size() == 182);
+  Expected<EncodedImageInfo> info = inspect_encoded_image(bytes.data(), bytes.size());
+  REQUIRE(!info);
+  CHECK(info.error().rfind("corrupt HDR: scanline 0 has a run-length count of 0", 0) == 0);
 }

@@ -18,6 +18,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 using namespace rlab;
@@ -381,4 +382,22 @@ TEST_CASE("panorama files: a PNG whose unknown chunk type holds control bytes ge
   REQUIRE(!p.ok());
   CHECK(p.error().rfind(found + ": cannot decode the image (", 0) == 0);
   for (char c : p.error()) CHECK(static_cast<unsigned char>(c) >= 0x20);
+}
+
+TEST_CASE("panorama files: a truncated run-length HDR gets one line instead of a hang (fuzz_panorama finding)") {
+  const auto dir = test::temp_dir("panorama_truncated_hdr");
+  // stb_image reads zeros past the end of the file, and a zero count never advances its
+  // scanline loop: the 10 s timeout of fuzz_panorama.
+  REQUIRE(write_panorama_image((dir / "full.hdr").string(), direction_image(16)).ok());
+  std::ifstream in((dir / "full.hdr").string(), std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  REQUIRE(load_panorama((dir / "full.hdr").string()).ok());  // run-length scanlines (width 32)
+  { std::ofstream((dir / "cut.hdr").string(), std::ios::binary) << bytes.substr(0, bytes.size() / 2); }
+  Expected<Panorama> cut = load_panorama((dir / "cut.hdr").string());
+  REQUIRE(!cut.ok());
+  CHECK(cut.error().rfind((dir / "cut.hdr").string() + ": corrupt HDR: scanline ", 0) == 0);
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/hdr_rle_timeout.hdr";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error().rfind(found + ": ", 0) == 0);
 }

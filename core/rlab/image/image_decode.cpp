@@ -4,6 +4,8 @@
 
 #include <stb_image.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <fstream>
 #include <limits>
 
@@ -55,6 +57,65 @@ Status check_jpeg_huffman_tables(const unsigned char* b, size_t n) {
   return ok_status();
 }
 
+// Radiance HDR (Ward, "Real Pixels", Graphics Gems II; the RLE scanline of the Radiance file
+// format): stb_image's reader loops forever on a run-length scanline whose count byte is 0,
+// which is also what it reads past the end of a truncated file (found by fuzz_image). The
+// header and the scanlines are walked the way stb_image reads them (stbi__hdr_load), and a
+// zero count is refused; every other inconsistency is left to stb_image, which reports it.
+Status check_hdr_runs(const unsigned char* b, size_t n) {
+  size_t at = 0;
+  auto get8 = [&]() -> int { return at < n ? b[at++] : 0; };
+  auto eof = [&]() { return at >= n; };
+  auto token = [&]() {  // stbi__hdr_gettoken: a line, at most 1023 bytes kept
+    std::string t;
+    int c = get8();
+    while (!eof() && c != '\n') {
+      t += char(c);
+      if (t.size() == 1023) {
+        while (!eof() && get8() != '\n') {
+        }
+        break;
+      }
+      c = get8();
+    }
+    return t;
+  };
+  const std::string magic = token();
+  if (magic != "#?RADIANCE" && magic != "#?RGBE") return ok_status();
+  while (!token().empty()) {
+  }
+  const std::string size_line = token();
+  if (size_line.compare(0, 3, "-Y ") != 0) return ok_status();
+  char* rest = nullptr;
+  long height = std::strtol(size_line.c_str() + 3, &rest, 10);
+  while (*rest == ' ') ++rest;
+  if (std::strncmp(rest, "+X ", 3) != 0) return ok_status();
+  long width = std::strtol(rest + 3, nullptr, 10);
+  if (width < 8 || width >= 32768 || height < 1) return ok_status();  // flat data: no runs
+  for (long row = 0; row < height; ++row) {
+    int c1 = get8(), c2 = get8(), len = get8();
+    if (c1 != 2 || c2 != 2 || (len & 0x80)) return ok_status();  // flat from here on
+    if (((len << 8) | get8()) != width) return ok_status();
+    for (int k = 0; k < 4; ++k) {
+      for (long i = 0; i < width;) {
+        int count = get8();
+        if (count > 128) {
+          get8();
+          count -= 128;
+        } else if (count == 0) {
+          return make_error("corrupt HDR: scanline " + std::to_string(row) +
+                            " has a run-length count of 0 (truncated file?)");
+        } else {
+          at += size_t(count);
+        }
+        if (count > width - i) return ok_status();  // stb_image: "bad RLE data in HDR"
+        i += count;
+      }
+    }
+  }
+  return ok_status();
+}
+
 }  // namespace
 
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size) {
@@ -76,6 +137,9 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
     return make_error("header declares " + dims + " pixels, more than " + std::to_string(size) +
                       " bytes can hold (truncated or corrupt file?)");
   info.hdr = stbi_is_hdr_from_memory(bytes, int(size)) != 0;
+  if (info.hdr) {
+    if (Status s = check_hdr_runs(bytes, size); !s) return Error{s.error()};
+  }
   info.sixteen_bit = stbi_is_16_bit_from_memory(bytes, int(size)) != 0;
   return info;
 }

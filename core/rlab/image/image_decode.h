@@ -3,7 +3,8 @@
 //
 // Sources: stb_image 2.x (stbi_info_from_memory parses the header alone); RFC 1951 (deflate
 // expands at most 1032:1, which bounds how many pixels a PNG's bytes can describe); ITU-T
-// T.81 (JPEG) B.2.4.2 (the DHT segment).
+// T.81 (JPEG) B.2.4.2 (the DHT segment); G. Ward, "Real Pixels", Graphics Gems II (1991)
+// (Radiance RGBE and its run-length scanlines).
 //
 // The numeric contract (checked by inspect_encoded_image, no pixel decoded yet):
 //  - both sides in 1..kMaxImageSide;
@@ -13,7 +14,9 @@
 //    (a 100-byte PNG claiming 16384 x 16384) cannot be honest and is refused, so a short
 //    hostile file never makes the decoder reserve gigabytes.
 //  - JPEG Huffman tables of at most 256 codes (T.81 B.2.4.2), which Debian's stb_image
-//    does not check before writing them into a 257-byte table.
+//    does not check before writing them into a 257-byte table;
+//  - Radiance HDR run-length scanlines without a count of 0, on which stb_image loops
+//    forever (a truncated file reads as zeros).
 // Messages carry no file name: the caller prefixes its own ("path: ..." or the texture's).
 #pragma once
 
@@ -38,7 +41,8 @@ struct EncodedImageInfo {
 
 // Errors: "not an image stb_image can read (reason)", "WxH image exceeds 16384 pixels per side",
 // "header declares WxH pixels, more than N bytes can hold (truncated or corrupt file?)",
-// "corrupt JPEG: a Huffman table declares N codes (at most 256)".
+// "corrupt JPEG: a Huffman table declares N codes (at most 256)",
+// "corrupt HDR: scanline R has a run-length count of 0 (truncated file?)".
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size);
 
 // stb_image's last failure reason as printable text ("unknown" when it has none). Some
