@@ -169,3 +169,21 @@ TEST_CASE("HDR run-length scanlines with a count of 0 are refused: stb_image loo
   REQUIRE(!info);
   CHECK(info.error().rfind("corrupt HDR: scanline 0 has a run-length count of 0", 0) == 0);
 }
+
+TEST_CASE("HDR headers: at most 16 pixels a byte (2-byte runs of 127 values, 4 channels a pixel)") {
+  // A cut HDR decodes its missing pixels as zeros in stb_image: 40 bytes declaring 64 x 64
+  // would have "decoded" to 4096 black pixels.
+  const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 64 +X 64\n";
+  Bytes bytes(header.begin(), header.end());
+  Expected<EncodedImageInfo> info = inspect_encoded_image(bytes.data(), bytes.size());
+  REQUIRE(!info);
+  CHECK(info.error() == "header declares 64x64 pixels, more than " + std::to_string(bytes.size()) +
+                            " bytes can hold (truncated or corrupt file?)");
+  // 64 x 2 flat pixels in 512 bytes + header: accepted and decoded.
+  const std::string small = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n-Y 2 +X 64\n";
+  Bytes flat(small.begin(), small.end());
+  for (int i = 0; i < 128; ++i) flat.insert(flat.end(), {128, 64, 32, 129});  // (1, 0.5, 0.25) x 2
+  info = inspect_encoded_image(flat.data(), flat.size());
+  REQUIRE_MESSAGE(info.ok(), info.error());
+  CHECK(info->hdr);
+}

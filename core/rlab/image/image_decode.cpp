@@ -132,11 +132,11 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
   const std::string dims = std::to_string(info.width) + "x" + std::to_string(info.height);
   if (info.width < 1 || info.height < 1 || info.width > kMaxImageSide || info.height > kMaxImageSide)
     return make_error(dims + " image exceeds " + std::to_string(kMaxImageSide) + " pixels per side");
+  info.hdr = stbi_is_hdr_from_memory(bytes, int(size)) != 0;
   uint64_t pixels = uint64_t(info.width) * uint64_t(info.height);
-  if (pixels > kMaxPixelsPerByte * uint64_t(size))
+  if (pixels > (info.hdr ? kMaxHdrPixelsPerByte : kMaxPixelsPerByte) * uint64_t(size))
     return make_error("header declares " + dims + " pixels, more than " + std::to_string(size) +
                       " bytes can hold (truncated or corrupt file?)");
-  info.hdr = stbi_is_hdr_from_memory(bytes, int(size)) != 0;
   if (info.hdr) {
     if (Status s = check_hdr_runs(bytes, size); !s) return Error{s.error()};
   }

@@ -12,7 +12,8 @@
 //    is a 1-bit PNG of one colour: 8 pixels a byte behind deflate's 1032:1, about 8256
 //    pixels a byte (Softimage PIC runs: at most about 13100). A header that declares more
 //    (a 100-byte PNG claiming 16384 x 16384) cannot be honest and is refused, so a short
-//    hostile file never makes the decoder reserve gigabytes.
+//    hostile file never makes the decoder reserve gigabytes (Radiance HDR: at most
+//    kMaxHdrPixelsPerByte).
 //  - JPEG Huffman tables of at most 256 codes (T.81 B.2.4.2), which Debian's stb_image
 //    does not check before writing them into a 257-byte table;
 //  - Radiance HDR run-length scanlines without a count of 0, on which stb_image loops
@@ -30,6 +31,10 @@
 namespace rlab {
 
 inline constexpr uint64_t kMaxPixelsPerByte = 16384;
+// Radiance HDR holds at most 127 values of one channel in a 2-byte run, 4 channels a pixel:
+// under 16 pixels a byte (flat scanlines: 1 pixel per 4 bytes). stb_image reads a cut file's
+// missing pixels as zeros, so without this bound 1 KB could "decode" to 16 million pixels.
+inline constexpr uint64_t kMaxHdrPixelsPerByte = 16;
 
 struct EncodedImageInfo {
   int width = 0;
