@@ -187,3 +187,16 @@ TEST_CASE("HDR headers: at most 16 pixels a byte (2-byte runs of 127 values, 4 c
   REQUIRE_MESSAGE(info.ok(), info.error());
   CHECK(info->hdr);
 }
+
+TEST_CASE("16-bit PNM images are refused: stb_image returns a buffer half their size (fuzz_image finding)") {
+  // "P5 16 8 256": maxval 256 makes it 16-bit; decode_srgb_image read 768 bytes from stb's
+  // 384-byte result (ASan heap-buffer-overflow).
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/image/pnm16_undersized.pgm";
+  Expected<ColorImage> image = read_image_linear(found);
+  REQUIRE(!image);
+  CHECK(image.error() == found + ": 16-bit PNM images (maxval over 255) are not supported");
+  // 8-bit PNM still decodes (the seed written by PIL: 16 x 8 grey).
+  Expected<ColorImage> grey = read_image_linear(std::string(RLAB_SOURCE_DIR) + "/fuzz/corpus/image/grey.pgm");
+  REQUIRE_MESSAGE(grey.ok(), grey.error());
+  CHECK(grey->width == 16);
+}

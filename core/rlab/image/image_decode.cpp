@@ -141,6 +141,11 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
     if (Status s = check_hdr_runs(bytes, size); !s) return Error{s.error()};
   }
   info.sixteen_bit = stbi_is_16_bit_from_memory(bytes, int(size)) != 0;
+  // A 16-bit PNM (maxval over 255): Debian's stb_image converts its channels with the 8-bit
+  // routine, so the buffer it returns holds half the bytes its 16-bit result claims; both
+  // stbi_load and stbi_load_16 then read past it (ASan, found by fuzz_image).
+  if (info.sixteen_bit && size >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '6'))
+    return make_error("16-bit PNM images (maxval over 255) are not supported");
   return info;
 }
 

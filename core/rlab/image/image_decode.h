@@ -17,7 +17,8 @@
 //  - JPEG Huffman tables of at most 256 codes (T.81 B.2.4.2), which Debian's stb_image
 //    does not check before writing them into a 257-byte table;
 //  - Radiance HDR run-length scanlines without a count of 0, on which stb_image loops
-//    forever (a truncated file reads as zeros).
+//    forever (a truncated file reads as zeros);
+//  - no 16-bit PNM, whose buffer Debian's stb_image sizes for 8 bits.
 // Messages carry no file name: the caller prefixes its own ("path: ..." or the texture's).
 #pragma once
 
