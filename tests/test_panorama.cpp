@@ -401,3 +401,14 @@ TEST_CASE("panorama files: a truncated run-length HDR gets one line instead of a
   REQUIRE(!p.ok());
   CHECK(p.error().rfind(found + ": ", 0) == 0);
 }
+
+TEST_CASE("panorama files: a PNG whose first IDAT chunk is empty gets one line (fuzz_panorama finding)") {
+  // stb_image copied the empty chunk to its not yet allocated buffer: memcpy(NULL, p, 0).
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/png_empty_first_idat.png";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error() == found + ": corrupt PNG: the first IDAT chunk is empty");
+  // The panorama PNGs this project writes still load (the round trip above), and so does
+  // the committed grid.
+  CHECK(load_panorama(std::string(RLAB_SOURCE_DIR) + "/assets/panoramas/grid.png").ok());
+}

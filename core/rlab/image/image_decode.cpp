@@ -116,12 +116,28 @@ Status check_hdr_runs(const unsigned char* b, size_t n) {
   return ok_status();
 }
 
+// PNG (ISO/IEC 15948, sec. 5.3 chunk layout): stb_image copies an empty first IDAT chunk
+// into its not yet allocated buffer, memcpy(NULL, ..., 0): undefined behaviour (UBSan,
+// found by fuzz_panorama). Encoders do not write an empty first IDAT; refused.
+Status check_png_first_idat(const unsigned char* b, size_t n) {
+  for (size_t at = 8; at + 8 <= n;) {
+    const size_t length = (size_t(b[at]) << 24) | (size_t(b[at + 1]) << 16) | (size_t(b[at + 2]) << 8) | b[at + 3];
+    if (std::memcmp(b + at + 4, "IDAT", 4) == 0)
+      return length == 0 ? make_error("corrupt PNG: the first IDAT chunk is empty") : ok_status();
+    at += 12 + length;
+  }
+  return ok_status();
+}
+
 }  // namespace
 
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size) {
   if (!bytes || size == 0) return make_error("no image data");
   if (size > size_t(std::numeric_limits<int>::max()))
     return make_error(std::to_string(size) + " bytes is too large for an image (limit 2 GiB)");
+  if (size >= 8 && std::memcmp(bytes, "\x89PNG\r\n\x1a\n", 8) == 0) {
+    if (Status s = check_png_first_idat(bytes, size); !s) return Error{s.error()};
+  }
   if (bytes[0] == 0xFF) {  // stb_image takes any FF..FF D8 start for a JPEG
     if (Status s = check_jpeg_huffman_tables(bytes, size); !s) return Error{s.error()};
   }
