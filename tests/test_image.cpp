@@ -200,3 +200,25 @@ TEST_CASE("16-bit PNM images are refused: stb_image returns a buffer half their 
   REQUIRE_MESSAGE(grey.ok(), grey.error());
   CHECK(grey->width == 16);
 }
+
+TEST_CASE("a PNG IDAT chunk longer than the file is refused before stb_image reserves it (fuzz_image finding)") {
+  // The fuzzer's 206-byte file declares a second IDAT of 2^31 - 1 bytes: stb_image asked for
+  // 2 GiB (libFuzzer: out-of-memory, malloc(2147483648)).
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/image/png_idat_length_2gb.png";
+  Expected<ColorImage> image = read_image_linear(found);
+  REQUIRE(!image);
+  CHECK(image.error().rfind(found + ": corrupt PNG: an IDAT chunk of ", 0) == 0);
+  CHECK(image.error().find("runs past the end of the") != std::string::npos);
+  // A PNG of our own encoder cut short: the same message, not a decode of garbage.
+  auto dir = test::temp_dir("image_png_cut");
+  std::vector<uint8_t> rgb(size_t(64) * 64 * 3);
+  for (size_t i = 0; i < rgb.size(); ++i) rgb[i] = uint8_t(i * 7919 % 251);
+  REQUIRE(write_png_rgb8((dir / "full.png").string(), 64, 64, rgb).ok());
+  std::ifstream in((dir / "full.png").string(), std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  REQUIRE(read_image_linear((dir / "full.png").string()).ok());
+  { std::ofstream((dir / "cut.png").string(), std::ios::binary) << bytes.substr(0, bytes.size() / 2); }
+  Expected<ColorImage> cut = read_image_linear((dir / "cut.png").string());
+  REQUIRE(!cut);
+  CHECK_MESSAGE(cut.error().find("corrupt PNG: an IDAT chunk of ") != std::string::npos, cut.error());
+}

@@ -116,15 +116,25 @@ Status check_hdr_runs(const unsigned char* b, size_t n) {
   return ok_status();
 }
 
-// PNG (ISO/IEC 15948, sec. 5.3 chunk layout): stb_image copies an empty first IDAT chunk
-// into its not yet allocated buffer, memcpy(NULL, ..., 0): undefined behaviour (UBSan,
-// found by fuzz_panorama). Encoders do not write an empty first IDAT; refused.
-Status check_png_first_idat(const unsigned char* b, size_t n) {
+// PNG (ISO/IEC 15948, sec. 5.3 chunk layout), two things Debian's stb_image does not check:
+//  - an empty first IDAT chunk is copied into its not yet allocated buffer,
+//    memcpy(NULL, ..., 0): undefined behaviour (UBSan, found by fuzz_panorama);
+//  - an IDAT chunk's declared length is reserved (realloc, doubling) before it is read: a
+//    200-byte file declaring 2^31 bytes asked for 2 GiB (found by fuzz_image).
+// Both refused: an IDAT that runs past the end of the file, an empty first IDAT.
+Status check_png_chunks(const unsigned char* b, size_t n) {
+  bool first_idat = true;
   for (size_t at = 8; at + 8 <= n;) {
-    const size_t length = (size_t(b[at]) << 24) | (size_t(b[at + 1]) << 16) | (size_t(b[at + 2]) << 8) | b[at + 3];
-    if (std::memcmp(b + at + 4, "IDAT", 4) == 0)
-      return length == 0 ? make_error("corrupt PNG: the first IDAT chunk is empty") : ok_status();
-    at += 12 + length;
+    const uint64_t length = (uint64_t(b[at]) << 24) | (uint64_t(b[at + 1]) << 16) | (uint64_t(b[at + 2]) << 8) | b[at + 3];
+    if (std::memcmp(b + at + 4, "IEND", 4) == 0) break;
+    if (std::memcmp(b + at + 4, "IDAT", 4) == 0) {
+      if (first_idat && length == 0) return make_error("corrupt PNG: the first IDAT chunk is empty");
+      if (at + 8 + length > n)
+        return make_error("corrupt PNG: an IDAT chunk of " + std::to_string(length) + " bytes runs past the end of the " +
+                          std::to_string(n) + "-byte file (truncated?)");
+      first_idat = false;
+    }
+    at += 12 + size_t(length);
   }
   return ok_status();
 }
@@ -136,7 +146,7 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
   if (size > size_t(std::numeric_limits<int>::max()))
     return make_error(std::to_string(size) + " bytes is too large for an image (limit 2 GiB)");
   if (size >= 8 && std::memcmp(bytes, "\x89PNG\r\n\x1a\n", 8) == 0) {
-    if (Status s = check_png_first_idat(bytes, size); !s) return Error{s.error()};
+    if (Status s = check_png_chunks(bytes, size); !s) return Error{s.error()};
   }
   if (bytes[0] == 0xFF) {  // stb_image takes any FF..FF D8 start for a JPEG
     if (Status s = check_jpeg_huffman_tables(bytes, size); !s) return Error{s.error()};

@@ -18,8 +18,9 @@
 //    does not check before writing them into a 257-byte table;
 //  - Radiance HDR run-length scanlines without a count of 0, on which stb_image loops
 //    forever (a truncated file reads as zeros);
-//  - no 16-bit PNM, whose buffer Debian's stb_image sizes for 8 bits, and no PNG whose
-//    first IDAT chunk is empty (stb_image copies it to a null pointer).
+//  - no 16-bit PNM, whose buffer Debian's stb_image sizes for 8 bits; no PNG whose first
+//    IDAT chunk is empty (stb_image copies it to a null pointer) or whose IDAT chunk runs
+//    past the end of the file (stb_image reserves the declared length first).
 // Messages carry no file name: the caller prefixes its own ("path: ..." or the texture's).
 #pragma once
 
