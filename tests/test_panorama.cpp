@@ -412,3 +412,15 @@ TEST_CASE("panorama files: a PNG whose first IDAT chunk is empty gets one line (
   // the committed grid.
   CHECK(load_panorama(std::string(RLAB_SOURCE_DIR) + "/assets/panoramas/grid.png").ok());
 }
+
+TEST_CASE("panorama files: a PNM header number stb_image would overflow gets one line (fuzz_panorama finding)") {
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/pnm_header_int_overflow.ppm";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error() == found + ": corrupt PNM: a header number has more than 9 digits");
+  // Nine digits pass this check (stb_image then refuses the size itself).
+  const std::string nine = "P6\n# c\n123456789 2\n255\n";
+  Expected<ColorImage> image = decode_linear_image(reinterpret_cast<const unsigned char*>(nine.data()), nine.size(), "nine.ppm");
+  REQUIRE(!image.ok());
+  CHECK(image.error().find("more than 9 digits") == std::string::npos);
+}

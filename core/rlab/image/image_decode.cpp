@@ -139,6 +139,30 @@ Status check_png_chunks(const unsigned char* b, size_t n) {
   return ok_status();
 }
 
+// PNM (netpbm P5/P6): stb_image parses the header's width, height and maxval into an int
+// without an overflow check (signed overflow past 10 digits: UBSan, found by
+// fuzz_panorama). The header is read as stbi__pnm_info reads it (blanks, # comments);
+// a number of more than 9 digits is refused.
+Status check_pnm_header(const unsigned char* b, size_t n) {
+  size_t at = 2;
+  auto eof = [&]() { return at >= n; };
+  int c = eof() ? 0 : b[at++];
+  auto get8 = [&]() { return eof() ? 0 : int(b[at++]); };
+  for (int number = 0; number < 3; ++number) {
+    for (;;) {  // stbi__pnm_skip_whitespace
+      while (!eof() && std::strchr(" \t\n\v\f\r", c) && c != 0) c = get8();
+      if (eof() || c != '#') break;
+      while (!eof() && c != '\n' && c != '\r') c = get8();
+    }
+    int digits = 0;
+    while (!eof() && c >= '0' && c <= '9') {
+      if (++digits > 9) return make_error("corrupt PNM: a header number has more than 9 digits");
+      c = get8();
+    }
+  }
+  return ok_status();
+}
+
 }  // namespace
 
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size) {
@@ -147,6 +171,9 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
     return make_error(std::to_string(size) + " bytes is too large for an image (limit 2 GiB)");
   if (size >= 8 && std::memcmp(bytes, "\x89PNG\r\n\x1a\n", 8) == 0) {
     if (Status s = check_png_chunks(bytes, size); !s) return Error{s.error()};
+  }
+  if (size >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '6')) {
+    if (Status s = check_pnm_header(bytes, size); !s) return Error{s.error()};
   }
   if (bytes[0] == 0xFF) {  // stb_image takes any FF..FF D8 start for a JPEG
     if (Status s = check_jpeg_huffman_tables(bytes, size); !s) return Error{s.error()};

@@ -20,7 +20,8 @@
 //    forever (a truncated file reads as zeros);
 //  - no 16-bit PNM, whose buffer Debian's stb_image sizes for 8 bits; no PNG whose first
 //    IDAT chunk is empty (stb_image copies it to a null pointer) or whose IDAT chunk runs
-//    past the end of the file (stb_image reserves the declared length first).
+//    past the end of the file (stb_image reserves the declared length first); no PNM
+//    header number of more than 9 digits (stb_image overflows an int on it).
 // Messages carry no file name: the caller prefixes its own ("path: ..." or the texture's).
 #pragma once
 
