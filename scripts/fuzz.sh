@@ -38,6 +38,6 @@ for t in "${run[@]}"; do
   # An empty working folder: relative resources the inputs name (MTL files, buffers,
   # textures) are looked up there and never found.
   (cd "$build/run/$t" && "$build/bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-     -max_len=65536 -print_final_stats=1 "${dict[@]}" -artifact_prefix="$build/artifacts/$t/" \
+     -print_final_stats=1 "${dict[@]}" -artifact_prefix="$build/artifacts/$t/" \
      ${FUZZ_ARGS:-} "$build/corpus/$t" "$root/fuzz/corpus/$t") || echo "== fuzz_$t: finding (see above and $build/artifacts/$t/)"
 done

@@ -202,7 +202,7 @@ TEST_CASE("16-bit PNM images are refused: stb_image returns a buffer half their 
 }
 
 TEST_CASE("a PNG IDAT chunk longer than the file is refused before stb_image reserves it (fuzz_image finding)") {
-  // The fuzzer's 206-byte file declares a second IDAT of 2^31 - 1 bytes: stb_image asked for
+  // The fuzzer's 118-byte file declares an IDAT of over 2^30 bytes: stb_image asked for
   // 2 GiB (libFuzzer: out-of-memory, malloc(2147483648)).
   const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/image/png_idat_length_2gb.png";
   Expected<ColorImage> image = read_image_linear(found);

@@ -120,7 +120,7 @@ Status check_hdr_runs(const unsigned char* b, size_t n) {
 //  - an empty first IDAT chunk is copied into its not yet allocated buffer,
 //    memcpy(NULL, ..., 0): undefined behaviour (UBSan, found by fuzz_panorama);
 //  - an IDAT chunk's declared length is reserved (realloc, doubling) before it is read: a
-//    200-byte file declaring 2^31 bytes asked for 2 GiB (found by fuzz_image).
+//    118-byte file asked for 2 GiB (found by fuzz_image).
 // Both refused: an IDAT that runs past the end of the file, an empty first IDAT.
 Status check_png_chunks(const unsigned char* b, size_t n) {
   bool first_idat = true;
