@@ -894,6 +894,8 @@ TEST_CASE("lab paths: LAB12's view is the scene at the pose shown; the skeleton'
   Expected<Frame> skeleton = lab->render("student", *scene, camera, s);
   REQUIRE_MESSAGE(skeleton.ok(), (skeleton.ok() ? "" : skeleton.error()));
   CHECK(skeleton->color.pixels != want->color.pixels);
+}
+
 TEST_CASE("LAB11 readable simplification with the reference matches core's simplify on the lab's meshes") {
   // Not bit for bit: the readable loop takes the globally cheapest legal collapse (exact
   // double costs, a linear scan), core pops float costs from a lazily updated heap, so ties

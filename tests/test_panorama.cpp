@@ -20,6 +20,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <iterator>
 #include <random>
 
 using namespace rlab;
@@ -443,4 +444,82 @@ TEST_CASE("moviesphere: a rig sees one instant, a turned camera tears the moving
   m.fps = 0.0;
   CHECK(!capture_moviesphere(*movie, eye, m, s).ok());
   CHECK(parse_movie_method("film").error() == "no capture method 'film' (raycast, rig, turned)");
+}
+
+TEST_CASE("panorama files: an HDR header declaring 16384 x 8192 or 100000 x 50000 is refused before any pixel is allocated") {
+  const auto dir = test::temp_dir("panorama_bounded");
+  // Before the header check, 16384 x 8192 allocated its 1.6 GB linear image, then failed to decode.
+  const std::string header = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n\n";
+  { std::ofstream((dir / "dense.hdr").string(), std::ios::binary) << header << "-Y 8192 +X 16384\n"; }
+  Expected<Panorama> dense = load_panorama((dir / "dense.hdr").string());
+  REQUIRE(!dense.ok());
+  CHECK(dense.error().rfind((dir / "dense.hdr").string() + ": header declares 16384x8192 pixels, more than", 0) == 0);
+  { std::ofstream((dir / "huge.hdr").string(), std::ios::binary) << header << "-Y 50000 +X 100000\n"; }
+  Expected<Panorama> huge = load_panorama((dir / "huge.hdr").string());
+  REQUIRE(!huge.ok());
+  CHECK(huge.error() == (dir / "huge.hdr").string() + ": 100000x50000 image exceeds 16384 pixels per side");
+  // The same bytes from memory, as the fuzz target decodes them.
+  const std::string bytes = header + "-Y 8192 +X 16384\n";
+  Expected<ColorImage> image = decode_linear_image(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), "mem.hdr");
+  REQUIRE(!image.ok());
+  CHECK(image.error().rfind("mem.hdr: header declares", 0) == 0);
+}
+
+TEST_CASE("panorama files: a JPEG with a 257-code Huffman table gets one line (fuzz_panorama finding)") {
+  // The fuzzer's input reached stb_image's table builder through stbi_load_16 (an
+  // out-of-bounds write in Debian's stb_image); refused by the header check now.
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/jpeg_huffman_257.jpg";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error().rfind(found + ": corrupt JPEG: a Huffman table declares ", 0) == 0);
+  CHECK(p.error().find("codes (at most 256)") != std::string::npos);
+}
+
+TEST_CASE("panorama files: a PNG whose unknown chunk type holds control bytes gets one printable line (fuzz_panorama finding)") {
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/png_chunk_type_control.png";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error().rfind(found + ": cannot decode the image (", 0) == 0);
+  for (char c : p.error()) CHECK(static_cast<unsigned char>(c) >= 0x20);
+}
+
+TEST_CASE("panorama files: a truncated run-length HDR gets one line instead of a hang (fuzz_panorama finding)") {
+  const auto dir = test::temp_dir("panorama_truncated_hdr");
+  // stb_image reads zeros past the end of the file, and a zero count never advances its
+  // scanline loop: the 10 s timeout of fuzz_panorama.
+  REQUIRE(write_panorama_image((dir / "full.hdr").string(), direction_image(16)).ok());
+  std::ifstream in((dir / "full.hdr").string(), std::ios::binary);
+  std::string bytes{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  REQUIRE(load_panorama((dir / "full.hdr").string()).ok());  // run-length scanlines (width 32)
+  { std::ofstream((dir / "cut.hdr").string(), std::ios::binary) << bytes.substr(0, bytes.size() / 2); }
+  Expected<Panorama> cut = load_panorama((dir / "cut.hdr").string());
+  REQUIRE(!cut.ok());
+  CHECK(cut.error().rfind((dir / "cut.hdr").string() + ": corrupt HDR: scanline ", 0) == 0);
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/hdr_rle_timeout.hdr";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error().rfind(found + ": ", 0) == 0);
+}
+
+TEST_CASE("panorama files: a PNG whose first IDAT chunk is empty gets one line (fuzz_panorama finding)") {
+  // stb_image copied the empty chunk to its not yet allocated buffer: memcpy(NULL, p, 0).
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/png_empty_first_idat.png";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error() == found + ": corrupt PNG: the first IDAT chunk is empty");
+  // The panorama PNGs this project writes still load (the round trip above), and so does
+  // the committed grid.
+  CHECK(load_panorama(std::string(RLAB_SOURCE_DIR) + "/assets/panoramas/grid.png").ok());
+}
+
+TEST_CASE("panorama files: a PNM header number stb_image would overflow gets one line (fuzz_panorama finding)") {
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/panorama/pnm_header_int_overflow.ppm";
+  Expected<Panorama> p = load_panorama(found);
+  REQUIRE(!p.ok());
+  CHECK(p.error() == found + ": corrupt PNM: a header number has more than 9 digits");
+  // Nine digits pass this check (stb_image then refuses the size itself).
+  const std::string nine = "P6\n# c\n123456789 2\n255\n";
+  Expected<ColorImage> image = decode_linear_image(reinterpret_cast<const unsigned char*>(nine.data()), nine.size(), "nine.ppm");
+  REQUIRE(!image.ok());
+  CHECK(image.error().find("more than 9 digits") == std::string::npos);
 }

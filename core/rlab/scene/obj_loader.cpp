@@ -5,17 +5,21 @@
 // manual).
 //
 // Robustness contract: the input is untrusted. Vertex lines are scanned for NaN and
-// infinity first (tinyobjloader reads them as 0); face indices are checked against the
+// infinity first (tinyobjloader reads them as 0), its skin-weight lines are commented out
+// (prepare_obj_text); face indices are checked against the
 // attribute counts (tinyobjloader only warns) before a vertex is read.
 #include <rlab/scene/scene_io_internal.h>
 
 #include <tiny_obj_loader.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <sstream>
 #include <unordered_map>
 
 namespace rlab::scene_io_detail {
@@ -68,21 +72,66 @@ struct ObjMeshBuilder {
   }
 };
 
-// tinyobjloader reads "nan" and "inf" as 0 (its number parser knows digits only), so a
-// vertex written with them would load as a silently wrong, finite point. Scan the vertex
-// lines first and name the line.
-Status check_obj_vertex_numbers(const std::string& path) {
-  std::ifstream in(path);
-  std::string line;
-  for (size_t number = 1; std::getline(in, line); ++number) {
-    if (line.size() < 2 || line[0] != 'v' || (line[1] != ' ' && line[1] != '\t')) continue;
-    for (size_t i = 2; i < line.size(); ++i) {
-      char c = char(std::tolower(static_cast<unsigned char>(line[i])));
-      if (c == 'n' || c == 'i')  // the first letter of nan or inf: no other OBJ number has one
+// tinyobjloader's number parser accumulates an exponent in an int, checked against
+// INT_MAX / 10 before each digit but not after adding it: "1e2147483648" overflows
+// (undefined behaviour, found by fuzz_obj). An exponent of 10 or more significant digits
+// (after a digit or '.' of the mantissa) is refused before it is parsed; any such number is
+// infinite or zero as a float anyway.
+bool has_overlong_exponent(const std::string& text, size_t begin, size_t end) {
+  for (size_t i = begin + 1; i < end; ++i) {
+    if ((text[i] != 'e' && text[i] != 'E') ||
+        !(std::isdigit(static_cast<unsigned char>(text[i - 1])) || text[i - 1] == '.'))
+      continue;
+    size_t j = i + 1;
+    if (j < end && (text[j] == '+' || text[j] == '-')) ++j;
+    while (j < end && text[j] == '0') ++j;
+    size_t digits = 0;
+    while (j < end && std::isdigit(static_cast<unsigned char>(text[j]))) ++j, ++digits;
+    if (digits >= 10) return true;
+  }
+  return false;
+}
+
+// One pass over the lines as tinyobjloader splits them (at \n, \r\n or a lone \r; leading
+// blanks skipped), before it parses them:
+//  - it reads "nan" and "inf" as 0 (its number parser knows digits only), so a vertex
+//    written with them would load as a silently wrong, finite point: an error naming the line;
+//  - its "vw" lines (skin weights, which we do not use) convert a float joint id to int
+//    unchecked (undefined behaviour past 2^31: found by fuzz_obj): turned into comments;
+//  - number lines (v, vt, vn, vp, t; every MTL line but newmtl) with an exponent it would
+//    overflow: an error naming the line.
+// `mtl`: the text is an MTL file (no vertex checks; numbers on every line but newmtl).
+Status prepare_obj_text(const std::string& path, std::string& text, bool mtl = false) {
+  size_t number = 0;
+  for (size_t start = 0; start < text.size();) {
+    size_t end = text.find_first_of("\r\n", start);
+    if (end == std::string::npos) end = text.size();
+    ++number;
+    size_t p = text.find_first_not_of(" \t", start);
+    if (p != std::string::npos && p < end) {
+      auto word = [&](const char* w) {
+        size_t n = std::strlen(w);
+        return text.compare(p, n, w) == 0 && (p + n == end || text[p + n] == ' ' || text[p + n] == '\t');
+      };
+      bool numbers = mtl ? !word("newmtl")
+                         : word("v") || word("vt") || word("vn") || word("vp") || word("t");
+      if (!mtl && word("vw")) {
+        text[p] = '#';
+        numbers = false;
+      } else if (!mtl && word("v")) {
+        for (size_t i = p + 2; i < end; ++i) {
+          char c = char(std::tolower(static_cast<unsigned char>(text[i])));
+          if (c == 'n' || c == 'i')  // the first letter of nan or inf: no other OBJ number has one
+            return make_error(path + ": line " + std::to_string(number) +
+                              ": vertex has a NaN or infinite coordinate");
+          if (c == '#') break;
+        }
+      }
+      if (numbers && has_overlong_exponent(text, p, end))
         return make_error(path + ": line " + std::to_string(number) +
-                          ": vertex has a NaN or infinite coordinate");
-      if (c == '#') break;
+                          ": a number's exponent has 10 or more digits");
     }
+    start = end + (text.compare(end, 2, "\r\n") == 0 ? 2 : 1);
   }
   return ok_status();
 }
@@ -94,18 +143,48 @@ struct ObjFile {
   std::vector<tinyobj::material_t> materials;
 };
 
+// MTL files for tinyobjloader, relative to the OBJ's folder: only a regular file, read whole
+// under kMaxFileBytes (its own reader would follow "mtllib /dev/zero" forever, and it splits
+// the folder at ':').
+struct MtlFileReader : tinyobj::MaterialReader {
+  fs::path folder;
+  explicit MtlFileReader(fs::path f) : folder(std::move(f)) {}
+  bool operator()(const std::string& name, std::vector<tinyobj::material_t>* materials,
+                  std::map<std::string, int>* names, std::string* warn, std::string* err) override {
+    const fs::path file = fs::path(name).is_absolute() || folder.empty() ? fs::path(name) : folder / name;
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec)) {
+      if (warn) *warn += "material file " + file.string() + " not found or not a regular file\n";
+      return false;
+    }
+    auto bytes = read_file_bytes(file.string());
+    if (!bytes) {
+      if (warn) *warn += bytes.error() + "\n";
+      return false;
+    }
+    std::string text(bytes->begin(), bytes->end());
+    if (Status s = prepare_obj_text(file.string(), text, /*mtl=*/true); !s) {
+      if (warn) *warn += s.error() + "\n";
+      return false;
+    }
+    std::istringstream in(text);
+    tinyobj::LoadMtl(names, materials, &in, warn, err);
+    return true;
+  }
+};
+
 // Parses the file and its MTL files (relative to `folder`). tinyobjloader's warnings are
 // passed on, except the index-range ones: check_face_indices reports those as errors,
 // naming the face.
-Status parse_obj(const std::string& path, const fs::path& folder, ObjFile& obj,
-                 std::vector<std::string>* warnings) {
+Status parse_obj(const std::string& path, const std::string& text, const fs::path& folder,
+                 ObjFile& obj, std::vector<std::string>* warnings) {
   std::string warn, err;
-  std::string mtl_dir = folder.empty() ? std::string() : folder.string() + "/";
+  std::istringstream in(text);
+  MtlFileReader mtl_reader(folder);
   // triangulate = false: we triangulate (and check every index) ourselves, since
   // tinyobjloader silently drops quads with bad indices and keeps bad triangles.
-  bool ok = tinyobj::LoadObj(&obj.attrib, &obj.shapes, &obj.materials, &warn, &err, path.c_str(),
-                             mtl_dir.c_str(),
-                             /*triangulate=*/false, /*default_vcols_fallback=*/false);
+  bool ok = tinyobj::LoadObj(&obj.attrib, &obj.shapes, &obj.materials, &warn, &err, &in,
+                             &mtl_reader, /*triangulate=*/false, /*default_vcols_fallback=*/false);
   if (!ok) {
     std::string why = one_line(err);
     return make_error(path + ": " + (why.empty() ? "cannot parse OBJ" : why));
@@ -285,16 +364,14 @@ Status add_shape(const std::string& path, const ObjFile& obj, const tinyobj::sha
 
 }  // namespace
 
-Status load_obj(const std::string& path, Scene& scene, std::vector<std::string>* warnings) {
+Status load_obj(const std::string& path, const unsigned char* bytes, size_t size, Scene& scene,
+                std::vector<std::string>* warnings) {
   // Check the file, then parse it.
-  std::error_code ec;
-  auto size = fs::file_size(path, ec);
-  if (ec) return make_error(path + ": cannot open");
-  if (size == 0) return make_error(path + ": empty file");
-  if (Status st = check_obj_vertex_numbers(path); !st) return st;
+  std::string text(reinterpret_cast<const char*>(bytes), size);
+  if (Status st = prepare_obj_text(path, text); !st) return st;
   const fs::path folder = fs::path(path).parent_path();
   ObjFile obj;
-  if (Status st = parse_obj(path, folder, obj, warnings); !st) return st;
+  if (Status st = parse_obj(path, text, folder, obj, warnings); !st) return st;
 
   // Materials and their textures.
   ObjTextureMaps maps{path, folder, scene, warnings, {}};

@@ -13,6 +13,12 @@ namespace rlab::scene_io_detail {
 
 // tinygltf takes sizes as unsigned int; 2 GiB is far above any lab scene.
 inline constexpr uint64_t kMaxFileBytes = uint64_t(1) << 31;
+// What one loaded scene may hold, over every instance of every mesh (glTF nodes may share a
+// mesh: a few hundred bytes of hierarchy can instance it a million times). 2^25 is over three
+// times the 10-million-triangle scenes the renderers are sized for; a Mesh costs about 32
+// bytes a vertex and 12 a triangle, so the cap keeps a scene near 2 GiB.
+inline constexpr uint64_t kMaxSceneTriangles = uint64_t(1) << 25;
+inline constexpr uint64_t kMaxSceneVertices = uint64_t(1) << 25;
 // Blinn-Phong exponent range for loaded materials (glTF's mapping and OBJ's Ns).
 inline constexpr float kMinShininess = 1.0f;
 inline constexpr float kMaxShininess = 1000.0f;
@@ -20,9 +26,12 @@ inline constexpr float kMaxShininess = 1000.0f;
 // The loaders, one per format (gltf_loader.cpp, obj_loader.cpp). They fill `scene` (meshes,
 // materials, textures, camera, lights); load_scene_file() does the rest (normals, defaults,
 // validate()). Errors name the path.
-Status load_gltf(const std::string& path, bool binary, Scene& scene,
-                 std::vector<std::string>* warnings);
-Status load_obj(const std::string& path, Scene& scene, std::vector<std::string>* warnings);
+// `bytes` is the whole file (non-empty, under kMaxFileBytes); `path` names it in messages
+// and its folder holds the relative resources.
+Status load_gltf(const std::string& path, const unsigned char* bytes, size_t size, bool binary,
+                 Scene& scene, std::vector<std::string>* warnings);
+Status load_obj(const std::string& path, const unsigned char* bytes, size_t size, Scene& scene,
+                std::vector<std::string>* warnings);
 
 // Messages are one line: names from the file (mesh, material, image) may hold any byte.
 std::string printable(std::string s);

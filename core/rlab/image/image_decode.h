@@ -1,0 +1,66 @@
+// Encoded image bytes from an untrusted source (PNG, JPEG, Radiance HDR, ... as stb_image
+// reads them): the header is read and checked before any pixel buffer is allocated.
+//
+// Sources: stb_image 2.x (stbi_info_from_memory parses the header alone); RFC 1951 (deflate
+// expands at most 1032:1, which bounds how many pixels a PNG's bytes can describe); ITU-T
+// T.81 (JPEG) B.2.4.2 (the DHT segment); G. Ward, "Real Pixels", Graphics Gems II (1991)
+// (Radiance RGBE and its run-length scanlines).
+//
+// The numeric contract (checked by inspect_encoded_image, no pixel decoded yet):
+//  - both sides in 1..kMaxImageSide;
+//  - at most kMaxPixelsPerByte pixels per byte of input. The densest file stb_image reads
+//    is a 1-bit PNG of one colour: 8 pixels a byte behind deflate's 1032:1, about 8256
+//    pixels a byte (Softimage PIC runs: at most about 13100). A header that declares more
+//    (a 100-byte PNG claiming 16384 x 16384) cannot be honest and is refused, so a short
+//    hostile file never makes the decoder reserve gigabytes (Radiance HDR: at most
+//    kMaxHdrPixelsPerByte).
+//  - JPEG Huffman tables of at most 256 codes (T.81 B.2.4.2), which Debian's stb_image
+//    does not check before writing them into a 257-byte table;
+//  - Radiance HDR run-length scanlines without a count of 0, on which stb_image loops
+//    forever (a truncated file reads as zeros);
+//  - no 16-bit PNM, whose buffer Debian's stb_image sizes for 8 bits; no PNG whose first
+//    IDAT chunk is empty (stb_image copies it to a null pointer) or whose IDAT chunk runs
+//    past the end of the file (stb_image reserves the declared length first); no PNM
+//    header number of more than 9 digits (stb_image overflows an int on it).
+// Messages carry no file name: the caller prefixes its own ("path: ..." or the texture's).
+#pragma once
+
+#include <rlab/base/expected.h>
+#include <rlab/image/image.h>
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+
+namespace rlab {
+
+inline constexpr uint64_t kMaxPixelsPerByte = 16384;
+// Radiance HDR holds at most 127 values of one channel in a 2-byte run, 4 channels a pixel:
+// under 16 pixels a byte (flat scanlines: 1 pixel per 4 bytes). stb_image reads a cut file's
+// missing pixels as zeros, so without this bound 1 KB could "decode" to 16 million pixels.
+inline constexpr uint64_t kMaxHdrPixelsPerByte = 16;
+
+struct EncodedImageInfo {
+  int width = 0;
+  int height = 0;
+  int channels = 0;        // as stored in the file (1..4)
+  bool hdr = false;        // Radiance HDR: linear floats
+  bool sixteen_bit = false;
+};
+
+// Errors: "not an image stb_image can read (reason)", "WxH image exceeds 16384 pixels per side",
+// "header declares WxH pixels, more than N bytes can hold (truncated or corrupt file?)",
+// "corrupt JPEG: a Huffman table declares N codes (at most 256)",
+// "corrupt HDR: scanline R has a run-length count of 0 (truncated file?)".
+Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size);
+
+// stb_image's last failure reason as printable text ("unknown" when it has none). Some
+// reasons quote bytes of the file (an unknown PNG chunk's type: fuzz_image found one with a
+// newline in it); those are shown as '?', so a message stays one line.
+std::string decoder_failure_reason();
+
+// The whole file, for the decoders above: "path: cannot open", "path: N bytes is too large
+// for an image (limit 2 GiB)", "path: read error".
+Expected<Bytes> read_file_bytes_limited(const std::string& path);
+
+}  // namespace rlab
