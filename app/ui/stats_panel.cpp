@@ -165,7 +165,11 @@ void StatsPanel::draw_slot_stats(const Slot& slot) {
 
 void StatsPanel::draw_cpu_times(const Slot& slot) {
   // One row per stage with a bar of its share of the total.
-  if (!ImGui::BeginTable("times", 2, ImGuiTableFlags_SizingStretchProp)) return;
+  // Fixed widths: proportional stretching took its weights from the first frame's contents,
+  // and a slot whose first frame came late kept a one-letter stage column.
+  if (!ImGui::BeginTable("times", 2, ImGuiTableFlags_SizingFixedFit)) return;
+  ImGui::TableSetupColumn("stage", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("render() wall  ").x);
+  ImGui::TableSetupColumn("time", ImGuiTableColumnFlags_WidthFixed, ImGui::CalcTextSize("00000.00 ms").x + 90.0f);
   auto row = [](const char* name, double ms, double total) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
