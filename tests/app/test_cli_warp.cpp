@@ -135,7 +135,7 @@ TEST_CASE("render --warp flags: bad input is one line, exit 2 or 1, no files") {
   r = test::run_renderlab("render --width 64 --height 36 --warp-from " + (dir / "bad.json").string() + out);
   CHECK(r.exit_code == 1);
   CHECK(test::line_count(r.err) == 1);
-  CHECK(r.err.find("camera: near 200") != std::string::npos);
+  CHECK(r.err.find("camera needs 0 < near < far (near 200") != std::string::npos);
   CHECK_FALSE(fs::exists(dir / "out" / "render.json"));
 }
 

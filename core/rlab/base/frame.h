@@ -32,6 +32,21 @@ struct Counters {
   uint64_t pixels_covered = 0;
 };
 
+// Every counter of c added to `to` (the supersampling passes' sums).
+inline void add_counters(Counters& to, const Counters& c) {
+  to.triangles_in += c.triangles_in;
+  to.triangles_culled += c.triangles_culled;
+  to.triangles_degenerate += c.triangles_degenerate;
+  to.triangles_outside += c.triangles_outside;
+  to.triangles_clipped += c.triangles_clipped;
+  to.triangles_rasterized += c.triangles_rasterized;
+  to.pixels_tested += c.pixels_tested;
+  to.pixels_inside += c.pixels_inside;
+  to.depth_passed += c.depth_passed;
+  to.depth_failed += c.depth_failed;
+  to.pixels_covered += c.pixels_covered;
+}
+
 struct StageTimes {
   double vertex_ms = 0;  // model -> clip space for every vertex
   double setup_ms = 0;   // culling, clipping, snapping, edge functions, binning

@@ -14,19 +14,6 @@ namespace {
 
 constexpr double kMaxKeptBytes = 1024.0 * 1024.0 * 1024.0;  // the passes' colour kept for the resolve
 
-void add_counters(Counters& to, const Counters& c) {
-  to.triangles_in += c.triangles_in;
-  to.triangles_culled += c.triangles_culled;
-  to.triangles_degenerate += c.triangles_degenerate;
-  to.triangles_outside += c.triangles_outside;
-  to.triangles_clipped += c.triangles_clipped;
-  to.triangles_rasterized += c.triangles_rasterized;
-  to.pixels_tested += c.pixels_tested;
-  to.pixels_inside += c.pixels_inside;
-  to.depth_passed += c.depth_passed;
-  to.depth_failed += c.depth_failed;
-  to.pixels_covered += c.pixels_covered;
-}
 
 }  // namespace
 

@@ -39,19 +39,6 @@ int rate_of(const Eccentricity& e, int x, int y) {
   return c >= e.cos_fovea ? 16 : c >= e.cos_ring ? 4 : 1;
 }
 
-void add_counters(Counters& to, const Counters& c) {
-  to.triangles_in += c.triangles_in;
-  to.triangles_culled += c.triangles_culled;
-  to.triangles_degenerate += c.triangles_degenerate;
-  to.triangles_outside += c.triangles_outside;
-  to.triangles_clipped += c.triangles_clipped;
-  to.triangles_rasterized += c.triangles_rasterized;
-  to.pixels_tested += c.pixels_tested;
-  to.pixels_inside += c.pixels_inside;
-  to.depth_passed += c.depth_passed;
-  to.depth_failed += c.depth_failed;
-  to.pixels_covered += c.pixels_covered;
-}
 
 }  // namespace
 
