@@ -88,6 +88,7 @@ int bench_panorama(const std::vector<std::string>& args) {
   Expected<Scene> scene = cli::load_scene(o.scene, &warnings);
   if (!scene.ok()) return usage_error(scene.error());
   const Camera camera = cli::scene_camera(*scene);
+  const float scene_size = glm::length(flatten(*scene).bounds.extent());
   RenderSettings s;
   s.width = o.width;
   s.height = o.height;
@@ -145,7 +146,7 @@ int bench_panorama(const std::vector<std::string>& args) {
     std::map<std::string, plot::Series> by_rig;
     // A real rig's lenses sit off its centre (radius): 0.2 % of the scene's size, 9 cm in the
     // showcase; the ring of 4 + up + down is the cube, so it is left out.
-    const float lens_radius = 0.002f * glm::length(flatten(*scene).bounds.extent());
+    const float lens_radius = 0.002f * scene_size;
     for (float fov : {90.0f, 95.0f, 100.0f, 110.0f, 120.0f, 135.0f}) rigs.push_back({"cube", 6, fov});
     for (float fov : {90.0f, 95.0f, 100.0f, 110.0f, 120.0f, 135.0f}) rigs.push_back({"cube", 6, fov, lens_radius});
     for (int views : {6, 8, 12})
@@ -197,7 +198,7 @@ int bench_panorama(const std::vector<std::string>& args) {
   if (part("parallax")) {
     std::ofstream csv(o.out + "/panorama_parallax.csv");
     csv << "direction,distance,relative_distance,rmse,rmse_reprojected,holes\n";
-    const float size = glm::length(flatten(*scene).bounds.extent());
+    const float size = scene_size;
     const Vec3 dirs[3] = {camera_forward(camera), camera_right(camera), camera_up(camera)};
     const char* names[3] = {"forward", "sideways", "up"};
     std::printf("parallax (photosphere at the eye vs the z-buffer from a moved eye; scene size %.2f):\n", size);

@@ -86,9 +86,10 @@ Expected<Moviesphere> capture_moviesphere(const AnimatedScene& scene, Vec3 eye, 
     }
     if (!frame.ok()) return make_error(frame.error());
     capture_ms += ms_since(t0);
-    if (movie.measure) {
-      Expected<ScenePanorama> truth =
-          movie.method == MovieMethod::raycast ? frame : raycast_equirect(scene(t), eye, movie.height, settings);
+    if (movie.measure && movie.method == MovieMethod::raycast) {
+      out.rmse.push_back(0.0);  // the ray cast is its own truth
+    } else if (movie.measure) {
+      Expected<ScenePanorama> truth = raycast_equirect(scene(t), eye, movie.height, settings);
       if (!truth.ok()) return make_error(truth.error());
       out.rmse.push_back(panorama_rmse(frame->color, truth->color));
     }
