@@ -1,6 +1,6 @@
-// `renderlab simplify MESH (--ratio R | --target N | --error E) --out FILE.obj [--json FILE]`:
+// `renderlab simplify MESH (--ratio R | --target N | --error E) --out FILE.obj|FILE.glb [--json FILE]`:
 // quadric-error simplification (core/rlab/simplify, docs/simplify.md) of a course mesh or a
-// mesh file, written as OBJ + MTL, with its figures (triangles, time, quadric error, measured
+// mesh file, written as OBJ + MTL or as binary glTF (core/rlab/scene/gltf_writer.h), with its figures (triangles, time, quadric error, measured
 // Hausdorff and mean distance) on stdout and in the JSON.
 #include "commands.h"
 #include "options.h"
@@ -8,6 +8,7 @@
 
 #include <rlab/base/timing.h>
 #include <rlab/image/image.h>
+#include <rlab/scene/gltf_writer.h>
 #include <rlab/scene/obj_writer.h>
 #include <rlab/simplify/mesh_distance.h>
 #include <rlab/simplify/simplify.h>
@@ -22,12 +23,14 @@ namespace rlab::cli {
 namespace {
 
 const char* kSimplifyHelp =
-    "usage: renderlab simplify MESH (--ratio R | --target N | --error E) --out FILE.obj [--json FILE]\n"
-    "                          [--samples N]\n\n"
+    "usage: renderlab simplify MESH (--ratio R | --target N | --error E) --out FILE.obj|FILE.glb\n"
+    "                          [--json FILE]"
+    " [--samples N]\n\n"
     "Simplifies MESH (a mesh in assets/models by name, e.g. stanford-bunny, spot; a built-in scene;\n"
     "or a .gltf/.glb/.obj file) by quadric-error edge collapse (Garland & Heckbert 1997), keeping\n"
     "boundaries, uv/normal/material seams and the corners where they meet, and writes FILE.obj with\n"
-    "FILE.mtl beside it (world space, one group per material; textures are not written).\n"
+    "FILE.mtl beside it, or a binary glTF FILE.glb (world space, one group / one mesh per material;\n"
+    "textures are not written).\n"
     "  --ratio R    keep R of the triangles, 0 < R <= 1\n"
     "  --target N   keep N triangles (N >= 1)\n"
     "  --error E    collapse while the error stays within E of the bounding-box diagonal\n"
@@ -85,11 +88,11 @@ int run_simplify(const std::vector<std::string>& args) {
   if (mesh_name.empty()) return fail("simplify: no MESH given (simplify --help)", 2);
   if (!options.ratio && !options.target_triangles && !options.max_error)
     return fail("simplify: give --ratio R, --target N or --error E", 2);
-  if (out.empty()) return fail("simplify: no --out FILE.obj given", 2);
+  if (out.empty()) return fail("simplify: no --out FILE.obj or FILE.glb given", 2);
   std::string ext = std::filesystem::path(out).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
-  if (ext != ".obj")
-    return fail("--out: '" + out + "': only .obj is written (renderlab has no glTF writer; .glb is not supported yet)", 2);
+  if (ext != ".obj" && ext != ".glb")
+    return fail("--out: '" + out + "': only .obj (with its .mtl) and .glb are written", 2);
 
   std::vector<std::string> warnings;
   auto scene = load_scene(mesh_name, &warnings);
@@ -106,10 +109,16 @@ int run_simplify(const std::vector<std::string>& args) {
   if (!distance) return fail(distance.error(), 1);
 
   std::vector<Mesh> parts = simp::split_by_material(*result);
-  std::string mtl_path = std::filesystem::path(out).replace_extension(".mtl").string();
-  ObjText text = encode_obj(parts, scene->materials, std::filesystem::path(mtl_path).filename().string());
-  std::vector<FileContent> files = {{out, Bytes(text.obj.begin(), text.obj.end())},
-                                    {mtl_path, Bytes(text.mtl.begin(), text.mtl.end())}};
+  std::vector<FileContent> files;
+  if (ext == ".glb") {
+    auto glb = encode_glb(parts, scene->materials);
+    if (!glb) return fail(out + ": " + glb.error(), 1);
+    files.push_back({out, std::move(*glb)});
+  } else {
+    std::string mtl_path = std::filesystem::path(out).replace_extension(".mtl").string();
+    ObjText text = encode_obj(parts, scene->materials, std::filesystem::path(mtl_path).filename().string());
+    files = {{out, Bytes(text.obj.begin(), text.obj.end())}, {mtl_path, Bytes(text.mtl.begin(), text.mtl.end())}};
+  }
   double diagonal = result->diagonal > 0 ? result->diagonal : 1.0;
   nlohmann::json j = {{"mesh", mesh_name},
                       {"out", out},

@@ -1,4 +1,4 @@
-// `renderlab simplify` end to end: the OBJ it writes loads back with the triangle count its
+// `renderlab simplify` end to end: the OBJ (or .glb) it writes loads back with the triangle count its
 // JSON claims; bad flags and meshes fail with one line and write nothing.
 #include "../test_support.h"
 #include "cli_support.h"
@@ -46,6 +46,22 @@ TEST_CASE("simplify writes an OBJ with the triangles its JSON reports") {
   CHECK(warnings.empty());
 }
 
+TEST_CASE("simplify --out FILE.glb writes a binary glTF that loads back with those triangles") {
+  auto dir = test::temp_dir("cli_simplify_glb");
+  auto r = test::run_renderlab("simplify spot --ratio 0.25 --samples 2000 --out " + (dir / "spot.glb").string() +
+                               " --json " + (dir / "spot.json").string());
+  INFO(r.err);
+  REQUIRE(r.exit_code == 0);
+  std::ifstream in(dir / "spot.json");
+  nlohmann::json j = nlohmann::json::parse(in);
+  std::vector<std::string> warnings;
+  auto back = load_scene_file((dir / "spot.glb").string(), &warnings);
+  REQUIRE(back);
+  CHECK(triangle_count(*back) == j["triangles_out"].get<size_t>());
+  CHECK(warnings.empty());
+  CHECK_FALSE(fs::exists(dir / "spot.mtl"));  // a .glb is one file
+}
+
 TEST_CASE("simplify: bad flags and meshes get one line and no file") {
   auto dir = test::temp_dir("cli_simplify_bad");
   std::string out = " --out " + (dir / "x.obj").string();
@@ -58,7 +74,7 @@ TEST_CASE("simplify: bad flags and meshes get one line and no file") {
                         Case{"simplify spot --ratio 1.5" + out, 2, "--ratio"},
                         Case{"simplify spot" + out, 2, "--ratio R, --target N or --error E"},
                         Case{"simplify spot --target 0" + out, 2, "--target"},
-                        Case{"simplify spot --ratio 0.5 --out " + (dir / "x.glb").string(), 2, "only .obj"},
+                        Case{"simplify spot --ratio 0.5 --out " + (dir / "x.ply").string(), 2, "only .obj"},
                         Case{"simplify no-such-mesh --ratio 0.5" + out, 1, "no-such-mesh"},
                         Case{"simplify spot --ratio 0.5 --bogus 1" + out, 2, "--bogus"}}) {
     auto r = test::run_renderlab(c.args);

@@ -67,6 +67,17 @@ struct MinHeap {
     }
     v[i] = e;
   }
+  // The smallest cost below the top (the top's children): what a replaced top competes with.
+  float second_cost() const {
+    float c = INFINITY;
+    for (size_t i = 1; i < std::min<size_t>(5, v.size()); ++i) c = std::min(c, v[i].cost);
+    return c;
+  }
+  // pop() then push(e) in one sift.
+  void replace_top(const HeapEntry& e) {
+    v.front() = e;
+    sift_down(0);
+  }
   HeapEntry pop() {
     HeapEntry top = v.front();
     v.front() = v.back();
@@ -115,7 +126,7 @@ struct Simplifier {
   struct Vertex {
     Quadric quadric;
     glm::dvec3 pos;
-    uint32_t head = kNone;     // the first corner at it (a list through Corner::next)
+    uint32_t adj_begin = 0, adj_count = 0;  // its triangles: adj[adj_begin, + adj_count), dead ones included until walked
     std::array<uint32_t, 2> border_nbr{kNone, kNone};  // border vertices: the two border neighbours
     Kind kind = Kind::interior;
     Vec3 normal{0.0f};  // the normal of the position's first wedge (the normal penalty's)
@@ -131,16 +142,21 @@ struct Simplifier {
   // Corners: corner 3 t + i is triangle t's i-th; its wedge and position (cor[3 t].p = kNone:
   // triangle t is gone).
   struct Corner {
-    uint32_t p;     // position
-    uint32_t w;     // wedge
-    uint32_t next;  // the next corner at the same position, or kNone
+    uint32_t p;  // position
+    uint32_t w;  // wedge
   };
-  std::vector<Corner> cor;  // a triangle's three corners share one or two cache lines
+  std::vector<Corner> cor;  // a triangle's three corners share one cache line (mostly)
+  // The triangles at each position, contiguous: built once by a counting sort; a collapse
+  // writes the kept position's merged list at the end (or extends it in place when it is
+  // already last), so no walk follows pointers. Grows by about a valence per collapse.
+  std::vector<uint32_t> adj;
   std::vector<glm::dvec3> source_normal;  // unit normal of the input triangle
   size_t alive_count = 0;
   MinHeap heap;
   // Scratch.
-  std::vector<uint32_t> nbr_a, nbr_b, shared, opposite;
+  std::vector<uint32_t> shared, opposite, tris_r, tris_k;
+  std::vector<uint32_t> mark;  // per position, the link condition's (see collapse)
+  uint32_t tick = 0;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
 
   uint32_t find(uint32_t v) {
@@ -154,19 +170,19 @@ struct Simplifier {
     if (vx[b].kind == Kind::border) return vx[b].border_nbr[0] == a || vx[b].border_nbr[1] == a;
     return false;  // both locked or interior: never collapsed along a border anyway
   }
-  // Calls f(t) for each live triangle at v, unlinking the corners of dead ones on the way.
+  // Calls f(t) for each live triangle at v, dropping dead ones from its list on the way
+  // (f must not touch adj).
   template <class F>
   void each_triangle(uint32_t v, F&& f) {
-    uint32_t* link = &vx[v].head;
-    while (*link != kNone) {
-      uint32_t c = *link;
-      if (!alive(c / 3)) {
-        *link = cor[c].next;
-        continue;
-      }
-      f(c / 3);
-      link = &cor[c].next;
+    uint32_t* list = adj.data() + vx[v].adj_begin;
+    uint32_t n = vx[v].adj_count, m = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+      uint32_t t = list[i];
+      if (!alive(t)) continue;
+      list[m++] = t;
+      f(t);
     }
+    vx[v].adj_count = m;
   }
 
   // The candidates of edge (a, b), cheapest first (empty: neither end may move).
@@ -201,31 +217,17 @@ struct Simplifier {
     return n;
   }
 
-  // Adds edge (a, b)'s candidate `option` to the heap.
-  void push(uint32_t a, uint32_t b, int option) {
-    Candidate c[3];
-    int n = candidates(a, b, c);
-    if (option >= n) return;
-    heap.push({float(c[option].cost), a, b, ((version[a] + version[b]) << 2 | uint32_t(option))});
-  }
-
-  // The positions around v (not v), sorted, from its live triangles.
-  void neighbours(uint32_t v, std::vector<uint32_t>& out) {
+  // The live triangles at v, into out (unlinking dead corners on the way).
+  void triangles_at(uint32_t v, std::vector<uint32_t>& out) {
     out.clear();
-    each_triangle(v, [&](uint32_t t) {
-      for (int i = 0; i < 3; ++i)
-        if (cor[3 * t + i].p != v) out.push_back(cor[3 * t + i].p);
-    });
-    std::sort(out.begin(), out.end());
-    out.erase(std::unique(out.begin(), out.end()), out.end());
+    each_triangle(v, [&](uint32_t t) { out.push_back(t); });
   }
 
-  // Would moving the triangles of v (except those on the edge with `other`) to v at x flip or
-  // degenerate one?
-  bool folds(uint32_t v, uint32_t other, const glm::dvec3& x) {
-    bool bad = false;
-    each_triangle(v, [&](uint32_t t) {
-      if (bad || has(t, other)) return;
+  // Would moving the triangles `tris` of v (except those on the edge with `other`) to v at x
+  // flip or degenerate one?
+  bool folds(const std::vector<uint32_t>& tris, uint32_t v, uint32_t other, const glm::dvec3& x) const {
+    for (uint32_t t : tris) {
+      if (has(t, other)) continue;
       glm::dvec3 q[3], r[3];
       for (int i = 0; i < 3; ++i) q[i] = r[i] = vx[cor[3 * t + i].p].pos;
       for (int i = 0; i < 3; ++i)
@@ -235,46 +237,54 @@ struct Simplifier {
       double longest = std::max({glm::dot(r[1] - r[0], r[1] - r[0]), glm::dot(r[2] - r[1], r[2] - r[1]),
                                  glm::dot(r[0] - r[2], r[0] - r[2])});
       double len1 = glm::length(n1);
-      bad = !(len1 > 1e-6 * longest)                 // (almost) degenerate
-            || glm::dot(n0, n1) <= 0.0               // turned by 90 degrees or more
-            || glm::dot(source_normal[t], n1) <= 0.0;  // folded against its source
-    });
-    return bad;
+      if (!(len1 > 1e-6 * longest)                   // (almost) degenerate
+          || glm::dot(n0, n1) <= 0.0                 // turned by 90 degrees or more
+          || glm::dot(source_normal[t], n1) <= 0.0)  // folded against its source
+        return true;
+    }
+    return false;
   }
 
   // Tries candidate c of (a, b); true when collapsed.
   bool collapse(uint32_t a, uint32_t b, const Candidate& c) {
     uint32_t r = c.move == Move::b_onto_a ? b : a;  // removed
     uint32_t k = r == a ? b : a;                    // kept
+    // The live triangles at both ends, gathered once (the lists are walked once each).
+    triangles_at(r, tris_r);
     // The triangles on the edge and their opposite positions.
     shared.clear();
     opposite.clear();
-    each_triangle(r, [&](uint32_t t) {
-      if (!has(t, k)) return;
+    for (uint32_t t : tris_r) {
+      if (!has(t, k)) continue;
       shared.push_back(t);
       for (int i = 0; i < 3; ++i)
         if (cor[3 * t + i].p != r && cor[3 * t + i].p != k) opposite.push_back(cor[3 * t + i].p);
-    });
+    }
     if (shared.empty()) return false;  // no longer an edge
     std::sort(opposite.begin(), opposite.end());
     opposite.erase(std::unique(opposite.begin(), opposite.end()), opposite.end());
+    triangles_at(k, tris_k);
     // Link condition (Dey et al. 1999; Hoppe et al. 1993): the common neighbours of r and k
-    // are exactly the opposite positions of the edge's triangles.
-    neighbours(r, nbr_a);
-    neighbours(k, nbr_b);
+    // are exactly the opposite positions of the edge's triangles. Counted with a mark per
+    // position (no neighbour lists, no sort): mark == tick, a neighbour of r; tick + 1, also
+    // a neighbour of k, counted once.
+    if (tick >= 0xFFFFFFF0u) std::fill(mark.begin(), mark.end(), 0u), tick = 0;
+    tick += 2;
+    for (uint32_t t : tris_r)
+      for (int i = 0; i < 3; ++i)
+        if (cor[3 * t + i].p != r) mark[cor[3 * t + i].p] = tick;
     size_t common = 0;
-    for (size_t i = 0, j = 0; i < nbr_a.size() && j < nbr_b.size();) {
-      if (nbr_a[i] < nbr_b[j]) ++i;
-      else if (nbr_b[j] < nbr_a[i]) ++j;
-      else ++common, ++i, ++j;
-    }
+    for (uint32_t t : tris_k)
+      for (int i = 0; i < 3; ++i) {
+        uint32_t p = cor[3 * t + i].p;
+        if (p != k && mark[p] == tick) mark[p] = tick + 1, ++common;
+      }
     if (common != opposite.size()) return false;
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
     wedge_map.clear();
-    bool unmatched = false;
-    for (uint32_t cr = vx[r].head; cr != kNone; cr = cor[cr].next) {  // dead ones already unlinked
-      uint32_t w = cor[cr].w;
+    for (uint32_t t : tris_r) {
+      uint32_t w = cor[3 * t].p == r ? cor[3 * t].w : cor[3 * t + 1].p == r ? cor[3 * t + 1].w : cor[3 * t + 2].w;
       bool known = false;
       for (auto& m : wedge_map) known |= m.first == w;
       if (known) continue;
@@ -284,12 +294,11 @@ struct Simplifier {
           if (cor[3 * s + j].w == w)
             for (int l = 0; l < 3; ++l)
               if (cor[3 * s + l].p == k) match = cor[3 * s + l].w;
-      if (match == kNone) unmatched = true;
+      if (match == kNone) return false;
       wedge_map.push_back({w, match});
     }
-    if (unmatched) return false;
-    if (folds(r, k, c.position)) return false;
-    if (c.move == Move::both && folds(k, r, c.position)) return false;
+    if (folds(tris_r, r, k, c.position)) return false;
+    if (c.move == Move::both && folds(tris_k, k, r, c.position)) return false;
 
     // Apply.
     if (c.move == Move::both) {  // interpolate the matched wedges' attributes
@@ -305,22 +314,29 @@ struct Simplifier {
       }
     }
     for (uint32_t t : shared) cor[3 * t].p = kNone, --alive_count;
-    // r's corners move to k: new wedge and position, then r's list is put in front of k's.
-    uint32_t* link = &vx[r].head;
-    while (*link != kNone) {
-      uint32_t cr = *link;
-      if (!alive(cr / 3)) {
-        *link = cor[cr].next;
-        continue;
-      }
-      for (auto [wr, wk] : wedge_map)
-        if (cor[cr].w == wr) cor[cr].w = wk;
-      cor[cr].p = k;
-      link = &cor[cr].next;
+    // r's corners move to k (new wedge and position); k's list becomes its live triangles
+    // then r's, at the end of adj (k's list extended in place when it is already last).
+    Vertex& K = vx[k];
+    if (K.adj_begin + K.adj_count != adj.size()) {
+      uint32_t begin = uint32_t(adj.size());
+      for (uint32_t t : tris_k)
+        if (alive(t)) adj.push_back(t);
+      K.adj_begin = begin;
+    } else {
+      adj.resize(K.adj_begin);
+      for (uint32_t t : tris_k)
+        if (alive(t)) adj.push_back(t);
     }
-    *link = vx[k].head;
-    vx[k].head = vx[r].head;
-    vx[r].head = kNone;
+    for (uint32_t t : tris_r) {
+      if (!alive(t)) continue;
+      Corner& cr = cor[3 * t].p == r ? cor[3 * t] : cor[3 * t + 1].p == r ? cor[3 * t + 1] : cor[3 * t + 2];
+      for (auto [wr, wk] : wedge_map)
+        if (cr.w == wr) cr.w = wk;
+      cr.p = k;
+      adj.push_back(t);
+    }
+    K.adj_count = uint32_t(adj.size()) - K.adj_begin;
+    vx[r].adj_count = 0;
     // Border bookkeeping: r's border neighbours now border k.
     if (vx[r].kind == Kind::border) {
       for (uint32_t n : vx[r].border_nbr) {
@@ -378,6 +394,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       if (i == 0 || std::memcmp(keys[i].data(), keys[i - 1].data(), 12) != 0) g = keys[i][3];
       first[keys[i][3]] = uint32_t(g);
     }
+    S.vx.reserve(nv);
     for (size_t i = 0; i < nv; ++i) {
       if (first[i] == i) {
         wedge_pos[i] = uint32_t(S.vx.size());
@@ -404,16 +421,26 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       ++out.dropped_degenerate;
       continue;
     }
-    S.cor.insert(S.cor.end(), {{a, w[0], kNone}, {b, w[1], kNone}, {c, w[2], kNone}});
+    S.cor.insert(S.cor.end(), {{a, w[0]}, {b, w[1]}, {c, w[2]}});
     out.source_triangle.push_back(uint32_t(t));
     material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
   }
   uint32_t nt = uint32_t(S.cor.size() / 3);
   S.alive_count = nt;
   S.version.assign(np, 0);
+  S.mark.assign(np, 0);
   S.merged_into.resize(np);
   for (uint32_t v = 0; v < np; ++v) S.merged_into[v] = v;
-  for (uint32_t c = 3 * nt; c-- > 0;) S.cor[c].next = S.vx[S.cor[c].p].head, S.vx[S.cor[c].p].head = c;  // lists in corner order
+  // The triangles at each position (a counting sort, in triangle order); room for the merged
+  // lists the collapses append.
+  for (uint32_t c = 0; c < 3 * nt; ++c) ++S.vx[S.cor[c].p].adj_count;
+  for (uint32_t v = 0, sum = 0; v < np; ++v) S.vx[v].adj_begin = sum, sum += S.vx[v].adj_count, S.vx[v].adj_count = 0;
+  S.adj.reserve(6 * size_t(nt) + 64);
+  S.adj.resize(3 * size_t(nt));
+  for (uint32_t c = 0; c < 3 * nt; ++c) {
+    Simplifier::Vertex& v = S.vx[S.cor[c].p];
+    S.adj[v.adj_begin + v.adj_count++] = c / 3;
+  }
   S.source_normal.resize(nt);
   for (uint32_t t = 0; t < nt; ++t) {
     glm::dvec3 q[3] = {S.vx[S.cor[3 * t].p].pos, S.vx[S.cor[3 * t + 1].p].pos, S.vx[S.cor[3 * t + 2].p].pos};
@@ -433,11 +460,13 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
       on_edge.clear();
       bool first = true;
-      for (uint32_t c = S.vx[a].head; c != kNone; c = S.cor[c].next)
-        if (S.has(c / 3, b)) {
-          on_edge.push_back(c / 3);
-          first &= c / 3 >= t;
+      for (uint32_t j = 0; j < S.vx[a].adj_count; ++j) {
+        uint32_t u = S.adj[S.vx[a].adj_begin + j];
+        if (S.has(u, b)) {
+          on_edge.push_back(u);
+          first &= u >= t;
         }
+      }
       if (!first) continue;
       bool border = false;
       if (on_edge.size() >= 3) {
@@ -487,32 +516,45 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   double max_cost = options.max_error ? std::pow(*options.max_error * out.diagonal, 2) : INFINITY;
   double worst = 0;
   while (!S.heap.empty() && S.alive_count > target) {
-    HeapEntry h = S.heap.pop();
+    const HeapEntry h = S.heap.top();  // stays on top until decided (collapse() leaves the heap alone)
     // Lazy invalidation: an entry whose endpoints changed since it was pushed (a version moved
-    // on, or an endpoint was merged away) is evaluated again and pushed back; only an
-    // up-to-date entry collapses. Edges survive collapses (r's edges become k's), so the
-    // entries of r's edges stand for the new edges of k.
+    // on, or an endpoint was merged away) is evaluated again and put back; only an up-to-date
+    // entry collapses. Edges survive collapses (r's edges become k's), so the entries of r's
+    // edges stand for the new edges of k.
     uint32_t a = S.find(h.a), b = S.find(h.b);
-    if (a == b) continue;
+    if (a == b) {
+      S.heap.pop();
+      continue;
+    }
     Candidate c[3];
     int n = S.candidates(a, b, c);
     int option = h.option();
-    if (a != h.a || b != h.b || S.version[a] + S.version[b] != h.stamp()) {
-      // Stale: collapse now only if its fresh cost still comes first, else push it back.
-      if (n == 0) continue;
+    const uint32_t stamp = S.version[a] + S.version[b];
+    if (a != h.a || b != h.b || stamp != h.stamp()) {
+      // Stale: collapse now only if its fresh cost still comes first, else put it back.
+      if (n == 0) {
+        S.heap.pop();
+        continue;
+      }
       option = 0;
-      if (!S.heap.empty() && float(c[0].cost) > S.heap.top().cost) {
-        S.heap.push({float(c[0].cost), a, b, (S.version[a] + S.version[b]) << 2});
+      if (float(c[0].cost) > S.heap.second_cost()) {
+        S.heap.replace_top({float(c[0].cost), a, b, stamp << 2});
         continue;
       }
     }
-    if (option >= n) continue;
+    if (option >= n) {
+      S.heap.pop();
+      continue;
+    }
     if (c[option].error > max_cost) break;  // (nearly: the order includes the normal penalty)
     if (S.collapse(a, b, c[option])) {
+      S.heap.pop();
       ++out.collapses;
       worst = std::max(worst, c[option].error);
+    } else if (option + 1 < n) {  // the next candidate of this edge, at its own cost
+      S.heap.replace_top({float(c[option + 1].cost), a, b, stamp << 2 | uint32_t(option + 1)});
     } else {
-      S.push(a, b, option + 1);  // the next candidate of this edge, at its own cost
+      S.heap.pop();
     }
   }
   out.error = out.diagonal > 0 ? std::sqrt(worst) / out.diagonal : 0.0;
