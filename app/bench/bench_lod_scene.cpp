@@ -1,7 +1,8 @@
 // `renderlab bench lod-scene`: the lod-field scene (core/rlab/simplify/lod_field.h) with the
 // z-buffer, levels of detail off, at one level for all, auto by projected pixel error (Luebke
 // et al. 2003 ch. 4) and within a frame budget (Funkhouser & Sequin 1993): frame time, FPS and
-// image RMSE against LOD off. Writes DIR/lod_scene.csv and DIR/lod_scene.png (frame time
+// image RMSE against LOD off; the chains go down to 0.2 % (--levels 10), where the far field's
+// objects, a few pixels tall, still meet 1 px. Writes DIR/lod_scene.csv and DIR/lod_scene.png (frame time
 // against RMSE, the 11.1 ms line).
 //
 // Timing: the machine is shared, so a frame's time is the process CPU time
@@ -52,11 +53,14 @@ int bench_lod_scene(const std::vector<std::string>& args) {
   settings.threads = 1;
   int frames = 3;
   double budget_ms = 11.1;
-  int levels = 5;
+  // 10 levels: 100 % down to 0.2 % (halvings). The far field's objects are a few pixels to a
+  // few tens of pixels tall; at the 6.25 % of 5 levels they were the frame (lod-field auto 1 px:
+  // 89k triangles with 7 levels, 40-44k with 9 or 10, where 11.1 ms allows about 50k).
+  int levels = 10;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--help") {
       std::printf("renderlab bench lod-scene [--out DIR] [--frames N] [--threads N] [--budget MS] [--levels N]\n"
-                  "  lod-field at 960x540, z-buffer: LOD off, each level (N: 5 = 100..6.25 %%, each more halves), auto 0.5/1/2/4 px, budget MS (11.1):\n"
+                  "  lod-field at 960x540, z-buffer: LOD off, each level (N: default 10 = 100..0.2 %%, halvings), auto 0.5/1/2/4 px, budget MS (11.1):\n"
                   "  CPU ms per frame (process CPU time, --threads 1 by default), FPS, RMSE against off;\n"
                   "  writes DIR/lod_scene.csv and DIR/lod_scene.png\n");
       return 0;
