@@ -56,7 +56,7 @@ int bench_lod_scene(const std::vector<std::string>& args) {
   // 10 levels: 100 % down to 0.2 % (halvings). The far field's objects are a few pixels to a
   // few tens of pixels tall; at the 6.25 % of 5 levels they were the frame (lod-field auto 1 px:
   // 89k triangles with 7 levels, 40-44k with 9 or 10, where 11.1 ms allows about 50k).
-  int levels = 10;
+  int levels = cli::kLodLevels;
   for (size_t i = 0; i < args.size(); ++i) {
     if (args[i] == "--help") {
       std::printf("renderlab bench lod-scene [--out DIR] [--frames N] [--threads N] [--budget MS] [--levels N]\n"

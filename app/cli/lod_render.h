@@ -39,10 +39,14 @@ struct LodRenderer {
   std::vector<int> applied;  // the levels r.work holds (only changed objects are copied)
 };
 
-// Builds the chains (levels: 5 is lod.h's default 100..6.25 %; each more halves again);
-// with timer, fits the cost model from frames at the three coarsest uniform levels (the
-// fastest of three each).
-Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* timer, int levels = 5);
+// The chains' depth for render, the app and bench lod-scene: 100 % down to 0.2 % by halvings.
+// A far object a few pixels tall meets 1 px only at 0.4-0.2 %; with 5 levels (down to 6.25 %)
+// the lod-field's far objects were most of the frame (36 FPS at auto 1 px against 104 with 10).
+inline constexpr int kLodLevels = 10;
+
+// Builds the chains (levels halvings from 100 %); with timer, fits the cost model from frames
+// at the three coarsest uniform levels (the fastest of three each).
+Expected<LodRenderer> make_lod_renderer(const Scene& scene, const FrameTimer* timer, int levels = kLodLevels);
 
 // Selects the levels for camera and image height, then fills r.work. off: level 0.
 void select_lod(LodRenderer& r, const Scene& scene, const Camera& camera, int image_height, const LodMode& mode);

@@ -207,11 +207,11 @@ const std::vector<Flag>& flags() {
        set_frames},
       {"--out", "DIR", "output folder for color.png, depth.pfm, depth.png, ids.u32, render.json; default out", false,
        [](O& o, S v) { o.out_dir = v; return ok_status(); }},
-      {"--lod", "auto|N", "levels of detail per mesh (chains of 100..6.25 %): auto by projected pixel error, or level N (0 full .. 4) for every object", false,
+      {"--lod", "auto|N", "levels of detail per mesh (chains of 100..0.2 %, halvings): auto by projected pixel error, or level N (0 full .. 9) for every object", false,
        [](O& o, S v) -> Status {
          if (v != "auto") {
            auto n = parse_int("--lod", v);
-           if (!n || *n < 0 || *n > 4) return make_error("--lod: '" + v + "' is not auto or a level 0..4");
+           if (!n || *n < 0 || *n > 9) return make_error("--lod: '" + v + "' is not auto or a level 0..9");
          }
          o.lod = v;
          return ok_status();

@@ -100,9 +100,11 @@ void LodPanel::draw_section() {
   mode_.kind = cli::LodMode::Kind(kind);
   if (kind != before && kind != 0) show_beside_full();
   if (mode_.kind == cli::LodMode::fixed) {
-    // The ratio of the triangles kept, 100 % .. 6.25 %: level k keeps 2^-k.
-    static const char* kRatios[] = {"100 %", "50 %", "25 %", "12.5 %", "6.25 %"};
-    ImGui::SliderInt("ratio", &mode_.level, 0, 4, kRatios[std::clamp(mode_.level, 0, 4)]);
+    // The ratio of the triangles kept, 100 % .. 0.2 %: level k keeps 2^-k.
+    mode_.level = std::clamp(mode_.level, 0, cli::kLodLevels - 1);
+    char ratio[32];
+    std::snprintf(ratio, sizeof ratio, "%.3g %%", 100.0 / double(1 << mode_.level));
+    ImGui::SliderInt("ratio", &mode_.level, 0, cli::kLodLevels - 1, ratio);
   }
   if (mode_.kind == cli::LodMode::by_error) {
     float px = float(mode_.error_px);

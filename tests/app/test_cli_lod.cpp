@@ -39,12 +39,12 @@ TEST_CASE("render --frame-budget below any frame: the coarsest level, over_budge
   nlohmann::json lod = render_lod("--frame-budget 0.001", "cli_lod_budget")["lod"];
   CHECK(lod["mode"] == "budget");
   CHECK(lod["over_budget"] == true);
-  CHECK(lod["levels"] == nlohmann::json::array({4}));
+  CHECK(lod["levels"] == nlohmann::json::array({9}));  // the coarsest of the 10 levels
   CHECK(lod["cost_model"]["ms_per_triangle"].get<double>() >= 0);
 }
 
 TEST_CASE("render --lod: bad values get one line and exit 2") {
-  for (const char* flags : {"--lod 7", "--lod fine", "--lod-error -1", "--frame-budget 0", "--frame-budget abc"}) {
+  for (const char* flags : {"--lod 10", "--lod fine", "--lod-error -1", "--frame-budget 0", "--frame-budget abc"}) {
     auto r = test::run_renderlab(std::string("render --scene spot ") + flags + " --out " +
                                  test::temp_dir("cli_lod_bad").string());
     CAPTURE(flags);
