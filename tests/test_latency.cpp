@@ -136,6 +136,60 @@ TEST_CASE("pipeline latency on a hand-computed schedule: 1000 Hz tracker, 2 ms d
   CHECK(p->frames[0].horizon_ms == doctest::Approx(18.7778).epsilon(1e-5));
 }
 
+TEST_CASE("a last-moment warp on the hand-computed schedule: the sample 1 ms + 2 ms before each vsync") {
+  // Refresh m (vsync m P) is warped 1 ms before its vsync to the newest sample then,
+  // k' = floor(m P - 1 ms - 2 ms) (in ms), seen at (m + 0.5) P: latency = (m + 0.5) P - k'
+  // = 2 (tracker) + (m P - 1 - (k' + 2)) (wait) + 1 (warp) + P / 2 (scan-out).
+  LatencySettings s = hand_case();
+  s.warp.kind = WarpKind::rotation;
+  s.warp.warp_ms = 1.0;
+  auto plain = simulate(constant_yaw_rate_trace(100.0), hand_case());
+  auto r = simulate(constant_yaw_rate_trace(100.0), s);
+  REQUIRE(plain.ok());
+  REQUIRE(r.ok());
+  REQUIRE(r->frames.size() == plain->frames.size());
+  const double P = 1000.0 / 90.0;
+  for (size_t i = 0; i < r->frames.size(); ++i) {
+    const FrameRecord& f = r->frames[i];
+    const FrameRecord& g = plain->frames[i];
+    const int m = f.refresh;
+    const double k = std::floor(m * P - 3.0);
+    CHECK(f.warped);
+    CHECK(f.frame == g.frame);  // the same renders on the same refreshes
+    CHECK(f.warp_sample_s * 1e3 == doctest::Approx(k).epsilon(1e-9));
+    CHECK(f.latency_ms == doctest::Approx((m + 0.5) * P - k).epsilon(1e-9));
+    CHECK(f.tracker_delay_ms + f.vwg_wait_ms + f.render_ms + f.warp_ms + f.vsync_wait_ms + f.scanout_ms ==
+          doctest::Approx(f.latency_ms).epsilon(1e-9));
+    CHECK(f.warp_ms == 1.0);
+    CHECK(f.render_latency_ms == doctest::Approx(g.latency_ms).epsilon(1e-12));
+    CHECK(f.render_error_deg == doctest::Approx(g.error_deg).epsilon(1e-12));
+    CHECK(f.error_deg == doctest::Approx(0.1 * f.latency_ms).epsilon(1e-9));  // 100 deg/s
+  }
+  // n = 1 on refresh 2: k' = floor(22.222 - 3) = 19, latency 27.778 - 19 = 8.778 ms (18.778 unwarped).
+  CHECK(r->frames[0].latency_ms == doctest::Approx(8.7778).epsilon(1e-5));
+  CHECK(r->summary.error_deg.mean < 0.5 * plain->summary.error_deg.mean);
+
+  // The depth warp has the rotation warp's angular error; prediction to the photons removes it.
+  s.warp.kind = WarpKind::depth;
+  auto d = simulate(constant_yaw_rate_trace(100.0), s);
+  REQUIRE(d.ok());
+  CHECK(d->summary.error_deg.mean == doctest::Approx(r->summary.error_deg.mean).epsilon(1e-12));
+  s.prediction.predictor = PredictorKind::velocity;
+  auto p = simulate(constant_yaw_rate_trace(100.0), s);
+  REQUIRE(p.ok());
+  CHECK(p->summary.error_deg.max < 1e-6);
+  CHECK(p->frames[0].warp_horizon_ms == doctest::Approx(8.7778).epsilon(1e-5));
+
+  // Checked: a warp needs vsync and a time within one refresh.
+  s.display.vsync = false;
+  CHECK(validate(s).error() == "warp: needs vsync (it runs warp_ms before each vsync)");
+  s.display.vsync = true;
+  s.warp.warp_ms = 12;
+  CHECK(validate(s).error() == "warp time: 12 ms is not in (0, one refresh: 11.1111 ms)");
+  CHECK(parse_warp_kind("depth").value() == WarpKind::depth);
+  CHECK(parse_warp_kind("sideways").error() == "warp: unknown kind 'sideways' (expected none|rotation|depth)");
+}
+
 TEST_CASE("a render longer than a refresh misses every other vsync: each frame is shown twice") {
   LatencySettings s = hand_case();
   s.render_ms = 15;  // > P = 11.1 ms: render at vsync m ends at m P + 15 ms, swapped at vsync m + 2

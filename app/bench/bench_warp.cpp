@@ -1,9 +1,10 @@
 // Post-rendering warps and foveated supersampling measured (issue 16, items 4 and 6; the
 // lecture's slides "Post-Rendering Image Warp" and "VRSS"):
-//   cost        the rotation warp (the readable one with ids and depth, and the fast
-//               colour-only one) and the depth warp of an overscan frame against a z-buffer
-//               frame at the same size (issue 16's target: the warp >= 10x cheaper), same
-//               run, medians of --rounds;
+//   cost        the rotation warp (the readable one with ids and depth, the colour-only
+//               one, the fast one with colour, ids and depth: rotation_warp_fast.h) and the
+//               depth warp of an overscan frame against a z-buffer frame at the same size
+//               (issue 16's target: the warp >= 10x cheaper), same run, wall and process CPU
+//               time, medians of --rounds;
 //   rotation    heads turned 1..5 degrees (yaw, with half as much pitch): RMSE against a
 //               fresh render of the rotation warp and of the unwarped frame (target: warp
 //               <= 1/5 of unwarped, no holes within the margin), pixels off, holes;
@@ -23,10 +24,13 @@
 #include <rlab/base/timing.h>
 #include <rlab/image/metrics.h>
 #include <rlab/warp/depth_warp.h>
+#include <rlab/base/parallel.h>
 #include <rlab/warp/rotation_warp.h>
+#include <rlab/warp/rotation_warp_fast.h>
 #include <rlab/warp/warp_error.h>
 
 #include <cmath>
+#include <ctime>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -42,11 +46,19 @@ struct Options {
   int width = 960, height = 540, rounds = 7, threads = 0;
   float overscan = 0.15f;  // covers 5 deg of yaw with 2.5 of pitch at 960x540, fov 40
   bool foveated = true;
+  bool cost_only = false;  // the cost table alone
 };
 
 int usage_error(const std::string& message) {
   std::fprintf(stderr, "renderlab: error: %s\n", message.c_str());
   return 2;
+}
+
+// CPU time of the whole process (every thread), ms.
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
 }
 
 double median_ms(int rounds, const std::function<double()>& once) {
@@ -72,12 +84,18 @@ int bench_warp(const std::vector<std::string>& args) {
     if (a == "--help") {
       std::printf("renderlab bench warp [--out DIR] [--scene NAME] [--width W] [--height H] [--rounds N]\n"
                   "                     [--overscan F (default 0.15)] [--threads N] [--no-foveated]\n"
+                  "                     [--cost-only]\n"
                   "  post-rendering warps (rotation, depth) vs a z-buffer frame: cost, error for turned and\n"
-                  "  moved heads; foveated vs full 16x supersampling: error in the fovea and outside, cost; CSV\n");
+                  "  moved heads; foveated vs full 16x supersampling: error in the fovea and outside, cost; CSV\n"
+                  "  --cost-only: the cost table alone (wall and process CPU time, medians of the rounds)\n");
       return 0;
     }
     if (a == "--no-foveated") {
       o.foveated = false;
+      continue;
+    }
+    if (a == "--cost-only") {
+      o.cost_only = true;
       continue;
     }
     if (i + 1 >= args.size()) return usage_error(a + ": needs a value");
@@ -125,63 +143,80 @@ int bench_warp(const std::vector<std::string>& args) {
   if (!std::filesystem::is_directory(o.out)) return usage_error(o.out + ": cannot create the output folder");
   const std::filesystem::path dir(o.out);
 
-  // Cost.
+  // Cost: every method interleaved in each round (so load changes hit them alike), timed
+  // outside the call in wall time and in the process's CPU time (all threads; on a shared
+  // machine the CPU time is the steadier one), medians over the rounds.
   const warp::View b3 = turned(a, 3.0f);
-  double zb = 0, zb_over = 0, rot = 0, dep = 0, fast = 0;
+  struct Cost {
+    const char* name;
+    const char* csv;
+    std::vector<double> wall, cpu;
+  };
+  std::vector<Cost> costs = {{"z-buffer frame (target size)", "zbuffer", {}, {}},
+                             {"z-buffer frame (overscan size)", "zbuffer_overscan", {}, {}},
+                             {"rotation warp (readable)", "rotation_warp", {}, {}},
+                             {"rotation warp, colour only", "rotation_warp_color_only", {}, {}},
+                             {"rotation warp, fast (reused frame)", "rotation_warp_fast", {}, {}},
+                             {"rotation warp, fast (new frame)", "rotation_warp_fast_new_frame", {}, {}},
+                             {"depth warp", "depth_warp", {}, {}}};
   {
-    std::vector<double> tz, to, tr, td, tf;
     ColorImage fast_out;
-    for (int r = 0; r < o.rounds; ++r) {  // interleaved, so load changes hit every method alike
-      auto f = render_at(b3.camera, s);
-      auto g = render_at(over->view.camera, so);
-      auto w1 = warp::warp_rotation(*src, over->view, DepthConvention::standard, b3, wo);
-      auto w2 = warp::warp_depth(*src, over->view, DepthConvention::standard, b3, wo);
-      const auto t_fast = Clock::now();
-      auto w3 = warp::warp_rotation_color(*src, over->view, b3, fast_out, wo);
-      tf.push_back(ms_since(t_fast));
-      if (!w3.ok()) return usage_error(w3.error());
-      if (!f.ok() || !g.ok() || !w1.ok() || !w2.ok()) return usage_error("bench warp: a render or warp failed");
-      tz.push_back(f->times.total_ms);
-      to.push_back(g->times.total_ms);
-      tr.push_back(w1->extra.at("warp_ms"));
-      td.push_back(w2->extra.at("warp_ms"));
-    }
-    zb = median(tz), zb_over = median(to), rot = median(tr), dep = median(td), fast = median(tf);
+    Frame fast_frame;
+    bool failed = false;
+    auto check = [&](bool ok) { failed = failed || !ok; };
+    const std::vector<std::function<void()>> runs = {
+        [&] { check(render_at(b3.camera, s).ok()); },
+        [&] { check(render_at(over->view.camera, so).ok()); },
+        [&] { check(warp::warp_rotation(*src, over->view, DepthConvention::standard, b3, wo).ok()); },
+        [&] { check(warp::warp_rotation_color(*src, over->view, b3, fast_out, wo).ok()); },
+        [&] { check(warp::warp_rotation_fast(*src, over->view, DepthConvention::standard, b3, fast_frame, wo).ok()); },
+        [&] { check(warp::warp_rotation_fast(*src, over->view, DepthConvention::standard, b3, wo).ok()); },
+        [&] { check(warp::warp_depth(*src, over->view, DepthConvention::standard, b3, wo).ok()); }};
+    runs[4]();  // the reused frame's buffers allocated once, before the rounds
+    for (int r = 0; r < o.rounds; ++r)
+      for (size_t k = 0; k < runs.size(); ++k) {
+        const auto t0 = Clock::now();
+        const double c0 = process_cpu_ms();
+        runs[k]();
+        costs[k].cpu.push_back(process_cpu_ms() - c0);
+        costs[k].wall.push_back(ms_since(t0));
+      }
+    if (failed) return usage_error("bench warp: a render or warp failed");
   }
-  std::printf("warp cost, %s %dx%d (source %dx%d, overscan %.2f), medians of %d rounds\n", o.scene.c_str(), o.width,
-              o.height, over->view.width, over->view.height, double(o.overscan), o.rounds);
-  std::printf("  %-34s %10s %14s\n", "what", "ms", "z-buffer / it");
-  std::printf("  %-34s %10.3f %14s\n", "z-buffer frame (target size)", zb, "1.00");
-  std::printf("  %-34s %10.3f %14.2f\n", "z-buffer frame (overscan size)", zb_over, zb / zb_over);
-  std::printf("  %-34s %10.3f %14.2f\n", "rotation warp", rot, zb / rot);
-  std::printf("  %-34s %10.3f %14.2f\n", "rotation warp, colour only (fast)", fast, zb / fast);
-  std::printf("  %-34s %10.3f %14.2f\n", "depth warp", dep, zb / dep);
-  {
-    std::ofstream csv(dir / "warp_cost.csv");
-    csv << "what,ms,zbuffer_over_it\n"
-        << "zbuffer," << zb << ",1\n"
-        << "zbuffer_overscan," << zb_over << "," << zb / zb_over << "\n"
-        << "rotation_warp," << rot << "," << zb / rot << "\n"
-        << "rotation_warp_color_only," << fast << "," << zb / fast << "\n"
-        << "depth_warp," << dep << "," << zb / dep << "\n";
+  const double zb_wall = median(costs[0].wall), zb_cpu = median(costs[0].cpu);
+  std::printf("warp cost, %s %dx%d (source %dx%d, overscan %.2f), threads %d, medians of %d rounds; fast kernel: %s\n",
+              o.scene.c_str(), o.width, o.height, over->view.width, over->view.height, double(o.overscan),
+              thread_count(o.threads), o.rounds, warp::warp_fast_kernel());
+  std::printf("  %-36s %10s %12s %10s %12s\n", "what", "wall ms", "zbuf / it", "cpu ms", "zbuf / it");
+  std::ofstream cost_csv(dir / "warp_cost.csv");
+  cost_csv << "what,wall_ms,zbuffer_over_it_wall,cpu_ms,zbuffer_over_it_cpu\n";
+  for (const Cost& c : costs) {
+    const double wall = median(c.wall), cpu = median(c.cpu);
+    std::printf("  %-36s %10.3f %12.2f %10.3f %12.2f\n", c.name, wall, zb_wall / wall, cpu, zb_cpu / cpu);
+    cost_csv << c.csv << "," << wall << "," << zb_wall / wall << "," << cpu << "," << zb_cpu / cpu << "\n";
+  }
+  if (o.cost_only) {
+    std::printf("\nwrote %s/warp_cost.csv\n", o.out.c_str());
+    return 0;
   }
 
   // Rotation error.
   std::printf("\nturned head (yaw d, pitch d/2): RMSE against a fresh render\n");
-  std::printf("  %-6s %12s %12s %10s %10s %12s %8s\n", "deg", "warp RMSE", "unwarped", "ratio", "off warp", "off unwarped",
-              "holes");
+  std::printf("  %-6s %12s %12s %12s %10s %10s %12s %8s\n", "deg", "warp RMSE", "fast RMSE", "unwarped", "ratio",
+              "off warp", "off unwarped", "holes");
   {
     std::ofstream csv(dir / "warp_rotation.csv");
-    csv << "degrees,warp_rmse,unwarped_rmse,unwarped_over_warp,warp_pixels_off,unwarped_pixels_off,holes\n";
+    csv << "degrees,warp_rmse,fast_warp_rmse,unwarped_rmse,unwarped_over_warp,warp_pixels_off,unwarped_pixels_off,holes\n";
     for (int d = 1; d <= 5; ++d) {
       const warp::View b = turned(a, float(d));
       auto fresh = render_at(b.camera, s);
       auto w = warp::warp_rotation(*src, over->view, DepthConvention::standard, b, wo);
-      if (!fresh.ok() || !w.ok()) return usage_error("bench warp: a render or warp failed");
-      auto e = warp::warp_error(*w, *fresh), u = warp::warp_error(*unwarped, *fresh);
-      std::printf("  %-6d %12.5f %12.5f %10.1f %10llu %12llu %8llu\n", d, e->rmse, u->rmse, u->rmse / e->rmse,
+      auto wf = warp::warp_rotation_fast(*src, over->view, DepthConvention::standard, b, wo);
+      if (!fresh.ok() || !w.ok() || !wf.ok()) return usage_error("bench warp: a render or warp failed");
+      auto e = warp::warp_error(*w, *fresh), u = warp::warp_error(*unwarped, *fresh), ef = warp::warp_error(*wf, *fresh);
+      std::printf("  %-6d %12.5f %12.5f %12.5f %10.1f %10llu %12llu %8llu\n", d, e->rmse, ef->rmse, u->rmse, u->rmse / e->rmse,
                   (unsigned long long)e->pixels_off, (unsigned long long)u->pixels_off, (unsigned long long)e->holes);
-      csv << d << "," << e->rmse << "," << u->rmse << "," << u->rmse / e->rmse << "," << e->pixels_off << ","
+      csv << d << "," << e->rmse << "," << ef->rmse << "," << u->rmse << "," << u->rmse / e->rmse << "," << e->pixels_off << ","
           << u->pixels_off << "," << e->holes << "\n";
     }
   }

@@ -8,6 +8,9 @@
 
 #include <rlab/base/render.h>
 #include <rlab/latency/pipeline.h>
+#include <rlab/warp/depth_warp.h>
+#include <rlab/warp/rotation_warp_fast.h>
+#include <rlab/warp/view.h>
 
 #include <bench/bench.h>
 
@@ -36,7 +39,8 @@ const char* kLatencyHelp =
     "                         [--tracker-delay MS] [--tracker-noise DEG] [--render-ms MS | --algo A [--scene S]\n"
     "                         [--width W] [--height H] [--frames N]] [--no-vsync] [--photon-point F]\n"
     "                         [--predict none|velocity|acceleration|filter] [--horizon MS|auto]\n"
-    "                         [--filter-alpha A] [--filter-beta B] [--duration S]\n"
+    "                         [--filter-alpha A] [--filter-beta B] [--warp none|rotation|depth [--warp-ms MS]]\n"
+    "                         [--duration S]\n"
     "                         [--json FILE] [--csv FILE] [--charts DIR] [--sweep]\n\n"
     "Simulates head tracker -> virtual-world generator -> renderer -> display over a head trace and\n"
     "reports, per displayed refresh, the motion-to-photon latency by stage and the angle between the\n"
@@ -55,6 +59,10 @@ const char* kLatencyHelp =
     "  --predict        the render uses the orientation predicted to the horizon; default none\n"
     "  --horizon        prediction horizon in ms, or auto: each frame's expected photon time; default auto\n"
     "  --filter-alpha/--filter-beta  the alpha-beta filter's gains; default 0.3 and 0.3^2/1.7\n"
+    "  --warp           a last-moment warp before each vsync to the newest sample (predicted to the photons\n"
+    "                   with --predict); needs vsync; default none\n"
+    "  --warp-ms        the warp's cost; default 1, or with --algo/--scene measured: the fast rotation warp\n"
+    "                   (or the depth warp) of the overscan frame (margin 0.15) to a 3-degree turn\n"
     "  --duration       simulated seconds; default 10\n"
     "  --json FILE      settings, summary (latency_ms, error_deg: mean, p50, p99, max; counts; judder), frames\n"
     "  --csv FILE       one line per displayed refresh\n"
@@ -65,7 +73,7 @@ Expected<std::map<std::string, std::string>> parse_flags(const std::vector<std::
   static const std::vector<std::string> kValued = {
       "--trace", "--display-hz", "--vwg-hz", "--tracker-hz", "--tracker-delay", "--tracker-noise", "--render-ms",
       "--algo", "--scene", "--width", "--height", "--frames", "--photon-point", "--predict", "--horizon",
-      "--filter-alpha", "--filter-beta", "--duration", "--json", "--csv", "--charts"};
+      "--filter-alpha", "--filter-beta", "--duration", "--json", "--csv", "--charts", "--warp", "--warp-ms"};
   std::map<std::string, std::string> values;
   for (size_t i = 0; i < args.size(); ++i) {
     const std::string& flag = args[i];
@@ -134,10 +142,55 @@ Expected<double> measure_render_ms(const std::map<std::string, std::string>& v, 
   return ms;
 }
 
+// The warp's cost measured (with --algo/--scene): the median of `frames` warps of the scene's
+// overscan frame (margin 0.15) to the view turned 3 degrees, by the fast rotation warp
+// (rotation_warp_fast.h) or the depth warp.
+Expected<double> measure_warp_ms(const std::map<std::string, std::string>& v, WarpKind kind, std::string* source) {
+  RenderSettings rs;
+  rs.algorithm = v.count("--algo") ? v.at("--algo") : "zbuffer";
+  int frames = 5;
+  if (Status s = integer(v, "--width", 1, kMaxImageSide, &rs.width); !s.ok()) return make_error(s.error());
+  if (Status s = integer(v, "--height", 1, kMaxImageSide, &rs.height); !s.ok()) return make_error(s.error());
+  if (Status s = integer(v, "--frames", 1, 100, &frames); !s.ok()) return make_error(s.error());
+  std::vector<std::string> warnings;
+  const std::string scene_name = v.count("--scene") ? v.at("--scene") : "";
+  Expected<Scene> scene = load_scene(scene_name, &warnings);
+  if (!scene.ok()) return make_error(scene.error());
+  const warp::View target{effective_camera(scene_camera(*scene), rs), rs.width, rs.height};
+  Expected<warp::Overscan> over = warp::overscan_view(target, 0.15f);
+  if (!over.ok()) return make_error(over.error());
+  RenderSettings so = rs;
+  so.width = over->view.width;
+  so.height = over->view.height;
+  Expected<Frame> src = render(*scene, over->view.camera, so);
+  if (!src.ok()) return make_error(src.error());
+  warp::View turned = target;
+  turned.camera.orientation = glm::normalize(target.camera.orientation * glm::angleAxis(glm::radians(3.0f), Vec3(0, 1, 0)));
+  const DepthConvention conv = depth_is_reversed(rs.depth) ? DepthConvention::reversed : DepthConvention::standard;
+  std::vector<double> times;
+  Frame out;
+  for (int i = 0; i < frames; ++i) {
+    if (kind == WarpKind::rotation) {
+      auto h = warp::warp_rotation_fast(*src, over->view, conv, turned, out);
+      if (!h.ok()) return make_error(h.error());
+      times.push_back(out.extra.at("warp_ms"));
+    } else {
+      auto d = warp::warp_depth(*src, over->view, conv, turned);
+      if (!d.ok()) return make_error(d.error());
+      times.push_back(d->extra.at("warp_ms"));
+    }
+  }
+  *source = std::string("measured: ") + (kind == WarpKind::rotation ? "warp_rotation_fast" : "warp_depth") + " of " +
+            rs.algorithm + "'s " + std::to_string(so.width) + "x" + std::to_string(so.height) + " overscan frame to " +
+            std::to_string(rs.width) + "x" + std::to_string(rs.height) + ", median of " + std::to_string(frames);
+  return bench::median(times);
+}
+
 nlohmann::ordered_json stats_json(const Stats& s) { return {{"mean", s.mean}, {"p50", s.p50}, {"p99", s.p99}, {"max", s.max}}; }
 nlohmann::ordered_json quat_json(const DQuat& q) { return {q.w, q.x, q.y, q.z}; }
 
-nlohmann::ordered_json settings_json(const LatencySettings& s, const std::string& render_source) {
+nlohmann::ordered_json settings_json(const LatencySettings& s, const std::string& render_source,
+                                     const std::string& warp_source) {
   nlohmann::ordered_json j;
   j["tracker"] = {{"rate_hz", s.tracker.rate_hz}, {"delay_ms", s.tracker.delay_ms}, {"noise_deg", s.tracker.noise_deg}, {"seed", s.tracker.seed}};
   j["vwg"] = {{"synchronized", s.vwg.synchronized}};
@@ -149,6 +202,11 @@ nlohmann::ordered_json settings_json(const LatencySettings& s, const std::string
   j["prediction"] = {{"predictor", predictor_name(s.prediction.predictor)},
                      {"horizon", s.prediction.auto_horizon ? nlohmann::ordered_json("auto") : nlohmann::ordered_json(s.prediction.horizon_ms)},
                      {"filter_alpha", s.prediction.gains.alpha}, {"filter_beta", s.prediction.gains.beta}};
+  j["warp"] = {{"kind", warp_kind_name(s.warp.kind)}};
+  if (s.warp.kind != WarpKind::none) {
+    j["warp"]["warp_ms"] = s.warp.warp_ms;
+    j["warp"]["warp_ms_source"] = warp_source;
+  }
   j["duration_s"] = s.duration_s;
   return j;
 }
@@ -163,15 +221,20 @@ nlohmann::ordered_json summary_json(const LatencySummary& s) {
 
 nlohmann::ordered_json frames_json(const std::vector<FrameRecord>& frames) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();
-  for (const FrameRecord& f : frames)
+  for (const FrameRecord& f : frames) {
     a.push_back({{"refresh", f.refresh}, {"frame", f.frame}, {"repeated", f.repeated}, {"photon_s", f.photon_s},
                  {"sample_s", f.sample_s}, {"snapshot_s", f.snapshot_s}, {"render_start_s", f.render_start_s},
                  {"render_end_s", f.render_end_s}, {"horizon_ms", f.horizon_ms},
                  {"stages_ms", {{"tracker_delay", f.tracker_delay_ms}, {"vwg_wait", f.vwg_wait_ms}, {"render", f.render_ms},
-                                {"vsync_wait", f.vsync_wait_ms}, {"scanout", f.scanout_ms}}},
+                                {"warp", f.warp_ms}, {"vsync_wait", f.vsync_wait_ms}, {"scanout", f.scanout_ms}}},
                  {"latency_ms", f.latency_ms}, {"error_deg", f.error_deg},
                  {"shown", quat_json(f.shown)}, {"truth", quat_json(f.truth)},
                  {"shown_yaw_deg", yaw_deg(f.shown)}, {"true_yaw_deg", yaw_deg(f.truth)}});
+    if (f.warped)
+      a.back()["warp"] = {{"sample_s", f.warp_sample_s}, {"horizon_ms", f.warp_horizon_ms}, {"warp_ms", f.warp_ms},
+                          {"rendered", quat_json(f.rendered)}, {"render_latency_ms", f.render_latency_ms},
+                          {"render_error_deg", f.render_error_deg}};
+  }
   return a;
 }
 
@@ -258,6 +321,15 @@ int run_latency(const std::vector<std::string>& args) {
     if (Status st = number(*v, "--horizon", -1000, 1000, &s.prediction.horizon_ms); !st.ok())
       return fail("--horizon: '" + v->at("--horizon") + "' is neither auto nor a number of ms in [-1000, 1000]", 2);
   }
+  if (v->count("--warp")) {
+    Expected<WarpKind> w = parse_warp_kind(v->at("--warp"));
+    if (!w.ok()) return fail("--" + w.error(), 2);
+    s.warp.kind = *w;
+  }
+  if (v->count("--warp-ms")) {
+    if (s.warp.kind == WarpKind::none) return fail("--warp-ms: needs --warp rotation|depth", 2);
+    if (Status st = number(*v, "--warp-ms", 0.001, 1000, &s.warp.warp_ms); !st.ok()) return fail(st.error(), 2);
+  }
   const bool measure = v->count("--algo") || v->count("--scene");
   if (measure && v->count("--render-ms")) return fail("latency: --render-ms and --algo/--scene exclude each other (a set cost, or a measured one)", 2);
   if (!measure && (v->count("--width") || v->count("--height") || v->count("--frames")))
@@ -277,6 +349,15 @@ int run_latency(const std::vector<std::string>& args) {
     s.render_ms = *ms;
     std::fprintf(stderr, "renderlab: render %.3f ms (%s)\n", s.render_ms, render_source.c_str());
   }
+  std::string warp_source = "set (--warp-ms)";
+  if (s.warp.kind != WarpKind::none && !v->count("--warp-ms")) warp_source = "default";
+  if (measure && s.warp.kind != WarpKind::none && !v->count("--warp-ms")) {
+    Expected<double> ms = measure_warp_ms(*v, s.warp.kind, &warp_source);
+    if (!ms.ok()) return fail(ms.error(), 1);
+    s.warp.warp_ms = *ms;
+    std::fprintf(stderr, "renderlab: warp %.3f ms (%s)\n", s.warp.warp_ms, warp_source.c_str());
+    if (Status st = validate(s); !st.ok()) return fail(st.error(), 1);
+  }
 
   if (sweep) {
     std::vector<HeadTrace> traces;
@@ -294,7 +375,7 @@ int run_latency(const std::vector<std::string>& args) {
     nlohmann::ordered_json j;
     j["renderlab"] = "latency";
     j["trace"] = trace->name;
-    j["settings"] = settings_json(s, render_source);
+    j["settings"] = settings_json(s, render_source, warp_source);
     j["summary"] = summary_json(sum);
     j["frames"] = frames_json(result->frames);
     std::string command = "renderlab latency";
@@ -324,6 +405,8 @@ int run_latency(const std::vector<std::string>& args) {
               s.prediction.predictor == PredictorKind::none ? ""
               : s.prediction.auto_horizon                   ? " (auto horizon)"
                                                             : strf(" (%g ms)", s.prediction.horizon_ms).c_str());
+  if (s.warp.kind != WarpKind::none)
+    std::printf("warp %s, %.3f ms before each vsync (%s)\n", warp_kind_name(s.warp.kind), s.warp.warp_ms, warp_source.c_str());
   std::printf("latency_ms  mean %.3f  p50 %.3f  p99 %.3f  max %.3f\n", sum.latency_ms.mean, sum.latency_ms.p50, sum.latency_ms.p99, sum.latency_ms.max);
   std::printf("error_deg   mean %.4f  p50 %.4f  p99 %.4f  max %.4f\n", sum.error_deg.mean, sum.error_deg.p50, sum.error_deg.p99, sum.error_deg.max);
   std::printf("repeated frames %d, dropped frames %d, stale VWG snapshots %d, repeated snapshots %d, skipped snapshots %d, judder %.4f deg\n",

@@ -69,6 +69,8 @@ int run_window(const std::vector<std::string>& args) {
   launch.photosphere = options->photosphere;
   launch.panorama = options->panorama;
   launch.latency = options->latency;
+  launch.latency_warp = options->latency_warp;
+  launch.latency_predict = options->latency_predict;
   launch.moviesphere = options->moviesphere;
   launch.lod = options->lod;
   launch.lod_error_px = options->lod_error_px;

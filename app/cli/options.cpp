@@ -244,6 +244,20 @@ const std::vector<Flag>& flags() {
        [](O& o, S v) { o.photosphere = true; o.panorama = v; return ok_status(); }},
       {"--latency", "TRACE", "window: the Latency section playing head trace TRACE (slow-pan|fast-yaw|quick-turns|nod, FILE.csv, or mouse; TRACE@S: paused at S seconds): view A the pose shown, B the true pose", true,
        [](O& o, S v) { o.latency = v; return ok_status(); }},
+      {"--latency-warp", "none|rotation|depth", "window, with --latency: the last-moment warp: view A rendered at the render's pose with an overscan and warped to the newest sample's (the model's figures with it)", true,
+       [](O& o, S v) -> Status {
+         if (v != "none" && v != "rotation" && v != "depth")
+           return make_error("--latency-warp: unknown kind '" + v + "' (expected none|rotation|depth)");
+         o.latency_warp = v;
+         return ok_status();
+       }},
+      {"--latency-predict", "none|velocity|acceleration|filter", "window, with --latency: the predictor of the render (and of the warp)", true,
+       [](O& o, S v) -> Status {
+         if (v != "none" && v != "velocity" && v != "acceleration" && v != "filter")
+           return make_error("--latency-predict: unknown predictor '" + v + "' (expected none|velocity|acceleration|filter)");
+         o.latency_predict = v;
+         return ok_status();
+       }},
       {"--moviesphere", "METHOD", "window: a moviesphere of the animated showcase playing in view B (METHOD rig or turned: one camera turned over time), the scene at the same instant in A", true,
        [](O& o, S v) -> Status {
          if (v != "rig" && v != "turned") return make_error("--moviesphere: '" + v + "' is not rig or turned");
@@ -296,6 +310,9 @@ Expected<RenderOptions> parse_options(const std::vector<std::string>& args, bool
   if (!options.warp_from.empty() && options.warp.empty()) options.warp = "rotation";
   if (options.warp_fill && options.warp != "depth") return make_error("--warp-fill: only with --warp depth");
   if (window && !options.warp_from.empty()) return make_error("--warp-from: `renderlab render` only, not the window");
+  if (options.latency.empty() && (!options.latency_warp.empty() || !options.latency_predict.empty()))
+    return make_error(std::string(!options.latency_warp.empty() ? "--latency-warp" : "--latency-predict") +
+                      ": needs --latency TRACE");
   if (given("--impl") && options.lab.empty())
     return make_error("--impl: needs --lab NN (the lab whose functions it picks; labs/README.md)");
   if (window && options.quit_after_frames < -1)

@@ -42,6 +42,8 @@ struct RenderOptions {
   bool photosphere = false;            // --photosphere (or --panorama FILE)
   std::string panorama;                // --panorama FILE
   std::string latency;                 // --latency TRACE (built-in, FILE.csv or mouse)
+  std::string latency_warp;            // --latency-warp none|rotation|depth
+  std::string latency_predict;         // --latency-predict none|velocity|acceleration|filter
   std::string moviesphere;             // --moviesphere rig|turned
   std::vector<std::string> given;      // the flags on the command line, in order (names only)
 };

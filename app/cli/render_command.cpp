@@ -14,6 +14,7 @@
 #include <rlab/sampling/sampling.h>
 #include <rlab/warp/depth_warp.h>
 #include <rlab/warp/rotation_warp.h>
+#include <rlab/warp/rotation_warp_fast.h>
 #include <rlab/warp/warp_error.h>
 
 #include <bench/bench.h>
@@ -264,18 +265,24 @@ Expected<FrameRun> render_warped(const Scene& scene, const Camera& target, const
   const bool depth = o.warp == "depth";
   std::vector<double> times;
   Expected<Frame> out = make_error("no frame");
+  Frame fast;  // --warp rotation: the fast warp (rotation_warp_fast.h), into one reused frame
   for (int i = 0; i < o.frames; ++i) {
-    out = depth ? warp::warp_depth(*source, over->view, conv, view_b, wo)
-                : warp::warp_rotation(*source, over->view, conv, view_b, wo);
-    if (!out) return make_error(out.error());
-    times.push_back(out->extra.at("warp_ms"));
+    if (depth) {
+      out = warp::warp_depth(*source, over->view, conv, view_b, wo);
+      if (!out) return make_error(out.error());
+    } else if (auto holes = warp::warp_rotation_fast(*source, over->view, conv, view_b, fast, wo); !holes) {
+      return make_error(holes.error());
+    }
+    times.push_back(depth ? out->extra.at("warp_ms") : fast.extra.at("warp_ms"));
   }
+  if (!depth) out = std::move(fast);
   const double warp_ms = bench::median(times);
   out->extra["warp_ms"] = warp_ms;
   out->times.total_ms = warp_ms;
   out->extra["source_render_ms"] = source->times.total_ms;
   out->counters = source->counters;
   record = {{"method", o.warp},
+            {"implementation", depth ? "warp_depth" : "warp_rotation_fast"},
             {"overscan", o.overscan},
             {"margin_px", {over->margin_x, over->margin_y}},
             {"source", {{"width", over->view.width}, {"height", over->view.height},

@@ -24,6 +24,8 @@ struct AppLaunch {
   bool photosphere = false;            // --photosphere: A the scene, B its photosphere, |A - B|
   std::string panorama;                // --panorama FILE: the photosphere's panorama
   std::string latency;                 // --latency TRACE: the Latency section playing TRACE
+  std::string latency_warp;            // --latency-warp KIND: its warp (none|rotation|depth)
+  std::string latency_predict;         // --latency-predict KIND: its predictor
   std::string moviesphere;             // --moviesphere rig|turned: capture and play a moviesphere
   std::string lod;                     // --lod auto|N: view A levels of detail, B the full scene
   double lod_error_px = 1.0;           // --lod-error PIXELS

@@ -46,6 +46,9 @@ struct Slot {
   // The Latency section's head orientation while it plays: the slot's camera is the
   // scene camera turned by it (camera.orientation * head), about the same position.
   std::optional<Quat> head;
+  // The Latency section's warp: the section supplies the slot's frames (rendered at the
+  // render's pose with an overscan, warped to the shown pose); the worker renders none.
+  bool external = false;
 
   bool is_gpu() const { return algorithm == kGpuAlgorithm; }
   Camera camera() const;  // effective camera of the shown frame

@@ -88,7 +88,7 @@ Status LabApp::init() {
   }
   if (!launch_.panorama.empty()) state_.photosphere.file = launch_.panorama;
   if (!launch_.latency.empty())
-    if (Status st = latency_.start(launch_.latency); !st) return st;
+    if (Status st = latency_.start(launch_.latency, launch_.latency_warp, launch_.latency_predict); !st) return st;
   lod_.launch(cli::lod_mode(launch_.lod, launch_.lod_error_px, launch_.frame_budget_ms));
   if (!launch_.moviesphere.empty())
     photosphere_.start_movie(launch_.moviesphere == "turned" ? pano::MovieMethod::turned : pano::MovieMethod::rig);
@@ -131,6 +131,7 @@ void LabApp::detect_changes() {
 
 void LabApp::schedule_renders() {
   for (Slot& slot : state_.slots) {
+    if (slot.external) continue;  // a panel supplies its frame (the Latency section's warp)
     if (slot.requested == state_.generation || !views_.slot_needed(int(&slot - state_.slots.data()))) continue;
     if (!slot.worker || slot.gpu_worker != slot.is_gpu()) {  // new, or the algorithm changed kind
       slot.worker = std::make_unique<RenderWorker>([] { glfwPostEmptyEvent(); },

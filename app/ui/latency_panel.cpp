@@ -1,7 +1,13 @@
 #include "latency_panel.h"
 
+#include "gpu_backend.h"
 #include "ui_style.h"
 
+#include <rlab/base/render.h>
+#include <rlab/warp/depth_warp.h>
+#include <rlab/warp/rotation_warp_fast.h>
+
+#include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -19,11 +25,13 @@ using namespace rlab::latency;
 constexpr const char* kMouse = "mouse";
 constexpr double kMouseWindowS = 3.0;  // the mouse trace keeps this much history
 
-// The stages' colours (the order of FrameRecord's stage fields), as in the latency charts.
+// The stages' colours (the order of FrameRecord's stage fields, the warp's before vsync), as
+// in the latency charts.
 constexpr ImU32 kStageColors[] = {IM_COL32(120, 120, 220, 255), IM_COL32(220, 170, 60, 255),
-                                  IM_COL32(90, 190, 90, 255), IM_COL32(200, 90, 90, 255),
-                                  IM_COL32(160, 160, 160, 255)};
-constexpr const char* kStageNames[] = {"tracker", "VWG", "render", "vsync", "scan-out"};
+                                  IM_COL32(90, 190, 90, 255),   IM_COL32(230, 110, 230, 255),
+                                  IM_COL32(200, 90, 90, 255),   IM_COL32(160, 160, 160, 255)};
+constexpr const char* kStageNames[] = {"tracker", "VWG/wait", "render", "warp", "vsync", "scan-out"};
+constexpr int kStages = 6;
 
 Quat to_float(const DQuat& q) { return glm::normalize(Quat(float(q.w), float(q.x), float(q.y), float(q.z))); }
 
@@ -34,7 +42,17 @@ DQuat yaw_pitch(double yaw_deg, double pitch_deg) {
 
 }  // namespace
 
-Status LatencyPanel::start(const std::string& spec) {
+Status LatencyPanel::start(const std::string& spec, const std::string& warp, const std::string& predict) {
+  if (!warp.empty()) {
+    Expected<WarpKind> w = parse_warp_kind(warp);
+    if (!w) return make_error("--latency-" + w.error());
+    settings_.warp.kind = *w;
+  }
+  if (!predict.empty()) {
+    Expected<PredictorKind> p = parse_predictor(predict);
+    if (!p) return make_error("--latency-predict: " + p.error());
+    settings_.prediction.predictor = *p;
+  }
   // TRACE, or TRACE@SECONDS: paused at that playback time (for screenshots and tests).
   std::string trace = spec;
   std::optional<double> at;
@@ -90,6 +108,87 @@ Status LatencyPanel::load(Source source, const std::string& name) {
 void LatencyPanel::stop() {
   active_ = false;
   for (Slot& s : state_.slots) s.head.reset();
+  release_view_a();
+}
+
+void LatencyPanel::release_view_a() {
+  Slot& a = state_.slots[0];
+  if (!a.external) return;
+  a.external = false;
+  a.requested = 0;  // its own worker renders it again
+  warped_key_.clear();
+}
+
+void LatencyPanel::update_warp(const FrameRecord& rec) {
+  Slot& a = state_.slots[0];
+  if (settings_.warp.kind == WarpKind::none || !state_.scene) return release_view_a();
+  a.external = true;
+  // The cameras as LabApp::schedule_renders turns them: the scene camera times the head.
+  const RenderSettings rs = state_.slot_settings(a);
+  Camera rendered = state_.camera, target = state_.camera;
+  rendered.orientation = glm::normalize(rendered.orientation * to_float(rec.rendered));
+  target.orientation = glm::normalize(target.orientation * to_float(rec.shown));
+  Expected<warp::Overscan> over = warp::overscan_view({effective_camera(rendered, rs), rs.width, rs.height}, overscan_);
+  if (!over) {
+    error_ = over.error();
+    return;
+  }
+  // The source: rendered off the UI thread, re-submitted when its inputs change.
+  char key[256];
+  std::snprintf(key, sizeof key, "%llu %s %.9g %.9g %.9g %.9g %g", (unsigned long long)state_.generation,
+                a.algorithm.c_str(), double(rendered.orientation.w), double(rendered.orientation.x),
+                double(rendered.orientation.y), double(rendered.orientation.z), double(overscan_));
+  if (!source_worker_ || source_gpu_ != a.is_gpu()) {
+    source_worker_ = std::make_unique<RenderWorker>([] { glfwPostEmptyEvent(); },
+                                                    a.is_gpu() ? BackendFactory(make_gpu_backend) : nullptr);
+    source_gpu_ = a.is_gpu();
+    source_key_.clear();
+  }
+  if (source_key_ != key) {
+    RenderSettings so = rs;
+    so.width = over->view.width;
+    so.height = over->view.height;
+    source_worker_->submit(RenderJob{++source_jobs_, state_.scene, state_.world, over->view.camera, so, state_.photosphere});
+    source_key_ = key;
+  }
+  if (auto r = source_worker_->take_result()) {
+    if (r->frame) {
+      src_frame_ = std::move(r->frame);
+      source_job_ = std::move(r->job);
+    } else {
+      a.error = r->error;
+    }
+  }
+  if (!src_frame_) return;
+  // The warp, when the source or the target changed.
+  const warp::View sv{effective_camera(source_job_.camera, source_job_.settings), source_job_.settings.width,
+                      source_job_.settings.height};
+  const warp::View tv{effective_camera(target, rs), rs.width, rs.height};
+  char wkey[256];
+  std::snprintf(wkey, sizeof wkey, "%llu %d %.9g %.9g %.9g %.9g %d %d", (unsigned long long)source_job_.generation,
+                int(settings_.warp.kind), double(target.orientation.w), double(target.orientation.x),
+                double(target.orientation.y), double(target.orientation.z), rs.width, rs.height);
+  if (warped_key_ != wkey) {
+    const DepthConvention conv = depth_is_reversed(rs.depth) ? DepthConvention::reversed : DepthConvention::standard;
+    warp::WarpOptions wo;
+    wo.threads = rs.threads;
+    Expected<Frame> out = settings_.warp.kind == WarpKind::rotation
+                              ? warp::warp_rotation_fast(*src_frame_, sv, conv, tv, wo)
+                              : warp::warp_depth(*src_frame_, sv, conv, tv, wo);
+    if (!out) {
+      a.error = out.error();
+      return;
+    }
+    last_warp_ms_ = out->extra.at("warp_ms");
+    out->extra["source_render_ms"] = src_frame_->times.total_ms;
+    a.frame = std::make_shared<const Frame>(std::move(*out));
+    a.job = RenderJob{state_.generation, state_.scene, state_.world, target, rs, state_.photosphere};
+    a.error.clear();
+    ++a.finished;
+    warped_key_ = wkey;
+  }
+  // Current when its source was rendered for the newest inputs.
+  if (source_job_.generation == source_jobs_) a.shown = state_.generation;
 }
 
 void LatencyPanel::update_mouse_trace(double now_s) {
@@ -113,13 +212,18 @@ void LatencyPanel::update_mouse_trace(double now_s) {
 
 void LatencyPanel::resimulate() {
   LatencySettings s = settings_;
-  if (measured_cost_ && state_.slots[0].frame)
-    s.render_ms = std::max(0.1, std::round(state_.slots[0].frame->times.total_ms * 10.0) / 10.0);
+  if (measured_cost_ && state_.slots[0].frame) {
+    const Frame& f = *state_.slots[0].frame;
+    const double ms = f.extra.count("source_render_ms") ? f.extra.at("source_render_ms") : f.times.total_ms;
+    s.render_ms = std::max(0.1, std::round(ms * 10.0) / 10.0);
+  }
+  if (measured_warp_ && last_warp_ms_ > 0)
+    s.warp.warp_ms = std::clamp(std::round(last_warp_ms_ * 100.0) / 100.0, 0.01, 0.9e3 / s.display.refresh_hz);
   char key[256];
-  std::snprintf(key, sizeof key, "%g %g %g %d %g %g %g %d %d %d %g %g", s.tracker.rate_hz, s.tracker.delay_ms,
+  std::snprintf(key, sizeof key, "%g %g %g %d %g %g %g %d %d %d %g %g %d %g", s.tracker.rate_hz, s.tracker.delay_ms,
                 s.tracker.noise_deg, int(s.vwg.synchronized), s.vwg.rate_hz, s.render_ms, s.display.refresh_hz,
                 int(s.display.vsync), int(s.prediction.predictor), int(s.prediction.auto_horizon),
-                s.prediction.horizon_ms, s.display.photon_point);
+                s.prediction.horizon_ms, s.display.photon_point, int(s.warp.kind), s.warp.warp_ms);
   if (source_ != Source::mouse && result_ && simulated_key_ == key) return;
   simulated_key_ = key;
   if (source_ == Source::mouse) {
@@ -164,6 +268,7 @@ void LatencyPanel::update(double dt_s) {
   // View A: what the pipeline shows; view B: the truth at that refresh's photon time.
   state_.slots[0].head = to_float(rec->shown);
   state_.slots[1].head = to_float(rec->truth);
+  update_warp(*rec);
 }
 
 void LatencyPanel::draw_section() {
@@ -227,7 +332,8 @@ void LatencyPanel::draw_section() {
   if (ImGui::SliderFloat("tracker delay ms", &td, 0.0f, 30.0f, "%.1f")) s.tracker.delay_ms = td;
   ImGui::Checkbox("render cost = view A's frame time", &measured_cost_);
   if (measured_cost_) {
-    const double ms = state_.slots[0].frame ? state_.slots[0].frame->times.total_ms : 0.0;
+    const Frame* f = state_.slots[0].frame.get();
+    const double ms = !f ? 0.0 : f->extra.count("source_render_ms") ? f->extra.at("source_render_ms") : f->times.total_ms;
     ImGui::TextColored(kDimColor, "view A (%s) measured: %.2f ms", state_.slots[0].algorithm.c_str(), ms);
   } else {
     float rc = float(s.render_ms);
@@ -246,12 +352,35 @@ void LatencyPanel::draw_section() {
       if (ImGui::SliderFloat("horizon ms", &h, 0.0f, 50.0f, "%.1f")) s.prediction.horizon_ms = h;
     }
   }
+  draw_warp_settings();
   if (active_) {
     const FrameRecord* rec = current();
     draw_numbers(rec);
     draw_timeline(rec);
   }
   ImGui::PopID();
+}
+
+void LatencyPanel::draw_warp_settings() {
+  LatencySettings& s = settings_;
+  ImGui::TextUnformatted("warp");
+  for (WarpKind k : {WarpKind::none, WarpKind::rotation, WarpKind::depth}) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton(warp_kind_name(k), s.warp.kind == k)) s.warp.kind = k;
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("view A rendered at the render's pose with an overscan, warped just before vsync to the newest pose");
+  if (s.warp.kind == WarpKind::none) return;
+  if (!s.display.vsync) ImGui::TextColored(kErrorColor, "the warp runs before each vsync: turn vsync on");
+  ImGui::SliderFloat("overscan", &overscan_, 0.0f, 0.5f, "%.2f");
+  ImGui::Checkbox("warp cost = the app's warp time", &measured_warp_);
+  if (measured_warp_) {
+    ImGui::TextColored(kDimColor, "measured: %.2f ms (%s)", last_warp_ms_,
+                       s.warp.kind == WarpKind::rotation ? "warp_rotation_fast" : "warp_depth");
+  } else {
+    float wm = float(s.warp.warp_ms);
+    if (ImGui::SliderFloat("warp ms", &wm, 0.05f, 5.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) s.warp.warp_ms = wm;
+  }
 }
 
 void LatencyPanel::draw_numbers(const FrameRecord* rec) {
@@ -283,9 +412,19 @@ void LatencyPanel::draw_numbers(const FrameRecord* rec) {
     }
     row("latency ms", "%.2f", rec->latency_ms, ls);
     row("error deg", "%.3f", rec->error_deg, es);
+    if (rec->warped) {
+      std::vector<double> rerr;
+      for (const FrameRecord& r : result_->frames)
+        if (r.photon_s <= rec->photon_s && r.photon_s > rec->photon_s - 1.0) rerr.push_back(r.render_error_deg);
+      row("unwarped deg", "%.3f", rec->render_error_deg, stats_of(rerr));
+    }
     ImGui::EndTable();
   }
   if (rec->horizon_ms != 0) ImGui::TextColored(kDimColor, "predicted %.1f ms ahead", rec->horizon_ms);
+  if (rec->warped)
+    ImGui::TextColored(kDimColor, "warped %.2f ms before vsync to the sample %.1f ms before the photons%s",
+                       rec->warp_ms, (rec->photon_s - rec->warp_sample_s) * 1e3,
+                       rec->warp_horizon_ms != 0 ? ", predicted to them" : "");
 }
 
 void LatencyPanel::draw_timeline(const FrameRecord* rec) {
@@ -306,13 +445,15 @@ void LatencyPanel::draw_timeline(const FrameRecord* rec) {
   for (size_t i = 0; i < rows; ++i) {
     const FrameRecord& r = f[last + 1 - rows + i];
     const float y0 = p.y + float(i) * (row_h + gap), y1 = y0 + row_h;
-    const double stages[] = {r.tracker_delay_ms, r.vwg_wait_ms, r.render_ms, r.vsync_wait_ms, r.scanout_ms};
-    double t = r.sample_s;
-    for (int k = 0; k < 5; ++k) {
+    const double stages[] = {r.tracker_delay_ms, r.vwg_wait_ms, r.render_ms, r.warp_ms, r.vsync_wait_ms, r.scanout_ms};
+    double t = r.warped ? r.warp_sample_s : r.sample_s;
+    for (int k = 0; k < kStages; ++k) {
       const double t1 = t + stages[k] * 1e-3;
       if (stages[k] > 0) dl->AddRectFilled(ImVec2(x_of(t), y0), ImVec2(std::max(x_of(t1), x_of(t) + 1.0f), y1), kStageColors[k]);
       t = t1;
     }
+    if (r.warped)  // the render the warp re-maps: a thin bar from its sample to its end
+      dl->AddRectFilled(ImVec2(x_of(r.sample_s), y1 - 3.0f), ImVec2(x_of(r.render_end_s), y1), IM_COL32(90, 190, 90, 140));
     if (r.repeated) dl->AddText(ImVec2(x_of(r.sample_s) - 1.0f, y0 - 2.0f), IM_COL32(255, 255, 255, 200), "r");
   }
   char axis[64];
@@ -322,7 +463,8 @@ void LatencyPanel::draw_timeline(const FrameRecord* rec) {
   dl->AddText(ImVec2(p.x + 2.0f, p.y + h - 14.0f * state_.ui_scale), IM_COL32(170, 170, 170, 255), "sample -> photons");
   ImGui::Dummy(ImVec2(w, h));
   // The legend.
-  for (int k = 0; k < 5; ++k) {
+  for (int k = 0; k < kStages; ++k) {
+    if (k == 3 && !(rec->warped)) continue;
     if (k) ImGui::SameLine();
     const ImVec2 q = ImGui::GetCursorScreenPos();
     dl->AddRectFilled(ImVec2(q.x, q.y + 3), ImVec2(q.x + 8, q.y + 11), kStageColors[k]);
@@ -341,10 +483,14 @@ void LatencyPanel::print_summary() const {
     return;
   }
   std::printf("renderlab app: latency %s at t %.6f s: refresh %d, latency %.6f ms, error %.6f deg, "
-              "display %g Hz, render %g ms, predictor %s\n",
+              "display %g Hz, render %g ms, predictor %s, warp %s",
               trace_name_.c_str(), rec->photon_s - trace_.start_s, rec->refresh, rec->latency_ms, rec->error_deg,
               result_->settings.display.refresh_hz, result_->settings.render_ms,
-              predictor_name(result_->settings.prediction.predictor));
+              predictor_name(result_->settings.prediction.predictor), warp_kind_name(result_->settings.warp.kind));
+  if (rec->warped)
+    std::printf(" %g ms (app's warp %.3f ms), unwarped error %.6f deg, overscan %g", result_->settings.warp.warp_ms,
+                last_warp_ms_, rec->render_error_deg, double(overscan_));
+  std::printf("\n");
 }
 
 }  // namespace rlab::ui

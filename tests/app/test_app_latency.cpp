@@ -121,3 +121,65 @@ TEST_CASE("app: --latency plays a head trace; the refresh on screen has core's l
   CHECK(out.find("at=1") != std::string::npos);
   CHECK(at.find("'soon' after @ is not a time") != std::string::npos);
 }
+
+TEST_CASE("app: --latency-warp rotation: view A rendered at the render's pose and warped; core's warped latency and error; "
+          "A closer to B than unwarped") {
+  RLAB_SKIP_UNLESS(have_tool("xvfb-run"), "xvfb-run is absent (apt-get install xvfb)");
+  const fs::path dir = rlab::test::temp_dir("app_latency_warp");
+  const std::string common = "timeout 180 \"$RL\" --scene showcase --width 320 --height 180 --latency fast-yaw@0.56 ";
+  std::string out;
+  const int code = run_in_xvfb(dir,
+                               common + "--latency-warp none --screenshot none.png --quit-after-frames 8 > none.log 2>&1\n" +
+                                   common + "--latency-warp rotation --screenshot warp.png --quit-after-frames 8 > warp.log 2>&1\n" +
+                                   common + "--latency-warp sideways --quit-after-frames 2 > bad.log 2>&1; echo \"bad=$?\"\n" +
+                                   "timeout 60 \"$RL\" --latency-warp depth --quit-after-frames 2 > alone.log 2>&1; echo \"alone=$?\"\n",
+                               &out);
+  const std::string log = read_text(dir / "warp.log");
+  INFO("xvfb-run output:\n" << out << "\nwarp.log:\n" << log);
+  REQUIRE(code == 0);
+
+  // Core's model with the section's defaults and a rotation warp of the default 1 ms.
+  rlab::Expected<rlab::latency::HeadTrace> trace = rlab::latency::builtin_trace("fast-yaw");
+  REQUIRE(trace.ok());
+  rlab::latency::LatencySettings s;
+  s.duration_s = 10;
+  s.warp.kind = rlab::latency::WarpKind::rotation;
+  rlab::Expected<rlab::latency::LatencyResult> sim = rlab::latency::simulate(*trace, s);
+  REQUIRE(sim.ok());
+  const rlab::latency::FrameRecord* rec = nullptr;
+  for (const auto& r : sim->frames)
+    if (r.photon_s <= 0.56) rec = &r;
+  REQUIRE(rec);
+  const std::string tag = "latency fast-yaw at t ";
+  CHECK(int(number_after(log, tag, "refresh ")) == rec->refresh);
+  CHECK(number_after(log, tag, ", latency ") == doctest::Approx(rec->latency_ms).epsilon(1e-6));
+  CHECK(number_after(log, tag, "error ") == doctest::Approx(rec->error_deg).epsilon(1e-5));
+  CHECK(number_after(log, tag, "unwarped error ") == doctest::Approx(rec->render_error_deg).epsilon(1e-5));
+  CHECK(log.find("warp rotation 1 ms") != std::string::npos);
+  CHECK(rec->error_deg < 0.7 * rec->render_error_deg);  // the warp's newer sample
+  MESSAGE("refresh " << rec->refresh << ": warped error " << rec->error_deg << " deg, unwarped " << rec->render_error_deg
+                     << " deg; app's warp " << number_after(log, tag, "app's warp ") << " ms");
+  CHECK(number_after(log, tag, "app's warp ") > 0.0);  // the panel warped view A itself
+
+  // View A against view B (the truth): the warped frame is closer than the unwarped one.
+  auto diff_of = [&](const char* png) {
+    int w = 0, h = 0;
+    rlab::Expected<std::vector<uint8_t>> rgb = rlab::read_png_rgb8((dir / png).string(), &w, &h);
+    REQUIRE(rgb.ok());
+    REQUIRE(w == 1600);
+    return region_difference(*rgb, w, 380, 804, 40, 410, 400);
+  };
+  const double unwarped = diff_of("none.png"), warped = diff_of("warp.png");
+  MESSAGE("mean |A - B| over the framebuffers: unwarped " << unwarped << ", warped " << warped);
+  CHECK(warped < 0.8 * unwarped);
+
+  // Bad values are one line naming the flag.
+  const std::string bad = read_text(dir / "bad.log");
+  INFO("bad.log:\n" << bad);
+  CHECK(out.find("bad=2") != std::string::npos);
+  CHECK(bad.find("--latency-warp: unknown kind 'sideways' (expected none|rotation|depth)") != std::string::npos);
+  const std::string alone = read_text(dir / "alone.log");
+  INFO("alone.log:\n" << alone);
+  CHECK(out.find("alone=2") != std::string::npos);
+  CHECK(alone.find("--latency-warp: needs --latency TRACE") != std::string::npos);
+}

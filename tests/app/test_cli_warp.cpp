@@ -8,6 +8,7 @@
 #include <rlab/image/image.h>
 #include <rlab/scene/builtin_scenes.h>
 #include <rlab/warp/rotation_warp.h>
+#include <rlab/warp/rotation_warp_fast.h>
 
 #include <nlohmann/json.hpp>
 
@@ -70,7 +71,8 @@ TEST_CASE("render --warp-from: a turned head warped by rotation, a moved one by 
   CHECK(j["width"] == 240);
   CHECK(j["command"].get<std::string>().find("--warp-from") != std::string::npos);
 
-  // The written ids are core's warp of core's render at the overscan view.
+  // The written ids are core's fast warp (what --warp rotation runs) of core's render at the
+  // overscan view (the fast warp against the readable one: tests/test_warp_fast.cpp).
   auto scene = make_builtin_scene("showcase");
   REQUIRE(scene);
   const warp::View a{*scene->camera, 240, 135};
@@ -85,7 +87,7 @@ TEST_CASE("render --warp-from: a turned head warped by rotation, a moved one by 
   warp::View b = a;
   b.camera.orientation = glm::normalize(Quat(bj["orientation_wxyz"][0].get<float>(), bj["orientation_wxyz"][1].get<float>(),
                                              bj["orientation_wxyz"][2].get<float>(), bj["orientation_wxyz"][3].get<float>()));
-  auto core = warp::warp_rotation(*src, over->view, DepthConvention::standard, b);
+  auto core = warp::warp_rotation_fast(*src, over->view, DepthConvention::standard, b);
   REQUIRE(core);
   auto ids = read_u32((dir / "r" / "ids.u32").string(), 240, 135);
   REQUIRE(ids);

@@ -137,3 +137,50 @@ TEST_CASE("latency: a broken CSV trace or a bad flag is one line on stderr, and 
     CHECK(!fs::exists(dir / "out.json"));
   }
 }
+
+TEST_CASE("latency --warp: the last-moment warp's latency and error in the JSON, its cost measured by the fast warp") {
+  auto dir = test::temp_dir("latency_warp");
+  const std::string base = "latency --trace fast-yaw --render-ms 5 --display-hz 90 --duration 2 ";
+  auto plain = test::run_renderlab(base + "--json " + (dir / "plain.json").string());
+  auto warped = test::run_renderlab(base + "--warp rotation --warp-ms 1 --json " + (dir / "warp.json").string());
+  REQUIRE_MESSAGE(plain.exit_code == 0, plain.err);
+  REQUIRE_MESSAGE(warped.exit_code == 0, warped.err);
+  CHECK(warped.out.find("warp rotation, 1.000 ms before each vsync (set (--warp-ms))") != std::string::npos);
+  auto p = read_json(dir / "plain.json"), w = read_json(dir / "warp.json");
+  CHECK(p["settings"]["warp"]["kind"] == "none");
+  CHECK(w["settings"]["warp"]["kind"] == "rotation");
+  CHECK(w["settings"]["warp"]["warp_ms"] == 1.0);
+  const auto& frames = w["frames"];
+  REQUIRE(frames.size() == p["frames"].size());
+  // The hand-computed first frame (tests/test_latency.cpp): refresh 2, warped 1 ms before
+  // its vsync to the 19 ms sample: 27.778 - 19 = 8.778 ms; the render's own age 18.778 ms.
+  CHECK(frames[0]["latency_ms"].get<double>() == doctest::Approx(8.7778).epsilon(1e-5));
+  CHECK(frames[0]["warp"]["render_latency_ms"].get<double>() == doctest::Approx(18.7778).epsilon(1e-5));
+  for (const auto& f : frames) {
+    const auto& st = f["stages_ms"];
+    const double sum = st["tracker_delay"].get<double>() + st["vwg_wait"].get<double>() + st["render"].get<double>() +
+                       st["warp"].get<double>() + st["vsync_wait"].get<double>() + st["scanout"].get<double>();
+    CHECK(sum == doctest::Approx(f["latency_ms"].get<double>()).epsilon(1e-9));
+  }
+  CHECK(w["summary"]["error_deg"]["mean"].get<double>() < 0.6 * p["summary"]["error_deg"]["mean"].get<double>());
+
+  // Measured: the fast rotation warp of the measured render's overscan frame.
+  auto m = test::run_renderlab("latency --trace fast-yaw --duration 1 --algo zbuffer --width 160 --height 90 --frames 2 "
+                               "--warp rotation --json " + (dir / "m.json").string());
+  REQUIRE_MESSAGE(m.exit_code == 0, m.err);
+  auto mj = read_json(dir / "m.json");
+  CHECK(mj["settings"]["warp"]["warp_ms_source"].get<std::string>().find("measured: warp_rotation_fast") == 0);
+  CHECK(mj["settings"]["warp"]["warp_ms"].get<double>() > 0.0);
+
+  // Bad input: one line, exit 2, nothing written.
+  auto novsync = test::run_renderlab(base + "--warp rotation --no-vsync --json " + (dir / "bad.json").string());
+  CHECK(novsync.exit_code == 2);
+  CHECK(novsync.err == "renderlab: error: warp: needs vsync (it runs warp_ms before each vsync)\n");
+  auto kind = test::run_renderlab(base + "--warp sideways");
+  CHECK(kind.exit_code == 2);
+  CHECK(kind.err == "renderlab: error: --warp: unknown kind 'sideways' (expected none|rotation|depth)\n");
+  auto alone = test::run_renderlab(base + "--warp-ms 2");
+  CHECK(alone.exit_code == 2);
+  CHECK(alone.err == "renderlab: error: --warp-ms: needs --warp rotation|depth\n");
+  CHECK_FALSE(fs::exists(dir / "bad.json"));
+}

@@ -71,6 +71,16 @@ struct Render {
 
 }  // namespace
 
+const char* warp_kind_name(WarpKind k) {
+  return k == WarpKind::none ? "none" : k == WarpKind::rotation ? "rotation" : "depth";
+}
+
+Expected<WarpKind> parse_warp_kind(const std::string& name) {
+  for (WarpKind k : {WarpKind::none, WarpKind::rotation, WarpKind::depth})
+    if (name == warp_kind_name(k)) return k;
+  return make_error("warp: unknown kind '" + name + "' (expected none|rotation|depth)");
+}
+
 Status validate(const LatencySettings& s) {
   auto positive = [](double x) { return std::isfinite(x) && x > 0; };
   if (!positive(s.tracker.rate_hz) || s.tracker.rate_hz > 100000)
@@ -92,6 +102,12 @@ Status validate(const LatencySettings& s) {
   const FilterGains& g = s.prediction.gains;
   if (!(g.alpha > 0 && g.alpha <= 1) || !(g.beta >= 0 && g.beta < 2))
     return make_error("filter gains: alpha " + num(g.alpha) + " must be in (0, 1], beta " + num(g.beta) + " in [0, 2)");
+  if (s.warp.kind != WarpKind::none) {
+    if (!s.display.vsync) return make_error("warp: needs vsync (it runs warp_ms before each vsync)");
+    if (!positive(s.warp.warp_ms) || s.warp.warp_ms >= 1e3 / s.display.refresh_hz)
+      return make_error("warp time: " + num(s.warp.warp_ms) + " ms is not in (0, one refresh: " +
+                        num(1e3 / s.display.refresh_hz) + " ms)");
+  }
   if (!positive(s.duration_s) || s.duration_s > 3600)
     return make_error("duration: " + num(s.duration_s) + " s is not in (0, 3600]");
   return ok_status();
@@ -179,6 +195,9 @@ Expected<LatencyResult> simulate(const HeadTrace& trace, const LatencySettings& 
   sum.renders = int(renders.size());
 
   // Refreshes: each shows the newest render swapped in by its vsync (or by its photon point).
+  const bool warping = s.warp.kind != WarpKind::none;
+  Predictor warp_predictor(s.prediction.predictor, s.prediction.gains);
+  long warp_fed = -1;
   size_t next = 0;
   long shown = -1;
   for (long m = 0;; ++m) {
@@ -208,9 +227,30 @@ Expected<LatencyResult> simulate(const HeadTrace& trace, const LatencySettings& 
     rec.vsync_wait_ms = (on_screen - r.end) * 1e3;
     rec.scanout_ms = (photon - on_screen) * 1e3;
     rec.latency_ms = (photon - rec.sample_s) * 1e3;
-    rec.shown = r.shown;
+    rec.shown = rec.rendered = r.shown;
     rec.truth = trace.orientation(photon);
-    rec.error_deg = angle_between_deg(rec.shown, rec.truth);
+    rec.error_deg = rec.render_error_deg = angle_between_deg(rec.shown, rec.truth);
+    rec.render_latency_ms = rec.latency_ms;
+    if (warping) {
+      // The warp: warp_ms before this vsync, to the newest sample then (validate: vsync on).
+      const double warp_start = vsync - s.warp.warp_ms * 1e-3;
+      const long k = std::max(tracker.newest_at(warp_start), r.k);
+      while (warp_fed < k) warp_predictor.push(tracker.sample(++warp_fed));
+      const double t_k = tracker.time(k);
+      const double horizon = s.prediction.predictor == PredictorKind::none ? 0.0
+                             : s.prediction.auto_horizon                   ? photon - t_k
+                                                                           : s.prediction.horizon_ms * 1e-3;
+      rec.warped = true;
+      rec.warp_sample_s = t_k;
+      rec.warp_horizon_ms = horizon * 1e3;
+      rec.warp_ms = s.warp.warp_ms;
+      rec.shown = warp_predictor.predict(horizon);
+      rec.error_deg = angle_between_deg(rec.shown, rec.truth);
+      rec.latency_ms = (photon - t_k) * 1e3;
+      rec.vwg_wait_ms = (warp_start - (t_k + d)) * 1e3;
+      rec.render_ms = 0;
+      rec.vsync_wait_ms = 0;
+    }
     result.frames.push_back(rec);
   }
   if (result.frames.empty())

@@ -28,6 +28,19 @@
 // Per refresh: latency = photon time - t_k = tracker_delay + vwg_wait + render + vsync_wait
 // + scanout, where vwg_wait = render start - (t_k + delay), vsync_wait = the swap's vsync
 // (or the swap, without vsync) - render end, scanout = photon time - max(vsync, swap).
+//   warp      (optional; Mark, McMillan and Bishop 1997; the lecture's "Post-Rendering Image
+//             Warp"; asynchronous time warp as VR runtimes do it) with vsync only: before
+//             every refresh, warp_ms ahead of its vsync, the frame on screen is warped to the
+//             newest tracker sample k' available then (repeated frames too), predicted to the
+//             photon time by the same predictor (its own instance, fed up to k'; the horizon
+//             photon time - t_k' with auto_horizon, else horizon_ms). The orientation shown is
+//             the warp's target: a rotation warp re-maps any head rotation, so the model's
+//             angular error is the same for the rotation and the depth warp (the depth warp
+//             also fixes parallax, which is not an angular error, and costs more: its
+//             warp_ms). Overscan is assumed to cover the turn (holes are not modelled).
+//             Then latency = photon time - t_k' = tracker_delay + vwg_wait (the warp's start
+//             - (t_k' + delay)) + warp + scanout, with render and vsync_wait 0; the rendered
+//             frame's own age stays in render_latency_ms.
 #pragma once
 
 #include <rlab/base/expected.h>
@@ -63,17 +76,28 @@ struct PredictionSettings {
   FilterGains gains;
 };
 
+enum class WarpKind { none, rotation, depth };
+const char* warp_kind_name(WarpKind k);                        // "none" | "rotation" | "depth"
+Expected<WarpKind> parse_warp_kind(const std::string& name);  // one line naming the bad name
+
+struct WarpModel {
+  WarpKind kind = WarpKind::none;
+  double warp_ms = 1.0;  // the warp's cost (renderlab bench warp measures it; the app its own)
+};
+
 struct LatencySettings {
   TrackerModel tracker;
   VwgModel vwg;
   double render_ms = 5;       // the renderer's frame time
   DisplayModel display;
   PredictionSettings prediction;
+  WarpModel warp;
   double duration_s = 10;     // simulated time from the trace's start (at most its end)
 };
 
 // The lecture's display rates, and the settings' own checks (one line each, naming the
-// setting): rates > 0, render_ms > 0, photon_point in [0, 1], duration > 0, ...
+// setting): rates > 0, render_ms > 0, photon_point in [0, 1], duration > 0, a warp only with
+// vsync and warp_ms in (0, one refresh), ...
 inline constexpr double kDisplayRates[] = {60, 72, 90, 120, 240};
 Status validate(const LatencySettings& settings);
 
@@ -90,8 +114,16 @@ struct FrameRecord {
   double tracker_delay_ms = 0, vwg_wait_ms = 0, render_ms = 0, vsync_wait_ms = 0, scanout_ms = 0;
   double latency_ms = 0;      // photon_s - sample_s
   double error_deg = 0;       // angle between shown and truth
-  DQuat shown{1, 0, 0, 0};    // the orientation the frame was rendered with
+  DQuat shown{1, 0, 0, 0};    // the orientation on screen: the render's, or the warp's target
   DQuat truth{1, 0, 0, 0};    // the trace at photon_s
+  // The warp (settings.warp.kind != none): the render's orientation (= shown without a
+  // warp), the warp's sample time t_k' and prediction horizon, its cost (a stage of
+  // latency_ms), and the age of the render's own sample at photon time.
+  bool warped = false;
+  DQuat rendered{1, 0, 0, 0};
+  double warp_sample_s = 0, warp_horizon_ms = 0, warp_ms = 0;
+  double render_latency_ms = 0;  // photon_s - t_k of the render (= latency_ms without a warp)
+  double render_error_deg = 0;   // angle between rendered and truth (= error_deg without a warp)
 };
 
 struct Stats {
