@@ -29,6 +29,8 @@ struct Chunk {
   alignas(32) float ay[kChunk];         // bilinear weight of row j1
   alignas(32) int32_t nearest[kChunk];  // index of the nearest source pixel (ids, depth)
   alignas(32) float inv_s[kChunk];      // 1 / s of that pixel (w_B = w_A s); -1 where s <= 0
+  alignas(32) uint32_t id[kChunk];      // the nearest pixel's id (kBackgroundId for a hole)
+  alignas(32) float d_a[kChunk];        // and its depth in A
 };
 
 // The per-frame constants of the loops.
@@ -81,10 +83,16 @@ struct DepthMap {
   float e0 = 0, k0 = 0, k1 = 0, clear = 1;
 };
 
-inline float depth_of(const DepthMap& m, uint32_t id, float d_a, float inv_s) {
-  if (id == kBackgroundId) return m.clear;
-  if (m.same) return d_a;
-  return inv_s > 0.0f ? m.e0 + (m.k0 + m.k1 * d_a) * inv_s : m.clear;
+// The ids and depths of a chunk from its gathered nearest pixels, branch-free (vectorised).
+RLAB_VECTORISED void chunk_depths(const DepthMap& map, const Chunk& c, int n, uint32_t* ids, float* depth) {
+  const DepthMap m = map;
+  for (int k = 0; k < n; ++k) {
+    const uint32_t id = c.id[k];
+    const float d_a = c.d_a[k], inv_s = c.inv_s[k];
+    const float mapped = inv_s > 0.0f ? m.e0 + (m.k0 + m.k1 * d_a) * inv_s : m.clear;
+    ids[k] = id;
+    depth[k] = id == kBackgroundId ? m.clear : m.same ? d_a : mapped;
+  }
 }
 
 // Bilinear colour of pixel k of the chunk, in the readable loop's order of operations.
@@ -97,9 +105,9 @@ inline Vec3 bilinear_scalar(const Vec3* src, const Chunk& c, int k) {
   return top * (1.0f - ay) + bottom * ay;
 }
 
-// The fetch and the writes of one chunk: colour, ids, depth. Returns its holes.
-uint64_t chunk_fetch(const Frame& source, const Chunk& c, int n, const DepthMap& dm, Vec3 hole_color, Vec3* color,
-                     uint32_t* ids, float* depth) {
+// The fetch of one chunk: its colours written, the nearest pixels' ids and depths gathered
+// into the chunk (chunk_depths writes them). Returns its holes.
+uint64_t chunk_fetch(const Frame& source, Chunk& c, int n, Vec3 hole_color, Vec3* color) {
   const Vec3* src = source.color.pixels.data();
   const uint32_t* src_ids = source.ids.pixels.data();
   const float* src_depth = source.depth.pixels.data();
@@ -112,11 +120,14 @@ uint64_t chunk_fetch(const Frame& source, const Chunk& c, int n, const DepthMap&
     const int32_t o = c.off[k];
     if (o < 0) {
       color[k] = hole_color;
-      ids[k] = kBackgroundId;
-      depth[k] = dm.clear;
+      c.id[k] = kBackgroundId;
+      c.d_a[k] = 0.0f;
       ++holes;
       continue;
     }
+    const int32_t q = c.nearest[k];
+    c.id[k] = src_ids[q];
+    c.d_a[k] = src_depth[q];
 #if defined(__SSE2__)
     if (o + c.dx[k] + c.dy[k] != last) {
       const float* t00 = &src[o].x;
@@ -128,19 +139,18 @@ uint64_t chunk_fetch(const Frame& source, const Chunk& c, int n, const DepthMap&
       const __m128 bottom = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(t10), bx), _mm_mul_ps(_mm_loadu_ps(t10 + dx3), ax));
       const __m128 col = _mm_add_ps(_mm_mul_ps(top, by), _mm_mul_ps(bottom, ay));
       float* dst = &color[k].x;
-      _mm_storel_pi(reinterpret_cast<__m64*>(dst), col);  // r, g
-      _mm_store_ss(dst + 2, _mm_movehl_ps(col, col));      // b: 12 bytes, the next pixel untouched
-    } else {
-      color[k] = bilinear_scalar(src, c, k);
+      if (k + 1 < n) {
+        _mm_storeu_ps(dst, col);  // 16 bytes: the next pixel's red, written next, in order
+      } else {
+        _mm_storel_pi(reinterpret_cast<__m64*>(dst), col);  // r, g
+        _mm_store_ss(dst + 2, _mm_movehl_ps(col, col));      // b: the next chunk untouched
+      }
+      continue;
     }
 #else
     (void)last;
-    color[k] = bilinear_scalar(src, c, k);
 #endif
-    const int32_t q = c.nearest[k];
-    const uint32_t id = src_ids[q];
-    ids[k] = id;
-    depth[k] = depth_of(dm, id, src_depth[q], c.inv_s[k]);
+    color[k] = bilinear_scalar(src, c, k);
   }
   return holes;
 }
@@ -221,8 +231,8 @@ Expected<uint64_t> warp_rotation_fast(const Frame& source, const View& a, DepthC
     for (int x0 = 0; x0 < w; x0 += kChunk) {
       const int m = std::min(kChunk, w - x0);
       chunk_positions(s, p0, x0, m, c);
-      hole_count += chunk_fetch(source, c, m, dm, options.hole_color, &out.color.pixels[row + x0],
-                                &out.ids.pixels[row + x0], &out.depth.pixels[row + x0]);
+      hole_count += chunk_fetch(source, c, m, options.hole_color, &out.color.pixels[row + x0]);
+      chunk_depths(dm, c, m, &out.ids.pixels[row + x0], &out.depth.pixels[row + x0]);
     }
   }
   out.extra["holes"] = double(hole_count);
