@@ -167,10 +167,21 @@ TEST_CASE("latency --warp: the last-moment warp's latency and error in the JSON,
   // Measured: the fast rotation warp of the measured render's overscan frame.
   auto m = test::run_renderlab("latency --trace fast-yaw --duration 1 --algo zbuffer --width 160 --height 90 --frames 2 "
                                "--warp rotation --json " + (dir / "m.json").string());
-  REQUIRE_MESSAGE(m.exit_code == 0, m.err);
-  auto mj = read_json(dir / "m.json");
-  CHECK(mj["settings"]["warp"]["warp_ms_source"].get<std::string>().find("measured: warp_rotation_fast") == 0);
-  CHECK(mj["settings"]["warp"]["warp_ms"].get<double>() > 0.0);
+  // (Wall time, as the render's: on a loaded machine it may exceed a refresh, which the model
+  // refuses in one line naming it.)
+  INFO(m.err);
+  CHECK(m.err.find("(measured: warp_rotation_fast of zbuffer's 208x118 overscan frame to 160x90, median of 2)") !=
+        std::string::npos);
+  if (m.exit_code == 0) {
+    auto mj = read_json(dir / "m.json");
+    CHECK(mj["settings"]["warp"]["warp_ms_source"].get<std::string>().find("measured: warp_rotation_fast") == 0);
+    CHECK(mj["settings"]["warp"]["warp_ms"].get<double>() > 0.0);
+  } else {
+    CHECK(m.exit_code == 1);
+    CHECK(m.err.find("renderlab: error: warp time: ") != std::string::npos);
+    CHECK(m.err.find("is not in (0, one refresh: 11.1111 ms)") != std::string::npos);
+    CHECK_FALSE(fs::exists(dir / "m.json"));
+  }
 
   // Bad input: one line, exit 2, nothing written.
   auto novsync = test::run_renderlab(base + "--warp rotation --no-vsync --json " + (dir / "bad.json").string());
