@@ -16,10 +16,20 @@
 //   - the bilinear fetch reads each of the 4 texels of the source's RGB floats with one
 //     16-byte load and blends the three channels in one SSE multiply-add (no packing pass:
 //     the frame's own buffer is the source);
-//   - the depth of the nearest pixel goes to B's window depth by one affine map in 1/w
-//     (below) instead of two divisions and a double round trip;
-//   - every output buffer is written once, into a Frame the caller may reuse (no page faults
-//     of a fresh allocation each frame, as a display's swap chain reuses its buffers).
+//   - the nearest pixel's id and depth are gathered during the fetch and mapped to B's
+//     window depth afterwards in a vectorised pass, by one affine map in 1/w (below) instead
+//     of two divisions and a double round trip;
+//   - every output buffer is written once (no clearing pass; inside a 64-pixel chunk a
+//     colour is one 16-byte store whose last 4 bytes the next pixel then overwrites), into
+//     a Frame the caller may reuse, as a display's swap chain reuses its buffers (measured:
+//     no faster than a new frame here; bench warp reports both).
+//
+// Measured (renderlab bench warp --cost-only --threads 1, process CPU time, medians of 7, on
+// the shared 2-core machine): 4.3x to 6x cheaper than a z-buffer frame at 960 x 540 and
+// 1280 x 720 on showcase and stanford-bunny, against 1.0x to 1.2x for the readable warp;
+// issue 16's 10x is not reached. Where the time goes (showcase, 960 x 540, one thread, about
+// 3.7 ms): the positions about 1.1 ms, the bilinear fetch about 1.6 ms, ids and depth about
+// 1 ms.
 //
 // What a warped frame carries, and why: colour (what is shown), ids (the difference view's
 // pixels off and the inspector) and depth (the depth view, depth.pfm, a later depth warp),
