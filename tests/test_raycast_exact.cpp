@@ -1,4 +1,4 @@
-// BVH and kd-tree against brute force (ground truth: the lecture's loop over every
+// BVH, 4-wide BVH and kd-tree against brute force (ground truth: the lecture's loop over every
 // triangle): exactly the same closest hit (triangle and t, bit for bit) on a million
 // random rays, including rays through vertices and along edges; degenerate input builds
 // and traverses without infinite loops or NaN boxes.
@@ -38,7 +38,7 @@ std::vector<TrianglePoints> test_triangles() {
 }
 
 struct Mismatch {
-  size_t rays = 0, hits = 0, bvh_bad = 0, kd_bad = 0;
+  size_t rays = 0, hits = 0, bvh_bad = 0, kd_bad = 0, bvh4_bad = 0;
   size_t along_edge_bad = 0;  // of those, on rays aimed at vertices or edges (kinds 1-3)
 };
 
@@ -52,10 +52,11 @@ template <IntersectTest Test>
 Mismatch compare(const std::vector<TrianglePoints>& tris, const std::vector<Ray>& rays) {
   const Bvh bvh = build_bvh(tris);
   const KdTree kd = build_kdtree(tris);
+  const Bvh4 bvh4 = collapse_bvh4(bvh);
   Mismatch m;
   m.rays = rays.size();
-  size_t hits = 0, bvh_bad = 0, kd_bad = 0, edge_bad = 0;
-#pragma omp parallel for reduction(+ : hits, bvh_bad, kd_bad, edge_bad) schedule(dynamic, 1024)
+  size_t hits = 0, bvh_bad = 0, kd_bad = 0, bvh4_bad = 0, edge_bad = 0;
+#pragma omp parallel for reduction(+ : hits, bvh_bad, kd_bad, bvh4_bad, edge_bad) schedule(dynamic, 1024)
   for (int64_t i = 0; i < int64_t(rays.size()); ++i) {
     const RayData rd = make_ray_data(rays[size_t(i)]);
     RayStats s;
@@ -78,10 +79,21 @@ Mismatch compare(const std::vector<TrianglePoints>& tris, const std::vector<Ray>
     bvh_bad += any_bad_bvh;
     kd_bad += any_bad_kd;
     edge_bad += (i % 4 != 0) * (size_t(any_bad_bvh) + size_t(any_bad_kd));
+    // The 4-wide BVH: the same closest hit and the same any hit.
+    const Hit h4 = bvh4_closest<Test>(bvh4, rd, s);
+    const bool bad4 = !same(ref, h4) || bvh4_any<Test>(bvh4, rd, s) != any_ref;
+    if (bad4 && bvh4_bad < 3 && Test == IntersectTest::watertight) {
+#pragma omp critical
+      MESSAGE("4-wide mismatch on ray " << i << " (kind " << i % 4 << "): brute " << ref.triangle << ", BVH4 "
+                                        << h4.triangle);
+    }
+    bvh4_bad += bad4;
+    edge_bad += (i % 4 != 0) && bad4;
   }
   m.hits = hits;
   m.bvh_bad = bvh_bad;
   m.kd_bad = kd_bad;
+  m.bvh4_bad = bvh4_bad;
   m.along_edge_bad = edge_bad;
   return m;
 }
@@ -124,15 +136,17 @@ bool finite_boxes(const Bvh& bvh) {
 
 }  // namespace
 
-TEST_CASE("raycast: BVH and kd-tree return exactly the brute-force hit on 10^6 rays") {
+TEST_CASE("raycast: BVH, 4-wide BVH and kd-tree return exactly the brute-force hit on 10^6 rays") {
   const auto tris = test_triangles();
   const auto rays = make_rays(tris, 1000000, 12345u);
   Mismatch w = compare<IntersectTest::watertight>(tris, rays);
   MESSAGE("watertight: " << w.rays << " rays over " << tris.size() << " triangles, " << w.hits
-                         << " hits; BVH mismatches " << w.bvh_bad << ", kd-tree mismatches " << w.kd_bad);
+                         << " hits; BVH mismatches " << w.bvh_bad << ", kd-tree mismatches " << w.kd_bad
+                         << ", 4-wide BVH mismatches " << w.bvh4_bad);
   CHECK(w.hits > w.rays / 4);
   CHECK(w.bvh_bad == 0);
   CHECK(w.kd_bad == 0);
+  CHECK(w.bvh4_bad == 0);
   const auto rays_m = make_rays(tris, 200000, 777u);
   Mismatch m = compare<IntersectTest::moller>(tris, rays_m);
   // Moller-Trumbore on a ray along an edge (in the plane of the triangles sharing it) or
@@ -140,11 +154,12 @@ TEST_CASE("raycast: BVH and kd-tree return exactly the brute-force hit on 10^6 r
   // it reports "hits" anywhere on the ray, even outside the triangle's bounding box, where
   // no acceleration structure looks. On random rays: exact.
   MESSAGE("moller: " << m.rays << " rays, BVH mismatches " << m.bvh_bad << ", kd-tree " << m.kd_bad
-                     << ", on random rays " << m.bvh_bad + m.kd_bad - m.along_edge_bad);
-  CHECK(m.bvh_bad + m.kd_bad == m.along_edge_bad);
+                     << ", 4-wide BVH " << m.bvh4_bad << ", on random rays "
+                     << m.bvh_bad + m.kd_bad + m.bvh4_bad - m.along_edge_bad);
+  CHECK(m.bvh_bad + m.kd_bad + m.bvh4_bad == m.along_edge_bad);
 }
 
-TEST_CASE("raycast: BVH and kd-tree match brute force on the bunny") {
+TEST_CASE("raycast: BVH, 4-wide BVH and kd-tree match brute force on the bunny") {
   auto scene = load_scene_file(test::asset_model("stanford-bunny.glb"));
   REQUIRE(scene.ok());
   const auto tris = triangle_points(flatten(*scene));
@@ -159,9 +174,10 @@ TEST_CASE("raycast: BVH and kd-tree match brute force on the bunny") {
   }
   Mismatch w = compare<IntersectTest::watertight>(tris, rays);
   MESSAGE("bunny: " << w.rays << " rays, " << w.hits << " hits; BVH mismatches " << w.bvh_bad
-                    << ", kd-tree " << w.kd_bad);
+                    << ", kd-tree " << w.kd_bad << ", 4-wide BVH " << w.bvh4_bad);
   CHECK(w.bvh_bad == 0);
   CHECK(w.kd_bad == 0);
+  CHECK(w.bvh4_bad == 0);
 }
 
 TEST_CASE("raycast: the tie rule picks the lowest id among coincident triangles") {
@@ -174,6 +190,8 @@ TEST_CASE("raycast: the tie rule picks the lowest id among coincident triangles"
   CHECK(brute_closest<IntersectTest::watertight>(tris, rd, s).triangle == 0u);
   CHECK(bvh_closest<IntersectTest::watertight>(build_bvh(tris), rd, s).triangle == 0u);
   CHECK(kd_closest<IntersectTest::watertight>(build_kdtree(tris), rd, s).triangle == 0u);
+  CHECK(bvh4_closest<IntersectTest::watertight>(build_bvh4(tris), rd, s).triangle == 0u);
+  CHECK(bvh4_closest<IntersectTest::moller>(build_bvh4(tris), rd, s).triangle == 0u);
   CHECK(bvh_closest<IntersectTest::watertight>(build_bvh(tris), rd, s).t == doctest::Approx(3.0f));
 }
 
@@ -183,6 +201,7 @@ TEST_CASE("raycast: degenerate input builds and traverses") {
   auto check_scene = [&](const char* name, const std::vector<TrianglePoints>& tris) {
     Bvh bvh = build_bvh(tris);
     KdTree kd = build_kdtree(tris);
+    Bvh4 bvh4 = collapse_bvh4(bvh);
     CHECK_MESSAGE(finite_boxes(bvh), name);
     CHECK_MESSAGE(bvh.depth < 100, name);
     CHECK_MESSAGE(kd.depth <= 100, name);
@@ -199,6 +218,7 @@ TEST_CASE("raycast: degenerate input builds and traverses") {
       hits += ref.valid();
       bad += !same(ref, bvh_closest<IntersectTest::watertight>(bvh, rd, s));
       bad += !same(ref, kd_closest<IntersectTest::watertight>(kd, rd, s));
+      bad += !same(ref, bvh4_closest<IntersectTest::watertight>(bvh4, rd, s));
     }
     CHECK_MESSAGE(bad == 0, name);
     MESSAGE(std::string(name) << ": " << hits << " of 2000 rays hit (brute force)");
@@ -232,4 +252,6 @@ TEST_CASE("raycast: degenerate input builds and traverses") {
   RayStats s;
   CHECK_FALSE(bvh_closest<IntersectTest::watertight>(empty, make_ray_data(r), s).valid());
   CHECK_FALSE(kd_closest<IntersectTest::watertight>(empty_kd, make_ray_data(r), s).valid());
+  CHECK_FALSE(bvh4_closest<IntersectTest::watertight>(collapse_bvh4(empty), make_ray_data(r), s).valid());
+  CHECK_FALSE(bvh4_any<IntersectTest::watertight>(collapse_bvh4(empty), make_ray_data(r), s));
 }

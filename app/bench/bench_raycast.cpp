@@ -3,11 +3,13 @@
 // rtcIntersect1 on the same rays in the same run (rounds interleaved so both sides see the
 // same machine load). Reports rays/s, build times, bytes per triangle, and with --sweep the
 // time per frame of brute force, BVH and kd-tree against the triangle count (1k..1M).
-// Two loops are timed for core: the render path (render() with --algo raycast-bvh, the BVH
-// built once and reused as `renderlab render --frames N` and the app do; its trace stage,
-// which also writes ids, barycentrics, depth and the per-pixel counters), which is what
+// Two loops are timed for core: the render path (render() with --algo raycast-bvh4, the
+// 4-wide BVH, and --algo raycast-bvh, the binary one, each built once and reused as
+// `renderlab render --frames N` and the app do; the trace stage, which also generates the
+// rays and writes ids, barycentrics, depth and the per-pixel counters), which is what
 // users run and what the Embree ratio is for, and a lean loop over precomputed rays that
-// keeps only the id (the traversal alone).
+// keeps only the id (the traversal alone). Embree's rtcIntersect1 is single-ray, as both
+// of ours are: the like-for-like comparison.
 #include "bench.h"
 #include "cli/options.h"
 #include "cli/scene_source.h"
@@ -154,20 +156,22 @@ Expected<Options> parse(const std::vector<std::string>& args) {
 // the trace stage (Frame::extra trace_ms: primary rays, their ids, barycentrics, depth
 // and counters) and the whole frame.
 struct RenderPath {
+  std::string algorithm;
   rc::AccelCache cache;
   RenderSettings settings;
   std::vector<double> trace_ms, frame_ms;
-  double build_ms = 0;
+  double build_ms = 0, bytes_per_triangle = 0;
   std::vector<uint32_t> ids;
 
   Status warm_up(const Scene& scene, const Camera& camera, const Options& o) {
-    settings.algorithm = "raycast-bvh";
+    settings.algorithm = algorithm;
     settings.width = o.width;
     settings.height = o.height;
     settings.threads = o.threads;
     Expected<Frame> f = render(scene, camera, settings, cache);
     if (!f) return make_error(f.error());
     build_ms = f->extra.at("build_ms");
+    bytes_per_triangle = f->extra.at("bvh_bytes_per_triangle");
     return ok_status();
   }
   Status round(const Scene& scene, const Camera& camera) {
@@ -234,8 +238,9 @@ int sweep(const Options& o, int threads) {
 struct CoreRuns {
   rc::Bvh bvh;
   rc::KdTree kd;
-  std::vector<double> bvh_build, kd_build, bvh_ms, bvh_moller_ms, kd_ms;
-  std::vector<uint32_t> ids_bvh, ids_kd, scratch;
+  rc::Bvh4 bvh4;
+  std::vector<double> bvh_build, kd_build, bvh4_build, bvh_ms, bvh_moller_ms, kd_ms, bvh4_ms;
+  std::vector<uint32_t> ids_bvh, ids_kd, ids_bvh4, scratch;
 
   void build(const std::vector<rc::TrianglePoints>& tris, int threads, int rounds) {
     rc::BvhBuildOptions bo;
@@ -245,6 +250,8 @@ struct CoreRuns {
       bvh_build.push_back(bvh.build_ms);
       kd = rc::build_kdtree(tris);
       kd_build.push_back(kd.build_ms);
+      bvh4 = rc::build_bvh4(tris, bo);
+      bvh4_build.push_back(bvh4.build_ms);
     }
   }
 
@@ -262,24 +269,33 @@ struct CoreRuns {
       rc::RayStats st;
       return rc::kd_closest<IntersectTest::watertight>(kd, rc::make_ray_data(ray), st).triangle;
     }));
+    bvh4_ms.push_back(trace_all(rays, ids_bvh4, threads, 1, [&](const rc::Ray& ray) {
+      rc::RayStats st;
+      return rc::bvh4_closest<IntersectTest::watertight>(bvh4, rc::make_ray_data(ray), st).triangle;
+    }));
   }
 
   void print(size_t rays, size_t triangles) const {
-    size_t hits = 0, kd_same = 0;
+    size_t hits = 0, kd_same = 0, bvh4_same = 0;
     for (size_t i = 0; i < rays; ++i) {
       hits += ids_bvh[i] != kBackgroundId;
       kd_same += ids_kd[i] == ids_bvh[i];
+      bvh4_same += ids_bvh4[i] == ids_bvh[i];
     }
     const double mrays = double(rays) / 1e3;  // rays per ms / 1e3 = Mrays/s
-    std::printf("hits: %zu of %zu rays (%.1f%%); kd-tree ids equal to BVH ids: %zu\n", hits, rays,
-                100.0 * double(hits) / double(rays), kd_same);
+    std::printf("hits: %zu of %zu rays (%.1f%%); kd-tree ids equal to BVH ids: %zu; 4-wide BVH ids: %zu\n", hits,
+                rays, 100.0 * double(hits) / double(rays), kd_same, bvh4_same);
     std::printf("%-34s %10s %12s %14s\n", "", "build ms", "trace ms", "Mrays/s");
     std::printf("%-34s %10.2f %12.2f %14.2f\n", "core BVH (watertight)", median(bvh_build), median(bvh_ms), mrays / median(bvh_ms));
     std::printf("%-34s %10s %12.2f %14.2f\n", "core BVH (Moller-Trumbore)", "", median(bvh_moller_ms), mrays / median(bvh_moller_ms));
     std::printf("%-34s %10.2f %12.2f %14.2f\n", "core kd-tree (watertight)", median(kd_build), median(kd_ms), mrays / median(kd_ms));
+    std::printf("%-34s %10.2f %12.2f %14.2f\n", "core 4-wide BVH (watertight)", median(bvh4_build), median(bvh4_ms),
+                mrays / median(bvh4_ms));
     std::printf("BVH: %zu nodes, depth %d, %.1f bytes/triangle; kd-tree: %zu nodes, depth %d, %.2f refs/triangle, %.1f bytes/triangle\n",
                 bvh.nodes.size(), bvh.depth, bvh.bytes_per_triangle(), kd.nodes.size(), kd.depth,
                 double(kd.refs.size()) / double(std::max<size_t>(1, triangles)), kd.bytes_per_triangle());
+    std::printf("4-wide BVH: %zu nodes, depth %d, %zu blocks of 4 triangles (%.0f%% full), %.1f bytes/triangle\n",
+                bvh4.nodes.size(), bvh4.depth, bvh4.blocks.size(), 100.0 * bvh4.block_fill(), bvh4.bytes_per_triangle());
   }
 };
 
@@ -291,8 +307,9 @@ int bench_raycast(const std::vector<std::string>& args) {
       std::printf("usage: renderlab bench raycast [--scene FILE|NAME] [--width W] [--height H] [--rounds N]\n"
                   "       [--threads N] [--sweep CSV]\n"
                   "defaults: stanford-bunny (assets/models), 1280x720, 5 rounds (medians), every core;\n"
-                  "rows: the render path (render() with --algo raycast-bvh, the BVH built once and reused: the\n"
-                  "loop users run), the lean loops over precomputed rays (BVH, kd-tree), Embree 3 if built in\n");
+                  "rows: the render path (render() with --algo raycast-bvh4 and raycast-bvh, the BVH built once and\n"
+                  "reused: the loop users run), the lean loops over precomputed rays (BVH, 4-wide BVH, kd-tree),\n"
+                  "Embree 3's rtcIntersect1 if built in\n");
       return 0;
     }
   auto opt = parse(args);
@@ -316,11 +333,14 @@ int bench_raycast(const std::vector<std::string>& args) {
   // Builds.
   CoreRuns core;
   core.build(tris, threads, o.rounds);
-  RenderPath path;
-  if (Status st = path.warm_up(*scene, camera, o); !st) {
-    std::fprintf(stderr, "renderlab: error: bench raycast: %s\n", st.error().c_str());
-    return 1;
-  }
+  RenderPath path, path4;
+  path.algorithm = "raycast-bvh";
+  path4.algorithm = "raycast-bvh4";
+  for (RenderPath* p : {&path, &path4})
+    if (Status st = p->warm_up(*scene, camera, o); !st) {
+      std::fprintf(stderr, "renderlab: error: bench raycast: %s\n", st.error().c_str());
+      return 1;
+    }
 #ifdef RLAB_HAVE_EMBREE
   std::vector<double> embree_hq_build, embree_build;
   for (int r = 0; r < o.rounds; ++r) {
@@ -336,10 +356,11 @@ int bench_raycast(const std::vector<std::string>& args) {
 
   // Traversal, rounds interleaved.
   for (int r = 0; r < o.rounds; ++r) {
-    if (Status st = path.round(*scene, camera); !st) {
-      std::fprintf(stderr, "renderlab: error: bench raycast: %s\n", st.error().c_str());
-      return 1;
-    }
+    for (RenderPath* p : {&path4, &path})
+      if (Status st = p->round(*scene, camera); !st) {
+        std::fprintf(stderr, "renderlab: error: bench raycast: %s\n", st.error().c_str());
+        return 1;
+      }
     core.trace_round(rays, threads);
 #ifdef RLAB_HAVE_EMBREE
     embree_ms.push_back(trace_all(rays, ids_embree, threads, 1, [&](const rc::Ray& ray) {
@@ -353,12 +374,18 @@ int bench_raycast(const std::vector<std::string>& args) {
   // Results.
   core.print(rays.size(), tris.size());
   const double mrays_all = double(rays.size()) / 1e3;
-  size_t path_same = 0;
+  size_t path_same = 0, path4_same = 0;
   for (size_t i = 0; i < rays.size() && i < path.ids.size(); ++i) path_same += path.ids[i] == core.ids_bvh[i];
+  for (size_t i = 0; i < rays.size() && i < path4.ids.size(); ++i) path4_same += path4.ids[i] == core.ids_bvh[i];
   std::printf("%-34s %10.2f %12.2f %14.2f   (the loop users run; frame %.2f ms, BVH built once, reused)\n",
               "render path raycast-bvh (trace)", path.build_ms, median(path.trace_ms), mrays_all / median(path.trace_ms),
               median(path.frame_ms));
-  std::printf("render path ids equal to the lean loop's: %zu of %zu\n", path_same, rays.size());
+  std::printf("%-34s %10.2f %12.2f %14.2f   (frame %.2f ms, %.1f bytes/triangle)\n", "render path raycast-bvh4 (trace)",
+              path4.build_ms, median(path4.trace_ms), mrays_all / median(path4.trace_ms), median(path4.frame_ms),
+              path4.bytes_per_triangle);
+  std::printf("render path ids equal to the lean loop's: raycast-bvh %zu, raycast-bvh4 %zu of %zu\n", path_same,
+              path4_same, rays.size());
+  std::printf("raycast-bvh4 trace = %.2fx raycast-bvh's rays/s (same run)\n", median(path.trace_ms) / median(path4.trace_ms));
 #ifdef RLAB_HAVE_EMBREE
   size_t embree_same = 0;
   for (size_t i = 0; i < rays.size(); ++i) embree_same += ids_embree[i] == core.ids_bvh[i];
@@ -366,9 +393,18 @@ int bench_raycast(const std::vector<std::string>& args) {
   std::printf("%-34s %10.2f %12.2f %14.2f\n", "Embree 3 rtcIntersect1 (high q.)", median(embree_hq_build), median(embree_ms),
               mrays / median(embree_ms));
   std::printf("%-34s %10.2f\n", "Embree 3 build (medium quality)", median(embree_build));
-  std::printf("ratios: render path rays/s = %.2fx Embree's (issue 18: >= 0.8); lean loop = %.2fx; BVH build = %.2fx Embree's high-quality build (target <= 2)\n",
-              median(embree_ms) / median(path.trace_ms), median(embree_ms) / median(core.bvh_ms),
+  std::printf("ratios: render path raycast-bvh4 rays/s = %.2fx Embree rtcIntersect1's (issue 18: >= 0.8; raycast-bvh "
+              "%.2fx); lean loop 4-wide = %.2fx (binary %.2fx); BVH build = %.2fx Embree's high-quality build (target <= 2)\n",
+              median(embree_ms) / median(path4.trace_ms), median(embree_ms) / median(path.trace_ms),
+              median(embree_ms) / median(core.bvh4_ms), median(embree_ms) / median(core.bvh_ms),
               median(core.bvh_build) / median(embree_hq_build));
+  // The same ratio round by round (each round's Embree time over the same round's trace).
+  std::vector<double> per_round;
+  for (size_t r = 0; r < embree_ms.size() && r < path4.trace_ms.size(); ++r)
+    per_round.push_back(embree_ms[r] / path4.trace_ms[r]);
+  std::printf("render path raycast-bvh4 / Embree per round:");
+  for (double x : per_round) std::printf(" %.2f", x);
+  std::printf(" (median %.2f)\n", median(per_round));
   std::printf("Embree ids equal to BVH ids: %zu of %zu (%.4f%%)\n", embree_same, rays.size(),
               100.0 * double(embree_same) / double(rays.size()));
 #else

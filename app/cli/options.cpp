@@ -307,15 +307,15 @@ std::vector<std::string> unused_flag_warnings(const RenderOptions& o) {
   std::vector<std::string> out;
   if (!o.lab.empty()) return out;
   const std::string& a = o.settings.algorithm;
-  const bool raycast = a == "raycast" || a == "raycast-bvh" || a == "raycast-kd";
+  const bool raycast = a == "raycast" || a == "raycast-bvh" || a == "raycast-bvh4" || a == "raycast-kd";
   const bool rasterizer = a == "zbuffer" || a == "painter" || a == "painter-newell" || a == "painter-bsp";
   struct Use {
     const char* flag;
     bool used;
     const char* by;
   } uses[] = {
-      {"--shadows", raycast, "raycast, raycast-bvh, raycast-kd"},
-      {"--intersect", raycast, "raycast, raycast-bvh, raycast-kd"},
+      {"--shadows", raycast, "raycast, raycast-bvh, raycast-bvh4, raycast-kd"},
+      {"--intersect", raycast, "raycast, raycast-bvh, raycast-bvh4, raycast-kd"},
       {"--sort", a == "painter", "painter"},
       {"--cull", !raycast, "zbuffer, the painters, gl"},
       {"--inside", rasterizer, "zbuffer, painter, painter-newell, painter-bsp"},

@@ -20,6 +20,8 @@ const std::vector<AlgorithmInfo>& algorithms() {
       {"raycast", "image order: a ray per pixel tested against every triangle (brute force)", render_raycast},
       {"raycast-bvh", "image order: rays through a bounding volume hierarchy (binned SAH)", render_raycast_bvh,
        render_raycast_bvh_cached},
+      {"raycast-bvh4", "image order: the same rays through a 4-wide BVH (collapsed SAH tree, SSE box and triangle tests)",
+       render_raycast_bvh4, render_raycast_bvh4_cached},
       {"raycast-kd", "image order: rays through a kd-tree (axis-aligned BSP, SAH)", render_raycast_kd,
        render_raycast_kd_cached},
   };

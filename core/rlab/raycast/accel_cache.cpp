@@ -1,6 +1,7 @@
 // The ray casters' acceleration structures kept across frames (accel_cache.h).
 #include <rlab/raycast/accel_cache.h>
 
+#include <bit>
 #include <cstring>
 
 namespace rlab::rc {
@@ -25,6 +26,26 @@ bool built_from(const Bvh& bvh, const std::vector<TrianglePoints>& triangles) {
   return true;
 }
 
+bool built_from(const Bvh4& bvh, const std::vector<TrianglePoints>& triangles) {
+  // Every id appears in exactly one lane (collapse_bvh4), so count equality plus every
+  // lane equal to its triangle compares all of them.
+  if (bvh.triangle_count != triangles.size()) return false;
+  size_t lanes = 0;
+  for (const TriBlock4& b : bvh.blocks)
+    for (int l = 0; l < 4; ++l) {
+      const uint32_t id = b.id[l];
+      if (id == 0xFFFFFFFFu) continue;
+      if (id >= triangles.size()) return false;
+      const TrianglePoints& t = triangles[id];
+      const Vec3* p[3] = {&t.p0, &t.p1, &t.p2};
+      for (int v = 0; v < 3; ++v)
+        for (int a = 0; a < 3; ++a)
+          if (std::bit_cast<uint32_t>(b.p[v][a][l]) != std::bit_cast<uint32_t>((*p[v])[a])) return false;
+      ++lanes;
+    }
+  return lanes == triangles.size();
+}
+
 bool built_from(const KdTree& kd, const std::vector<TrianglePoints>& triangles) {
   return kd.triangles.size() == triangles.size() &&
          (triangles.empty() ||
@@ -43,6 +64,18 @@ const Bvh& AccelCache::bvh(const std::vector<TrianglePoints>& triangles, const B
   return *bvh_;
 }
 
+const Bvh4& AccelCache::bvh4(const std::vector<TrianglePoints>& triangles, const BvhBuildOptions& options,
+                             double& built_ms) {
+  built_ms = 0.0;
+  if (bvh4_ && same_build(bvh4_options_, options) && built_from(*bvh4_, triangles)) return *bvh4_;
+  bvh4_.reset();
+  bvh4_ = build_bvh4(triangles, options);
+  bvh4_options_ = options;
+  built_ms = bvh4_->build_ms;
+  ++builds_;
+  return *bvh4_;
+}
+
 const KdTree& AccelCache::kd(const std::vector<TrianglePoints>& triangles, double& built_ms) {
   built_ms = 0.0;
   if (kd_ && built_from(*kd_, triangles)) return *kd_;
@@ -55,6 +88,7 @@ const KdTree& AccelCache::kd(const std::vector<TrianglePoints>& triangles, doubl
 
 void AccelCache::clear() {
   bvh_.reset();
+  bvh4_.reset();
   kd_.reset();
 }
 

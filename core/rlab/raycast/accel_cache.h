@@ -17,6 +17,7 @@
 #pragma once
 
 #include <rlab/raycast/bvh.h>
+#include <rlab/raycast/bvh4.h>
 #include <rlab/raycast/kdtree.h>
 
 #include <cstdint>
@@ -31,6 +32,9 @@ class AccelCache {
   // from other triangles or options. built_ms: the build's time when this call built it,
   // 0 when it reused the cached tree.
   const Bvh& bvh(const std::vector<TrianglePoints>& triangles, const BvhBuildOptions& options, double& built_ms);
+  // The same for the 4-wide BVH the render path traces (bvh4.h): build_bvh with `options`
+  // collapsed; only the 4-wide tree is kept. Its key is compared through its blocks' ids.
+  const Bvh4& bvh4(const std::vector<TrianglePoints>& triangles, const BvhBuildOptions& options, double& built_ms);
   // The same for the kd-tree (default build options).
   const KdTree& kd(const std::vector<TrianglePoints>& triangles, double& built_ms);
 
@@ -40,12 +44,15 @@ class AccelCache {
  private:
   std::optional<Bvh> bvh_;
   BvhBuildOptions bvh_options_;
+  std::optional<Bvh4> bvh4_;
+  BvhBuildOptions bvh4_options_;
   std::optional<KdTree> kd_;
   uint64_t builds_ = 0;
 };
 
 // Whether `bvh` was built from exactly `triangles` (bitwise, through its ids).
 bool built_from(const Bvh& bvh, const std::vector<TrianglePoints>& triangles);
+bool built_from(const Bvh4& bvh, const std::vector<TrianglePoints>& triangles);
 bool built_from(const KdTree& kd, const std::vector<TrianglePoints>& triangles);
 
 }  // namespace rlab::rc

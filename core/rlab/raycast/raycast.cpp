@@ -111,11 +111,12 @@ namespace {
 
 using namespace rc;
 
-enum class Kind { brute, bvh, kd };
+enum class Kind { brute, bvh, bvh4, kd };
 
 struct Accel {
   const std::vector<TrianglePoints>* triangles = nullptr;
   const Bvh* bvh = nullptr;
+  const Bvh4* bvh4 = nullptr;
   const KdTree* kd = nullptr;
 };
 
@@ -123,6 +124,7 @@ template <Kind K, IntersectTest T>
 Hit closest(const Accel& a, const RayData& r, RayStats& s, RayRecord* record) {
   if constexpr (K == Kind::brute) return brute_closest<T>(*a.triangles, r, s, record);
   else if constexpr (K == Kind::bvh) return bvh_closest<T>(*a.bvh, r, s, record);
+  else if constexpr (K == Kind::bvh4) return bvh4_closest<T>(*a.bvh4, r, s);  // (no record: trace_pixel)
   else return kd_closest<T>(*a.kd, r, s, record);
 }
 
@@ -130,6 +132,7 @@ template <Kind K, IntersectTest T>
 bool occluded(const Accel& a, const RayData& r, RayStats& s) {
   if constexpr (K == Kind::brute) return brute_any<T>(*a.triangles, r, s);
   else if constexpr (K == Kind::bvh) return bvh_any<T>(*a.bvh, r, s);
+  else if constexpr (K == Kind::bvh4) return bvh4_any<T>(*a.bvh4, r, s);
   else return kd_any<T>(*a.kd, r, s);
 }
 
@@ -259,6 +262,16 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
     frame.extra["bvh_bytes_per_triangle"] = bvh.bytes_per_triangle();
     frame.extra["tree_depth"] = bvh.depth;
     frame.extra["tree_nodes"] = double(bvh.nodes.size());
+  } else if constexpr (K == Kind::bvh4) {
+    BvhBuildOptions options;
+    options.threads = threads;
+    const Bvh4& bvh = structures.bvh4(triangles, options, built_ms);
+    accel.bvh4 = &bvh;
+    frame.extra["accel_bytes_per_triangle"] = bvh.bytes_per_triangle();
+    frame.extra["bvh_bytes_per_triangle"] = bvh.bytes_per_triangle();
+    frame.extra["bvh4_block_fill"] = bvh.block_fill();
+    frame.extra["tree_depth"] = bvh.depth;
+    frame.extra["tree_nodes"] = double(bvh.nodes.size());
   } else if constexpr (K == Kind::kd) {
     const KdTree& kd = structures.kd(triangles, built_ms);
     accel.kd = &kd;
@@ -321,6 +334,13 @@ Expected<Frame> render_raycast(const Scene& s, const Camera& c, const RenderSett
 }
 Expected<Frame> render_raycast_bvh(const Scene& s, const Camera& c, const RenderSettings& r) {
   return render<Kind::bvh>(s, c, r, nullptr);
+}
+Expected<Frame> render_raycast_bvh4(const Scene& s, const Camera& c, const RenderSettings& r) {
+  return render<Kind::bvh4>(s, c, r, nullptr);
+}
+Expected<Frame> render_raycast_bvh4_cached(const Scene& s, const Camera& c, const RenderSettings& r,
+                                           rc::AccelCache& cache) {
+  return render<Kind::bvh4>(s, c, r, &cache);
 }
 Expected<Frame> render_raycast_kd(const Scene& s, const Camera& c, const RenderSettings& r) {
   return render<Kind::kd>(s, c, r, nullptr);

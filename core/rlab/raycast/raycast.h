@@ -34,6 +34,7 @@
 #include <rlab/base/expected.h>
 #include <rlab/base/frame.h>
 #include <rlab/raycast/bvh.h>
+#include <rlab/raycast/bvh4.h>
 #include <rlab/raycast/kdtree.h>
 #include <rlab/scene/scene.h>
 
@@ -44,6 +45,11 @@ namespace rlab {
 Expected<Frame> render_raycast(const Scene& scene, const Camera& camera, const RenderSettings& settings);
 Expected<Frame> render_raycast_bvh(const Scene& scene, const Camera& camera, const RenderSettings& settings);
 Expected<Frame> render_raycast_kd(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+// --algo raycast-bvh4: the same frames (ids, barycentrics, depth, colour) as raycast-bvh,
+// traced through the 4-wide BVH (bvh4.h); only the per-pixel counters differ (boxes and
+// triangles tested by the wide traversal). raycast-bvh stays the binary tree whose
+// counters lab 03's readable traversal reproduces.
+Expected<Frame> render_raycast_bvh4(const Scene& scene, const Camera& camera, const RenderSettings& settings);
 
 namespace rc {
 class AccelCache;
@@ -52,6 +58,8 @@ class AccelCache;
 // when the scene's triangles differ from the ones it was built from (accel_cache.h).
 Expected<Frame> render_raycast_bvh_cached(const Scene& scene, const Camera& camera, const RenderSettings& settings,
                                           rc::AccelCache& cache);
+Expected<Frame> render_raycast_bvh4_cached(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                                           rc::AccelCache& cache);
 Expected<Frame> render_raycast_kd_cached(const Scene& scene, const Camera& camera, const RenderSettings& settings,
                                          rc::AccelCache& cache);
 
@@ -82,7 +90,8 @@ template <IntersectTest Test>
 bool brute_any(const std::vector<TrianglePoints>& triangles, const RayData& ray, RayStats& stats);
 
 // The ray inspector: what the pixel's primary ray did with settings.algorithm's
-// structure (raycast, raycast-bvh or raycast-kd; any other name uses the BVH), and which
+// structure (raycast, raycast-bvh or raycast-kd; any other name, raycast-bvh4 included,
+// uses the binary BVH, whose nodes the inspector can number), and which
 // lights its hit sees. Rebuilds the structure: meant for one click, not per frame.
 struct PixelTrace {
   Ray ray;
