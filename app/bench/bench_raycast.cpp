@@ -29,6 +29,7 @@
 
 #include <cstdio>
 #include <fstream>
+#include <time.h>
 
 namespace rlab::bench {
 
@@ -49,11 +50,21 @@ std::vector<rc::Ray> make_rays(const Camera& camera, int w, int h) {
   return rays;
 }
 
-// Milliseconds to trace every ray (OpenMP over rows of 64 rays); ids out.
+// CPU time of the process (all threads), ms.
+double process_cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
+
+// Milliseconds to trace every ray (OpenMP over rows of 64 rays); ids out; *cpu_ms (when
+// given) the process CPU time of the same loop.
 template <class F>
-double trace_all(const std::vector<rc::Ray>& rays, std::vector<uint32_t>& ids, int threads, size_t stride, F&& f) {
+double trace_all(const std::vector<rc::Ray>& rays, std::vector<uint32_t>& ids, int threads, size_t stride, F&& f,
+                 double* cpu_ms = nullptr) {
   const int64_t chunks = int64_t((rays.size() + 63) / 64);
   ids.assign(rays.size(), kBackgroundId);
+  const double c0 = process_cpu_ms();
   auto t0 = Clock::now();
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 4)
   for (int64_t c = 0; c < chunks; ++c) {
@@ -61,7 +72,9 @@ double trace_all(const std::vector<rc::Ray>& rays, std::vector<uint32_t>& ids, i
     size_t end = std::min(rays.size(), size_t(c + 1) * 64);
     for (size_t i = size_t(c) * 64; i < end; ++i) ids[i] = f(rays[i]);
   }
-  return ms_since(t0);
+  const double wall = ms_since(t0);
+  if (cpu_ms) *cpu_ms = process_cpu_ms() - c0;
+  return wall;
 }
 
 #ifdef RLAB_HAVE_EMBREE
@@ -159,7 +172,7 @@ struct RenderPath {
   std::string algorithm;
   rc::AccelCache cache;
   RenderSettings settings;
-  std::vector<double> trace_ms, frame_ms;
+  std::vector<double> trace_ms, trace_cpu_ms, frame_ms;
   double build_ms = 0, bytes_per_triangle = 0;
   std::vector<uint32_t> ids;
 
@@ -178,6 +191,7 @@ struct RenderPath {
     Expected<Frame> f = render(scene, camera, settings, cache);
     if (!f) return make_error(f.error());
     trace_ms.push_back(f->extra.at("trace_ms"));
+    trace_cpu_ms.push_back(f->extra.at("trace_cpu_ms"));
     frame_ms.push_back(f->times.total_ms);
     ids.assign(f->ids.pixels.begin(), f->ids.pixels.end());
     return ok_status();
@@ -239,7 +253,7 @@ struct CoreRuns {
   rc::Bvh bvh;
   rc::KdTree kd;
   rc::Bvh4 bvh4;
-  std::vector<double> bvh_build, kd_build, bvh4_build, bvh_ms, bvh_moller_ms, kd_ms, bvh4_ms;
+  std::vector<double> bvh_build, kd_build, bvh4_build, bvh_ms, bvh_moller_ms, kd_ms, bvh4_ms, bvh4_cpu_ms;
   std::vector<uint32_t> ids_bvh, ids_kd, ids_bvh4, scratch;
 
   void build(const std::vector<rc::TrianglePoints>& tris, int threads, int rounds) {
@@ -269,10 +283,15 @@ struct CoreRuns {
       rc::RayStats st;
       return rc::kd_closest<IntersectTest::watertight>(kd, rc::make_ray_data(ray), st).triangle;
     }));
-    bvh4_ms.push_back(trace_all(rays, ids_bvh4, threads, 1, [&](const rc::Ray& ray) {
-      rc::RayStats st;
-      return rc::bvh4_closest<IntersectTest::watertight>(bvh4, rc::make_ray_data(ray), st).triangle;
-    }));
+    double cpu = 0;
+    bvh4_ms.push_back(trace_all(
+        rays, ids_bvh4, threads, 1,
+        [&](const rc::Ray& ray) {
+          rc::RayStats st;
+          return rc::bvh4_closest<IntersectTest::watertight>(bvh4, rc::make_ray_data(ray), st).triangle;
+        },
+        &cpu));
+    bvh4_cpu_ms.push_back(cpu);
   }
 
   void print(size_t rays, size_t triangles) const {
@@ -350,7 +369,7 @@ int bench_raycast(const std::vector<std::string>& args) {
     embree_build.push_back(mq.build_ms);
   }
   Embree embree(tris, RTC_BUILD_QUALITY_HIGH);
-  std::vector<double> embree_ms;
+  std::vector<double> embree_ms, embree_cpu_ms;
   std::vector<uint32_t> ids_embree;
 #endif
 
@@ -363,11 +382,16 @@ int bench_raycast(const std::vector<std::string>& args) {
       }
     core.trace_round(rays, threads);
 #ifdef RLAB_HAVE_EMBREE
-    embree_ms.push_back(trace_all(rays, ids_embree, threads, 1, [&](const rc::Ray& ray) {
-      RTCIntersectContext ctx;
-      rtcInitIntersectContext(&ctx);
-      return embree.intersect(ray, ctx);
-    }));
+    double cpu = 0;
+    embree_ms.push_back(trace_all(
+        rays, ids_embree, threads, 1,
+        [&](const rc::Ray& ray) {
+          RTCIntersectContext ctx;
+          rtcInitIntersectContext(&ctx);
+          return embree.intersect(ray, ctx);
+        },
+        &cpu));
+    embree_cpu_ms.push_back(cpu);
 #endif
   }
 
@@ -402,9 +426,22 @@ int bench_raycast(const std::vector<std::string>& args) {
   std::vector<double> per_round;
   for (size_t r = 0; r < embree_ms.size() && r < path4.trace_ms.size(); ++r)
     per_round.push_back(embree_ms[r] / path4.trace_ms[r]);
-  std::printf("render path raycast-bvh4 / Embree per round:");
+  std::printf("render path raycast-bvh4 / Embree per round, wall:");
   for (double x : per_round) std::printf(" %.2f", x);
   std::printf(" (median %.2f)\n", median(per_round));
+  // In CPU time (all threads of the process), the figure a loaded machine does not blur.
+  std::vector<double> cpu_round, cpu_lean;
+  for (size_t r = 0; r < embree_cpu_ms.size() && r < path4.trace_cpu_ms.size(); ++r) {
+    cpu_round.push_back(embree_cpu_ms[r] / path4.trace_cpu_ms[r]);
+    cpu_lean.push_back(embree_cpu_ms[r] / core.bvh4_cpu_ms[r]);
+  }
+  std::printf("CPU time: render path raycast-bvh4 trace %.2f ms (%.2f Mrays per CPU-s), lean 4-wide %.2f ms, Embree "
+              "rtcIntersect1 %.2f ms (%.2f Mrays per CPU-s)\n",
+              median(path4.trace_cpu_ms), mrays / median(path4.trace_cpu_ms), median(core.bvh4_cpu_ms),
+              median(embree_cpu_ms), mrays / median(embree_cpu_ms));
+  std::printf("CPU-time ratio, render path raycast-bvh4 / Embree rtcIntersect1, per round:");
+  for (double x : cpu_round) std::printf(" %.2f", x);
+  std::printf(" (median %.2f; issue 18: >= 0.8); lean loop median %.2f\n", median(cpu_round), median(cpu_lean));
   std::printf("Embree ids equal to BVH ids: %zu of %zu (%.4f%%)\n", embree_same, rays.size(),
               100.0 * double(embree_same) / double(rays.size()));
 #else

@@ -127,6 +127,9 @@ Bvh4 build_bvh4(const std::vector<TrianglePoints>& triangles, const BvhBuildOpti
 
 namespace {
 
+// Set bits of a 4-bit lane mask (std::popcount is a library call without -mpopcnt).
+inline uint32_t lanes(int mask) { return (0x4332322132212110ull >> (4 * (mask & 0xF))) & 0xF; }
+
 // The ray broadcast to four lanes, once per ray.
 struct Ray4 {
   __m128 o[3], inv[3], d[3];
@@ -134,7 +137,7 @@ struct Ray4 {
   int near_[3];  // 0: the near slab is lo (inv_dir >= 0), 1: hi
 };
 
-Ray4 broadcast(const RayData& r) {
+inline Ray4 broadcast(const RayData& r) {
   Ray4 q;
   for (int a = 0; a < 3; ++a) {
     q.o[a] = _mm_set1_ps(r.origin[a]);
@@ -314,7 +317,7 @@ bool traverse4(const Bvh4& bvh, const RayData& ray, Hit& best, RayStats& stats) 
       const Bvh4Node& node = nodes[current];
       const __m128i child = _mm_load_si128(reinterpret_cast<const __m128i*>(node.child));
       const int present = ~_mm_movemask_ps(_mm_castsi128_ps(_mm_cmpeq_epi32(child, _mm_set1_epi32(-1)))) & 0xF;
-      stats.node_tests += uint32_t(std::popcount(unsigned(present)));
+      stats.node_tests += lanes(present);
       __m128 tn;
       int mask = box4(node, ray, q, best.t * kPruneMargin, tn) & present;
       if (mask != 0) {
@@ -351,7 +354,7 @@ bool traverse4(const Bvh4& bvh, const RayData& ray, Hit& best, RayStats& stats) 
       for (uint32_t k = first; k < first + count; ++k) {
         const TriBlock4& b = blocks[k];
         const int valid = valid_lanes(b);
-        stats.triangle_tests += uint32_t(std::popcount(unsigned(valid)));
+        stats.triangle_tests += lanes(valid);
         __m128 t, b1, b2;
         int hit = tri4<Test>(b, ray, q, AnyHit ? ray.tmax : best.t, valid, t, b1, b2);
         if (hit == 0) continue;

@@ -10,6 +10,8 @@
 #include <rlab/shading/shade_pass.h>
 #include <rlab/shading/shading.h>
 
+#include <time.h>
+
 namespace rlab {
 namespace rc {
 
@@ -112,6 +114,14 @@ namespace {
 using namespace rc;
 
 enum class Kind { brute, bvh, bvh4, kd };
+
+// CPU time of the whole process (every thread), in ms: what the trace stage cost on a
+// shared machine, where wall time also counts other programs' turns.
+double process_cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
 
 struct Accel {
   const std::vector<TrianglePoints>* triangles = nullptr;
@@ -288,6 +298,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
 
   // Cast the primary (and shadow) rays.
   const auto t2 = Clock::now();
+  const double cpu2 = process_cpu_ms();
   const int w = settings.width, h = settings.height;
   frame.width = w;
   frame.height = h;
@@ -305,6 +316,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
   else
     trace<K, IntersectTest::watertight>(accel, scene, camera, settings, triangles, frame, vis, totals, threads);
   const double trace_ms = ms_since(t2);
+  const double trace_cpu_ms = process_cpu_ms() - cpu2;
 
   // Shade with the shared pass (the multisampling driver shades itself).
   if (settings.shade) shade_frame(scene, world, camera, settings, frame, vis);
@@ -322,6 +334,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
   frame.extra["node_tests"] = double(totals.node_tests);
   frame.extra["build_ms"] = built_ms;  // 0 when the cached structure was reused
   frame.extra["trace_ms"] = trace_ms;
+  frame.extra["trace_cpu_ms"] = trace_cpu_ms;
   frame.extra["mrays_per_s"] = trace_ms > 0 ? double(totals.primary + totals.shadow) / (trace_ms * 1e3) : 0.0;
   frame.times.total_ms = ms_since(t0);
   return frame;

@@ -21,6 +21,7 @@
 // pixel's rays (primary and shadow). Frame::extra: rays, primary_rays, shadow_rays,
 // triangle_tests, node_tests, build_ms (the time this frame spent building the BVH or
 // kd-tree: 0 when a cached one was reused), accel_reused (1 when it was), trace_ms,
+// trace_cpu_ms (the trace stage's CPU time, all threads of the process),
 // mrays_per_s, accel_bytes_per_triangle, tree_depth, tree_nodes. Frame::times.setup_ms is
 // the build, or with a reused structure the cache's key comparison (accel_cache.h).
 //
