@@ -374,7 +374,7 @@ TEST_CASE("pano and capture: a captured panorama, looked around in, and their ba
 
 TEST_CASE("render --frames N: the ray casters build their BVH or kd-tree once, reported as build_ms") {
   const fs::path one = test::temp_dir("cli_build_one"), three = test::temp_dir("cli_build_three");
-  for (const char* algo : {"raycast-bvh", "raycast-kd"}) {
+  for (const char* algo : {"raycast-bvh", "raycast-bvh4", "raycast-kd"}) {
     CAPTURE(algo);
     const std::string args = std::string("render --scene showcase --algo ") + algo + " --width 96 --height 54 --shadows";
     auto r1 = test::run_renderlab(args + " --frames 1 --out " + one.string());
