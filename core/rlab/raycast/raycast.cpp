@@ -10,6 +10,8 @@
 #include <rlab/shading/shade_pass.h>
 #include <rlab/shading/shading.h>
 
+#include <time.h>
+
 namespace rlab {
 namespace rc {
 
@@ -111,11 +113,20 @@ namespace {
 
 using namespace rc;
 
-enum class Kind { brute, bvh, kd };
+enum class Kind { brute, bvh, bvh4, kd };
+
+// CPU time of the whole process (every thread), in ms: what the trace stage cost on a
+// shared machine, where wall time also counts other programs' turns.
+double process_cpu_ms() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
 
 struct Accel {
   const std::vector<TrianglePoints>* triangles = nullptr;
   const Bvh* bvh = nullptr;
+  const Bvh4* bvh4 = nullptr;
   const KdTree* kd = nullptr;
 };
 
@@ -123,6 +134,7 @@ template <Kind K, IntersectTest T>
 Hit closest(const Accel& a, const RayData& r, RayStats& s, RayRecord* record) {
   if constexpr (K == Kind::brute) return brute_closest<T>(*a.triangles, r, s, record);
   else if constexpr (K == Kind::bvh) return bvh_closest<T>(*a.bvh, r, s, record);
+  else if constexpr (K == Kind::bvh4) return bvh4_closest<T>(*a.bvh4, r, s);  // (no record: trace_pixel)
   else return kd_closest<T>(*a.kd, r, s, record);
 }
 
@@ -130,6 +142,7 @@ template <Kind K, IntersectTest T>
 bool occluded(const Accel& a, const RayData& r, RayStats& s) {
   if constexpr (K == Kind::brute) return brute_any<T>(*a.triangles, r, s);
   else if constexpr (K == Kind::bvh) return bvh_any<T>(*a.bvh, r, s);
+  else if constexpr (K == Kind::bvh4) return bvh4_any<T>(*a.bvh4, r, s);
   else return kd_any<T>(*a.kd, r, s);
 }
 
@@ -259,6 +272,16 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
     frame.extra["bvh_bytes_per_triangle"] = bvh.bytes_per_triangle();
     frame.extra["tree_depth"] = bvh.depth;
     frame.extra["tree_nodes"] = double(bvh.nodes.size());
+  } else if constexpr (K == Kind::bvh4) {
+    BvhBuildOptions options;
+    options.threads = threads;
+    const Bvh4& bvh = structures.bvh4(triangles, options, built_ms);
+    accel.bvh4 = &bvh;
+    frame.extra["accel_bytes_per_triangle"] = bvh.bytes_per_triangle();
+    frame.extra["bvh_bytes_per_triangle"] = bvh.bytes_per_triangle();
+    frame.extra["bvh4_block_fill"] = bvh.block_fill();
+    frame.extra["tree_depth"] = bvh.depth;
+    frame.extra["tree_nodes"] = double(bvh.nodes.size());
   } else if constexpr (K == Kind::kd) {
     const KdTree& kd = structures.kd(triangles, built_ms);
     accel.kd = &kd;
@@ -275,6 +298,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
 
   // Cast the primary (and shadow) rays.
   const auto t2 = Clock::now();
+  const double cpu2 = process_cpu_ms();
   const int w = settings.width, h = settings.height;
   frame.width = w;
   frame.height = h;
@@ -292,6 +316,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
   else
     trace<K, IntersectTest::watertight>(accel, scene, camera, settings, triangles, frame, vis, totals, threads);
   const double trace_ms = ms_since(t2);
+  const double trace_cpu_ms = process_cpu_ms() - cpu2;
 
   // Shade with the shared pass (the multisampling driver shades itself).
   if (settings.shade) shade_frame(scene, world, camera, settings, frame, vis);
@@ -309,6 +334,7 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
   frame.extra["node_tests"] = double(totals.node_tests);
   frame.extra["build_ms"] = built_ms;  // 0 when the cached structure was reused
   frame.extra["trace_ms"] = trace_ms;
+  frame.extra["trace_cpu_ms"] = trace_cpu_ms;
   frame.extra["mrays_per_s"] = trace_ms > 0 ? double(totals.primary + totals.shadow) / (trace_ms * 1e3) : 0.0;
   frame.times.total_ms = ms_since(t0);
   return frame;
@@ -321,6 +347,13 @@ Expected<Frame> render_raycast(const Scene& s, const Camera& c, const RenderSett
 }
 Expected<Frame> render_raycast_bvh(const Scene& s, const Camera& c, const RenderSettings& r) {
   return render<Kind::bvh>(s, c, r, nullptr);
+}
+Expected<Frame> render_raycast_bvh4(const Scene& s, const Camera& c, const RenderSettings& r) {
+  return render<Kind::bvh4>(s, c, r, nullptr);
+}
+Expected<Frame> render_raycast_bvh4_cached(const Scene& s, const Camera& c, const RenderSettings& r,
+                                           rc::AccelCache& cache) {
+  return render<Kind::bvh4>(s, c, r, &cache);
 }
 Expected<Frame> render_raycast_kd(const Scene& s, const Camera& c, const RenderSettings& r) {
   return render<Kind::kd>(s, c, r, nullptr);

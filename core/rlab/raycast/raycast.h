@@ -21,6 +21,7 @@
 // pixel's rays (primary and shadow). Frame::extra: rays, primary_rays, shadow_rays,
 // triangle_tests, node_tests, build_ms (the time this frame spent building the BVH or
 // kd-tree: 0 when a cached one was reused), accel_reused (1 when it was), trace_ms,
+// trace_cpu_ms (the trace stage's CPU time, all threads of the process),
 // mrays_per_s, accel_bytes_per_triangle, tree_depth, tree_nodes. Frame::times.setup_ms is
 // the build, or with a reused structure the cache's key comparison (accel_cache.h).
 //
@@ -34,6 +35,7 @@
 #include <rlab/base/expected.h>
 #include <rlab/base/frame.h>
 #include <rlab/raycast/bvh.h>
+#include <rlab/raycast/bvh4.h>
 #include <rlab/raycast/kdtree.h>
 #include <rlab/scene/scene.h>
 
@@ -44,6 +46,11 @@ namespace rlab {
 Expected<Frame> render_raycast(const Scene& scene, const Camera& camera, const RenderSettings& settings);
 Expected<Frame> render_raycast_bvh(const Scene& scene, const Camera& camera, const RenderSettings& settings);
 Expected<Frame> render_raycast_kd(const Scene& scene, const Camera& camera, const RenderSettings& settings);
+// --algo raycast-bvh4: the same frames (ids, barycentrics, depth, colour) as raycast-bvh,
+// traced through the 4-wide BVH (bvh4.h); only the per-pixel counters differ (boxes and
+// triangles tested by the wide traversal). raycast-bvh stays the binary tree whose
+// counters lab 03's readable traversal reproduces.
+Expected<Frame> render_raycast_bvh4(const Scene& scene, const Camera& camera, const RenderSettings& settings);
 
 namespace rc {
 class AccelCache;
@@ -52,6 +59,8 @@ class AccelCache;
 // when the scene's triangles differ from the ones it was built from (accel_cache.h).
 Expected<Frame> render_raycast_bvh_cached(const Scene& scene, const Camera& camera, const RenderSettings& settings,
                                           rc::AccelCache& cache);
+Expected<Frame> render_raycast_bvh4_cached(const Scene& scene, const Camera& camera, const RenderSettings& settings,
+                                           rc::AccelCache& cache);
 Expected<Frame> render_raycast_kd_cached(const Scene& scene, const Camera& camera, const RenderSettings& settings,
                                          rc::AccelCache& cache);
 
@@ -82,7 +91,8 @@ template <IntersectTest Test>
 bool brute_any(const std::vector<TrianglePoints>& triangles, const RayData& ray, RayStats& stats);
 
 // The ray inspector: what the pixel's primary ray did with settings.algorithm's
-// structure (raycast, raycast-bvh or raycast-kd; any other name uses the BVH), and which
+// structure (raycast, raycast-bvh or raycast-kd; any other name, raycast-bvh4 included,
+// uses the binary BVH, whose nodes the inspector can number), and which
 // lights its hit sees. Rebuilds the structure: meant for one click, not per frame.
 struct PixelTrace {
   Ray ray;
