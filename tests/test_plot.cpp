@@ -69,3 +69,28 @@ TEST_CASE("stacked bars: each stage's height in proportion, stacked bottom to to
   CHECK(a > 10);
   CHECK(double(b) / a == doctest::Approx(3.0).epsilon(0.1));
 }
+
+TEST_CASE("log axes: decades equally spaced, the range snapped to decades, points <= 0 skipped") {
+  // (10, 10) and (100, 1): log10 (1, 1) and (2, 0), the corners of a [1, 2] x [0, 1] frame.
+  LineChart chart;
+  chart.log_x = chart.log_y = true;
+  chart.series.push_back({"", {10, 100, -5, 50}, {10, 1, 3, 0}, {0, 0, 255}, 1, false, 2});
+  const Canvas c = draw_line_chart(chart, 400, 300);
+  // Marker pixels (5 x 5 squares) near the top-left and bottom-right of the plot area
+  // (rows 48 and 238; the columns from the left margin to 400 - 24 = 376).
+  long top_rows = 0, bottom_rows = 0, top_n = 0, bottom_n = 0, right_cols = 0;
+  for (int y = 0; y < 300; ++y)
+    for (int x = 0; x < 400; ++x)
+      if (same(c.pixel(x, y), {0, 0, 255})) {
+        if (y < 143) top_rows += y, ++top_n;
+        else bottom_rows += y, bottom_n += 1, right_cols += x;
+      }
+  REQUIRE(top_n == 25);     // the point at (-5, 3) and the one at (50, 0) are not drawn
+  REQUIRE(bottom_n == 25);
+  CHECK(top_rows / top_n == 48);
+  CHECK(bottom_rows / bottom_n == 238);
+  CHECK(right_cols / bottom_n == 376);
+  // The decade labels: "10" and "100" under the x axis, "1" and "10" beside the y axis; a
+  // one-decade range gets the 2 and 5 ticks too ("20", "50").
+  CHECK(count_color(c, {20, 20, 20}, 0, 240, 400, 270) > 0);
+}

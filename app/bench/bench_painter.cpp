@@ -7,6 +7,7 @@
 // z-buffer. Medians of --frames runs: the z-buffer and the naive painter strictly
 // alternating (run_pairs), then the exact painters. CSV files go to --out.
 #include "bench.h"
+#include "bench_charts.h"
 
 #include "cli/options.h"
 #include "cli/scene_source.h"
@@ -289,7 +290,8 @@ int bench_sweep(const PainterArgs& args, const RenderSettings& settings) {
     sweep.flush();
   }
   std::printf("CSV: %s/bench_painter_mesh.csv, %s/bench_painter_sweep.csv\n", args.out.c_str(), args.out.c_str());
-  return 0;
+  sweep.close();
+  return report_charts(write_painter_sweep_chart(args.out + "/bench_painter_sweep.csv", args.out + "/painter_sweep.png"));
 }
 
 }  // namespace

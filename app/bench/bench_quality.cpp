@@ -1,7 +1,8 @@
 // Speed against accuracy (lecture 8, "Aliasing", "Super Sampling", "Texture Mapping"): for
 // each algorithm and anti-aliasing pattern on the `checker` and `shading` scenes, the median
 // time per frame and the error against a reference, as a table (CSV and JSON) for the
-// speed-accuracy frontier chart (docs/charts/plot_quality.py).
+// speed-accuracy frontier charts (bench_charts.h: DIR/quality_frontier_SCENE.png,
+// DIR/quality_samples_SCENE.png).
 //
 // Reference: the z-buffer with the 16 x 16 ordered grid (256 samples per pixel) and
 // bilinear texture filtering, i.e. the pixel-area average of the scene, up to the box
@@ -17,6 +18,7 @@
 // its multisampling (the counts it supports) and supersampling passes (grid 4/16, rotated 4).
 // Time: wall clock of render() (or the GPU's own median), median of --rounds runs.
 #include "bench.h"
+#include "bench_charts.h"
 
 #include "gl/gpu_renderer.h"
 #include "gl/headless_context.h"
@@ -77,7 +79,8 @@ bool parse_options(const std::vector<std::string>& args, Options& o) {
       std::printf("renderlab bench quality [--out DIR] [--scenes a,b] [--algos a,b] [--width W] [--height H]\n"
                   "                        [--rounds N] [--threads N]\n"
                   "  writes DIR/quality.csv and DIR/quality.json: time per frame and RMSE/PSNR against\n"
-                  "  the 16x16-grid z-buffer reference, per algorithm, AA pattern and texture filter\n");
+                  "  the 16x16-grid z-buffer reference, per algorithm, AA pattern and texture filter, and\n"
+                  "  their charts DIR/quality_frontier_SCENE.png and DIR/quality_samples_SCENE.png\n");
       return false;
     }
     if (!(v = next())) {
@@ -320,7 +323,8 @@ int bench_quality(const std::vector<std::string>& args) {
       if (!bench.core_rows(algo)) return 1;
     }
   }
-  return write_tables(o, rows) ? 0 : 1;
+  if (!write_tables(o, rows)) return 1;
+  return report_charts(write_quality_charts(o.out + "/quality.csv", o.out));
 }
 
 }  // namespace rlab::bench

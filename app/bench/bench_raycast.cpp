@@ -9,6 +9,7 @@
 // users run and what the Embree ratio is for, and a lean loop over precomputed rays that
 // keeps only the id (the traversal alone).
 #include "bench.h"
+#include "bench_charts.h"
 #include "cli/options.h"
 #include "cli/scene_source.h"
 
@@ -226,7 +227,9 @@ int sweep(const Options& o, int threads) {
   }
   std::printf("(* brute force sampled: 1 ray chunk in N, time x N)\n");
   std::fclose(csv);
-  return 0;
+  std::string png = o.sweep_csv;  // FILE.csv -> FILE.png
+  png = (png.size() > 4 && png.compare(png.size() - 4, 4, ".csv") == 0 ? png.substr(0, png.size() - 4) : png) + ".png";
+  return report_charts(write_raycast_sweep_chart(o.sweep_csv, png));
 }
 
 // The core BVH and kd-tree: build times over the rounds (the last build kept), trace times

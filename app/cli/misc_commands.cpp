@@ -70,6 +70,7 @@ int run_window(const std::vector<std::string>& args) {
   launch.panorama = options->panorama;
   launch.latency = options->latency;
   launch.moviesphere = options->moviesphere;
+  launch.speed_chart = options->speed_chart;
   launch.lod = options->lod;
   launch.lod_error_px = options->lod_error_px;
   launch.frame_budget_ms = options->frame_budget_ms;

@@ -238,6 +238,8 @@ const std::vector<Flag>& flags() {
        set_inspect},
       {"--error-vs-reference", nullptr, "window: start with `error vs reference` on (RMSE/PSNR against the 16x16-grid z-buffer)", true,
        [](O& o, S) { o.error_vs_reference = true; return ok_status(); }},
+      {"--speed-chart", nullptr, "window: open the Speed vs accuracy chart and sweep view A's alternatives (algorithms, AA patterns, LOD levels) at start", true,
+       [](O& o, S) { o.speed_chart = true; return ok_status(); }},
       {"--photosphere", nullptr, "window: view A the scene, view B its photosphere captured at the camera, and their difference", true,
        [](O& o, S) { o.photosphere = true; return ok_status(); }},
       {"--panorama", "FILE", "window: the photosphere view looks around inside FILE (equirectangular PNG, JPEG or .hdr)", true,

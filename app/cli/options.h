@@ -43,6 +43,7 @@ struct RenderOptions {
   std::string panorama;                // --panorama FILE
   std::string latency;                 // --latency TRACE (built-in, FILE.csv or mouse)
   std::string moviesphere;             // --moviesphere rig|turned
+  bool speed_chart = false;            // --speed-chart
   std::vector<std::string> given;      // the flags on the command line, in order (names only)
 };
 

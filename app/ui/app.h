@@ -28,6 +28,7 @@ struct AppLaunch {
   std::string lod;                     // --lod auto|N: view A levels of detail, B the full scene
   double lod_error_px = 1.0;           // --lod-error PIXELS
   double frame_budget_ms = 0;          // --frame-budget MS
+  bool speed_chart = false;            // --speed-chart: the Speed vs accuracy window, swept at start
   std::string lab;                     // --lab NN: view A the implementation, B the reference
   std::string implementation = "student";  // --impl
 };

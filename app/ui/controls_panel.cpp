@@ -4,6 +4,7 @@
 #include <framework/labs.h>
 
 #include "gl/shaders.h"
+#include "speed_chart_panel.h"
 #include "ui_style.h"
 
 #include <imgui.h>
@@ -205,6 +206,7 @@ void ControlsPanel::draw_render_section() {
   draw_pipeline_options();
   draw_antialiasing_options();
   reference_.draw();
+  if (speed_chart_) speed_chart_->draw_button();
   draw_other_options();
   draw_near_far();
   draw_resolution();

@@ -18,6 +18,8 @@
 
 namespace rlab::ui {
 
+class SpeedChartPanel;
+
 class ControlsPanel {
  public:
   ControlsPanel(AppState& state, AlgorithmTools& tools, ReferencePanel& reference, ViewsPanel& views,
@@ -27,6 +29,7 @@ class ControlsPanel {
   void draw();
   void focus_path_box() { focus_path_box_ = true; }  // Ctrl+O
   void open_dropped(const std::string& path);        // a file dropped onto the window
+  void set_speed_chart(SpeedChartPanel* chart) { speed_chart_ = chart; }  // its button, under the AA options
 
  private:
   void draw_scene_section();
@@ -56,6 +59,7 @@ class ControlsPanel {
   WindowExport& export_;
   std::string path_box_;
   bool focus_path_box_ = false;
+  SpeedChartPanel* speed_chart_ = nullptr;
 };
 
 }  // namespace rlab::ui

@@ -58,6 +58,7 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch)
       photosphere_(state_, views_),
       latency_(state_, views_),
       lod_(state_, views_),
+      speed_chart_(state_, lod_, launch.speed_chart),
       stats_(state_, views_, inspector_),
       controls_(state_, tools_, reference_, views_, photosphere_, latency_, lod_, export_) {
   state_.settings = launch.settings;
@@ -75,6 +76,7 @@ LabApp::LabApp(GLFWwindow* window, const AppLaunch& launch)
   }
   if (launch.photosphere) photosphere_.show_beside_scene();
   state_.turntable = launch.turntable;
+  controls_.set_speed_chart(&speed_chart_);
   start_time_ = last_frame_time_ = Clock::now();
 }
 
@@ -175,7 +177,8 @@ bool LabApp::up_to_date() const {
 
 bool LabApp::ready_to_quit(Clock::time_point now) const {
   double waited = std::chrono::duration<double>(now - quit_time_).count();
-  return (up_to_date() && reference_.current() && sample_view_.settled()) || waited > kQuitWaitSeconds;
+  const double limit = speed_chart_.settled() ? kQuitWaitSeconds : 5 * kQuitWaitSeconds;  // a sweep takes longer
+  return (up_to_date() && reference_.current() && sample_view_.settled() && speed_chart_.settled()) || waited > limit;
 }
 
 // ---------------------------------------------------------------------------------------
@@ -301,6 +304,7 @@ void LabApp::build_ui() {
   controls_.draw();
   views_.draw();
   stats_.draw();
+  speed_chart_.draw();
   ImGui::Render();
 }
 
@@ -330,6 +334,7 @@ int LabApp::run() {
     schedule_renders();
     collect_results();
     reference_.update();
+    speed_chart_.update();
     views_.update_pictures();
     if (quit_requested_) {
       state_.turntable = false;  // let the views catch up with a camera that stays put
@@ -376,6 +381,7 @@ void LabApp::print_summary() {
     std::printf("\n");
   }
   reference_.print_summary();
+  speed_chart_.print_summary();
   latency_.print_summary();
   if (!state_.scene_error.empty())
     std::printf("renderlab app: scene error shown: %s\n", state_.scene_error.c_str());

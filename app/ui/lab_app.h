@@ -31,6 +31,7 @@
 #include "ray_inspector.h"
 #include "reference_panel.h"
 #include "sample_view_panel.h"
+#include "speed_chart_panel.h"
 #include "stats_panel.h"
 #include "views_panel.h"
 #include "window_export.h"
@@ -90,6 +91,7 @@ class LabApp {
   PhotospherePanel photosphere_;
   LatencyPanel latency_;
   LodPanel lod_;
+  SpeedChartPanel speed_chart_;  // the "Speed vs accuracy" window
   StatsPanel stats_;
   ControlsPanel controls_;
 

@@ -27,6 +27,7 @@ class LodPanel {
   std::shared_ptr<const Scene> scene_for(int slot) const;
   std::shared_ptr<const WorldGeometry> world_for(int slot) const;
   uint64_t version() const { return version_; }
+  const cli::LodMode& mode() const { return mode_; }
 
  private:
   void show_beside_full();

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 
 namespace rlab::plot {
 
@@ -22,6 +23,21 @@ struct Frame2D {
   double py(double y) const { return bottom - (y - y0) / (y1 - y0) * (bottom - top); }
 };
 
+// The ticks of a log axis over [lo, hi] in log10 units: the decades, with 2 and 5 between
+// them when the range spans under two decades; the labels in data units.
+std::vector<std::pair<double, std::string>> log_ticks(double lo, double hi) {
+  std::vector<std::pair<double, std::string>> ticks;
+  const bool fine = hi - lo < 2.0 + 1e-9;
+  for (int k = int(std::floor(lo + 1e-9)); k <= int(std::ceil(hi - 1e-9)); ++k)
+    for (double m : {1.0, 2.0, 5.0}) {
+      if (m != 1.0 && !fine) continue;
+      const double v = std::log10(m) + k;
+      if (v < lo - 1e-9 || v > hi + 1e-9) continue;
+      ticks.push_back({v, tick_label(m * std::pow(10.0, k), std::pow(10.0, k))});
+    }
+  return ticks;
+}
+
 void widen(double& lo, double& hi) {
   if (!(hi > lo)) lo -= 1, hi += 1;
 }
@@ -29,31 +45,38 @@ void widen(double& lo, double& hi) {
 // Axes, grid and tick labels, title and axis labels; returns the frame with ranges snapped
 // to the outer ticks.
 Frame2D draw_axes(Canvas& c, const std::string& title, const std::string& x_label, const std::string& y_label,
-                  double x0, double x1, double y0, double y1, bool snap_x) {
+                  double x0, double x1, double y0, double y1, bool snap_x, bool log_x = false, bool log_y = false) {
   widen(x0, x1);
   widen(y0, y1);
-  const std::vector<double> yt = nice_ticks(y0, y1, 6);
-  y0 = std::min(y0, yt.front()), y1 = std::max(y1, yt.back());
-  std::vector<double> xt = nice_ticks(x0, x1, 8);
-  if (snap_x) x0 = std::min(x0, xt.front()), x1 = std::max(x1, xt.back());
-  const double ystep = yt.size() > 1 ? yt[1] - yt[0] : 1, xstep = xt.size() > 1 ? xt[1] - xt[0] : 1;
+  // Ticks as (position on the axis, label); a log axis snaps out to whole decades.
+  auto linear_ticks = [](double lo, double hi, int count) {
+    const std::vector<double> t = nice_ticks(lo, hi, count);
+    const double step = t.size() > 1 ? t[1] - t[0] : 1;
+    std::vector<std::pair<double, std::string>> out;
+    for (double v : t) out.push_back({v, tick_label(v, step)});
+    return out;
+  };
+  if (log_y) y0 = std::floor(y0 + 1e-9), y1 = std::max(y0 + 1, std::ceil(y1 - 1e-9));
+  if (log_x) x0 = std::floor(x0 + 1e-9), x1 = std::max(x0 + 1, std::ceil(x1 - 1e-9));
+  const auto yt = log_y ? log_ticks(y0, y1) : linear_ticks(y0, y1, 6);
+  if (!log_y) y0 = std::min(y0, yt.front().first), y1 = std::max(y1, yt.back().first);
+  const auto xt = log_x ? log_ticks(x0, x1) : linear_ticks(x0, x1, 8);
+  if (snap_x && !log_x) x0 = std::min(x0, xt.front().first), x1 = std::max(x1, xt.back().first);
   int label_w = 0;
-  for (double v : yt) label_w = std::max(label_w, Canvas::text_width(tick_label(v, ystep), 2));
+  for (const auto& t : yt) label_w = std::max(label_w, Canvas::text_width(t.second, 2));
   Frame2D f{label_w + 44, 48, c.width() - 24, c.height() - 62, x0, x1, y0, y1};
   // Grid and ticks.
-  for (double v : yt) {
+  for (const auto& [v, s] : yt) {
     const int y = int(std::lround(f.py(v)));
     c.fill_rect(f.left, y, f.right, y + 1, kGrid);
     c.fill_rect(f.left - 6, y, f.left, y + 1, kAxis);
-    const std::string s = tick_label(v, ystep);
     c.text(f.left - 9 - Canvas::text_width(s, 2), y - 7, s, kText, 2);
   }
-  for (double v : xt) {
+  for (const auto& [v, s] : xt) {
     if (v < x0 - 1e-9 * (x1 - x0) || v > x1 + 1e-9 * (x1 - x0)) continue;
     const int x = int(std::lround(f.px(v)));
     c.fill_rect(x, f.top, x + 1, f.bottom, kGrid);
     c.fill_rect(x, f.bottom, x + 1, f.bottom + 6, kAxis);
-    const std::string s = tick_label(v, xstep);
     c.text(x - Canvas::text_width(s, 2) / 2, f.bottom + 10, s, kText, 2);
   }
   // The frame.
@@ -182,8 +205,20 @@ std::string tick_label(double value, double step) {
   return buf;
 }
 
-Canvas draw_line_chart(const LineChart& chart, int width, int height) {
+Canvas draw_line_chart(const LineChart& chart_in, int width, int height) {
   Canvas c(width, height);
+  // On a log axis the chart is drawn in log10 units (values <= 0: not finite, skipped).
+  LineChart chart = chart_in;
+  auto lg = [](double v) { return v > 0 ? std::log10(v) : std::numeric_limits<double>::quiet_NaN(); };
+  for (Series& s : chart.series) {
+    if (chart.log_x) std::transform(s.x.begin(), s.x.end(), s.x.begin(), lg);
+    if (chart.log_y) std::transform(s.y.begin(), s.y.end(), s.y.begin(), lg);
+  }
+  auto opt_lg = [&](std::optional<double>& v) {
+    if (v) v = lg(*v);
+  };
+  if (chart.log_x) opt_lg(chart.x_min), opt_lg(chart.x_max);
+  if (chart.log_y) opt_lg(chart.y_min), opt_lg(chart.y_max);
   double x0 = kInfinity, x1 = -kInfinity, y0 = kInfinity, y1 = -kInfinity;
   for (const Series& s : chart.series)
     for (size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) {
@@ -192,19 +227,25 @@ Canvas draw_line_chart(const LineChart& chart, int width, int height) {
       y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
     }
   if (!(x1 >= x0)) x0 = 0, x1 = 1, y0 = 0, y1 = 1;
-  if (y0 >= 0) y0 = 0;
-  y1 += 0.05 * (y1 - y0);  // headroom for the legend's corner
-  if (chart.x_min) x0 = *chart.x_min;
-  if (chart.x_max) x1 = *chart.x_max;
-  if (chart.y_min) y0 = *chart.y_min;
-  if (chart.y_max) y1 = *chart.y_max;
-  const Frame2D f = draw_axes(c, chart.title, chart.x_label, chart.y_label, x0, x1, y0, y1, false);
-  for (const Series& s : chart.series)
-    for (size_t i = 1; i < s.x.size() && i < s.y.size(); ++i) {
-      auto clampy = [&](double y) { return std::clamp(f.py(y), double(f.top), double(f.bottom)); };
+  if (y0 >= 0 && !chart.log_y) y0 = 0;
+  if (!chart.log_y) y1 += 0.05 * (y1 - y0);  // headroom for the legend's corner
+  if (chart.x_min && std::isfinite(*chart.x_min)) x0 = *chart.x_min;
+  if (chart.x_max && std::isfinite(*chart.x_max)) x1 = *chart.x_max;
+  if (chart.y_min && std::isfinite(*chart.y_min)) y0 = *chart.y_min;
+  if (chart.y_max && std::isfinite(*chart.y_max)) y1 = *chart.y_max;
+  const Frame2D f = draw_axes(c, chart.title, chart.x_label, chart.y_label, x0, x1, y0, y1, false, chart.log_x, chart.log_y);
+  auto clampy = [&](double y) { return std::clamp(f.py(y), double(f.top), double(f.bottom)); };
+  for (const Series& s : chart.series) {
+    for (size_t i = 1; s.line && i < s.x.size() && i < s.y.size(); ++i) {
       if (s.x[i - 1] < f.x0 || s.x[i] > f.x1) continue;
       c.line(f.px(s.x[i - 1]), clampy(s.y[i - 1]), f.px(s.x[i]), clampy(s.y[i]), s.color, s.thickness);
     }
+    for (size_t i = 0; s.marker > 0 && i < s.x.size() && i < s.y.size(); ++i) {
+      if (!std::isfinite(s.x[i]) || !std::isfinite(s.y[i]) || s.x[i] < f.x0 || s.x[i] > f.x1) continue;
+      const int x = int(std::lround(f.px(s.x[i]))), y = int(std::lround(clampy(s.y[i])));
+      c.fill_rect(x - s.marker, y - s.marker, x + s.marker + 1, y + s.marker + 1, s.color);
+    }
+  }
   std::vector<std::pair<std::string, Rgb>> legend;
   std::vector<std::pair<double, double>> points;
   for (const Series& s : chart.series) {

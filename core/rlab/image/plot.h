@@ -6,8 +6,10 @@
 // Sources: Heckbert, "Nice numbers for graph labels", Graphics Gems I (1990): tick steps of
 // 1, 2 or 5 times a power of ten; the font: Sean Barrett's stb_easy_font (public domain).
 //
-// Numeric contract: data coordinates map linearly to the plot area, y up; a range with
-// lo == hi is widened by 1 on each side; non-finite points break a line (they are skipped).
+// Numeric contract: data coordinates map linearly to the plot area, y up (or their log10 on
+// a log axis, whose range is snapped out to whole decades and whose ticks are the decades,
+// with 2 and 5 between them when it spans under two); a range with lo == hi is widened by 1
+// on each side; non-finite points, and points <= 0 on a log axis, break a line (skipped).
 // Pixels: 8-bit sRGB-coded colours as given (no colour management), row 0 at the top.
 #pragma once
 
@@ -62,12 +64,15 @@ struct Series {
   std::vector<double> x, y;
   Rgb color;
   int thickness = 2;
+  bool line = true;  // false: markers only (a scatter)
+  int marker = 0;    // > 0: a filled square of this half-width at each point
 };
 
 struct LineChart {
   std::string title, x_label, y_label;
   std::vector<Series> series;
   std::optional<double> y_min, y_max, x_min, x_max;  // default: the data's range (y from 0 when all >= 0)
+  bool log_x = false, log_y = false;                 // log10 axes (the limits above in data units)
 };
 
 struct StackedBars {
