@@ -174,17 +174,21 @@ Expected<std::vector<std::string>> write_quality_charts(const std::string& csv, 
     for (int k = 0; k < 2; ++k) {
       plot::LineChart chart = log_chart(scene + ": " + part[k] + ", RMSE against time",
                                         "median time per frame, ms (2 shared cores)", "RMSE vs the 16x16 reference", true);
-      std::map<std::string, size_t> by_algo;
-      plot::Series front{"speed-accuracy frontier", {}, {}, {120, 120, 120}, 1, true, 0};
+      std::map<std::string, size_t> by_algo;   // series per algorithm and filter kind
+      std::map<std::string, int> algo_color;   // one colour per algorithm
+      plot::Series front{"speed-accuracy frontier", {}, {}, {30, 30, 30}, 1, true, 0};
       std::vector<std::pair<double, double>> all;
       for (size_t i = 0; i < t->rows.size(); ++i) {
         const auto& r = t->rows[i];
         if (r[size_t(c_scene)] != scene || !(ms[i] > 0) || !(err[k][i] > 0)) continue;
         const bool bilinear = r[size_t(c_filter)] == "bilinear";
-        const std::string key = r[size_t(c_algo)] + (bilinear ? "" : " (nearest / trilinear)");
+        const std::string& algo = r[size_t(c_algo)];
+        const std::string key = algo + (bilinear ? "" : " (nearest / trilinear)");
+        if (!algo_color.count(algo)) algo_color[algo] = int(algo_color.size());
         if (!by_algo.count(key)) {
           by_algo[key] = chart.series.size();
-          plot::Series s{key, {}, {}, plot::palette(int(by_algo.size()) - 1), 2, false, bilinear ? 4 : 2};
+          // Bilinear filtering: the big squares, named in the legend; the other filters small.
+          plot::Series s{bilinear ? algo : "", {}, {}, plot::palette(algo_color[algo]), 2, false, bilinear ? 4 : 2};
           chart.series.push_back(s);
         }
         chart.series[by_algo[key]].x.push_back(ms[i]);
@@ -193,6 +197,7 @@ Expected<std::vector<std::string>> write_quality_charts(const std::string& csv, 
       }
       frontier(all, front);
       chart.series.push_back(front);
+      chart.series.push_back({"small: nearest / trilinear filter", {}, {}, {160, 160, 160}, 2, false, 0});
       frontier_parts.push_back(plot::draw_line_chart(chart, 760, 520));
 
       // Samples: the z-buffer with bilinear filtering, per pattern (none is every pattern's first point).
@@ -222,6 +227,23 @@ Expected<std::vector<std::string>> write_quality_charts(const std::string& csv, 
     written.push_back(s);
   }
   return written;
+}
+
+int bench_charts(const std::vector<std::string>& args) {
+  if (args.size() != 3 || args[0] == "--help") {
+    std::printf("renderlab bench charts quality|raycast|painter CSV OUT\n"
+                "  quality: CSV = DIR/quality.csv, OUT a folder (quality_frontier_SCENE.png, quality_samples_SCENE.png)\n"
+                "  raycast: CSV = the --sweep file, OUT the PNG;  painter: CSV = bench_painter_sweep.csv, OUT the PNG\n");
+    return args.size() == 1 && args[0] == "--help" ? 0 : 2;
+  }
+  if (args[0] == "quality") {
+    std::filesystem::create_directories(args[2]);
+    return report_charts(write_quality_charts(args[1], args[2]));
+  }
+  if (args[0] == "raycast") return report_charts(write_raycast_sweep_chart(args[1], args[2]));
+  if (args[0] == "painter") return report_charts(write_painter_sweep_chart(args[1], args[2]));
+  std::fprintf(stderr, "renderlab: error: bench charts: '%s' is not quality, raycast or painter\n", args[0].c_str());
+  return 2;
 }
 
 int report_charts(const Expected<std::vector<std::string>>& written) {

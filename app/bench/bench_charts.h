@@ -6,7 +6,8 @@
 //   bench quality      DIR/quality.csv            -> DIR/quality_frontier_SCENE.png (RMSE against
 //                      time, log-log, the frontier) and DIR/quality_samples_SCENE.png (RMSE
 //                      against samples per pixel, z-buffer, per pattern), whole image and edges
-// Each returns the PNGs written, or an error naming the file and the problem.
+// Each returns the PNGs written, or an error naming the file and the problem. `renderlab bench
+// charts quality|raycast|painter CSV OUT` redraws them from a CSV without measuring again.
 #pragma once
 
 #include <rlab/base/expected.h>

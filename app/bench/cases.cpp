@@ -14,6 +14,7 @@ int bench_panorama(const std::vector<std::string>& args);       // bench_panoram
 int bench_lod(const std::vector<std::string>& args);            // bench_lod.cpp
 int bench_warp(const std::vector<std::string>& args);           // bench_warp.cpp
 int bench_lod_scene(const std::vector<std::string>& args);      // bench_lod_scene.cpp
+int bench_charts(const std::vector<std::string>& args);         // bench_charts.cpp
 
 const std::vector<BenchCase>& bench_cases() {
   // One line per case, in listing order.
@@ -33,6 +34,7 @@ const std::vector<BenchCase>& bench_cases() {
       {"lod-scene", "lod-field at 960x540: CPU ms/FPS and RMSE with LOD off, per level, auto by pixel error, within 11.1 ms; CSV, PNG",
        bench_lod_scene},
       {"painter", "painters vs z-buffer: BSP build/splits, draw times, wrong pixels on a mesh; sweep 1k..1M triangles", bench_painter},
+      {"charts", "redraw a bench's PNG charts from its CSV without measuring again: charts quality|raycast|painter CSV OUT", bench_charts},
   };
   return kCases;
 }

@@ -112,6 +112,19 @@ void SpeedChartPanel::update() {
     job_ = r->job;
     sweep_ = r->sweep;
     error_ = r->error;
+    return;
+  }
+  // While it runs, the points measured so far (the chart grows point by point).
+  if (running_) {
+    std::vector<SweepPoint> partial = worker_->partial();
+    if (!partial.empty() && (!sweep_ || job_.id != running_->id || partial.size() != sweep_->points.size())) {
+      auto s = std::make_shared<SpeedSweep>();
+      s->points = std::move(partial);
+      s->width = running_->settings.width;
+      s->height = running_->settings.height;
+      job_ = *running_;
+      sweep_ = std::move(s);
+    }
   }
 }
 
@@ -178,10 +191,9 @@ void SpeedChartPanel::draw_controls() {
   }
   if (!error_.empty()) ImGui::TextColored(kErrorColor, "sweep failed: %s", error_.c_str());
   if (sweep_) {
-    ImGui::TextColored(kDimColor, "%zu points at %dx%d, median of %d round%s each (wall clock, shared cores); reference %.0f ms%s",
+    ImGui::TextColored(kDimColor, "%zu points at %dx%d, median of %d round%s each (wall clock, shared cores)%s",
                        sweep_->points.size(), sweep_->width, sweep_->height, job_.options.rounds,
-                       job_.options.rounds == 1 ? "" : "s", sweep_->reference_ms,
-                       sweep_->lod_build_ms > 0 ? ", LOD chains built" : "");
+                       job_.options.rounds == 1 ? "" : "s", sweep_->lod_build_ms > 0 ? ", LOD chains built" : "");
     if (stale()) {
       ImGui::SameLine();
       ImGui::TextColored(kWarningColor, "(the view changed since: sweep again)");
@@ -310,8 +322,11 @@ void SpeedChartPanel::draw_chart(ImVec2 size) {
     ImGui::TextColored(kDimColor, "rounds: %s ms", rounds.c_str());
     ImGui::Text("RMSE %.5f  PSNR %.2f dB", p.error.rmse, p.error.psnr);
     ImGui::Text("edges: RMSE %.5f  PSNR %.2f dB", p.edge_error.rmse, p.edge_error.psnr);
-    ImGui::Text("%zu triangles; %llu samples inside triangles", p.triangles,
-                static_cast<unsigned long long>(p.counters.pixels_inside));
+    if (p.counters.pixels_inside > 0)  // the rasterizers' counter (the ray casters leave it 0)
+      ImGui::Text("%zu triangles; %llu samples inside triangles", p.triangles,
+                  static_cast<unsigned long long>(p.counters.pixels_inside));
+    else
+      ImGui::Text("%zu triangles", p.triangles);
     ImGui::TextColored(kDimColor, hovered == current ? "the current settings" : "click: view A takes these settings");
     ImGui::EndTooltip();
     if (clicked) apply(p);

@@ -43,13 +43,24 @@ void SpeedSweepWorker::run() {
            done_ = 0;
            total_ = 0;
          })) {
+    {
+      std::lock_guard lock(partial_mutex_);
+      partial_.clear();
+    }
+    auto on_point = [this](const SweepPoint& p) {
+      {
+        std::lock_guard lock(partial_mutex_);
+        partial_.push_back(p);
+      }
+      if (on_done_) on_done_();  // wake the UI: the chart grows point by point
+    };
     auto progress = [this](int done, int total) {
       done_ = done;
       total_ = total;
       return !superseded_.load();
     };
     Expected<SpeedSweep> sweep =
-        run_speed_sweep(*job->scene, job->camera, job->settings, job->lod_level, job->options, progress);
+        run_speed_sweep(*job->scene, job->camera, job->settings, job->lod_level, job->options, progress, on_point);
     if (!sweep && superseded_.load()) {
       jobs_.finish(std::nullopt);
       continue;
@@ -58,6 +69,10 @@ void SpeedSweepWorker::run() {
     if (sweep) result.sweep = std::make_shared<const SpeedSweep>(std::move(sweep).value());
     else result.error = sweep.error();
     result.job = std::move(*job);
+    {
+      std::lock_guard lock(partial_mutex_);
+      partial_.clear();
+    }
     jobs_.finish(std::move(result));
     if (on_done_) on_done_();
   }

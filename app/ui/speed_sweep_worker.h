@@ -15,6 +15,7 @@
 #include <optional>
 #include <string>
 #include <thread>
+#include <vector>
 
 namespace rlab::ui {
 
@@ -46,6 +47,11 @@ class SpeedSweepWorker {
   // Of the sweep in flight: points done (the reference counts as one) of total.
   int done() const { return done_.load(); }
   int total() const { return total_.load(); }
+  // The points of the sweep in flight measured so far (empty when none is).
+  std::vector<SweepPoint> partial() const {
+    std::lock_guard lock(partial_mutex_);
+    return partial_;
+  }
 
  private:
   void run();
@@ -53,6 +59,8 @@ class SpeedSweepWorker {
   LatestJob<SweepJob, Result> jobs_;
   std::atomic<bool> superseded_{false};
   std::atomic<int> done_{0}, total_{0};
+  mutable std::mutex partial_mutex_;
+  std::vector<SweepPoint> partial_;
   std::function<void()> on_done_;
   std::thread thread_;
 };

@@ -77,7 +77,8 @@ Frame2D draw_axes(Canvas& c, const std::string& title, const std::string& x_labe
     const int x = int(std::lround(f.px(v)));
     c.fill_rect(x, f.top, x + 1, f.bottom, kGrid);
     c.fill_rect(x, f.bottom, x + 1, f.bottom + 6, kAxis);
-    c.text(x - Canvas::text_width(s, 2) / 2, f.bottom + 10, s, kText, 2);
+    const int w = Canvas::text_width(s, 2);  // kept inside the canvas at the right edge
+    c.text(std::min(x - w / 2, c.width() - w - 2), f.bottom + 10, s, kText, 2);
   }
   // The frame.
   c.fill_rect(f.left, f.top, f.right + 1, f.top + 1, kAxis);

@@ -159,7 +159,7 @@ SweepPoint measure_candidate(const Scene& scene, const Camera& camera, const Swe
 
 Expected<SpeedSweep> run_speed_sweep(const Scene& scene, const Camera& camera, const RenderSettings& current,
                                      int current_lod_level, const SweepOptions& options,
-                                     const SweepProgress& keep_going) {
+                                     const SweepProgress& keep_going, const SweepPointDone& on_point) {
   if (Status st = validate(current); !st) return make_error(st.error());
   if (Status st = validate(scene); !st) return make_error(st.error());
   if (options.rounds < 1 || options.rounds > 100)
@@ -213,6 +213,7 @@ Expected<SpeedSweep> run_speed_sweep(const Scene& scene, const Camera& camera, c
       }
       p = measure_candidate(level_scene, camera, c, *reference, options.rounds);
     }
+    if (on_point) on_point(p);
     sweep.points.push_back(std::move(p));
     if (stop(int(i) + 2)) return make_error("superseded");
   }

@@ -115,12 +115,14 @@ struct SpeedSweep {
 // Progress: keep_going(done, total) after the reference and after each point (done counts
 // the reference as one); false stops the sweep with the error "superseded".
 using SweepProgress = std::function<bool(int done, int total)>;
+// Each point as soon as it is measured (the reference's own point included), in order.
+using SweepPointDone = std::function<void(const SweepPoint& point)>;
 
 // The whole sweep for (scene, camera, current). current_lod_level: the view's uniform level
 // (0 when LOD is off). Errors: bad scene, camera or settings (named), the reference failing,
 // the LOD chains failing. A candidate that fails is kept with `failed` set.
 Expected<SpeedSweep> run_speed_sweep(const Scene& scene, const Camera& camera, const RenderSettings& current,
                                      int current_lod_level, const SweepOptions& options,
-                                     const SweepProgress& keep_going = {});
+                                     const SweepProgress& keep_going = {}, const SweepPointDone& on_point = {});
 
 }  // namespace rlab
