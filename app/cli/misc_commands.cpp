@@ -72,6 +72,7 @@ int run_window(const std::vector<std::string>& args) {
   launch.latency_warp = options->latency_warp;
   launch.latency_predict = options->latency_predict;
   launch.moviesphere = options->moviesphere;
+  launch.speed_chart = options->speed_chart;
   launch.lod = options->lod;
   launch.lod_error_px = options->lod_error_px;
   launch.frame_budget_ms = options->frame_budget_ms;

@@ -45,6 +45,7 @@ struct RenderOptions {
   std::string latency_warp;            // --latency-warp none|rotation|depth
   std::string latency_predict;         // --latency-predict none|velocity|acceleration|filter
   std::string moviesphere;             // --moviesphere rig|turned
+  bool speed_chart = false;            // --speed-chart
   std::vector<std::string> given;      // the flags on the command line, in order (names only)
 };
 
