@@ -13,6 +13,9 @@
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #endif
+#if defined(__x86_64__) && defined(__GNUC__)
+#include <immintrin.h>
+#endif
 
 namespace rlab::pano {
 
@@ -134,31 +137,105 @@ inline Vec3 bilinear_unit(const ColorImage& level, float u, float v) {
   return top * (1.0f - ay) + bottom * ay;
 }
 
-#if defined(__SSE2__)
-// bilinear_unit for a chunk on the RGBA copy of the level: each texel one 16-byte load, the three channels
-// in one SSE multiply or add (in the scalar loop's order, so the same bits). (A version with
-// AVX2 gathers, 8 pixels at a time, measured 1.3x slower than the scalar loop on the
-// course's machine: its gathers are microcoded.)
-void bilinear_chunk_packed(const float* rgba, int w, int h, const ChunkCoords& c, int n, Vec3* color) {
-  const __m128 one = _mm_set1_ps(1.0f);
+// One level's bilinear taps for a chunk, computed 8 pixels an instruction (the index
+// arithmetic of bilinear_unit, same bits): the four texels' indices (row * w + column, the
+// column wrapped, the row clamped) and the weights of the right column (ax) and the lower row (ay).
+struct ChunkTaps {
+  alignas(32) int32_t t00[kChunk], t10[kChunk], t01[kChunk], t11[kChunk];
+  alignas(32) float ax[kChunk], ay[kChunk];
+};
+
+RLAB_VECTORISED void chunk_taps(const ChunkCoords& c, int n, int w, int h, ChunkTaps& out) {
   for (int k = 0; k < n; ++k) {
     const float x = c.u[k] * float(w) - 0.5f, y = c.v[k] * float(h) - 0.5f;
-    const float fx = floor_fast(x), fy = floor_fast(y);
+    // floor_fast for |x| < 2^30 (x, y lie in [-0.5, w)): truncate, then one down below zero.
+    const float tx = float(int(x)), ty = float(int(y));
+    const float fx = tx > x ? tx - 1.0f : tx, fy = ty > y ? ty - 1.0f : ty;
     int i0 = int(fx), i1 = i0 + 1;
-    if (i0 < 0) i0 += w;
-    if (i1 >= w) i1 -= w;
-    const int j0 = std::clamp(int(fy), 0, h - 1), j1 = std::clamp(int(fy) + 1, 0, h - 1);
-    const float* row0 = rgba + 4 * size_t(j0) * size_t(w);
-    const float* row1 = rgba + 4 * size_t(j1) * size_t(w);
-    const __m128 ax = _mm_set1_ps(x - fx), ay = _mm_set1_ps(y - fy);
-    const __m128 bx = _mm_sub_ps(one, ax), by = _mm_sub_ps(one, ay);
-    const __m128 top = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(row0 + 4 * i0), bx), _mm_mul_ps(_mm_loadu_ps(row0 + 4 * i1), ax));
-    const __m128 bottom = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(row1 + 4 * i0), bx), _mm_mul_ps(_mm_loadu_ps(row1 + 4 * i1), ax));
+    i0 = i0 < 0 ? i0 + w : i0;
+    i1 = i1 >= w ? i1 - w : i1;
+    const int jf = int(fy);
+    const int j0 = std::clamp(jf, 0, h - 1) * w, j1 = std::clamp(jf + 1, 0, h - 1) * w;
+    out.t00[k] = j0 + i0;
+    out.t10[k] = j0 + i1;
+    out.t01[k] = j1 + i0;
+    out.t11[k] = j1 + i1;
+    out.ax[k] = x - fx;
+    out.ay[k] = y - fy;
+  }
+}
+
+#if defined(__SSE2__)
+// bilinear_unit on the RGBA copy of a level for tap k: each texel one 16-byte load, the three
+// channels in one SSE multiply or add (in the scalar loop's order, so the same bits). (A
+// version with AVX2 gathers, 8 pixels at a time, measured 1.3x slower than this loop on the
+// course's machine: its gathers are microcoded.)
+inline __m128 bilinear_tap(const float* rgba, const ChunkTaps& t, int k) {
+  const __m128 one = _mm_set1_ps(1.0f);
+  const __m128 ax = _mm_set1_ps(t.ax[k]), ay = _mm_set1_ps(t.ay[k]);
+  const __m128 bx = _mm_sub_ps(one, ax), by = _mm_sub_ps(one, ay);
+  const __m128 top = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(rgba + 4 * size_t(t.t00[k])), bx),
+                                _mm_mul_ps(_mm_loadu_ps(rgba + 4 * size_t(t.t10[k])), ax));
+  const __m128 bottom = _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(rgba + 4 * size_t(t.t01[k])), bx),
+                                   _mm_mul_ps(_mm_loadu_ps(rgba + 4 * size_t(t.t11[k])), ax));
+  return _mm_add_ps(_mm_mul_ps(top, by), _mm_mul_ps(bottom, ay));
+}
+
+inline void store_rgb(Vec3* to, __m128 v) {
+  alignas(16) float out[4];
+  _mm_store_ps(out, v);
+  *to = Vec3(out[0], out[1], out[2]);
+}
+
+void bilinear_chunk_packed(const float* rgba, int w, int h, const ChunkCoords& c, int n, Vec3* color) {
+  ChunkTaps t;
+  chunk_taps(c, n, w, h, t);
+  for (int k = 0; k < n; ++k) store_rgb(color + k, bilinear_tap(rgba, t, k));
+}
+
+// Trilinear from the taps of levels a and b = a + 1 and the fractions f: a (1 - f) + b f.
+void trilinear_chunk_sse(const float* a, const ChunkTaps& ta, const float* b, const ChunkTaps& tb, const float* f, int n,
+                         Vec3* color) {
+  const __m128 one = _mm_set1_ps(1.0f);
+  for (int k = 0; k < n; ++k) {
+    const __m128 fk = _mm_set1_ps(f[k]);
+    store_rgb(color + k, _mm_add_ps(_mm_mul_ps(bilinear_tap(a, ta, k), _mm_sub_ps(one, fk)), _mm_mul_ps(bilinear_tap(b, tb, k), fk)));
+  }
+}
+
+#if defined(__x86_64__) && defined(__GNUC__)
+[[gnu::target("avx"), gnu::always_inline]] inline __m256 pair(__m128 lo, __m128 hi) {
+  return _mm256_insertf128_ps(_mm256_castps128_ps256(lo), hi, 1);
+}
+
+// The same with both levels in one 256-bit register (level a in the low half, b in the high),
+// so each multiply and add serves both: the same operations lane by lane, the same bits.
+[[gnu::target("avx")]] void trilinear_chunk_avx(const float* a, const ChunkTaps& ta, const float* b, const ChunkTaps& tb,
+                                                const float* f, int n, Vec3* color) {
+  const __m256 one = _mm256_set1_ps(1.0f);
+  for (int k = 0; k < n; ++k) {
+    const __m256 ax = pair(_mm_set1_ps(ta.ax[k]), _mm_set1_ps(tb.ax[k]));
+    const __m256 ay = pair(_mm_set1_ps(ta.ay[k]), _mm_set1_ps(tb.ay[k]));
+    const __m256 bx = _mm256_sub_ps(one, ax), by = _mm256_sub_ps(one, ay);
+    const __m256 t00 = pair(_mm_loadu_ps(a + 4 * size_t(ta.t00[k])), _mm_loadu_ps(b + 4 * size_t(tb.t00[k])));
+    const __m256 t10 = pair(_mm_loadu_ps(a + 4 * size_t(ta.t10[k])), _mm_loadu_ps(b + 4 * size_t(tb.t10[k])));
+    const __m256 t01 = pair(_mm_loadu_ps(a + 4 * size_t(ta.t01[k])), _mm_loadu_ps(b + 4 * size_t(tb.t01[k])));
+    const __m256 t11 = pair(_mm_loadu_ps(a + 4 * size_t(ta.t11[k])), _mm_loadu_ps(b + 4 * size_t(tb.t11[k])));
+    const __m256 top = _mm256_add_ps(_mm256_mul_ps(t00, bx), _mm256_mul_ps(t10, ax));
+    const __m256 bottom = _mm256_add_ps(_mm256_mul_ps(t01, bx), _mm256_mul_ps(t11, ax));
+    const __m256 r = _mm256_add_ps(_mm256_mul_ps(top, by), _mm256_mul_ps(bottom, ay));
+    const __m128 fk = _mm_set1_ps(f[k]);
+    const __m128 blend = _mm_add_ps(_mm_mul_ps(_mm256_castps256_ps128(r), _mm_sub_ps(_mm_set1_ps(1.0f), fk)),
+                                    _mm_mul_ps(_mm256_extractf128_ps(r, 1), fk));
     alignas(16) float out[4];
-    _mm_store_ps(out, _mm_add_ps(_mm_mul_ps(top, by), _mm_mul_ps(bottom, ay)));
+    _mm_store_ps(out, blend);
     color[k] = Vec3(out[0], out[1], out[2]);
   }
 }
+const bool kHasAvx = __builtin_cpu_supports("avx");
+#else
+const bool kHasAvx = false;
+#endif
 #endif
 
 // Level `level`'s bilinear for the chunk's (u, v), into color[0 .. n - 1].
@@ -188,23 +265,53 @@ uint32_t nearest_id(const Panorama& pano, Vec2 uv) {
   return pano.ids.at(t.i, t.j);
 }
 
-// Trilinear for a chunk whose lambdas all lie in [k, k + 1) for one level k below the last
-// (the usual case: a view's footprint varies slowly): the two levels' bilinears a chunk at a
-// time, blended by the fractions as trilinear_unit does (a (1 - f) + b f, same bits).
-// Returns false (and writes nothing) for any other chunk.
+// Trilinear for a chunk whose pixels all read the same pair of levels (k, k + 1), k below
+// the last: lambda in [k, k + 1), or lambda <= 0 when k = 0 (magnified: level 0 alone, which
+// is the blend with f = 0, a (1 - 0) + b 0 = a, the same bits). The usual case: a view's
+// footprint varies slowly. A chunk that magnifies throughout reads level 0 alone. Returns
+// false (and writes nothing) for any other chunk.
 bool two_levels(const Panorama& pano, const ChunkCoords& c, int n, Vec3* color) {
   const int last = int(pano.levels.size()) - 1;
-  if (!(c.lambda[0] > 0.0f) || !(c.lambda[0] < float(last))) return false;
-  const int level = int(c.lambda[0]);
-  for (int k = 0; k < n; ++k)
-    if (!(c.lambda[k] > 0.0f) || int(c.lambda[k]) != level || !(c.lambda[k] < float(last))) return false;
+  bool any_minified = false;
+  for (int k = 0; k < n; ++k) any_minified |= c.lambda[k] > 0.0f;
+  if (!any_minified) {
+    bilinear_chunk(pano, 0, c, n, color);
+    return true;
+  }
+  if (last < 1) return false;
+  const float top = std::max({c.lambda[0], c.lambda[n - 1], c.lambda[n / 2]});
+  const int level = top > 0.0f ? int(top) : 0;
+  if (level >= last) return false;
+  alignas(16) float f[kChunk];
+  for (int k = 0; k < n; ++k) {
+    const float lambda = c.lambda[k];
+    const bool in_pair = lambda > 0.0f ? int(lambda) == level : level == 0;  // NaN: level 0, f = 0
+    if (!in_pair) return false;
+    f[k] = lambda > 0.0f ? lambda - float(level) : 0.0f;
+  }
+#if defined(__SSE2__)
+  if (pano.packed.size() == pano.levels.size()) {
+    const ColorImage& la = pano.levels[size_t(level)];
+    const ColorImage& lb = pano.levels[size_t(level) + 1];
+    ChunkTaps ta, tb;
+    chunk_taps(c, n, la.width, la.height, ta);
+    chunk_taps(c, n, lb.width, lb.height, tb);
+    const float* a = pano.packed[size_t(level)].data();
+    const float* b = pano.packed[size_t(level) + 1].data();
+#if defined(__x86_64__) && defined(__GNUC__)
+    if (kHasAvx) {
+      trilinear_chunk_avx(a, ta, b, tb, f, n, color);
+      return true;
+    }
+#endif
+    trilinear_chunk_sse(a, ta, b, tb, f, n, color);
+    return true;
+  }
+#endif
   Vec3 next[kChunk];
   bilinear_chunk(pano, level, c, n, color);
   bilinear_chunk(pano, level + 1, c, n, next);
-  for (int k = 0; k < n; ++k) {
-    const float f = c.lambda[k] - float(level);
-    color[k] = color[k] * (1.0f - f) + next[k] * f;
-  }
+  for (int k = 0; k < n; ++k) color[k] = color[k] * (1.0f - f[k]) + next[k] * f[k];
   return true;
 }
 
@@ -229,7 +336,9 @@ Expected<Frame> render_photosphere_readable(const Panorama& pano, const Camera& 
 Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, const RenderSettings& settings) {
   if (Status s = check(pano, camera, settings); !s.ok()) return make_error(s.error());
   const auto t0 = Clock::now();
-  // Every buffer is written once, by the loop below (no clear pass first).
+  // Every buffer is written once, by the loop below (no clear pass first). The barycentrics
+  // are left empty: a photosphere has no triangles to interpolate (the app's inspector shows
+  // none), and filling 8 bytes a pixel with zeros cost a tenth of the lookup.
   Frame frame;
   frame.width = settings.width;
   frame.height = settings.height;
@@ -237,7 +346,6 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
   frame.color = ColorImage::uninitialized(settings.width, settings.height);
   frame.depth = DepthImage::uninitialized(settings.width, settings.height);
   frame.ids = IdImage::uninitialized(settings.width, settings.height);
-  frame.bary = Image<Vec2>::uninitialized(settings.width, settings.height);
   const ViewRays rays = view_rays(camera, settings.width, settings.height);
   const float step_texels = rays.step / pano.texel_angle();
   const int threads = thread_count(settings.threads);
@@ -270,7 +378,6 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
         std::fill_n(ids, n, kBackgroundId);
     }
     std::fill_n(&frame.depth.pixels[row], width, frame.depth_clear);
-    std::fill_n(&frame.bary.pixels[row], width, Vec2(0.0f));
   }
   frame.times.total_ms = frame.times.shade_ms = ms_since(t0);
   frame.extra["resample_ms"] = frame.times.total_ms;

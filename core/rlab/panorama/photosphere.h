@@ -25,7 +25,8 @@ namespace rlab::pano {
 
 // Frame::color holds the view; depth is the clear value everywhere (a panorama has no depth
 // here); ids are the panorama's ids at the nearest texel when it has them (a captured one),
-// else the background. times.total_ms (and shade_ms) and extra["resample_ms"] hold the
+// else the background. render_photosphere leaves bary empty (0 x 0: no triangles to
+// interpolate); the readable version fills it with zeros. times.total_ms (and shade_ms) and extra["resample_ms"] hold the
 // lookup's time.
 Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, const RenderSettings& settings);
 Expected<Frame> render_photosphere_readable(const Panorama& pano, const Camera& camera, const RenderSettings& settings);
