@@ -34,6 +34,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <time.h>
 
 namespace rlab::bench {
 
@@ -45,6 +46,14 @@ struct Options {
   std::string only;  // "", speed, capture, parallax or movie
   int width = 960, height = 540, rounds = 7, pano_height = 2048, threads = 0;
 };
+
+// Process CPU time (all threads), milliseconds: on a machine shared with other jobs, the time
+// this process ran, not the time it waited.
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
 
 int usage_error(const std::string& message) {
   std::fprintf(stderr, "renderlab: error: %s\n", message.c_str());
@@ -104,31 +113,41 @@ int bench_panorama(const std::vector<std::string>& args) {
 
   const auto part = [&](const char* name) { return o.only.empty() || o.only == name; };
   // 1. Speed: medians of the same rounds, interleaved.
-  std::vector<double> fast, readable, zbuffer;
+  // Wall time, and process CPU time (with --threads 1 the loaded machine's fairer measure).
+  std::vector<double> fast, readable, zbuffer, fast_cpu, readable_cpu, zbuffer_cpu;
   for (int r = 0; r < o.rounds && part("speed"); ++r) {
+    double c0 = process_cpu_ms();
     auto t0 = Clock::now();
     Expected<Frame> f = pano::render_photosphere(*sphere, camera, s);
     fast.push_back(ms_since(t0));
+    fast_cpu.push_back(process_cpu_ms() - c0);
+    c0 = process_cpu_ms();
     t0 = Clock::now();
     Expected<Frame> g = pano::render_photosphere_readable(*sphere, camera, s);
     readable.push_back(ms_since(t0));
+    readable_cpu.push_back(process_cpu_ms() - c0);
     RenderSettings z = s;
     z.algorithm = "zbuffer";
+    c0 = process_cpu_ms();
     t0 = Clock::now();
     Expected<Frame> h = render(*scene, camera, z);
     zbuffer.push_back(ms_since(t0));
+    zbuffer_cpu.push_back(process_cpu_ms() - c0);
     if (!f.ok() || !g.ok() || !h.ok()) return usage_error("a render failed");
   }
   if (part("speed")) {
     const double fast_ms = median(fast), readable_ms = median(readable), zbuffer_ms = median(zbuffer);
+    const double fast_cpu_ms = median(fast_cpu), readable_cpu_ms = median(readable_cpu), zbuffer_cpu_ms = median(zbuffer_cpu);
     std::ofstream csv(o.out + "/panorama_speed.csv");
-    csv << "what,width,height,median_ms\n";
-    csv << "photosphere," << o.width << "," << o.height << "," << fast_ms << "\n";
-    csv << "photosphere-readable," << o.width << "," << o.height << "," << readable_ms << "\n";
-    csv << "zbuffer " << o.scene << "," << o.width << "," << o.height << "," << zbuffer_ms << "\n";
+    csv << "what,width,height,median_ms,median_cpu_ms\n";
+    csv << "photosphere," << o.width << "," << o.height << "," << fast_ms << "," << fast_cpu_ms << "\n";
+    csv << "photosphere-readable," << o.width << "," << o.height << "," << readable_ms << "," << readable_cpu_ms << "\n";
+    csv << "zbuffer " << o.scene << "," << o.width << "," << o.height << "," << zbuffer_ms << "," << zbuffer_cpu_ms << "\n";
     std::printf("speed (%dx%d, median of %d): photosphere %.2f ms, readable %.2f ms, z-buffer %s %.2f ms: "
               "the z-buffer takes %.1fx the photosphere's time\n",
               o.width, o.height, o.rounds, fast_ms, readable_ms, o.scene.c_str(), zbuffer_ms, zbuffer_ms / fast_ms);
+    std::printf("  process CPU time: photosphere %.2f ms, readable %.2f ms, z-buffer %.2f ms: %.1fx\n", fast_cpu_ms,
+                readable_cpu_ms, zbuffer_cpu_ms, zbuffer_cpu_ms / fast_cpu_ms);
   }
   std::printf("  capture (ray cast, %dx%d): %.0f ms\n", 2 * o.pano_height, o.pano_height, truth->ms);
 
