@@ -187,12 +187,6 @@ inline void store_rgb(Vec3* to, __m128 v) {
   *to = Vec3(out[0], out[1], out[2]);
 }
 
-void bilinear_chunk_packed(const float* rgba, int w, int h, const ChunkCoords& c, int n, Vec3* color) {
-  ChunkTaps t;
-  chunk_taps(c, n, w, h, t);
-  for (int k = 0; k < n; ++k) store_rgb(color + k, bilinear_tap(rgba, t, k));
-}
-
 // Trilinear from the taps of levels a and b = a + 1 and the fractions f: a (1 - f) + b f.
 void trilinear_chunk_sse(const float* a, const ChunkTaps& ta, const float* b, const ChunkTaps& tb, const float* f, int n,
                          Vec3* color) {
@@ -238,18 +232,6 @@ const bool kHasAvx = false;
 #endif
 #endif
 
-// Level `level`'s bilinear for the chunk's (u, v), into color[0 .. n - 1].
-void bilinear_chunk(const Panorama& pano, int level, const ChunkCoords& c, int n, Vec3* color) {
-  const ColorImage& image = pano.levels[size_t(level)];
-#if defined(__SSE2__)
-  if (pano.packed.size() == pano.levels.size()) {
-    bilinear_chunk_packed(pano.packed[size_t(level)].data(), image.width, image.height, c, n, color);
-    return;
-  }
-#endif
-  for (int k = 0; k < n; ++k) color[k] = bilinear_unit(image, c.u[k], c.v[k]);
-}
-
 // sample_equirect, with the levels' bilinear above.
 inline Vec3 trilinear_unit(const Panorama& pano, float u, float v, float lambda) {
   const int last = int(pano.levels.size()) - 1;
@@ -265,54 +247,108 @@ uint32_t nearest_id(const Panorama& pano, Vec2 uv) {
   return pano.ids.at(t.i, t.j);
 }
 
-// Trilinear for a chunk whose pixels all read the same pair of levels (k, k + 1), k below
-// the last: lambda in [k, k + 1), or lambda <= 0 when k = 0 (magnified: level 0 alone, which
-// is the blend with f = 0, a (1 - 0) + b 0 = a, the same bits). The usual case: a view's
-// footprint varies slowly. A chunk that magnifies throughout reads level 0 alone. Returns
-// false (and writes nothing) for any other chunk.
-bool two_levels(const Panorama& pano, const ChunkCoords& c, int n, Vec3* color) {
-  const int last = int(pano.levels.size()) - 1;
+// A chunk's plan, made one chunk ahead of its sampling so that the texel rows it will read
+// are prefetched while the previous chunk is sampled (the reads follow a curve through a
+// panorama far larger than the caches, 64 KB a row at 4096 x 2048: without the prefetch they
+// wait on memory). Which levels: when every pixel of the chunk reads the same pair (k, k + 1),
+// k below the last, that is lambda in [k, k + 1), or lambda <= 0 with k = 0 (magnified:
+// level 0 alone, which is the blend with f = 0, a (1 - 0) + b 0 = a, the same bits), the pair
+// is blended a chunk at a time; a chunk that magnifies throughout reads level 0 alone; any
+// other chunk (rare: a view's footprint varies slowly) goes pixel by pixel.
+struct ChunkPlan {
+  ChunkCoords c;
+  int n = 0;
+  enum Mode { kLevel0, kPair, kPerPixel } mode = kLevel0;
+  int level = 0;
+  alignas(32) float f[kChunk];
+  ChunkTaps ta, tb;  // of levels `level` and `level + 1` (packed panoramas)
+};
+
+void plan_levels(const Panorama& pano, bool magnified, ChunkPlan& p) {
+  const ChunkCoords& c = p.c;
+  const int n = p.n, last = int(pano.levels.size()) - 1;
   bool any_minified = false;
-  for (int k = 0; k < n; ++k) any_minified |= c.lambda[k] > 0.0f;
+  for (int k = 0; k < n && !magnified; ++k) any_minified |= c.lambda[k] > 0.0f;
+  p.mode = ChunkPlan::kPerPixel;
+  p.level = 0;
   if (!any_minified) {
-    bilinear_chunk(pano, 0, c, n, color);
-    return true;
+    p.mode = ChunkPlan::kLevel0;
+    return;
   }
-  if (last < 1) return false;
+  if (last < 1) return;
   const float top = std::max({c.lambda[0], c.lambda[n - 1], c.lambda[n / 2]});
   const int level = top > 0.0f ? int(top) : 0;
-  if (level >= last) return false;
-  alignas(16) float f[kChunk];
+  if (level >= last) return;
   for (int k = 0; k < n; ++k) {
     const float lambda = c.lambda[k];
     const bool in_pair = lambda > 0.0f ? int(lambda) == level : level == 0;  // NaN: level 0, f = 0
-    if (!in_pair) return false;
-    f[k] = lambda > 0.0f ? lambda - float(level) : 0.0f;
+    if (!in_pair) return;
+    p.f[k] = lambda > 0.0f ? lambda - float(level) : 0.0f;
+  }
+  p.mode = ChunkPlan::kPair;
+  p.level = level;
+}
+
+#if defined(__SSE2__)
+// The lines of rows j0 and j1 of every other pixel's taps (a 64-byte line holds 4 texels, and
+// neighbouring pixels are at most about 1.5 texels apart at the level they read).
+void prefetch_taps(const float* rgba, const ChunkTaps& t, int n) {
+  for (int k = 0; k < n; k += 2) {
+    _mm_prefetch(reinterpret_cast<const char*>(rgba + 4 * size_t(t.t00[k])), _MM_HINT_T0);
+    _mm_prefetch(reinterpret_cast<const char*>(rgba + 4 * size_t(t.t01[k])), _MM_HINT_T0);
+  }
+}
+#endif
+
+void make_plan(const Panorama& pano, bool magnified, Vec3 base, Vec3 dx, int x0, int n, float step_texels, ChunkPlan& p) {
+  p.n = n;
+  row_coords(base, dx, x0, n, step_texels, p.c);
+  plan_levels(pano, magnified, p);
+#if defined(__SSE2__)
+  if (pano.packed.size() != pano.levels.size() || p.mode == ChunkPlan::kPerPixel) return;
+  const ColorImage& la = pano.levels[size_t(p.level)];
+  chunk_taps(p.c, n, la.width, la.height, p.ta);
+  prefetch_taps(pano.packed[size_t(p.level)].data(), p.ta, n);
+  if (p.mode != ChunkPlan::kPair) return;
+  const ColorImage& lb = pano.levels[size_t(p.level) + 1];
+  chunk_taps(p.c, n, lb.width, lb.height, p.tb);
+  prefetch_taps(pano.packed[size_t(p.level) + 1].data(), p.tb, n);
+#endif
+}
+
+void sample_plan(const Panorama& pano, const ChunkPlan& p, Vec3* color) {
+  const ChunkCoords& c = p.c;
+  const int n = p.n;
+  if (p.mode == ChunkPlan::kPerPixel) {
+    for (int k = 0; k < n; ++k) color[k] = trilinear_unit(pano, c.u[k], c.v[k], c.lambda[k]);
+    return;
   }
 #if defined(__SSE2__)
   if (pano.packed.size() == pano.levels.size()) {
-    const ColorImage& la = pano.levels[size_t(level)];
-    const ColorImage& lb = pano.levels[size_t(level) + 1];
-    ChunkTaps ta, tb;
-    chunk_taps(c, n, la.width, la.height, ta);
-    chunk_taps(c, n, lb.width, lb.height, tb);
-    const float* a = pano.packed[size_t(level)].data();
-    const float* b = pano.packed[size_t(level) + 1].data();
+    const float* a = pano.packed[size_t(p.level)].data();
+    if (p.mode == ChunkPlan::kLevel0) {
+      for (int k = 0; k < n; ++k) store_rgb(color + k, bilinear_tap(a, p.ta, k));
+      return;
+    }
+    const float* b = pano.packed[size_t(p.level) + 1].data();
 #if defined(__x86_64__) && defined(__GNUC__)
     if (kHasAvx) {
-      trilinear_chunk_avx(a, ta, b, tb, f, n, color);
-      return true;
+      trilinear_chunk_avx(a, p.ta, b, p.tb, p.f, n, color);
+      return;
     }
 #endif
-    trilinear_chunk_sse(a, ta, b, tb, f, n, color);
-    return true;
+    trilinear_chunk_sse(a, p.ta, b, p.tb, p.f, n, color);
+    return;
   }
 #endif
-  Vec3 next[kChunk];
-  bilinear_chunk(pano, level, c, n, color);
-  bilinear_chunk(pano, level + 1, c, n, next);
-  for (int k = 0; k < n; ++k) color[k] = color[k] * (1.0f - f[k]) + next[k] * f[k];
-  return true;
+  const ColorImage& la = pano.levels[size_t(p.level)];
+  if (p.mode == ChunkPlan::kLevel0) {
+    for (int k = 0; k < n; ++k) color[k] = bilinear_unit(la, c.u[k], c.v[k]);
+    return;
+  }
+  const ColorImage& lb = pano.levels[size_t(p.level) + 1];
+  for (int k = 0; k < n; ++k)
+    color[k] = bilinear_unit(la, c.u[k], c.v[k]) * (1.0f - p.f[k]) + bilinear_unit(lb, c.u[k], c.v[k]) * p.f[k];
 }
 
 }  // namespace
@@ -363,19 +399,18 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
     const float b = (1.0f - 2.0f * (float(y) + 0.5f) / float(settings.height)) * rays.tan_half;
     const Vec3 base = rays.forward + a0 * rays.right + b * rays.up;
     const size_t row = size_t(y) * size_t(width);
-    ChunkCoords c;
-    for (int x0 = 0; x0 < width; x0 += kChunk) {
-      const int n = std::min(kChunk, width - x0);
-      row_coords(base, dx, x0, n, step_texels, c);
-      Vec3* color = &frame.color.pixels[row + size_t(x0)];
-      if (magnified) bilinear_chunk(pano, 0, c, n, color);
-      else if (!two_levels(pano, c, n, color))
-        for (int k = 0; k < n; ++k) color[k] = trilinear_unit(pano, c.u[k], c.v[k], c.lambda[k]);
+    ChunkPlan plans[2];
+    make_plan(pano, magnified, base, dx, 0, std::min(kChunk, width), step_texels, plans[0]);
+    for (int x0 = 0, i = 0; x0 < width; x0 += kChunk, ++i) {
+      const ChunkPlan& p = plans[i & 1];
+      if (x0 + kChunk < width)
+        make_plan(pano, magnified, base, dx, x0 + kChunk, std::min(kChunk, width - x0 - kChunk), step_texels, plans[(i + 1) & 1]);
+      sample_plan(pano, p, &frame.color.pixels[row + size_t(x0)]);
       uint32_t* ids = &frame.ids.pixels[row + size_t(x0)];
       if (has_ids)
-        for (int k = 0; k < n; ++k) ids[k] = nearest_id(pano, Vec2(c.u[k], c.v[k]));
+        for (int k = 0; k < p.n; ++k) ids[k] = nearest_id(pano, Vec2(p.c.u[k], p.c.v[k]));
       else
-        std::fill_n(ids, n, kBackgroundId);
+        std::fill_n(ids, p.n, kBackgroundId);
     }
     std::fill_n(&frame.depth.pixels[row], width, frame.depth_clear);
   }
