@@ -103,19 +103,26 @@ inline float log2_fast(float x) {
 
 // (u, v) and lambda of pixels x0 .. x0 + n - 1 of a row whose rays are base + x dx (x the
 // pixel index), with footprint step / |(a, b, 1)|, |(a, b, 1)| = |d| (forward, right and up
-// are orthonormal). The formulas of direction_to_equirect, in float.
-RLAB_VECTORISED void row_coords(Vec3 base, Vec3 dx, int x0, int n, float step_texels, ChunkCoords& out) {
+// are orthonormal). The formulas of direction_to_equirect in float, rearranged to spare
+// divisions and square roots: acos(y / |d|) = atan2(sqrt(x^2 + z^2), y) (which also keeps its
+// precision at the poles, where acos's argument is near 1), and
+// log2(step / |d|) = log2(step) - log2(|d|^2) / 2.
+// Compiled for AVX-512 too where the compiler takes the clone (16 floats an instruction).
+#if defined(RLAB_SIMD_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define RLAB_VECTORISED_WIDE [[gnu::target_clones("arch=x86-64-v4", "avx2", "default"), gnu::flatten]]
+#else
+#define RLAB_VECTORISED_WIDE RLAB_VECTORISED
+#endif
+RLAB_VECTORISED_WIDE void row_coords(Vec3 base, Vec3 dx, int x0, int n, float log2_step_texels, ChunkCoords& out) {
   for (int k = 0; k < n; ++k) {
     const float fx = float(x0 + k);
     const float x = base.x + fx * dx.x, y = base.y + fx * dx.y, z = base.z + fx * dx.z;
-    const float length = std::sqrt(x * x + y * y + z * z);
+    const float horizontal = x * x + z * z;
     float u = 0.5f + atan2_fast(x, -z) * (0.5f / kPi);
     u = u >= 1.0f ? u - 1.0f : u;
-    const float c = std::clamp(y / length, -1.0f, 1.0f);
-    const float v = atan2_fast(std::sqrt(std::max(0.0f, (1.0f - c) * (1.0f + c))), c) * (1.0f / kPi);
     out.u[k] = u;
-    out.v[k] = v;
-    out.lambda[k] = log2_fast(step_texels / length);
+    out.v[k] = atan2_fast(std::sqrt(horizontal), y) * (1.0f / kPi);
+    out.lambda[k] = log2_step_texels - 0.5f * log2_fast(horizontal + y * y);
   }
 }
 
@@ -300,9 +307,9 @@ void prefetch_taps(const float* rgba, const ChunkTaps& t, int n) {
 }
 #endif
 
-void make_plan(const Panorama& pano, bool magnified, Vec3 base, Vec3 dx, int x0, int n, float step_texels, ChunkPlan& p) {
+void make_plan(const Panorama& pano, bool magnified, Vec3 base, Vec3 dx, int x0, int n, float log2_step_texels, ChunkPlan& p) {
   p.n = n;
-  row_coords(base, dx, x0, n, step_texels, p.c);
+  row_coords(base, dx, x0, n, log2_step_texels, p.c);
   plan_levels(pano, magnified, p);
 #if defined(__SSE2__)
   if (pano.packed.size() != pano.levels.size() || p.mode == ChunkPlan::kPerPixel) return;
@@ -383,7 +390,7 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
   frame.depth = DepthImage::uninitialized(settings.width, settings.height);
   frame.ids = IdImage::uninitialized(settings.width, settings.height);
   const ViewRays rays = view_rays(camera, settings.width, settings.height);
-  const float step_texels = rays.step / pano.texel_angle();
+  const float step_texels = rays.step / pano.texel_angle(), log2_step_texels = std::log2(step_texels);
   const int threads = thread_count(settings.threads);
   const bool has_ids = !pano.ids.empty();
   // The footprint is largest at the centre (s / sqrt(1 + a^2 + b^2)): when even that pixel
@@ -400,11 +407,11 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
     const Vec3 base = rays.forward + a0 * rays.right + b * rays.up;
     const size_t row = size_t(y) * size_t(width);
     ChunkPlan plans[2];
-    make_plan(pano, magnified, base, dx, 0, std::min(kChunk, width), step_texels, plans[0]);
+    make_plan(pano, magnified, base, dx, 0, std::min(kChunk, width), log2_step_texels, plans[0]);
     for (int x0 = 0, i = 0; x0 < width; x0 += kChunk, ++i) {
       const ChunkPlan& p = plans[i & 1];
       if (x0 + kChunk < width)
-        make_plan(pano, magnified, base, dx, x0 + kChunk, std::min(kChunk, width - x0 - kChunk), step_texels, plans[(i + 1) & 1]);
+        make_plan(pano, magnified, base, dx, x0 + kChunk, std::min(kChunk, width - x0 - kChunk), log2_step_texels, plans[(i + 1) & 1]);
       sample_plan(pano, p, &frame.color.pixels[row + size_t(x0)]);
       uint32_t* ids = &frame.ids.pixels[row + size_t(x0)];
       if (has_ids)
