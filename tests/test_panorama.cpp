@@ -153,8 +153,12 @@ TEST_CASE("photosphere: the fast lookup equals the readable one within 1e-3 per 
   RenderSettings s;
   s.width = 200;
   s.height = 120;
+  // An oblique view; the seam (+Z) minified so that chunks straddle lambda = 0 and 1 (the
+  // pixel-by-pixel fallback and the two-level blend with f = 0); the seam magnified; both
+  // poles, looked at straight and nearly straight (the pole inside the view).
   for (const Camera& camera : {look_at(Vec3(0), {0.3f, 0.1f, -1}), look_at(Vec3(0), {0, 0, 1}, {0, 1, 0}, 120.0f),
-                               look_at(Vec3(0), {0, 1, 0.01f}, {0, 0, -1}, 100.0f)}) {
+                               look_at(Vec3(0), {0, 0, 1}, {0, 1, 0}, 20.0f), look_at(Vec3(0), {0, 1, 0.01f}, {0, 0, -1}, 100.0f),
+                               look_at(Vec3(0), {0, 1, 0}, {0, 0, -1}, 60.0f), look_at(Vec3(0), {0.01f, -1, 0}, {0, 0, 1}, 150.0f)}) {
     Expected<Frame> fast = render_photosphere(*p, camera, s), readable = render_photosphere_readable(*p, camera, s);
     REQUIRE(fast.ok());
     REQUIRE(readable.ok());
@@ -163,9 +167,44 @@ TEST_CASE("photosphere: the fast lookup equals the readable one within 1e-3 per 
       const Vec3 d = glm::abs(fast->color.pixels[i] - readable->color.pixels[i]);
       worst = std::max({worst, d.x, d.y, d.z});
     }
-    INFO("largest channel difference " << worst);
+    INFO("largest channel difference " << worst << ", fov " << camera.fov_y_degrees);
     CHECK(worst < 1e-3f);
   }
+}
+
+TEST_CASE("photosphere: the fast frame's other buffers: depth cleared, ids the panorama's nearest texel's, no barycentrics") {
+  ColorImage image(256, 128, Vec3(0.5f));
+  Expected<Panorama> p = make_panorama(image);
+  REQUIRE(p.ok());
+  RenderSettings s;
+  s.width = 120;
+  s.height = 80;
+  const Camera camera = look_at(Vec3(0), {0.2f, 0.3f, 1}, {0, 1, 0}, 90.0f);  // across the seam
+  for (DepthFormat depth : {DepthFormat::float32, DepthFormat::float32_reversed}) {
+    s.depth = depth;
+    Expected<Frame> f = render_photosphere(*p, camera, s);
+    REQUIRE(f.ok());
+    CHECK(f->bary.empty());
+    CHECK(f->depth_clear == (depth == DepthFormat::float32_reversed ? 0.0f : 1.0f));
+    REQUIRE(f->depth.width == s.width);
+    REQUIRE(f->depth.height == s.height);
+    CHECK(std::all_of(f->depth.pixels.begin(), f->depth.pixels.end(), [&](float d) { return d == f->depth_clear; }));
+    REQUIRE(f->ids.pixels.size() == size_t(s.width) * size_t(s.height));
+    CHECK(std::all_of(f->ids.pixels.begin(), f->ids.pixels.end(), [](uint32_t id) { return id == kBackgroundId; }));
+  }
+  // A panorama with ids (a captured one): each pixel's id is that of the texel containing its
+  // direction, as the readable lookup finds it (a direction within float rounding of a texel
+  // border may fall on either side: at most a few pixels).
+  p->ids = IdImage(256, 128);
+  for (size_t i = 0; i < p->ids.pixels.size(); ++i) p->ids.pixels[i] = uint32_t(i);
+  s.depth = DepthFormat::float32;
+  Expected<Frame> fast = render_photosphere(*p, camera, s), readable = render_photosphere_readable(*p, camera, s);
+  REQUIRE(fast.ok());
+  REQUIRE(readable.ok());
+  size_t differing = 0;
+  for (size_t i = 0; i < fast->ids.pixels.size(); ++i) differing += fast->ids.pixels[i] != readable->ids.pixels[i];
+  INFO(differing << " pixels differ");
+  CHECK(differing <= 5);
 }
 
 TEST_CASE("photosphere: the RGBA copy of the levels gives the same bits as the RGB levels") {

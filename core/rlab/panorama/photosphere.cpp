@@ -401,7 +401,7 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
   const float da = 2.0f * rays.tan_half * rays.aspect / float(width);
   const float a0 = 0.5f * da - rays.tan_half * rays.aspect;
   const Vec3 dx = da * rays.right;
-#pragma omp parallel for schedule(static) num_threads(threads)
+#pragma omp parallel for schedule(dynamic, 8) num_threads(threads)
   for (int y = 0; y < settings.height; ++y) {
     const float b = (1.0f - 2.0f * (float(y) + 0.5f) / float(settings.height)) * rays.tan_half;
     const Vec3 base = rays.forward + a0 * rays.right + b * rays.up;

@@ -10,9 +10,13 @@
 // radial and tangential extents on the unit sphere), which gives the mip level (equirect.h).
 //
 // Two versions: render_photosphere_readable calls equirect.h's functions per pixel, serial;
-// render_photosphere (the app's and the CLI's) is the same lookup with polynomial atan2 and
-// acos (max error 1.7e-6 rad, 0.002 texels of an 8192-wide panorama) over rows in
-// parallel. tests/test_panorama.cpp holds the two within 1e-3 in linear RGB per channel.
+// render_photosphere (the app's and the CLI's) is the same lookup with a polynomial atan2
+// (max error 1.7e-6 rad, 0.002 texels of an 8192-wide panorama; v = atan2(sqrt(x^2 + z^2), y)
+// for the acos) over rows in parallel, a chunk of 64 pixels at a time: coordinates, levels and
+// texel indices 8 or 16 pixels an instruction, the texel rows prefetched a chunk ahead, the
+// two mip levels blended in one 256-bit register (photosphere.cpp). tests/test_panorama.cpp
+// holds the two within 1e-3 in linear RGB per channel (measured: below 6e-4 on a panorama of
+// random texels, at the seam and the poles too).
 #pragma once
 
 #include <rlab/base/camera.h>
