@@ -381,7 +381,8 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
   const auto t0 = Clock::now();
   // Every buffer is written once, by the loop below (no clear pass first). The barycentrics
   // are left empty: a photosphere has no triangles to interpolate (the app's inspector shows
-  // none), and filling 8 bytes a pixel with zeros cost a tenth of the lookup.
+  // none), and zeros would be 8 more bytes a pixel to store. Depth (the clear value) and ids
+  // stay: the app's views tell covered pixels by the ids, or by the depth where ids are empty.
   Frame frame;
   frame.width = settings.width;
   frame.height = settings.height;
@@ -401,7 +402,9 @@ Expected<Frame> render_photosphere(const Panorama& pano, const Camera& camera, c
   const float da = 2.0f * rays.tan_half * rays.aspect / float(width);
   const float a0 = 0.5f * da - rays.tan_half * rays.aspect;
   const Vec3 dx = da * rays.right;
-#pragma omp parallel for schedule(dynamic, 8) num_threads(threads)
+  // Static: schedule(dynamic, 8) measured 1 ms slower a frame on one thread (3.4 ms against
+  // 2.4, process CPU time, the bench's showcase view).
+#pragma omp parallel for schedule(static) num_threads(threads)
   for (int y = 0; y < settings.height; ++y) {
     const float b = (1.0f - 2.0f * (float(y) + 0.5f) / float(settings.height)) * rays.tan_half;
     const Vec3 base = rays.forward + a0 * rays.right + b * rays.up;
