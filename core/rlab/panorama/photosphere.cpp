@@ -60,10 +60,11 @@ Frame empty_frame(const RenderSettings& settings) {
 
 constexpr float kPi = 3.14159265358979f;
 
-// The fast lookup works on a row at a time in chunks: a first loop (vectorised, 8 pixels an
-// AVX2 instruction) turns each pixel's ray into (u, v) and its level of detail, branch-free;
-// a second loop gathers the texels. Along a row, the ray d = forward + a right + b up is
-// affine in x (a steps by a constant), which the first loop exploits.
+// The fast lookup works on a row at a time in chunks: vectorised loops (8 pixels an AVX2
+// instruction, 16 with AVX-512) turn each pixel's ray into (u, v) and its level of detail,
+// branch-free, and then into each level's texel indices and weights; a last loop reads the
+// texels (one 16-byte load each) and blends. Along a row, the ray d = forward + a right + b up
+// is affine in x (a steps by a constant), which the first loop exploits.
 constexpr int kChunk = 64;
 
 struct ChunkCoords {
