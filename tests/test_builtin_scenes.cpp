@@ -558,3 +558,27 @@ TEST_CASE("flatten: meshes concatenated in world space, indices offset, material
   CHECK(w.bounds.lo == Vec3(0, 0, 0));
   CHECK(w.bounds.hi == Vec3(2, 3, 3));
 }
+
+TEST_CASE("builtin scenes: dense:N is the dense terrain with about N triangles") {
+  // 2 * round(sqrt(N / 2))^2 triangles: 5000 -> 50 cells a side, 5000; 7k -> 59, 6962.
+  Scene a = build("dense:5000");
+  CHECK(triangle_count(a) == 5000);
+  CHECK(a.name == "dense:5000");
+  CHECK(validate(a).ok());
+  CHECK(triangle_count(build("dense:7k")) == 2 * 59 * 59);
+  // The same terrain, camera and lights as dense, only finer.
+  Scene d = build("dense");
+  CHECK(triangle_count(d) == 2 * size_t(builtin::kDenseCells) * builtin::kDenseCells);
+  CHECK(a.lights.size() == d.lights.size());
+  REQUIRE(a.camera.has_value());
+  CHECK(a.camera->position == d.camera->position);
+  CHECK(a.meshes[0].positions.front() == d.meshes[0].positions.front());  // the same corner
+  for (const char* bad : {"dense:", "dense:0", "dense:1", "dense:x", "dense:10G", "dense:-5", "dense:40M",
+                          "dense:99999999999", "dense:5 k"}) {
+    CAPTURE(bad);
+    Expected<Scene> s = make_builtin_scene(bad);
+    REQUIRE(!s.ok());
+    CHECK(s.error().find(bad) != std::string::npos);
+    CHECK(s.error().find('\n') == std::string::npos);
+  }
+}

@@ -24,6 +24,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <ctime>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -39,6 +40,7 @@ struct PainterArgs {
   std::vector<int> sizes = {1000, 4000, 16000, 64000, 256000, 1000000};
   int newell_max = 300000;  // Newell is O(n * depth overlaps): skip above this size
   bool sweep = true;
+  bool exact = true;  // --pairs-only: false, the z-buffer / naive painter pairs alone
 };
 
 Expected<PainterArgs> parse_args(const std::vector<std::string>& args) {
@@ -47,6 +49,10 @@ Expected<PainterArgs> parse_args(const std::vector<std::string>& args) {
     const std::string& f = args[i];
     if (f == "--no-sweep") {
       a.sweep = false;
+      continue;
+    }
+    if (f == "--pairs-only") {  // the ratio alone: no exact painters, no sweep, no accuracy table
+      a.sweep = a.exact = false;
       continue;
     }
     if (i + 1 >= args.size()) return make_error(f + ": unknown option or missing value");
@@ -105,7 +111,17 @@ struct Timing {
   std::vector<double> zbuffer, painter, sort, flatten, newell, bsp_frame, bsp_build;
   // Each painter frame over the mean of the z-buffer frames just before and just after it.
   std::vector<double> paired;
+  // The same pairs in process CPU time (all threads): on a loaded machine the wall clock
+  // also counts the time the process waited for a core; CPU time does not.
+  std::vector<double> zbuffer_cpu, painter_cpu, paired_cpu;
 };
+
+// Process CPU time (every thread of the process) in milliseconds.
+double process_cpu_ms() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return double(ts.tv_sec) * 1e3 + double(ts.tv_nsec) * 1e-6;
+}
 
 // The z-buffer and the naive painter, whose ratio is the target: `frames` pairs, strictly
 // alternating z p z p ... z (a closing z-buffer frame), each timed by the wall clock from
@@ -123,21 +139,28 @@ bool run_pairs(const Scene& scene, const Camera& camera, const RenderSettings& b
   // z-buffer: the whole frame (flatten, vertex stage, raster, shade).
   // keep false: the warm-up pair, not recorded.
   auto zbuffer = [&](bool keep) {
+    const double c0 = process_cpu_ms();
     auto t0 = Clock::now();
     auto z = render_zbuffer(scene, camera, s);
     if (!z) return error = z.error(), false;
-    if (keep) t.zbuffer.push_back(ms_since(t0));
+    z = Frame{};  // freed inside the timing, as the painter's frame is
+    if (keep) t.zbuffer.push_back(ms_since(t0)), t.zbuffer_cpu.push_back(process_cpu_ms() - c0);
     return true;
   };
   // Naive painter: flatten (with the sort beside it) + vertex stage + draw (no depth test) + shade.
   auto naive_painter = [&](bool keep) {
+    const double c0 = process_cpu_ms();
     auto t0 = Clock::now();
-    WorldGeometry w;
-    painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
-    const double sort_ms = plan.extra["sort_ms"], flatten_ms = plan.extra["flatten_ms"];
-    Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
+    double sort_ms = 0, flatten_ms = 0;
+    {
+      WorldGeometry w;
+      painter::PainterPlan plan = painter::plan_painter(scene, camera, s, w);
+      sort_ms = plan.extra["sort_ms"], flatten_ms = plan.extra["flatten_ms"];
+      Frame pf = painter::finish_painter(std::move(plan), none, scene, w, camera, s, false);
+    }
     if (!keep) return;
     t.painter.push_back(ms_since(t0));
+    t.painter_cpu.push_back(process_cpu_ms() - c0);
     t.sort.push_back(sort_ms);
     t.flatten.push_back(flatten_ms);
   };
@@ -150,8 +173,10 @@ bool run_pairs(const Scene& scene, const Camera& camera, const RenderSettings& b
     naive_painter(true);
   }
   if (!zbuffer(true)) return false;
-  for (size_t i = 0; i < size_t(frames); ++i)  // painter frame i ran between z frames i and i + 1
+  for (size_t i = 0; i < size_t(frames); ++i) {  // painter frame i ran between z frames i and i + 1
     t.paired.push_back(t.painter[p0 + i] / (0.5 * (t.zbuffer[z0 + i] + t.zbuffer[z0 + i + 1])));
+    t.paired_cpu.push_back(t.painter_cpu[p0 + i] / (0.5 * (t.zbuffer_cpu[z0 + i] + t.zbuffer_cpu[z0 + i + 1])));
+  }
   return true;
 }
 
@@ -190,6 +215,23 @@ void run_exact_round(const Scene& scene, const Camera& camera, const RenderSetti
   t.bsp_frame.push_back(ms_since(t0));
 }
 
+// The naive painter against the z-buffer: the medians of the pairs, by the wall clock and
+// in process CPU time.
+void print_ratio(const Scene& scene, const PainterArgs& args, const Timing& t) {
+  if (!args.exact)
+    std::printf("scene %s (%zu triangles) at %dx%d, %d pairs, threads %d (0 = all)\n", args.scene.c_str(),
+                triangle_count(scene), args.width, args.height, args.frames, args.threads);
+  std::printf("naive painter: sort %.2f ms beside flatten %.2f ms (medians)\n", median(t.sort), median(t.flatten));
+  std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.3f; each painter frame over its "
+              "two z-buffer neighbours: median %.3f, %.3f to %.3f (target <= 1)\n",
+              median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer), median(t.paired),
+              *std::min_element(t.paired.begin(), t.paired.end()), *std::max_element(t.paired.begin(), t.paired.end()));
+  std::printf("in process CPU time (every thread): %.2f / %.2f ms = %.3f; per painter frame: median %.3f, %.3f to %.3f\n",
+              median(t.painter_cpu), median(t.zbuffer_cpu), median(t.painter_cpu) / median(t.zbuffer_cpu),
+              median(t.paired_cpu), *std::min_element(t.paired_cpu.begin(), t.paired_cpu.end()),
+              *std::max_element(t.paired_cpu.begin(), t.paired_cpu.end()));
+}
+
 // Part 1: the mesh. The exact painters and the z-buffer timed in rounds, then each
 // algorithm's accuracy once through the public entry point. Returns the exit code.
 int bench_mesh(const PainterArgs& args, const RenderSettings& settings) {
@@ -205,6 +247,10 @@ int bench_mesh(const PainterArgs& args, const RenderSettings& settings) {
   if (!run_pairs(*scene, camera, settings, args.frames, t, error)) {
     std::fprintf(stderr, "renderlab: error: %s\n", error.c_str());
     return 1;
+  }
+  if (!args.exact) {
+    print_ratio(*scene, args, t);
+    return 0;
   }
   for (int i = 0; i < args.frames; ++i) run_exact_round(*scene, camera, settings, true, true, &tree, t);
   // Accuracy, once per algorithm, through the public entry point.
@@ -244,11 +290,7 @@ int bench_mesh(const PainterArgs& args, const RenderSettings& settings) {
                   x("bsp_nodes"), x("bsp_depth"), x("bsp_split_triangles"), triangle_count(*scene), x("bsp_splits"),
                   x("bsp_pieces"), x("pieces_per_triangle"));
   }
-  std::printf("naive painter: sort %.2f ms beside flatten %.2f ms (medians)\n", median(t.sort), median(t.flatten));
-  std::printf("naive painter sort + draw vs z-buffer frame: %.2f / %.2f ms = %.3f; each painter frame over its "
-              "two z-buffer neighbours: median %.3f, %.3f to %.3f (target <= 1)\n",
-              median(t.painter), median(t.zbuffer), median(t.painter) / median(t.zbuffer), median(t.paired),
-              *std::min_element(t.paired.begin(), t.paired.end()), *std::max_element(t.paired.begin(), t.paired.end()));
+  print_ratio(*scene, args, t);
   return 0;
 }
 
@@ -298,9 +340,11 @@ int bench_painter(const std::vector<std::string>& raw) {
   if (!raw.empty() && (raw[0] == "--help" || raw[0] == "-h")) {
     std::printf(
         "usage: renderlab bench painter [--scene FILE|NAME] [--width W] [--height H] [--frames N]\n"
-        "       [--threads N] [--out DIR] [--sizes 1000,4000,...] [--newell-max N] [--no-sweep]\n"
+        "       [--threads N] [--out DIR] [--sizes 1000,4000,...] [--newell-max N] [--no-sweep] [--pairs-only]\n"
         "defaults: stanford-bunny (assets/models), 1280x720, 5 frames, out bench-out/painter,\n"
-        "          sweep 1000..1000000 triangles (eight interpenetrating spheres)\n");
+        "          sweep 1000..1000000 triangles (eight interpenetrating spheres)\n"
+        "--pairs-only: the z-buffer / naive painter ratio alone (wall clock and CPU time), no exact\n"
+        "          painters, accuracy table or sweep\n");
     return 0;
   }
   auto args = parse_args(raw);

@@ -28,6 +28,7 @@ Expected<Scene> load_scene(const std::string& name_or_path, std::vector<std::str
   for (const BuiltinSceneInfo& info : builtin_scenes())
     if (name == info.name) return make_builtin_scene(name);
   if (name == kLodFieldName) return load_lod_field(warnings);
+  if (name.rfind(kDenseSizedPrefix, 0) == 0) return make_builtin_scene(name);
   std::string ext = std::filesystem::path(name).extension().string();
   for (char& c : ext) c = char(std::tolower(static_cast<unsigned char>(c)));
   if (ext == ".gltf" || ext == ".glb" || ext == ".obj") return load_scene_file(name, warnings);
@@ -36,7 +37,7 @@ Expected<Scene> load_scene(const std::string& name_or_path, std::vector<std::str
   for (const BuiltinSceneInfo& info : builtin_scenes()) names += (names.empty() ? "" : ", ") + std::string(info.name);
   std::string models;
   for (const AssetModel& m : asset_models()) models += (models.empty() ? "" : ", ") + m.name;
-  return make_error("--scene: '" + name + "' is neither a built-in scene (" + names + ", " + kLodFieldName + "), a mesh in assets/models (" +
+  return make_error("--scene: '" + name + "' is neither a built-in scene (" + names + ", " + kLodFieldName + ", dense:N), a mesh in assets/models (" +
                     (models.empty() ? std::string("no assets folder found; set RLAB_ASSETS") : models) +
                     ") nor a .gltf, .glb or .obj file");
 }

@@ -8,7 +8,12 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <array>
+#include <cctype>
+#include <cmath>
+#include <cstring>
+#include <string>
 #include <utility>
 
 namespace rlab {
@@ -245,13 +250,15 @@ Scene scene_checker() {
 // --- dense ------------------------------------------------------------------------------
 // 131072 triangles of ridged-fbm mountains under a low warm sun and a cool sky fill: for
 // the speed benchmarks (rasterizers, brute-force vs BVH ray casting).
-Scene scene_dense() {
+// dense:N is the same terrain with as many cells as give about N triangles (2 per cell):
+// the scale tests of the renderers (10 million triangles and beyond).
+Scene scene_dense_cells(int cells) {
   using namespace builtin;
   constexpr float kTerrainSize = 40.0f, kTerrainHeight = 6.0f;
   Scene s;
-  s.name = "dense";
+  s.name = cells == kDenseCells ? "dense" : "dense:" + std::to_string(2 * int64_t(cells) * cells);
   int rock = add_material(s, "rock", {0.55f, 0.5f, 0.42f}, Vec3(0.08f), 16.0f);
-  add_mesh(s, make_noise_terrain(kDenseCells, kTerrainSize, kTerrainHeight, kDenseSeed),
+  add_mesh(s, make_noise_terrain(cells, kTerrainSize, kTerrainHeight, kDenseSeed),
            "terrain", rock);
   s.lights.push_back(directional_light({-1.0f, -0.55f, -0.35f}, {1.0f, 0.88f, 0.72f}));
   s.lights.push_back(directional_light({0.6f, -0.8f, 0.5f}, {0.14f, 0.18f, 0.28f}));
@@ -260,6 +267,8 @@ Scene scene_dense() {
   s.camera = look_at({0.0f, 26.0f, 44.0f}, {0.0f, -2.0f, 0.0f}, {0, 1, 0}, 45.0f, 20.0f, 90.0f);
   return s;
 }
+
+Scene scene_dense() { return scene_dense_cells(builtin::kDenseCells); }
 
 // --- showcase ---------------------------------------------------------------------------
 // The shininess sweep on a checker floor under red, green and blue lights, and behind it
@@ -344,7 +353,7 @@ const std::vector<Entry>& entries() {
        scene_checker},
       {{"dense",
         "131k-triangle fbm terrain under a low sun: the benchmark scene for rasterizers and "
-        "ray-casting accelerators"},
+        "ray-casting accelerators (dense:N: the same terrain with about N triangles, e.g. dense:10M)"},
        scene_dense},
       {{"simplify",
         "an open terrain patch beside a closed sphere: quadric-error simplification to 10 %, "
@@ -365,9 +374,31 @@ const std::vector<BuiltinSceneInfo>& builtin_scenes() {
   return kInfos;
 }
 
+static Expected<int> dense_cells(const std::string& name) {
+  // "dense:N": N a positive integer, optionally with a k (thousand) or M (million) suffix.
+  const std::string text = name.substr(std::strlen(kDenseSizedPrefix));
+  size_t digits = 0;
+  while (digits < text.size() && std::isdigit(static_cast<unsigned char>(text[digits]))) ++digits;
+  const std::string suffix = text.substr(digits);
+  const uint64_t scale = suffix.empty() ? 1 : suffix == "k" || suffix == "K" ? 1000 : suffix == "m" || suffix == "M" ? 1000000 : 0;
+  auto bad = [&] {
+    return make_error("--scene " + name + ": expected dense:N with N triangles from 2 to " +
+                      std::to_string(builtin::kMaxDenseTriangles) + " (a plain number, or with k or M: dense:10M)");
+  };
+  if (digits == 0 || digits > 9 || scale == 0) return bad();
+  const uint64_t triangles = std::stoull(text.substr(0, digits)) * scale;
+  if (triangles < 2 || triangles > builtin::kMaxDenseTriangles) return bad();
+  return std::max(1, int(std::lround(std::sqrt(double(triangles) / 2.0))));
+}
+
 Expected<Scene> make_builtin_scene(const std::string& name) {
   for (const Entry& e : entries())
     if (name == e.info.name) return e.make();
+  if (name.rfind(kDenseSizedPrefix, 0) == 0) {
+    Expected<int> cells = dense_cells(name);
+    if (!cells) return make_error(cells.error());
+    return scene_dense_cells(*cells);
+  }
   std::string names;
   for (const Entry& e : entries()) names += std::string(names.empty() ? "" : ", ") + e.info.name;
   return make_error("unknown built-in scene '" + name + "' (built-in scenes: " + names + ")");

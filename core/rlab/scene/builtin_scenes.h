@@ -7,6 +7,7 @@
 #include <rlab/base/expected.h>
 #include <rlab/scene/scene.h>
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,11 @@ struct BuiltinSceneInfo {
 // In display order; the default scene comes first.
 const std::vector<BuiltinSceneInfo>& builtin_scenes();
 
-// The scene called `name`; an unknown name is an error that lists the known ones.
+// The scene called `name`; an unknown name is an error that lists the known ones. Besides
+// the listed names, "dense:N" (N triangles, or Nk / NM) is the dense terrain with about N
+// triangles (2 * round(sqrt(N / 2))^2), up to builtin::kMaxDenseTriangles: the scale tests.
 Expected<Scene> make_builtin_scene(const std::string& name);
+inline constexpr const char* kDenseSizedPrefix = "dense:";
 
 inline constexpr const char* kDefaultSceneName = "showcase";
 
@@ -40,6 +44,9 @@ inline constexpr float kCheckerUvRepeat = 50.0f;  // tiles along the 400 m floor
 // dense: terrain grid and seed.
 inline constexpr int kDenseCells = 256;  // 2 * 256^2 = 131072 triangles
 inline constexpr uint32_t kDenseSeed = 20240917u;
+// dense:N: at most 2^25 triangles (33.5 million, the file loaders' limit too; about 1 GB of
+// mesh and as much again flattened).
+inline constexpr uint64_t kMaxDenseTriangles = uint64_t(1) << 25;
 }  // namespace builtin
 
 }  // namespace rlab
