@@ -61,14 +61,17 @@ std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, 
 
 std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterSort sort) {
   const Vec3 eye = camera.position, forward = camera_forward(camera);
-  std::vector<float> keys(triangle_count(scene)), w;
-  size_t k = 0;
+  // No zeroing first: every key and depth is written before it is read, and zeroing wrote
+  // every fresh page twice.
+  std::vector<float, raster::UninitializedAllocator<float>> w;
+  std::vector<float> keys;
+  keys.reserve(triangle_count(scene));
   for (const Mesh& m : scene.meshes) {
     w.resize(m.positions.size());
     for (size_t v = 0; v < w.size(); ++v) w[v] = eye_depth(world_position(m.model, m.positions[v]), eye, forward);
     const uint32_t* index = m.indices.data();
     for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
-      keys[k++] = triangle_key(sort, w[index[t]], w[index[t + 1]], w[index[t + 2]]);
+      keys.push_back(triangle_key(sort, w[index[t]], w[index[t + 1]], w[index[t + 2]]));
   }
   return keys;
 }
@@ -112,8 +115,12 @@ PainterPlan plan_painter(const Scene& scene, const Camera& camera, const RenderS
       sort();
     }
   } else {
+    // One core: the keys from the flattened positions (the same floats as from the scene,
+    // world_position being what flatten stores), so the vertices are not transformed twice.
     flatten_scene();
-    sort();
+    auto t = Clock::now();
+    sorted = sort_descending(depth_keys(world, camera, settings.painter_sort, 1));
+    sort_ms = ms_since(t);
   }
   plan.extra["sort_ms"] = sort_ms;
   plan.extra["flatten_ms"] = flatten_ms;

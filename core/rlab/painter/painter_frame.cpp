@@ -187,20 +187,29 @@ Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, c
   return frame;
 }
 
+namespace {
+
+// Descending float order as ascending unsigned order: flip all bits of positives'
+// complement mapping (the usual radix-sortable float transform, then inverted).
+uint32_t descending_bits(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, 4);
+  const uint32_t ascending = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+  return ~ascending;
+}
+
+// Scratch arrays left uninitialised: every element is written before it is read.
+using Scratch = std::vector<uint32_t, raster::UninitializedAllocator<uint32_t>>;
+
+}  // namespace
+
 std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
   const size_t n = keys.size();
-  // Descending float order as ascending unsigned order: flip all bits of positives'
-  // complement mapping (the usual radix-sortable float transform, then inverted).
-  std::vector<uint32_t> k(n), idx(n), k2(n), idx2(n);
   uint32_t lo = ~0u, hi = 0;
   for (size_t i = 0; i < n; ++i) {
-    uint32_t u;
-    std::memcpy(&u, &keys[i], 4);
-    uint32_t ascending = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
-    k[i] = ~ascending;
-    idx[i] = uint32_t(i);
-    lo = std::min(lo, k[i]);
-    hi = std::max(hi, k[i]);
+    const uint32_t k = descending_bits(keys[i]);
+    lo = std::min(lo, k);
+    hi = std::max(hi, k);
   }
   // Only the bits in which the keys differ are sorted: k - lo has bit_width(hi - lo) bits
   // (at most 24 for positive depths within a factor of 2), split into as few digits of
@@ -209,23 +218,40 @@ std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
   const int bits = n ? std::bit_width(hi - lo) : 0;
   const int passes = (bits + 11) / 12;
   const int width = passes ? (bits + passes - 1) / passes : 0;
-  for (size_t i = 0; i < n; ++i) k[i] -= lo;
+  std::vector<uint32_t> sorted(n);
+  if (passes == 0) {  // all keys equal (or none): index order
+    for (size_t i = 0; i < n; ++i) sorted[i] = uint32_t(i);
+    return sorted;
+  }
+  // As few arrays as the passes need, each written once per frame (on a VM a fresh page
+  // costs a fault, which cost more than the sort itself): the first pass reads the keys
+  // and the identity permutation without storing them, the last stores no keys and writes
+  // its permutation straight into the result. Two passes (the usual case) use two scratch
+  // arrays, not four.
+  Scratch key_a(passes > 2 ? n : 0), key_b(passes > 1 ? n : 0), index_b(passes > 1 ? n : 0);
   std::vector<uint32_t> count((size_t(1) << width) + 1);
   const uint32_t mask = (1u << width) - 1u;
+  const uint32_t* key_in = nullptr;    // null: the first pass, keys computed from `keys`
+  const uint32_t* index_in = nullptr;  // null: the first pass, index i itself
   for (int pass = 0; pass < passes; ++pass) {
     const int shift = pass * width;
+    auto key = [&](size_t i) { return key_in ? key_in[i] : descending_bits(keys[i]) - lo; };
     std::fill(count.begin(), count.end(), 0u);
-    for (size_t i = 0; i < n; ++i) count[((k[i] >> shift) & mask) + 1]++;
+    for (size_t i = 0; i < n; ++i) count[((key(i) >> shift) & mask) + 1]++;
     for (size_t b = 0; b + 1 < count.size(); ++b) count[b + 1] += count[b];
+    uint32_t* key_out = pass + 1 == passes ? nullptr : pass % 2 == 0 ? key_b.data() : key_a.data();
+    // The last pass writes `sorted`; the passes before alternate with index_b.
+    uint32_t* index_out = (passes - 1 - pass) % 2 == 0 ? sorted.data() : index_b.data();
     for (size_t i = 0; i < n; ++i) {
-      uint32_t pos = count[(k[i] >> shift) & mask]++;
-      k2[pos] = k[i];
-      idx2[pos] = idx[i];
+      const uint32_t k = key(i);
+      const uint32_t pos = count[(k >> shift) & mask]++;
+      if (key_out) key_out[pos] = k;
+      index_out[pos] = index_in ? index_in[i] : uint32_t(i);
     }
-    std::swap(k, k2);
-    std::swap(idx, idx2);
+    key_in = key_out;
+    index_in = index_out;
   }
-  return idx;
+  return sorted;
 }
 
 }  // namespace rlab::painter
