@@ -9,7 +9,12 @@
 #include <rlab/panorama/reproject.h>
 #include <rlab/raycast/accel_cache.h>
 
+#include <algorithm>
 #include <chrono>
+
+#include <sys/resource.h>
+#include <sys/syscall.h>
+#include <unistd.h>
 
 namespace rlab::ui {
 
@@ -129,6 +134,15 @@ RenderWorker::~RenderWorker() {
 }
 
 void RenderWorker::run() {
+#ifdef __linux__
+  // Below the UI thread (Linux nice values are per thread, and the OpenMP team this thread
+  // starts inherits it): a long render (a brute-force ray cast of a 1M-triangle scene takes
+  // minutes) then takes the cores the UI loop leaves, not the UI loop's share. Measured under
+  // Xvfb on 2 shared cores, dense:1M with raycast: 4.9 FPS UI loop before. The reference
+  // worker (reference_error.cpp) stays below these, at +5.
+  const pid_t tid = pid_t(syscall(SYS_gettid));
+  setpriority(PRIO_PROCESS, id_t(tid), std::min(19, getpriority(PRIO_PROCESS, id_t(tid)) + 3));
+#endif
   std::unique_ptr<RenderBackend> backend =
       backend_factory_ ? backend_factory_() : std::make_unique<CoreBackend>();
   while (std::optional<RenderJob> job = jobs_.wait([] {})) {
