@@ -186,6 +186,8 @@ TEST_CASE("bad input: one line naming the input, non-zero exit, no output files"
       {"--scene " + (dir / "range.obj").string(), "range.obj", 1},
       {"--scene " + (dir / "nan.obj").string(), "nan.obj", 1},
       {"--scene nosuchscene", "nosuchscene", 1},
+      {"--scene dense:0", "dense:0", 1},
+      {"--scene dense:40M", "dense:40M", 1},
       {"--width 0", "--width", 2},
       {"--width -5", "--width", 2},
       {"--height 100000", "--height", 2},
@@ -454,4 +456,13 @@ TEST_CASE("a flag the chosen algorithm does not use is a one-line warning, not a
     CHECK(r.exit_code == 0);
     CHECK(r.err.find("warning") == std::string::npos);
   }
+}
+
+TEST_CASE("--scene dense:N renders the dense terrain with about N triangles") {
+  auto dir = test::temp_dir("cli_dense_n");
+  auto r = test::run_renderlab("render --scene dense:2k --width 64 --height 36 --out " + dir.string());
+  REQUIRE(r.exit_code == 0);
+  nlohmann::json j = read_json(dir / "render.json");
+  CHECK(j["scene"] == "dense:2k");  // as given; 2 * round(sqrt(2000 / 2))^2 = 2 * 32^2 triangles
+  CHECK(j["counters"]["triangles_in"].get<uint64_t>() == 2048);
 }
