@@ -14,6 +14,7 @@
 #include <10-supersampling/lab10.h>
 #include <11-simplify/lab11.h>
 #include <12-latency/lab12.h>
+#include <13-warp/lab13.h>
 #include <14-photosphere/lab14.h>
 #include <framework/labs.h>
 
@@ -25,6 +26,8 @@
 #include <rlab/scene/procedural.h>
 #include <rlab/simplify/mesh_distance.h>
 #include <rlab/simplify/simplify.h>
+#include <rlab/warp/rotation_warp.h>
+#include <rlab/warp/warp_error.h>
 
 using namespace rlab;
 
@@ -962,4 +965,165 @@ TEST_CASE("LAB11 the lab's view: the reference simplifies to 10 %, the skeleton 
   REQUIRE(skeleton.ok());
   for (const Vec3& c : skeleton->color.pixels) REQUIRE(std::isfinite(c.x + c.y + c.z));
   CHECK(!lab->render("mutant:nonexistent", *scene, camera, s).ok());
+}
+
+namespace {
+// LAB13: the views of the lab at a small size, and a render at a view.
+rlab::lab::WarpViews lab13_views(const Scene& scene, int w, int h, const rlab::lab::WarpView& wv = {}) {
+  RenderSettings s;
+  s.width = w;
+  s.height = h;
+  Expected<rlab::lab::WarpViews> v = rlab::lab::warp_views(*scene.camera, s, wv);
+  REQUIRE_MESSAGE(v.ok(), (v.ok() ? "" : v.error()));
+  return *v;
+}
+Frame lab13_render_at(const Scene& scene, const rlab::warp::View& v, RenderSettings s = {}) {
+  s.width = v.width;
+  s.height = v.height;
+  Expected<Frame> f = render(scene, v.camera, s);
+  REQUIRE_MESSAGE(f.ok(), (f.ok() ? "" : f.error()));
+  return std::move(*f);
+}
+}  // namespace
+
+TEST_CASE("LAB13 readable foveated source with the reference equals core's render_foveated bit for bit") {
+  Expected<rlab::labs::lab13::Table> ref = rlab::labs::lab13::table("reference");
+  REQUIRE(ref.ok());
+  for (const char* name : {"showcase", "checker"}) {
+    Expected<Scene> scene = make_builtin_scene(name);
+    REQUIRE(scene.ok());
+    if (!scene->camera) scene->camera = framing_camera(*scene);
+    for (int variant = 0; variant < 3; ++variant) {
+      RenderSettings s;
+      s.width = 160;
+      s.height = 90;
+      if (variant == 1) s.gaze = Vec2(30.0f, 70.0f);  // off-centre: the fovea's rays oblique
+      if (variant == 2) s.fovea_degrees = 2.0f, s.fovea_ring_degrees = 20.0f;
+      Expected<rlab::lab::WarpViews> vs = rlab::lab::warp_views(*scene->camera, s);
+      REQUIRE(vs.ok());
+      RenderSettings fs = s;
+      fs.width = vs->a.width;
+      fs.height = vs->a.height;
+      fs.aa = AntiAliasing::foveated;
+      fs.samples = 16;
+      fs.gaze = Vec2(float(vs->gaze_a.x), float(vs->gaze_a.y));
+      Expected<Frame> core = render(*scene, vs->a.camera, fs);
+      REQUIRE_MESSAGE(core.ok(), (core.ok() ? "" : core.error()));
+      Expected<Frame> lab = rlab::lab::render_foveated_readable(*scene, vs->a, vs->gaze_a, s, *ref);
+      REQUIRE_MESSAGE(lab.ok(), (lab.ok() ? "" : lab.error()));
+      INFO(name << ", variant " << variant);
+      CHECK(lab->maps["rate"].pixels == core->maps["rate"].pixels);
+      CHECK(lab->color.pixels == core->color.pixels);
+      CHECK(lab->ids.pixels == core->ids.pixels);
+      CHECK(lab->extra["samples_shaded"] == core->extra["samples_shaded"]);
+      CHECK(core->extra["pixels_fovea"] > 0);
+      CHECK(core->extra["pixels_ring"] > 0);
+    }
+  }
+}
+
+TEST_CASE("LAB13 readable rotation warp with the reference equals core's warp_rotation within 1e-6, the same holes") {
+  // Not bit for bit by construction: core steps the homography along a row (p += H e_x), the
+  // lab evaluates H (x + 0.5, y + 0.5, 1) per pixel; the positions differ by ~1e-13 pixel.
+  Expected<rlab::labs::lab13::Table> ref = rlab::labs::lab13::table("reference");
+  REQUIRE(ref.ok());
+  Expected<Scene> scene = make_builtin_scene("showcase");
+  REQUIRE(scene.ok());
+  for (float turn : {0.0f, 4.0f, 25.0f}) {
+    rlab::lab::WarpView wv;
+    wv.yaw_deg = turn;
+    wv.pitch_deg = turn / 2;
+    const rlab::lab::WarpViews v = lab13_views(*scene, 200, 120, wv);
+    const Frame source = lab13_render_at(*scene, v.a);
+    Expected<Frame> core = rlab::warp::warp_rotation(source, v.a, DepthConvention::standard, v.b);
+    Expected<Frame> lab = rlab::lab::warp_readable(source, v.a, v.b, *ref);
+    REQUIRE(core.ok());
+    REQUIRE_MESSAGE(lab.ok(), (lab.ok() ? "" : lab.error()));
+    float worst = 0;
+    size_t differ = 0;
+    for (size_t i = 0; i < lab->color.pixels.size(); ++i) {
+      const Vec3 d = glm::abs(lab->color.pixels[i] - core->color.pixels[i]);
+      worst = std::max(worst, std::max(d.x, std::max(d.y, d.z)));
+      differ += lab->color.pixels[i] != core->color.pixels[i];
+    }
+    MESSAGE("LAB13 warp, turn " << turn << " deg: " << differ << " of " << lab->color.pixels.size()
+                                << " pixels not bit-identical to core's, the worst by " << worst << "; holes "
+                                << lab->extra["holes"]);
+    CHECK(lab->maps["holes"].pixels == core->maps["holes"].pixels);
+    CHECK(lab->extra["holes"] == core->extra["holes"]);
+    CHECK(worst <= 1e-6f);
+    if (turn == 0.0f) CHECK(differ == 0);  // the identity crop: every pixel read exactly
+    if (turn == 25.0f) CHECK(lab->extra["holes"] > 0);
+  }
+}
+
+TEST_CASE("LAB13 the lab's view is core's foveated source warped by core; the skeleton's is all holes") {
+  const rlab::labs::Lab* lab = rlab::labs::find_lab("13");
+  REQUIRE(lab);
+  Expected<Scene> scene = make_builtin_scene(lab->scene);
+  REQUIRE(scene.ok());
+  RenderSettings s;
+  s.width = 160;
+  s.height = 90;
+  const rlab::lab::WarpViews v = lab13_views(*scene, s.width, s.height);
+  RenderSettings fs;
+  fs.aa = AntiAliasing::foveated;
+  fs.samples = 16;
+  fs.gaze = Vec2(float(v.gaze_a.x), float(v.gaze_a.y));
+  const Frame source = lab13_render_at(*scene, v.a, fs);
+  Expected<Frame> want = rlab::warp::warp_rotation(source, v.a, DepthConvention::standard, v.b);
+  REQUIRE(want.ok());
+  Expected<Frame> got = lab->render("reference", *scene, *scene->camera, s);
+  REQUIRE_MESSAGE(got.ok(), (got.ok() ? "" : got.error()));
+  float worst = 0;
+  for (size_t i = 0; i < got->color.pixels.size(); ++i) {
+    const Vec3 d = glm::abs(got->color.pixels[i] - want->color.pixels[i]);
+    worst = std::max(worst, std::max(d.x, std::max(d.y, d.z)));
+  }
+  CHECK(worst <= 1e-6f);
+  CHECK(got->extra["holes"] == 0.0);
+  CHECK(got->extra["samples_shaded"] == source.extra.at("samples_shaded"));
+  // The skeleton: a zero homography and a lookup that always misses: every pixel a hole.
+  Expected<Frame> skeleton = lab->render("student", *scene, *scene->camera, s);
+  REQUIRE_MESSAGE(skeleton.ok(), (skeleton.ok() ? "" : skeleton.error()));
+  CHECK(skeleton->extra["holes"] == double(s.width * s.height));
+  CHECK(skeleton->color.pixels == std::vector<Vec3, DefaultInitAllocator<Vec3>>(skeleton->color.pixels.size(),
+                                                                                 Vec3(1.0f, 0.0f, 1.0f)));
+}
+
+TEST_CASE("LAB13 the slide's point: a rotation warp fixes a turned head but cannot fix parallax") {
+  // A turned head: the warped frame is within a fifth of the unwarped frame's error. The same
+  // turn with a step sideways: the warp still removes the turn, but the parallax of the step
+  // (near things shift more than far ones) stays: the error does not drop below a fifth of
+  // the unwarped one, and is several times the pure turn's.
+  Expected<rlab::labs::lab13::Table> ref = rlab::labs::lab13::table("reference");
+  REQUIRE(ref.ok());
+  Expected<Scene> scene = make_builtin_scene("showcase");
+  REQUIRE(scene.ok());
+  const rlab::lab::WarpViews v = lab13_views(*scene, 240, 135);
+  const Frame source = lab13_render_at(*scene, v.a);
+  rlab::warp::View a_plain = v.b;  // what the display shows without a warp: A's pose, B's image
+  a_plain.camera.orientation = v.a.camera.orientation;
+  const Frame unwarped = lab13_render_at(*scene, a_plain);
+  rlab::warp::View moved = v.b;
+  moved.camera.position += 0.4f * camera_right(v.b.camera);
+  struct Errors {
+    double warped, unwarped;
+  };
+  auto errors = [&](const rlab::warp::View& b) {
+    const Frame fresh = lab13_render_at(*scene, b);
+    Expected<Frame> w = rlab::lab::warp_readable(source, v.a, b, *ref);
+    REQUIRE(w.ok());
+    Expected<rlab::warp::WarpError> ew = rlab::warp::warp_error(*w, fresh), eu = rlab::warp::warp_error(unwarped, fresh);
+    REQUIRE(ew.ok());
+    REQUIRE(eu.ok());
+    return Errors{ew->rmse, eu->rmse};
+  };
+  const Errors turned = errors(v.b), parallax = errors(moved);
+  MESSAGE("LAB13 turned 4 deg: warp RMSE " << turned.warped << ", unwarped " << turned.unwarped
+                                           << "; turned and moved 0.4 sideways: warp " << parallax.warped
+                                           << ", unwarped " << parallax.unwarped);
+  CHECK(turned.warped <= turned.unwarped / 5.0);
+  CHECK(parallax.warped > parallax.unwarped / 5.0);
+  CHECK(parallax.warped > 3.0 * turned.warped);
 }

@@ -123,7 +123,7 @@ static void check_mutants(const std::string& lab) {
 }
 
 // The labs the cases below cover; a lab with mutants that is not listed fails this case.
-const char* const kMutantLabs[] = {"01", "02", "03", "04", "05", "06", "07", "08", "09", "10", "11", "12", "14"};
+const char* const kMutantLabs[] = {"01", "02", "03", "04", "05", "06", "07", "08", "09", "10", "11", "12", "13", "14"};
 
 TEST_CASE("labs: every lab with mutants has its mutant case below") {
   for (const std::string& entry : mutants()) {
@@ -145,6 +145,7 @@ TEST_CASE("labs: lab 09's mutants lose points and name the mistake") { check_mut
 TEST_CASE("labs: lab 10's mutants lose points and name the mistake") { check_mutants("10"); }
 TEST_CASE("labs: lab 11's mutants lose points and name the mistake") { check_mutants("11"); }
 TEST_CASE("labs: lab 12's mutants lose points and name the mistake") { check_mutants("12"); }
+TEST_CASE("labs: lab 13's mutants lose points and name the mistake") { check_mutants("13"); }
 TEST_CASE("labs: lab 14's mutants lose points and name the mistake") { check_mutants("14"); }
 
 TEST_CASE("labs: a crash or an endless loop costs only the tests it happens in") {

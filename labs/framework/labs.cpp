@@ -16,6 +16,7 @@ const Lab& lab09_barycentric();  // labs/09-barycentric/lab.cpp
 const Lab& lab10_supersampling();  // labs/10-supersampling/lab.cpp
 const Lab& lab11_simplify();  // labs/11-simplify/lab.cpp
 const Lab& lab12_latency();  // labs/12-latency/lab.cpp
+const Lab& lab13_warp();  // labs/13-warp/lab.cpp
 const Lab& lab14_photosphere();  // labs/14-photosphere/lab.cpp
 
 const std::vector<Lab>& all_labs() {
@@ -32,6 +33,7 @@ const std::vector<Lab>& all_labs() {
       lab10_supersampling(),
       lab11_simplify(),
       lab12_latency(),
+      lab13_warp(),
       lab14_photosphere(),
   };
   return kLabs;
