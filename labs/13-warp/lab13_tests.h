@@ -122,16 +122,20 @@ inline std::vector<NamedMatrix> homography_mistakes(const View& a, const View& b
   };
 }
 // The mistake whose matrix maps the probe pixels of b where `got` does ("" when none).
+inline bool same_map(const DMat3& m, const DMat3& n, const View& b) {
+  bool same = true;
+  for (double fx : {0.1, 0.5, 0.9})
+    for (double fy : {0.2, 0.8}) {
+      const Mapped p = map_point(m, fx * b.width, fy * b.height), q = map_point(n, fx * b.width, fy * b.height);
+      same = same && p.front == q.front && std::abs(p.u - q.u) < 1e-6 && std::abs(p.v - q.v) < 1e-6;
+    }
+  return same;
+}
 inline std::string homography_hint(const DMat3& got, const View& a, const View& b) {
-  for (const NamedMatrix& k : homography_mistakes(a, b)) {
-    bool same = true;
-    for (double fx : {0.1, 0.5, 0.9})
-      for (double fy : {0.2, 0.8}) {
-        const Mapped p = map_point(got, fx * b.width, fy * b.height), q = map_point(k.m, fx * b.width, fy * b.height);
-        same = same && p.front == q.front && std::abs(p.u - q.u) < 1e-6 && std::abs(p.v - q.v) < 1e-6;
-      }
-    if (same) return k.mistake;
-  }
+  const DMat3 right = warp::intrinsics(a) * glm::transpose(warp::rotation(a.camera)) * warp::rotation(b.camera) *
+                      glm::inverse(warp::intrinsics(b));
+  for (const NamedMatrix& k : homography_mistakes(a, b))
+    if (!same_map(k.m, right, b) && same_map(got, k.m, b)) return k.mistake;
   return "";
 }
 
@@ -190,6 +194,8 @@ inline std::string warp_pixel_hint(const WarpedPixel& got, const ColorImage& im,
       if (max_diff(got.color, im.at(i, j)) < 1e-6f && max_diff(got.color, bilinear_truth(im, u, v)) > 1e-3f)
         return "the nearest pixel, not the bilinear blend of the four around (u, v)";
     }
+    if (got.hole && inside(im, u, v) && p0.z > 0 && !inside(im, p0.x / p0.z, p0.y / p0.z))
+      return "classic mistake: no half pixel: the destination pixel's centre is (x + 0.5, y + 0.5), not (x, y)";
     if (got.hole && inside(im, u, v) && (u == 0 || v == 0 || u == im.width || v == im.height))
       return "classic mistake: the image's edges excluded: 0 <= u <= W and 0 <= v <= H are inside";
   }
@@ -197,11 +203,11 @@ inline std::string warp_pixel_hint(const WarpedPixel& got, const ColorImage& im,
 }
 
 // The angle between the rays through (x1, y) and (x2, y) of one image row through the
-// principal point (y = H / 2), exactly: atan((X1 - X2) / (1 + X1 X2)) with X = (x - W/2) / f.
+// principal point (y = H / 2), exactly: atan2(|X1 - X2|, 1 + X1 X2) with X = (x - W/2) / f.
 inline double row_angle_deg(const View& v, double x1, double x2) {
   const double f = 0.5 * v.height / std::tan(0.5 * rad(v.camera.fov_y_degrees));
   const double X1 = (x1 - 0.5 * v.width) / f, X2 = (x2 - 0.5 * v.width) / f;
-  return deg(std::atan(std::abs(X1 - X2) / (1.0 + X1 * X2)));
+  return deg(std::atan2(std::abs(X1 - X2), 1.0 + X1 * X2));
 }
 
 inline std::string eccentricity_hint(double got, const View& v, DVec2 g, int x, int y, double want) {
@@ -210,7 +216,9 @@ inline std::string eccentricity_hint(double got, const View& v, DVec2 g, int x, 
            "atan2(|d x g|, d . g)";
   const double f = 0.5 * v.height / std::tan(0.5 * rad(v.camera.fov_y_degrees));
   const double dist = std::hypot(x + 0.5 - g.x, y + 0.5 - g.y);
-  if (std::abs(want) > 1e-3 && (std::abs(got - deg(std::atan(dist / f))) < 1e-9 || std::abs(got - deg(dist / f)) < 1e-9))
+  const double tol = 1e-6 * std::max(want, 1e-12);
+  if (std::abs(got - want) > tol &&
+      (std::abs(got - deg(std::atan(dist / f))) < tol || std::abs(got - deg(dist / f)) < tol))
     return "classic mistake: the distance in pixels from the gaze point turned into an angle (atan(distance / f)): "
            "right only when the gaze is at the image centre; take the angle between the two rays";
   const double dist0 = std::hypot(x - g.x, y - g.y);

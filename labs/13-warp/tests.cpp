@@ -19,7 +19,7 @@ namespace rlab::labs::lab13 {
 
 TEST_SUITE("lab13 visible") {
 
-TEST_CASE("LAB13.1 warp_homography: a pure yaw moves the centre by f tan(yaw), in the overscanned source too" *
+TEST_CASE("LAB13.1 warp_homography: a pure yaw moves the centre by f tan(yaw); in the overscanned source too" *
           doctest::description("points=8")) {
   const Table t = under_test();
   // B turned left by 10 degrees from A (about +Y): B's centre ray is A's direction
@@ -35,16 +35,16 @@ TEST_CASE("LAB13.1 warp_homography: a pure yaw moves the centre by f tan(yaw), i
     const double want_u = 0.5 * a.width - f * std::tan(rad(10.0)), want_v = 0.5 * a.height;
     INFO("warp_homography(a " << a.width << "x" << a.height << " fov " << a.camera.fov_y_degrees
                               << ", b 200x100 fov 60 yawed 10 deg left) maps b's centre (100, 50) to "
-                              << (m.front ? "" : "(behind: the third component <= 0) ") << "(" << text(m.u) << ", "
+                              << std::string(m.front ? "" : "(behind: the third component <= 0) ") << "(" << text(m.u) << ", "
                               << text(m.v) << "), expected (" << text(want_u) << ", " << text(want_v) << ")");
     INFO(homography_hint(got, a, b));
     CHECK(m.front);
-    CHECK(std::abs(m.u - want_u) < 1e-6);
-    CHECK(std::abs(m.v - want_v) < 1e-6);
+    CHECK(std::abs(m.u - want_u) < 1e-4);  // the cameras' quaternions are floats: 1e-7 rad
+    CHECK(std::abs(m.v - want_v) < 1e-4);
   }
 }
 
-TEST_CASE("LAB13.1 warp_homography: a direction's pixel in B goes to its pixel in A (a turned, nodded, rolled head)" *
+TEST_CASE("LAB13.1 warp_homography: a direction's pixel in B goes to its pixel in A (a turned; nodded; rolled head)" *
           doctest::description("points=10")) {
   const Table t = under_test();
   const Quat start = axis_angle({0, 1, 0}, 30.0f) * axis_angle({1, 0, 0}, -25.0f);  // looking down and to the left
@@ -67,7 +67,7 @@ TEST_CASE("LAB13.1 warp_homography: a direction's pixel in B goes to its pixel i
       REQUIRE(pixel_of_world(a, d, ua, va));
       const Mapped m = map_point(got, ub, vb);
       INFO("warp_homography(a, b) maps b's pixel position (" << text(ub) << ", " << text(vb) << ") to "
-                                                            << (m.front ? "" : "(behind) ") << "(" << text(m.u) << ", "
+                                                            << std::string(m.front ? "" : "(behind) ") << "(" << text(m.u) << ", "
                                                             << text(m.v) << "); the same world direction is at ("
                                                             << text(ua) << ", " << text(va) << ") in a");
       INFO(hint);
@@ -77,7 +77,7 @@ TEST_CASE("LAB13.1 warp_homography: a direction's pixel in B goes to its pixel i
     }
 }
 
-TEST_CASE("LAB13.2 warp_pixel: the identity reads each pixel, a shift blends its neighbours, a scaled matrix is the same map" *
+TEST_CASE("LAB13.2 warp_pixel: the identity reads each pixel; a shift blends its neighbours; a scaled matrix is the same map" *
           doctest::description("points=8")) {
   const Table t = under_test();
   const ColorImage im = test_image(8, 6);
@@ -147,7 +147,7 @@ TEST_CASE("LAB13.2 warp_pixel: holes outside the image and behind the camera; th
   }
 }
 
-TEST_CASE("LAB13.3 eccentricity_deg: angles along the centre row, the gaze at the centre and off it" *
+TEST_CASE("LAB13.3 eccentricity_deg: angles along the centre row; the gaze at the centre and off it" *
           doctest::description("points=8")) {
   const Table t = under_test();
   // Odd sizes: the centre row's pixel centres lie on the principal point's row (y + 0.5 = H/2),
@@ -201,7 +201,7 @@ TEST_CASE("LAB13.3 eccentricity_deg: the gaze pixel itself is 0 and tiny angles 
   }
 }
 
-TEST_CASE("LAB13.4 samples_for_eccentricity: 16 in the fovea, 4 in the ring, 1 beyond, each radius inside" *
+TEST_CASE("LAB13.4 samples_for_eccentricity: 16 in the fovea; 4 in the ring; 1 beyond; each radius inside" *
           doctest::description("points=6")) {
   const Table t = under_test();
   struct Case {
@@ -220,7 +220,7 @@ TEST_CASE("LAB13.4 samples_for_eccentricity: 16 in the fovea, 4 in the ring, 1 b
   }
 }
 
-TEST_CASE("LAB13.1-2 the slide's point: a turned head's warped frame is within a fifth of the unwarped error, no holes" *
+TEST_CASE("LAB13.1-2 the slide's point: a turned head's warped frame is within a fifth of the unwarped error; no holes" *
           doctest::description("points=8")) {
   // The showcase rendered at pose A (overscanned 15 %), the head turned by 4 degrees of yaw
   // and 2 of pitch; the warp (your LAB13.1 and LAB13.2) against a fresh render at B, and the

@@ -16,7 +16,7 @@ namespace rlab::labs::lab13 {
 
 TEST_SUITE("lab13 hidden") {
 
-TEST_CASE("LAB13.1 warp_homography: large turns, rolls and margins, any sizes" * doctest::description("points=8")) {
+TEST_CASE("LAB13.1 warp_homography: large turns; rolls and margins; any sizes" * doctest::description("points=8")) {
   const Table t = under_test();
   struct Pose {
     Quat start, turn_world, turn_local;
@@ -46,7 +46,7 @@ TEST_CASE("LAB13.1 warp_homography: large turns, rolls and margins, any sizes" *
         const Mapped m = map_point(got, ub, vb);
         INFO("a " << a.width << "x" << a.height << " fov " << a.camera.fov_y_degrees << ", b " << b.width << "x"
                   << b.height << " fov " << b.camera.fov_y_degrees << ": warp_homography(a, b) maps b's ("
-                  << text(ub) << ", " << text(vb) << ") to " << (m.front ? "" : "(behind) ") << "(" << text(m.u)
+                  << text(ub) << ", " << text(vb) << ") to " << std::string(m.front ? "" : "(behind) ") << "(" << text(m.u)
                   << ", " << text(m.v) << "); the direction is at (" << text(ua) << ", " << text(va) << ") in a");
         INFO(hint);
         CHECK(m.front);
@@ -56,7 +56,7 @@ TEST_CASE("LAB13.1 warp_homography: large turns, rolls and margins, any sizes" *
   }
 }
 
-TEST_CASE("LAB13.2 warp_pixel: perspective homographies, every pixel against the exact bilinear sample" *
+TEST_CASE("LAB13.2 warp_pixel: perspective homographies; every pixel against the exact bilinear sample" *
           doctest::description("points=8")) {
   const Table t = under_test();
   const ColorImage im = test_image(23, 17);
@@ -94,7 +94,7 @@ TEST_CASE("LAB13.2 warp_pixel: perspective homographies, every pixel against the
       }
 }
 
-TEST_CASE("LAB13.3 eccentricity_deg: the gaze in a corner of a wide view, along the diagonal and across" *
+TEST_CASE("LAB13.3 eccentricity_deg: the gaze in a corner of a wide view; along the diagonal and across" *
           doctest::description("points=6")) {
   const Table t = under_test();
   const View v = make_view(400, 200, 120.0f);
@@ -123,7 +123,7 @@ TEST_CASE("LAB13.3 eccentricity_deg: the gaze in a corner of a wide view, along 
   }
 }
 
-TEST_CASE("LAB13.4 samples_for_eccentricity: radii that meet, a zero fovea, NaN-free boundaries" *
+TEST_CASE("LAB13.4 samples_for_eccentricity: radii that meet; a zero fovea; NaN-free boundaries" *
           doctest::description("points=6")) {
   const Table t = under_test();
   struct Case {
@@ -141,7 +141,7 @@ TEST_CASE("LAB13.4 samples_for_eccentricity: radii that meet, a zero fovea, NaN-
   }
 }
 
-TEST_CASE("LAB13.1-2 the lab's warp equals core's warp_rotation, holes included" * doctest::description("points=6")) {
+TEST_CASE("LAB13.1-2 the lab's warp equals core's warp_rotation; holes included" * doctest::description("points=6")) {
   Expected<Scene> scene = make_builtin_scene("showcase");
   REQUIRE(scene.ok());
   RenderSettings s;
