@@ -5,6 +5,7 @@
 #include "lab13_tests.h"
 
 #include <rlab/base/render.h>
+#include <rlab/sampling/foveated.h>
 #include <rlab/scene/builtin_scenes.h>
 #include <rlab/warp/rotation_warp.h>
 
@@ -183,40 +184,44 @@ TEST_CASE("LAB13.1-2 the lab's warp equals core's warp_rotation; holes included"
   }
 }
 
-TEST_CASE("LAB13.3-4 the lab's foveated source equals core's render_foveated" * doctest::description("points=6")) {
+TEST_CASE("LAB13.3-4 the lab's foveated rates equal core's foveated_rate on every pixel" * doctest::description("points=6")) {
+  // Core's rate by the cosine of the angle (sampling/foveated.h) against the lab's path's
+  // rate from your LAB13.3 and LAB13.4, pixel by pixel of the overscanned source (no render:
+  // with equal rates the lab's colour is core's bit for bit, tests/test_lab_paths.cpp).
+  const Table t = only_foveation();
   Expected<Scene> scene = make_builtin_scene("showcase");
   REQUIRE(scene.ok());
   RenderSettings s;
-  s.width = 128;
-  s.height = 72;
+  s.width = 320;
+  s.height = 180;
   s.fovea_degrees = 4.0f;
   s.fovea_ring_degrees = 9.0f;
-  for (Vec2 gaze : {Vec2(64.0f, 36.0f), Vec2(20.5f, 60.0f)}) {
+  for (Vec2 gaze : {Vec2(160.0f, 90.0f), Vec2(20.5f, 160.0f)}) {
     s.gaze = gaze;
     Expected<lab::WarpViews> v = lab::warp_views(*scene->camera, s);
     REQUIRE(v.ok());
     RenderSettings r = s;
     r.width = v->a.width;
     r.height = v->a.height;
-    r.aa = AntiAliasing::foveated;
-    r.samples = 16;
     r.gaze = Vec2(float(v->gaze_a.x), float(v->gaze_a.y));
-    Expected<Frame> core = render(*scene, v->a.camera, r);
-    REQUIRE_MESSAGE(core.ok(), (core.ok() ? "" : core.error()));
-    Expected<Frame> got = lab::render_foveated_readable(*scene, v->a, v->gaze_a, s, only_foveation());
-    INFO("gaze (" << gaze.x << ", " << gaze.y << ") of 128x72, fovea 4 degrees, ring 9");
-    REQUIRE_MESSAGE(got.ok(), (got.ok() ? "" : got.error()));
-    size_t rate_diff = 0, colour_diff = 0;
-    for (size_t i = 0; i < got->color.pixels.size(); ++i) {
-      const bool same_rate = got->maps["rate"].pixels[i] == core->maps["rate"].pixels[i];
-      rate_diff += !same_rate;
-      colour_diff += same_rate && got->color.pixels[i] != core->color.pixels[i];
-    }
-    INFO(rate_diff << " pixels get another sample count than core's (the fovea: yours " << got->extra["pixels_fovea"]
-                   << " pixels, core's " << core->extra["pixels_fovea"] << "; the ring: yours "
-                   << got->extra["pixels_ring"] << ", core's " << core->extra["pixels_ring"] << ")");
-    CHECK(rate_diff <= 2);
-    CHECK(colour_diff == 0);
+    size_t differ = 0, fovea = 0, ring = 0;
+    std::string first;
+    for (int y = 0; y < r.height; ++y)
+      for (int x = 0; x < r.width; ++x) {
+        const int want = foveated_rate(v->a.camera, r, x, y);
+        const double e = t.eccentricity_deg(v->a, v->gaze_a, x, y);
+        const int got = t.samples_for_eccentricity(e, s.fovea_degrees, s.fovea_ring_degrees);
+        fovea += want == 16;
+        ring += want == 4;
+        if (got != want && differ++ == 0)
+          first = "pixel (" + std::to_string(x) + ", " + std::to_string(y) + "): eccentricity_deg returned " + text(e) +
+                  ", samples_for_eccentricity " + std::to_string(got) + "; core gives " + std::to_string(want);
+      }
+    INFO("gaze (" << gaze.x << ", " << gaze.y << ") of 320x180 (" << v->gaze_a.x << ", " << v->gaze_a.y << ") of the "
+                  << r.width << "x" << r.height << " source, fovea 4 degrees, ring 9 (core: " << fovea
+                  << " fovea pixels, " << ring << " ring pixels): " << differ << " pixels differ; the first: " << first);
+    CHECK(fovea > 0);
+    CHECK(differ <= 2);
   }
 }
 
