@@ -4,6 +4,7 @@
 
 #include <rlab/base/render.h>
 #include <rlab/sampling/sampling.h>
+#include <rlab/sampling/speed_sweep.h>
 
 #include <algorithm>
 #include <cassert>
@@ -19,21 +20,11 @@
 namespace rlab::ui {
 
 RenderSettings reference_settings(const RenderSettings& s) {
-  RenderSettings r = s;
-  r.algorithm = "zbuffer";
-  r.aa = AntiAliasing::grid;
-  r.samples = kMaxSamples;
-  r.aa_seed = 1;
-  r.texture_filter = TextureFilter::bilinear;
-  r.inside = InsideTest::edge_function;
-  r.depth = DepthFormat::float32;
-  r.interpolation = Interpolation::perspective;
-  r.intersect = IntersectTest::watertight;
-  r.shadows = false;
-  r.painter_sort = PainterSort::farthest;
+  // core's definition of the 16 x 16 reference (speed_sweep.h), on every core, with the
+  // current texture footprint scale kept (the sweep's reference resets it to 1).
+  RenderSettings r = sweep_reference_settings(s);
   r.threads = 0;
-  r.subpixel_offset = Vec2(0.0f);
-  r.shade = true;
+  r.footprint_scale = s.footprint_scale;
   return r;
 }
 
