@@ -1,8 +1,8 @@
 // The fast BVH beside the readable one (bvh.h): the binary SAH tree collapsed into a
 // 4-wide tree, four child boxes tested at once in SSE, children visited nearest first,
-// triangles stored four to a block and intersected four at once. What the render path
-// (--algo raycast-bvh) traces; the readable Bvh stays what lab 03 and the ray inspector
-// show. docs/raycast-fast.md explains it.
+// triangles stored four to a block and intersected four at once. What --algo raycast-bvh4
+// traces; --algo raycast-bvh keeps the readable binary Bvh, whose counters lab 03 grades and
+// whose nodes the ray inspector numbers. docs/raycast-fast.md explains it.
 //
 // Sources: Wald, Benthin, Boulos 2008, "Getting rid of packets: efficient SIMD single-ray
 // traversal using multi-branching BVHs" (collapsing a binary SAH BVH into a 4-wide one,
