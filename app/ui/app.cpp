@@ -2,6 +2,7 @@
 #include "app.h"
 
 #include "lab_app.h"
+#include "latest_job.h"
 
 #include <GLFW/glfw3.h>
 #include <backends/imgui_impl_glfw.h>
@@ -85,6 +86,14 @@ int run_app(const AppLaunch& launch) {
       code = 1;
     } else {
       code = app.run();
+    }
+    if (jobs_in_flight() > 0) {
+      // A render is still running (the window was closed, or the scripted quit stopped
+      // waiting): core cannot interrupt it and LabApp's workers would join it, for minutes
+      // on a brute-force ray cast of a large scene. Everything the app writes (screenshot,
+      // summary, exports) is written by now, so the process ends here.
+      std::fflush(nullptr);
+      std::_Exit(code);
     }
     glfwSetDropCallback(window, nullptr);
     glfwSetKeyCallback(window, ImGui_ImplGlfw_KeyCallback);

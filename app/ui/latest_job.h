@@ -4,12 +4,21 @@
 // (reference_error.h) run their loops on it.
 #pragma once
 
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <mutex>
 #include <optional>
 
 namespace rlab::ui {
+
+// Jobs taken and not yet finished by any worker of the process. core's render() cannot be
+// interrupted (a brute-force ray cast of a 1M-triangle scene takes minutes), so the app's
+// exit (app.cpp) ends the process instead of joining a worker while this is above 0.
+inline std::atomic<int>& jobs_in_flight() {
+  static std::atomic<int> count{0};
+  return count;
+}
 
 template <class Job, class Result>
 class LatestJob {
@@ -71,12 +80,14 @@ class LatestJob {
     std::optional<Job> job = std::move(pending_);
     pending_.reset();
     rendering_ = true;
+    jobs_in_flight().fetch_add(1);
     taken();
     return job;
   }
   // The job taken last has ended; its result, when there is one, replaces any untaken one.
   void finish(std::optional<Result> result) {
     std::lock_guard lock(mutex_);
+    if (rendering_) jobs_in_flight().fetch_sub(1);
     rendering_ = false;
     if (!result) return;
     result_ = std::move(result);

@@ -11,6 +11,7 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <thread>
@@ -102,4 +103,37 @@ TEST_CASE("render worker: the BVH is built once per scene geometry, reused while
   REQUIRE((kd1.frame && kd2.frame));
   CHECK(kd1.frame->extra.at("accel_reused") == 0.0);
   CHECK(kd2.frame->extra.at("accel_reused") == 1.0);
+}
+
+namespace {
+
+// A backend that renders nothing until it is let go: a render core cannot interrupt.
+struct GatedBackend : RenderBackend {
+  std::atomic<bool>* started;
+  std::atomic<bool>* release;
+  GatedBackend(std::atomic<bool>* s, std::atomic<bool>* r) : started(s), release(r) {}
+  Expected<Frame> render(const RenderJob&) override {
+    started->store(true);
+    while (!release->load()) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    return make_error("released");
+  }
+};
+
+}  // namespace
+
+TEST_CASE("render worker: jobs_in_flight counts a render from when it is taken to when it ends (the app's exit reads it)") {
+  const int before = jobs_in_flight().load();
+  std::atomic<bool> started{false}, release{false};
+  RenderWorker worker({}, [&] { return std::make_unique<GatedBackend>(&started, &release); });
+  CHECK(jobs_in_flight().load() == before);  // an idle worker holds none
+  worker.submit(RenderJob{});
+  for (int i = 0; i < 60000 && !started.load(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  REQUIRE(started.load());
+  CHECK(jobs_in_flight().load() == before + 1);
+  CHECK(worker.busy());
+  release.store(true);
+  RenderResult r = render_on(worker, RenderJob{});  // the first job's error, or the second's
+  CHECK(r.error == "released");
+  for (int i = 0; i < 60000 && worker.busy(); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+  CHECK(jobs_in_flight().load() == before);
 }
