@@ -31,42 +31,65 @@
 
 using namespace rlab;
 
+namespace {
+
+// A built-in scene (the test stops if it cannot be made) and the camera it comes with.
+Expected<Scene> builtin_scene(const std::string& name) {
+  Expected<Scene> scene = make_builtin_scene(name);
+  REQUIRE_MESSAGE(scene.ok(), name << ": " << (scene.ok() ? "" : scene.error()));
+  return scene;
+}
+Camera own_camera(const Scene& scene) { return scene.camera.value_or(framing_camera(scene)); }
+
+// The readable path's frame equals the fast algorithm's in every buffer, bit for bit.
+void check_same_frame(const Frame& readable, const Frame& fast) {
+  CHECK(readable.ids.pixels == fast.ids.pixels);
+  CHECK(readable.bary.pixels == fast.bary.pixels);
+  CHECK(readable.depth.pixels == fast.depth.pixels);
+  CHECK(readable.color.pixels == fast.color.pixels);
+}
+
+// Settings of a small frame (the tests compare every pixel), with the default algorithm unless named.
+RenderSettings sized_settings(int width, int height, const std::string& algorithm = RenderSettings{}.algorithm) {
+  RenderSettings s;
+  s.width = width;
+  s.height = height;
+  s.algorithm = algorithm;
+  return s;
+}
+
+size_t covered_pixels(const Frame& frame) {
+  size_t covered = 0;
+  for (uint32_t id : frame.ids.pixels) covered += id != kBackgroundId;
+  return covered;
+}
+
+}  // namespace
+
 TEST_CASE("LAB01 readable ray caster with the reference equals the brute-force ray caster bit for bit") {
   Expected<labs::lab01::Table> table = labs::lab01::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
   for (const char* name : {"cycle", "intersect", "showcase", "checker"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
-    const Camera camera = scene->camera.value_or(framing_camera(*scene));
-    RenderSettings s;
-    s.width = 96;
-    s.height = 54;
-    s.algorithm = "raycast";
+    Expected<Scene> scene = builtin_scene(name);
+    const Camera camera = own_camera(*scene);
+    RenderSettings s = sized_settings(96, 54, "raycast");
     s.intersect = IntersectTest::watertight;
     Expected<Frame> fast = render(*scene, camera, s);
     Expected<Frame> readable = lab::render_raycast_readable(*scene, camera, s, *table);
     REQUIRE(fast.ok());
     REQUIRE(readable.ok());
     INFO(name);
-    size_t covered = 0;
-    for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
-    CHECK(covered > 0);
-    CHECK(readable->ids.pixels == fast->ids.pixels);
-    CHECK(readable->bary.pixels == fast->bary.pixels);
-    CHECK(readable->depth.pixels == fast->depth.pixels);
-    CHECK(readable->color.pixels == fast->color.pixels);
+    CHECK(covered_pixels(*fast) > 0);
+    check_same_frame(*readable, *fast);
   }
 }
 
 TEST_CASE("LAB01 readable ray caster: an implementation that misses everywhere gives the background") {
   Expected<labs::lab01::Table> table = labs::lab01::table("student");  // the skeleton in the repo
   REQUIRE(table.ok());
-  Expected<Scene> scene = make_builtin_scene("cycle");
-  REQUIRE(scene.ok());
-  RenderSettings s;
-  s.width = 32;
-  s.height = 18;
-  Expected<Frame> f = lab::render_raycast_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  Expected<Scene> scene = builtin_scene("cycle");
+  RenderSettings s = sized_settings(32, 18);
+  Expected<Frame> f = lab::render_raycast_readable(*scene, own_camera(*scene), s, *table);
   REQUIRE(f.ok());
   for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   CHECK(!labs::lab01::table("mutant:nonexistent").ok());
@@ -78,13 +101,9 @@ TEST_CASE("LAB02 readable ray caster with shadow rays and lab 02's reference equ
   Expected<lab::RaycastLab> table = labs::lab02::raycast_table(*lab02);
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
   for (const char* name : {"shadow", "cycle", "intersect", "showcase"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
-    const Camera camera = scene->camera.value_or(framing_camera(*scene));
-    RenderSettings s;
-    s.width = 96;
-    s.height = 54;
-    s.algorithm = "raycast";
+    Expected<Scene> scene = builtin_scene(name);
+    const Camera camera = own_camera(*scene);
+    RenderSettings s = sized_settings(96, 54, "raycast");
     s.intersect = IntersectTest::watertight;
     s = labs::lab02::lab_settings(s);
     REQUIRE(s.shadows);
@@ -97,10 +116,7 @@ TEST_CASE("LAB02 readable ray caster with shadow rays and lab 02's reference equ
     REQUIRE(unshadowed.ok());
     REQUIRE(readable.ok());
     INFO(std::string(name));
-    CHECK(readable->ids.pixels == fast->ids.pixels);
-    CHECK(readable->bary.pixels == fast->bary.pixels);
-    CHECK(readable->depth.pixels == fast->depth.pixels);
-    CHECK(readable->color.pixels == fast->color.pixels);
+    check_same_frame(*readable, *fast);
     CHECK(readable->extra.at("shadow_rays") == fast->extra.at("shadow_rays"));
     // The lab's scene shows shadows: some pixels are darker with the shadow rays than without.
     if (std::string(name) == "shadow") {
@@ -113,12 +129,9 @@ TEST_CASE("LAB02 readable ray caster with shadow rays and lab 02's reference equ
 }
 
 TEST_CASE("LAB02 readable ray caster: the skeleton draws the background, a mutant with no offset darkens the lit floor") {
-  Expected<Scene> scene = make_builtin_scene("shadow");
-  REQUIRE(scene.ok());
-  const Camera camera = scene->camera.value_or(framing_camera(*scene));
-  RenderSettings s;
-  s.width = 48;
-  s.height = 27;
+  Expected<Scene> scene = builtin_scene("shadow");
+  const Camera camera = own_camera(*scene);
+  RenderSettings s = sized_settings(48, 27);
   s = labs::lab02::lab_settings(s);
   auto frame_of = [&](const char* impl) {
     Expected<labs::lab02::Table> t = labs::lab02::table(impl);
@@ -152,14 +165,10 @@ TEST_CASE("LAB04 readable shading with the reference equals the z-buffer's shadi
                               {"Gouraud, Blinn-Phong", NormalMode::vertex, ShadingModel::blinn_phong, true},
                               {"flat colour", NormalMode::pixel, ShadingModel::flat_color, true}};
   for (const char* name : {"shading", "showcase", "checker", "cycle"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
-    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    Expected<Scene> scene = builtin_scene(name);
+    const Camera camera = own_camera(*scene);
     for (const Variant& v : variants) {
-      RenderSettings s;
-      s.width = 96;
-      s.height = 54;
-      s.algorithm = "zbuffer";
+      RenderSettings s = sized_settings(96, 54, "zbuffer");
       s.normals = v.normals;
       s.shading = v.model;
       s.ambient = v.ambient;
@@ -168,13 +177,8 @@ TEST_CASE("LAB04 readable shading with the reference equals the z-buffer's shadi
       REQUIRE(fast.ok());
       REQUIRE(readable.ok());
       INFO(name << ", " << v.what);
-      size_t covered = 0;
-      for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
-      CHECK(covered > 0);
-      CHECK(readable->ids.pixels == fast->ids.pixels);
-      CHECK(readable->bary.pixels == fast->bary.pixels);
-      CHECK(readable->depth.pixels == fast->depth.pixels);
-      CHECK(readable->color.pixels == fast->color.pixels);
+      CHECK(covered_pixels(*fast) > 0);
+      check_same_frame(*readable, *fast);
     }
   }
 }
@@ -182,12 +186,9 @@ TEST_CASE("LAB04 readable shading with the reference equals the z-buffer's shadi
 TEST_CASE("LAB04 readable shading: the skeleton paints every visible pixel black and keeps the background") {
   Expected<labs::lab04::Table> table = labs::lab04::table("student");  // the skeleton in the repo
   REQUIRE(table.ok());
-  Expected<Scene> scene = make_builtin_scene("shading");
-  REQUIRE(scene.ok());
-  RenderSettings s;
-  s.width = 32;
-  s.height = 18;
-  Expected<Frame> f = lab::render_shading_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  Expected<Scene> scene = builtin_scene("shading");
+  RenderSettings s = sized_settings(32, 18);
+  Expected<Frame> f = lab::render_shading_readable(*scene, own_camera(*scene), s, *table);
   REQUIRE(f.ok());
   size_t covered = 0;
   for (size_t i = 0; i < f->ids.pixels.size(); ++i) {
@@ -207,16 +208,12 @@ TEST_CASE("LAB08 readable z-buffer with the reference equals render_zbuffer bit 
   Expected<labs::lab08::Table> table = labs::lab08::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
   for (const char* name : {"zfight", "intersect", "showcase", "cycle"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
-    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    Expected<Scene> scene = builtin_scene(name);
+    const Camera camera = own_camera(*scene);
     for (DepthFormat format : {DepthFormat::float32, DepthFormat::unorm24, DepthFormat::unorm16,
                                DepthFormat::float32_reversed}) {
       for (InsideTest inside : {InsideTest::edge_function, InsideTest::barycentric}) {
-        RenderSettings s;
-        s.width = 96;
-        s.height = 54;
-        s.algorithm = "zbuffer";
+        RenderSettings s = sized_settings(96, 54, "zbuffer");
         s.depth = format;
         s.inside = inside;
         s.interpolation = format == DepthFormat::unorm16 ? Interpolation::affine : Interpolation::perspective;
@@ -225,13 +222,8 @@ TEST_CASE("LAB08 readable z-buffer with the reference equals render_zbuffer bit 
         REQUIRE(fast.ok());
         REQUIRE(readable.ok());
         INFO(name << ", " << to_string(format) << ", " << to_string(inside));
-        size_t covered = 0;
-        for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
-        CHECK(covered > 0);
-        CHECK(readable->ids.pixels == fast->ids.pixels);
-        CHECK(readable->bary.pixels == fast->bary.pixels);
-        CHECK(readable->depth.pixels == fast->depth.pixels);
-        CHECK(readable->color.pixels == fast->color.pixels);
+        CHECK(covered_pixels(*fast) > 0);
+        check_same_frame(*readable, *fast);
         CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
       }
     }
@@ -241,12 +233,9 @@ TEST_CASE("LAB08 readable z-buffer with the reference equals render_zbuffer bit 
 TEST_CASE("LAB08 readable z-buffer: the skeleton draws only the background") {
   Expected<labs::lab08::Table> table = labs::lab08::table("student");  // the skeleton in the repo
   REQUIRE(table.ok());
-  Expected<Scene> scene = make_builtin_scene("zfight");
-  REQUIRE(scene.ok());
-  RenderSettings s;
-  s.width = 32;
-  s.height = 18;
-  Expected<Frame> f = lab::render_zbuffer_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  Expected<Scene> scene = builtin_scene("zfight");
+  RenderSettings s = sized_settings(32, 18);
+  Expected<Frame> f = lab::render_zbuffer_readable(*scene, own_camera(*scene), s, *table);
   REQUIRE(f.ok());
   for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   CHECK(!labs::lab08::table("mutant:nonexistent").ok());
@@ -255,14 +244,10 @@ TEST_CASE("LAB08 readable z-buffer: the skeleton draws only the background") {
 TEST_CASE("LAB09 readable z-buffer with the reference functions equals the fast z-buffer bit for bit") {
   const lab::BarycentricLab table{lab::reference_barycentric, lab::reference_bounding_box, lab::reference_covers};
   for (const char* name : {"cycle", "intersect", "showcase", "checker", "zfight"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
-    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    Expected<Scene> scene = builtin_scene(name);
+    const Camera camera = own_camera(*scene);
     for (int variant = 0; variant < 4; ++variant) {
-      RenderSettings s;
-      s.width = 96;
-      s.height = 54;
-      s.algorithm = "zbuffer";
+      RenderSettings s = sized_settings(96, 54, "zbuffer");
       if (variant == 1) s.inside = InsideTest::barycentric;
       if (variant == 2) s.depth = DepthFormat::unorm16, s.interpolation = Interpolation::affine;
       if (variant == 3) s.depth = DepthFormat::float32_reversed, s.inside = InsideTest::barycentric;
@@ -271,13 +256,8 @@ TEST_CASE("LAB09 readable z-buffer with the reference functions equals the fast 
       REQUIRE(fast.ok());
       REQUIRE(readable.ok());
       INFO(std::string(name) << " variant " << variant);
-      size_t covered = 0;
-      for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
-      CHECK(covered > 0);
-      CHECK(readable->ids.pixels == fast->ids.pixels);
-      CHECK(readable->bary.pixels == fast->bary.pixels);
-      CHECK(readable->depth.pixels == fast->depth.pixels);
-      CHECK(readable->color.pixels == fast->color.pixels);
+      CHECK(covered_pixels(*fast) > 0);
+      check_same_frame(*readable, *fast);
       CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
     }
   }
@@ -290,14 +270,11 @@ TEST_CASE("LAB09 the lab's reference table is the readable z-buffer's reference,
   CHECK((reference->barycentric == &lab::reference_barycentric));
   CHECK((reference->bounding_box == &lab::reference_bounding_box));
   CHECK((reference->covers == &lab::reference_covers));
-  Expected<Scene> scene = make_builtin_scene("showcase");
-  REQUIRE(scene.ok());
+  Expected<Scene> scene = builtin_scene("showcase");
   for (InsideTest inside : {InsideTest::edge_function, InsideTest::barycentric}) {
-    RenderSettings s;
-    s.width = 48;
-    s.height = 27;
+    RenderSettings s = sized_settings(48, 27);
     s.inside = inside;
-    Expected<Frame> f = lab::render_barycentric_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *skeleton);
+    Expected<Frame> f = lab::render_barycentric_readable(*scene, own_camera(*scene), s, *skeleton);
     REQUIRE(f.ok());
     for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   }
@@ -313,14 +290,10 @@ TEST_CASE("LAB07 readable BSP painter with the reference equals painter-bsp bit 
   Expected<labs::lab07::Table> table = labs::lab07::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
   for (const char* name : {"cycle", "intersect", "showcase", "shadow", "zfight"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
-    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    Expected<Scene> scene = builtin_scene(name);
+    const Camera camera = own_camera(*scene);
     for (int variant = 0; variant < 3; ++variant) {
-      RenderSettings s;
-      s.width = 96;
-      s.height = 54;
-      s.algorithm = "painter-bsp";
+      RenderSettings s = sized_settings(96, 54, "painter-bsp");
       if (variant == 1) s.depth = DepthFormat::unorm16, s.interpolation = Interpolation::affine;
       if (variant == 2) s.depth = DepthFormat::float32_reversed, s.inside = InsideTest::barycentric;
       Expected<Frame> fast = render(*scene, camera, s);
@@ -328,13 +301,8 @@ TEST_CASE("LAB07 readable BSP painter with the reference equals painter-bsp bit 
       REQUIRE(fast.ok());
       REQUIRE(readable.ok());
       INFO(std::string(name) << " variant " << variant);
-      size_t covered = 0;
-      for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
-      CHECK(covered > 0);
-      CHECK(readable->ids.pixels == fast->ids.pixels);
-      CHECK(readable->bary.pixels == fast->bary.pixels);
-      CHECK(readable->depth.pixels == fast->depth.pixels);
-      CHECK(readable->color.pixels == fast->color.pixels);
+      CHECK(covered_pixels(*fast) > 0);
+      check_same_frame(*readable, *fast);
       CHECK(readable->extra.at("wrong_pixels") == fast->extra.at("wrong_pixels"));
     }
   }
@@ -343,8 +311,7 @@ TEST_CASE("LAB07 readable BSP painter with the reference equals painter-bsp bit 
 TEST_CASE("LAB07 the reference's order is core's back_to_front from random eyes") {
   Expected<labs::lab07::Table> table = labs::lab07::table("reference");
   REQUIRE(table.ok());
-  Expected<Scene> scene = make_builtin_scene("showcase");
-  REQUIRE(scene.ok());
+  Expected<Scene> scene = builtin_scene("showcase");
   Expected<painter::BspTree> tree = painter::build_bsp(flatten(*scene));
   REQUIRE(tree.ok());
   for (int i = 0; i < 20; ++i) {
@@ -356,12 +323,9 @@ TEST_CASE("LAB07 the reference's order is core's back_to_front from random eyes"
 TEST_CASE("LAB07 readable BSP painter: the skeleton draws only the background") {
   Expected<labs::lab07::Table> table = labs::lab07::table("student");  // the skeleton in the repo
   REQUIRE(table.ok());
-  Expected<Scene> scene = make_builtin_scene("cycle");
-  REQUIRE(scene.ok());
-  RenderSettings s;
-  s.width = 32;
-  s.height = 18;
-  Expected<Frame> f = lab::render_painter_bsp_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  Expected<Scene> scene = builtin_scene("cycle");
+  RenderSettings s = sized_settings(32, 18);
+  Expected<Frame> f = lab::render_painter_bsp_readable(*scene, own_camera(*scene), s, *table);
   REQUIRE(f.ok());
   for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   CHECK(!labs::lab07::table("mutant:nonexistent").ok());
@@ -371,15 +335,11 @@ TEST_CASE("LAB06 readable painter with the reference equals render_painter (--so
   Expected<labs::lab06::Table> table = labs::lab06::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
   for (const char* name : {"cycle", "intersect", "showcase", "zfight", "checker"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
-    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    Expected<Scene> scene = builtin_scene(name);
+    const Camera camera = own_camera(*scene);
     for (DepthFormat format : {DepthFormat::float32, DepthFormat::unorm16}) {
       for (bool maps : {false, true}) {
-        RenderSettings s;
-        s.width = 96;
-        s.height = 54;
-        s.algorithm = "painter";
+        RenderSettings s = sized_settings(96, 54, "painter");
         s.painter_sort = PainterSort::farthest;
         s.depth = format;
         s.diagnostic_maps = maps;
@@ -388,13 +348,8 @@ TEST_CASE("LAB06 readable painter with the reference equals render_painter (--so
         REQUIRE(fast.ok());
         REQUIRE(readable.ok());
         INFO(name << ", " << to_string(format) << ", diagnostic maps " << maps);
-        size_t covered = 0;
-        for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
-        CHECK(covered > 0);
-        CHECK(readable->ids.pixels == fast->ids.pixels);
-        CHECK(readable->bary.pixels == fast->bary.pixels);
-        CHECK(readable->depth.pixels == fast->depth.pixels);
-        CHECK(readable->color.pixels == fast->color.pixels);
+        CHECK(covered_pixels(*fast) > 0);
+        check_same_frame(*readable, *fast);
         CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
         CHECK(readable->counters.pixels_covered == fast->counters.pixels_covered);
         // Every counter but the timings.
@@ -422,12 +377,9 @@ TEST_CASE("LAB06 readable painter with the reference equals render_painter (--so
 TEST_CASE("LAB06 readable painter: the skeleton draws only the background and reports no cycle") {
   Expected<labs::lab06::Table> table = labs::lab06::table("student");  // the skeleton in the repo
   REQUIRE(table.ok());
-  Expected<Scene> scene = make_builtin_scene("cycle");
-  REQUIRE(scene.ok());
-  RenderSettings s;
-  s.width = 32;
-  s.height = 18;
-  Expected<Frame> f = lab::render_painter_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  Expected<Scene> scene = builtin_scene("cycle");
+  RenderSettings s = sized_settings(32, 18);
+  Expected<Frame> f = lab::render_painter_readable(*scene, own_camera(*scene), s, *table);
   REQUIRE(f.ok());
   for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
   CHECK(f->extra.at("cycles") == 0);
@@ -462,19 +414,15 @@ TEST_CASE("LAB05 readable texture path with the reference equals the z-buffer's 
       {"bilinear, bump map, clamp", TextureFilter::bilinear, NormalMode::flat, Interpolation::perspective, 2, Wrap::clamp}};
   for (const char* name : {"checker", "showcase"}) {
     for (const Variant& v : variants) {
-      Expected<Scene> scene = make_builtin_scene(name);
-      REQUIRE(scene.ok());
+      Expected<Scene> scene = builtin_scene(name);
       for (Texture& t : scene->textures) t.wrap = v.wrap;
       for (Material& m : scene->materials) {
         if (m.diffuse_texture < 0) continue;
         if (v.maps == 1) m.normal_texture = m.diffuse_texture;
         if (v.maps == 2) m.bump_texture = m.diffuse_texture, m.bump_scale = 0.02f;
       }
-      const Camera camera = scene->camera.value_or(framing_camera(*scene));
-      RenderSettings s;
-      s.width = 120;
-      s.height = 68;
-      s.algorithm = "zbuffer";
+      const Camera camera = own_camera(*scene);
+      RenderSettings s = sized_settings(120, 68, "zbuffer");
       s.texture_filter = v.filter;
       s.normals = v.normals;
       s.interpolation = v.interpolation;
@@ -499,12 +447,9 @@ TEST_CASE("LAB05 readable texture path with the reference equals the z-buffer's 
 TEST_CASE("LAB05 readable texture path: the skeleton's black texels leave the textured floor at the ambient and keep the background") {
   Expected<labs::lab05::Table> table = labs::lab05::table("student");  // the skeleton in the repo
   REQUIRE(table.ok());
-  Expected<Scene> scene = make_builtin_scene("checker");
-  REQUIRE(scene.ok());
-  RenderSettings s;
-  s.width = 48;
-  s.height = 27;
-  Expected<Frame> f = lab::render_texture_readable(*scene, scene->camera.value_or(framing_camera(*scene)), s, *table);
+  Expected<Scene> scene = builtin_scene("checker");
+  RenderSettings s = sized_settings(48, 27);
+  Expected<Frame> f = lab::render_texture_readable(*scene, own_camera(*scene), s, *table);
   REQUIRE(f.ok());
   size_t covered = 0;
   for (size_t i = 0; i < f->ids.pixels.size(); ++i) {
@@ -532,14 +477,11 @@ TEST_CASE("LAB10 readable supersampling with the reference equals render --aa bi
                               {AntiAliasing::grid, 9, 1},     {AntiAliasing::rotated, 4, 1},
                               {AntiAliasing::jittered, 16, 3}};
   for (const char* name : {"cycle", "showcase", "checker"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
-    const Camera camera = scene->camera.value_or(framing_camera(*scene));
+    Expected<Scene> scene = builtin_scene(name);
+    const Camera camera = own_camera(*scene);
     for (const Pattern& p : patterns) {
       for (const char* algorithm : {"zbuffer", "raycast-bvh"}) {
-        RenderSettings s;
-        s.width = 96;
-        s.height = 54;
+        RenderSettings s = sized_settings(96, 54);
         s.algorithm = algorithm;
         s.aa = p.aa;
         s.samples = p.samples;
@@ -549,9 +491,7 @@ TEST_CASE("LAB10 readable supersampling with the reference equals render --aa bi
         REQUIRE(fast.ok());
         REQUIRE_MESSAGE(readable.ok(), (readable.ok() ? "" : readable.error()));
         INFO(name << ", " << algorithm << ", --aa " << to_string(p.aa) << " --samples " << p.samples);
-        size_t covered = 0;
-        for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
-        CHECK(covered > 0);
+        CHECK(covered_pixels(*fast) > 0);
         CHECK(readable->color.pixels == fast->color.pixels);
         CHECK(readable->ids.pixels == fast->ids.pixels);
         CHECK(readable->depth.pixels == fast->depth.pixels);
@@ -570,13 +510,10 @@ TEST_CASE("LAB10 readable supersampling: the skeleton renders black without fail
   Expected<labs::lab10::Table> skeleton = labs::lab10::table("student"), reference = labs::lab10::table("reference");
   REQUIRE(skeleton.ok());
   REQUIRE(reference.ok());
-  Expected<Scene> scene = make_builtin_scene("cycle");
-  REQUIRE(scene.ok());
-  const Camera camera = scene->camera.value_or(framing_camera(*scene));
+  Expected<Scene> scene = builtin_scene("cycle");
+  const Camera camera = own_camera(*scene);
   for (AntiAliasing aa : {AntiAliasing::grid, AntiAliasing::rotated, AntiAliasing::jittered}) {
-    RenderSettings s;
-    s.width = 48;
-    s.height = 27;
+    RenderSettings s = sized_settings(48, 27);
     s.aa = aa;
     s.samples = 4;
     Expected<Frame> f = lab::render_supersampled_readable(*scene, camera, s, *skeleton);
@@ -596,12 +533,9 @@ TEST_CASE("LAB10 the reference's error against the 16 x 16 grid falls as samples
   Expected<labs::lab10::Table> reference = labs::lab10::table("reference"), by_four = labs::lab10::table("mutant:divide_by_four");
   REQUIRE(reference.ok());
   REQUIRE(by_four.ok());
-  Expected<Scene> scene = make_builtin_scene("cycle");
-  REQUIRE(scene.ok());
-  const Camera camera = scene->camera.value_or(framing_camera(*scene));
-  RenderSettings s;
-  s.width = 96;
-  s.height = 54;
+  Expected<Scene> scene = builtin_scene("cycle");
+  const Camera camera = own_camera(*scene);
+  RenderSettings s = sized_settings(96, 54);
   s.aa = AntiAliasing::grid;
   s.samples = 256;
   Expected<Frame> truth = render(*scene, camera, s);
@@ -633,26 +567,17 @@ TEST_CASE("LAB03 readable BVH ray caster with the reference equals the fast BVH 
   Expected<labs::lab03::Table> table = labs::lab03::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
   for (const char* name : {"dense", "showcase", "cycle", "shadow"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
-    const Camera camera = scene->camera.value_or(framing_camera(*scene));
-    RenderSettings s;
-    s.width = 96;
-    s.height = 54;
-    s.algorithm = "raycast-bvh";
+    Expected<Scene> scene = builtin_scene(name);
+    const Camera camera = own_camera(*scene);
+    RenderSettings s = sized_settings(96, 54, "raycast-bvh");
     s.intersect = IntersectTest::watertight;
     Expected<Frame> fast = render(*scene, camera, s);
     Expected<Frame> readable = lab::render_raycast_bvh_readable(*scene, camera, s, *table);
     REQUIRE(fast.ok());
     REQUIRE(readable.ok());
     INFO(name);
-    size_t covered = 0;
-    for (uint32_t id : fast->ids.pixels) covered += id != kBackgroundId;
-    CHECK(covered > 0);
-    CHECK(readable->ids.pixels == fast->ids.pixels);
-    CHECK(readable->bary.pixels == fast->bary.pixels);
-    CHECK(readable->depth.pixels == fast->depth.pixels);
-    CHECK(readable->color.pixels == fast->color.pixels);
+    CHECK(covered_pixels(*fast) > 0);
+    check_same_frame(*readable, *fast);
     CHECK(readable->counters.depth_passed == fast->counters.depth_passed);
     // The same traversal: the same boxes and triangles tested, in every pixel.
     CHECK(readable->extra["node_tests"] == fast->extra["node_tests"]);
@@ -668,12 +593,9 @@ TEST_CASE("LAB03 readable BVH ray caster: the skeleton gives the background, the
                                far_first = labs::lab03::table("mutant:far_first");
   REQUIRE(skeleton.ok());
   REQUIRE(reference.ok());
-  Expected<Scene> scene = make_builtin_scene("dense");
-  REQUIRE(scene.ok());
-  const Camera camera = scene->camera.value_or(framing_camera(*scene));
-  RenderSettings s;
-  s.width = 48;
-  s.height = 27;
+  Expected<Scene> scene = builtin_scene("dense");
+  const Camera camera = own_camera(*scene);
+  RenderSettings s = sized_settings(48, 27);
   Expected<Frame> f = lab::render_raycast_bvh_readable(*scene, camera, s, *skeleton);
   REQUIRE(f.ok());
   for (uint32_t id : f->ids.pixels) CHECK(id == kBackgroundId);
@@ -708,9 +630,8 @@ pano::Panorama lab14_pattern(int height) {
 TEST_CASE("LAB14 readable photosphere with the reference equals pano::render_photosphere_readable bit for bit") {
   Expected<labs::lab14::Table> table = labs::lab14::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
-  Expected<Scene> scene = make_builtin_scene("showcase");
-  REQUIRE(scene.ok());
-  const Camera scene_camera = scene->camera.value_or(framing_camera(*scene));
+  Expected<Scene> scene = builtin_scene("showcase");
+  const Camera scene_camera = own_camera(*scene);
   Expected<pano::ScenePanorama> captured = pano::raycast_equirect(*scene, scene_camera.position, 128, RenderSettings{});
   REQUIRE(captured.ok());
   Expected<pano::Panorama> showcase = pano::make_panorama(std::move(captured->color));
@@ -745,15 +666,12 @@ TEST_CASE("LAB14 readable photosphere with the reference equals pano::render_pho
 TEST_CASE("LAB14 the lab's view captures the scene once at its camera's position and looks it up as core does; the skeleton draws black") {
   const labs::Lab* lab = labs::find_lab("14");
   REQUIRE(lab);
-  Expected<Scene> scene = make_builtin_scene(lab->scene);
-  REQUIRE(scene.ok());
+  Expected<Scene> scene = builtin_scene(lab->scene);
   REQUIRE(scene->camera.has_value());
   CHECK(lab::photosphere_eye(*scene) == scene->camera->position);
   // A view camera moved away and turned: the capture stays at the scene camera's position.
   const Camera camera = look_at(scene->camera->position + Vec3(0.5f, 0.2f, 0.0f), {2.0f, 0.5f, 0.0f}, {0, 1, 0}, 50.0f);
-  RenderSettings s;
-  s.width = 96;
-  s.height = 54;
+  RenderSettings s = sized_settings(96, 54);
   Expected<pano::ScenePanorama> captured =
       pano::raycast_equirect(*scene, scene->camera->position, lab::kLabPanoramaHeight, s);
   REQUIRE(captured.ok());
@@ -866,12 +784,9 @@ TEST_CASE("lab paths: LAB12's pipeline with the reference is core's simulate() b
 TEST_CASE("lab paths: LAB12's view is the scene at the pose shown; the skeleton's is safe and stale") {
   const rlab::labs::Lab* lab = rlab::labs::find_lab("12");
   REQUIRE(lab);
-  Expected<Scene> scene = make_builtin_scene(lab->scene);
-  REQUIRE(scene.ok());
+  Expected<Scene> scene = builtin_scene(lab->scene);
   const Camera camera = *scene->camera;
-  RenderSettings s;
-  s.width = 160;
-  s.height = 90;
+  RenderSettings s = sized_settings(160, 90);
   // The reference's view: the z-buffer at the camera turned by core's pose for that refresh.
   const rlab::lab::LatencyView view;
   Expected<rlab::latency::HeadTrace> trace = rlab::latency::builtin_trace(view.trace_name);
@@ -907,8 +822,7 @@ TEST_CASE("LAB11 readable simplification with the reference matches core's simpl
   // (sampled Hausdorff), and no farther from each other than 1.6 x that distance.
   Expected<labs::lab11::Table> table = labs::lab11::table("reference");
   REQUIRE_MESSAGE(table.ok(), (table.ok() ? "" : table.error()));
-  Expected<Scene> scene = make_builtin_scene("simplify");
-  REQUIRE(scene.ok());
+  Expected<Scene> scene = builtin_scene("simplify");
   std::vector<Mesh> meshes = scene->meshes;
   meshes.push_back(make_uv_sphere(1.0f, 20, 10));
   meshes.push_back(make_noise_terrain(12, 2.0f, 0.35f, 11u, 3));
@@ -946,12 +860,9 @@ TEST_CASE("LAB11 readable simplification with the reference matches core's simpl
 TEST_CASE("LAB11 the lab's view: the reference simplifies to 10 %, the skeleton renders without crashing") {
   const labs::Lab* lab = labs::find_lab("11");
   REQUIRE(lab != nullptr);
-  Expected<Scene> scene = make_builtin_scene(lab->scene);
-  REQUIRE(scene.ok());
-  const Camera camera = scene->camera.value_or(framing_camera(*scene));
-  RenderSettings s;
-  s.width = 96;
-  s.height = 54;
+  Expected<Scene> scene = builtin_scene(lab->scene);
+  const Camera camera = own_camera(*scene);
+  RenderSettings s = sized_settings(96, 54);
   Expected<Frame> view = lab->render("reference", *scene, camera, s);
   REQUIRE_MESSAGE(view.ok(), (view.ok() ? "" : view.error()));
   const double in = view->extra["triangles_in"], out = view->extra["triangles_out"];
@@ -990,13 +901,10 @@ TEST_CASE("LAB13 readable foveated source with the reference equals core's rende
   Expected<rlab::labs::lab13::Table> ref = rlab::labs::lab13::table("reference");
   REQUIRE(ref.ok());
   for (const char* name : {"showcase", "checker"}) {
-    Expected<Scene> scene = make_builtin_scene(name);
-    REQUIRE(scene.ok());
+    Expected<Scene> scene = builtin_scene(name);
     if (!scene->camera) scene->camera = framing_camera(*scene);
     for (int variant = 0; variant < 3; ++variant) {
-      RenderSettings s;
-      s.width = 160;
-      s.height = 90;
+      RenderSettings s = sized_settings(160, 90);
       if (variant == 1) s.gaze = Vec2(30.0f, 70.0f);  // off-centre: the fovea's rays oblique
       if (variant == 2) s.fovea_degrees = 2.0f, s.fovea_ring_degrees = 20.0f;
       Expected<rlab::lab::WarpViews> vs = rlab::lab::warp_views(*scene->camera, s);
@@ -1027,8 +935,7 @@ TEST_CASE("LAB13 readable rotation warp with the reference equals core's warp_ro
   // lab evaluates H (x + 0.5, y + 0.5, 1) per pixel; the positions differ by ~1e-13 pixel.
   Expected<rlab::labs::lab13::Table> ref = rlab::labs::lab13::table("reference");
   REQUIRE(ref.ok());
-  Expected<Scene> scene = make_builtin_scene("showcase");
-  REQUIRE(scene.ok());
+  Expected<Scene> scene = builtin_scene("showcase");
   for (float turn : {0.0f, 4.0f, 25.0f}) {
     rlab::lab::WarpView wv;
     wv.yaw_deg = turn;
@@ -1060,11 +967,8 @@ TEST_CASE("LAB13 readable rotation warp with the reference equals core's warp_ro
 TEST_CASE("LAB13 the lab's view is core's foveated source warped by core; the skeleton's is all holes") {
   const rlab::labs::Lab* lab = rlab::labs::find_lab("13");
   REQUIRE(lab);
-  Expected<Scene> scene = make_builtin_scene(lab->scene);
-  REQUIRE(scene.ok());
-  RenderSettings s;
-  s.width = 160;
-  s.height = 90;
+  Expected<Scene> scene = builtin_scene(lab->scene);
+  RenderSettings s = sized_settings(160, 90);
   const rlab::lab::WarpViews v = lab13_views(*scene, s.width, s.height);
   RenderSettings fs;
   fs.aa = AntiAliasing::foveated;
@@ -1098,8 +1002,7 @@ TEST_CASE("LAB13 the slide's point: a rotation warp fixes a turned head but cann
   // the unwarped one, and is several times the pure turn's.
   Expected<rlab::labs::lab13::Table> ref = rlab::labs::lab13::table("reference");
   REQUIRE(ref.ok());
-  Expected<Scene> scene = make_builtin_scene("showcase");
-  REQUIRE(scene.ok());
+  Expected<Scene> scene = builtin_scene("showcase");
   const rlab::lab::WarpViews v = lab13_views(*scene, 240, 135);
   const Frame source = lab13_render_at(*scene, v.a);
   rlab::warp::View a_plain = v.b;  // what the display shows without a warp: A's pose, B's image
