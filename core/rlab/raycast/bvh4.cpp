@@ -299,8 +299,10 @@ inline int tri4(const TriBlock4& b, const RayData& r, const Ray4& q, float tmax,
 // binary one (< 128 levels, bvh.cpp).
 constexpr int kStackSize = 3 * 128 + 4;
 
+// best_block, best_lane: where the closest hit was found (closest hits only).
 template <IntersectTest Test, bool AnyHit>
-bool traverse4(const Bvh4& bvh, const RayData& ray, Hit& best, RayStats& stats) {
+bool traverse4(const Bvh4& bvh, const RayData& ray, Hit& best, RayStats& stats, const TriBlock4*& best_block,
+               int& best_lane) {
   if (bvh.nodes.empty()) return false;
   struct Entry {
     uint32_t ref;
@@ -373,6 +375,8 @@ bool traverse4(const Bvh4& bvh, const RayData& ray, Hit& best, RayStats& stats) 
               best.b1 = fb1[l];
               best.b2 = fb2[l];
               best.triangle = b.id[l];
+              best_block = &b;
+              best_lane = l;
             }
           }
         }
@@ -393,23 +397,40 @@ bool traverse4(const Bvh4& bvh, const RayData& ray, Hit& best, RayStats& stats) 
 }  // namespace
 
 template <IntersectTest Test>
-Hit bvh4_closest(const Bvh4& bvh, const RayData& ray, RayStats& stats) {
+Hit bvh4_closest(const Bvh4& bvh, const RayData& ray, RayStats& stats, TrianglePoints* vertices) {
   Hit best;
   best.t = ray.tmax;
-  traverse4<Test, false>(bvh, ray, best, stats);
-  if (!best.valid()) best.t = kInfinity;
+  const TriBlock4* block = nullptr;
+  int lane = 0;
+  traverse4<Test, false>(bvh, ray, best, stats, block, lane);
+  if (!best.valid()) {
+    best.t = kInfinity;
+  } else if (vertices) {
+    Vec3* p[3] = {&vertices->p0, &vertices->p1, &vertices->p2};
+    for (int v = 0; v < 3; ++v)
+      for (int a = 0; a < 3; ++a) (*p[v])[a] = block->p[v][a][lane];
+  }
   return best;
+}
+
+template <IntersectTest Test>
+Hit bvh4_closest(const Bvh4& bvh, const RayData& ray, RayStats& stats) {
+  return bvh4_closest<Test>(bvh, ray, stats, nullptr);
 }
 
 template <IntersectTest Test>
 bool bvh4_any(const Bvh4& bvh, const RayData& ray, RayStats& stats) {
   Hit best;
   best.t = ray.tmax;
-  return traverse4<Test, true>(bvh, ray, best, stats);
+  const TriBlock4* block = nullptr;
+  int lane = 0;
+  return traverse4<Test, true>(bvh, ray, best, stats, block, lane);
 }
 
 template Hit bvh4_closest<IntersectTest::moller>(const Bvh4&, const RayData&, RayStats&);
 template Hit bvh4_closest<IntersectTest::watertight>(const Bvh4&, const RayData&, RayStats&);
+template Hit bvh4_closest<IntersectTest::moller>(const Bvh4&, const RayData&, RayStats&, TrianglePoints*);
+template Hit bvh4_closest<IntersectTest::watertight>(const Bvh4&, const RayData&, RayStats&, TrianglePoints*);
 template bool bvh4_any<IntersectTest::moller>(const Bvh4&, const RayData&, RayStats&);
 template bool bvh4_any<IntersectTest::watertight>(const Bvh4&, const RayData&, RayStats&);
 

@@ -77,6 +77,12 @@ Bvh4 collapse_bvh4(const Bvh& bvh);
 // collapsed from (and as brute_closest). stats: boxes and triangles tested.
 template <IntersectTest Test>
 Hit bvh4_closest(const Bvh4& bvh, const RayData& ray, RayStats& stats);
+// The same Hit, and for a hit the triangle's vertices (*vertices, untouched for a miss),
+// copied from the leaf block it was found in: the same floats as the scene's triangle, but
+// read from the cache lines the traversal just loaded instead of the scene's triangle
+// array (a cache miss per hit pixel in the render path).
+template <IntersectTest Test>
+Hit bvh4_closest(const Bvh4& bvh, const RayData& ray, RayStats& stats, TrianglePoints* vertices);
 
 // Any hit in [ray.tmin, ray.tmax] (shadow rays).
 template <IntersectTest Test>

@@ -3,6 +3,7 @@
 #include <rlab/raycast/raycast.h>
 
 #include <rlab/raycast/accel_cache.h>
+#include <rlab/raycast/primary_rows.h>
 
 #include <rlab/base/parallel.h>
 #include <rlab/base/render.h>
@@ -146,6 +147,19 @@ bool occluded(const Accel& a, const RayData& r, RayStats& s) {
   else return kd_any<T>(*a.kd, r, s);
 }
 
+// The closest hit and, for a hit, its triangle's vertices (the 4-wide BVH copies them from
+// the leaf block it just tested, the others read the scene's triangle).
+template <Kind K, IntersectTest T>
+Hit closest_hit(const Accel& a, const RayData& r, RayStats& s, TrianglePoints& tri) {
+  if constexpr (K == Kind::bvh4) {
+    return bvh4_closest<T>(*a.bvh4, r, s, &tri);
+  } else {
+    const Hit hit = closest<K, T>(a, r, s, nullptr);
+    if (hit.valid()) tri = (*a.triangles)[hit.triangle];
+    return hit;
+  }
+}
+
 constexpr int kMaxShadowLights = 32;  // one bit each in the visibility mask
 
 // Bit k set when light k is visible from the hit (see raycast.h, "Shadow rays").
@@ -190,10 +204,12 @@ struct RowTotals {
 
 template <Kind K, IntersectTest T>
 void trace(const Accel& a, const Scene& scene, const Camera& camera, const RenderSettings& settings,
-           const std::vector<TrianglePoints>& triangles, Frame& frame, Image<uint32_t>* visible,
+           Frame& frame, Image<uint32_t>* visible,
            RowTotals& totals, int threads) {
   const int w = settings.width, h = settings.height;
-  const PrimaryRays rays = primary_rays(camera, w, h);
+  // The rays of primary_ray and make_ray_data, bit for bit, a chunk of a row at a time
+  // (primary_rows.h), the pixel centre moved to the current sample position when supersampling.
+  const PrimaryRowTables ray_tables = primary_row_tables(primary_rays(camera, w, h), settings.subpixel_offset);
   const Mat4 view_projection =
       projection_matrix(camera, float(w) / float(h),
                         depth_is_reversed(settings.depth) ? DepthConvention::reversed
@@ -201,23 +217,28 @@ void trace(const Accel& a, const Scene& scene, const Camera& camera, const Rende
       view_matrix(camera);
   DepthImage& tests = frame.maps["tests"];
   DepthImage& nodes = frame.maps["nodes"];
-  tests = DepthImage(w, h, 0.0f);
-  nodes = DepthImage(w, h, 0.0f);
+  tests = DepthImage::uninitialized(w, h);  // every pixel written below
+  nodes = DepthImage::uninitialized(w, h);
   std::vector<RowTotals> rows(static_cast<size_t>(h));
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int y = 0; y < h; ++y) {
     // Summed on this thread's stack, stored once per row: neighbouring rows' totals share
     // cache lines, and the threads trace neighbouring rows.
     RowTotals row;
+    RayData chunk[kPrimaryChunk];
     for (int x = 0; x < w; ++x) {
-      // The pixel centre, moved to the current sample position when supersampling.
-      const RayData ray = make_ray_data(primary_ray(rays, float(x) + 0.5f + settings.subpixel_offset.x,
-                                                    float(y) + 0.5f + settings.subpixel_offset.y));
+      if (x % kPrimaryChunk == 0) primary_ray_chunk(ray_tables, y, x, std::min(kPrimaryChunk, w - x), chunk);
+      const RayData& ray = chunk[x % kPrimaryChunk];
       RayStats stats;
-      const Hit hit = closest<K, T>(a, ray, stats, nullptr);
+      TrianglePoints tri;
+      const Hit hit = closest_hit<K, T>(a, ray, stats, tri);
       row.primary++;
-      if (hit.valid()) {
-        const TrianglePoints& tri = triangles[hit.triangle];
+      if (!hit.valid()) {
+        // Every pixel is written here: the images are allocated uninitialised.
+        frame.ids.at(x, y) = kBackgroundId;
+        frame.bary.at(x, y) = Vec2(0.0f);
+        frame.depth.at(x, y) = frame.depth_clear;
+      } else {
         const Vec3 p = (1.0f - hit.b1 - hit.b2) * tri.p0 + hit.b1 * tri.p1 + hit.b2 * tri.p2;
         frame.ids.at(x, y) = hit.triangle;
         frame.bary.at(x, y) = {hit.b1, hit.b2};
@@ -304,17 +325,18 @@ Expected<Frame> render(const Scene& scene, const Camera& camera, const RenderSet
   frame.height = h;
   const bool reversed = depth_is_reversed(settings.depth);
   frame.depth_clear = reversed ? 0.0f : 1.0f;
-  frame.depth = DepthImage(w, h, frame.depth_clear);
-  frame.ids = IdImage(w, h, kBackgroundId);
-  frame.bary = Image<Vec2>(w, h, Vec2(0.0f));
+  // Every pixel is written by trace (the clear values where the ray misses).
+  frame.depth = DepthImage::uninitialized(w, h);
+  frame.ids = IdImage::uninitialized(w, h);
+  frame.bary = Image<Vec2>::uninitialized(w, h);
   Image<uint32_t> visible;
   if (settings.shadows) visible = Image<uint32_t>(w, h, ~0u);
   RowTotals totals;
   Image<uint32_t>* vis = settings.shadows ? &visible : nullptr;
   if (settings.intersect == IntersectTest::moller)
-    trace<K, IntersectTest::moller>(accel, scene, camera, settings, triangles, frame, vis, totals, threads);
+    trace<K, IntersectTest::moller>(accel, scene, camera, settings, frame, vis, totals, threads);
   else
-    trace<K, IntersectTest::watertight>(accel, scene, camera, settings, triangles, frame, vis, totals, threads);
+    trace<K, IntersectTest::watertight>(accel, scene, camera, settings, frame, vis, totals, threads);
   const double trace_ms = ms_since(t2);
   const double trace_cpu_ms = process_cpu_ms() - cpu2;
 
