@@ -300,8 +300,11 @@ inline int tri4(const TriBlock4& b, const RayData& r, const Ray4& q, float tmax,
 constexpr int kStackSize = 3 * 128 + 4;
 
 // best_block, best_lane: where the closest hit was found (closest hits only).
+// Inlined into its callers: `best` then lives in registers, and the Hit returned in
+// registers is not re-read from the stack right after four-byte stores of its fields (a
+// store-forwarding stall at the end of every ray, measurable on primary rays that miss).
 template <IntersectTest Test, bool AnyHit>
-bool traverse4(const Bvh4& bvh, const RayData& ray, Hit& best, RayStats& stats, const TriBlock4*& best_block,
+[[gnu::always_inline]] inline bool traverse4(const Bvh4& bvh, const RayData& ray, Hit& best, RayStats& stats, const TriBlock4*& best_block,
                int& best_lane) {
   if (bvh.nodes.empty()) return false;
   struct Entry {
