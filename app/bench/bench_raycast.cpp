@@ -6,7 +6,8 @@
 // Two loops are timed for core: the render path (render() with --algo raycast-bvh4, the
 // 4-wide BVH, and --algo raycast-bvh, the binary one, each built once and reused as
 // `renderlab render --frames N` and the app do; the trace stage, which also generates the
-// rays and writes ids, barycentrics, depth and the per-pixel counters), which is what
+// rays and writes ids, barycentrics, depth and the per-pixel counters; shading is a stage of
+// its own, printed beside it and not in the rays/s), which is what
 // users run and what the Embree ratio is for, and a lean loop over precomputed rays that
 // keeps only the id (the traversal alone). Embree's rtcIntersect1 is single-ray, as both
 // of ours are: the like-for-like comparison.
@@ -173,7 +174,7 @@ struct RenderPath {
   std::string algorithm;
   rc::AccelCache cache;
   RenderSettings settings;
-  std::vector<double> trace_ms, trace_cpu_ms, frame_ms;
+  std::vector<double> trace_ms, trace_cpu_ms, shade_ms, frame_ms;
   double build_ms = 0, bytes_per_triangle = 0;
   std::vector<uint32_t> ids;
 
@@ -193,6 +194,7 @@ struct RenderPath {
     if (!f) return make_error(f.error());
     trace_ms.push_back(f->extra.at("trace_ms"));
     trace_cpu_ms.push_back(f->extra.at("trace_cpu_ms"));
+    shade_ms.push_back(f->times.shade_ms);
     frame_ms.push_back(f->times.total_ms);
     ids.assign(f->ids.pixels.begin(), f->ids.pixels.end());
     return ok_status();
@@ -407,9 +409,12 @@ int bench_raycast(const std::vector<std::string>& args) {
   std::printf("%-34s %10.2f %12.2f %14.2f   (the loop users run; frame %.2f ms, BVH built once, reused)\n",
               "render path raycast-bvh (trace)", path.build_ms, median(path.trace_ms), mrays_all / median(path.trace_ms),
               median(path.frame_ms));
-  std::printf("%-34s %10.2f %12.2f %14.2f   (frame %.2f ms, %.1f bytes/triangle)\n", "render path raycast-bvh4 (trace)",
-              path4.build_ms, median(path4.trace_ms), mrays_all / median(path4.trace_ms), median(path4.frame_ms),
+  std::printf("%-34s %10.2f %12.2f %14.2f   (frame %.2f ms, of which shade %.2f ms; %.1f bytes/triangle)\n",
+              "render path raycast-bvh4 (trace)", path4.build_ms, median(path4.trace_ms),
+              mrays_all / median(path4.trace_ms), median(path4.frame_ms), median(path4.shade_ms),
               path4.bytes_per_triangle);
+  std::printf("(trace stage: ray generation, traversal, and the ids, barycentrics, depth and two counter maps "
+              "written; shading is its own stage, not in the rays/s)\n");
   std::printf("render path ids equal to the lean loop's: raycast-bvh %zu, raycast-bvh4 %zu of %zu\n", path_same,
               path4_same, rays.size());
   std::printf("raycast-bvh4 trace = %.2fx raycast-bvh's rays/s (same run)\n", median(path.trace_ms) / median(path4.trace_ms));

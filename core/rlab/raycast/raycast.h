@@ -76,6 +76,8 @@ struct PrimaryRays {
 };
 PrimaryRays primary_rays(const Camera& camera, int width, int height);
 // The ray through window position (px, py); the pixel centre of (x, y) is (x + 0.5, y + 0.5).
+// The readable version; the render loop generates the same rays, bit for bit, a chunk of a
+// row at a time (primary_rows.h).
 Ray primary_ray(const PrimaryRays& rays, float px, float py);
 
 std::vector<TrianglePoints> triangle_points(const WorldGeometry& world);
