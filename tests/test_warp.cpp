@@ -4,6 +4,7 @@
 // of the unwarped frame's RMSE, no holes inside the overscan), and depth reprojection beats
 // it under translation, with disocclusion holes behind the occluders.
 #include "test_support.h"
+#include "warp_support.h"
 
 #include <rlab/base/render.h>
 #include <rlab/image/metrics.h>
@@ -21,38 +22,7 @@
 
 using namespace rlab;
 using namespace rlab::warp;
-
-namespace {
-
-const Scene& showcase() {
-  static const Scene scene = *make_builtin_scene("showcase");
-  return scene;
-}
-
-Frame render_view(const View& v) {
-  RenderSettings s;
-  s.width = v.width;
-  s.height = v.height;
-  auto frame = render(showcase(), v.camera, s);
-  REQUIRE(frame);
-  return std::move(*frame);
-}
-
-View base_view(int w = 320, int h = 180) { return {*showcase().camera, w, h}; }
-
-// The camera turned by `degrees` about the world's up axis, then tilted about its right axis
-// by half as much (a head turning and nodding a little).
-View turned(const View& v, float degrees) {
-  View b = v;
-  const Quat yaw = glm::angleAxis(glm::radians(degrees), Vec3(0, 1, 0));
-  const Quat pitch = glm::angleAxis(glm::radians(0.5f * degrees), Vec3(1, 0, 0));
-  b.camera.orientation = glm::normalize(yaw * v.camera.orientation * pitch);
-  return b;
-}
-
-bool same_bits(const void* a, const void* b, size_t bytes) { return std::memcmp(a, b, bytes) == 0; }
-
-}  // namespace
+using namespace rlab::test;
 
 TEST_CASE("identity warps return the source") {
   const View a = base_view(160, 90);

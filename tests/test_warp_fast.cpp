@@ -4,6 +4,7 @@
 // target size) agree within the header's tolerances, the result does not depend on the
 // thread count or on the frame it is written into, and bad input gets the readable's errors.
 #include "test_support.h"
+#include "warp_support.h"
 
 #include <rlab/base/render.h>
 #include <rlab/scene/builtin_scenes.h>
@@ -18,35 +19,9 @@
 
 using namespace rlab;
 using namespace rlab::warp;
+using namespace rlab::test;
 
 namespace {
-
-const Scene& showcase() {
-  static const Scene scene = *make_builtin_scene("showcase");
-  return scene;
-}
-
-Frame render_view(const View& v, DepthFormat format = DepthFormat::float32) {
-  RenderSettings s;
-  s.width = v.width;
-  s.height = v.height;
-  s.depth = format;
-  auto frame = render(showcase(), v.camera, s);
-  REQUIRE(frame);
-  return std::move(*frame);
-}
-
-View base_view(int w, int h) { return {*showcase().camera, w, h}; }
-
-View turned(const View& v, float degrees) {
-  View b = v;
-  const Quat yaw = glm::angleAxis(glm::radians(degrees), Vec3(0, 1, 0));
-  const Quat pitch = glm::angleAxis(glm::radians(0.5f * degrees), Vec3(1, 0, 0));
-  b.camera.orientation = glm::normalize(yaw * v.camera.orientation * pitch);
-  return b;
-}
-
-bool same_bits(const void* a, const void* b, size_t bytes) { return std::memcmp(a, b, bytes) == 0; }
 
 // The fast warp's result against the readable one's, by the header's contract.
 struct Agreement {
