@@ -23,8 +23,10 @@
 #include <rlab/base/render.h>
 #include <rlab/base/timing.h>
 #include <rlab/image/metrics.h>
-#include <rlab/warp/depth_warp.h>
 #include <rlab/base/parallel.h>
+#include <rlab/image/srgb8.h>
+#include <rlab/warp/depth_warp.h>
+#include <rlab/warp/display_warp.h>
 #include <rlab/warp/rotation_warp.h>
 #include <rlab/warp/rotation_warp_fast.h>
 #include <rlab/warp/warp_error.h>
@@ -158,10 +160,13 @@ int bench_warp(const std::vector<std::string>& args) {
                              {"rotation warp, colour only", "rotation_warp_color_only", {}, {}},
                              {"rotation warp, fast (reused frame)", "rotation_warp_fast", {}, {}},
                              {"rotation warp, fast (new frame)", "rotation_warp_fast_new_frame", {}, {}},
-                             {"depth warp", "depth_warp", {}, {}}};
+                             {"depth warp", "depth_warp", {}, {}},
+                             {"display warp (sRGB8 in and out)", "rotation_warp_display", {}, {}},
+                             {"sRGB8 source (once a render)", "srgb8_source_conversion", {}, {}}};
   {
     ColorImage fast_out;
     Frame fast_frame;
+    Rgba8Image eye_buffer, display_out;  // the display warp's source and result, re-used
     bool failed = false;
     auto check = [&](bool ok) { failed = failed || !ok; };
     const std::vector<std::function<void()>> runs = {
@@ -171,8 +176,12 @@ int bench_warp(const std::vector<std::string>& args) {
         [&] { check(warp::warp_rotation_color(*src, over->view, b3, fast_out, wo).ok()); },
         [&] { check(warp::warp_rotation_fast(*src, over->view, DepthConvention::standard, b3, fast_frame, wo).ok()); },
         [&] { check(warp::warp_rotation_fast(*src, over->view, DepthConvention::standard, b3, wo).ok()); },
-        [&] { check(warp::warp_depth(*src, over->view, DepthConvention::standard, b3, wo).ok()); }};
+        [&] { check(warp::warp_depth(*src, over->view, DepthConvention::standard, b3, wo).ok()); },
+        [&] { check(warp::warp_rotation_display(eye_buffer, over->view, b3, display_out, wo).ok()); },
+        [&] { encode_srgb8_image(src->color, eye_buffer, o.threads); }};
     runs[4]();  // the reused frame's buffers allocated once, before the rounds
+    runs[8]();  // the eye buffer, before the display warp reads it
+    runs[7]();
     for (int r = 0; r < o.rounds; ++r)
       for (size_t k = 0; k < runs.size(); ++k) {
         const auto t0 = Clock::now();
@@ -184,9 +193,10 @@ int bench_warp(const std::vector<std::string>& args) {
     if (failed) return usage_error("bench warp: a render or warp failed");
   }
   const double zb_wall = median(costs[0].wall), zb_cpu = median(costs[0].cpu);
-  std::printf("warp cost, %s %dx%d (source %dx%d, overscan %.2f), threads %d, medians of %d rounds; fast kernel: %s\n",
+  std::printf("warp cost, %s %dx%d (source %dx%d, overscan %.2f), threads %d, medians of %d rounds; fast kernel: %s;"
+              " display kernel: %s\n",
               o.scene.c_str(), o.width, o.height, over->view.width, over->view.height, double(o.overscan),
-              thread_count(o.threads), o.rounds, warp::warp_fast_kernel());
+              thread_count(o.threads), o.rounds, warp::warp_fast_kernel(), warp::display_warp_kernel());
   std::printf("  %-36s %10s %12s %10s %12s\n", "what", "wall ms", "zbuf / it", "cpu ms", "zbuf / it");
   std::ofstream cost_csv(dir / "warp_cost.csv");
   cost_csv << "what,wall_ms,zbuffer_over_it_wall,cpu_ms,zbuffer_over_it_cpu\n";
@@ -195,6 +205,11 @@ int bench_warp(const std::vector<std::string>& args) {
     std::printf("  %-36s %10.3f %12.2f %10.3f %12.2f\n", c.name, wall, zb_wall / wall, cpu, zb_cpu / cpu);
     cost_csv << c.csv << "," << wall << "," << zb_wall / wall << "," << cpu << "," << zb_cpu / cpu << "\n";
   }
+  // Issue 16's target on what a display runs each refresh: the display warp (the eye
+  // buffer's conversion is paid once a render, by a renderer writing 8-bit not at all).
+  const double display_cpu = median(costs[7].cpu);
+  std::printf("  display warp %.3f ms cpu: the z-buffer frame / it = %.2f (target >= 10: %s); the sRGB8 source %.3f ms\n",
+              display_cpu, zb_cpu / display_cpu, zb_cpu / display_cpu >= 10.0 ? "met" : "not met", median(costs[8].cpu));
   if (o.cost_only) {
     std::printf("\nwrote %s/warp_cost.csv\n", o.out.c_str());
     return 0;
