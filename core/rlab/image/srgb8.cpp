@@ -2,7 +2,6 @@
 #include <rlab/image/srgb8.h>
 
 #include <rlab/base/parallel.h>
-#include <rlab/base/simd_dispatch.h>
 
 #include <algorithm>
 #include <bit>
@@ -45,7 +44,10 @@ inline uint32_t encode_one(const Tables& t, float l) {
   return uint32_t(c + (l >= t.next[c] ? 1 : 0));
 }
 
-RLAB_VECTORISED void encode_row(const Tables& t, const Vec3* in, uint32_t* out, int n) {
+// Scalar: an AVX2 version with two gathers a vector of 8 channels (the bucket's code, the
+// next code's threshold) measured 1.6x slower than this on the course's machine (Zen 5),
+// where a gather costs about 20 cycles.
+void encode_row(const Tables& t, const Vec3* in, uint32_t* out, int n) {
   for (int x = 0; x < n; ++x) {
     const Vec3 p = in[x];
     out[x] = encode_one(t, p.x) | (encode_one(t, p.y) << 8) | (encode_one(t, p.z) << 16) | 0xff000000u;

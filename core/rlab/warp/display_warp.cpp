@@ -70,6 +70,26 @@ RLAB_VECTORISED int display_positions(const Setup& setup, const float p0_in[3], 
   return holes;
 }
 
+// display_positions for a row that lies inside the image away from its edges (every i in
+// [0, W - 2], j in [0, H - 2], no hole: the caller checks the row's two ends, the position
+// being monotone along a row): the same values without the hole test and the clamps.
+RLAB_VECTORISED void display_positions_interior(const Setup& setup, const float p0_in[3], int x0, int n, Chunk& c) {
+  const Setup s = setup;
+  const float p0[3] = {p0_in[0], p0_in[1], p0_in[2]};
+  for (int k = 0; k < n; ++k) {
+    const float fx = float(x0 + k);
+    const float px = p0[0] + fx * s.step[0], py = p0[1] + fx * s.step[1], pz = p0[2] + fx * s.step[2];
+    const float inv = 1.0f / pz;
+    const float cu = px * inv - 0.5f, cv = py * inv - 0.5f;  // > 0 here: truncation floors
+    const int i = int(cu), j = int(cv);
+    const int ax = int((cu - float(i)) * float(kOne) + 0.5f), ay = int((cv - float(j)) * float(kOne) + 0.5f);
+    c.off0[k] = j * s.wa + i;
+    c.off1[k] = j * s.wa + i + s.wa;
+    c.wx[k] = uint32_t(kOne - ax) | (uint32_t(ax) << 16);
+    c.wy[k] = uint32_t(kOne - ay) | (uint32_t(ay) << 16);
+  }
+}
+
 // One pixel in plain integers: the SSE2 kernel's arithmetic, for the builds without SSE2.
 inline uint32_t blend_scalar(const uint32_t* src, int32_t o0, int32_t o1, uint32_t wx, uint32_t wy) {
   const uint32_t bx = wx & 0xffff, ax = wx >> 16, by = wy & 0xffff, ay = wy >> 16;
@@ -255,9 +275,19 @@ Expected<uint64_t> warp_rotation_display(const Rgba8Image& source, const View& a
     const float p0[3] = {float(p.x), float(p.y), float(p.z)};
     Chunk c;
     uint32_t* row = out.pixels.data() + size_t(y) * size_t(w);
+    // The row's two ends (in double) a pixel inside the edges: the whole row is (u and v are
+    // monotone along it), with a margin far above float rounding.
+    const DVec3 q = back * DVec3(double(w) - 0.5, double(y) + 0.5, 1.0);
+    auto interior = [&](const DVec3& e) {
+      return e.z > 0.0 && e.x >= 1.5 * e.z && e.x <= (double(s.wa) - 1.5) * e.z && e.y >= 1.5 * e.z &&
+             e.y <= (double(s.ha) - 1.5) * e.z;
+    };
+    const bool inner = interior(p) && interior(q);
     for (int x0 = 0; x0 < w; x0 += kChunk) {
       const int m = std::min(kChunk, w - x0);
-      const int holes = display_positions(s, p0, x0, m, c);
+      int holes = 0;
+      if (inner) display_positions_interior(s, p0, x0, m, c);
+      else holes = display_positions(s, p0, x0, m, c);
       hole_count += uint64_t(holes);
 #if defined(RLAB_DISPLAY_AVX2)
       if (avx2) {
@@ -266,6 +296,7 @@ Expected<uint64_t> warp_rotation_display(const Rgba8Image& source, const View& a
         continue;
       }
 #endif
+      if (inner) std::fill(c.hole, c.hole + m, 0u);  // the baseline's fetch reads it
       display_fetch(src, c, 0, m, hole, row + x0);
     }
   }

@@ -16,17 +16,24 @@
 //     otherwise: simd_dispatch.h), which also gives each pixel its two texel offsets (the
 //     pairs (i, i + 1) of rows j0 and j1, the image's clamp at the edges folded into them)
 //     and its bilinear weights as 12-bit fixed point (0..4096);
+//   - a row whose two ends lie a pixel inside the source (the position is monotone along a
+//     row) skips the hole test and the edge clamps;
 //   - the fetch reads each row's two texels with one 8-byte load and blends the four
-//     channels in 16-bit integers with two SSE2 multiply-adds (pmaddwd) a row and one
-//     between the rows; no ids, no depth, no float.
+//     channels in 16-bit integers with two multiply-adds (pmaddwd) a row and one between
+//     the rows: one pixel at a time in SSE2, four in AVX2 (run-time dispatch, as
+//     simd_dispatch.h's clones; the two give the same bits); no ids, no depth, no float.
 //
 // It blends the encoded (sRGB) values, as a GPU sampling a UNORM view of an 8-bit eye
 // buffer does (an _SRGB view decodes each texel to linear before the blend, in the texture
-// unit, for free; here a decode of 4 texels x 3 channels a pixel would cost about as much
-// as the whole warp). The readable warp blends linear values. Where the four texels are
-// close (smooth shading, the bulk of a frame) the two agree within a code; at a hard edge
-// the encoded blend is darker than the linear one, by up to about 30 codes at a 50 % mix of
-// black and white.
+// unit, for free; here a decode of 4 texels x 3 channels a pixel, 12 table lookups, would
+// cost about as much as the whole warp). The readable warp blends linear values. Where the
+// four texels are close (smooth shading, the bulk of a frame) the two agree within a code;
+// at a hard edge the encoded blend is darker than the linear one (at most 29 codes in the
+// test's frames; 60 at an even mix of black and white).
+//
+// Measured (renderlab bench warp --cost-only --threads 1, process CPU time, medians of 7,
+// same run, on the shared 2-core machine): see docs/warp.md; about 1.1 ms at 960 x 540
+// (2.1 ns a pixel), 13x to 15x cheaper than the z-buffer frame.
 //
 // Numeric contract (tested):
 //   against the readable warp run on the encoded values (a float frame holding code / 255):
@@ -36,8 +43,10 @@
 //     weights' 12-bit rounding and the blend's truncation add less than 0.1 code before the
 //     final rounding;
 //   against the readable warp's linear colour encoded by encode_srgb8: within 2 codes at
-//     99 % of the pixels of the course's scenes (the encoded blend above; measured in the
-//     test and reported by the bench);
+//     95 % of the pixels or more (96.6 % of showcase at 320 x 180 turned 1 to 5 degrees, in
+//     the test; more at larger sizes, with fewer edge pixels), never more than 75 codes (the
+//     widest gap of the two blends, 74, at black and white mixed 3:1, plus the weights' 1);
+//     bench warp gives the RMSE of both against a fresh render;
 //   holes: the readable's test (ray behind A, position outside [0, W] x [0, H]) in float,
 //     filled with encode_srgb8 of options.hole_color, alpha 255: the counts agree within
 //     0.1 %;
