@@ -1,13 +1,16 @@
 // Post-rendering warps and foveated supersampling measured (issue 16, items 4 and 6; the
 // lecture's slides "Post-Rendering Image Warp" and "VRSS"):
 //   cost        the rotation warp (the readable one with ids and depth, the colour-only
-//               one, the fast one with colour, ids and depth: rotation_warp_fast.h) and the
-//               depth warp of an overscan frame against a z-buffer frame at the same size
-//               (issue 16's target: the warp >= 10x cheaper), same run, wall and process CPU
-//               time, medians of --rounds;
+//               one, the fast one with colour, ids and depth: rotation_warp_fast.h, the
+//               display one on the 8-bit sRGB eye buffer: display_warp.h) and the depth warp
+//               of an overscan frame against a z-buffer frame at the same size (issue 16's
+//               target: the warp >= 10x cheaper, met by what a display runs, the display
+//               warp), the eye buffer's conversion from the float frame (once a render) on
+//               its own line; same run, wall and process CPU time, medians of --rounds;
 //   rotation    heads turned 1..5 degrees (yaw, with half as much pitch): RMSE against a
-//               fresh render of the rotation warp and of the unwarped frame (target: warp
-//               <= 1/5 of unwarped, no holes within the margin), pixels off, holes;
+//               fresh render of the rotation warps (the display one's 8-bit image decoded)
+//               and of the unwarped frame (target: warp <= 1/5 of unwarped, no holes
+//               within the margin), pixels off, holes;
 //   translation heads moved sideways: RMSE of the depth warp against the rotation warp
 //               (target: depth lower), holes;
 //   foveated    --aa foveated (gaze at the centre, fovea 5 deg, ring 10 deg) against full
@@ -217,11 +220,16 @@ int bench_warp(const std::vector<std::string>& args) {
 
   // Rotation error.
   std::printf("\nturned head (yaw d, pitch d/2): RMSE against a fresh render\n");
-  std::printf("  %-6s %12s %12s %12s %10s %10s %12s %8s\n", "deg", "warp RMSE", "fast RMSE", "unwarped", "ratio",
-              "off warp", "off unwarped", "holes");
+  std::printf("  %-6s %12s %12s %12s %12s %10s %10s %12s %8s\n", "deg", "warp RMSE", "fast RMSE", "display RMSE",
+              "unwarped", "ratio", "off warp", "off unwarped", "holes");
   {
+    // The display warp's 8-bit image decoded to linear for the RMSE (its 8-bit quantisation
+    // and encoded blend included).
+    const Rgba8Image eye_buffer = encode_srgb8_image(src->color, o.threads);
+    Rgba8Image shown;
     std::ofstream csv(dir / "warp_rotation.csv");
-    csv << "degrees,warp_rmse,fast_warp_rmse,unwarped_rmse,unwarped_over_warp,warp_pixels_off,unwarped_pixels_off,holes\n";
+    csv << "degrees,warp_rmse,fast_warp_rmse,display_warp_rmse,unwarped_rmse,unwarped_over_warp,warp_pixels_off,"
+           "unwarped_pixels_off,holes\n";
     for (int d = 1; d <= 5; ++d) {
       const warp::View b = turned(a, float(d));
       auto fresh = render_at(b.camera, s);
@@ -229,10 +237,14 @@ int bench_warp(const std::vector<std::string>& args) {
       auto wf = warp::warp_rotation_fast(*src, over->view, DepthConvention::standard, b, wo);
       if (!fresh.ok() || !w.ok() || !wf.ok()) return usage_error("bench warp: a render or warp failed");
       auto e = warp::warp_error(*w, *fresh), u = warp::warp_error(*unwarped, *fresh), ef = warp::warp_error(*wf, *fresh);
-      std::printf("  %-6d %12.5f %12.5f %12.5f %10.1f %10llu %12llu %8llu\n", d, e->rmse, ef->rmse, u->rmse, u->rmse / e->rmse,
-                  (unsigned long long)e->pixels_off, (unsigned long long)u->pixels_off, (unsigned long long)e->holes);
-      csv << d << "," << e->rmse << "," << ef->rmse << "," << u->rmse << "," << u->rmse / e->rmse << "," << e->pixels_off << ","
-          << u->pixels_off << "," << e->holes << "\n";
+      if (!warp::warp_rotation_display(eye_buffer, over->view, b, shown, wo).ok())
+        return usage_error("bench warp: the display warp failed");
+      const double ed = color_error(decode_srgb8_image(shown), fresh->color).rmse;
+      std::printf("  %-6d %12.5f %12.5f %12.5f %12.5f %10.1f %10llu %12llu %8llu\n", d, e->rmse, ef->rmse, ed, u->rmse,
+                  u->rmse / e->rmse, (unsigned long long)e->pixels_off, (unsigned long long)u->pixels_off,
+                  (unsigned long long)e->holes);
+      csv << d << "," << e->rmse << "," << ef->rmse << "," << ed << "," << u->rmse << "," << u->rmse / e->rmse << ","
+          << e->pixels_off << "," << u->pixels_off << "," << e->holes << "\n";
     }
   }
 

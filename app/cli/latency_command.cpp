@@ -9,7 +9,9 @@
 #include <rlab/base/render.h>
 #include <rlab/latency/pipeline.h>
 #include <rlab/warp/depth_warp.h>
-#include <rlab/warp/rotation_warp_fast.h>
+#include <rlab/base/timing.h>
+#include <rlab/image/srgb8.h>
+#include <rlab/warp/display_warp.h>
 #include <rlab/warp/view.h>
 
 #include <bench/bench.h>
@@ -61,8 +63,9 @@ const char* kLatencyHelp =
     "  --filter-alpha/--filter-beta  the alpha-beta filter's gains; default 0.3 and 0.3^2/1.7\n"
     "  --warp           a last-moment warp before each vsync to the newest sample (predicted to the photons\n"
     "                   with --predict); needs vsync; default none\n"
-    "  --warp-ms        the warp's cost; default 1, or with --algo/--scene measured: the fast rotation warp\n"
-    "                   (or the depth warp) of the overscan frame (margin 0.15) to a 3-degree turn\n"
+    "  --warp-ms        the warp's cost; default 1, or with --algo/--scene measured: the display rotation warp\n"
+    "                   (8-bit sRGB eye buffer in and out) or the depth warp, of the overscan frame (margin\n"
+    "                   0.15) to a 3-degree turn\n"
     "  --duration       simulated seconds; default 10\n"
     "  --json FILE      settings, summary (latency_ms, error_deg: mean, p50, p99, max; counts; judder), frames\n"
     "  --csv FILE       one line per displayed refresh\n"
@@ -142,10 +145,21 @@ Expected<double> measure_render_ms(const std::map<std::string, std::string>& v, 
   return ms;
 }
 
+// Where the model's warp cost comes from: set, the default, or measured (with --algo/
+// --scene) by the warp a display runs before each vsync.
+struct WarpCost {
+  std::string source = "set (--warp-ms)";
+  std::string method;           // measured: warp_rotation_display | warp_depth
+  double conversion_ms = -1.0;  // measured rotation: the eye buffer's sRGB8 conversion, once a render
+};
+
 // The warp's cost measured (with --algo/--scene): the median of `frames` warps of the scene's
-// overscan frame (margin 0.15) to the view turned 3 degrees, by the fast rotation warp
-// (rotation_warp_fast.h) or the depth warp.
-Expected<double> measure_warp_ms(const std::map<std::string, std::string>& v, WarpKind kind, std::string* source) {
+// overscan frame (margin 0.15) to the view turned 3 degrees. Rotation: the display warp
+// (display_warp.h: the 8-bit sRGB eye buffer to the 8-bit display image, colour only, what a
+// display's last-moment warp does), the frame's conversion to 8-bit measured beside it and
+// not counted (paid once a render, not a refresh; a renderer writing 8-bit never pays it).
+// Depth: the depth warp (float frame with depth; no 8-bit path).
+Expected<double> measure_warp_ms(const std::map<std::string, std::string>& v, WarpKind kind, WarpCost* cost) {
   RenderSettings rs;
   rs.algorithm = v.count("--algo") ? v.at("--algo") : "zbuffer";
   int frames = 5;
@@ -167,22 +181,33 @@ Expected<double> measure_warp_ms(const std::map<std::string, std::string>& v, Wa
   warp::View turned = target;
   turned.camera.orientation = glm::normalize(target.camera.orientation * glm::angleAxis(glm::radians(3.0f), Vec3(0, 1, 0)));
   const DepthConvention conv = depth_is_reversed(rs.depth) ? DepthConvention::reversed : DepthConvention::standard;
-  std::vector<double> times;
-  Frame out;
+  std::vector<double> times, conversions;
+  Rgba8Image eye_buffer, shown;
   for (int i = 0; i < frames; ++i) {
     if (kind == WarpKind::rotation) {
-      auto h = warp::warp_rotation_fast(*src, over->view, conv, turned, out);
+      const auto c0 = Clock::now();
+      encode_srgb8_image(src->color, eye_buffer);
+      conversions.push_back(ms_since(c0));
+      const auto t0 = Clock::now();
+      auto h = warp::warp_rotation_display(eye_buffer, over->view, turned, shown);
+      times.push_back(ms_since(t0));
       if (!h.ok()) return make_error(h.error());
-      times.push_back(out.extra.at("warp_ms"));
     } else {
       auto d = warp::warp_depth(*src, over->view, conv, turned);
       if (!d.ok()) return make_error(d.error());
       times.push_back(d->extra.at("warp_ms"));
     }
   }
-  *source = std::string("measured: ") + (kind == WarpKind::rotation ? "warp_rotation_fast" : "warp_depth") + " of " +
-            rs.algorithm + "'s " + std::to_string(so.width) + "x" + std::to_string(so.height) + " overscan frame to " +
-            std::to_string(rs.width) + "x" + std::to_string(rs.height) + ", median of " + std::to_string(frames);
+  cost->method = kind == WarpKind::rotation ? "warp_rotation_display" : "warp_depth";
+  cost->source = "measured: " + cost->method + " of " + rs.algorithm + "'s " + std::to_string(so.width) + "x" +
+                 std::to_string(so.height) + " overscan frame to " + std::to_string(rs.width) + "x" +
+                 std::to_string(rs.height) + ", median of " + std::to_string(frames);
+  if (kind == WarpKind::rotation) {
+    cost->conversion_ms = bench::median(conversions);
+    cost->source += strf(" (8-bit sRGB eye buffer in and out; its conversion from the float frame, %.3f ms, is paid "
+                         "once a render and not counted)",
+                         cost->conversion_ms);
+  }
   return bench::median(times);
 }
 
@@ -190,7 +215,7 @@ nlohmann::ordered_json stats_json(const Stats& s) { return {{"mean", s.mean}, {"
 nlohmann::ordered_json quat_json(const DQuat& q) { return {q.w, q.x, q.y, q.z}; }
 
 nlohmann::ordered_json settings_json(const LatencySettings& s, const std::string& render_source,
-                                     const std::string& warp_source) {
+                                     const WarpCost& warp_cost) {
   nlohmann::ordered_json j;
   j["tracker"] = {{"rate_hz", s.tracker.rate_hz}, {"delay_ms", s.tracker.delay_ms}, {"noise_deg", s.tracker.noise_deg}, {"seed", s.tracker.seed}};
   j["vwg"] = {{"synchronized", s.vwg.synchronized}};
@@ -205,7 +230,9 @@ nlohmann::ordered_json settings_json(const LatencySettings& s, const std::string
   j["warp"] = {{"kind", warp_kind_name(s.warp.kind)}};
   if (s.warp.kind != WarpKind::none) {
     j["warp"]["warp_ms"] = s.warp.warp_ms;
-    j["warp"]["warp_ms_source"] = warp_source;
+    j["warp"]["warp_ms_source"] = warp_cost.source;
+    if (!warp_cost.method.empty()) j["warp"]["warp_ms_method"] = warp_cost.method;  // which warp was timed
+    if (warp_cost.conversion_ms >= 0) j["warp"]["source_conversion_ms"] = warp_cost.conversion_ms;
   }
   j["duration_s"] = s.duration_s;
   return j;
@@ -349,13 +376,13 @@ int run_latency(const std::vector<std::string>& args) {
     s.render_ms = *ms;
     std::fprintf(stderr, "renderlab: render %.3f ms (%s)\n", s.render_ms, render_source.c_str());
   }
-  std::string warp_source = "set (--warp-ms)";
-  if (s.warp.kind != WarpKind::none && !v->count("--warp-ms")) warp_source = "default";
+  WarpCost warp_cost;
+  if (s.warp.kind != WarpKind::none && !v->count("--warp-ms")) warp_cost.source = "default";
   if (measure && s.warp.kind != WarpKind::none && !v->count("--warp-ms")) {
-    Expected<double> ms = measure_warp_ms(*v, s.warp.kind, &warp_source);
+    Expected<double> ms = measure_warp_ms(*v, s.warp.kind, &warp_cost);
     if (!ms.ok()) return fail(ms.error(), 1);
     s.warp.warp_ms = *ms;
-    std::fprintf(stderr, "renderlab: warp %.3f ms (%s)\n", s.warp.warp_ms, warp_source.c_str());
+    std::fprintf(stderr, "renderlab: warp %.3f ms (%s)\n", s.warp.warp_ms, warp_cost.source.c_str());
     if (Status st = validate(s); !st.ok()) return fail(st.error(), 1);
   }
 
@@ -375,7 +402,7 @@ int run_latency(const std::vector<std::string>& args) {
     nlohmann::ordered_json j;
     j["renderlab"] = "latency";
     j["trace"] = trace->name;
-    j["settings"] = settings_json(s, render_source, warp_source);
+    j["settings"] = settings_json(s, render_source, warp_cost);
     j["summary"] = summary_json(sum);
     j["frames"] = frames_json(result->frames);
     std::string command = "renderlab latency";
@@ -406,7 +433,7 @@ int run_latency(const std::vector<std::string>& args) {
               : s.prediction.auto_horizon                   ? " (auto horizon)"
                                                             : strf(" (%g ms)", s.prediction.horizon_ms).c_str());
   if (s.warp.kind != WarpKind::none)
-    std::printf("warp %s, %.3f ms before each vsync (%s)\n", warp_kind_name(s.warp.kind), s.warp.warp_ms, warp_source.c_str());
+    std::printf("warp %s, %.3f ms before each vsync (%s)\n", warp_kind_name(s.warp.kind), s.warp.warp_ms, warp_cost.source.c_str());
   std::printf("latency_ms  mean %.3f  p50 %.3f  p99 %.3f  max %.3f\n", sum.latency_ms.mean, sum.latency_ms.p50, sum.latency_ms.p99, sum.latency_ms.max);
   std::printf("error_deg   mean %.4f  p50 %.4f  p99 %.4f  max %.4f\n", sum.error_deg.mean, sum.error_deg.p50, sum.error_deg.p99, sum.error_deg.max);
   std::printf("repeated frames %d, dropped frames %d, stale VWG snapshots %d, repeated snapshots %d, skipped snapshots %d, judder %.4f deg\n",

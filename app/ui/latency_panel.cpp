@@ -5,6 +5,8 @@
 
 #include <rlab/base/render.h>
 #include <rlab/warp/depth_warp.h>
+#include <rlab/base/timing.h>
+#include <rlab/warp/display_warp.h>
 #include <rlab/warp/rotation_warp_fast.h>
 
 #include <GLFW/glfw3.h>
@@ -180,6 +182,23 @@ void LatencyPanel::update_warp(const FrameRecord& rec) {
       return;
     }
     last_warp_ms_ = out->extra.at("warp_ms");
+    if (settings_.warp.kind == WarpKind::rotation) {
+      fast_warp_ms_ = last_warp_ms_;
+      if (eye_buffer_generation_ != source_job_.generation) {  // once a source frame, as a renderer would
+        const auto c0 = Clock::now();
+        encode_srgb8_image(src_frame_->color, eye_buffer_, rs.threads);
+        eye_buffer_ms_ = ms_since(c0);
+        eye_buffer_generation_ = source_job_.generation;
+      }
+      const auto t0 = Clock::now();
+      auto shown = warp::warp_rotation_display(eye_buffer_, sv, tv, display_out_, wo);
+      if (!shown) {
+        a.error = shown.error();
+        return;
+      }
+      last_warp_ms_ = ms_since(t0);
+      out->extra["display_warp_ms"] = last_warp_ms_;
+    }
     out->extra["source_render_ms"] = src_frame_->times.total_ms;
     a.frame = std::make_shared<const Frame>(std::move(*out));
     a.job = RenderJob{state_.generation, state_.scene, state_.world, target, rs, state_.photosphere};
@@ -375,8 +394,16 @@ void LatencyPanel::draw_warp_settings() {
   ImGui::SliderFloat("overscan", &overscan_, 0.0f, 0.5f, "%.2f");
   ImGui::Checkbox("warp cost = the app's warp time", &measured_warp_);
   if (measured_warp_) {
-    ImGui::TextColored(kDimColor, "measured: %.2f ms (%s)", last_warp_ms_,
-                       s.warp.kind == WarpKind::rotation ? "warp_rotation_fast" : "warp_depth");
+    if (s.warp.kind == WarpKind::rotation) {
+      ImGui::TextColored(kDimColor, "measured: %.2f ms (warp_rotation_display)", last_warp_ms_);
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("what a display runs before each vsync: the 8-bit sRGB eye buffer warped to the 8-bit\n"
+                          "display image, colour only (its conversion from the float frame, %.2f ms, once a render).\n"
+                          "View A shows the float warp with ids and depth (warp_rotation_fast, %.2f ms).",
+                          eye_buffer_ms_, fast_warp_ms_);
+    } else {
+      ImGui::TextColored(kDimColor, "measured: %.2f ms (warp_depth)", last_warp_ms_);
+    }
   } else {
     float wm = float(s.warp.warp_ms);
     if (ImGui::SliderFloat("warp ms", &wm, 0.05f, 5.0f, "%.2f", ImGuiSliderFlags_Logarithmic)) s.warp.warp_ms = wm;

@@ -12,7 +12,8 @@
 // stale one) with an overscan margin, on the section's own render worker, then warped on the
 // UI thread to the pose the warp targets (core's warp_rotation_fast or warp_depth); view B
 // stays the truth, the difference view between them. The warp's cost in the model is set,
-// or the app's own warp time.
+// or the app's own warp time: for rotation the display warp's (display_warp.h, on the 8-bit
+// eye buffer of the same source, timed beside the float warp the view shows).
 //
 // Sources: the lecture slides "Improving Latency and Frame Rates" and "Post-Rendering Image
 // Warp"; LaValle, "Virtual Reality", ch. 7.4. The numbers are core's simulate() (no model of
@@ -23,6 +24,7 @@
 #include "render_worker.h"
 #include "views_panel.h"
 
+#include <rlab/image/srgb8.h>
 #include <rlab/latency/pipeline.h>
 #include <rlab/warp/view.h>
 
@@ -91,7 +93,14 @@ class LatencyPanel {
   std::shared_ptr<const Frame> src_frame_;  // the newest finished source frame and its job
   RenderJob source_job_;
   std::string warped_key_;        // the inputs of view A's current warped frame
-  double last_warp_ms_ = 0;
+  double last_warp_ms_ = 0;       // the model's measured cost: the display warp (rotation) or the depth warp
+  // Rotation: view A shows warp_rotation_fast's float frame (ids and depth for the difference
+  // view and the inspector); what a display runs, the display warp on the 8-bit eye buffer
+  // (display_warp.h), is timed beside it on the same source and target, and its time is the
+  // cost shown and given to the model. The eye buffer is converted once a source frame.
+  Rgba8Image eye_buffer_, display_out_;
+  uint64_t eye_buffer_generation_ = ~uint64_t(0);  // source_job_.generation it was converted from
+  double fast_warp_ms_ = 0, eye_buffer_ms_ = 0;
 
   // Mouse as the head: the head's orientation each UI frame, the last few seconds.
   double mouse_clock_ = 0;

@@ -165,3 +165,20 @@ TEST_CASE("render --aa foveated: the rates recorded in render.json, and their ba
   CHECK(r.err == "renderlab: error: --fovea-ring: must be a finite number of degrees in [--fovea, 180]\n");
   CHECK_FALSE(fs::exists(dir / "x"));
 }
+
+TEST_CASE("bench warp --cost-only: the display warp and the eye buffer's conversion beside the others, in one run") {
+  auto dir = test::temp_dir("cli_warp_bench");
+  auto r = test::run_renderlab("bench warp --cost-only --scene showcase --width 96 --height 54 --rounds 1 --threads 1 --out " +
+                               dir.string());
+  REQUIRE_MESSAGE(r.exit_code == 0, r.err);
+  CHECK(r.out.find("display warp (sRGB8 in and out)") != std::string::npos);
+  CHECK(r.out.find("sRGB8 source (once a render)") != std::string::npos);
+  CHECK(r.out.find("the z-buffer frame / it = ") != std::string::npos);  // the target's line, whatever the figure
+  std::ifstream csv(dir / "warp_cost.csv");
+  std::string line, names;
+  std::getline(csv, line);
+  CHECK(line == "what,wall_ms,zbuffer_over_it_wall,cpu_ms,zbuffer_over_it_cpu");
+  while (std::getline(csv, line)) names += line.substr(0, line.find(',')) + " ";
+  CHECK(names == "zbuffer zbuffer_overscan rotation_warp rotation_warp_color_only rotation_warp_fast "
+                 "rotation_warp_fast_new_frame depth_warp rotation_warp_display srgb8_source_conversion ");
+}

@@ -138,7 +138,7 @@ TEST_CASE("latency: a broken CSV trace or a bad flag is one line on stderr, and 
   }
 }
 
-TEST_CASE("latency --warp: the last-moment warp's latency and error in the JSON, its cost measured by the fast warp") {
+TEST_CASE("latency --warp: the last-moment warp's latency and error in the JSON, its cost measured by the display warp") {
   auto dir = test::temp_dir("latency_warp");
   const std::string base = "latency --trace fast-yaw --render-ms 5 --display-hz 90 --duration 2 ";
   auto plain = test::run_renderlab(base + "--json " + (dir / "plain.json").string());
@@ -164,17 +164,20 @@ TEST_CASE("latency --warp: the last-moment warp's latency and error in the JSON,
   }
   CHECK(w["summary"]["error_deg"]["mean"].get<double>() < 0.6 * p["summary"]["error_deg"]["mean"].get<double>());
 
-  // Measured: the fast rotation warp of the measured render's overscan frame.
+  // Measured: the display rotation warp (8-bit eye buffer) of the measured render's overscan
+  // frame, the eye buffer's conversion reported beside it and not counted.
   auto m = test::run_renderlab("latency --trace fast-yaw --duration 1 --algo zbuffer --width 160 --height 90 --frames 2 "
                                "--warp rotation --json " + (dir / "m.json").string());
   // (Wall time, as the render's: on a loaded machine it may exceed a refresh, which the model
   // refuses in one line naming it.)
   INFO(m.err);
-  CHECK(m.err.find("(measured: warp_rotation_fast of zbuffer's 208x118 overscan frame to 160x90, median of 2)") !=
-        std::string::npos);
+  CHECK(m.err.find("(measured: warp_rotation_display of zbuffer's 208x118 overscan frame to 160x90, median of 2 (8-bit "
+                   "sRGB eye buffer in and out; its conversion from the float frame, ") != std::string::npos);
   if (m.exit_code == 0) {
     auto mj = read_json(dir / "m.json");
-    CHECK(mj["settings"]["warp"]["warp_ms_source"].get<std::string>().find("measured: warp_rotation_fast") == 0);
+    CHECK(mj["settings"]["warp"]["warp_ms_source"].get<std::string>().find("measured: warp_rotation_display") == 0);
+    CHECK(mj["settings"]["warp"]["warp_ms_method"] == "warp_rotation_display");
+    CHECK(mj["settings"]["warp"]["source_conversion_ms"].get<double>() > 0.0);
     CHECK(mj["settings"]["warp"]["warp_ms"].get<double>() > 0.0);
   } else {
     CHECK(m.exit_code == 1);
