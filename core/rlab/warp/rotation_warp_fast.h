@@ -27,7 +27,8 @@
 // Measured (renderlab bench warp --cost-only --threads 1, process CPU time, medians of 7, on
 // the shared 2-core machine): 4.3x to 6x cheaper than a z-buffer frame at 960 x 540 and
 // 1280 x 720 on showcase and stanford-bunny, against 1.0x to 1.2x for the readable warp;
-// issue 16's 10x is not reached. Where the time goes (showcase, 960 x 540, one thread, about
+// issue 16's 10x is not reached here: what a display runs, the colour-only 8-bit warp of
+// the 8-bit eye buffer (display_warp.h), reaches it (13x to 16x). Where the time goes (showcase, 960 x 540, one thread, about
 // 3.7 ms): the positions about 1.1 ms, the bilinear fetch about 1.6 ms, ids and depth about
 // 1 ms.
 //
