@@ -197,6 +197,33 @@ TEST_CASE("display warp: another target size maps through the intrinsics as the 
   CHECK(g.max_linear <= 75);
 }
 
+TEST_CASE("display warp: a target whose rows are not a multiple of the fetch's 4 pixels, inside the margin") {
+  // Rows inside the source take the interior path; their last 1 to 3 pixels the one-pixel
+  // kernel, which must see them as no holes.
+  const View a = base_view(320, 180);
+  auto over = overscan_view(a, 0.15f);
+  REQUIRE(over);
+  const Frame big = render_view(over->view);
+  const Rgba8Image src = encode_srgb8_image(big.color);
+  for (int width : {317, 318, 319}) {
+    CAPTURE(width);
+    View b = turned(a, 2.0f);
+    b.width = width;
+    b.height = 177;
+    auto readable = warp_rotation(big, over->view, DepthConvention::standard, b);
+    auto readable_encoded = warp_rotation(encoded_as_linear(big, src), over->view, DepthConvention::standard, b);
+    Rgba8Image out;
+    auto holes = warp_rotation_display(src, over->view, b, out);
+    REQUIRE(readable);
+    REQUIRE(readable_encoded);
+    REQUIRE(holes);
+    CHECK(*holes == 0);
+    const Agreement g = compare(out, *readable_encoded, *readable, magenta());
+    CHECK(g.holes_display == 0);
+    CHECK(g.encoded_off <= g.pixels / 1000);
+  }
+}
+
 TEST_CASE("display warp: the same bits for any thread count and into any image") {
   const View a = base_view(240, 136);
   auto over = overscan_view(a, 0.1f);

@@ -85,6 +85,7 @@ RLAB_VECTORISED void display_positions_interior(const Setup& setup, const float 
     const int ax = int((cu - float(i)) * float(kOne) + 0.5f), ay = int((cv - float(j)) * float(kOne) + 0.5f);
     c.off0[k] = j * s.wa + i;
     c.off1[k] = j * s.wa + i + s.wa;
+    c.hole[k] = 0;  // read by the one-pixel kernel (the baseline, the AVX2 one's last pixels)
     c.wx[k] = uint32_t(kOne - ax) | (uint32_t(ax) << 16);
     c.wy[k] = uint32_t(kOne - ay) | (uint32_t(ay) << 16);
   }
@@ -296,7 +297,6 @@ Expected<uint64_t> warp_rotation_display(const Rgba8Image& source, const View& a
         continue;
       }
 #endif
-      if (inner) std::fill(c.hole, c.hole + m, 0u);  // the baseline's fetch reads it
       display_fetch(src, c, 0, m, hole, row + x0);
     }
   }

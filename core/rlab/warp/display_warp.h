@@ -21,19 +21,23 @@
 //   - the fetch reads each row's two texels with one 8-byte load and blends the four
 //     channels in 16-bit integers with two multiply-adds (pmaddwd) a row and one between
 //     the rows: one pixel at a time in SSE2, four in AVX2 (run-time dispatch, as
-//     simd_dispatch.h's clones; the two give the same bits); no ids, no depth, no float.
+//     simd_dispatch.h's clones; the same integer arithmetic, so the same bits: the ASan
+//     build, baseline only, runs the tests on the SSE2 one); no ids, no depth, no float.
 //
 // It blends the encoded (sRGB) values, as a GPU sampling a UNORM view of an 8-bit eye
 // buffer does (an _SRGB view decodes each texel to linear before the blend, in the texture
-// unit, for free; here a decode of 4 texels x 3 channels a pixel, 12 table lookups, would
-// cost about as much as the whole warp). The readable warp blends linear values. Where the
-// four texels are close (smooth shading, the bulk of a frame) the two agree within a code;
-// at a hard edge the encoded blend is darker than the linear one (at most 29 codes in the
-// test's frames; 60 at an even mix of black and white).
+// unit, for free; here it is 12 table lookups a pixel, 4 texels x 3 channels, where this
+// warp spends about 2 ns a pixel in all; not implemented). The readable warp blends linear
+// values. Where the four texels are close (smooth shading, the bulk of a frame) the two
+// agree within a code; at a hard edge the encoded blend is darker than the linear one (at
+// most 29 codes in the test's frames; at worst 74, black and white mixed 3:1).
 //
 // Measured (renderlab bench warp --cost-only --threads 1, process CPU time, medians of 7,
-// same run, on the shared 2-core machine): see docs/warp.md; about 1.1 ms at 960 x 540
-// (2.1 ns a pixel), 13x to 15x cheaper than the z-buffer frame.
+// same run, on the shared 2-core machine): 1.06 to 1.08 ms at 960 x 540 and 1.83 to 1.90
+// ms at 1280 x 720 (2 ns a pixel), 13x to 16x cheaper than the z-buffer frame on showcase
+// and stanford-bunny (issue 16's 10x), against 4.4x to 6.4x for the fast float warp. Where
+// the time goes (perf, showcase 960 x 540): the fetch about 3/4, mostly waiting on the
+// texel loads; the positions about 1/4.
 //
 // Numeric contract (tested):
 //   against the readable warp run on the encoded values (a float frame holding code / 255):
@@ -69,7 +73,8 @@ namespace rlab::warp {
 Expected<uint64_t> warp_rotation_display(const Rgba8Image& source, const View& a, const View& b, Rgba8Image& out,
                                          const WarpOptions& options = {});
 
-// Which kernels run: "positions avx2, fetch sse2", ... or "scalar"; for the bench.
+// Which kernels run: "positions avx2, fetch avx2", "positions sse2, fetch sse2" or "scalar";
+// for the bench.
 const char* display_warp_kernel();
 
 }  // namespace rlab::warp
