@@ -14,9 +14,11 @@ namespace {
 constexpr int kBuckets = 4096;  // of [0, 1]; bucket b starts at b / 4096 (exact in float)
 
 struct Tables {
-  int32_t start[kBuckets + 1];  // encode_srgb8 at the bucket's start (1.0 is bucket 4096)
-  float next[256];              // smallest linear value whose code is > c (2: none, c = 255)
+  uint8_t start[kBuckets + 1];  // encode_srgb8 at the bucket's start (1.0 is bucket 4096)
+  float split[kBuckets + 1];    // the threshold of the code after start (2: none); at or past
+                                // the bucket's end when the bucket holds one code only
   Tables() {
+    float next[256];  // smallest linear value whose code is > c (2: none, c = 255)
     for (int c = 0; c < 255; ++c) {
       // Bisection over the bits of non-negative floats (ordered as integers) in [0, 1].
       uint32_t lo = 0, hi = std::bit_cast<uint32_t>(1.0f);  // code(lo) <= c < code(hi)
@@ -28,7 +30,10 @@ struct Tables {
       next[c] = std::bit_cast<float>(hi);
     }
     next[255] = 2.0f;
-    for (int b = 0; b <= kBuckets; ++b) start[b] = encode_srgb8(float(b) / float(kBuckets));
+    for (int b = 0; b <= kBuckets; ++b) {
+      start[b] = encode_srgb8(float(b) / float(kBuckets));
+      split[b] = next[start[b]];
+    }
   }
 };
 
@@ -40,13 +45,12 @@ const Tables& tables() {
 inline uint32_t encode_one(const Tables& t, float l) {
   l = l > 0.0f ? l : 0.0f;  // NaN: 0
   l = l < 1.0f ? l : 1.0f;
-  const int32_t c = t.start[int(l * float(kBuckets))];
-  return uint32_t(c + (l >= t.next[c] ? 1 : 0));
+  const int b = int(l * float(kBuckets));
+  return uint32_t(t.start[b]) + (l >= t.split[b] ? 1u : 0u);  // two loads, both by the bucket
 }
 
-// Scalar: an AVX2 version with two gathers a vector of 8 channels (the bucket's code, the
-// next code's threshold) measured 1.6x slower than this on the course's machine (Zen 5),
-// where a gather costs about 20 cycles.
+// Scalar: an AVX2 version with two gathers a vector of 8 channels measured 1.6x slower than
+// this on the course's machine (Zen 5, virtualised: about 20 cycles a gather).
 void encode_row(const Tables& t, const Vec3* in, uint32_t* out, int n) {
   for (int x = 0; x < n; ++x) {
     const Vec3 p = in[x];

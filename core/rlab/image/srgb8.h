@@ -16,6 +16,10 @@
 // steps: the steepest slope, 12.92 x 255 codes a unit at the toe, is 0.81 code a bucket).
 // Tested against encode_srgb8 at every threshold and over a dense sweep of floats.
 // Deterministic for any thread count (rows are independent).
+//
+// Measured (one thread, process CPU time, 1248 x 702, the overscan source of 960 x 540):
+// about 2.6 ms, 3 ns a pixel, against 15.7 ms for encode_srgb8 (powf) a channel; bench warp
+// reports it on its own line ("sRGB8 source (once a render)").
 #pragma once
 
 #include <rlab/image/image.h>
