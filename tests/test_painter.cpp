@@ -10,6 +10,7 @@
 #include <rlab/painter/newell.h>
 #include <rlab/painter/painter.h>
 #include <rlab/painter/pieces.h>
+#include <rlab/raster/barycentric.h>
 #include <rlab/scene/builtin_scenes.h>
 #include <rlab/scene/procedural.h>
 #include <rlab/scene/scene_io.h>
@@ -607,6 +608,101 @@ TEST_CASE("painter: the course's meshes match the z-buffer with bsp and newell")
         CHECK(painted > 1000);
         CHECK(coverage_differs == 0);
       }
+    }
+  }
+}
+
+namespace {
+
+// The naive painter written the plainest way, as a second algorithm for the rasterizer's:
+// every screen triangle in the plan's order, every pixel centre of its box tested with
+// the edge functions and the top-left rule, and every fragment inside and within [0, 1]
+// in depth written over what was there (id, depth, perspective-correct barycentrics),
+// with the float operations pipeline.h and rasterize.cpp specify (lambda_i = E_i / area2,
+// z = sum lambda_i z_i, b = sum (lambda_i / w_i) bary_i / sum lambda_i / w_i). Float32
+// depth, edge functions, perspective interpolation: the defaults.
+struct PlainPainter {
+  std::vector<uint32_t> ids;
+  std::vector<float> depth;
+  std::vector<Vec2> bary;
+  uint64_t fragments = 0;
+};
+
+PlainPainter paint_plainly(const raster::ScreenGeometry& g, const std::vector<uint32_t>& order) {
+  const int w = g.width, h = g.height;
+  PlainPainter p{std::vector<uint32_t>(size_t(w) * h, kBackgroundId), std::vector<float>(size_t(w) * h, 1.0f),
+                 std::vector<Vec2>(size_t(w) * h, Vec2(0.0f)), 0};
+  constexpr int64_t S = raster::kSubpixelScale;
+  for (uint32_t k : order) {
+    const raster::ScreenTriangle& t = g.triangles[k];
+    for (int y = t.min_y; y <= t.max_y; ++y)
+      for (int x = t.min_x; x <= t.max_x; ++x) {
+        int64_t e[3];
+        bool inside = true;
+        for (int i = 0; i < 3; ++i) {
+          const int a = (i + 1) % 3, b = (i + 2) % 3;
+          e[i] = edge_function(t.x[a], t.y[a], t.x[b], t.y[b], int64_t(x) * S + S / 2, int64_t(y) * S + S / 2);
+          inside = inside && e[i] + (is_top_left_edge(t.x[a], t.y[a], t.x[b], t.y[b]) ? 0 : -1) >= 0;
+        }
+        if (!inside) continue;
+        const Vec3 lambda = Vec3(float(e[0]), float(e[1]), float(e[2])) * (1.0f / float(t.area2));
+        const float z = lambda.x * t.z[0] + lambda.y * t.z[1] + lambda.z * t.z[2];
+        if (!(z >= 0.0f && z <= 1.0f)) continue;
+        Vec3 v = lambda * Vec3(t.inv_w[0], t.inv_w[1], t.inv_w[2]);
+        v /= v.x + v.y + v.z;
+        const Vec3 b = v.x * t.bary[0] + v.y * t.bary[1] + v.z * t.bary[2];
+        const size_t i = size_t(y) * size_t(w) + size_t(x);
+        p.ids[i] = t.id;
+        p.depth[i] = z;
+        p.bary[i] = {b.y, b.z};
+        p.fragments++;
+      }
+  }
+  return p;
+}
+
+}  // namespace
+
+TEST_CASE("painter: the draw equals the plainest painter bit for bit, large and small triangles") {
+  // The rasterizer writes a small triangle's fragments directly and defers a large one's
+  // to a resolve over the columns its band's deferred triangles span (rasterize.cpp): every
+  // pixel must end up as if each fragment had been written in turn. Heights that are not a
+  // multiple of the 16-row bands, meshes off the screen's edges (showcase's floor), large
+  // triangles (suzanne, showcase) and small ones (the bunny), one and two threads.
+  struct Case {
+    std::string name;
+    int width, height;
+  };
+  for (const Case& c : {Case{"showcase", 333, 187}, Case{"suzanne.glb", 301, 170}, Case{"fandisk.glb", 640, 361},
+                        Case{"stanford-bunny.glb", 400, 223}}) {
+    Expected<Scene> scene = c.name == "showcase" ? make_builtin_scene(c.name) : load_scene_file(test::asset_model(c.name));
+    REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
+    const Camera camera = scene->camera ? *scene->camera : framing_camera(*scene);
+    for (int threads : {1, 2}) {
+      INFO(c.name << " at " << c.width << "x" << c.height << ", threads " << threads);
+      RenderSettings s = settings_for("painter", c.width, c.height);
+      s.threads = threads;
+      const PainterPlan plan = plan_painter(flatten(*scene), camera, s);
+      int64_t large = 0;
+      for (const raster::ScreenTriangle& t : plan.geometry.triangles)
+        large += int64_t(t.max_x - t.min_x + 1) * (t.max_y - t.min_y + 1) >= 64;
+      if (c.name != "stanford-bunny.glb") CHECK(large >= 4);  // the deferred path is taken
+      const Frame f = draw_in_order(plan.geometry, plan.order, s);
+      const PlainPainter p = paint_plainly(plan.geometry, plan.order);
+      size_t ids_differ = 0, depth_differs = 0, bary_differs = 0, painted = 0;
+      for (size_t i = 0; i < p.ids.size(); ++i) {
+        ids_differ += f.ids.pixels[i] != p.ids[i];
+        depth_differs += std::memcmp(&f.depth.pixels[i], &p.depth[i], sizeof(float)) != 0;
+        bary_differs += std::memcmp(&f.bary.pixels[i], &p.bary[i], sizeof(Vec2)) != 0;
+        painted += p.ids[i] != kBackgroundId;
+      }
+      CHECK(painted > 1000);
+      CHECK(ids_differ == 0);
+      CHECK(depth_differs == 0);
+      CHECK(bary_differs == 0);
+      // Every fragment counted, deferred or not; the covered pixels at their first paint.
+      CHECK(f.counters.depth_passed == p.fragments);
+      CHECK(f.counters.pixels_covered == painted);
     }
   }
 }

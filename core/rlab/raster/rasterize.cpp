@@ -29,6 +29,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
 
 namespace rlab::raster {
 
@@ -62,6 +63,24 @@ struct DepthStore {
 struct BandCounters {
   uint64_t tested = 0, inside = 0, passed = 0, failed = 0, covered = 0;
   bool deferred = false;  // some fragment awaits the resolve
+};
+
+// The columns of each of a band's rows that may hold a deferred fragment: the union of the
+// deferred triangles' bounding boxes, row by row. The resolve scans these alone, not the
+// whole band (a mesh covering a third of the screen left it reading every pixel to find
+// the few it resolves: a quarter of the painter's draw on fandisk).
+struct DeferredColumns {
+  int lo[kBandRows], hi[kBandRows];  // hi < lo: none
+  void clear() {
+    for (int r = 0; r < kBandRows; ++r) lo[r] = INT32_MAX, hi[r] = -1;
+  }
+  void add(int y0, int y1, int x0, int x1) {  // rows y0..y1 of the band (absolute), x0..x1
+    for (int y = y0; y <= y1; ++y) {
+      const int r = y % kBandRows;
+      lo[r] = std::min(lo[r], x0);
+      hi[r] = std::max(hi[r], x1);
+    }
+  }
 };
 
 struct Target {
@@ -156,7 +175,7 @@ constexpr int kResolveAhead = 12;  // pixels
 // draw_rows, so the same values). Pixels written directly, and the background, are left.
 template <InsideTest Inside, DepthFormat Format>
 void resolve_rows(const ScreenTriangles& triangles, bool perspective, int y0, int y1,
-                  int width, uint32_t* ids, Vec2* bary, float* depth) {
+                  const DeferredColumns& columns, int width, uint32_t* ids, Vec2* bary, float* depth) {
   auto deferred = [](uint32_t stored) { return stored != kBackgroundId && (stored & kDeferred); };
   uint32_t current = kBackgroundId;
   const ScreenTriangle* t = nullptr;
@@ -166,9 +185,11 @@ void resolve_rows(const ScreenTriangles& triangles, bool perspective, int y0, in
     const size_t row = size_t(y) * size_t(width);
     int64_t e[3] = {0, 0, 0};
     int e_x = -2;  // the column e holds E_i for
-    for (int x = 0; x < width; ++x) {
+    // Outside these columns no pixel of the row is deferred.
+    const int x_lo = columns.lo[y % kBandRows], x_hi = std::min(width - 1, columns.hi[y % kBandRows]);
+    for (int x = x_lo; x <= x_hi; ++x) {
       const size_t i = row + size_t(x);
-      if (x + kResolveAhead < width && deferred(ids[i + kResolveAhead])) {  // fetch it now
+      if (x + kResolveAhead <= x_hi && deferred(ids[i + kResolveAhead])) {  // fetch it now
         const char* p = reinterpret_cast<const char*>(&triangles[ids[i + kResolveAhead] & ~kDeferred]);
         __builtin_prefetch(p);
         __builtin_prefetch(p + 64);
@@ -221,7 +242,7 @@ bool inside_span(const int64_t e[3], const int64_t dy[3], const int64_t bias[3],
 
 template <InsideTest Inside, DepthFormat Format, DepthTest Test>
 void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool perspective,
-               Target& target, BandCounters& k) {
+               Target& target, BandCounters& k, DeferredColumns& columns) {
   using Store = DepthStore<Format>;
   // Set up the triangle once: edge functions, top-left fill-rule biases, 1 / area, corners.
   Edges edges;
@@ -307,6 +328,7 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
     // [near, far] clip unless every vertex is inside with a margin: the edge-function weights
     // are >= 0 and sum to 1 within 4 float ulps, so z then stays in [0, 1].
     k.deferred = true;
+    columns.add(y0, y1, t.min_x, t.max_x);
     const uint32_t deferred_index = kDeferred | index;
     const bool clip_each = Inside != InsideTest::edge_function ||
                            !(std::min({t.z[0], t.z[1], t.z[2]}) >= 0.0f &&
@@ -330,7 +352,8 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
   k.covered += covered;
 }
 
-using DrawFunction = void (*)(const ScreenTriangle&, uint32_t, int, int, bool, Target&, BandCounters&);
+using DrawFunction = void (*)(const ScreenTriangle&, uint32_t, int, int, bool, Target&, BandCounters&,
+                             DeferredColumns&);
 
 template <InsideTest Inside, DepthTest Test>
 DrawFunction pick_format(DepthFormat f) {
@@ -352,8 +375,8 @@ DrawFunction pick(const RasterOptions& o) {
               : pick_format<InsideTest::barycentric, DepthTest::always>(o.depth);
 }
 
-using ResolveFunction = void (*)(const ScreenTriangles&, bool, int, int, int, uint32_t*,
-                                 Vec2*, float*);
+using ResolveFunction = void (*)(const ScreenTriangles&, bool, int, int, const DeferredColumns&, int,
+                                 uint32_t*, Vec2*, float*);
 
 template <InsideTest Inside>
 ResolveFunction pick_resolve_format(DepthFormat f) {
@@ -473,6 +496,8 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
     // entries of `counters` share a cache line, and the two threads draw neighbouring
     // bands, so adding to them per triangle bounced the line between the cores.
     BandCounters band_counters;
+    DeferredColumns columns;
+    columns.clear();
     constexpr size_t kAhead = 8;
     for (size_t k = 0; k < list.size(); ++k) {
       if (k + kAhead < list.size()) {
@@ -483,11 +508,11 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
       }
       const ScreenTriangle& t = triangles[list[k]];
       draw(t, list[k], std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
-           band_counters);
+           band_counters, columns);
     }
     counters[size_t(b)] = band_counters;
     if (band_counters.deferred)
-      resolve(triangles, perspective, band_y0, band_y1, w, local.ids, local.bary, local.depth);
+      resolve(triangles, perspective, band_y0, band_y1, columns, w, local.ids, local.bary, local.depth);
     if (options.band_done) options.band_done(band_y0, band_y1);
   }
 
