@@ -186,8 +186,8 @@ TEST_CASE("painter: the radix sort equals a stable comparison sort, for every di
 }
 
 TEST_CASE("painter: depth and barycentrics equal the z-buffer's where both show a triangle") {
-  // The painter writes a small triangle's attributes per fragment and resolves a large
-  // one's once per pixel (rasterize.cpp, kDeferArea); both use the z-buffer's float
+  // The painter writes some triangles' attributes per fragment and resolves the others'
+  // once per pixel (rasterize.cpp, kDeferAreaBack/Front); both use the z-buffer's float
   // operations, so where the painter and the z-buffer show the same triangle every bit
   // agrees. showcase at this size has both kinds: the floor and the cube's faces cover
   // thousands of pixels, the spheres' facets a few.
@@ -664,9 +664,10 @@ PlainPainter paint_plainly(const raster::ScreenGeometry& g, const std::vector<ui
 }  // namespace
 
 TEST_CASE("painter: the draw equals the plainest painter bit for bit, large and small triangles") {
-  // The rasterizer writes a small triangle's fragments directly and defers a large one's
-  // to a resolve over the columns its band's deferred triangles span (rasterize.cpp): every
-  // pixel must end up as if each fragment had been written in turn. Heights that are not a
+  // The rasterizer writes some triangles' fragments directly and defers the others' (large
+  // front faces, all but the smallest back faces) to a resolve over the columns its band's
+  // deferred triangles span (rasterize.cpp): every pixel must end up as if each fragment
+  // had been written in turn. Heights that are not a
   // multiple of the 16-row bands, meshes off the screen's edges (showcase's floor), large
   // triangles (suzanne, showcase) and small ones (the bunny), one and two threads.
   struct Case {
@@ -674,7 +675,7 @@ TEST_CASE("painter: the draw equals the plainest painter bit for bit, large and 
     int width, height;
   };
   for (const Case& c : {Case{"showcase", 333, 187}, Case{"suzanne.glb", 301, 170}, Case{"fandisk.glb", 640, 361},
-                        Case{"stanford-bunny.glb", 400, 223}}) {
+                        Case{"stanford-bunny.glb", 800, 451}}) {
     Expected<Scene> scene = c.name == "showcase" ? make_builtin_scene(c.name) : load_scene_file(test::asset_model(c.name));
     REQUIRE_MESSAGE(scene.ok(), (scene.ok() ? "" : scene.error()));
     const Camera camera = scene->camera ? *scene->camera : framing_camera(*scene);
@@ -683,10 +684,15 @@ TEST_CASE("painter: the draw equals the plainest painter bit for bit, large and 
       RenderSettings s = settings_for("painter", c.width, c.height);
       s.threads = threads;
       const PainterPlan plan = plan_painter(flatten(*scene), camera, s);
-      int64_t large = 0;
-      for (const raster::ScreenTriangle& t : plan.geometry.triangles)
-        large += int64_t(t.max_x - t.min_x + 1) * (t.max_y - t.min_y + 1) >= 64;
-      if (c.name != "stanford-bunny.glb") CHECK(large >= 4);  // the deferred path is taken
+      // Both paths are taken: triangles that defer (back faces of 16 box pixels or more,
+      // front faces of 1024) and triangles written directly.
+      int64_t deferring = 0, direct = 0;
+      for (const raster::ScreenTriangle& t : plan.geometry.triangles) {
+        const int64_t box = int64_t(t.max_x - t.min_x + 1) * (t.max_y - t.min_y + 1);
+        (box >= (t.front_facing ? 1024 : 16) ? deferring : direct)++;
+      }
+      CHECK(deferring >= 4);
+      CHECK(direct >= 4);
       const Frame f = draw_in_order(plan.geometry, plan.order, s);
       const PlainPainter p = paint_plainly(plan.geometry, plan.order);
       size_t ids_differ = 0, depth_differs = 0, bary_differs = 0, painted = 0;

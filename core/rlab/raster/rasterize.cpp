@@ -4,19 +4,27 @@
 // perspective-correct barycentrics (Heckbert and Moreton 1991, "Interpolation for polygon
 // texture mapping and shading").
 //
-// Deferred attributes without a depth test (the painters), for large triangles: a fragment
-// stores only its screen triangle's index (flagged kDeferred); the triangle's id, depth and
+// Deferred attributes without a depth test (the painters): a fragment stores only its
+// screen triangle's index (flagged kDeferred); the triangle's id, depth and
 // perspective-correct barycentrics are computed once per pixel, for the fragment that
-// stayed, in a resolve pass over the band (Deering et al. 1988, "The triangle processor and
-// normal vector shader": visibility first, attributes of the visible sample only). The
-// resolve evaluates the same edge functions with the same float operations, so the result
-// equals computing them per fragment. It pays where a triangle's overdrawn fragments are
-// many and its pixels share it (eight interpenetrating spheres of 1,152 triangles: painter
-// frame 3.8 ms deferred, 6.8 ms without); on triangles of a few pixels its second visit to
-// each pixel's triangle costs more than the attributes it saves (bunny at 1280x720: draw
-// 5.2 ms deferred, 4.5 ms without), so triangles whose box is under kDeferArea pixels write
-// theirs directly. With the depth test, the fragments that pass are barely more than the
-// pixels covered (1.03 on showcase), so the z-buffer writes them directly.
+// stayed, in a resolve pass over the columns of the band that deferred triangles cover
+// (Deering et al. 1988, "The triangle processor and normal vector shader": visibility
+// first, attributes of the visible sample only). The resolve evaluates the same edge
+// functions with the same float operations, so the result equals computing them per
+// fragment. It pays where a triangle's fragments are mostly painted over and its pixels
+// share it; the resolve's second visit to each pixel's triangle costs more than the
+// attributes it saves where they stay. Which triangles defer (kDeferAreaBack/Front):
+// - a back face whose box has 16 pixels or more: drawn before the front faces in front of
+//   it (a closed mesh's back faces are its far side), its fragments rarely survive;
+// - a front face from 1024 pixels: on a single mesh most of its fragments stay, but a large
+//   one in a cluster (eight interpenetrating spheres of 1,152 triangles: painter frame
+//   3.8 ms deferred, 6.8 ms without) is painted over by others.
+// Draw time painter / z-buffer at 1280x720, one thread, same run, this rule against every
+// triangle deferring from 64 pixels (the rule before): fandisk 1.19 -> 0.99,
+// spot 1.09 -> 0.92, teapot 1.10 -> 0.95, cow 1.09 -> 0.97, suzanne 1.11 -> 1.05, 64k
+// spheres 1.12 -> 1.06, the bunny (triangles of 3 fragments) 1.01-1.03 either way.
+// With the depth test, the fragments that pass are barely more than the pixels covered
+// (1.03 on showcase), so the z-buffer writes them directly.
 //
 // Parallel scheme: the screen is cut into bands of kBandRows rows; each triangle is binned
 // into the bands its bounding box touches, in draw order; bands are rasterized in
@@ -36,7 +44,10 @@ namespace rlab::raster {
 namespace {
 
 constexpr int kBandRows = 16;
-constexpr int64_t kDeferArea = 64;          // bounding-box pixels: a painter triangle defers from here
+// Bounding-box pixels from which a painter triangle defers its fragments (see above): a
+// back face from 16, a front face from 1024.
+constexpr int64_t kDeferAreaBack = 16, kDeferAreaFront = 1024;
+          // bounding-box pixels: a painter triangle defers from here
 // ids bit: a screen triangle index awaiting the resolve (scene ids and screen indices stay
 // below 2^31: such a scene would need hundreds of GB).
 constexpr uint32_t kDeferred = 0x80000000u;
@@ -169,6 +180,7 @@ Corners corner_map(const ScreenTriangle& t) {
 }
 
 constexpr int kResolveAhead = 12;  // pixels
+constexpr int kResolveSkip = 8;    // pixels
 
 // Rows y0..y1: each pixel holding kDeferred | screen triangle index gets that triangle's id,
 // barycentrics and stored depth at the pixel centre (the same float operations as
@@ -176,7 +188,8 @@ constexpr int kResolveAhead = 12;  // pixels
 template <InsideTest Inside, DepthFormat Format>
 void resolve_rows(const ScreenTriangles& triangles, bool perspective, int y0, int y1,
                   const DeferredColumns& columns, int width, uint32_t* ids, Vec2* bary, float* depth) {
-  auto deferred = [](uint32_t stored) { return stored != kBackgroundId && (stored & kDeferred); };
+  // kDeferred set and not the background (all ones): one unsigned compare.
+  auto deferred = [](uint32_t stored) { return stored - kDeferred < kBackgroundId - kDeferred; };
   uint32_t current = kBackgroundId;
   const ScreenTriangle* t = nullptr;
   Corners corners = Corners::general;
@@ -195,7 +208,19 @@ void resolve_rows(const ScreenTriangles& triangles, bool perspective, int y0, in
         __builtin_prefetch(p + 64);
         __builtin_prefetch(p + sizeof(ScreenTriangle) - 1);
       }
-      if (!deferred(ids[i])) continue;
+      if (!deferred(ids[i])) {
+        // Past runs of pixels written directly or left to the background, kResolveSkip at a
+        // time (the test below compiles to a few SIMD compares): the columns of a band's
+        // back faces hold mostly front faces written over them.
+        while (x + kResolveSkip <= x_hi) {
+          bool any = false;
+          for (int k = 1; k <= kResolveSkip; ++k) any |= deferred(ids[row + size_t(x + k)]);
+          if (any) break;
+          x += kResolveSkip;
+          e_x = -2;
+        }
+        continue;
+      }
       const uint32_t index = ids[i] & ~kDeferred;
       if (index != current) {  // neighbours mostly kept the same triangle
         current = index;
@@ -319,7 +344,8 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
   // Draw the fragments: directly, or (a large triangle without a depth test) deferred to the
   // band's resolve.
   const bool defer = Test == DepthTest::always &&
-                     int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) >= kDeferArea;
+                     int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) >=
+                         (t.front_facing ? kDeferAreaFront : kDeferAreaBack);
   if (!defer) {
     scan(direct);
   } else {
