@@ -47,7 +47,6 @@ constexpr int kBandRows = 16;
 // Bounding-box pixels from which a painter triangle defers its fragments (see above): a
 // back face from 16, a front face from 1024.
 constexpr int64_t kDeferAreaBack = 16, kDeferAreaFront = 1024;
-          // bounding-box pixels: a painter triangle defers from here
 // ids bit: a screen triangle index awaiting the resolve (scene ids and screen indices stay
 // below 2^31: such a scene would need hundreds of GB).
 constexpr uint32_t kDeferred = 0x80000000u;
@@ -210,14 +209,13 @@ void resolve_rows(const ScreenTriangles& triangles, bool perspective, int y0, in
       }
       if (!deferred(ids[i])) {
         // Past runs of pixels written directly or left to the background, kResolveSkip at a
-        // time (the test below compiles to a few SIMD compares): the columns of a band's
-        // back faces hold mostly front faces written over them.
+        // time (eight compares OR-ed, one branch): the columns of a band's back faces hold
+        // mostly front faces written over them.
         while (x + kResolveSkip <= x_hi) {
           bool any = false;
           for (int k = 1; k <= kResolveSkip; ++k) any |= deferred(ids[row + size_t(x + k)]);
           if (any) break;
           x += kResolveSkip;
-          e_x = -2;
         }
         continue;
       }
