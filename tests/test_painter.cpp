@@ -667,9 +667,9 @@ TEST_CASE("painter: the draw equals the plainest painter bit for bit, large and 
   // The rasterizer writes some triangles' fragments directly and defers the others' (large
   // front faces, all but the smallest back faces) to a resolve over the columns its band's
   // deferred triangles span (rasterize.cpp): every pixel must end up as if each fragment
-  // had been written in turn. Heights that are not a
-  // multiple of the 16-row bands, meshes off the screen's edges (showcase's floor), large
-  // triangles (suzanne, showcase) and small ones (the bunny), one and two threads.
+  // had been written in turn. Heights that are not a multiple of the 16-row bands, meshes
+  // off the screen's edges (showcase's floor), large triangles (suzanne, showcase) and
+  // small ones (the bunny), one and two threads.
   struct Case {
     std::string name;
     int width, height;
