@@ -4,19 +4,27 @@
 // perspective-correct barycentrics (Heckbert and Moreton 1991, "Interpolation for polygon
 // texture mapping and shading").
 //
-// Deferred attributes without a depth test (the painters), for large triangles: a fragment
-// stores only its screen triangle's index (flagged kDeferred); the triangle's id, depth and
+// Deferred attributes without a depth test (the painters): a fragment stores only its
+// screen triangle's index (flagged kDeferred); the triangle's id, depth and
 // perspective-correct barycentrics are computed once per pixel, for the fragment that
-// stayed, in a resolve pass over the band (Deering et al. 1988, "The triangle processor and
-// normal vector shader": visibility first, attributes of the visible sample only). The
-// resolve evaluates the same edge functions with the same float operations, so the result
-// equals computing them per fragment. It pays where a triangle's overdrawn fragments are
-// many and its pixels share it (eight interpenetrating spheres of 1,152 triangles: painter
-// frame 3.8 ms deferred, 6.8 ms without); on triangles of a few pixels its second visit to
-// each pixel's triangle costs more than the attributes it saves (bunny at 1280x720: draw
-// 5.2 ms deferred, 4.5 ms without), so triangles whose box is under kDeferArea pixels write
-// theirs directly. With the depth test, the fragments that pass are barely more than the
-// pixels covered (1.03 on showcase), so the z-buffer writes them directly.
+// stayed, in a resolve pass over the columns of the band that deferred triangles cover
+// (Deering et al. 1988, "The triangle processor and normal vector shader": visibility
+// first, attributes of the visible sample only). The resolve evaluates the same edge
+// functions with the same float operations, so the result equals computing them per
+// fragment. It pays where a triangle's fragments are mostly painted over and its pixels
+// share it; the resolve's second visit to each pixel's triangle costs more than the
+// attributes it saves where they stay. Which triangles defer (kDeferAreaBack/Front):
+// - a back face whose box has 16 pixels or more: drawn before the front faces in front of
+//   it (a closed mesh's back faces are its far side), its fragments rarely survive;
+// - a front face from 1024 pixels: on a single mesh most of its fragments stay, but a large
+//   one in a cluster (eight interpenetrating spheres of 1,152 triangles: painter frame
+//   3.8 ms deferred, 6.8 ms without) is painted over by others.
+// Draw time painter / z-buffer at 1280x720, one thread, same run, this rule against every
+// triangle deferring from 64 pixels (the rule before): fandisk 1.19 -> 0.99,
+// spot 1.09 -> 0.92, teapot 1.10 -> 0.95, cow 1.09 -> 0.97, suzanne 1.11 -> 1.05, 64k
+// spheres 1.12 -> 1.06, the bunny (triangles of 3 fragments) 1.01-1.03 either way.
+// With the depth test, the fragments that pass are barely more than the pixels covered
+// (1.03 on showcase), so the z-buffer writes them directly.
 //
 // Parallel scheme: the screen is cut into bands of kBandRows rows; each triangle is binned
 // into the bands its bounding box touches, in draw order; bands are rasterized in
@@ -29,13 +37,16 @@
 
 #include <algorithm>
 #include <cassert>
+#include <cstdint>
 
 namespace rlab::raster {
 
 namespace {
 
 constexpr int kBandRows = 16;
-constexpr int64_t kDeferArea = 64;          // bounding-box pixels: a painter triangle defers from here
+// Bounding-box pixels from which a painter triangle defers its fragments (see above): a
+// back face from 16, a front face from 1024.
+constexpr int64_t kDeferAreaBack = 16, kDeferAreaFront = 1024;
 // ids bit: a screen triangle index awaiting the resolve (scene ids and screen indices stay
 // below 2^31: such a scene would need hundreds of GB).
 constexpr uint32_t kDeferred = 0x80000000u;
@@ -62,6 +73,24 @@ struct DepthStore {
 struct BandCounters {
   uint64_t tested = 0, inside = 0, passed = 0, failed = 0, covered = 0;
   bool deferred = false;  // some fragment awaits the resolve
+};
+
+// The columns of each of a band's rows that may hold a deferred fragment: the union of the
+// deferred triangles' bounding boxes, row by row. The resolve scans these alone, not the
+// whole band (a mesh covering a third of the screen left it reading every pixel to find
+// the few it resolves: a quarter of the painter's draw on fandisk).
+struct DeferredColumns {
+  int lo[kBandRows], hi[kBandRows];  // hi < lo: none
+  void clear() {
+    for (int r = 0; r < kBandRows; ++r) lo[r] = INT32_MAX, hi[r] = -1;
+  }
+  void add(int y0, int y1, int x0, int x1) {  // rows y0..y1 of the band (absolute), x0..x1
+    for (int y = y0; y <= y1; ++y) {
+      const int r = y % kBandRows;
+      lo[r] = std::min(lo[r], x0);
+      hi[r] = std::max(hi[r], x1);
+    }
+  }
 };
 
 struct Target {
@@ -150,14 +179,16 @@ Corners corner_map(const ScreenTriangle& t) {
 }
 
 constexpr int kResolveAhead = 12;  // pixels
+constexpr int kResolveSkip = 8;    // pixels
 
 // Rows y0..y1: each pixel holding kDeferred | screen triangle index gets that triangle's id,
 // barycentrics and stored depth at the pixel centre (the same float operations as
 // draw_rows, so the same values). Pixels written directly, and the background, are left.
 template <InsideTest Inside, DepthFormat Format>
 void resolve_rows(const ScreenTriangles& triangles, bool perspective, int y0, int y1,
-                  int width, uint32_t* ids, Vec2* bary, float* depth) {
-  auto deferred = [](uint32_t stored) { return stored != kBackgroundId && (stored & kDeferred); };
+                  const DeferredColumns& columns, int width, uint32_t* ids, Vec2* bary, float* depth) {
+  // kDeferred set and not the background (all ones): one unsigned compare.
+  auto deferred = [](uint32_t stored) { return stored - kDeferred < kBackgroundId - kDeferred; };
   uint32_t current = kBackgroundId;
   const ScreenTriangle* t = nullptr;
   Corners corners = Corners::general;
@@ -166,15 +197,28 @@ void resolve_rows(const ScreenTriangles& triangles, bool perspective, int y0, in
     const size_t row = size_t(y) * size_t(width);
     int64_t e[3] = {0, 0, 0};
     int e_x = -2;  // the column e holds E_i for
-    for (int x = 0; x < width; ++x) {
+    // Outside these columns no pixel of the row is deferred.
+    const int x_lo = columns.lo[y % kBandRows], x_hi = std::min(width - 1, columns.hi[y % kBandRows]);
+    for (int x = x_lo; x <= x_hi; ++x) {
       const size_t i = row + size_t(x);
-      if (x + kResolveAhead < width && deferred(ids[i + kResolveAhead])) {  // fetch it now
+      if (x + kResolveAhead <= x_hi && deferred(ids[i + kResolveAhead])) {  // fetch it now
         const char* p = reinterpret_cast<const char*>(&triangles[ids[i + kResolveAhead] & ~kDeferred]);
         __builtin_prefetch(p);
         __builtin_prefetch(p + 64);
         __builtin_prefetch(p + sizeof(ScreenTriangle) - 1);
       }
-      if (!deferred(ids[i])) continue;
+      if (!deferred(ids[i])) {
+        // Past runs of pixels written directly or left to the background, kResolveSkip at a
+        // time (eight compares OR-ed, one branch): the columns of a band's back faces hold
+        // mostly front faces written over them.
+        while (x + kResolveSkip <= x_hi) {
+          bool any = false;
+          for (int k = 1; k <= kResolveSkip; ++k) any |= deferred(ids[row + size_t(x + k)]);
+          if (any) break;
+          x += kResolveSkip;
+        }
+        continue;
+      }
       const uint32_t index = ids[i] & ~kDeferred;
       if (index != current) {  // neighbours mostly kept the same triangle
         current = index;
@@ -221,7 +265,7 @@ bool inside_span(const int64_t e[3], const int64_t dy[3], const int64_t bias[3],
 
 template <InsideTest Inside, DepthFormat Format, DepthTest Test>
 void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool perspective,
-               Target& target, BandCounters& k) {
+               Target& target, BandCounters& k, DeferredColumns& columns) {
   using Store = DepthStore<Format>;
   // Set up the triangle once: edge functions, top-left fill-rule biases, 1 / area, corners.
   Edges edges;
@@ -298,7 +342,8 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
   // Draw the fragments: directly, or (a large triangle without a depth test) deferred to the
   // band's resolve.
   const bool defer = Test == DepthTest::always &&
-                     int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) >= kDeferArea;
+                     int64_t(t.max_x - t.min_x + 1) * int64_t(t.max_y - t.min_y + 1) >=
+                         (t.front_facing ? kDeferAreaFront : kDeferAreaBack);
   if (!defer) {
     scan(direct);
   } else {
@@ -307,6 +352,7 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
     // [near, far] clip unless every vertex is inside with a margin: the edge-function weights
     // are >= 0 and sum to 1 within 4 float ulps, so z then stays in [0, 1].
     k.deferred = true;
+    columns.add(y0, y1, t.min_x, t.max_x);
     const uint32_t deferred_index = kDeferred | index;
     const bool clip_each = Inside != InsideTest::edge_function ||
                            !(std::min({t.z[0], t.z[1], t.z[2]}) >= 0.0f &&
@@ -330,7 +376,8 @@ void draw_rows(const ScreenTriangle& t, uint32_t index, int y0, int y1, bool per
   k.covered += covered;
 }
 
-using DrawFunction = void (*)(const ScreenTriangle&, uint32_t, int, int, bool, Target&, BandCounters&);
+using DrawFunction = void (*)(const ScreenTriangle&, uint32_t, int, int, bool, Target&, BandCounters&,
+                             DeferredColumns&);
 
 template <InsideTest Inside, DepthTest Test>
 DrawFunction pick_format(DepthFormat f) {
@@ -352,8 +399,8 @@ DrawFunction pick(const RasterOptions& o) {
               : pick_format<InsideTest::barycentric, DepthTest::always>(o.depth);
 }
 
-using ResolveFunction = void (*)(const ScreenTriangles&, bool, int, int, int, uint32_t*,
-                                 Vec2*, float*);
+using ResolveFunction = void (*)(const ScreenTriangles&, bool, int, int, const DeferredColumns&, int,
+                                 uint32_t*, Vec2*, float*);
 
 template <InsideTest Inside>
 ResolveFunction pick_resolve_format(DepthFormat f) {
@@ -473,6 +520,8 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
     // entries of `counters` share a cache line, and the two threads draw neighbouring
     // bands, so adding to them per triangle bounced the line between the cores.
     BandCounters band_counters;
+    DeferredColumns columns;
+    columns.clear();
     constexpr size_t kAhead = 8;
     for (size_t k = 0; k < list.size(); ++k) {
       if (k + kAhead < list.size()) {
@@ -483,11 +532,11 @@ void rasterize(const ScreenGeometry& geometry, const RasterOptions& options, Fra
       }
       const ScreenTriangle& t = triangles[list[k]];
       draw(t, list[k], std::max(band_y0, t.min_y), std::min(band_y1, t.max_y), perspective, local,
-           band_counters);
+           band_counters, columns);
     }
     counters[size_t(b)] = band_counters;
     if (band_counters.deferred)
-      resolve(triangles, perspective, band_y0, band_y1, w, local.ids, local.bary, local.depth);
+      resolve(triangles, perspective, band_y0, band_y1, columns, w, local.ids, local.bary, local.depth);
     if (options.band_done) options.band_done(band_y0, band_y1);
   }
 
