@@ -23,23 +23,7 @@ inline Table under_test() { return require_table(table(implementation_under_test
 
 inline Table reference() { return require_table(table("reference")); }
 
-inline std::string text(float f) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.7g", double(f));
-  return s;
-}
-
-inline std::string text(Vec3 v) {
-  char s[96];
-  std::snprintf(s, sizeof s, "(%.7g %.7g %.7g)", double(v.x), double(v.y), double(v.z));
-  return s;
-}
-
-inline std::string text(Vec2 v) {
-  char s[64];
-  std::snprintf(s, sizeof s, "(%.7g %.7g)", double(v.x), double(v.y));
-  return s;
-}
+using labs::text;  // lab_test_support.h: 7 significant digits
 
 inline std::string text(Wrap w) { return w == Wrap::repeat ? "repeat" : "clamp"; }
 

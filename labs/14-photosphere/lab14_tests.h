@@ -28,23 +28,7 @@ inline Table reference() { return require_table(table("reference")); }
 
 inline constexpr double kPi = 3.14159265358979323846;
 
-inline std::string text(float f) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%.7g", double(f));
-  return s;
-}
-
-inline std::string text(Vec3 v) {
-  char s[96];
-  std::snprintf(s, sizeof s, "(%.7g %.7g %.7g)", double(v.x), double(v.y), double(v.z));
-  return s;
-}
-
-inline std::string text(Vec2 v) {
-  char s[64];
-  std::snprintf(s, sizeof s, "(%.7g %.7g)", double(v.x), double(v.y));
-  return s;
-}
+using labs::text;  // lab_test_support.h: 7 significant digits
 
 // |a - b| <= tolerance in every component (false for NaNs).
 inline bool near(float a, float b, float tolerance = 1e-6f) { return std::abs(a - b) <= tolerance; }
