@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <tuple>
 
 
 namespace rlab::simp {
@@ -363,144 +364,10 @@ struct Simplifier {
   }
 };
 
-}  // namespace
-
-Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& options, const std::vector<int>* triangle_material) {
-  if (Status st = check_input(mesh, options, triangle_material); !st) return make_error(st.error());
-  SimplifiedMesh out;
-  size_t n_in = mesh.indices.size() / 3;
-  out.triangles_in = n_in;
-  Aabb box;
-  for (const Vec3& v : mesh.positions) box.extend(v);
-  out.diagonal = glm::length(box.hi - box.lo);
-
-  Simplifier S;
-  // Weld bit-identical positions (-0 counts as +0): sort the vertices by their bits, then
-  // number the positions in the order of their first vertex, so positions keep the input's
-  // locality (the order of the vertex array, which follows the triangles in a mesh made for
-  // rendering); numbered by coordinate, every pass over the triangles would miss the cache.
-  std::vector<uint32_t> wedge_pos(mesh.positions.size());
-  {
-    size_t nv = mesh.positions.size();
-    std::vector<std::array<uint32_t, 4>> keys(nv);  // x, y, z bits, vertex
-    for (size_t i = 0; i < nv; ++i) {
-      Vec3 v = mesh.positions[i] + Vec3(0.0f);
-      std::memcpy(keys[i].data(), &v, sizeof v);
-      keys[i][3] = uint32_t(i);
-    }
-    std::sort(keys.begin(), keys.end());
-    std::vector<uint32_t> first(nv);  // each vertex's group's first (lowest) vertex
-    for (size_t i = 0, g = 0; i < nv; ++i) {
-      if (i == 0 || std::memcmp(keys[i].data(), keys[i - 1].data(), 12) != 0) g = keys[i][3];
-      first[keys[i][3]] = uint32_t(g);
-    }
-    S.vx.reserve(nv);
-    for (size_t i = 0; i < nv; ++i) {
-      if (first[i] == i) {
-        wedge_pos[i] = uint32_t(S.vx.size());
-        S.vx.emplace_back();
-        S.vx.back().pos = glm::dvec3(mesh.positions[i] + Vec3(0.0f));
-        if (!mesh.normals.empty()) S.vx.back().normal = mesh.normals[i];
-      } else {
-        wedge_pos[i] = wedge_pos[first[i]];
-      }
-    }
-  }
-  size_t np = S.vx.size();
-  S.normal = mesh.normals;
-  S.normal_weight = mesh.normals.empty() ? 0.0 : options.normal_weight;
-  S.uv = mesh.uvs;
-  std::vector<int> material;
-  material.reserve(n_in);
-  S.cor.reserve(3 * n_in);
-  out.source_triangle.reserve(n_in);
-  for (size_t t = 0; t < n_in; ++t) {
-    uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-    uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
-    if (a == b || b == c || c == a) {
-      ++out.dropped_degenerate;
-      continue;
-    }
-    S.cor.insert(S.cor.end(), {{a, w[0]}, {b, w[1]}, {c, w[2]}});
-    out.source_triangle.push_back(uint32_t(t));
-    material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
-  }
-  uint32_t nt = uint32_t(S.cor.size() / 3);
-  S.alive_count = nt;
-  S.version.assign(np, 0);
-  S.mark.assign(np, 0);
-  S.merged_into.resize(np);
-  for (uint32_t v = 0; v < np; ++v) S.merged_into[v] = v;
-  // The triangles at each position (a counting sort, in triangle order); room for the merged
-  // lists the collapses append.
-  for (uint32_t c = 0; c < 3 * nt; ++c) ++S.vx[S.cor[c].p].adj_count;
-  for (uint32_t v = 0, sum = 0; v < np; ++v) S.vx[v].adj_begin = sum, sum += S.vx[v].adj_count, S.vx[v].adj_count = 0;
-  S.adj.reserve(6 * size_t(nt) + 64);
-  S.adj.resize(3 * size_t(nt));
-  for (uint32_t c = 0; c < 3 * nt; ++c) {
-    Simplifier::Vertex& v = S.vx[S.cor[c].p];
-    S.adj[v.adj_begin + v.adj_count++] = c / 3;
-  }
-  S.source_normal.resize(nt);
-  for (uint32_t t = 0; t < nt; ++t) {
-    glm::dvec3 q[3] = {S.vx[S.cor[3 * t].p].pos, S.vx[S.cor[3 * t + 1].p].pos, S.vx[S.cor[3 * t + 2].p].pos};
-    glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
-    double len = glm::length(n);
-    S.source_normal[t] = len > 0 ? n / len : glm::dvec3(0.0);
-    Quadric fq = triangle_quadric(Vec3(q[0]), Vec3(q[1]), Vec3(q[2]));
-    for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
-  }
-  // Edges: each found once, from the lowest-numbered triangle on it, by walking the triangles
-  // at one end for those that also hold the other.
-  std::vector<uint32_t> border_count(np, 0);
-  std::vector<uint8_t> nonmanifold(np, 0);
-  std::vector<uint32_t> on_edge;
-  for (uint32_t t = 0; t < nt; ++t)
-    for (int i = 0; i < 3; ++i) {
-      uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
-      on_edge.clear();
-      bool first = true;
-      for (uint32_t j = 0; j < S.vx[a].adj_count; ++j) {
-        uint32_t u = S.adj[S.vx[a].adj_begin + j];
-        if (S.has(u, b)) {
-          on_edge.push_back(u);
-          first &= u >= t;
-        }
-      }
-      if (!first) continue;
-      bool border = false;
-      if (on_edge.size() >= 3) {
-        ++out.nonmanifold_edges;
-        nonmanifold[a] = nonmanifold[b] = 1;
-      } else if (on_edge.size() == 1) {
-        border = true;
-      } else {
-        uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
-        int j = S.cor[3 * u].p == a ? 0 : S.cor[3 * u + 1].p == a ? 1 : 2;
-        // Consistently wound neighbours run the edge in opposite directions: b -> a in u.
-        bool opposite = S.cor[3 * u + (j + 2) % 3].p == b;
-        int jb = opposite ? (j + 2) % 3 : (j + 1) % 3;
-        border = !opposite || S.cor[3 * u + j].w != S.cor[3 * t + i].w || S.cor[3 * u + jb].w != S.cor[3 * t + (i + 1) % 3].w ||
-                 material[u] != material[t];
-      }
-      if (border) {
-        for (uint32_t u : on_edge) {
-          Quadric bq = boundary_quadric(Vec3(S.vx[a].pos), Vec3(S.vx[b].pos), Vec3(S.source_normal[u]), options.boundary_weight);
-          S.vx[a].quadric += bq;
-          S.vx[b].quadric += bq;
-        }
-        for (auto [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
-          if (border_count[v] < 2) S.vx[v].border_nbr[border_count[v]] = w;
-          ++border_count[v];
-        }
-      }
-      S.heap.v.push_back({0.0f, a, b, 0});  // evaluated once the kinds are known
-    }
-  for (uint32_t v = 0; v < np; ++v) {
-    if (nonmanifold[v] || (border_count[v] != 0 && border_count[v] != 2)) S.vx[v].kind = Kind::locked;
-    else if (border_count[v] == 2) S.vx[v].kind = Kind::border;
-    out.locked_positions += S.vx[v].kind == Kind::locked;
-  }
+// The classic order (G&H sec. 5): one global min-heap of every edge's cheapest candidate, lazy
+// invalidation. Returns the largest error of the collapses done.
+double collapse_by_heap(Simplifier& S, size_t target, double max_cost, size_t& collapses) {
+  double worst = 0;
   for (HeapEntry& h : S.heap.v) {
     Candidate c[3];
     int n = S.candidates(h.a, h.b, c);
@@ -508,13 +375,6 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   }
   std::erase_if(S.heap.v, [](const HeapEntry& h) { return h.cost == INFINITY; });  // neither end may move
   S.heap.build();
-
-  // The stops.
-  size_t target = 0;
-  if (options.ratio) target = std::max<size_t>(1, size_t(std::llround(*options.ratio * double(n_in))));
-  if (options.target_triangles) target = std::max(target, *options.target_triangles);
-  double max_cost = options.max_error ? std::pow(*options.max_error * out.diagonal, 2) : INFINITY;
-  double worst = 0;
   while (!S.heap.empty() && S.alive_count > target) {
     const HeapEntry h = S.heap.top();  // stays on top until decided (collapse() leaves the heap alone)
     // Lazy invalidation: an entry whose endpoints changed since it was pushed (a version moved
@@ -549,7 +409,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     if (c[option].error > max_cost) break;  // (nearly: the order includes the normal penalty)
     if (S.collapse(a, b, c[option])) {
       S.heap.pop();
-      ++out.collapses;
+      ++collapses;
       worst = std::max(worst, c[option].error);
     } else if (option + 1 < n) {  // the next candidate of this edge, at its own cost
       S.heap.replace_top({float(c[option + 1].cost), a, b, stamp << 2 | uint32_t(option + 1)});
@@ -557,6 +417,277 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       S.heap.pop();
     }
   }
+  return worst;
+}
+
+// The same greedy order by passes (the scheme of meshoptimizer's meshopt_simplify, Kapoulkine,
+// meshoptimizer/src/simplifier.cpp): each pass evaluates every live edge once, sorts the
+// candidates by cost and collapses them cheapest first, skipping any edge with an end already
+// touched in this pass. A candidate whose ends are untouched is exactly up to date (its cost
+// reads only its two positions: quadrics, places, kinds, border neighbours, normals), so no
+// collapse is ever made on a stale cost, as with the heap; what differs is only that the new
+// edges a collapse makes wait for the next pass. To stay close to the heap's order a pass
+// ends at 1.5 times the cost of the candidate that would reach the target were every
+// collapse possible (once a sixth of the triangles to remove are gone: a pass always makes
+// progress). Flat arrays, sequential sweeps and one radix sort per pass instead of a heap
+// sifted on every stale entry: about 3x faster on the course meshes (docs/simplify.md).
+double collapse_by_passes(Simplifier& S, size_t target, double max_cost, size_t& collapses) {
+  struct Entry {
+    float cost;
+    uint32_t a, b;
+  };
+  std::vector<Entry> entries;
+  std::vector<uint32_t> order, tmp, touched;
+  std::vector<uint8_t> locked(S.vx.size(), 0);
+  std::vector<uint32_t> hist(2048);
+  size_t nt = S.cor.size() / 3;
+  double worst = 0;
+  while (S.alive_count > target) {
+    // Every live edge once: an interior edge from its triangle where it runs from the lower
+    // position to the higher (its other triangle runs it the other way); a border edge from
+    // each of its triangles (a duplicate is skipped below once either end is touched).
+    entries.clear();
+    for (size_t t = 0; t < nt; ++t) {
+      if (!S.alive(uint32_t(t))) continue;
+      for (int i = 0; i < 3; ++i) {
+        uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
+        if (a > b && !S.is_border_edge(a, b)) continue;
+        if (S.vx[a].kind == Kind::locked && S.vx[b].kind == Kind::locked) continue;
+        Candidate c[3];
+        if (S.candidates(a, b, c) == 0) continue;
+        entries.push_back({float(c[0].cost), a, b});
+      }
+    }
+    if (entries.empty()) break;
+    // Sort by cost: LSD radix sort on the float's bits (non-negative floats order as their
+    // bits do), 11 bits a digit.
+    size_t n = entries.size();
+    order.resize(n), tmp.resize(n);
+    for (uint32_t i = 0; i < n; ++i) order[i] = i;
+    for (int shift = 0; shift < 33; shift += 11) {
+      std::fill(hist.begin(), hist.end(), 0u);
+      auto digit = [&](uint32_t i) {
+        uint32_t bits;
+        std::memcpy(&bits, &entries[i].cost, 4);
+        return (bits >> shift) & 2047u;
+      };
+      for (uint32_t i : order) ++hist[digit(i)];
+      for (uint32_t d = 0, sum = 0; d < 2048; ++d) std::swap(hist[d], sum), sum += hist[d];
+      for (uint32_t i : order) tmp[hist[digit(i)]++] = i;
+      std::swap(order, tmp);
+    }
+    size_t to_remove = S.alive_count - target, removed = 0;
+    size_t edge_goal = to_remove / 2;  // most collapses remove two triangles
+    float cost_goal = edge_goal < n ? 1.5f * entries[order[edge_goal]].cost : INFINITY;
+    size_t done = 0;
+    for (uint32_t i : order) {
+      const Entry& e = entries[i];
+      if (S.alive_count <= target) break;
+      if (e.cost > cost_goal && removed > to_remove / 6) break;
+      if (locked[e.a] || locked[e.b]) continue;
+      Candidate c[3];
+      int m = S.candidates(e.a, e.b, c);  // as evaluated above: both ends are untouched
+      for (int o = 0; o < m; ++o) {
+        if (c[o].error > max_cost) continue;
+        if (o > 0 && float(c[o].cost) > cost_goal) break;  // a later option waits for its turn
+        size_t before = S.alive_count;
+        if (!S.collapse(e.a, e.b, c[o])) continue;
+        removed += before - S.alive_count;
+        worst = std::max(worst, c[o].error);
+        ++collapses, ++done;
+        locked[e.a] = locked[e.b] = 1;
+        touched.push_back(e.a), touched.push_back(e.b);
+        break;
+      }
+    }
+    for (uint32_t v : touched) locked[v] = 0;
+    touched.clear();
+    if (done == 0) break;
+  }
+  return worst;
+}
+
+}  // namespace
+
+Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& options, const std::vector<int>* triangle_material) {
+  if (Status st = check_input(mesh, options, triangle_material); !st) return make_error(st.error());
+  SimplifiedMesh out;
+  size_t n_in = mesh.indices.size() / 3;
+  out.triangles_in = n_in;
+  Aabb box;
+  for (const Vec3& v : mesh.positions) box.extend(v);
+  out.diagonal = glm::length(box.hi - box.lo);
+
+  Simplifier S;
+  // Weld bit-identical positions (-0 counts as +0) and number them in Morton order (the
+  // Z-order curve through the bounding box, 10 bits an axis; the vertices sorted by code,
+  // then by their bits, so equal positions are neighbours): positions near in space are near
+  // in memory, and so are the triangles, sorted below by their first position. Every sweep
+  // and every collapse reads the positions around one place; in the input's order (the
+  // bunny's triangles span ~4000 vertices on average) nearly every read missed the cache.
+  std::vector<uint32_t> wedge_pos(mesh.positions.size());
+  {
+    size_t nv = mesh.positions.size();
+    struct Key {
+      uint32_t morton, x, y, z, vertex;
+      bool operator<(const Key& o) const {
+        return std::tie(morton, x, y, z, vertex) < std::tie(o.morton, o.x, o.y, o.z, o.vertex);
+      }
+    };
+    auto spread = [](uint32_t v) {  // 10 bits to every third bit
+      v &= 1023u;
+      v = (v | (v << 16)) & 0x030000FFu;
+      v = (v | (v << 8)) & 0x0300F00Fu;
+      v = (v | (v << 4)) & 0x030C30C3u;
+      v = (v | (v << 2)) & 0x09249249u;
+      return v;
+    };
+    Vec3 extent = box.hi - box.lo;
+    float scale = 1023.0f / std::max({extent.x, extent.y, extent.z, 1e-30f});
+    std::vector<Key> keys(nv);
+    for (size_t i = 0; i < nv; ++i) {
+      Vec3 v = mesh.positions[i] + Vec3(0.0f);
+      glm::uvec3 cell = glm::uvec3(glm::clamp((v - box.lo) * scale, Vec3(0.0f), Vec3(1023.0f)));
+      Key& k = keys[i];
+      k.morton = spread(cell.x) | spread(cell.y) << 1 | spread(cell.z) << 2;
+      std::memcpy(&k.x, &v, sizeof v);
+      k.vertex = uint32_t(i);
+    }
+    std::sort(keys.begin(), keys.end());
+    S.vx.reserve(nv);
+    for (size_t i = 0; i < nv; ++i) {
+      const Key& k = keys[i];
+      if (i == 0 || std::memcmp(&k.x, &keys[i - 1].x, 12) != 0) {
+        S.vx.emplace_back();
+        S.vx.back().pos = glm::dvec3(mesh.positions[k.vertex] + Vec3(0.0f));
+        if (!mesh.normals.empty()) S.vx.back().normal = mesh.normals[k.vertex];  // the lowest vertex's
+      }
+      wedge_pos[k.vertex] = uint32_t(S.vx.size() - 1);
+    }
+  }
+  size_t np = S.vx.size();
+  S.normal = mesh.normals;
+  S.normal_weight = mesh.normals.empty() ? 0.0 : options.normal_weight;
+  S.uv = mesh.uvs;
+  std::vector<int> material;
+  material.reserve(n_in);
+  S.cor.reserve(3 * n_in);
+  out.source_triangle.reserve(n_in);
+  // The triangles in the order of their lowest position (stable: input order among equals);
+  // source_triangle maps them back, and the output lists them in input order again.
+  std::vector<std::pair<uint32_t, uint32_t>> tri_order;  // (lowest position, input triangle)
+  tri_order.reserve(n_in);
+  for (size_t t = 0; t < n_in; ++t) {
+    uint32_t a = wedge_pos[mesh.indices[3 * t]], b = wedge_pos[mesh.indices[3 * t + 1]], c = wedge_pos[mesh.indices[3 * t + 2]];
+    if (a == b || b == c || c == a) {
+      ++out.dropped_degenerate;
+      continue;
+    }
+    tri_order.push_back({std::min({a, b, c}), uint32_t(t)});
+  }
+  std::sort(tri_order.begin(), tri_order.end());
+  for (auto [lowest, t] : tri_order) {
+    uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
+    uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
+    S.cor.insert(S.cor.end(), {{a, w[0]}, {b, w[1]}, {c, w[2]}});
+    out.source_triangle.push_back(uint32_t(t));
+    material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
+  }
+  uint32_t nt = uint32_t(S.cor.size() / 3);
+  S.alive_count = nt;
+  S.version.assign(np, 0);
+  S.mark.assign(np, 0);
+  S.merged_into.resize(np);
+  for (uint32_t v = 0; v < np; ++v) S.merged_into[v] = v;
+  // The triangles at each position (a counting sort, in triangle order); room for the merged
+  // lists the collapses append.
+  for (uint32_t c = 0; c < 3 * nt; ++c) ++S.vx[S.cor[c].p].adj_count;
+  for (uint32_t v = 0, sum = 0; v < np; ++v) S.vx[v].adj_begin = sum, sum += S.vx[v].adj_count, S.vx[v].adj_count = 0;
+  S.adj.reserve(6 * size_t(nt) + 64);
+  S.adj.resize(3 * size_t(nt));
+  for (uint32_t c = 0; c < 3 * nt; ++c) {
+    Simplifier::Vertex& v = S.vx[S.cor[c].p];
+    S.adj[v.adj_begin + v.adj_count++] = c / 3;
+  }
+  S.source_normal.resize(nt);
+  for (uint32_t t = 0; t < nt; ++t) {
+    glm::dvec3 q[3] = {S.vx[S.cor[3 * t].p].pos, S.vx[S.cor[3 * t + 1].p].pos, S.vx[S.cor[3 * t + 2].p].pos};
+    glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
+    double len = glm::length(n);
+    S.source_normal[t] = len > 0 ? n / len : glm::dvec3(0.0);
+    Quadric fq = triangle_quadric(Vec3(q[0]), Vec3(q[1]), Vec3(q[2]));
+    for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
+  }
+  // Edges: each found once, from the lowest-numbered triangle on it. The triangles on (a, b)
+  // are those running it a -> b or b -> a: found in the half-edges out of a and out of b,
+  // kept per position in one flat array (target position, triangle), 8 bytes an entry, so
+  // the search reads two short contiguous lists instead of every triangle at a.
+  std::vector<uint32_t> border_count(np, 0);
+  std::vector<uint8_t> nonmanifold(np, 0);
+  std::vector<uint32_t> on_edge;
+  std::vector<std::pair<uint32_t, uint32_t>> half_edges(3 * size_t(nt));  // by position, as adj
+  for (uint32_t v = 0; v < np; ++v)
+    for (uint32_t j = 0; j < S.vx[v].adj_count; ++j) {
+      uint32_t u = S.adj[S.vx[v].adj_begin + j];
+      int k = S.cor[3 * u].p == v ? 0 : S.cor[3 * u + 1].p == v ? 1 : 2;
+      half_edges[S.vx[v].adj_begin + j] = {S.cor[3 * u + (k + 1) % 3].p, u};
+    }
+  for (uint32_t t = 0; t < nt; ++t)
+    for (int i = 0; i < 3; ++i) {
+      uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
+      on_edge.clear();
+      bool first = true;
+      for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}})
+        for (uint32_t j = 0; j < S.vx[from].adj_count; ++j) {
+          auto [target, u] = half_edges[S.vx[from].adj_begin + j];
+          if (target == to) {
+            on_edge.push_back(u);
+            first &= u >= t;
+          }
+        }
+      if (!first) continue;
+      std::sort(on_edge.begin(), on_edge.end());  // in triangle order, as the quadrics are summed
+      bool border = false;
+      if (on_edge.size() >= 3) {
+        ++out.nonmanifold_edges;
+        nonmanifold[a] = nonmanifold[b] = 1;
+      } else if (on_edge.size() == 1) {
+        border = true;
+      } else {
+        uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
+        int j = S.cor[3 * u].p == a ? 0 : S.cor[3 * u + 1].p == a ? 1 : 2;
+        // Consistently wound neighbours run the edge in opposite directions: b -> a in u.
+        bool opposite = S.cor[3 * u + (j + 2) % 3].p == b;
+        int jb = opposite ? (j + 2) % 3 : (j + 1) % 3;
+        border = !opposite || S.cor[3 * u + j].w != S.cor[3 * t + i].w || S.cor[3 * u + jb].w != S.cor[3 * t + (i + 1) % 3].w ||
+                 material[u] != material[t];
+      }
+      if (border) {
+        for (uint32_t u : on_edge) {
+          Quadric bq = boundary_quadric(Vec3(S.vx[a].pos), Vec3(S.vx[b].pos), Vec3(S.source_normal[u]), options.boundary_weight);
+          S.vx[a].quadric += bq;
+          S.vx[b].quadric += bq;
+        }
+        for (auto [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
+          if (border_count[v] < 2) S.vx[v].border_nbr[border_count[v]] = w;
+          ++border_count[v];
+        }
+      }
+      S.heap.v.push_back({0.0f, a, b, 0});  // evaluated once the kinds are known
+    }
+  for (uint32_t v = 0; v < np; ++v) {
+    if (nonmanifold[v] || (border_count[v] != 0 && border_count[v] != 2)) S.vx[v].kind = Kind::locked;
+    else if (border_count[v] == 2) S.vx[v].kind = Kind::border;
+    out.locked_positions += S.vx[v].kind == Kind::locked;
+  }
+
+  // The stops.
+  size_t target = 0;
+  if (options.ratio) target = std::max<size_t>(1, size_t(std::llround(*options.ratio * double(n_in))));
+  if (options.target_triangles) target = std::max(target, *options.target_triangles);
+  double max_cost = options.max_error ? std::pow(*options.max_error * out.diagonal, 2) : INFINITY;
+  double worst = options.order == CollapseOrder::heap ? collapse_by_heap(S, target, max_cost, out.collapses)
+                                                      : collapse_by_passes(S, target, max_cost, out.collapses);
   out.error = out.diagonal > 0 ? std::sqrt(worst) / out.diagonal : 0.0;
 
   // The output: live triangles in input order, used wedges renumbered in order of use.
@@ -564,9 +695,11 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   out.mesh.material = mesh.material;
   out.mesh.model = mesh.model;
   std::vector<uint32_t> remap(mesh.positions.size(), kNone);
-  std::vector<uint32_t> source;
-  for (uint32_t t = 0; t < nt; ++t) {
-    if (!S.alive(t)) continue;
+  std::vector<uint32_t> source, live;
+  for (uint32_t t = 0; t < nt; ++t)
+    if (S.alive(t)) live.push_back(t);
+  std::sort(live.begin(), live.end(), [&](uint32_t x, uint32_t y) { return out.source_triangle[x] < out.source_triangle[y]; });
+  for (uint32_t t : live) {
     for (int i = 0; i < 3; ++i) {
       uint32_t w = S.cor[3 * t + i].w;
       if (remap[w] == kNone) {

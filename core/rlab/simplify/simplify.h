@@ -62,6 +62,12 @@ namespace rlab::simp {
 // suzanne), so a level is shaded as its own file would be.
 enum class NormalMode { automatic, keep, recompute };
 
+// The order of the collapses: both cheapest first on up-to-date costs. heap: one global
+// min-heap with lazy invalidation (G&H's own loop, the readable one); passes: the edges
+// evaluated and sorted once per pass, the non-overlapping cheapest collapsed (meshoptimizer's
+// scheme, about 3x faster, a slightly different order; simplify.cpp).
+enum class CollapseOrder { passes, heap };
+
 struct SimplifyOptions {
   // The stops; at least one must be given, the first reached ends the simplification.
   std::optional<double> ratio;              // target triangles = ratio * input, in (0, 1]
@@ -72,6 +78,7 @@ struct SimplifyOptions {
   // across a change of normal collapse late (0: geometry only; ignored without normals).
   double normal_weight = 0.05;
   NormalMode normals = NormalMode::automatic;
+  CollapseOrder order = CollapseOrder::passes;
 };
 
 struct SimplifiedMesh {
