@@ -18,6 +18,7 @@
 using namespace rlab;
 using rlab::simp::Quadric;
 using rlab::simp::SimplifyOptions;
+using rlab::simp::CollapseOrder;
 using rlab::simp::closest_point_on_triangle;
 using rlab::simp::merge_meshes;
 using rlab::simp::mesh_distance;
@@ -156,12 +157,15 @@ TEST_CASE("a subdivided cube keeps its 8 corners exactly") {
   CHECK(coarse->mesh.indices.size() / 3 <= 44);
 }
 
-TEST_CASE("a closed sphere at 25 % and 10 %: no flipped or degenerate triangle, on target") {
+TEST_CASE("a closed sphere at 25 % and 10 %: no flipped or degenerate triangle, on target, both orders") {
   Mesh m = closed_sphere(64, 32);  // 64 * 2 * 31 = 3968 triangles
   size_t n = m.indices.size() / 3;
+  for (CollapseOrder order : {CollapseOrder::passes, CollapseOrder::heap})
   for (double ratio : {0.25, 0.1}) {
     SimplifyOptions o;
     o.ratio = ratio;
+    o.order = order;
+    INFO("order " << (order == CollapseOrder::heap ? "heap" : "passes"));
     auto s = simplify(m, o);
     REQUIRE(s);
     size_t out = s->mesh.indices.size() / 3;
@@ -186,6 +190,33 @@ TEST_CASE("a closed sphere at 25 % and 10 %: no flipped or degenerate triangle, 
     CHECK(s->error > 0.25 * h);
     CHECK(s->error < 4.0 * h);
     CHECK(d->mean < d->hausdorff);
+  }
+}
+
+TEST_CASE("collapse by passes against the heap (the readable order): same counts, measured error within 1.5x") {
+  // The passes collapse the same edges cheapest first, on up-to-date costs, in a coarser
+  // order: the measured Hausdorff distance to the input (a second algorithm, sampled) stays
+  // near the heap's at every level.
+  Mesh m = closed_sphere(48, 24);
+  m.positions[5] *= 1.2f;  // a bump: an error that is not spread evenly
+  for (double ratio : {0.5, 0.25, 0.1}) {
+    SimplifyOptions o;
+    o.ratio = ratio;
+    o.order = CollapseOrder::heap;
+    auto heap = simplify(m, o);
+    o.order = CollapseOrder::passes;
+    auto passes = simplify(m, o);
+    REQUIRE(heap);
+    REQUIRE(passes);
+    size_t a = heap->mesh.indices.size() / 3, b = passes->mesh.indices.size() / 3;
+    CHECK(a + 4 >= b);
+    CHECK(b + 4 >= a);
+    auto dh = mesh_distance(m, heap->mesh, 5000), dp = mesh_distance(m, passes->mesh, 5000);
+    REQUIRE(dh);
+    REQUIRE(dp);
+    INFO("ratio " << ratio << ": Hausdorff heap " << dh->hausdorff << ", passes " << dp->hausdorff);
+    CHECK(dp->hausdorff <= 1.5 * dh->hausdorff + 1e-6);
+    CHECK(dp->mean <= 1.5 * dh->mean + 1e-6);
   }
 }
 

@@ -7,7 +7,6 @@
 #include <array>
 #include <cmath>
 #include <cstring>
-#include <tuple>
 
 
 namespace rlab::simp {
@@ -528,12 +527,6 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   std::vector<uint32_t> wedge_pos(mesh.positions.size());
   {
     size_t nv = mesh.positions.size();
-    struct Key {
-      uint32_t morton, x, y, z, vertex;
-      bool operator<(const Key& o) const {
-        return std::tie(morton, x, y, z, vertex) < std::tie(o.morton, o.x, o.y, o.z, o.vertex);
-      }
-    };
     auto spread = [](uint32_t v) {  // 10 bits to every third bit
       v &= 1023u;
       v = (v | (v << 16)) & 0x030000FFu;
@@ -544,25 +537,36 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     };
     Vec3 extent = box.hi - box.lo;
     float scale = 1023.0f / std::max({extent.x, extent.y, extent.z, 1e-30f});
-    std::vector<Key> keys(nv);
+    // Sorted as 64-bit keys (code, vertex); then each run of one code (a few vertices) by the
+    // position's bits, so equal positions are neighbours (and stay in vertex order).
+    std::vector<uint64_t> keys(nv);
+    std::vector<Vec3> p(nv);
     for (size_t i = 0; i < nv; ++i) {
-      Vec3 v = mesh.positions[i] + Vec3(0.0f);
-      glm::uvec3 cell = glm::uvec3(glm::clamp((v - box.lo) * scale, Vec3(0.0f), Vec3(1023.0f)));
-      Key& k = keys[i];
-      k.morton = spread(cell.x) | spread(cell.y) << 1 | spread(cell.z) << 2;
-      std::memcpy(&k.x, &v, sizeof v);
-      k.vertex = uint32_t(i);
+      p[i] = mesh.positions[i] + Vec3(0.0f);
+      glm::uvec3 cell = glm::uvec3(glm::clamp((p[i] - box.lo) * scale, Vec3(0.0f), Vec3(1023.0f)));
+      uint64_t morton = spread(cell.x) | spread(cell.y) << 1 | spread(cell.z) << 2;
+      keys[i] = morton << 32 | i;
     }
     std::sort(keys.begin(), keys.end());
+    auto bits = [&](uint64_t k) {
+      std::array<uint32_t, 3> b;
+      std::memcpy(b.data(), &p[uint32_t(k)], 12);
+      return b;
+    };
+    for (size_t i = 0, j; i < nv; i = j) {
+      for (j = i + 1; j < nv && keys[j] >> 32 == keys[i] >> 32;) ++j;
+      if (j - i > 1)
+        std::stable_sort(keys.begin() + long(i), keys.begin() + long(j), [&](uint64_t x, uint64_t y) { return bits(x) < bits(y); });
+    }
     S.vx.reserve(nv);
     for (size_t i = 0; i < nv; ++i) {
-      const Key& k = keys[i];
-      if (i == 0 || std::memcmp(&k.x, &keys[i - 1].x, 12) != 0) {
+      uint32_t v = uint32_t(keys[i]);
+      if (i == 0 || bits(keys[i]) != bits(keys[i - 1])) {
         S.vx.emplace_back();
-        S.vx.back().pos = glm::dvec3(mesh.positions[k.vertex] + Vec3(0.0f));
-        if (!mesh.normals.empty()) S.vx.back().normal = mesh.normals[k.vertex];  // the lowest vertex's
+        S.vx.back().pos = glm::dvec3(p[v]);
+        if (!mesh.normals.empty()) S.vx.back().normal = mesh.normals[v];  // the lowest vertex's
       }
-      wedge_pos[k.vertex] = uint32_t(S.vx.size() - 1);
+      wedge_pos[v] = uint32_t(S.vx.size() - 1);
     }
   }
   size_t np = S.vx.size();
@@ -585,7 +589,14 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     }
     tri_order.push_back({std::min({a, b, c}), uint32_t(t)});
   }
-  std::sort(tri_order.begin(), tri_order.end());
+  {  // a counting sort by the lowest position (stable)
+    std::vector<uint32_t> start(np + 1, 0);
+    for (auto [lowest, t] : tri_order) ++start[lowest + 1];
+    for (size_t v = 0; v < np; ++v) start[v + 1] += start[v];
+    std::vector<std::pair<uint32_t, uint32_t>> sorted(tri_order.size());
+    for (auto e : tri_order) sorted[start[e.first]++] = e;
+    tri_order = std::move(sorted);
+  }
   for (auto [lowest, t] : tri_order) {
     uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
     uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
@@ -605,8 +616,13 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   for (uint32_t v = 0, sum = 0; v < np; ++v) S.vx[v].adj_begin = sum, sum += S.vx[v].adj_count, S.vx[v].adj_count = 0;
   S.adj.reserve(6 * size_t(nt) + 64);
   S.adj.resize(3 * size_t(nt));
+  // Beside adj, for finding the edges below: the half-edges out of each position (the next
+  // corner's position, the triangle), 8 bytes an entry, so a search reads two short
+  // contiguous lists instead of every triangle at one end.
+  std::vector<std::pair<uint32_t, uint32_t>> half_edges(3 * size_t(nt));
   for (uint32_t c = 0; c < 3 * nt; ++c) {
     Simplifier::Vertex& v = S.vx[S.cor[c].p];
+    half_edges[v.adj_begin + v.adj_count] = {S.cor[c % 3 == 2 ? c - 2 : c + 1].p, c / 3};
     S.adj[v.adj_begin + v.adj_count++] = c / 3;
   }
   S.source_normal.resize(nt);
@@ -619,19 +635,12 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
   }
   // Edges: each found once, from the lowest-numbered triangle on it. The triangles on (a, b)
-  // are those running it a -> b or b -> a: found in the half-edges out of a and out of b,
-  // kept per position in one flat array (target position, triangle), 8 bytes an entry, so
-  // the search reads two short contiguous lists instead of every triangle at a.
+  // are those running it a -> b or b -> a: found in the half-edges out of a and out of b.
   std::vector<uint32_t> border_count(np, 0);
   std::vector<uint8_t> nonmanifold(np, 0);
   std::vector<uint32_t> on_edge;
-  std::vector<std::pair<uint32_t, uint32_t>> half_edges(3 * size_t(nt));  // by position, as adj
-  for (uint32_t v = 0; v < np; ++v)
-    for (uint32_t j = 0; j < S.vx[v].adj_count; ++j) {
-      uint32_t u = S.adj[S.vx[v].adj_begin + j];
-      int k = S.cor[3 * u].p == v ? 0 : S.cor[3 * u + 1].p == v ? 1 : 2;
-      half_edges[S.vx[v].adj_begin + j] = {S.cor[3 * u + (k + 1) % 3].p, u};
-    }
+  const bool heap_order = options.order == CollapseOrder::heap;
+  if (heap_order) S.heap.v.reserve(3 * size_t(nt) / 2 + 16);
   for (uint32_t t = 0; t < nt; ++t)
     for (int i = 0; i < 3; ++i) {
       uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
@@ -673,7 +682,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
           ++border_count[v];
         }
       }
-      S.heap.v.push_back({0.0f, a, b, 0});  // evaluated once the kinds are known
+      if (heap_order) S.heap.v.push_back({0.0f, a, b, 0});  // evaluated once the kinds are known
     }
   for (uint32_t v = 0; v < np; ++v) {
     if (nonmanifold[v] || (border_count[v] != 0 && border_count[v] != 2)) S.vx[v].kind = Kind::locked;
