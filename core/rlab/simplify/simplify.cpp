@@ -125,7 +125,6 @@ struct Simplifier {
   // position's fields share 2 or 3 cache lines instead of 7 separate arrays).
   struct Vertex {
     Quadric quadric;
-    glm::dvec3 pos;
     uint32_t adj_begin = 0, adj_count = 0;  // its triangles: adj[adj_begin, + adj_count), dead ones included until walked
     std::array<uint32_t, 2> border_nbr{kNone, kNone};  // border vertices: the two border neighbours
     Kind kind = Kind::interior;
@@ -133,6 +132,9 @@ struct Simplifier {
   };
   double normal_weight = 0;
   std::vector<Vertex> vx;
+  // Apart, as a flip check reads them for every corner around a collapse: 24 bytes a
+  // position, neighbours (Morton order) mostly in one cache line.
+  std::vector<glm::dvec3> pos;
   // Apart, as they are read for every heap entry popped: 4 bytes a position.
   std::vector<uint32_t> version;
   std::vector<uint32_t> merged_into;  // union-find: a removed position's survivor, else itself
@@ -150,7 +152,7 @@ struct Simplifier {
   // writes the kept position's merged list at the end (or extends it in place when it is
   // already last), so no walk follows pointers. Grows by about a valence per collapse.
   std::vector<uint32_t> adj;
-  std::vector<glm::dvec3> source_normal;  // unit normal of the input triangle
+  std::vector<Vec3> source_normal;  // unit normal of the input triangle (its sign is all that is read)
   size_t alive_count = 0;
   MinHeap heap;
   // Scratch.
@@ -158,6 +160,14 @@ struct Simplifier {
   std::vector<uint32_t> mark;  // per position, the link condition's (see collapse)
   uint32_t tick = 0;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
+
+  // Empty again, capacity kept (see Workspace).
+  void reset() {
+    for (auto* v : {&version, &merged_into, &adj, &shared, &opposite, &tris_r, &tris_k, &mark}) v->clear();
+    vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear();
+    heap.v.clear();
+    alive_count = 0, tick = 0;
+  }
 
   uint32_t find(uint32_t v) {
     while (merged_into[v] != v) v = merged_into[v] = merged_into[merged_into[v]];  // path halving
@@ -195,22 +205,22 @@ struct Simplifier {
     };
     // The normal penalty: normal_weight |n_a - n_b|^2 |a - b|^2, a squared length like the
     // error, large where a collapse would stretch one normal over a crease.
-    glm::dvec3 e = vx[a].pos - vx[b].pos;
+    glm::dvec3 e = pos[a] - pos[b];
     Vec3 dn = vx[a].normal - vx[b].normal;
     double penalty = normal_weight * double(glm::dot(dn, dn)) * glm::dot(e, e);
     int n = 0;
     if (can_move(a) && can_move(b) && vx[a].kind == vx[b].kind) {
-      glm::dvec3 x = optimal_position(q, vx[a].pos, vx[b].pos);
+      glm::dvec3 x = optimal_position(q, pos[a], pos[b]);
       double err = quadric_mean_error(q, x);
       out[n++] = {Move::both, x, err + penalty, err};
     }
     if (can_move(a)) {
-      double err = quadric_mean_error(q, vx[b].pos);
-      out[n++] = {Move::a_onto_b, vx[b].pos, err + penalty, err};
+      double err = quadric_mean_error(q, pos[b]);
+      out[n++] = {Move::a_onto_b, pos[b], err + penalty, err};
     }
     if (can_move(b)) {
-      double err = quadric_mean_error(q, vx[a].pos);
-      out[n++] = {Move::b_onto_a, vx[a].pos, err + penalty, err};
+      double err = quadric_mean_error(q, pos[a]);
+      out[n++] = {Move::b_onto_a, pos[a], err + penalty, err};
     }
     for (int i = 1; i < n; ++i)  // insertion sort of at most 3, stable
       for (int j = i; j > 0 && out[j].cost < out[j - 1].cost; --j) std::swap(out[j], out[j - 1]);
@@ -229,7 +239,7 @@ struct Simplifier {
     for (uint32_t t : tris) {
       if (has(t, other)) continue;
       glm::dvec3 q[3], r[3];
-      for (int i = 0; i < 3; ++i) q[i] = r[i] = vx[cor[3 * t + i].p].pos;
+      for (int i = 0; i < 3; ++i) q[i] = r[i] = pos[cor[3 * t + i].p];
       for (int i = 0; i < 3; ++i)
         if (cor[3 * t + i].p == v) r[i] = x;
       glm::dvec3 n0 = glm::cross(q[1] - q[0], q[2] - q[0]);
@@ -239,7 +249,7 @@ struct Simplifier {
       double len1 = glm::length(n1);
       if (!(len1 > 1e-6 * longest)                   // (almost) degenerate
           || glm::dot(n0, n1) <= 0.0                 // turned by 90 degrees or more
-          || glm::dot(source_normal[t], n1) <= 0.0)  // folded against its source
+          || glm::dot(glm::dvec3(source_normal[t]), n1) <= 0.0)  // folded against its source
         return true;
     }
     return false;
@@ -302,8 +312,8 @@ struct Simplifier {
 
     // Apply.
     if (c.move == Move::both) {  // interpolate the matched wedges' attributes
-      glm::dvec3 e = vx[r].pos - vx[k].pos;
-      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - vx[k].pos, e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      glm::dvec3 e = pos[r] - pos[k];
+      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
       for (auto [wr, wk] : wedge_map) {
         if (!normal.empty()) {
           Vec3 n = glm::mix(normal[wk], normal[wr], float(s));
@@ -350,13 +360,13 @@ struct Simplifier {
       }
     }
     if (c.move == Move::both) {
-      glm::dvec3 e = vx[r].pos - vx[k].pos;
-      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - vx[k].pos, e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      glm::dvec3 e = pos[r] - pos[k];
+      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
       Vec3 nn = glm::mix(vx[k].normal, vx[r].normal, float(s));
       if (glm::length(nn) > 0) vx[k].normal = glm::normalize(nn);
     }
     vx[k].quadric += vx[r].quadric;
-    vx[k].pos = c.position;
+    pos[k] = c.position;
     ++version[k];
     merged_into[r] = k;  // the heap's entries naming r now mean k (found when popped)
     return true;
@@ -430,15 +440,37 @@ double collapse_by_heap(Simplifier& S, size_t target, double max_cost, size_t& c
 // collapse possible (once a sixth of the triangles to remove are gone: a pass always makes
 // progress). Flat arrays, sequential sweeps and one radix sort per pass instead of a heap
 // sifted on every stale entry: about 3x faster on the course meshes (docs/simplify.md).
-double collapse_by_passes(Simplifier& S, size_t target, double max_cost, size_t& collapses) {
-  struct Entry {
-    float cost;
-    uint32_t a, b;
-  };
-  std::vector<Entry> entries;
-  std::vector<uint32_t> order, tmp, touched;
-  std::vector<uint8_t> locked(S.vx.size(), 0);
-  std::vector<uint32_t> hist(2048);
+struct PassEntry {
+  float cost;
+  uint32_t a, b;
+};
+
+// Working arrays kept per thread between calls, cleared but not freed: on a virtual machine a
+// fresh page costs ~10 us (16 MB zeroed: 40 ms of CPU time), which was a third of the bunny's
+// time when every call allocated its ~16 MB anew. Meshes above 4M triangles give theirs back.
+struct Workspace {
+  Simplifier S;
+  std::vector<uint32_t> wedge_pos, tri_source, start, fill, half_edge_target, border_count, on_edge, remap, live;
+  std::vector<uint32_t> touched, hist;
+  std::vector<uint64_t> keys;
+  std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
+  std::vector<uint8_t> nonmanifold, locked;
+  std::vector<int> material;
+  std::vector<PassEntry> entries, sorted;
+  std::vector<Vec3> normals;
+};
+
+double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& collapses) {
+  using Entry = PassEntry;
+  Simplifier& S = W.S;
+  auto& entries = W.entries;
+  auto& sorted = W.sorted;
+  auto& touched = W.touched;
+  auto& locked = W.locked;
+  auto& hist = W.hist;
+  locked.assign(S.vx.size(), 0);
+  hist.resize(2048);
+  touched.clear();
   size_t nt = S.cor.size() / 3;
   double worst = 0;
   while (S.alive_count > target) {
@@ -460,27 +492,26 @@ double collapse_by_passes(Simplifier& S, size_t target, double max_cost, size_t&
     if (entries.empty()) break;
     // Sort by cost: LSD radix sort on the float's bits (non-negative floats order as their
     // bits do), 11 bits a digit.
+    // The entries themselves move (12 bytes), so the walk below reads them in sequence.
     size_t n = entries.size();
-    order.resize(n), tmp.resize(n);
-    for (uint32_t i = 0; i < n; ++i) order[i] = i;
+    sorted.resize(n);
     for (int shift = 0; shift < 33; shift += 11) {
       std::fill(hist.begin(), hist.end(), 0u);
-      auto digit = [&](uint32_t i) {
+      auto digit = [&](const Entry& e) {
         uint32_t bits;
-        std::memcpy(&bits, &entries[i].cost, 4);
+        std::memcpy(&bits, &e.cost, 4);
         return (bits >> shift) & 2047u;
       };
-      for (uint32_t i : order) ++hist[digit(i)];
+      for (const Entry& e : entries) ++hist[digit(e)];
       for (uint32_t d = 0, sum = 0; d < 2048; ++d) std::swap(hist[d], sum), sum += hist[d];
-      for (uint32_t i : order) tmp[hist[digit(i)]++] = i;
-      std::swap(order, tmp);
+      for (const Entry& e : entries) sorted[hist[digit(e)]++] = e;
+      std::swap(entries, sorted);
     }
     size_t to_remove = S.alive_count - target, removed = 0;
     size_t edge_goal = to_remove / 2;  // most collapses remove two triangles
-    float cost_goal = edge_goal < n ? 1.5f * entries[order[edge_goal]].cost : INFINITY;
+    float cost_goal = edge_goal < n ? 1.5f * entries[edge_goal].cost : INFINITY;
     size_t done = 0;
-    for (uint32_t i : order) {
-      const Entry& e = entries[i];
+    for (const Entry& e : entries) {
       if (S.alive_count <= target) break;
       if (e.cost > cost_goal && removed > to_remove / 6) break;
       if (locked[e.a] || locked[e.b]) continue;
@@ -517,14 +548,18 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   for (const Vec3& v : mesh.positions) box.extend(v);
   out.diagonal = glm::length(box.hi - box.lo);
 
-  Simplifier S;
+  thread_local Workspace workspace;
+  Workspace& W = workspace;
+  Simplifier& S = W.S;
+  S.reset();
   // Weld bit-identical positions (-0 counts as +0) and number them in Morton order (the
   // Z-order curve through the bounding box, 10 bits an axis; the vertices sorted by code,
   // then by their bits, so equal positions are neighbours): positions near in space are near
   // in memory, and so are the triangles, sorted below by their first position. Every sweep
   // and every collapse reads the positions around one place; in the input's order (the
   // bunny's triangles span ~4000 vertices on average) nearly every read missed the cache.
-  std::vector<uint32_t> wedge_pos(mesh.positions.size());
+  auto& wedge_pos = W.wedge_pos;
+  wedge_pos.assign(mesh.positions.size(), 0);
   {
     size_t nv = mesh.positions.size();
     auto spread = [](uint32_t v) {  // 10 bits to every third bit
@@ -539,31 +574,32 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     float scale = 1023.0f / std::max({extent.x, extent.y, extent.z, 1e-30f});
     // Sorted as 64-bit keys (code, vertex); then each run of one code (a few vertices) by the
     // position's bits, so equal positions are neighbours (and stay in vertex order).
-    std::vector<uint64_t> keys(nv);
-    std::vector<Vec3> p(nv);
+    auto& keys = W.keys;
+    keys.resize(nv);
+    auto p = [&](size_t i) { return mesh.positions[i] + Vec3(0.0f); };
     for (size_t i = 0; i < nv; ++i) {
-      p[i] = mesh.positions[i] + Vec3(0.0f);
-      glm::uvec3 cell = glm::uvec3(glm::clamp((p[i] - box.lo) * scale, Vec3(0.0f), Vec3(1023.0f)));
+      glm::uvec3 cell = glm::uvec3(glm::clamp((p(i) - box.lo) * scale, Vec3(0.0f), Vec3(1023.0f)));
       uint64_t morton = spread(cell.x) | spread(cell.y) << 1 | spread(cell.z) << 2;
       keys[i] = morton << 32 | i;
     }
     std::sort(keys.begin(), keys.end());
     auto bits = [&](uint64_t k) {
       std::array<uint32_t, 3> b;
-      std::memcpy(b.data(), &p[uint32_t(k)], 12);
+      Vec3 v = p(uint32_t(k));
+      std::memcpy(b.data(), &v, 12);
       return b;
     };
     for (size_t i = 0, j; i < nv; i = j) {
       for (j = i + 1; j < nv && keys[j] >> 32 == keys[i] >> 32;) ++j;
-      if (j - i > 1)
-        std::stable_sort(keys.begin() + long(i), keys.begin() + long(j), [&](uint64_t x, uint64_t y) { return bits(x) < bits(y); });
+      for (size_t m = i + 1; m < j; ++m)  // insertion sort (stable; a run is a few vertices)
+        for (size_t l = m; l > i && bits(keys[l]) < bits(keys[l - 1]); --l) std::swap(keys[l], keys[l - 1]);
     }
     S.vx.reserve(nv);
     for (size_t i = 0; i < nv; ++i) {
       uint32_t v = uint32_t(keys[i]);
       if (i == 0 || bits(keys[i]) != bits(keys[i - 1])) {
         S.vx.emplace_back();
-        S.vx.back().pos = glm::dvec3(p[v]);
+        S.pos.push_back(glm::dvec3(p(v)));
         if (!mesh.normals.empty()) S.vx.back().normal = mesh.normals[v];  // the lowest vertex's
       }
       wedge_pos[v] = uint32_t(S.vx.size() - 1);
@@ -573,14 +609,15 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   S.normal = mesh.normals;
   S.normal_weight = mesh.normals.empty() ? 0.0 : options.normal_weight;
   S.uv = mesh.uvs;
-  std::vector<int> material;
-  material.reserve(n_in);
+  auto& material = W.material;
+  material.clear();
   S.cor.reserve(3 * n_in);
-  out.source_triangle.reserve(n_in);
+  auto& tri_source = W.tri_source;  // per triangle (in our order): the input triangle
+  tri_source.clear();
   // The triangles in the order of their lowest position (stable: input order among equals);
   // source_triangle maps them back, and the output lists them in input order again.
-  std::vector<std::pair<uint32_t, uint32_t>> tri_order;  // (lowest position, input triangle)
-  tri_order.reserve(n_in);
+  auto& tri_order = W.tri_order;  // (lowest position, input triangle)
+  tri_order.clear();
   for (size_t t = 0; t < n_in; ++t) {
     uint32_t a = wedge_pos[mesh.indices[3 * t]], b = wedge_pos[mesh.indices[3 * t + 1]], c = wedge_pos[mesh.indices[3 * t + 2]];
     if (a == b || b == c || c == a) {
@@ -590,18 +627,18 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     tri_order.push_back({std::min({a, b, c}), uint32_t(t)});
   }
   {  // a counting sort by the lowest position (stable)
-    std::vector<uint32_t> start(np + 1, 0);
+    auto& start = W.start;
+    start.assign(np + 1, 0);
     for (auto [lowest, t] : tri_order) ++start[lowest + 1];
     for (size_t v = 0; v < np; ++v) start[v + 1] += start[v];
-    std::vector<std::pair<uint32_t, uint32_t>> sorted(tri_order.size());
-    for (auto e : tri_order) sorted[start[e.first]++] = e;
-    tri_order = std::move(sorted);
+    W.tri_sorted.resize(tri_order.size());
+    for (auto e : tri_order) W.tri_sorted[start[e.first]++] = e;
   }
-  for (auto [lowest, t] : tri_order) {
+  for (auto [lowest, t] : W.tri_sorted) {
     uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
     uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
     S.cor.insert(S.cor.end(), {{a, w[0]}, {b, w[1]}, {c, w[2]}});
-    out.source_triangle.push_back(uint32_t(t));
+    tri_source.push_back(uint32_t(t));
     material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
   }
   uint32_t nt = uint32_t(S.cor.size() / 3);
@@ -612,33 +649,45 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   for (uint32_t v = 0; v < np; ++v) S.merged_into[v] = v;
   // The triangles at each position (a counting sort, in triangle order); room for the merged
   // lists the collapses append.
-  for (uint32_t c = 0; c < 3 * nt; ++c) ++S.vx[S.cor[c].p].adj_count;
-  for (uint32_t v = 0, sum = 0; v < np; ++v) S.vx[v].adj_begin = sum, sum += S.vx[v].adj_count, S.vx[v].adj_count = 0;
+  // Counted in a compact array (start[v] .. start[v + 1] while setting up), copied into the
+  // positions at the end.
+  auto& start = W.start;
+  start.assign(np + 1, 0);
+  for (uint32_t c = 0; c < 3 * nt; ++c) ++start[S.cor[c].p + 1];
+  for (size_t v = 0; v < np; ++v) start[v + 1] += start[v];
   S.adj.reserve(6 * size_t(nt) + 64);
   S.adj.resize(3 * size_t(nt));
-  // Beside adj, for finding the edges below: the half-edges out of each position (the next
-  // corner's position, the triangle), 8 bytes an entry, so a search reads two short
-  // contiguous lists instead of every triangle at one end.
-  std::vector<std::pair<uint32_t, uint32_t>> half_edges(3 * size_t(nt));
-  for (uint32_t c = 0; c < 3 * nt; ++c) {
-    Simplifier::Vertex& v = S.vx[S.cor[c].p];
-    half_edges[v.adj_begin + v.adj_count] = {S.cor[c % 3 == 2 ? c - 2 : c + 1].p, c / 3};
-    S.adj[v.adj_begin + v.adj_count++] = c / 3;
+  // Beside adj, for finding the edges below: the half-edges out of each position (adj's
+  // triangle, and here the next corner's position), so a search reads two short contiguous
+  // lists instead of every triangle at one end.
+  auto& half_edge_target = W.half_edge_target;
+  half_edge_target.resize(3 * size_t(nt));
+  {
+    auto& fill = W.fill;
+    fill.assign(start.begin(), start.end() - 1);
+    for (uint32_t c = 0; c < 3 * nt; ++c) {
+      uint32_t i = fill[S.cor[c].p]++;
+      half_edge_target[i] = S.cor[c % 3 == 2 ? c - 2 : c + 1].p;
+      S.adj[i] = c / 3;
+    }
   }
+  for (uint32_t v = 0; v < np; ++v) S.vx[v].adj_begin = start[v], S.vx[v].adj_count = start[v + 1] - start[v];
   S.source_normal.resize(nt);
   for (uint32_t t = 0; t < nt; ++t) {
-    glm::dvec3 q[3] = {S.vx[S.cor[3 * t].p].pos, S.vx[S.cor[3 * t + 1].p].pos, S.vx[S.cor[3 * t + 2].p].pos};
+    glm::dvec3 q[3] = {S.pos[S.cor[3 * t].p], S.pos[S.cor[3 * t + 1].p], S.pos[S.cor[3 * t + 2].p]};
     glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
     double len = glm::length(n);
-    S.source_normal[t] = len > 0 ? n / len : glm::dvec3(0.0);
+    S.source_normal[t] = len > 0 ? Vec3(n / len) : Vec3(0.0f);
     Quadric fq = triangle_quadric(Vec3(q[0]), Vec3(q[1]), Vec3(q[2]));
     for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
   }
   // Edges: each found once, from the lowest-numbered triangle on it. The triangles on (a, b)
   // are those running it a -> b or b -> a: found in the half-edges out of a and out of b.
-  std::vector<uint32_t> border_count(np, 0);
-  std::vector<uint8_t> nonmanifold(np, 0);
-  std::vector<uint32_t> on_edge;
+  auto& border_count = W.border_count;
+  auto& nonmanifold = W.nonmanifold;
+  auto& on_edge = W.on_edge;
+  border_count.assign(np, 0);
+  nonmanifold.assign(np, 0);
   const bool heap_order = options.order == CollapseOrder::heap;
   if (heap_order) S.heap.v.reserve(3 * size_t(nt) / 2 + 16);
   for (uint32_t t = 0; t < nt; ++t)
@@ -647,9 +696,9 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       on_edge.clear();
       bool first = true;
       for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}})
-        for (uint32_t j = 0; j < S.vx[from].adj_count; ++j) {
-          auto [target, u] = half_edges[S.vx[from].adj_begin + j];
-          if (target == to) {
+        for (uint32_t j = start[from]; j < start[from + 1]; ++j) {
+          uint32_t u = S.adj[j];
+          if (half_edge_target[j] == to) {
             on_edge.push_back(u);
             first &= u >= t;
           }
@@ -673,7 +722,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       }
       if (border) {
         for (uint32_t u : on_edge) {
-          Quadric bq = boundary_quadric(Vec3(S.vx[a].pos), Vec3(S.vx[b].pos), Vec3(S.source_normal[u]), options.boundary_weight);
+          Quadric bq = boundary_quadric(Vec3(S.pos[a]), Vec3(S.pos[b]), Vec3(S.source_normal[u]), options.boundary_weight);
           S.vx[a].quadric += bq;
           S.vx[b].quadric += bq;
         }
@@ -696,50 +745,62 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   if (options.target_triangles) target = std::max(target, *options.target_triangles);
   double max_cost = options.max_error ? std::pow(*options.max_error * out.diagonal, 2) : INFINITY;
   double worst = options.order == CollapseOrder::heap ? collapse_by_heap(S, target, max_cost, out.collapses)
-                                                      : collapse_by_passes(S, target, max_cost, out.collapses);
+                                                      : collapse_by_passes(W, target, max_cost, out.collapses);
   out.error = out.diagonal > 0 ? std::sqrt(worst) / out.diagonal : 0.0;
 
   // The output: live triangles in input order, used wedges renumbered in order of use.
   out.mesh.name = mesh.name;
   out.mesh.material = mesh.material;
   out.mesh.model = mesh.model;
-  std::vector<uint32_t> remap(mesh.positions.size(), kNone);
-  std::vector<uint32_t> source, live;
+  auto& remap = W.remap;
+  auto& live = W.live;
+  remap.assign(mesh.positions.size(), kNone);
+  live.clear();
   for (uint32_t t = 0; t < nt; ++t)
     if (S.alive(t)) live.push_back(t);
-  std::sort(live.begin(), live.end(), [&](uint32_t x, uint32_t y) { return out.source_triangle[x] < out.source_triangle[y]; });
+  std::sort(live.begin(), live.end(), [&](uint32_t x, uint32_t y) { return tri_source[x] < tri_source[y]; });
+  out.mesh.indices.reserve(3 * live.size());
+  out.source_triangle.reserve(live.size());
+  out.triangle_material.reserve(live.size());
   for (uint32_t t : live) {
     for (int i = 0; i < 3; ++i) {
       uint32_t w = S.cor[3 * t + i].w;
       if (remap[w] == kNone) {
         remap[w] = uint32_t(out.mesh.positions.size());
-        out.mesh.positions.push_back(Vec3(S.vx[S.cor[3 * t + i].p].pos));
+        out.mesh.positions.push_back(Vec3(S.pos[S.cor[3 * t + i].p]));
         if (!S.normal.empty()) out.mesh.normals.push_back(S.normal[w]);
         if (!S.uv.empty()) out.mesh.uvs.push_back(S.uv[w]);
       }
       out.mesh.indices.push_back(remap[w]);
     }
-    source.push_back(out.source_triangle[t]);
+    out.source_triangle.push_back(tri_source[t]);
     out.triangle_material.push_back(material[t]);
   }
-  out.source_triangle = std::move(source);
   // Normals: recomputed when the input's are the area-weighted ones (what the loaders compute
   // for a file without normals), so the level is shaded as its file would be; else kept.
   bool recompute = options.normals == NormalMode::recompute;
   if (options.normals == NormalMode::automatic && !mesh.normals.empty()) {
-    Mesh computed;
-    computed.positions = mesh.positions;
-    computed.indices = mesh.indices;
-    compute_vertex_normals(computed);
+    // compute_vertex_normals' sums (scene.cpp), without copying the mesh.
+    auto& computed = W.normals;
+    computed.assign(mesh.positions.size(), Vec3(0.0f));
+    for (size_t t = 0; t < n_in; ++t) {
+      uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
+      Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0], mesh.positions[i2] - mesh.positions[i0]);
+      computed[i0] += n, computed[i1] += n, computed[i2] += n;
+    }
     recompute = true;
-    for (size_t i = 0; i < mesh.normals.size() && recompute; ++i)
-      recompute = glm::dot(mesh.normals[i], computed.normals[i]) > 0.9999f;
+    for (size_t i = 0; i < mesh.normals.size() && recompute; ++i) {
+      float len = glm::length(computed[i]);
+      Vec3 n = len > 0.0f && std::isfinite(len) ? computed[i] / len : Vec3(0, 0, 1);
+      recompute = glm::dot(mesh.normals[i], n) > 0.9999f;
+    }
   }
   if (recompute && !out.mesh.normals.empty()) {
     out.mesh.normals.clear();
     compute_vertex_normals(out.mesh);
   }
   out.normals_recomputed = recompute && !out.mesh.normals.empty();
+  if (nt > (1u << 22)) workspace = Workspace{};  // a huge mesh's arrays are not kept
   return out;
 }
 
