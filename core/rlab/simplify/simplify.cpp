@@ -457,6 +457,7 @@ struct Workspace {
   std::vector<uint8_t> nonmanifold, locked;
   std::vector<int> material;
   std::vector<PassEntry> entries, sorted;
+  std::vector<float> corner_cost;
   std::vector<Vec3> normals;
 };
 
@@ -472,6 +473,12 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
   hist.resize(2048);
   touched.clear();
   size_t nt = S.cor.size() / 3;
+  // Each corner's edge's cost (to the next corner) as last evaluated, -1: no candidate. It
+  // stays exact while neither end is touched: only the ends touched in the last pass are
+  // evaluated again.
+  auto& corner_cost = W.corner_cost;
+  corner_cost.resize(3 * nt);
+  bool first_pass = true;
   double worst = 0;
   while (S.alive_count > target) {
     // Every live edge once: an interior edge from its triangle where it runs from the lower
@@ -484,18 +491,25 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
         uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
         if (a > b && !S.is_border_edge(a, b)) continue;
         if (S.vx[a].kind == Kind::locked && S.vx[b].kind == Kind::locked) continue;
-        Candidate c[3];
-        if (S.candidates(a, b, c) == 0) continue;
-        entries.push_back({float(c[0].cost), a, b});
+        float& cost = corner_cost[3 * t + i];
+        if (first_pass || locked[a] || locked[b]) {
+          Candidate c[3];
+          cost = S.candidates(a, b, c) ? float(c[0].cost) : -1.0f;
+        }
+        if (cost >= 0) entries.push_back({cost, a, b});
       }
     }
+    for (uint32_t v : touched) locked[v] = 0;
+    touched.clear();
+    first_pass = false;
     if (entries.empty()) break;
     // Sort by cost: LSD radix sort on the float's bits (non-negative floats order as their
-    // bits do), 11 bits a digit.
-    // The entries themselves move (12 bytes), so the walk below reads them in sequence.
+    // bits do), two digits of 11 bits: bits 9 to 30, the exponent and the top 14 bits of the
+    // mantissa (costs within a relative 6e-5 of each other keep the order of the sweep). The
+    // entries themselves move (12 bytes), so the walk below reads them in sequence.
     size_t n = entries.size();
     sorted.resize(n);
-    for (int shift = 0; shift < 33; shift += 11) {
+    for (int shift = 9; shift < 31; shift += 11) {
       std::fill(hist.begin(), hist.end(), 0u);
       auto digit = [&](const Entry& e) {
         uint32_t bits;
@@ -530,9 +544,7 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
         break;
       }
     }
-    for (uint32_t v : touched) locked[v] = 0;
-    touched.clear();
-    if (done == 0) break;
+    if (done == 0) break;  // (locked stays: the next pass re-evaluates the touched ends)
   }
   return worst;
 }
@@ -695,16 +707,19 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
       on_edge.clear();
       bool first = true;
-      for (auto [from, to] : {std::pair{a, b}, std::pair{b, a}})
-        for (uint32_t j = start[from]; j < start[from + 1]; ++j) {
-          uint32_t u = S.adj[j];
-          if (half_edge_target[j] == to) {
-            on_edge.push_back(u);
-            first &= u >= t;
-          }
-        }
+      // The reverse half-edges (b -> a) first: an interior edge seen from its second triangle
+      // is skipped after one short list.
+      for (uint32_t j = start[b]; j < start[b + 1]; ++j)
+        if (half_edge_target[j] == a) on_edge.push_back(S.adj[j]), first &= S.adj[j] >= t;
       if (!first) continue;
-      std::sort(on_edge.begin(), on_edge.end());  // in triangle order, as the quadrics are summed
+      for (uint32_t j = start[a]; j < start[a + 1]; ++j)
+        if (half_edge_target[j] == b) on_edge.push_back(S.adj[j]), first &= S.adj[j] >= t;
+      if (!first) continue;
+      if (on_edge.size() == 2) {  // in triangle order, as the quadrics are summed
+        if (on_edge[1] < on_edge[0]) std::swap(on_edge[0], on_edge[1]);
+      } else {
+        std::sort(on_edge.begin(), on_edge.end());
+      }
       bool border = false;
       if (on_edge.size() >= 3) {
         ++out.nonmanifold_edges;
