@@ -6,13 +6,6 @@
 
 namespace rlab::simp {
 
-Quadric& Quadric::operator+=(const Quadric& q) {
-  a00 += q.a00, a01 += q.a01, a02 += q.a02, a11 += q.a11, a12 += q.a12, a22 += q.a22;
-  b0 += q.b0, b1 += q.b1, b2 += q.b2, c += q.c;
-  weight += q.weight;
-  return *this;
-}
-
 Quadric plane_quadric(const glm::dvec3& n, const glm::dvec3& point, double w) {
   double d = -glm::dot(n, point);
   Quadric q;
@@ -43,16 +36,6 @@ Quadric boundary_quadric(const Vec3& p0, const Vec3& p1, const Vec3& face_normal
   return q;
 }
 
-double quadric_error(const Quadric& q, const glm::dvec3& v) {
-  double x = v.x, y = v.y, z = v.z;
-  double e = q.a00 * x * x + 2 * q.a01 * x * y + 2 * q.a02 * x * z + q.a11 * y * y + 2 * q.a12 * y * z +
-             q.a22 * z * z + 2 * (q.b0 * x + q.b1 * y + q.b2 * z) + q.c;
-  return std::max(e, 0.0);
-}
-
-double quadric_mean_error(const Quadric& q, const glm::dvec3& x) {
-  return q.weight > 0 ? quadric_error(q, x) / q.weight : 0.0;
-}
 
 glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b) {
   // Cramer's rule on the symmetric A x = -b (cofactors).

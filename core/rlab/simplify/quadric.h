@@ -18,6 +18,8 @@
 
 #include <rlab/base/math.h>
 
+#include <algorithm>
+
 namespace rlab::simp {
 
 struct Quadric {
@@ -30,7 +32,7 @@ struct Quadric {
   double b0 = 0, b1 = 0, b2 = 0, c = 0;
   double weight = 0;  // sum of the plane weights
 
-  Quadric& operator+=(const Quadric& q);
+  Quadric& operator+=(const Quadric& q);  // inline below: the collapse loop adds quadrics per candidate
 };
 
 // weight * (plane through `point` with unit normal `normal`)^2.
@@ -45,14 +47,33 @@ Quadric triangle_quadric(const Vec3& p0, const Vec3& p1, const Vec3& p2);
 Quadric boundary_quadric(const Vec3& p0, const Vec3& p1, const Vec3& face_normal, double weight);
 
 // v^T Q v: the weighted sum of squared distances (>= 0 up to rounding; clamped to 0).
-double quadric_error(const Quadric& q, const glm::dvec3& x);
+inline double quadric_error(const Quadric& q, const glm::dvec3& x);
 
 // error / weight: the weighted mean squared distance (0 for an empty quadric).
-double quadric_mean_error(const Quadric& q, const glm::dvec3& x);
+inline double quadric_mean_error(const Quadric& q, const glm::dvec3& x);
 
 // The position minimising Q on the collapse of the edge (a, b): the solution of A x = -b when
 // A is invertible (|det A| above a small fraction of its scale) and the solution lies within
 // |b - a| of the midpoint; else the best of a, b and (a + b) / 2.
 glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b);
+
+// Inline: evaluated for every candidate of every edge (simplify.cpp).
+inline Quadric& Quadric::operator+=(const Quadric& q) {
+  a00 += q.a00, a01 += q.a01, a02 += q.a02, a11 += q.a11, a12 += q.a12, a22 += q.a22;
+  b0 += q.b0, b1 += q.b1, b2 += q.b2, c += q.c;
+  weight += q.weight;
+  return *this;
+}
+
+inline double quadric_error(const Quadric& q, const glm::dvec3& v) {
+  double x = v.x, y = v.y, z = v.z;
+  double e = q.a00 * x * x + 2 * q.a01 * x * y + 2 * q.a02 * x * z + q.a11 * y * y + 2 * q.a12 * y * z +
+             q.a22 * z * z + 2 * (q.b0 * x + q.b1 * y + q.b2 * z) + q.c;
+  return std::max(e, 0.0);
+}
+
+inline double quadric_mean_error(const Quadric& q, const glm::dvec3& x) {
+  return q.weight > 0 ? quadric_error(q, x) / q.weight : 0.0;
+}
 
 }  // namespace rlab::simp

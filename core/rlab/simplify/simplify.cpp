@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <span>
 
 
 namespace rlab::simp {
@@ -156,14 +157,14 @@ struct Simplifier {
   size_t alive_count = 0;
   MinHeap heap;
   // Scratch.
-  std::vector<uint32_t> shared, opposite, tris_r, tris_k;
+  std::vector<uint32_t> shared, tris_r, tris_k;
   std::vector<uint32_t> mark;  // per position, the link condition's (see collapse)
   uint32_t tick = 0;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
 
   // Empty again, capacity kept (see Workspace).
   void reset() {
-    for (auto* v : {&version, &merged_into, &adj, &shared, &opposite, &tris_r, &tris_k, &mark}) v->clear();
+    for (auto* v : {&version, &merged_into, &adj, &shared, &tris_r, &tris_k, &mark}) v->clear();
     vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear();
     heap.v.clear();
     alive_count = 0, tick = 0;
@@ -246,8 +247,7 @@ struct Simplifier {
       glm::dvec3 n1 = glm::cross(r[1] - r[0], r[2] - r[0]);
       double longest = std::max({glm::dot(r[1] - r[0], r[1] - r[0]), glm::dot(r[2] - r[1], r[2] - r[1]),
                                  glm::dot(r[0] - r[2], r[0] - r[2])});
-      double len1 = glm::length(n1);
-      if (!(len1 > 1e-6 * longest)                   // (almost) degenerate
+      if (!(glm::dot(n1, n1) > 1e-12 * longest * longest)  // (almost) degenerate: |n1| <= 1e-6 longest
           || glm::dot(n0, n1) <= 0.0                 // turned by 90 degrees or more
           || glm::dot(glm::dvec3(source_normal[t]), n1) <= 0.0)  // folded against its source
         return true;
@@ -259,37 +259,27 @@ struct Simplifier {
   bool collapse(uint32_t a, uint32_t b, const Candidate& c) {
     uint32_t r = c.move == Move::b_onto_a ? b : a;  // removed
     uint32_t k = r == a ? b : a;                    // kept
-    // The live triangles at both ends, gathered once (the lists are walked once each).
-    triangles_at(r, tris_r);
-    // The triangles on the edge and their opposite positions.
-    shared.clear();
-    opposite.clear();
-    for (uint32_t t : tris_r) {
-      if (!has(t, k)) continue;
-      shared.push_back(t);
-      for (int i = 0; i < 3; ++i)
-        if (cor[3 * t + i].p != r && cor[3 * t + i].p != k) opposite.push_back(cor[3 * t + i].p);
-    }
-    if (shared.empty()) return false;  // no longer an edge
-    std::sort(opposite.begin(), opposite.end());
-    opposite.erase(std::unique(opposite.begin(), opposite.end()), opposite.end());
-    triangles_at(k, tris_k);
-    // Link condition (Dey et al. 1999; Hoppe et al. 1993): the common neighbours of r and k
-    // are exactly the opposite positions of the edge's triangles. Counted with a mark per
-    // position (no neighbour lists, no sort): mark == tick, a neighbour of r; tick + 1, also
-    // a neighbour of k, counted once.
+    // The live triangles at both ends, gathered once (the lists are walked once each), and
+    // the triangles on the edge. Link condition (Dey et al. 1999; Hoppe et al. 1993): the
+    // common neighbours of r and k are exactly the opposite positions of the edge's triangles
+    // (those are common neighbours by definition, so: no other). With a mark per position (no
+    // neighbour lists, no sort): mark == tick, a neighbour of r; tick + 1, an opposite one.
     if (tick >= 0xFFFFFFF0u) std::fill(mark.begin(), mark.end(), 0u), tick = 0;
     tick += 2;
-    for (uint32_t t : tris_r)
-      for (int i = 0; i < 3; ++i)
-        if (cor[3 * t + i].p != r) mark[cor[3 * t + i].p] = tick;
-    size_t common = 0;
+    triangles_at(r, tris_r);
+    shared.clear();
+    for (uint32_t t : tris_r) {
+      const Corner* q = &cor[3 * t];
+      for (int i = 0; i < 3; ++i) mark[q[i].p] = tick;
+      if (q[0].p == k || q[1].p == k || q[2].p == k) shared.push_back(t);
+    }
+    if (shared.empty()) return false;  // no longer an edge
+    for (uint32_t t : shared)
+      for (int i = 0; i < 3; ++i) mark[cor[3 * t + i].p] = tick + 1;  // r and k too: skipped below
+    triangles_at(k, tris_k);
     for (uint32_t t : tris_k)
-      for (int i = 0; i < 3; ++i) {
-        uint32_t p = cor[3 * t + i].p;
-        if (p != k && mark[p] == tick) mark[p] = tick + 1, ++common;
-      }
-    if (common != opposite.size()) return false;
+      for (int i = 0; i < 3; ++i)
+        if (mark[cor[3 * t + i].p] == tick) return false;  // a common neighbour off the edge
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
     wedge_map.clear();
@@ -450,7 +440,7 @@ struct PassEntry {
 // time when every call allocated its ~16 MB anew. Meshes above 4M triangles give theirs back.
 struct Workspace {
   Simplifier S;
-  std::vector<uint32_t> wedge_pos, tri_source, start, fill, half_edge_target, border_count, on_edge, remap, live;
+  std::vector<uint32_t> wedge_pos, tri_source, start, fill, half_edge_target, border_count, remap, live;
   std::vector<uint32_t> touched, hist;
   std::vector<uint64_t> keys;
   std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
@@ -479,12 +469,14 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
   auto& corner_cost = W.corner_cost;
   corner_cost.resize(3 * nt);
   bool first_pass = true;
+  entries.resize(3 * nt);  // room for every corner
+  sorted.resize(3 * nt);
   double worst = 0;
   while (S.alive_count > target) {
     // Every live edge once: an interior edge from its triangle where it runs from the lower
     // position to the higher (its other triangle runs it the other way); a border edge from
     // each of its triangles (a duplicate is skipped below once either end is touched).
-    entries.clear();
+    size_t count = 0;  // entries[0, count) this pass
     for (size_t t = 0; t < nt; ++t) {
       if (!S.alive(uint32_t(t))) continue;
       for (int i = 0; i < 3; ++i) {
@@ -496,19 +488,18 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
           Candidate c[3];
           cost = S.candidates(a, b, c) ? float(c[0].cost) : -1.0f;
         }
-        if (cost >= 0) entries.push_back({cost, a, b});
+        if (cost >= 0) entries[count++] = {cost, a, b};
       }
     }
     for (uint32_t v : touched) locked[v] = 0;
     touched.clear();
     first_pass = false;
-    if (entries.empty()) break;
+    if (count == 0) break;
     // Sort by cost: LSD radix sort on the float's bits (non-negative floats order as their
     // bits do), two digits of 11 bits: bits 9 to 30, the exponent and the top 14 bits of the
     // mantissa (costs within a relative 6e-5 of each other keep the order of the sweep). The
     // entries themselves move (12 bytes), so the walk below reads them in sequence.
-    size_t n = entries.size();
-    sorted.resize(n);
+    size_t n = count;
     for (int shift = 9; shift < 31; shift += 11) {
       std::fill(hist.begin(), hist.end(), 0u);
       auto digit = [&](const Entry& e) {
@@ -516,16 +507,17 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
         std::memcpy(&bits, &e.cost, 4);
         return (bits >> shift) & 2047u;
       };
-      for (const Entry& e : entries) ++hist[digit(e)];
+      for (size_t i = 0; i < n; ++i) ++hist[digit(entries[i])];
       for (uint32_t d = 0, sum = 0; d < 2048; ++d) std::swap(hist[d], sum), sum += hist[d];
-      for (const Entry& e : entries) sorted[hist[digit(e)]++] = e;
+      for (size_t i = 0; i < n; ++i) sorted[hist[digit(entries[i])]++] = entries[i];
       std::swap(entries, sorted);
     }
     size_t to_remove = S.alive_count - target, removed = 0;
     size_t edge_goal = to_remove / 2;  // most collapses remove two triangles
     float cost_goal = edge_goal < n ? 1.5f * entries[edge_goal].cost : INFINITY;
     size_t done = 0;
-    for (const Entry& e : entries) {
+    for (size_t i = 0; i < n; ++i) {
+      const Entry& e = entries[i];
       if (S.alive_count <= target) break;
       if (e.cost > cost_goal && removed > to_remove / 6) break;
       if (locked[e.a] || locked[e.b]) continue;
@@ -697,7 +689,6 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   // are those running it a -> b or b -> a: found in the half-edges out of a and out of b.
   auto& border_count = W.border_count;
   auto& nonmanifold = W.nonmanifold;
-  auto& on_edge = W.on_edge;
   border_count.assign(np, 0);
   nonmanifold.assign(np, 0);
   const bool heap_order = options.order == CollapseOrder::heap;
@@ -705,26 +696,28 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   for (uint32_t t = 0; t < nt; ++t)
     for (int i = 0; i < 3; ++i) {
       uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
-      on_edge.clear();
+      // The triangles on the edge: how many, the first two (all that is read of a
+      // non-manifold edge is its count).
+      uint32_t on_edge[2], on_count = 0;
       bool first = true;
+      auto add = [&](uint32_t u) {
+        if (on_count < 2) on_edge[on_count] = u;
+        ++on_count, first &= u >= t;
+      };
       // The reverse half-edges (b -> a) first: an interior edge seen from its second triangle
       // is skipped after one short list.
       for (uint32_t j = start[b]; j < start[b + 1]; ++j)
-        if (half_edge_target[j] == a) on_edge.push_back(S.adj[j]), first &= S.adj[j] >= t;
+        if (half_edge_target[j] == a) add(S.adj[j]);
       if (!first) continue;
       for (uint32_t j = start[a]; j < start[a + 1]; ++j)
-        if (half_edge_target[j] == b) on_edge.push_back(S.adj[j]), first &= S.adj[j] >= t;
+        if (half_edge_target[j] == b) add(S.adj[j]);
       if (!first) continue;
-      if (on_edge.size() == 2) {  // in triangle order, as the quadrics are summed
-        if (on_edge[1] < on_edge[0]) std::swap(on_edge[0], on_edge[1]);
-      } else {
-        std::sort(on_edge.begin(), on_edge.end());
-      }
+      if (on_count == 2 && on_edge[1] < on_edge[0]) std::swap(on_edge[0], on_edge[1]);  // in triangle order, as the quadrics are summed
       bool border = false;
-      if (on_edge.size() >= 3) {
+      if (on_count >= 3) {
         ++out.nonmanifold_edges;
         nonmanifold[a] = nonmanifold[b] = 1;
-      } else if (on_edge.size() == 1) {
+      } else if (on_count == 1) {
         border = true;
       } else {
         uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
@@ -736,7 +729,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
                  material[u] != material[t];
       }
       if (border) {
-        for (uint32_t u : on_edge) {
+        for (uint32_t u : std::span(on_edge, on_count)) {
           Quadric bq = boundary_quadric(Vec3(S.pos[a]), Vec3(S.pos[b]), Vec3(S.source_normal[u]), options.boundary_weight);
           S.vx[a].quadric += bq;
           S.vx[b].quadric += bq;
