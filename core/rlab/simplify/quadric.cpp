@@ -54,7 +54,7 @@ glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dv
     glm::dvec3 r(-q.b0, -q.b1, -q.b2);
     glm::dvec3 x((c00 * r.x + c01 * r.y + c02 * r.z) / det, (c01 * r.x + c11 * r.y + c12 * r.z) / det,
                  (c02 * r.x + c12 * r.y + c22 * r.z) / det);
-    if (glm::length(x - mid) <= glm::length(b - a)) return x;
+    if (glm::dot(x - mid, x - mid) <= glm::dot(b - a, b - a)) return x;  // |x - mid| <= |b - a|
   }
   glm::dvec3 best = a;
   double best_error = quadric_error(q, a);

@@ -196,8 +196,11 @@ struct Simplifier {
     vx[v].adj_count = m;
   }
 
-  // The candidates of edge (a, b), cheapest first (empty: neither end may move).
-  int candidates(uint32_t a, uint32_t b, Candidate out[3]) const {
+  // The candidates of edge (a, b), cheapest first (empty: neither end may move). first_only:
+  // the cheapest alone (what the passes rank by): when both ends may move that is the
+  // quadric's minimiser, whose error is below either end's (optimal_position's fallback is
+  // the best of the ends and the midpoint), so the ends are not evaluated.
+  int candidates(uint32_t a, uint32_t b, Candidate out[3], bool first_only = false) const {
     Quadric q = vx[a].quadric;
     q += vx[b].quadric;
     bool border = is_border_edge(a, b);
@@ -214,6 +217,7 @@ struct Simplifier {
       glm::dvec3 x = optimal_position(q, pos[a], pos[b]);
       double err = quadric_mean_error(q, x);
       out[n++] = {Move::both, x, err + penalty, err};
+      if (first_only) return 1;
     }
     if (can_move(a)) {
       double err = quadric_mean_error(q, pos[b]);
@@ -481,12 +485,13 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
       if (!S.alive(uint32_t(t))) continue;
       for (int i = 0; i < 3; ++i) {
         uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
-        if (a > b && !S.is_border_edge(a, b)) continue;
-        if (S.vx[a].kind == Kind::locked && S.vx[b].kind == Kind::locked) continue;
         float& cost = corner_cost[3 * t + i];
         if (first_pass || locked[a] || locked[b]) {
           Candidate c[3];
-          cost = S.candidates(a, b, c) ? float(c[0].cost) : -1.0f;
+          if ((a > b && !S.is_border_edge(a, b)) || (S.vx[a].kind == Kind::locked && S.vx[b].kind == Kind::locked))
+            cost = -1.0f;  // seen from the edge's other triangle, or neither end may move
+          else
+            cost = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
         }
         if (cost >= 0) entries[count++] = {cost, a, b};
       }
@@ -521,19 +526,31 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
       if (S.alive_count <= target) break;
       if (e.cost > cost_goal && removed > to_remove / 6) break;
       if (locked[e.a] || locked[e.b]) continue;
-      Candidate c[3];
-      int m = S.candidates(e.a, e.b, c);  // as evaluated above: both ends are untouched
-      for (int o = 0; o < m; ++o) {
-        if (c[o].error > max_cost) continue;
-        if (o > 0 && float(c[o].cost) > cost_goal) break;  // a later option waits for its turn
+      auto attempt = [&](const Candidate& x) {
+        if (x.error > max_cost) return false;
         size_t before = S.alive_count;
-        if (!S.collapse(e.a, e.b, c[o])) continue;
+        if (!S.collapse(e.a, e.b, x)) return false;
         removed += before - S.alive_count;
-        worst = std::max(worst, c[o].error);
+        worst = std::max(worst, x.error);
         ++collapses, ++done;
         locked[e.a] = locked[e.b] = 1;
         touched.push_back(e.a), touched.push_back(e.b);
-        break;
+        return true;
+      };
+      // As evaluated above (both ends are untouched): the cheapest first, the other options
+      // (the half-edge collapses) only when it is refused, each if within this pass's goal.
+      Candidate c[3];
+      int m = S.candidates(e.a, e.b, c, true);
+      bool tried_both = false;
+      if (m == 1 && c[0].move == Move::both) {
+        if (attempt(c[0])) continue;
+        tried_both = true;
+        m = S.candidates(e.a, e.b, c);
+      }
+      for (int o = 0; o < m; ++o) {
+        if (tried_both && c[o].move == Move::both) continue;
+        if ((o > 0 || tried_both) && float(c[o].cost) > cost_goal) break;  // a later option waits for its turn
+        if (attempt(c[o])) break;
       }
     }
     if (done == 0) break;  // (locked stays: the next pass re-evaluates the touched ends)
@@ -682,7 +699,8 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
     double len = glm::length(n);
     S.source_normal[t] = len > 0 ? Vec3(n / len) : Vec3(0.0f);
-    Quadric fq = triangle_quadric(Vec3(q[0]), Vec3(q[1]), Vec3(q[2]));
+    // triangle_quadric(q0, q1, q2) from the normal just computed (the same arithmetic).
+    Quadric fq = len > 0 ? plane_quadric(n / len, q[0], 0.5 * len) : Quadric{};
     for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
   }
   // Edges: each found once, from the lowest-numbered triangle on it. The triangles on (a, b)
