@@ -50,6 +50,7 @@ struct Options {
   std::vector<std::string> meshes = {"stanford-bunny", "spot", "teapot", "suzanne", "cow", "fandisk"};
   std::vector<double> ratios = {0.5, 0.25, 0.1};
   int runs = 5, views = 8, width = 480, height = 270, samples = 50000;
+  simp::CollapseOrder order = simp::CollapseOrder::passes;  // ours: --order passes|heap
 };
 
 struct Row {
@@ -73,10 +74,11 @@ bool parse_options(const std::vector<std::string>& args, Options& o) {
     const std::string& a = args[i];
     if (a == "--help") {
       std::printf("renderlab bench lod [--out DIR] [--meshes a,b] [--ratios 0.5,0.25,0.1] [--runs N] [--views N]\n"
-                  "                    [--width W] [--height H] [--samples N]\n"
+                  "                    [--width W] [--height H] [--samples N] [--order passes|heap]\n"
                   "  ours vs meshopt_simplify (when built with -DRLAB_WITH_MESHOPTIMIZER=ON) at the same triangle\n"
                   "  counts: time, sampled Hausdorff/mean distance, image RMSE and silhouette pixels against the\n"
-                  "  full mesh over a ring of views; writes DIR/lod.csv\n");
+                  "  full mesh over a ring of views; writes DIR/lod.csv. --order: our collapse order (simplify.h\n"
+                  "  CollapseOrder: passes, the default and fast one, or heap, the readable one)\n");
       return false;
     }
     if (i + 1 >= args.size()) {
@@ -102,7 +104,13 @@ bool parse_options(const std::vector<std::string>& args, Options& o) {
       else if (a == "--width") o.width = std::clamp(std::stoi(v), 16, 4096);
       else if (a == "--height") o.height = std::clamp(std::stoi(v), 16, 4096);
       else if (a == "--samples") o.samples = std::max(1, std::stoi(v));
-      else {
+      else if (a == "--order") {
+        if (v != "passes" && v != "heap") {
+          std::fprintf(stderr, "renderlab: error: --order: '%s' is neither passes nor heap\n", v.c_str());
+          return false;
+        }
+        o.order = v == "heap" ? simp::CollapseOrder::heap : simp::CollapseOrder::passes;
+      } else {
         std::fprintf(stderr, "renderlab: error: unknown option %s (see --help)\n", a.c_str());
         return false;
       }
@@ -247,6 +255,7 @@ int bench_lod(const std::vector<std::string>& args) {
       {
         simp::SimplifyOptions so;
         so.target_triangles = target;
+        so.order = o.order;
         std::vector<double> wall, cpu;
         std::optional<simp::SimplifiedMesh> result;
         recomputed = false;

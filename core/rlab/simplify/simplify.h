@@ -26,11 +26,19 @@
 //    normal_weight |n_a - n_b|^2 |a - b|^2 (the normals of the positions' first wedges), a
 //    much simplified stand-in for G&H 1998's attribute quadrics that keeps a crease's
 //    bent normals from being stretched over large triangles (fandisk at 10 % with its normals
-//    kept: image RMSE 0.040 -> 0.026). The cheapest candidate of every edge sits in a
+//    kept: image RMSE 0.040 -> 0.026).
+//  - The order, cheapest first, never on an out-of-date cost; two ways (CollapseOrder):
+//    heap (the readable one, G&H's loop): the cheapest candidate of every edge sits in a
 //    min-heap with the versions of both endpoints. Lazy invalidation: a collapse pushes
 //    nothing; an entry popped with a changed endpoint (its version moved on, or it was merged
 //    into another position) is evaluated afresh: it collapses at once if its fresh cost still
-//    comes first, else it is pushed back. Nothing collapses on an out-of-date cost.
+//    comes first, else it is pushed back.
+//    passes (the default, meshoptimizer's scheme): each pass ranks every live edge by its
+//    cheapest candidate (radix sort on the cost's top 22 bits) and collapses them in that
+//    order, skipping an edge with an end already touched in the pass (so each cost read is
+//    exact), up to 1.5x the cost at which the target would be reached; the new edges wait for
+//    the next pass. 2-3x faster than the heap on the course meshes, at image errors within
+//    a few per cent of it (docs/simplify.md).
 //  - A collapse is refused when it would break manifoldness (the link condition: the two
 //    positions share exactly the neighbours of the triangles on the edge), turn any
 //    remaining triangle by 90 degrees or more (against its current normal and against the
@@ -44,6 +52,10 @@
 //    the measured Hausdorff distance (mesh_distance.h), by a factor of about 1.5 to 10 on the course
 //    meshes.
 //  - Input triangles with two vertices at one position are dropped on input.
+//  - simplify keeps its working arrays per thread between calls (cleared, not freed; up to
+//    ~250 bytes a triangle, given back after a mesh above 4M triangles): a fresh page costs
+//    ~10 us of CPU on a virtual machine, a third of the bunny's time when every call
+//    allocated anew. Thread-safe: one set per thread.
 #pragma once
 
 #include <rlab/base/expected.h>
@@ -76,7 +88,9 @@ struct SimplifyOptions {
   double boundary_weight = 100.0;           // G&H sec. 6 constraint planes, relative to area
   // Added to the order (not to the error): normal_weight |n_a - n_b|^2 |a - b|^2, so edges
   // across a change of normal collapse late (0: geometry only; ignored without normals).
-  double normal_weight = 0.05;
+  // 0.03: with the passes' order, 0.05 left suzanne at 10 % at 1.04x meshoptimizer's image
+  // RMSE, 0.03 at 0.98x (every other course mesh stays below meshoptimizer's).
+  double normal_weight = 0.03;
   NormalMode normals = NormalMode::automatic;
   CollapseOrder order = CollapseOrder::passes;
 };
