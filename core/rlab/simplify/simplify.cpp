@@ -432,8 +432,11 @@ double collapse_by_heap(Simplifier& S, size_t target, double max_cost, size_t& c
 // edges a collapse makes wait for the next pass. To stay close to the heap's order a pass
 // ends at 1.5 times the cost of the candidate that would reach the target were every
 // collapse possible (once a sixth of the triangles to remove are gone: a pass always makes
-// progress). Flat arrays, sequential sweeps and one radix sort per pass instead of a heap
-// sifted on every stale entry: about 3x faster on the course meshes (docs/simplify.md).
+// progress). A corner's edge cost is kept across passes while neither end is touched (exact),
+// so a pass after the first evaluates only the edges around the last pass's collapses. Flat
+// arrays, sequential sweeps and one radix sort per pass instead of a heap sifted on every
+// stale entry: 1.2-1.8x less CPU time than the heap on the course meshes, with the same setup
+// (docs/simplify.md).
 struct PassEntry {
   float cost;
   uint32_t a, b;
