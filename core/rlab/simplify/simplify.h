@@ -53,7 +53,7 @@
 //    meshes.
 //  - Input triangles with two vertices at one position are dropped on input.
 //  - simplify keeps its working arrays per thread between calls (cleared, not freed; up to
-//    ~250 bytes a triangle, given back after a mesh above 4M triangles): a fresh page costs
+//    ~300 bytes an input triangle, given back after a mesh above 4M triangles): a fresh page costs
 //    ~10 us of CPU on a virtual machine, a third of the bunny's time when every call
 //    allocated anew. Thread-safe: one set per thread.
 #pragma once
