@@ -7,6 +7,7 @@
 #include <array>
 #include <cmath>
 #include <cstring>
+#include <span>
 
 
 namespace rlab::simp {
@@ -125,7 +126,6 @@ struct Simplifier {
   // position's fields share 2 or 3 cache lines instead of 7 separate arrays).
   struct Vertex {
     Quadric quadric;
-    glm::dvec3 pos;
     uint32_t adj_begin = 0, adj_count = 0;  // its triangles: adj[adj_begin, + adj_count), dead ones included until walked
     std::array<uint32_t, 2> border_nbr{kNone, kNone};  // border vertices: the two border neighbours
     Kind kind = Kind::interior;
@@ -133,6 +133,9 @@ struct Simplifier {
   };
   double normal_weight = 0;
   std::vector<Vertex> vx;
+  // Apart, as a flip check reads them for every corner around a collapse: 24 bytes a
+  // position, neighbours (Morton order) mostly in one cache line.
+  std::vector<glm::dvec3> pos;
   // Apart, as they are read for every heap entry popped: 4 bytes a position.
   std::vector<uint32_t> version;
   std::vector<uint32_t> merged_into;  // union-find: a removed position's survivor, else itself
@@ -150,14 +153,22 @@ struct Simplifier {
   // writes the kept position's merged list at the end (or extends it in place when it is
   // already last), so no walk follows pointers. Grows by about a valence per collapse.
   std::vector<uint32_t> adj;
-  std::vector<glm::dvec3> source_normal;  // unit normal of the input triangle
+  std::vector<Vec3> source_normal;  // unit normal of the input triangle (its sign is all that is read)
   size_t alive_count = 0;
   MinHeap heap;
   // Scratch.
-  std::vector<uint32_t> shared, opposite, tris_r, tris_k;
+  std::vector<uint32_t> shared, tris_r, tris_k;
   std::vector<uint32_t> mark;  // per position, the link condition's (see collapse)
   uint32_t tick = 0;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
+
+  // Empty again, capacity kept (see Workspace).
+  void reset() {
+    for (auto* v : {&version, &merged_into, &adj, &shared, &tris_r, &tris_k, &mark}) v->clear();
+    vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear();
+    heap.v.clear();
+    alive_count = 0, tick = 0;
+  }
 
   uint32_t find(uint32_t v) {
     while (merged_into[v] != v) v = merged_into[v] = merged_into[merged_into[v]];  // path halving
@@ -185,8 +196,11 @@ struct Simplifier {
     vx[v].adj_count = m;
   }
 
-  // The candidates of edge (a, b), cheapest first (empty: neither end may move).
-  int candidates(uint32_t a, uint32_t b, Candidate out[3]) const {
+  // The candidates of edge (a, b), cheapest first (empty: neither end may move). first_only:
+  // the cheapest alone (what the passes rank by): when both ends may move that is the
+  // quadric's minimiser, whose error is below either end's (optimal_position's fallback is
+  // the best of the ends and the midpoint), so the ends are not evaluated.
+  int candidates(uint32_t a, uint32_t b, Candidate out[3], bool first_only = false) const {
     Quadric q = vx[a].quadric;
     q += vx[b].quadric;
     bool border = is_border_edge(a, b);
@@ -195,22 +209,23 @@ struct Simplifier {
     };
     // The normal penalty: normal_weight |n_a - n_b|^2 |a - b|^2, a squared length like the
     // error, large where a collapse would stretch one normal over a crease.
-    glm::dvec3 e = vx[a].pos - vx[b].pos;
+    glm::dvec3 e = pos[a] - pos[b];
     Vec3 dn = vx[a].normal - vx[b].normal;
     double penalty = normal_weight * double(glm::dot(dn, dn)) * glm::dot(e, e);
     int n = 0;
     if (can_move(a) && can_move(b) && vx[a].kind == vx[b].kind) {
-      glm::dvec3 x = optimal_position(q, vx[a].pos, vx[b].pos);
+      glm::dvec3 x = optimal_position(q, pos[a], pos[b]);
       double err = quadric_mean_error(q, x);
       out[n++] = {Move::both, x, err + penalty, err};
+      if (first_only) return 1;
     }
     if (can_move(a)) {
-      double err = quadric_mean_error(q, vx[b].pos);
-      out[n++] = {Move::a_onto_b, vx[b].pos, err + penalty, err};
+      double err = quadric_mean_error(q, pos[b]);
+      out[n++] = {Move::a_onto_b, pos[b], err + penalty, err};
     }
     if (can_move(b)) {
-      double err = quadric_mean_error(q, vx[a].pos);
-      out[n++] = {Move::b_onto_a, vx[a].pos, err + penalty, err};
+      double err = quadric_mean_error(q, pos[a]);
+      out[n++] = {Move::b_onto_a, pos[a], err + penalty, err};
     }
     for (int i = 1; i < n; ++i)  // insertion sort of at most 3, stable
       for (int j = i; j > 0 && out[j].cost < out[j - 1].cost; --j) std::swap(out[j], out[j - 1]);
@@ -229,17 +244,16 @@ struct Simplifier {
     for (uint32_t t : tris) {
       if (has(t, other)) continue;
       glm::dvec3 q[3], r[3];
-      for (int i = 0; i < 3; ++i) q[i] = r[i] = vx[cor[3 * t + i].p].pos;
+      for (int i = 0; i < 3; ++i) q[i] = r[i] = pos[cor[3 * t + i].p];
       for (int i = 0; i < 3; ++i)
         if (cor[3 * t + i].p == v) r[i] = x;
       glm::dvec3 n0 = glm::cross(q[1] - q[0], q[2] - q[0]);
       glm::dvec3 n1 = glm::cross(r[1] - r[0], r[2] - r[0]);
       double longest = std::max({glm::dot(r[1] - r[0], r[1] - r[0]), glm::dot(r[2] - r[1], r[2] - r[1]),
                                  glm::dot(r[0] - r[2], r[0] - r[2])});
-      double len1 = glm::length(n1);
-      if (!(len1 > 1e-6 * longest)                   // (almost) degenerate
+      if (!(glm::dot(n1, n1) > 1e-12 * longest * longest)  // (almost) degenerate: |n1| <= 1e-6 longest
           || glm::dot(n0, n1) <= 0.0                 // turned by 90 degrees or more
-          || glm::dot(source_normal[t], n1) <= 0.0)  // folded against its source
+          || glm::dot(glm::dvec3(source_normal[t]), n1) <= 0.0)  // folded against its source
         return true;
     }
     return false;
@@ -249,37 +263,27 @@ struct Simplifier {
   bool collapse(uint32_t a, uint32_t b, const Candidate& c) {
     uint32_t r = c.move == Move::b_onto_a ? b : a;  // removed
     uint32_t k = r == a ? b : a;                    // kept
-    // The live triangles at both ends, gathered once (the lists are walked once each).
-    triangles_at(r, tris_r);
-    // The triangles on the edge and their opposite positions.
-    shared.clear();
-    opposite.clear();
-    for (uint32_t t : tris_r) {
-      if (!has(t, k)) continue;
-      shared.push_back(t);
-      for (int i = 0; i < 3; ++i)
-        if (cor[3 * t + i].p != r && cor[3 * t + i].p != k) opposite.push_back(cor[3 * t + i].p);
-    }
-    if (shared.empty()) return false;  // no longer an edge
-    std::sort(opposite.begin(), opposite.end());
-    opposite.erase(std::unique(opposite.begin(), opposite.end()), opposite.end());
-    triangles_at(k, tris_k);
-    // Link condition (Dey et al. 1999; Hoppe et al. 1993): the common neighbours of r and k
-    // are exactly the opposite positions of the edge's triangles. Counted with a mark per
-    // position (no neighbour lists, no sort): mark == tick, a neighbour of r; tick + 1, also
-    // a neighbour of k, counted once.
+    // The live triangles at both ends, gathered once (the lists are walked once each), and
+    // the triangles on the edge. Link condition (Dey et al. 1999; Hoppe et al. 1993): the
+    // common neighbours of r and k are exactly the opposite positions of the edge's triangles
+    // (those are common neighbours by definition, so: no other). With a mark per position (no
+    // neighbour lists, no sort): mark == tick, a neighbour of r; tick + 1, an opposite one.
     if (tick >= 0xFFFFFFF0u) std::fill(mark.begin(), mark.end(), 0u), tick = 0;
     tick += 2;
-    for (uint32_t t : tris_r)
-      for (int i = 0; i < 3; ++i)
-        if (cor[3 * t + i].p != r) mark[cor[3 * t + i].p] = tick;
-    size_t common = 0;
+    triangles_at(r, tris_r);
+    shared.clear();
+    for (uint32_t t : tris_r) {
+      const Corner* q = &cor[3 * t];
+      for (int i = 0; i < 3; ++i) mark[q[i].p] = tick;
+      if (q[0].p == k || q[1].p == k || q[2].p == k) shared.push_back(t);
+    }
+    if (shared.empty()) return false;  // no longer an edge
+    for (uint32_t t : shared)
+      for (int i = 0; i < 3; ++i) mark[cor[3 * t + i].p] = tick + 1;  // r and k too: skipped below
+    triangles_at(k, tris_k);
     for (uint32_t t : tris_k)
-      for (int i = 0; i < 3; ++i) {
-        uint32_t p = cor[3 * t + i].p;
-        if (p != k && mark[p] == tick) mark[p] = tick + 1, ++common;
-      }
-    if (common != opposite.size()) return false;
+      for (int i = 0; i < 3; ++i)
+        if (mark[cor[3 * t + i].p] == tick) return false;  // a common neighbour off the edge
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
     wedge_map.clear();
@@ -302,8 +306,8 @@ struct Simplifier {
 
     // Apply.
     if (c.move == Move::both) {  // interpolate the matched wedges' attributes
-      glm::dvec3 e = vx[r].pos - vx[k].pos;
-      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - vx[k].pos, e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      glm::dvec3 e = pos[r] - pos[k];
+      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
       for (auto [wr, wk] : wedge_map) {
         if (!normal.empty()) {
           Vec3 n = glm::mix(normal[wk], normal[wr], float(s));
@@ -350,157 +354,23 @@ struct Simplifier {
       }
     }
     if (c.move == Move::both) {
-      glm::dvec3 e = vx[r].pos - vx[k].pos;
-      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - vx[k].pos, e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      glm::dvec3 e = pos[r] - pos[k];
+      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
       Vec3 nn = glm::mix(vx[k].normal, vx[r].normal, float(s));
       if (glm::length(nn) > 0) vx[k].normal = glm::normalize(nn);
     }
     vx[k].quadric += vx[r].quadric;
-    vx[k].pos = c.position;
+    pos[k] = c.position;
     ++version[k];
     merged_into[r] = k;  // the heap's entries naming r now mean k (found when popped)
     return true;
   }
 };
 
-}  // namespace
-
-Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& options, const std::vector<int>* triangle_material) {
-  if (Status st = check_input(mesh, options, triangle_material); !st) return make_error(st.error());
-  SimplifiedMesh out;
-  size_t n_in = mesh.indices.size() / 3;
-  out.triangles_in = n_in;
-  Aabb box;
-  for (const Vec3& v : mesh.positions) box.extend(v);
-  out.diagonal = glm::length(box.hi - box.lo);
-
-  Simplifier S;
-  // Weld bit-identical positions (-0 counts as +0): sort the vertices by their bits, then
-  // number the positions in the order of their first vertex, so positions keep the input's
-  // locality (the order of the vertex array, which follows the triangles in a mesh made for
-  // rendering); numbered by coordinate, every pass over the triangles would miss the cache.
-  std::vector<uint32_t> wedge_pos(mesh.positions.size());
-  {
-    size_t nv = mesh.positions.size();
-    std::vector<std::array<uint32_t, 4>> keys(nv);  // x, y, z bits, vertex
-    for (size_t i = 0; i < nv; ++i) {
-      Vec3 v = mesh.positions[i] + Vec3(0.0f);
-      std::memcpy(keys[i].data(), &v, sizeof v);
-      keys[i][3] = uint32_t(i);
-    }
-    std::sort(keys.begin(), keys.end());
-    std::vector<uint32_t> first(nv);  // each vertex's group's first (lowest) vertex
-    for (size_t i = 0, g = 0; i < nv; ++i) {
-      if (i == 0 || std::memcmp(keys[i].data(), keys[i - 1].data(), 12) != 0) g = keys[i][3];
-      first[keys[i][3]] = uint32_t(g);
-    }
-    S.vx.reserve(nv);
-    for (size_t i = 0; i < nv; ++i) {
-      if (first[i] == i) {
-        wedge_pos[i] = uint32_t(S.vx.size());
-        S.vx.emplace_back();
-        S.vx.back().pos = glm::dvec3(mesh.positions[i] + Vec3(0.0f));
-        if (!mesh.normals.empty()) S.vx.back().normal = mesh.normals[i];
-      } else {
-        wedge_pos[i] = wedge_pos[first[i]];
-      }
-    }
-  }
-  size_t np = S.vx.size();
-  S.normal = mesh.normals;
-  S.normal_weight = mesh.normals.empty() ? 0.0 : options.normal_weight;
-  S.uv = mesh.uvs;
-  std::vector<int> material;
-  material.reserve(n_in);
-  S.cor.reserve(3 * n_in);
-  out.source_triangle.reserve(n_in);
-  for (size_t t = 0; t < n_in; ++t) {
-    uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-    uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
-    if (a == b || b == c || c == a) {
-      ++out.dropped_degenerate;
-      continue;
-    }
-    S.cor.insert(S.cor.end(), {{a, w[0]}, {b, w[1]}, {c, w[2]}});
-    out.source_triangle.push_back(uint32_t(t));
-    material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
-  }
-  uint32_t nt = uint32_t(S.cor.size() / 3);
-  S.alive_count = nt;
-  S.version.assign(np, 0);
-  S.mark.assign(np, 0);
-  S.merged_into.resize(np);
-  for (uint32_t v = 0; v < np; ++v) S.merged_into[v] = v;
-  // The triangles at each position (a counting sort, in triangle order); room for the merged
-  // lists the collapses append.
-  for (uint32_t c = 0; c < 3 * nt; ++c) ++S.vx[S.cor[c].p].adj_count;
-  for (uint32_t v = 0, sum = 0; v < np; ++v) S.vx[v].adj_begin = sum, sum += S.vx[v].adj_count, S.vx[v].adj_count = 0;
-  S.adj.reserve(6 * size_t(nt) + 64);
-  S.adj.resize(3 * size_t(nt));
-  for (uint32_t c = 0; c < 3 * nt; ++c) {
-    Simplifier::Vertex& v = S.vx[S.cor[c].p];
-    S.adj[v.adj_begin + v.adj_count++] = c / 3;
-  }
-  S.source_normal.resize(nt);
-  for (uint32_t t = 0; t < nt; ++t) {
-    glm::dvec3 q[3] = {S.vx[S.cor[3 * t].p].pos, S.vx[S.cor[3 * t + 1].p].pos, S.vx[S.cor[3 * t + 2].p].pos};
-    glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
-    double len = glm::length(n);
-    S.source_normal[t] = len > 0 ? n / len : glm::dvec3(0.0);
-    Quadric fq = triangle_quadric(Vec3(q[0]), Vec3(q[1]), Vec3(q[2]));
-    for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
-  }
-  // Edges: each found once, from the lowest-numbered triangle on it, by walking the triangles
-  // at one end for those that also hold the other.
-  std::vector<uint32_t> border_count(np, 0);
-  std::vector<uint8_t> nonmanifold(np, 0);
-  std::vector<uint32_t> on_edge;
-  for (uint32_t t = 0; t < nt; ++t)
-    for (int i = 0; i < 3; ++i) {
-      uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
-      on_edge.clear();
-      bool first = true;
-      for (uint32_t j = 0; j < S.vx[a].adj_count; ++j) {
-        uint32_t u = S.adj[S.vx[a].adj_begin + j];
-        if (S.has(u, b)) {
-          on_edge.push_back(u);
-          first &= u >= t;
-        }
-      }
-      if (!first) continue;
-      bool border = false;
-      if (on_edge.size() >= 3) {
-        ++out.nonmanifold_edges;
-        nonmanifold[a] = nonmanifold[b] = 1;
-      } else if (on_edge.size() == 1) {
-        border = true;
-      } else {
-        uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
-        int j = S.cor[3 * u].p == a ? 0 : S.cor[3 * u + 1].p == a ? 1 : 2;
-        // Consistently wound neighbours run the edge in opposite directions: b -> a in u.
-        bool opposite = S.cor[3 * u + (j + 2) % 3].p == b;
-        int jb = opposite ? (j + 2) % 3 : (j + 1) % 3;
-        border = !opposite || S.cor[3 * u + j].w != S.cor[3 * t + i].w || S.cor[3 * u + jb].w != S.cor[3 * t + (i + 1) % 3].w ||
-                 material[u] != material[t];
-      }
-      if (border) {
-        for (uint32_t u : on_edge) {
-          Quadric bq = boundary_quadric(Vec3(S.vx[a].pos), Vec3(S.vx[b].pos), Vec3(S.source_normal[u]), options.boundary_weight);
-          S.vx[a].quadric += bq;
-          S.vx[b].quadric += bq;
-        }
-        for (auto [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
-          if (border_count[v] < 2) S.vx[v].border_nbr[border_count[v]] = w;
-          ++border_count[v];
-        }
-      }
-      S.heap.v.push_back({0.0f, a, b, 0});  // evaluated once the kinds are known
-    }
-  for (uint32_t v = 0; v < np; ++v) {
-    if (nonmanifold[v] || (border_count[v] != 0 && border_count[v] != 2)) S.vx[v].kind = Kind::locked;
-    else if (border_count[v] == 2) S.vx[v].kind = Kind::border;
-    out.locked_positions += S.vx[v].kind == Kind::locked;
-  }
+// The classic order (G&H sec. 5): one global min-heap of every edge's cheapest candidate, lazy
+// invalidation. Returns the largest error of the collapses done.
+double collapse_by_heap(Simplifier& S, size_t target, double max_cost, size_t& collapses) {
+  double worst = 0;
   for (HeapEntry& h : S.heap.v) {
     Candidate c[3];
     int n = S.candidates(h.a, h.b, c);
@@ -508,13 +378,6 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   }
   std::erase_if(S.heap.v, [](const HeapEntry& h) { return h.cost == INFINITY; });  // neither end may move
   S.heap.build();
-
-  // The stops.
-  size_t target = 0;
-  if (options.ratio) target = std::max<size_t>(1, size_t(std::llround(*options.ratio * double(n_in))));
-  if (options.target_triangles) target = std::max(target, *options.target_triangles);
-  double max_cost = options.max_error ? std::pow(*options.max_error * out.diagonal, 2) : INFINITY;
-  double worst = 0;
   while (!S.heap.empty() && S.alive_count > target) {
     const HeapEntry h = S.heap.top();  // stays on top until decided (collapse() leaves the heap alone)
     // Lazy invalidation: an entry whose endpoints changed since it was pushed (a version moved
@@ -549,7 +412,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     if (c[option].error > max_cost) break;  // (nearly: the order includes the normal penalty)
     if (S.collapse(a, b, c[option])) {
       S.heap.pop();
-      ++out.collapses;
+      ++collapses;
       worst = std::max(worst, c[option].error);
     } else if (option + 1 < n) {  // the next candidate of this edge, at its own cost
       S.heap.replace_top({float(c[option + 1].cost), a, b, stamp << 2 | uint32_t(option + 1)});
@@ -557,47 +420,416 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       S.heap.pop();
     }
   }
+  return worst;
+}
+
+// The same greedy order by passes (the scheme of meshoptimizer's meshopt_simplify, Kapoulkine,
+// meshoptimizer/src/simplifier.cpp): each pass evaluates every live edge once, sorts the
+// candidates by cost and collapses them cheapest first, skipping any edge with an end already
+// touched in this pass. A candidate whose ends are untouched is exactly up to date (its cost
+// reads only its two positions: quadrics, places, kinds, border neighbours, normals), so no
+// collapse is ever made on a stale cost, as with the heap; what differs is only that the new
+// edges a collapse makes wait for the next pass. To stay close to the heap's order a pass
+// ends at 1.5 times the cost of the candidate that would reach the target were every
+// collapse possible (once a sixth of the triangles to remove are gone: a pass always makes
+// progress). A corner's edge cost is kept across passes while neither end is touched (exact),
+// so a pass after the first evaluates only the edges around the last pass's collapses. Flat
+// arrays, sequential sweeps and one radix sort per pass instead of a heap sifted on every
+// stale entry: 1.2-1.8x less CPU time than the heap on the course meshes, with the same setup
+// (docs/simplify.md).
+struct PassEntry {
+  float cost;
+  uint32_t a, b;
+};
+
+// Working arrays kept per thread between calls, cleared but not freed: on a virtual machine a
+// fresh page costs ~10 us (16 MB zeroed: 40 ms of CPU time), which was a third of the bunny's
+// time when every call allocated its ~16 MB anew. Meshes above 4M triangles give theirs back.
+struct Workspace {
+  Simplifier S;
+  std::vector<uint32_t> wedge_pos, tri_source, start, fill, half_edge_target, border_count, remap, live;
+  std::vector<uint32_t> touched, hist;
+  std::vector<uint64_t> keys;
+  std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
+  std::vector<uint8_t> nonmanifold, locked;
+  std::vector<int> material;
+  std::vector<PassEntry> entries, sorted;
+  std::vector<float> corner_cost;
+  std::vector<Vec3> normals;
+};
+
+double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& collapses) {
+  using Entry = PassEntry;
+  Simplifier& S = W.S;
+  auto& entries = W.entries;
+  auto& sorted = W.sorted;
+  auto& touched = W.touched;
+  auto& locked = W.locked;
+  auto& hist = W.hist;
+  locked.assign(S.vx.size(), 0);
+  hist.resize(2048);
+  touched.clear();
+  size_t nt = S.cor.size() / 3;
+  // Each corner's edge's cost (to the next corner) as last evaluated, -1: no candidate. It
+  // stays exact while neither end is touched: only the ends touched in the last pass are
+  // evaluated again.
+  auto& corner_cost = W.corner_cost;
+  corner_cost.resize(3 * nt);
+  bool first_pass = true;
+  entries.resize(3 * nt);  // room for every corner
+  sorted.resize(3 * nt);
+  double worst = 0;
+  while (S.alive_count > target) {
+    // Every live edge once: an interior edge from its triangle where it runs from the lower
+    // position to the higher (its other triangle runs it the other way); a border edge from
+    // each of its triangles (a duplicate is skipped below once either end is touched).
+    size_t count = 0;  // entries[0, count) this pass
+    for (size_t t = 0; t < nt; ++t) {
+      if (!S.alive(uint32_t(t))) continue;
+      for (int i = 0; i < 3; ++i) {
+        uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
+        float& cost = corner_cost[3 * t + i];
+        if (first_pass || locked[a] || locked[b]) {
+          Candidate c[3];
+          if ((a > b && !S.is_border_edge(a, b)) || (S.vx[a].kind == Kind::locked && S.vx[b].kind == Kind::locked))
+            cost = -1.0f;  // seen from the edge's other triangle, or neither end may move
+          else
+            cost = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
+        }
+        if (cost >= 0) entries[count++] = {cost, a, b};
+      }
+    }
+    for (uint32_t v : touched) locked[v] = 0;
+    touched.clear();
+    first_pass = false;
+    if (count == 0) break;
+    // Sort by cost: LSD radix sort on the float's bits (non-negative floats order as their
+    // bits do), two digits of 11 bits: bits 9 to 30, the exponent and the top 14 bits of the
+    // mantissa (costs within a relative 6e-5 of each other keep the order of the sweep). The
+    // entries themselves move (12 bytes), so the walk below reads them in sequence.
+    size_t n = count;
+    for (int shift = 9; shift < 31; shift += 11) {
+      std::fill(hist.begin(), hist.end(), 0u);
+      auto digit = [&](const Entry& e) {
+        uint32_t bits;
+        std::memcpy(&bits, &e.cost, 4);
+        return (bits >> shift) & 2047u;
+      };
+      for (size_t i = 0; i < n; ++i) ++hist[digit(entries[i])];
+      for (uint32_t d = 0, sum = 0; d < 2048; ++d) std::swap(hist[d], sum), sum += hist[d];
+      for (size_t i = 0; i < n; ++i) sorted[hist[digit(entries[i])]++] = entries[i];
+      std::swap(entries, sorted);
+    }
+    size_t to_remove = S.alive_count - target, removed = 0;
+    size_t edge_goal = to_remove / 2;  // most collapses remove two triangles
+    float cost_goal = edge_goal < n ? 1.5f * entries[edge_goal].cost : INFINITY;
+    size_t done = 0;
+    for (size_t i = 0; i < n; ++i) {
+      const Entry& e = entries[i];
+      if (S.alive_count <= target) break;
+      if (e.cost > cost_goal && removed > to_remove / 6) break;
+      if (locked[e.a] || locked[e.b]) continue;
+      auto attempt = [&](const Candidate& x) {
+        if (x.error > max_cost) return false;
+        size_t before = S.alive_count;
+        if (!S.collapse(e.a, e.b, x)) return false;
+        removed += before - S.alive_count;
+        worst = std::max(worst, x.error);
+        ++collapses, ++done;
+        locked[e.a] = locked[e.b] = 1;
+        touched.push_back(e.a), touched.push_back(e.b);
+        return true;
+      };
+      // As evaluated above (both ends are untouched): the cheapest first, the other options
+      // (the half-edge collapses) only when it is refused, each if within this pass's goal.
+      Candidate c[3];
+      int m = S.candidates(e.a, e.b, c, true);
+      bool tried_both = false;
+      if (m == 1 && c[0].move == Move::both) {
+        if (attempt(c[0])) continue;
+        tried_both = true;
+        m = S.candidates(e.a, e.b, c);
+      }
+      for (int o = 0; o < m; ++o) {
+        if (tried_both && c[o].move == Move::both) continue;
+        if ((o > 0 || tried_both) && float(c[o].cost) > cost_goal) break;  // a later option waits for its turn
+        if (attempt(c[o])) break;
+      }
+    }
+    if (done == 0) break;  // (locked stays: the next pass re-evaluates the touched ends)
+  }
+  return worst;
+}
+
+}  // namespace
+
+Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& options, const std::vector<int>* triangle_material) {
+  if (Status st = check_input(mesh, options, triangle_material); !st) return make_error(st.error());
+  SimplifiedMesh out;
+  size_t n_in = mesh.indices.size() / 3;
+  out.triangles_in = n_in;
+  Aabb box;
+  for (const Vec3& v : mesh.positions) box.extend(v);
+  out.diagonal = glm::length(box.hi - box.lo);
+
+  thread_local Workspace workspace;
+  Workspace& W = workspace;
+  Simplifier& S = W.S;
+  S.reset();
+  // Weld bit-identical positions (-0 counts as +0) and number them in Morton order (the
+  // Z-order curve through the bounding box, 10 bits an axis; the vertices sorted by code,
+  // then by their bits, so equal positions are neighbours): positions near in space are near
+  // in memory, and so are the triangles, sorted below by their first position. Every sweep
+  // and every collapse reads the positions around one place; in the input's order (the
+  // bunny's triangles span ~4000 vertices on average) nearly every read missed the cache.
+  auto& wedge_pos = W.wedge_pos;
+  wedge_pos.assign(mesh.positions.size(), 0);
+  {
+    size_t nv = mesh.positions.size();
+    auto spread = [](uint32_t v) {  // 10 bits to every third bit
+      v &= 1023u;
+      v = (v | (v << 16)) & 0x030000FFu;
+      v = (v | (v << 8)) & 0x0300F00Fu;
+      v = (v | (v << 4)) & 0x030C30C3u;
+      v = (v | (v << 2)) & 0x09249249u;
+      return v;
+    };
+    Vec3 extent = box.hi - box.lo;
+    float scale = 1023.0f / std::max({extent.x, extent.y, extent.z, 1e-30f});
+    // Sorted as 64-bit keys (code, vertex); then each run of one code (a few vertices) by the
+    // position's bits, so equal positions are neighbours (and stay in vertex order).
+    auto& keys = W.keys;
+    keys.resize(nv);
+    auto p = [&](size_t i) { return mesh.positions[i] + Vec3(0.0f); };
+    for (size_t i = 0; i < nv; ++i) {
+      glm::uvec3 cell = glm::uvec3(glm::clamp((p(i) - box.lo) * scale, Vec3(0.0f), Vec3(1023.0f)));
+      uint64_t morton = spread(cell.x) | spread(cell.y) << 1 | spread(cell.z) << 2;
+      keys[i] = morton << 32 | i;
+    }
+    std::sort(keys.begin(), keys.end());
+    auto bits = [&](uint64_t k) {
+      std::array<uint32_t, 3> b;
+      Vec3 v = p(uint32_t(k));
+      std::memcpy(b.data(), &v, 12);
+      return b;
+    };
+    for (size_t i = 0, j; i < nv; i = j) {
+      for (j = i + 1; j < nv && keys[j] >> 32 == keys[i] >> 32;) ++j;
+      for (size_t m = i + 1; m < j; ++m)  // insertion sort (stable; a run is a few vertices)
+        for (size_t l = m; l > i && bits(keys[l]) < bits(keys[l - 1]); --l) std::swap(keys[l], keys[l - 1]);
+    }
+    S.vx.reserve(nv);
+    for (size_t i = 0; i < nv; ++i) {
+      uint32_t v = uint32_t(keys[i]);
+      if (i == 0 || bits(keys[i]) != bits(keys[i - 1])) {
+        S.vx.emplace_back();
+        S.pos.push_back(glm::dvec3(p(v)));
+        if (!mesh.normals.empty()) S.vx.back().normal = mesh.normals[v];  // the lowest vertex's
+      }
+      wedge_pos[v] = uint32_t(S.vx.size() - 1);
+    }
+  }
+  size_t np = S.vx.size();
+  S.normal = mesh.normals;
+  S.normal_weight = mesh.normals.empty() ? 0.0 : options.normal_weight;
+  S.uv = mesh.uvs;
+  auto& material = W.material;
+  material.clear();
+  S.cor.reserve(3 * n_in);
+  auto& tri_source = W.tri_source;  // per triangle (in our order): the input triangle
+  tri_source.clear();
+  // The triangles in the order of their lowest position (stable: input order among equals);
+  // source_triangle maps them back, and the output lists them in input order again.
+  auto& tri_order = W.tri_order;  // (lowest position, input triangle)
+  tri_order.clear();
+  for (size_t t = 0; t < n_in; ++t) {
+    uint32_t a = wedge_pos[mesh.indices[3 * t]], b = wedge_pos[mesh.indices[3 * t + 1]], c = wedge_pos[mesh.indices[3 * t + 2]];
+    if (a == b || b == c || c == a) {
+      ++out.dropped_degenerate;
+      continue;
+    }
+    tri_order.push_back({std::min({a, b, c}), uint32_t(t)});
+  }
+  {  // a counting sort by the lowest position (stable)
+    auto& start = W.start;
+    start.assign(np + 1, 0);
+    for (auto [lowest, t] : tri_order) ++start[lowest + 1];
+    for (size_t v = 0; v < np; ++v) start[v + 1] += start[v];
+    W.tri_sorted.resize(tri_order.size());
+    for (auto e : tri_order) W.tri_sorted[start[e.first]++] = e;
+  }
+  for (auto [lowest, t] : W.tri_sorted) {
+    uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
+    uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
+    S.cor.insert(S.cor.end(), {{a, w[0]}, {b, w[1]}, {c, w[2]}});
+    tri_source.push_back(uint32_t(t));
+    material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
+  }
+  uint32_t nt = uint32_t(S.cor.size() / 3);
+  S.alive_count = nt;
+  S.version.assign(np, 0);
+  S.mark.assign(np, 0);
+  S.merged_into.resize(np);
+  for (uint32_t v = 0; v < np; ++v) S.merged_into[v] = v;
+  // The triangles at each position (a counting sort, in triangle order); room for the merged
+  // lists the collapses append.
+  // Counted in a compact array (start[v] .. start[v + 1] while setting up), copied into the
+  // positions at the end.
+  auto& start = W.start;
+  start.assign(np + 1, 0);
+  for (uint32_t c = 0; c < 3 * nt; ++c) ++start[S.cor[c].p + 1];
+  for (size_t v = 0; v < np; ++v) start[v + 1] += start[v];
+  S.adj.reserve(6 * size_t(nt) + 64);
+  S.adj.resize(3 * size_t(nt));
+  // Beside adj, for finding the edges below: the half-edges out of each position (adj's
+  // triangle, and here the next corner's position), so a search reads two short contiguous
+  // lists instead of every triangle at one end.
+  auto& half_edge_target = W.half_edge_target;
+  half_edge_target.resize(3 * size_t(nt));
+  {
+    auto& fill = W.fill;
+    fill.assign(start.begin(), start.end() - 1);
+    for (uint32_t c = 0; c < 3 * nt; ++c) {
+      uint32_t i = fill[S.cor[c].p]++;
+      half_edge_target[i] = S.cor[c % 3 == 2 ? c - 2 : c + 1].p;
+      S.adj[i] = c / 3;
+    }
+  }
+  for (uint32_t v = 0; v < np; ++v) S.vx[v].adj_begin = start[v], S.vx[v].adj_count = start[v + 1] - start[v];
+  S.source_normal.resize(nt);
+  for (uint32_t t = 0; t < nt; ++t) {
+    glm::dvec3 q[3] = {S.pos[S.cor[3 * t].p], S.pos[S.cor[3 * t + 1].p], S.pos[S.cor[3 * t + 2].p]};
+    glm::dvec3 n = glm::cross(q[1] - q[0], q[2] - q[0]);
+    double len = glm::length(n);
+    S.source_normal[t] = len > 0 ? Vec3(n / len) : Vec3(0.0f);
+    // triangle_quadric(q0, q1, q2) from the normal just computed (the same arithmetic).
+    Quadric fq = len > 0 ? plane_quadric(n / len, q[0], 0.5 * len) : Quadric{};
+    for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
+  }
+  // Edges: each found once, from the lowest-numbered triangle on it. The triangles on (a, b)
+  // are those running it a -> b or b -> a: found in the half-edges out of a and out of b.
+  auto& border_count = W.border_count;
+  auto& nonmanifold = W.nonmanifold;
+  border_count.assign(np, 0);
+  nonmanifold.assign(np, 0);
+  const bool heap_order = options.order == CollapseOrder::heap;
+  if (heap_order) S.heap.v.reserve(3 * size_t(nt) / 2 + 16);
+  for (uint32_t t = 0; t < nt; ++t)
+    for (int i = 0; i < 3; ++i) {
+      uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
+      // The triangles on the edge: how many, the first two (all that is read of a
+      // non-manifold edge is its count).
+      uint32_t on_edge[2], on_count = 0;
+      bool first = true;
+      auto add = [&](uint32_t u) {
+        if (on_count < 2) on_edge[on_count] = u;
+        ++on_count, first &= u >= t;
+      };
+      // The reverse half-edges (b -> a) first: an interior edge seen from its second triangle
+      // is skipped after one short list.
+      for (uint32_t j = start[b]; j < start[b + 1]; ++j)
+        if (half_edge_target[j] == a) add(S.adj[j]);
+      if (!first) continue;
+      for (uint32_t j = start[a]; j < start[a + 1]; ++j)
+        if (half_edge_target[j] == b) add(S.adj[j]);
+      if (!first) continue;
+      if (on_count == 2 && on_edge[1] < on_edge[0]) std::swap(on_edge[0], on_edge[1]);  // in triangle order, as the quadrics are summed
+      bool border = false;
+      if (on_count >= 3) {
+        ++out.nonmanifold_edges;
+        nonmanifold[a] = nonmanifold[b] = 1;
+      } else if (on_count == 1) {
+        border = true;
+      } else {
+        uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
+        int j = S.cor[3 * u].p == a ? 0 : S.cor[3 * u + 1].p == a ? 1 : 2;
+        // Consistently wound neighbours run the edge in opposite directions: b -> a in u.
+        bool opposite = S.cor[3 * u + (j + 2) % 3].p == b;
+        int jb = opposite ? (j + 2) % 3 : (j + 1) % 3;
+        border = !opposite || S.cor[3 * u + j].w != S.cor[3 * t + i].w || S.cor[3 * u + jb].w != S.cor[3 * t + (i + 1) % 3].w ||
+                 material[u] != material[t];
+      }
+      if (border) {
+        for (uint32_t u : std::span(on_edge, on_count)) {
+          Quadric bq = boundary_quadric(Vec3(S.pos[a]), Vec3(S.pos[b]), Vec3(S.source_normal[u]), options.boundary_weight);
+          S.vx[a].quadric += bq;
+          S.vx[b].quadric += bq;
+        }
+        for (auto [v, w] : {std::pair{a, b}, std::pair{b, a}}) {
+          if (border_count[v] < 2) S.vx[v].border_nbr[border_count[v]] = w;
+          ++border_count[v];
+        }
+      }
+      if (heap_order) S.heap.v.push_back({0.0f, a, b, 0});  // evaluated once the kinds are known
+    }
+  for (uint32_t v = 0; v < np; ++v) {
+    if (nonmanifold[v] || (border_count[v] != 0 && border_count[v] != 2)) S.vx[v].kind = Kind::locked;
+    else if (border_count[v] == 2) S.vx[v].kind = Kind::border;
+    out.locked_positions += S.vx[v].kind == Kind::locked;
+  }
+
+  // The stops.
+  size_t target = 0;
+  if (options.ratio) target = std::max<size_t>(1, size_t(std::llround(*options.ratio * double(n_in))));
+  if (options.target_triangles) target = std::max(target, *options.target_triangles);
+  double max_cost = options.max_error ? std::pow(*options.max_error * out.diagonal, 2) : INFINITY;
+  double worst = options.order == CollapseOrder::heap ? collapse_by_heap(S, target, max_cost, out.collapses)
+                                                      : collapse_by_passes(W, target, max_cost, out.collapses);
   out.error = out.diagonal > 0 ? std::sqrt(worst) / out.diagonal : 0.0;
 
   // The output: live triangles in input order, used wedges renumbered in order of use.
   out.mesh.name = mesh.name;
   out.mesh.material = mesh.material;
   out.mesh.model = mesh.model;
-  std::vector<uint32_t> remap(mesh.positions.size(), kNone);
-  std::vector<uint32_t> source;
-  for (uint32_t t = 0; t < nt; ++t) {
-    if (!S.alive(t)) continue;
+  auto& remap = W.remap;
+  auto& live = W.live;
+  remap.assign(mesh.positions.size(), kNone);
+  live.clear();
+  for (uint32_t t = 0; t < nt; ++t)
+    if (S.alive(t)) live.push_back(t);
+  std::sort(live.begin(), live.end(), [&](uint32_t x, uint32_t y) { return tri_source[x] < tri_source[y]; });
+  out.mesh.indices.reserve(3 * live.size());
+  out.source_triangle.reserve(live.size());
+  out.triangle_material.reserve(live.size());
+  for (uint32_t t : live) {
     for (int i = 0; i < 3; ++i) {
       uint32_t w = S.cor[3 * t + i].w;
       if (remap[w] == kNone) {
         remap[w] = uint32_t(out.mesh.positions.size());
-        out.mesh.positions.push_back(Vec3(S.vx[S.cor[3 * t + i].p].pos));
+        out.mesh.positions.push_back(Vec3(S.pos[S.cor[3 * t + i].p]));
         if (!S.normal.empty()) out.mesh.normals.push_back(S.normal[w]);
         if (!S.uv.empty()) out.mesh.uvs.push_back(S.uv[w]);
       }
       out.mesh.indices.push_back(remap[w]);
     }
-    source.push_back(out.source_triangle[t]);
+    out.source_triangle.push_back(tri_source[t]);
     out.triangle_material.push_back(material[t]);
   }
-  out.source_triangle = std::move(source);
   // Normals: recomputed when the input's are the area-weighted ones (what the loaders compute
   // for a file without normals), so the level is shaded as its file would be; else kept.
   bool recompute = options.normals == NormalMode::recompute;
   if (options.normals == NormalMode::automatic && !mesh.normals.empty()) {
-    Mesh computed;
-    computed.positions = mesh.positions;
-    computed.indices = mesh.indices;
-    compute_vertex_normals(computed);
+    // compute_vertex_normals' sums (scene.cpp), without copying the mesh.
+    auto& computed = W.normals;
+    computed.assign(mesh.positions.size(), Vec3(0.0f));
+    for (size_t t = 0; t < n_in; ++t) {
+      uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
+      Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0], mesh.positions[i2] - mesh.positions[i0]);
+      computed[i0] += n, computed[i1] += n, computed[i2] += n;
+    }
     recompute = true;
-    for (size_t i = 0; i < mesh.normals.size() && recompute; ++i)
-      recompute = glm::dot(mesh.normals[i], computed.normals[i]) > 0.9999f;
+    for (size_t i = 0; i < mesh.normals.size() && recompute; ++i) {
+      float len = glm::length(computed[i]);
+      Vec3 n = len > 0.0f && std::isfinite(len) ? computed[i] / len : Vec3(0, 0, 1);
+      recompute = glm::dot(mesh.normals[i], n) > 0.9999f;
+    }
   }
   if (recompute && !out.mesh.normals.empty()) {
     out.mesh.normals.clear();
     compute_vertex_normals(out.mesh);
   }
   out.normals_recomputed = recompute && !out.mesh.normals.empty();
+  if (nt > (1u << 22)) workspace = Workspace{};  // a huge mesh's arrays are not kept
   return out;
 }
 
