@@ -201,6 +201,53 @@ uint32_t descending_bits(float f) {
 // Scratch arrays left uninitialised: every element is written before it is read.
 using Scratch = std::vector<uint32_t, raster::UninitializedAllocator<uint32_t>>;
 
+// One stable counting pass on the digit (key >> shift) & mask. The input is split into
+// two halves counted and scattered as two interleaved chains: consecutive triangles of a
+// mesh have close depths, so consecutive keys often fall in the same bucket, and one chain
+// would wait on each count's previous increment (a store-to-load round trip per key). The
+// second half's offsets start after the first half's in every bucket, so the pass stays
+// stable. First: the keys come from the floats and the index is i itself (no arrays read);
+// Last: no keys are stored.
+template <bool First, bool Last>
+void radix_pass(const float* keys, const uint32_t* key_in, const uint32_t* index_in, uint32_t lo,
+                size_t n, int shift, uint32_t mask, uint32_t* count_a, uint32_t* count_b,
+                uint32_t* key_out, uint32_t* index_out) {
+  auto key = [&](size_t i) {
+    if constexpr (First) return descending_bits(keys[i]) - lo;
+    else return key_in[i];
+  };
+  auto index = [&](size_t i) {
+    if constexpr (First) return uint32_t(i);
+    else return index_in[i];
+  };
+  const size_t h = n / 2, buckets = size_t(mask) + 1;
+  std::fill(count_a, count_a + buckets, 0u);
+  std::fill(count_b, count_b + buckets, 0u);
+  for (size_t i = 0; i < h; ++i) {
+    count_a[(key(i) >> shift) & mask]++;
+    count_b[(key(h + i) >> shift) & mask]++;
+  }
+  if (n & 1) count_b[(key(n - 1) >> shift) & mask]++;
+  uint32_t sum = 0;  // bucket b: the first half's keys, then the second half's
+  for (size_t b = 0; b < buckets; ++b) {
+    const uint32_t a = count_a[b], c = count_b[b];
+    count_a[b] = sum;
+    count_b[b] = sum + a;
+    sum += a + c;
+  }
+  auto put = [&](uint32_t* count, size_t i) {
+    const uint32_t k = key(i);
+    const uint32_t pos = count[(k >> shift) & mask]++;
+    if constexpr (!Last) key_out[pos] = k;
+    index_out[pos] = index(i);
+  };
+  for (size_t i = 0; i < h; ++i) {
+    put(count_a, i);
+    put(count_b, h + i);
+  }
+  if (n & 1) put(count_b, n - 1);
+}
+
 }  // namespace
 
 std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
@@ -213,8 +260,8 @@ std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
   }
   // Only the bits in which the keys differ are sorted: k - lo has bit_width(hi - lo) bits
   // (at most 24 for positive depths within a factor of 2), split into as few digits of
-  // at most 12 bits (a 16 KB histogram) as cover them. Each pass is stable, so equal keys
-  // stay in index order.
+  // at most 12 bits (two 16 KB histograms) as cover them. Each pass is stable, so equal
+  // keys stay in index order.
   const int bits = n ? std::bit_width(hi - lo) : 0;
   const int passes = (bits + 11) / 12;
   const int width = passes ? (bits + passes - 1) / passes : 0;
@@ -229,25 +276,25 @@ std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
   // its permutation straight into the result. Two passes (the usual case) use two scratch
   // arrays, not four.
   Scratch key_a(passes > 2 ? n : 0), key_b(passes > 1 ? n : 0), index_b(passes > 1 ? n : 0);
-  std::vector<uint32_t> count((size_t(1) << width) + 1);
+  std::vector<uint32_t> count(size_t(2) << width);
+  uint32_t* count_a = count.data();
+  uint32_t* count_b = count_a + (size_t(1) << width);
   const uint32_t mask = (1u << width) - 1u;
-  const uint32_t* key_in = nullptr;    // null: the first pass, keys computed from `keys`
-  const uint32_t* index_in = nullptr;  // null: the first pass, index i itself
+  const uint32_t* key_in = nullptr;
+  const uint32_t* index_in = nullptr;
   for (int pass = 0; pass < passes; ++pass) {
     const int shift = pass * width;
-    auto key = [&](size_t i) { return key_in ? key_in[i] : descending_bits(keys[i]) - lo; };
-    std::fill(count.begin(), count.end(), 0u);
-    for (size_t i = 0; i < n; ++i) count[((key(i) >> shift) & mask) + 1]++;
-    for (size_t b = 0; b + 1 < count.size(); ++b) count[b + 1] += count[b];
-    uint32_t* key_out = pass + 1 == passes ? nullptr : pass % 2 == 0 ? key_b.data() : key_a.data();
+    const bool first = pass == 0, last = pass + 1 == passes;
+    uint32_t* key_out = last ? nullptr : pass % 2 == 0 ? key_b.data() : key_a.data();
     // The last pass writes `sorted`; the passes before alternate with index_b.
     uint32_t* index_out = (passes - 1 - pass) % 2 == 0 ? sorted.data() : index_b.data();
-    for (size_t i = 0; i < n; ++i) {
-      const uint32_t k = key(i);
-      const uint32_t pos = count[(k >> shift) & mask]++;
-      if (key_out) key_out[pos] = k;
-      index_out[pos] = index_in ? index_in[i] : uint32_t(i);
-    }
+    auto run = [&](auto pass_fn) {
+      pass_fn(keys.data(), key_in, index_in, lo, n, shift, mask, count_a, count_b, key_out, index_out);
+    };
+    if (first && last) run(radix_pass<true, true>);
+    else if (first) run(radix_pass<true, false>);
+    else if (last) run(radix_pass<false, true>);
+    else run(radix_pass<false, false>);
     key_in = key_out;
     index_in = index_out;
   }
