@@ -174,6 +174,10 @@ TEST_CASE("painter: the radix sort equals a stable comparison sort, for every di
   }
   for (int i = 0; i < 500; ++i) sets[3].push_back(1.0f + float(pick(rng) % 9) * 0x1p-23f);
   sets[4].assign(300, 2.5f);
+  // Odd counts: each pass splits its input into two halves of n / 2 and n - n / 2 keys.
+  sets.push_back(std::vector<float>(sets[0].begin(), sets[0].end() - 1));
+  sets.push_back(std::vector<float>(sets[1].begin(), sets[1].begin() + 7777));
+  sets.push_back(std::vector<float>(sets[3].begin(), sets[3].begin() + 1));
   for (size_t k = 0; k < sets.size(); ++k) {
     const std::vector<float>& keys = sets[k];
     std::vector<uint32_t> expected(keys.size());

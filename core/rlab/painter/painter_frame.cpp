@@ -14,6 +14,7 @@
 #include <cmath>
 #include <cstring>
 #include <optional>
+#include <type_traits>
 
 namespace rlab::painter {
 
@@ -206,18 +207,20 @@ using Scratch = std::vector<uint32_t, raster::UninitializedAllocator<uint32_t>>;
 // mesh have close depths, so consecutive keys often fall in the same bucket, and one chain
 // would wait on each count's previous increment (a store-to-load round trip per key). The
 // second half's offsets start after the first half's in every bucket, so the pass stays
-// stable. First: the keys come from the floats and the index is i itself (no arrays read);
-// Last: no keys are stored.
-template <bool First, bool Last>
-void radix_pass(const float* keys, const uint32_t* key_in, const uint32_t* index_in, uint32_t lo,
+// stable. key_in null: the keys come from the floats and the index is i itself (no arrays
+// read). key_out null: no keys stored; else each key is stored shifted right by
+// store_shift, as a KeyOut (the digits the later passes still need).
+template <class KeyIn, class KeyOut>
+void radix_pass(const float* keys, const KeyIn* key_in, const uint32_t* index_in, uint32_t lo,
                 size_t n, int shift, uint32_t mask, uint32_t* count_a, uint32_t* count_b,
-                uint32_t* key_out, uint32_t* index_out) {
+                KeyOut* key_out, int store_shift, uint32_t* index_out) {
+  constexpr bool first = std::is_same_v<KeyIn, float>;
   auto key = [&](size_t i) {
-    if constexpr (First) return descending_bits(keys[i]) - lo;
-    else return key_in[i];
+    if constexpr (first) return descending_bits(keys[i]) - lo;
+    else return uint32_t(key_in[i]);
   };
   auto index = [&](size_t i) {
-    if constexpr (First) return uint32_t(i);
+    if constexpr (first) return uint32_t(i);
     else return index_in[i];
   };
   const size_t h = n / 2, buckets = size_t(mask) + 1;
@@ -238,7 +241,7 @@ void radix_pass(const float* keys, const uint32_t* key_in, const uint32_t* index
   auto put = [&](uint32_t* count, size_t i) {
     const uint32_t k = key(i);
     const uint32_t pos = count[(k >> shift) & mask]++;
-    if constexpr (!Last) key_out[pos] = k;
+    if constexpr (!std::is_same_v<KeyOut, void>) key_out[pos] = KeyOut(k >> store_shift);
     index_out[pos] = index(i);
   };
   for (size_t i = 0; i < h; ++i) {
@@ -271,33 +274,37 @@ std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
     return sorted;
   }
   // As few arrays as the passes need, each written once per frame (on a VM a fresh page
-  // costs a fault, which cost more than the sort itself): the first pass reads the keys
-  // and the identity permutation without storing them, the last stores no keys and writes
-  // its permutation straight into the result. Two passes (the usual case) use two scratch
-  // arrays, not four.
-  Scratch key_a(passes > 2 ? n : 0), key_b(passes > 1 ? n : 0), index_b(passes > 1 ? n : 0);
+  // costs a fault, which cost more than the sort itself, and the arrays are cold in cache
+  // after a frame's buffers): the first pass reads the keys and the identity permutation
+  // without storing them, the last stores no keys and writes its permutation straight into
+  // the result.
   std::vector<uint32_t> count(size_t(2) << width);
   uint32_t* count_a = count.data();
   uint32_t* count_b = count_a + (size_t(1) << width);
   const uint32_t mask = (1u << width) - 1u;
-  const uint32_t* key_in = nullptr;
-  const uint32_t* index_in = nullptr;
-  for (int pass = 0; pass < passes; ++pass) {
-    const int shift = pass * width;
-    const bool first = pass == 0, last = pass + 1 == passes;
-    uint32_t* key_out = last ? nullptr : pass % 2 == 0 ? key_b.data() : key_a.data();
-    // The last pass writes `sorted`; the passes before alternate with index_b.
-    uint32_t* index_out = (passes - 1 - pass) % 2 == 0 ? sorted.data() : index_b.data();
-    auto run = [&](auto pass_fn) {
-      pass_fn(keys.data(), key_in, index_in, lo, n, shift, mask, count_a, count_b, key_out, index_out);
-    };
-    if (first && last) run(radix_pass<true, true>);
-    else if (first) run(radix_pass<true, false>);
-    else if (last) run(radix_pass<false, true>);
-    else run(radix_pass<false, false>);
-    key_in = key_out;
-    index_in = index_out;
+  const float* f = keys.data();
+  const float* no_keys = nullptr;
+  if (passes == 1) {
+    radix_pass<float, void>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, nullptr, 0, sorted.data());
+    return sorted;
   }
+  Scratch index_b(n);
+  if (passes == 2) {  // the usual case: the second pass needs only the high digit, 16 bits
+    std::vector<uint16_t, raster::UninitializedAllocator<uint16_t>> digit(n);
+    radix_pass<float, uint16_t>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, digit.data(), width,
+                                index_b.data());
+    radix_pass<uint16_t, void>(f, digit.data(), index_b.data(), lo, n, 0, mask, count_a, count_b, nullptr, 0,
+                               sorted.data());
+    return sorted;
+  }
+  // Three passes: whole keys between them, index_b and `sorted` alternating so that the
+  // last pass writes `sorted`.
+  Scratch key_a(n), key_b(n);
+  radix_pass<float, uint32_t>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, key_b.data(), 0, sorted.data());
+  radix_pass<uint32_t, uint32_t>(f, key_b.data(), sorted.data(), lo, n, width, mask, count_a, count_b, key_a.data(), 0,
+                                 index_b.data());
+  radix_pass<uint32_t, void>(f, key_a.data(), index_b.data(), lo, n, 2 * width, mask, count_a, count_b, nullptr, 0,
+                             sorted.data());
   return sorted;
 }
 
