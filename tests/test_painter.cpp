@@ -534,6 +534,51 @@ TEST_CASE("painter: degenerate, sliver, coplanar and near-plane triangles never 
   CHECK(back_to_front(*e, Vec3(0)).empty());
 }
 
+TEST_CASE("painter: depth_order is the stable sort of depth_keys, for every digit layout") {
+  // depth_order computes the keys as the radix sort's bits in its own pass; its order must
+  // be a stable comparison sort of depth_keys by decreasing key. Layouts: a soup seen from
+  // outside (positive depths), the same soup from its centre (mixed signs: three digits), a
+  // plane facing the camera (every key equal: no digit), and no triangles.
+  const WorldGeometry soup = flatten(random_soup(11, 3001, 0.5f));
+  WorldGeometry plane;
+  for (int i = 0; i < 40; ++i) {
+    const float x = float(i % 8), y = float(i / 8);
+    const uint32_t v = uint32_t(plane.positions.size());
+    plane.positions.insert(plane.positions.end(), {Vec3(x, y, -3), Vec3(x + 1, y, -3), Vec3(x, y + 1, -3)});
+    plane.triangles.push_back({v, v + 1, v + 2});
+  }
+  const Camera outside = look_at({0.3f, 0.4f, 4.0f}, {0, 0, 0});
+  const Camera centre = look_at({0.05f, -0.02f, 0.01f}, {1, 0.2f, 0.3f});
+  const Camera facing = look_at({0, 0, 0}, {0, 0, -1});
+  struct Case {
+    const WorldGeometry& world;
+    Camera camera;
+  };
+  const WorldGeometry none;
+  for (const Case& c : {Case{soup, outside}, Case{soup, centre}, Case{plane, facing}, Case{none, facing}}) {
+    for (PainterSort sort : {PainterSort::farthest, PainterSort::nearest, PainterSort::centroid}) {
+      const std::vector<float> keys = depth_keys(c.world, c.camera, sort, 1);
+      std::vector<uint32_t> expected(keys.size());
+      std::iota(expected.begin(), expected.end(), 0u);
+      auto rank = [](float f) {  // ascending with f, -0 below +0 (as the radix sort orders them)
+        uint32_t u;
+        std::memcpy(&u, &f, 4);
+        return (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+      };
+      std::stable_sort(expected.begin(), expected.end(),
+                       [&](uint32_t a, uint32_t b) { return rank(keys[a]) > rank(keys[b]); });
+      CAPTURE(int(sort));
+      CHECK(depth_order(c.world, c.camera, sort) == expected);
+    }
+  }
+  // The layouts are the ones named: mixed signs from the centre, one key on the plane.
+  const std::vector<float> mixed = depth_keys(soup, centre, PainterSort::centroid, 1);
+  CHECK(*std::min_element(mixed.begin(), mixed.end()) < 0.0f);
+  CHECK(*std::max_element(mixed.begin(), mixed.end()) > 0.0f);
+  const std::vector<float> flat = depth_keys(plane, facing, PainterSort::farthest, 1);
+  CHECK(std::all_of(flat.begin(), flat.end(), [&](float k) { return k == flat[0]; }));
+}
+
 TEST_CASE("painter: keys from the scene equal the flattened world's, and so does the plan") {
   // The scene overload of plan_painter sorts while flatten runs, from positions it
   // transforms itself: its keys and its plan must be exactly the world overload's. showcase

@@ -76,12 +76,36 @@ std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterS
   return keys;
 }
 
+std::vector<uint32_t> depth_order(const WorldGeometry& world, const Camera& camera, PainterSort sort) {
+  const Vec3 eye = camera.position, forward = camera_forward(camera);
+  // As depth_keys (the same dot products and triangle_key, so the same floats), written
+  // straight as the sort's bits with their range: no zeroed arrays, and no pass of the
+  // sort's own over the keys to find lo and hi.
+  std::vector<float, raster::UninitializedAllocator<float>> w(world.positions.size());
+  for (size_t v = 0; v < w.size(); ++v) w[v] = eye_depth(world.positions[v], eye, forward);
+  DescendingKeys keys;
+  keys.bits.resize(world.triangles.size());
+  uint32_t lo = ~0u, hi = 0;
+  for (size_t i = 0; i < keys.bits.size(); ++i) {
+    const glm::uvec3 tri = world.triangles[i];
+    const uint32_t k = descending_bits(triangle_key(sort, w[tri.x], w[tri.y], w[tri.z]));
+    keys.bits[i] = k;
+    lo = std::min(lo, k);
+    hi = std::max(hi, k);
+  }
+  keys.lo = lo;
+  keys.hi = hi;
+  return sort_descending_bits(keys);
+}
+
 PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
                          const RenderSettings& settings) {
   auto t0 = Clock::now();
   PainterPlan plan;
   const std::vector<uint32_t> sorted =
-      sort_descending(depth_keys(world, camera, settings.painter_sort, settings.threads));
+      thread_count(settings.threads) == 1
+          ? depth_order(world, camera, settings.painter_sort)
+          : sort_descending(depth_keys(world, camera, settings.painter_sort, settings.threads));
   plan.extra["sort_ms"] = ms_since(t0);
   project_sorted(world, camera, settings, sorted, plan);
   plan.plan_ms = ms_since(t0);
@@ -119,7 +143,7 @@ PainterPlan plan_painter(const Scene& scene, const Camera& camera, const RenderS
     // world_position being what flatten stores), so the vertices are not transformed twice.
     flatten_scene();
     auto t = Clock::now();
-    sorted = sort_descending(depth_keys(world, camera, settings.painter_sort, 1));
+    sorted = depth_order(world, camera, settings.painter_sort);
     sort_ms = ms_since(t);
   }
   plan.extra["sort_ms"] = sort_ms;

@@ -21,6 +21,10 @@ std::vector<float> depth_keys(const WorldGeometry& world, const Camera& camera, 
 // The same keys (bit for bit) from the scene's meshes, transformed as flatten does; serial.
 std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterSort sort);
 
+// sort_descending(depth_keys(world, camera, sort)), the same permutation, on one thread in
+// fewer passes (the keys go to the sort as its bits, with their range).
+std::vector<uint32_t> depth_order(const WorldGeometry& world, const Camera& camera, PainterSort sort);
+
 // The scene's screen triangles by decreasing key (ties in id order), projected in that
 // order: geometry.triangles is the draw order itself and `order` is 0, 1, 2, ...
 PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,

@@ -188,16 +188,16 @@ Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, c
   return frame;
 }
 
-namespace {
-
-// Descending float order as ascending unsigned order: flip all bits of positives'
-// complement mapping (the usual radix-sortable float transform, then inverted).
 uint32_t descending_bits(float f) {
   uint32_t u;
   std::memcpy(&u, &f, 4);
+  // Flip all bits of the positives' complement mapping (the usual radix-sortable float
+  // transform: ascending floats as ascending unsigned), then invert for descending.
   const uint32_t ascending = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
   return ~ascending;
 }
+
+namespace {
 
 // Scratch arrays left uninitialised: every element is written before it is read.
 using Scratch = std::vector<uint32_t, raster::UninitializedAllocator<uint32_t>>;
@@ -207,16 +207,16 @@ using Scratch = std::vector<uint32_t, raster::UninitializedAllocator<uint32_t>>;
 // mesh have close depths, so consecutive keys often fall in the same bucket, and one chain
 // would wait on each count's previous increment (a store-to-load round trip per key). The
 // second half's offsets start after the first half's in every bucket, so the pass stays
-// stable. key_in null: the keys come from the floats and the index is i itself (no arrays
-// read). key_out null: no keys stored; else each key is stored shifted right by
-// store_shift, as a KeyOut (the digits the later passes still need).
-template <class KeyIn, class KeyOut>
-void radix_pass(const float* keys, const KeyIn* key_in, const uint32_t* index_in, uint32_t lo,
+// stable. KeyIn void: the first pass, the keys are source(i) - lo and the index is i
+// itself (no arrays read). KeyOut void: no keys stored; else each key is stored shifted
+// right by store_shift, as a KeyOut (the digits the later passes still need).
+template <class KeyIn, class KeyOut, class Source>
+void radix_pass(const Source& source, const KeyIn* key_in, const uint32_t* index_in, uint32_t lo,
                 size_t n, int shift, uint32_t mask, uint32_t* count_a, uint32_t* count_b,
                 KeyOut* key_out, int store_shift, uint32_t* index_out) {
-  constexpr bool first = std::is_same_v<KeyIn, float>;
+  constexpr bool first = std::is_same_v<KeyIn, void>;
   auto key = [&](size_t i) {
-    if constexpr (first) return descending_bits(keys[i]) - lo;
+    if constexpr (first) return uint32_t(source(i) - lo);
     else return uint32_t(key_in[i]);
   };
   auto index = [&](size_t i) {
@@ -251,16 +251,9 @@ void radix_pass(const float* keys, const KeyIn* key_in, const uint32_t* index_in
   if (n & 1) put(count_b, n - 1);
 }
 
-}  // namespace
-
-std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
-  const size_t n = keys.size();
-  uint32_t lo = ~0u, hi = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const uint32_t k = descending_bits(keys[i]);
-    lo = std::min(lo, k);
-    hi = std::max(hi, k);
-  }
+// The sort of n keys source(i) (descending_bits values) within [lo, hi].
+template <class Source>
+std::vector<uint32_t> sort_bits(const Source& source, size_t n, uint32_t lo, uint32_t hi) {
   // Only the bits in which the keys differ are sorted: k - lo has bit_width(hi - lo) bits
   // (at most 24 for positive depths within a factor of 2), split into as few digits of
   // at most 12 bits (two 16 KB histograms) as cover them. Each pass is stable, so equal
@@ -282,16 +275,16 @@ std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
   uint32_t* count_a = count.data();
   uint32_t* count_b = count_a + (size_t(1) << width);
   const uint32_t mask = (1u << width) - 1u;
-  const float* f = keys.data();
-  const float* no_keys = nullptr;
+  const Source& f = source;
+  const void* no_keys = nullptr;
   if (passes == 1) {
-    radix_pass<float, void>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, nullptr, 0, sorted.data());
+    radix_pass<void, void>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, nullptr, 0, sorted.data());
     return sorted;
   }
   Scratch index_b(n);
   if (passes == 2) {  // the usual case: the second pass needs only the high digit, 16 bits
     std::vector<uint16_t, raster::UninitializedAllocator<uint16_t>> digit(n);
-    radix_pass<float, uint16_t>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, digit.data(), width,
+    radix_pass<void, uint16_t>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, digit.data(), width,
                                 index_b.data());
     radix_pass<uint16_t, void>(f, digit.data(), index_b.data(), lo, n, 0, mask, count_a, count_b, nullptr, 0,
                                sorted.data());
@@ -300,12 +293,28 @@ std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
   // Three passes: whole keys between them, index_b and `sorted` alternating so that the
   // last pass writes `sorted`.
   Scratch key_a(n), key_b(n);
-  radix_pass<float, uint32_t>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, key_b.data(), 0, sorted.data());
+  radix_pass<void, uint32_t>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, key_b.data(), 0, sorted.data());
   radix_pass<uint32_t, uint32_t>(f, key_b.data(), sorted.data(), lo, n, width, mask, count_a, count_b, key_a.data(), 0,
                                  index_b.data());
   radix_pass<uint32_t, void>(f, key_a.data(), index_b.data(), lo, n, 2 * width, mask, count_a, count_b, nullptr, 0,
                              sorted.data());
   return sorted;
+}
+
+}  // namespace
+
+std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
+  uint32_t lo = ~0u, hi = 0;
+  for (const float key : keys) {
+    const uint32_t k = descending_bits(key);
+    lo = std::min(lo, k);
+    hi = std::max(hi, k);
+  }
+  return sort_bits([&](size_t i) { return descending_bits(keys[i]); }, keys.size(), lo, hi);
+}
+
+std::vector<uint32_t> sort_descending_bits(const DescendingKeys& keys) {
+  return sort_bits([&](size_t i) { return keys.bits[i]; }, keys.bits.size(), keys.lo, keys.hi);
 }
 
 }  // namespace rlab::painter

@@ -69,6 +69,19 @@ void add_comparison(const ZbufferComparison& c, Frame& frame);
 // float bit patterns, ties kept in index order.
 std::vector<uint32_t> sort_descending(const std::vector<float>& keys);
 
+// Descending float order as ascending unsigned order (-0 just after +0, NaNs at the ends).
+uint32_t descending_bits(float f);
+
+// Keys as the radix sort reads them, for a key pass that fills them itself: each key's
+// descending_bits, and the least and greatest of them (no pass of the sort's own to find
+// them).
+struct DescendingKeys {
+  std::vector<uint32_t, raster::UninitializedAllocator<uint32_t>> bits;
+  uint32_t lo = ~0u, hi = 0;
+};
+// sort_descending of the floats whose descending_bits these are: the same permutation.
+std::vector<uint32_t> sort_descending_bits(const DescendingKeys& keys);
+
 // What a painter decided, before drawing: the screen triangles (split pieces remapped to
 // their scene ids) and the back-to-front order. The app's step-through draws a prefix of
 // `order` with draw_in_order and outlines geometry.triangles[order[k]].
