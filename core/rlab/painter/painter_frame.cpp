@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstring>
 #include <optional>
 #include <type_traits>
 
@@ -186,15 +185,6 @@ Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, c
     add_cycle_report(original, find_depth_cycles(original, settings.threads), settings, frame);
   }
   return frame;
-}
-
-uint32_t descending_bits(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  // Flip all bits of the positives' complement mapping (the usual radix-sortable float
-  // transform: ascending floats as ascending unsigned), then invert for descending.
-  const uint32_t ascending = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
-  return ~ascending;
 }
 
 namespace {

@@ -33,6 +33,7 @@
 #include <rlab/raster/pipeline.h>
 #include <rlab/scene/scene.h>
 
+#include <bit>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -69,8 +70,15 @@ void add_comparison(const ZbufferComparison& c, Frame& frame);
 // float bit patterns, ties kept in index order.
 std::vector<uint32_t> sort_descending(const std::vector<float>& keys);
 
-// Descending float order as ascending unsigned order (-0 just after +0, NaNs at the ends).
-uint32_t descending_bits(float f);
+// Descending float order as ascending unsigned order (-0 just after +0, NaNs at the ends):
+// flip all bits of the positives' complement mapping (the usual radix-sortable float
+// transform, ascending floats as ascending unsigned), then invert. Inline: the key pass
+// calls it once per triangle.
+inline uint32_t descending_bits(float f) {
+  const uint32_t u = std::bit_cast<uint32_t>(f);
+  const uint32_t ascending = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+  return ~ascending;
+}
 
 // Keys as the radix sort reads them, for a key pass that fills them itself: each key's
 // descending_bits, and the least and greatest of them (no pass of the sort's own to find
