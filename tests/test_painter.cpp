@@ -544,7 +544,8 @@ TEST_CASE("painter: depth_order is the stable sort of depth_keys, for every digi
   for (int i = 0; i < 40; ++i) {
     const float x = float(i % 8), y = float(i / 8);
     const uint32_t v = uint32_t(plane.positions.size());
-    plane.positions.insert(plane.positions.end(), {Vec3(x, y, -3), Vec3(x + 1, y, -3), Vec3(x, y + 1, -3)});
+    plane.positions.insert(plane.positions.end(),
+                           {Vec3(x, y, -3), Vec3(x + 1, y, -3), Vec3(x, y + 1, -3)});
     plane.triangles.push_back({v, v + 1, v + 2});
   }
   const Camera outside = look_at({0.3f, 0.4f, 4.0f}, {0, 0, 0});
@@ -555,7 +556,8 @@ TEST_CASE("painter: depth_order is the stable sort of depth_keys, for every digi
     Camera camera;
   };
   const WorldGeometry none;
-  for (const Case& c : {Case{soup, outside}, Case{soup, centre}, Case{plane, facing}, Case{none, facing}}) {
+  for (const Case& c :
+       {Case{soup, outside}, Case{soup, centre}, Case{plane, facing}, Case{none, facing}}) {
     for (PainterSort sort : {PainterSort::farthest, PainterSort::nearest, PainterSort::centroid}) {
       const std::vector<float> keys = depth_keys(c.world, c.camera, sort, 1);
       std::vector<uint32_t> expected(keys.size());

@@ -76,7 +76,8 @@ std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterS
   return keys;
 }
 
-std::vector<uint32_t> depth_order(const WorldGeometry& world, const Camera& camera, PainterSort sort) {
+std::vector<uint32_t> depth_order(const WorldGeometry& world, const Camera& camera,
+                                  PainterSort sort) {
   const Vec3 eye = camera.position, forward = camera_forward(camera);
   // As depth_keys (the same dot products and triangle_key, so the same floats), written
   // straight as the sort's bits with their range: no zeroed arrays, and no pass of the

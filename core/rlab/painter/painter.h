@@ -23,7 +23,8 @@ std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterS
 
 // sort_descending(depth_keys(world, camera, sort)), the same permutation, on one thread in
 // fewer passes (the keys go to the sort as its bits, with their range).
-std::vector<uint32_t> depth_order(const WorldGeometry& world, const Camera& camera, PainterSort sort);
+std::vector<uint32_t> depth_order(const WorldGeometry& world, const Camera& camera,
+                                  PainterSort sort);
 
 // The scene's screen triangles by decreasing key (ties in id order), projected in that
 // order: geometry.triangles is the draw order itself and `order` is 0, 1, 2, ...

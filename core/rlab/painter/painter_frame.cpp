@@ -206,12 +206,16 @@ void radix_pass(const Source& source, const KeyIn* key_in, const uint32_t* index
                 KeyOut* key_out, int store_shift, uint32_t* index_out) {
   constexpr bool first = std::is_same_v<KeyIn, void>;
   auto key = [&](size_t i) {
-    if constexpr (first) return uint32_t(source(i) - lo);
-    else return uint32_t(key_in[i]);
+    if constexpr (first)
+      return uint32_t(source(i) - lo);
+    else
+      return uint32_t(key_in[i]);
   };
   auto index = [&](size_t i) {
-    if constexpr (first) return uint32_t(i);
-    else return index_in[i];
+    if constexpr (first)
+      return uint32_t(i);
+    else
+      return index_in[i];
   };
   const size_t h = n / 2, buckets = size_t(mask) + 1;
   std::fill(count_a, count_a + buckets, 0u);
@@ -265,29 +269,30 @@ std::vector<uint32_t> sort_bits(const Source& source, size_t n, uint32_t lo, uin
   uint32_t* count_a = count.data();
   uint32_t* count_b = count_a + (size_t(1) << width);
   const uint32_t mask = (1u << width) - 1u;
-  const Source& f = source;
   const void* no_keys = nullptr;
   if (passes == 1) {
-    radix_pass<void, void>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, nullptr, 0, sorted.data());
+    radix_pass<void, void>(source, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, nullptr, 0,
+                           sorted.data());
     return sorted;
   }
   Scratch index_b(n);
   if (passes == 2) {  // the usual case: the second pass needs only the high digit, 16 bits
     std::vector<uint16_t, raster::UninitializedAllocator<uint16_t>> digit(n);
-    radix_pass<void, uint16_t>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, digit.data(), width,
-                                index_b.data());
-    radix_pass<uint16_t, void>(f, digit.data(), index_b.data(), lo, n, 0, mask, count_a, count_b, nullptr, 0,
-                               sorted.data());
+    radix_pass<void, uint16_t>(source, no_keys, nullptr, lo, n, 0, mask, count_a, count_b,
+                               digit.data(), width, index_b.data());
+    radix_pass<uint16_t, void>(source, digit.data(), index_b.data(), lo, n, 0, mask, count_a,
+                               count_b, nullptr, 0, sorted.data());
     return sorted;
   }
   // Three passes: whole keys between them, index_b and `sorted` alternating so that the
   // last pass writes `sorted`.
   Scratch key_a(n), key_b(n);
-  radix_pass<void, uint32_t>(f, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, key_b.data(), 0, sorted.data());
-  radix_pass<uint32_t, uint32_t>(f, key_b.data(), sorted.data(), lo, n, width, mask, count_a, count_b, key_a.data(), 0,
-                                 index_b.data());
-  radix_pass<uint32_t, void>(f, key_a.data(), index_b.data(), lo, n, 2 * width, mask, count_a, count_b, nullptr, 0,
-                             sorted.data());
+  radix_pass<void, uint32_t>(source, no_keys, nullptr, lo, n, 0, mask, count_a, count_b,
+                             key_b.data(), 0, sorted.data());
+  radix_pass<uint32_t, uint32_t>(source, key_b.data(), sorted.data(), lo, n, width, mask, count_a,
+                                 count_b, key_a.data(), 0, index_b.data());
+  radix_pass<uint32_t, void>(source, key_a.data(), index_b.data(), lo, n, 2 * width, mask, count_a,
+                             count_b, nullptr, 0, sorted.data());
   return sorted;
 }
 
