@@ -12,8 +12,8 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
-#include <cstring>
 #include <optional>
+#include <type_traits>
 
 namespace rlab::painter {
 
@@ -189,32 +189,69 @@ Frame finish_painter(PainterPlan plan, const raster::ScreenGeometry& original, c
 
 namespace {
 
-// Descending float order as ascending unsigned order: flip all bits of positives'
-// complement mapping (the usual radix-sortable float transform, then inverted).
-uint32_t descending_bits(float f) {
-  uint32_t u;
-  std::memcpy(&u, &f, 4);
-  const uint32_t ascending = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
-  return ~ascending;
-}
-
 // Scratch arrays left uninitialised: every element is written before it is read.
 using Scratch = std::vector<uint32_t, raster::UninitializedAllocator<uint32_t>>;
 
-}  // namespace
-
-std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
-  const size_t n = keys.size();
-  uint32_t lo = ~0u, hi = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const uint32_t k = descending_bits(keys[i]);
-    lo = std::min(lo, k);
-    hi = std::max(hi, k);
+// One stable counting pass on the digit (key >> shift) & mask. The input is split into
+// two halves counted and scattered as two interleaved chains: consecutive triangles of a
+// mesh have close depths, so consecutive keys often fall in the same bucket, and one chain
+// would wait on each count's previous increment (a store-to-load round trip per key). The
+// second half's offsets start after the first half's in every bucket, so the pass stays
+// stable. KeyIn void: the first pass, the keys are source(i) - lo and the index is i
+// itself (no arrays read). KeyOut void: no keys stored; else each key is stored shifted
+// right by store_shift, as a KeyOut (the digits the later passes still need).
+template <class KeyIn, class KeyOut, class Source>
+void radix_pass(const Source& source, const KeyIn* key_in, const uint32_t* index_in, uint32_t lo,
+                size_t n, int shift, uint32_t mask, uint32_t* count_a, uint32_t* count_b,
+                KeyOut* key_out, int store_shift, uint32_t* index_out) {
+  constexpr bool first = std::is_same_v<KeyIn, void>;
+  auto key = [&](size_t i) {
+    if constexpr (first)
+      return uint32_t(source(i) - lo);
+    else
+      return uint32_t(key_in[i]);
+  };
+  auto index = [&](size_t i) {
+    if constexpr (first)
+      return uint32_t(i);
+    else
+      return index_in[i];
+  };
+  const size_t h = n / 2, buckets = size_t(mask) + 1;
+  std::fill(count_a, count_a + buckets, 0u);
+  std::fill(count_b, count_b + buckets, 0u);
+  for (size_t i = 0; i < h; ++i) {
+    count_a[(key(i) >> shift) & mask]++;
+    count_b[(key(h + i) >> shift) & mask]++;
   }
+  if (n & 1) count_b[(key(n - 1) >> shift) & mask]++;
+  uint32_t sum = 0;  // bucket b: the first half's keys, then the second half's
+  for (size_t b = 0; b < buckets; ++b) {
+    const uint32_t a = count_a[b], c = count_b[b];
+    count_a[b] = sum;
+    count_b[b] = sum + a;
+    sum += a + c;
+  }
+  auto put = [&](uint32_t* count, size_t i) {
+    const uint32_t k = key(i);
+    const uint32_t pos = count[(k >> shift) & mask]++;
+    if constexpr (!std::is_same_v<KeyOut, void>) key_out[pos] = KeyOut(k >> store_shift);
+    index_out[pos] = index(i);
+  };
+  for (size_t i = 0; i < h; ++i) {
+    put(count_a, i);
+    put(count_b, h + i);
+  }
+  if (n & 1) put(count_b, n - 1);
+}
+
+// The sort of n keys source(i) (descending_bits values) within [lo, hi].
+template <class Source>
+std::vector<uint32_t> sort_bits(const Source& source, size_t n, uint32_t lo, uint32_t hi) {
   // Only the bits in which the keys differ are sorted: k - lo has bit_width(hi - lo) bits
   // (at most 24 for positive depths within a factor of 2), split into as few digits of
-  // at most 12 bits (a 16 KB histogram) as cover them. Each pass is stable, so equal keys
-  // stay in index order.
+  // at most 12 bits (two 16 KB histograms) as cover them. Each pass is stable, so equal
+  // keys stay in index order.
   const int bits = n ? std::bit_width(hi - lo) : 0;
   const int passes = (bits + 11) / 12;
   const int width = passes ? (bits + passes - 1) / passes : 0;
@@ -224,34 +261,55 @@ std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
     return sorted;
   }
   // As few arrays as the passes need, each written once per frame (on a VM a fresh page
-  // costs a fault, which cost more than the sort itself): the first pass reads the keys
-  // and the identity permutation without storing them, the last stores no keys and writes
-  // its permutation straight into the result. Two passes (the usual case) use two scratch
-  // arrays, not four.
-  Scratch key_a(passes > 2 ? n : 0), key_b(passes > 1 ? n : 0), index_b(passes > 1 ? n : 0);
-  std::vector<uint32_t> count((size_t(1) << width) + 1);
+  // costs a fault, which cost more than the sort itself, and the arrays are cold in cache
+  // after a frame's buffers): the first pass reads the keys and the identity permutation
+  // without storing them, the last stores no keys and writes its permutation straight into
+  // the result.
+  std::vector<uint32_t> count(size_t(2) << width);
+  uint32_t* count_a = count.data();
+  uint32_t* count_b = count_a + (size_t(1) << width);
   const uint32_t mask = (1u << width) - 1u;
-  const uint32_t* key_in = nullptr;    // null: the first pass, keys computed from `keys`
-  const uint32_t* index_in = nullptr;  // null: the first pass, index i itself
-  for (int pass = 0; pass < passes; ++pass) {
-    const int shift = pass * width;
-    auto key = [&](size_t i) { return key_in ? key_in[i] : descending_bits(keys[i]) - lo; };
-    std::fill(count.begin(), count.end(), 0u);
-    for (size_t i = 0; i < n; ++i) count[((key(i) >> shift) & mask) + 1]++;
-    for (size_t b = 0; b + 1 < count.size(); ++b) count[b + 1] += count[b];
-    uint32_t* key_out = pass + 1 == passes ? nullptr : pass % 2 == 0 ? key_b.data() : key_a.data();
-    // The last pass writes `sorted`; the passes before alternate with index_b.
-    uint32_t* index_out = (passes - 1 - pass) % 2 == 0 ? sorted.data() : index_b.data();
-    for (size_t i = 0; i < n; ++i) {
-      const uint32_t k = key(i);
-      const uint32_t pos = count[(k >> shift) & mask]++;
-      if (key_out) key_out[pos] = k;
-      index_out[pos] = index_in ? index_in[i] : uint32_t(i);
-    }
-    key_in = key_out;
-    index_in = index_out;
+  const void* no_keys = nullptr;
+  if (passes == 1) {
+    radix_pass<void, void>(source, no_keys, nullptr, lo, n, 0, mask, count_a, count_b, nullptr, 0,
+                           sorted.data());
+    return sorted;
   }
+  Scratch index_b(n);
+  if (passes == 2) {  // the usual case: the second pass needs only the high digit, 16 bits
+    std::vector<uint16_t, raster::UninitializedAllocator<uint16_t>> digit(n);
+    radix_pass<void, uint16_t>(source, no_keys, nullptr, lo, n, 0, mask, count_a, count_b,
+                               digit.data(), width, index_b.data());
+    radix_pass<uint16_t, void>(source, digit.data(), index_b.data(), lo, n, 0, mask, count_a,
+                               count_b, nullptr, 0, sorted.data());
+    return sorted;
+  }
+  // Three passes: whole keys between them, index_b and `sorted` alternating so that the
+  // last pass writes `sorted`.
+  Scratch key_a(n), key_b(n);
+  radix_pass<void, uint32_t>(source, no_keys, nullptr, lo, n, 0, mask, count_a, count_b,
+                             key_b.data(), 0, sorted.data());
+  radix_pass<uint32_t, uint32_t>(source, key_b.data(), sorted.data(), lo, n, width, mask, count_a,
+                                 count_b, key_a.data(), 0, index_b.data());
+  radix_pass<uint32_t, void>(source, key_a.data(), index_b.data(), lo, n, 2 * width, mask, count_a,
+                             count_b, nullptr, 0, sorted.data());
   return sorted;
+}
+
+}  // namespace
+
+std::vector<uint32_t> sort_descending(const std::vector<float>& keys) {
+  uint32_t lo = ~0u, hi = 0;
+  for (const float key : keys) {
+    const uint32_t k = descending_bits(key);
+    lo = std::min(lo, k);
+    hi = std::max(hi, k);
+  }
+  return sort_bits([&](size_t i) { return descending_bits(keys[i]); }, keys.size(), lo, hi);
+}
+
+std::vector<uint32_t> sort_descending_bits(const DescendingKeys& keys) {
+  return sort_bits([&](size_t i) { return keys.bits[i]; }, keys.bits.size(), keys.lo, keys.hi);
 }
 
 }  // namespace rlab::painter

@@ -33,6 +33,7 @@
 #include <rlab/raster/pipeline.h>
 #include <rlab/scene/scene.h>
 
+#include <bit>
 #include <cstdint>
 #include <functional>
 #include <vector>
@@ -68,6 +69,26 @@ void add_comparison(const ZbufferComparison& c, Frame& frame);
 // Stable sort of values (descending) returning the permutation: LSD radix sort on the
 // float bit patterns, ties kept in index order.
 std::vector<uint32_t> sort_descending(const std::vector<float>& keys);
+
+// Descending float order as ascending unsigned order (-0 just after +0, NaNs at the ends):
+// flip all bits of the positives' complement mapping (the usual radix-sortable float
+// transform, ascending floats as ascending unsigned), then invert. Inline: the key pass
+// calls it once per triangle.
+inline uint32_t descending_bits(float f) {
+  const uint32_t u = std::bit_cast<uint32_t>(f);
+  const uint32_t ascending = (u & 0x80000000u) ? ~u : (u | 0x80000000u);
+  return ~ascending;
+}
+
+// Keys as the radix sort reads them, for a key pass that fills them itself: each key's
+// descending_bits, and the least and greatest of them (no pass of the sort's own to find
+// them).
+struct DescendingKeys {
+  std::vector<uint32_t, raster::UninitializedAllocator<uint32_t>> bits;
+  uint32_t lo = ~0u, hi = 0;
+};
+// sort_descending of the floats whose descending_bits these are: the same permutation.
+std::vector<uint32_t> sort_descending_bits(const DescendingKeys& keys);
 
 // What a painter decided, before drawing: the screen triangles (split pieces remapped to
 // their scene ids) and the back-to-front order. The app's step-through draws a prefix of
