@@ -17,3 +17,14 @@
 #else
 #define RLAB_VECTORISED [[gnu::flatten]]
 #endif
+
+// Whether the AVX2 clones run (the CPU has AVX2 and the clones are compiled in); for code that
+// picks an explicit AVX2 kernel the same way, and for the benches' kernel names.
+inline bool simd_avx2_active() {
+#if defined(RLAB_SIMD_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+  static const bool has = __builtin_cpu_supports("avx2");
+  return has;
+#else
+  return false;
+#endif
+}

@@ -192,10 +192,6 @@ template <bool masked>
   display_fetch(src, c, k, n, hole, out);  // the last 1 to 3 pixels
 }
 
-bool cpu_has_avx2() {
-  static const bool has = __builtin_cpu_supports("avx2");
-  return has;
-}
 #endif
 
 // The width-1 image: no pair of columns; column 0 is the pair's both texels.
@@ -234,11 +230,7 @@ uint64_t warp_one_column(const Rgba8Image& source, const Setup& s, const DMat3& 
 
 const char* display_warp_kernel() {
 #if defined(__SSE2__)
-#if defined(RLAB_SIMD_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-  return __builtin_cpu_supports("avx2") ? "positions avx2, fetch avx2" : "positions sse2, fetch sse2";
-#else
-  return "positions sse2, fetch sse2";
-#endif
+  return simd_avx2_active() ? "positions avx2, fetch avx2" : "positions sse2, fetch sse2";
 #else
   return "scalar";
 #endif
@@ -268,7 +260,7 @@ Expected<uint64_t> warp_rotation_display(const Rgba8Image& source, const View& a
   uint64_t hole_count = 0;
   const uint32_t* src = source.pixels.data();
 #if defined(RLAB_DISPLAY_AVX2)
-  const bool avx2 = cpu_has_avx2();
+  const bool avx2 = simd_avx2_active();
 #endif
 #pragma omp parallel for num_threads(thread_count(options.threads)) schedule(static) reduction(+ : hole_count)
   for (int y = 0; y < h; ++y) {

@@ -169,11 +169,7 @@ void depth_coefficients(const Camera& cam, DepthConvention depth, double& c0, do
 
 const char* warp_fast_kernel() {
 #if defined(__SSE2__)
-#if defined(RLAB_SIMD_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-  return __builtin_cpu_supports("avx2") ? "positions avx2, fetch sse2" : "positions sse2, fetch sse2";
-#else
-  return "positions sse2, fetch sse2";
-#endif
+  return simd_avx2_active() ? "positions avx2, fetch sse2" : "positions sse2, fetch sse2";
 #else
   return "scalar";
 #endif
