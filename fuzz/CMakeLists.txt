@@ -6,7 +6,7 @@
 #  - the default build with tests: fuzz_replay_TARGET, the same harness and replay_main.cpp,
 #    which runs it once per file; tests/CMakeLists.txt replays the corpora and the
 #    regression inputs with it (seconds, no clang).
-set(RLAB_FUZZ_TARGETS obj gltf glb image camera cli panorama)
+set(RLAB_FUZZ_TARGETS obj gltf glb image camera cli panorama trace)
 
 # The CLI flags and render.json's camera block live in app/cli; compiled again here so
 # that the harnesses need neither GLFW nor OpenGL.
@@ -46,3 +46,4 @@ rlab_fuzz_target(image fuzz_image.cpp)
 rlab_fuzz_target(camera fuzz_camera.cpp)
 rlab_fuzz_target(cli fuzz_cli.cpp)
 rlab_fuzz_target(panorama fuzz_panorama.cpp)
+rlab_fuzz_target(trace fuzz_trace.cpp)

@@ -30,7 +30,7 @@ endforeach()
 # by GCC without libFuzzer (CI replays, it does not fuzz; scripts/fuzz.sh fuzzes). In an
 # empty working folder, so the relative resources an input names are never found.
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/fuzz-replay)
-foreach(t obj gltf glb image camera cli panorama)
+foreach(t obj gltf glb image camera cli panorama trace)
   if(TARGET fuzz_replay_${t})
     set(inputs ${PROJECT_SOURCE_DIR}/fuzz/corpus/${t})
     if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/data/fuzz/${t})

@@ -149,6 +149,52 @@ TEST_CASE("JPEG Huffman tables of more than 256 codes are refused before stb_ima
   }
 }
 
+TEST_CASE("a JPEG scan using a Huffman table no DHT defined is refused (fuzz_image finding)") {
+  // stb_image decodes such a scan with the uninitialised tables of its malloc'd decoder:
+  // UBSan, index 16736517 out of bounds for stbi_uc[257] in stbi__jpeg_huff_decode (only
+  // when the heap held the right garbage: the fuzzer's input does not crash on its own).
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/image/jpeg_undefined_huffman_table.jpg";
+  Expected<ColorImage> image = read_image_linear(found);
+  REQUIRE(!image);
+  CHECK(image.error() == found + ": corrupt JPEG: a scan uses the AC Huffman table 0, which no DHT defined");
+  // Built by hand (T.81 B.2): SOF (16 x 8, one component), a DHT, a scan of that component
+  // with DC table 0 and AC table 0 (selector byte 0x00), then Ss, Se, Ah/Al.
+  auto jpeg = [](uint8_t sof, std::vector<uint8_t> table_classes, uint8_t ss, uint8_t se, uint8_t ah_al) {
+    Bytes b = {0xFF, 0xD8, 0xFF, sof, 0x00, 0x0B, 8, 0x00, 0x08, 0x00, 0x10, 1, 1, 0x11, 0};
+    for (uint8_t tc : table_classes) {  // one code of length 1, symbol 0
+      b.insert(b.end(), {0xFF, 0xC4, 0x00, 0x14, tc, 1});
+      b.insert(b.end(), 15, 0);
+      b.push_back(0);
+    }
+    b.insert(b.end(), {0xFF, 0xDA, 0x00, 0x08, 1, 1, 0x00, ss, se, ah_al, 0x00, 0x00, 0xFF, 0xD9});
+    return b;
+  };
+  auto check = [](const Bytes& b) {
+    Expected<EncodedImageInfo> info = inspect_encoded_image(b.data(), b.size());
+    return info ? std::string("ok") : info.error();
+  };
+  // Baseline: the scan decodes with both tables.
+  CHECK(check(jpeg(0xC0, {0x00}, 0, 63, 0)) == "corrupt JPEG: a scan uses the AC Huffman table 0, which no DHT defined");
+  CHECK(check(jpeg(0xC0, {0x10}, 0, 63, 0)) == "corrupt JPEG: a scan uses the DC Huffman table 0, which no DHT defined");
+  CHECK(check(jpeg(0xC0, {0x00, 0x10}, 0, 63, 0)) == "ok");
+  // Progressive: a first DC scan needs only the DC table, an AC scan only the AC table, a
+  // DC refinement (Ah = 1) reads raw bits and needs none.
+  CHECK(check(jpeg(0xC2, {0x00}, 0, 0, 0x00)) == "ok");
+  CHECK(check(jpeg(0xC2, {}, 0, 0, 0x00)) == "corrupt JPEG: a scan uses the DC Huffman table 0, which no DHT defined");
+  CHECK(check(jpeg(0xC2, {}, 0, 0, 0x10)) == "ok");
+  CHECK(check(jpeg(0xC2, {0x10}, 1, 63, 0x00)) == "ok");
+  CHECK(check(jpeg(0xC2, {0x00}, 1, 63, 0x00)) == "corrupt JPEG: a scan uses the AC Huffman table 0, which no DHT defined");
+  // A table defined after the scan does not count.
+  Bytes late = jpeg(0xC0, {0x00}, 0, 63, 0);
+  late.insert(late.end() - 2, {0xFF, 0xC4, 0x00, 0x14, 0x10, 1});
+  CHECK(check(late) == "corrupt JPEG: a scan uses the AC Huffman table 0, which no DHT defined");
+  // Real JPEGs (the fuzz seeds: baseline, progressive, 4:2:0, greyscale) still decode.
+  for (const char* name : {"rgb.jpg", "progressive.jpg", "sub420.jpg", "grey.jpg"}) {
+    Expected<ColorImage> ok = read_image_linear(std::string(RLAB_SOURCE_DIR) + "/fuzz/corpus/image/" + name);
+    CHECK_MESSAGE(ok.ok(), name);
+  }
+}
+
 TEST_CASE("stb_image's failure reasons are printed as one line (fuzz_image finding)") {
   // An unknown critical PNG chunk: stb_image's reason quotes the chunk's type bytes, here a
   // newline and control bytes, which broke the one-line error.

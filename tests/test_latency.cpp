@@ -8,6 +8,8 @@
 #include <rlab/latency/predict.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 
 using namespace rlab;
 using namespace rlab::latency;
@@ -370,6 +372,42 @@ TEST_CASE("CSV traces: each error names the line and the problem") {
   CHECK(err("# log\nabc,1,0,0,0\n0.1,1,0,0,0\n") == "head.csv: line 2: column 1 'abc' is not a number");  // not a header
   CHECK(load_trace_csv("/nonexistent/head.csv").error() == "/nonexistent/head.csv: cannot open the trace file");
   CHECK(builtin_trace("spin").error().find("no built-in trace 'spin'") != std::string::npos);
+}
+
+TEST_CASE("CSV traces: the fuzz_trace findings get one line each") {
+  auto read = [](const std::string& file) {
+    const std::string path = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/trace/" + file;
+    std::ifstream in(path, std::ios::binary);
+    return std::string{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  };
+  // A DEL byte in a number column was quoted back into the message (fuzz_trace's
+  // printable-line check); control bytes show as '?', long fields are cut at 40 bytes.
+  const std::string del = read("field_del_byte.csv");
+  REQUIRE(del.size() == 24);
+  CHECK(parse_trace_csv(del, "head.csv").error() == "head.csv: line 2: column 4 '?' is not a number");
+  CHECK(parse_trace_csv("0,1,0,0,0\n0.1,1,0,0,a\x1b[2Jb\n", "head.csv").error() ==
+        "head.csv: line 2: column 5 'a?[2Jb' is not a number");
+  const std::string digits(5000, '7');
+  CHECK(parse_trace_csv("0,1,0,0,0\n0.1,1,0,0," + digits + "x\n", "head.csv").error() ==
+        "head.csv: line 2: column 5 '" + digits.substr(0, 40) + "...' is not a number");
+  // Microsecond timestamps: t + 5 ms == t at 1.7e15 s, and `renderlab latency` never reached
+  // the trace's end (found while fuzz_trace was written; its simulate step times out on it).
+  CHECK(parse_trace_csv(read("microsecond_timestamps_hang.csv"), "head.csv").error() ==
+        "head.csv: line 2: time 1700000000000000 s is beyond 1e10 s (times are seconds: a ms, us or ns timestamp needs converting)");
+  // Unix time in seconds still loads and simulates.
+  auto epoch = parse_trace_csv("1765000000,1,0,0,0\n1765000001,0.7071068,0,0.7071068,0\n", "head.csv");
+  REQUIRE_MESSAGE(epoch.ok(), epoch.error());
+  LatencySettings s;
+  s.duration_s = 0.5;
+  CHECK(simulate(*epoch, s).ok());
+  // Finite samples whose slerp between them was not finite: a time gap of 3.4e308 s (NaN
+  // orientations) and positions of +-1.7e308 m (an infinite position halfway).
+  CHECK(parse_trace_csv(read("time_gap_overflow.csv"), "head.csv").error().rfind(
+            "head.csv: line 1: time -1.7e308 s is beyond 1e10 s", 0) == 0);
+  CHECK(parse_trace_csv(read("position_overflow.csv"), "head.csv").error() ==
+        "head.csv: line 1: column 6 position -1.7e308 m is beyond 1e7 m");
+  CHECK(parse_trace_csv("0,1,0,0,0,1e7,-1e7,0\n1,1,0,0,0,0,0,0\n", "head.csv").ok());  // the bounds themselves
+  CHECK(parse_trace_csv("-1e10,1,0,0,0\n1e10,1,0,0,0\n", "head.csv").ok());
 }
 
 TEST_CASE("a built-in trace written to CSV and read back gives the same simulation") {

@@ -20,9 +20,18 @@ namespace {
 // followed the way stb_image follows them: stray bytes between segments skipped, 0xFF fill
 // bytes skipped, entropy-coded data after SOS until a 0xFF that is not stuffing (FF 00) or a
 // restart marker; a DHT's tables may run past the segment, as stb_image reads them.
+// A scan must use only tables a DHT defined before it (T.81 B.2.3: the table selectors
+// name tables already installed): stb_image does not check, and decodes with the
+// uninitialised table of its freshly malloc'd decoder, which indexes its 257-byte size
+// table anywhere (UBSan, found by fuzz_image, input-dependent on the heap's contents).
+// The tables a scan decodes with, as stb_image reads them: baseline, both of each scan
+// component; progressive (SOF2), the DC table in a first DC scan (Ss = 0, Ah = 0), the AC
+// table in an AC scan (Ss > 0); a DC refinement reads raw bits.
 Status check_jpeg_huffman_tables(const unsigned char* b, size_t n) {
   size_t i = 0;
   bool entropy = false;
+  bool defined[2][4] = {};  // [class: 0 DC, 1 AC][id]
+  int frame = -1;           // the first SOF marker (stb_image reads only that one)
   while (i < n) {
     if (b[i] != 0xFF) {  // entropy-coded data, or a stray byte stb_image skips
       ++i;
@@ -48,7 +57,27 @@ Status check_jpeg_huffman_tables(const unsigned char* b, size_t n) {
         if (codes > 256)
           return make_error("corrupt JPEG: a Huffman table declares " + std::to_string(codes) +
                             " codes (at most 256)");
+        const unsigned tc = b[k] >> 4, th = b[k] & 15;
+        if (tc <= 1 && th <= 3) defined[tc][th] = true;
         k += 17 + codes;
+      }
+    }
+    if (frame < 0 && (marker == 0xC0 || marker == 0xC1 || marker == 0xC2)) frame = int(marker);
+    if (marker == 0xDA && i + 3 <= n) {
+      const size_t components = b[i + 2];
+      const size_t tail = i + 3 + 2 * components;  // Ss, Se, Ah/Al follow the components
+      if (components <= 4 && tail + 3 <= n) {
+        const bool progressive = frame == 0xC2;
+        const unsigned ss = b[tail], ah = b[tail + 2] >> 4;
+        const bool uses_dc = !progressive || (ss == 0 && ah == 0), uses_ac = !progressive || ss > 0;
+        for (size_t c = 0; c < components; ++c) {
+          const unsigned td = b[i + 4 + 2 * c] >> 4, ta = b[i + 4 + 2 * c] & 15;
+          if (td > 3 || ta > 3) continue;  // stb_image refuses these itself
+          if ((uses_dc && !defined[0][td]) || (uses_ac && !defined[1][ta]))
+            return make_error(std::string("corrupt JPEG: a scan uses the ") +
+                              (uses_dc && !defined[0][td] ? "DC" : "AC") + " Huffman table " +
+                              std::to_string(uses_dc && !defined[0][td] ? td : ta) + ", which no DHT defined");
+        }
       }
     }
     i += length;

@@ -15,7 +15,8 @@
 //    hostile file never makes the decoder reserve gigabytes (Radiance HDR: at most
 //    kMaxHdrPixelsPerByte).
 //  - JPEG Huffman tables of at most 256 codes (T.81 B.2.4.2), which Debian's stb_image
-//    does not check before writing them into a 257-byte table;
+//    does not check before writing them into a 257-byte table; a JPEG scan may use only
+//    Huffman tables defined before it (stb_image decodes with uninitialised memory otherwise);
 //  - Radiance HDR run-length scanlines without a count of 0, on which stb_image loops
 //    forever (a truncated file reads as zeros);
 //  - no 16-bit PNM, whose buffer Debian's stb_image sizes for 8 bits; no PNG whose first
@@ -51,6 +52,7 @@ struct EncodedImageInfo {
 // Errors: "not an image stb_image can read (reason)", "WxH image exceeds 16384 pixels per side",
 // "header declares WxH pixels, more than N bytes can hold (truncated or corrupt file?)",
 // "corrupt JPEG: a Huffman table declares N codes (at most 256)",
+// "corrupt JPEG: a scan uses the AC Huffman table 1, which no DHT defined",
 // "corrupt HDR: scanline R has a run-length count of 0 (truncated file?)".
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size);
 

@@ -95,6 +95,17 @@ bool parse_double(const std::string& text, double* out) {
   return ec == std::errc() && end == text.data() + text.size();
 }
 
+// A field as an error shows it: control bytes as '?' (a field can hold any byte but '\n'
+// and ',': fuzz_trace found a DEL in one), at most 40 bytes of it (a number may have
+// thousands of digits), so the message stays one short printable line.
+std::string shown(const std::string& field) {
+  std::string q = field.size() > 40 ? field.substr(0, 40) + "..." : field;
+  for (char& c : q)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+  return q;
+}
+std::string quoted(const std::string& field) { return "'" + shown(field) + "'"; }
+
 std::string fmt(double x) {
   char buf[32];
   std::snprintf(buf, sizeof buf, "%.9g", x);
@@ -186,12 +197,19 @@ Expected<HeadTrace> parse_trace_csv(const std::string& text, const std::string& 
     double v[8];
     for (size_t i = 0; i < fields.size(); ++i) {
       if (!parse_double(fields[i], &v[i]))
-        return make_error(where + "column " + std::to_string(i + 1) + " '" + fields[i] + "' is not a number");
+        return make_error(where + "column " + std::to_string(i + 1) + " " + quoted(fields[i]) + " is not a number");
       if (!std::isfinite(v[i]))
-        return make_error(where + "column " + std::to_string(i + 1) + " '" + fields[i] + "' is not finite");
+        return make_error(where + "column " + std::to_string(i + 1) + " " + quoted(fields[i]) + " is not finite");
     }
+    if (std::abs(v[0]) > kMaxTraceTime)
+      return make_error(where + "time " + shown(fields[0]) + " s is beyond 1e10 s (times are seconds: a ms, us or ns "
+                        "timestamp needs converting)");
+    for (size_t i = 5; i < fields.size(); ++i)
+      if (std::abs(v[i]) > kMaxTracePosition)
+        return make_error(where + "column " + std::to_string(i + 1) + " position " + shown(fields[i]) +
+                          " m is beyond 1e7 m");
     if (!trace.samples.empty() && !(v[0] > trace.samples.back().t))
-      return make_error(where + "time " + fields[0] + " s is not after the previous sample's " + fmt(trace.samples.back().t) + " s");
+      return make_error(where + "time " + shown(fields[0]) + " s is not after the previous sample's " + fmt(trace.samples.back().t) + " s");
     if (!trace.samples.empty() && (fields.size() == 8) != trace.samples.front().has_position)
       return make_error(where + std::to_string(fields.size()) + " columns, but the first sample has " +
                         (trace.samples.front().has_position ? "8" : "5"));

@@ -60,6 +60,15 @@ HeadTrace constant_yaw_acceleration_trace(double rate_deg_s, double accel_deg_s2
 // '#' starts a comment (to the end of the line); blank lines skipped. Errors name the
 // label, the line and the problem, one line: "head.csv: line 7: column 3 'abc' is not a
 // number". A quaternion within 1e-3 of unit length is normalised, otherwise refused.
+// Times are at most kMaxTraceTime in magnitude: Unix time in seconds fits, and the latency
+// model's tick arithmetic (t0 + m P, a render's end t + R for R >= 1 us) keeps sub-
+// microsecond resolution there; a microsecond timestamp (1.7e15) would make t + R == t and
+// the model never reach the trace's end (a hang, found while fuzz_trace was written). Positions are at most
+// kMaxTracePosition metres (Earth-centred coordinates fit), so that differences and slerp's
+// interpolation between samples stay finite (+-1.7e308 interpolated to inf, time gaps of 3e308 to NaN).
+// A field quoted in an error shows control bytes as '?' and at most 40 of its bytes.
+inline constexpr double kMaxTraceTime = 1e10;     // seconds (about 317 years)
+inline constexpr double kMaxTracePosition = 1e7;  // metres
 Expected<HeadTrace> parse_trace_csv(const std::string& text, const std::string& label);
 Expected<HeadTrace> load_trace_csv(const std::string& path);
 // A built-in name, or a path ending in .csv.
