@@ -195,6 +195,33 @@ TEST_CASE("a JPEG scan using a Huffman table no DHT defined is refused (fuzz_ima
   }
 }
 
+TEST_CASE("a cut GIF, JPEG or BMP is held to its format's densest honest file (fuzz_image, speed)") {
+  // The fuzzer's 567-byte GIF declares 4277 x 2048 (15450 pixels a byte, under the PNG bound
+  // of 16384): stb_image "decoded" it to 8.8 million background pixels, 1.3 s under ASan.
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/image/gif_cut_4277x2048.gif";
+  Expected<ColorImage> image = read_image_linear(found);
+  REQUIRE(!image);
+  CHECK(image.error() == found + ": header declares 4277x2048 pixels, more than 567 bytes can hold (truncated or corrupt file?)");
+  // A BMP header (54 bytes, 24-bit, no pixel data): 128 pixels a byte at most, so 82 x 84 =
+  // 6888 <= 128 * 54 = 6912 passes the header check, 84 x 84 = 7056 does not.
+  auto bmp = [](int w, int h) {
+    Bytes b(54, 0);
+    b[0] = 'B', b[1] = 'M', b[10] = 54, b[14] = 40, b[26] = 1, b[28] = 24;
+    b[18] = uint8_t(w), b[22] = uint8_t(h);
+    return b;
+  };
+  Bytes ok = bmp(82, 84), big = bmp(84, 84);
+  CHECK(inspect_encoded_image(ok.data(), ok.size()).ok());
+  Expected<EncodedImageInfo> info = inspect_encoded_image(big.data(), big.size());
+  REQUIRE(!info);
+  CHECK(info.error() == "header declares 84x84 pixels, more than 54 bytes can hold (truncated or corrupt file?)");
+  // The seeds, including the 1-bit and palette PNGs, still decode.
+  for (const char* name : {"bilevel.png", "palette.png", "rgb.gif", "rgb.bmp", "rle.tga", "rgb.ppm", "progressive.jpg"}) {
+    Expected<ColorImage> seed = read_image_linear(std::string(RLAB_SOURCE_DIR) + "/fuzz/corpus/image/" + name);
+    CHECK_MESSAGE(seed.ok(), name);
+  }
+}
+
 TEST_CASE("stb_image's failure reasons are printed as one line (fuzz_image finding)") {
   // An unknown critical PNG chunk: stb_image's reason quotes the chunk's type bytes, here a
   // newline and control bytes, which broke the one-line error.

@@ -216,7 +216,20 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
     return make_error(dims + " image exceeds " + std::to_string(kMaxImageSide) + " pixels per side");
   info.hdr = stbi_is_hdr_from_memory(bytes, int(size)) != 0;
   uint64_t pixels = uint64_t(info.width) * uint64_t(info.height);
-  if (pixels > (info.hdr ? kMaxHdrPixelsPerByte : kMaxPixelsPerByte) * uint64_t(size))
+  // The format by its magic, as stb_image tells them apart (it tries JPEG, PNG, BMP, GIF,
+  // PSD, PIC, PNM, HDR, then TGA, which has none); a file whose magic names one format but
+  // which another decoder reads gets a bound at least as loose as that decoder's.
+  auto starts = [&](const char* magic, size_t n) { return size >= n && std::memcmp(bytes, magic, n) == 0; };
+  uint64_t per_byte = kMaxRawPixelsPerByte;  // BMP, TGA, PSD, PNM
+  if (info.hdr)
+    per_byte = kMaxHdrPixelsPerByte;
+  else if (starts("\x89PNG\r\n\x1a\n", 8) || starts("\x53\x80\xF6\x34", 4))
+    per_byte = kMaxPixelsPerByte;  // PNG, PIC
+  else if (bytes[0] == 0xFF)
+    per_byte = kMaxJpegPixelsPerByte;
+  else if (starts("GIF8", 4))
+    per_byte = kMaxGifPixelsPerByte;
+  if (pixels > per_byte * uint64_t(size))
     return make_error("header declares " + dims + " pixels, more than " + std::to_string(size) +
                       " bytes can hold (truncated or corrupt file?)");
   if (info.hdr) {

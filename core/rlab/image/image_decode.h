@@ -40,6 +40,20 @@ inline constexpr uint64_t kMaxPixelsPerByte = 16384;
 // under 16 pixels a byte (flat scanlines: 1 pixel per 4 bytes). stb_image reads a cut file's
 // missing pixels as zeros, so without this bound 1 KB could "decode" to 16 million pixels.
 inline constexpr uint64_t kMaxHdrPixelsPerByte = 16;
+// stb_image decodes a cut JPEG, GIF, BMP, TGA, PSD or PNM to its full declared size too
+// (zeros, or the GIF background, past the end): fuzz_image spent 1.3 s on a 567-byte GIF
+// "holding" 4277 x 2048 pixels. Each format's densest honest file bounds it, with a margin:
+//  - JPEG: every 8x8 block of a component costs at least one Huffman code (1 bit) in its
+//    first DC scan (T.81 G.1.1.1.1; baseline: a DC and an AC code): at most 512 pixels a
+//    byte (one component); bound 1024.
+//  - GIF: an LZW code of at most 12 bits stands for at most 4096 pixels: under 2731 a
+//    byte; bound 4096 (a small frame on a much larger canvas is refused with it).
+//  - the others stb_image reads without deflate (BMP: at most 8 pixels a byte at 1 bit;
+//    TGA and PSD run-lengths: 128 pixels in 2 bytes; PNM: 1): bound 128.
+// PNG (deflate) and Softimage PIC keep kMaxPixelsPerByte.
+inline constexpr uint64_t kMaxJpegPixelsPerByte = 1024;
+inline constexpr uint64_t kMaxGifPixelsPerByte = 4096;
+inline constexpr uint64_t kMaxRawPixelsPerByte = 128;
 
 struct EncodedImageInfo {
   int width = 0;
