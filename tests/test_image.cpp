@@ -243,6 +243,27 @@ TEST_CASE("HDR run-length scanlines with a count of 0 are refused: stb_image loo
   CHECK(info.error().rfind("corrupt HDR: scanline 0 has a run-length count of 0", 0) == 0);
 }
 
+TEST_CASE("an HDR header line holding a NUL is read as stb_image reads it (fuzz_image finding: a timeout)") {
+  // stb_image keeps header lines in C strings: a line starting with NUL ends the header.
+  // The scanline walk took it for a header line, skipped the check, and stb_image looped
+  // on a zero run-length count (libFuzzer: timeout after 10 s).
+  const std::string found = std::string(RLAB_SOURCE_DIR) + "/tests/data/fuzz/image/hdr_nul_header_line.hdr";
+  Expected<ColorImage> image = read_image_linear(found);
+  REQUIRE(!image);
+  CHECK(image.error() == found + ": corrupt HDR: scanline 0 has a run-length count of 0 (truncated file?)");
+  // By hand: the header "ends" at a NUL line, then a run-length scanline of width 8 whose
+  // first count is 0.
+  std::string hdr = "#?RADIANCE\nFORMAT=32-bit_rle_rgbe\n";
+  hdr += std::string("\0junk\n", 6);
+  hdr += "-Y 1 +X 8\n";
+  hdr += std::string("\x02\x02\x00\x08\x00", 5);
+  hdr += std::string(40, '\x01');
+  Bytes bytes(hdr.begin(), hdr.end());
+  Expected<EncodedImageInfo> info = inspect_encoded_image(bytes.data(), bytes.size());
+  REQUIRE(!info);
+  CHECK(info.error() == "corrupt HDR: scanline 0 has a run-length count of 0 (truncated file?)");
+}
+
 TEST_CASE("HDR headers: at most 16 pixels a byte (2-byte runs of 127 values, 4 channels a pixel)") {
   // A cut HDR decodes its missing pixels as zeros in stb_image: 40 bytes declaring 64 x 64
   // would have "decoded" to 4096 black pixels.

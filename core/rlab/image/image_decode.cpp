@@ -107,6 +107,9 @@ Status check_hdr_runs(const unsigned char* b, size_t n) {
       }
       c = get8();
     }
+    // stb_image keeps the line in a C string: a NUL ends it there (a line starting with NUL
+    // is the blank line ending the header: fuzz_image's timeout walked past it).
+    t.resize(std::strlen(t.c_str()));
     return t;
   };
   const std::string magic = token();
