@@ -20,9 +20,18 @@ namespace {
 // followed the way stb_image follows them: stray bytes between segments skipped, 0xFF fill
 // bytes skipped, entropy-coded data after SOS until a 0xFF that is not stuffing (FF 00) or a
 // restart marker; a DHT's tables may run past the segment, as stb_image reads them.
+// A scan must use only tables a DHT defined before it (T.81 B.2.3: the table selectors
+// name tables already installed): stb_image does not check, and decodes with the
+// uninitialised table of its freshly malloc'd decoder, which indexes its 257-byte size
+// table anywhere (UBSan, found by fuzz_image, input-dependent on the heap's contents).
+// The tables a scan decodes with, as stb_image reads them: baseline, both of each scan
+// component; progressive (SOF2), the DC table in a first DC scan (Ss = 0, Ah = 0), the AC
+// table in an AC scan (Ss > 0); a DC refinement reads raw bits.
 Status check_jpeg_huffman_tables(const unsigned char* b, size_t n) {
   size_t i = 0;
   bool entropy = false;
+  bool defined[2][4] = {};  // [class: 0 DC, 1 AC][id]
+  int frame = -1;           // the first SOF marker (stb_image reads only that one)
   while (i < n) {
     if (b[i] != 0xFF) {  // entropy-coded data, or a stray byte stb_image skips
       ++i;
@@ -48,7 +57,27 @@ Status check_jpeg_huffman_tables(const unsigned char* b, size_t n) {
         if (codes > 256)
           return make_error("corrupt JPEG: a Huffman table declares " + std::to_string(codes) +
                             " codes (at most 256)");
+        const unsigned tc = b[k] >> 4, th = b[k] & 15;
+        if (tc <= 1 && th <= 3) defined[tc][th] = true;
         k += 17 + codes;
+      }
+    }
+    if (frame < 0 && (marker == 0xC0 || marker == 0xC1 || marker == 0xC2)) frame = int(marker);
+    if (marker == 0xDA && i + 3 <= n) {
+      const size_t components = b[i + 2];
+      const size_t tail = i + 3 + 2 * components;  // Ss, Se, Ah/Al follow the components
+      if (components <= 4 && tail + 3 <= n) {
+        const bool progressive = frame == 0xC2;
+        const unsigned ss = b[tail], ah = b[tail + 2] >> 4;
+        const bool uses_dc = !progressive || (ss == 0 && ah == 0), uses_ac = !progressive || ss > 0;
+        for (size_t c = 0; c < components; ++c) {
+          const unsigned td = b[i + 4 + 2 * c] >> 4, ta = b[i + 4 + 2 * c] & 15;
+          if (td > 3 || ta > 3) continue;  // stb_image refuses these itself
+          if ((uses_dc && !defined[0][td]) || (uses_ac && !defined[1][ta]))
+            return make_error(std::string("corrupt JPEG: a scan uses the ") +
+                              (uses_dc && !defined[0][td] ? "DC" : "AC") + " Huffman table " +
+                              std::to_string(uses_dc && !defined[0][td] ? td : ta) + ", which no DHT defined");
+        }
       }
     }
     i += length;
@@ -78,6 +107,9 @@ Status check_hdr_runs(const unsigned char* b, size_t n) {
       }
       c = get8();
     }
+    // stb_image keeps the line in a C string: a NUL ends it there (a line starting with NUL
+    // is the blank line ending the header: fuzz_image's timeout walked past it).
+    t.resize(std::strlen(t.c_str()));
     return t;
   };
   const std::string magic = token();
@@ -187,7 +219,20 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
     return make_error(dims + " image exceeds " + std::to_string(kMaxImageSide) + " pixels per side");
   info.hdr = stbi_is_hdr_from_memory(bytes, int(size)) != 0;
   uint64_t pixels = uint64_t(info.width) * uint64_t(info.height);
-  if (pixels > (info.hdr ? kMaxHdrPixelsPerByte : kMaxPixelsPerByte) * uint64_t(size))
+  // The format by its magic, as stb_image tells them apart (it tries JPEG, PNG, BMP, GIF,
+  // PSD, PIC, PNM, HDR, then TGA, which has none); a file whose magic names one format but
+  // which another decoder reads gets a bound at least as loose as that decoder's.
+  auto starts = [&](const char* magic, size_t n) { return size >= n && std::memcmp(bytes, magic, n) == 0; };
+  uint64_t per_byte = kMaxRawPixelsPerByte;  // BMP, TGA, PSD, PNM
+  if (info.hdr)
+    per_byte = kMaxHdrPixelsPerByte;
+  else if (starts("\x89PNG\r\n\x1a\n", 8) || starts("\x53\x80\xF6\x34", 4))
+    per_byte = kMaxPixelsPerByte;  // PNG, PIC
+  else if (bytes[0] == 0xFF)
+    per_byte = kMaxJpegPixelsPerByte;
+  else if (starts("GIF8", 4))
+    per_byte = kMaxGifPixelsPerByte;
+  if (pixels > per_byte * uint64_t(size))
     return make_error("header declares " + dims + " pixels, more than " + std::to_string(size) +
                       " bytes can hold (truncated or corrupt file?)");
   if (info.hdr) {

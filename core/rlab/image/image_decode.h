@@ -15,7 +15,8 @@
 //    hostile file never makes the decoder reserve gigabytes (Radiance HDR: at most
 //    kMaxHdrPixelsPerByte).
 //  - JPEG Huffman tables of at most 256 codes (T.81 B.2.4.2), which Debian's stb_image
-//    does not check before writing them into a 257-byte table;
+//    does not check before writing them into a 257-byte table; a JPEG scan may use only
+//    Huffman tables defined before it (stb_image decodes with uninitialised memory otherwise);
 //  - Radiance HDR run-length scanlines without a count of 0, on which stb_image loops
 //    forever (a truncated file reads as zeros);
 //  - no 16-bit PNM, whose buffer Debian's stb_image sizes for 8 bits; no PNG whose first
@@ -39,6 +40,20 @@ inline constexpr uint64_t kMaxPixelsPerByte = 16384;
 // under 16 pixels a byte (flat scanlines: 1 pixel per 4 bytes). stb_image reads a cut file's
 // missing pixels as zeros, so without this bound 1 KB could "decode" to 16 million pixels.
 inline constexpr uint64_t kMaxHdrPixelsPerByte = 16;
+// stb_image decodes a cut JPEG, GIF, BMP, TGA, PSD or PNM to its full declared size too
+// (zeros, or the GIF background, past the end): fuzz_image spent 1.3 s on a 567-byte GIF
+// "holding" 4277 x 2048 pixels. Each format's densest honest file bounds it, with a margin:
+//  - JPEG: every 8x8 block of a component costs at least one Huffman code (1 bit) in its
+//    first DC scan (T.81 G.1.1.1.1; baseline: a DC and an AC code): at most 512 pixels a
+//    byte (one component); bound 1024.
+//  - GIF: an LZW code of at most 12 bits stands for at most 4096 pixels: under 2731 a
+//    byte; bound 4096 (a small frame on a much larger canvas is refused with it).
+//  - the others stb_image reads without deflate (BMP: at most 8 pixels a byte at 1 bit;
+//    TGA and PSD run-lengths: 128 pixels in 2 bytes; PNM: 1): bound 128.
+// PNG (deflate) and Softimage PIC keep kMaxPixelsPerByte.
+inline constexpr uint64_t kMaxJpegPixelsPerByte = 1024;
+inline constexpr uint64_t kMaxGifPixelsPerByte = 4096;
+inline constexpr uint64_t kMaxRawPixelsPerByte = 128;
 
 struct EncodedImageInfo {
   int width = 0;
@@ -51,6 +66,7 @@ struct EncodedImageInfo {
 // Errors: "not an image stb_image can read (reason)", "WxH image exceeds 16384 pixels per side",
 // "header declares WxH pixels, more than N bytes can hold (truncated or corrupt file?)",
 // "corrupt JPEG: a Huffman table declares N codes (at most 256)",
+// "corrupt JPEG: a scan uses the AC Huffman table 1, which no DHT defined",
 // "corrupt HDR: scanline R has a run-length count of 0 (truncated file?)".
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size);
 
