@@ -12,7 +12,7 @@
 # the fix (ctest replays that folder in the default build).
 set -euo pipefail
 root="$(cd "$(dirname "$0")/.." && pwd)"
-targets=(obj gltf glb image camera cli panorama)
+targets=(obj gltf glb image camera cli panorama trace)
 target="${1:-all}"
 seconds="${2:-60}"
 if [[ "$target" != all && ! " ${targets[*]} " =~ " $target " ]]; then
@@ -34,10 +34,15 @@ for t in "${run[@]}"; do
   mkdir -p "$build/corpus/$t" "$build/artifacts/$t" "$build/run/$t"
   dict=()
   [[ -f "$root/fuzz/dict/$t.dict" ]] && dict=(-dict="$root/fuzz/dict/$t.dict")
+  # Images: a 4 KB PNG or JPEG can honestly declare millions of pixels, and decoding them
+  # took the rate from ~10k to ~500 executions a second; 1 KB inputs keep the fuzzer on the
+  # headers and chunk structure (FUZZ_ARGS="-max_len=N" overrides it: the last flag wins).
+  len=()
+  [[ "$t" == image || "$t" == panorama ]] && len=(-max_len=1024)
   echo "== fuzz_$t: ${seconds} s"
   # An empty working folder: relative resources the inputs name (MTL files, buffers,
   # textures) are looked up there and never found.
   (cd "$build/run/$t" && "$build/bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
-     -print_final_stats=1 "${dict[@]}" -artifact_prefix="$build/artifacts/$t/" \
+     -print_final_stats=1 "${dict[@]}" "${len[@]}" -artifact_prefix="$build/artifacts/$t/" \
      ${FUZZ_ARGS:-} "$build/corpus/$t" "$root/fuzz/corpus/$t") || echo "== fuzz_$t: finding (see above and $build/artifacts/$t/)"
 done

@@ -333,6 +333,42 @@ TEST_CASE("settings are checked, one line naming the setting") {
   s = LatencySettings{};
   s.render_ms = std::nan("");
   CHECK(simulate(constant_yaw_rate_trace(1), s).error().find("render time") != std::string::npos);
+  // A render time too small to advance the clock (it used to hang): refused, not looped on.
+  s.render_ms = 1e-12;
+  CHECK(simulate(constant_yaw_rate_trace(1), s).error() == "render time: 1e-12 ms is not in [0.001, 10000]");
+  s.render_ms = 0.001;  // the smallest accepted
+  CHECK(simulate(constant_yaw_rate_trace(1), s).ok());
+}
+
+TEST_CASE("CSV traces: a log in Unix seconds simulates exactly as the same log from 0") {
+  // A 200 deg/s yaw sampled at 1 kHz for 0.3 s, once from t = 0 and once from 1.7e9 s: the
+  // offset's sums (1.7e9 + 0.001 k) are exact at this resolution only after the rebase.
+  std::string from_zero = "t,w,x,y,z\n", unix_time = "t,w,x,y,z\n";
+  for (int k = 0; k <= 300; ++k) {
+    const double t = 0.001 * k, half = 0.5 * 200.0 * 3.14159265358979323846 / 180.0 * t;
+    char line[160];
+    std::snprintf(line, sizeof line, ",%.17g,0,%.17g,0\n", std::cos(half), std::sin(half));
+    char t_zero[40], t_unix[40];
+    std::snprintf(t_zero, sizeof t_zero, "%.17g", t);
+    std::snprintf(t_unix, sizeof t_unix, "%.17g", 1.7e9 + 0.001 * k);
+    from_zero += t_zero + std::string(line);
+    unix_time += t_unix + std::string(line);
+  }
+  auto a = parse_trace_csv(from_zero, "zero.csv");
+  auto b = parse_trace_csv(unix_time, "unix.csv");
+  REQUIRE(a.ok());
+  REQUIRE(b.ok());
+  CHECK(b->start_s == 0.0);
+  CHECK(std::abs(b->end_s - 0.3) < 3e-7);  // a double near 1.7e9 resolves 2.4e-7 s
+  LatencySettings s;
+  s.display.refresh_hz = 1000;
+  s.tracker.rate_hz = 1000;
+  s.duration_s = 0.25;
+  auto ra = simulate(*a, s), rb = simulate(*b, s);
+  REQUIRE(ra.ok());
+  REQUIRE(rb.ok());
+  CHECK(rb->summary.latency_ms.mean == doctest::Approx(ra->summary.latency_ms.mean).epsilon(1e-9));
+  CHECK(rb->summary.error_deg.mean == doctest::Approx(ra->summary.error_deg.mean).epsilon(1e-6));
 }
 
 TEST_CASE("CSV traces: header, comments, positions, normalisation, slerp between samples") {

@@ -229,7 +229,13 @@ Expected<HeadTrace> parse_trace_csv(const std::string& text, const std::string& 
   }
   if (trace.samples.size() < 2)
     return make_error(label + ": " + std::to_string(trace.samples.size()) + " sample(s), a trace needs at least 2");
-  trace.start_s = trace.samples.front().t;
+  // Times relative to the first sample: a tracker log in Unix seconds (1.7e9) leaves a double
+  // 2.4e-7 s of resolution, and the model's sums of sample, render and refresh times then
+  // drift (3.997 ms mean latency instead of 3.5 at 1000 Hz). The differences are exact to that
+  // resolution; the trace and every record then start at 0.
+  const double t0 = trace.samples.front().t;
+  for (HeadSample& sample : trace.samples) sample.t -= t0;
+  trace.start_s = 0;
   trace.end_s = trace.samples.back().t;
   return trace;
 }

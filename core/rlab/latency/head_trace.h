@@ -67,6 +67,8 @@ HeadTrace constant_yaw_acceleration_trace(double rate_deg_s, double accel_deg_s2
 // kMaxTracePosition metres (Earth-centred coordinates fit), so that differences and slerp's
 // interpolation between samples stay finite (+-1.7e308 interpolated to inf, time gaps of 3e308 to NaN).
 // A field quoted in an error shows control bytes as '?' and at most 40 of its bytes.
+// The samples' times are returned relative to the first sample (start_s = 0): the model's
+// sums keep full precision, so a log in Unix seconds simulates as the same log from 0.
 inline constexpr double kMaxTraceTime = 1e10;     // seconds (about 317 years)
 inline constexpr double kMaxTracePosition = 1e7;  // metres
 Expected<HeadTrace> parse_trace_csv(const std::string& text, const std::string& label);

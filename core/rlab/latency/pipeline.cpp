@@ -91,8 +91,10 @@ Status validate(const LatencySettings& s) {
     return make_error("tracker noise: " + num(s.tracker.noise_deg) + " deg is not in [0, 10]");
   if (!s.vwg.synchronized && (!positive(s.vwg.rate_hz) || s.vwg.rate_hz > 10000))
     return make_error("VWG rate: " + num(s.vwg.rate_hz) + " Hz is not in (0, 10000]");
-  if (!positive(s.render_ms) || s.render_ms > 10000)
-    return make_error("render time: " + num(s.render_ms) + " ms is not in (0, 10000]");
+  // At least 1 us: the render loop advances by render_ms, and below about 1e-9 refreshes the
+  // step vanishes against the absolute time (found by fuzz_trace's review; the CLI's bound).
+  if (!std::isfinite(s.render_ms) || s.render_ms < 0.001 || s.render_ms > 10000)
+    return make_error("render time: " + num(s.render_ms) + " ms is not in [0.001, 10000]");
   if (!positive(s.display.refresh_hz) || s.display.refresh_hz > 1000)
     return make_error("display refresh: " + num(s.display.refresh_hz) + " Hz is not in (0, 1000]");
   if (!(s.display.photon_point >= 0 && s.display.photon_point <= 1))
