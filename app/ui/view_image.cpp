@@ -1,5 +1,7 @@
 #include "view_image.h"
 
+#include <rlab/image/srgb8.h>
+
 #include <algorithm>
 #include <cmath>
 
@@ -35,36 +37,6 @@ Vec3 viridis(float t) {
   const Vec3 c5{4.776384997670288f, -13.74514537774601f, -65.35303263337234f};
   const Vec3 c6{-5.435455855934631f, 4.645852612178535f, 26.3124352495832f};
   return glm::clamp(c0 + t * (c1 + t * (c2 + t * (c3 + t * (c4 + t * (c5 + t * c6))))), 0.0f, 1.0f);
-}
-
-// encode_srgb8 without a pow() per channel: the 255 linear thresholds at which the code
-// steps up (the smallest float whose code is k + 1), searched by bisection. Exact: each
-// threshold is corrected against encode_srgb8 itself, which is monotonic.
-struct Srgb8Table {
-  float step[255];
-  Srgb8Table() {
-    for (int k = 0; k < 255; ++k) {
-      float t = srgb_to_linear((float(k) + 0.5f) / 255.0f);
-      while (t > 0.0f && encode_srgb8(std::nextafter(t, 0.0f)) > k) t = std::nextafter(t, 0.0f);
-      while (encode_srgb8(t) <= k) t = std::nextafter(t, 2.0f);
-      step[k] = t;
-    }
-  }
-  uint8_t operator()(float v) const {
-    if (!(v > 0.0f)) return 0;  // also NaN, as encode_srgb8 clamps
-    int lo = 0, hi = 255;       // code = number of thresholds <= v
-    while (lo < hi) {
-      int mid = (lo + hi) / 2;
-      if (step[mid] <= v) lo = mid + 1;
-      else hi = mid;
-    }
-    return uint8_t(lo);
-  }
-};
-
-const Srgb8Table& srgb8() {
-  static const Srgb8Table table;
-  return table;
 }
 
 bool is_background(const Frame& f, size_t i) {
@@ -130,13 +102,12 @@ void depth_view_range(const DepthViewOptions& o, const DepthStats& stats, const 
 
 Rgb8Image encode_color(const ColorImage& image) {
   Rgb8Image out{image.width, image.height, std::vector<uint8_t>(image.pixels.size() * 3)};
-  const Srgb8Table& enc = srgb8();
   const int64_t n = int64_t(image.pixels.size());
   for (int64_t i = 0; i < n; ++i) {
     const Vec3& c = image.pixels[size_t(i)];
-    out.rgb[size_t(i) * 3 + 0] = enc(c.x);
-    out.rgb[size_t(i) * 3 + 1] = enc(c.y);
-    out.rgb[size_t(i) * 3 + 2] = enc(c.z);
+    out.rgb[size_t(i) * 3 + 0] = encode_srgb8_table(c.x);  // encode_srgb8 exactly (srgb8.h)
+    out.rgb[size_t(i) * 3 + 1] = encode_srgb8_table(c.y);
+    out.rgb[size_t(i) * 3 + 2] = encode_srgb8_table(c.z);
   }
   return out;
 }
@@ -181,11 +152,10 @@ DiffResult diff_frames(const Frame& a, const Frame& b, float amplify, int tolera
   const bool ids = !a.ids.empty() && !b.ids.empty();
   const size_t n = size_t(w) * size_t(h);
   r.compared = n;
-  const Srgb8Table& enc = srgb8();
   for (size_t i = 0; i < n; ++i) {
     int worst = 0;
     for (int c = 0; c < 3; ++c) {
-      int d = std::abs(int(enc(a.color.pixels[i][c])) - int(enc(b.color.pixels[i][c])));
+      int d = std::abs(int(encode_srgb8_table(a.color.pixels[i][c])) - int(encode_srgb8_table(b.color.pixels[i][c])));
       worst = std::max(worst, d);
       r.image.rgb[i * 3 + size_t(c)] = uint8_t(std::min(255.0f, float(d) * amplify + 0.5f));
     }

@@ -39,7 +39,8 @@ inline uint8_t rgba8_channel(uint32_t texel, int c) { return uint8_t(texel >> (8
 void encode_srgb8_image(const ColorImage& linear, Rgba8Image& out, int threads = 0);
 Rgba8Image encode_srgb8_image(const ColorImage& linear, int threads = 0);
 
-// The table's encoding of one value (what encode_srgb8_image does a channel); for tests.
+// The table's encoding of one value (what encode_srgb8_image does a channel): encode_srgb8
+// exactly, without its pow(); for tests and the app's views (view_image.cpp).
 uint8_t encode_srgb8_table(float linear);
 
 // srgb_to_linear(code / 255) of every channel (alpha dropped): for tests and the app's views.
