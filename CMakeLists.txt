@@ -41,6 +41,7 @@ find_package(doctest REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+find_package(JPEG REQUIRED)  # libjpeg-turbo: JPEG files (core/rlab/image/jpeg_decode.h)
 
 add_subdirectory(core)
 add_subdirectory(labs)

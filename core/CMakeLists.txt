@@ -21,4 +21,4 @@ if(RLAB_SIMD_CLONES)
 endif()
 target_link_libraries(rlab_core
   PUBLIC glm::glm OpenMP::OpenMP_CXX rlab_warnings
-  PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::STB)
+  PRIVATE TinyGLTF::TinyGLTF tinyobjloader::tinyobjloader PkgConfig::STB JPEG::JPEG)

@@ -26,7 +26,7 @@ cat > "$stage/setup.sh" <<'EOT'
 set -euo pipefail
 root=${AUTOGRADER_ROOT:-/autograder}
 cd "$root/source"
-packages=(cmake ninja-build g++ pkg-config libglm-dev libtinygltf-dev libtinyobjloader-dev libstb-dev
+packages=(cmake ninja-build g++ pkg-config libglm-dev libtinygltf-dev libtinyobjloader-dev libstb-dev libjpeg-dev
           doctest-dev nlohmann-json3-dev)
 missing=()
 for p in "${packages[@]}"; do

@@ -7,7 +7,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 BUILD_PACKAGES=(cmake ninja-build g++ pkg-config libglm-dev libtinygltf-dev libtinyobjloader-dev
-  libstb-dev doctest-dev nlohmann-json3-dev libglfw3-dev libimgui-dev libegl-dev libgl-dev
+  libstb-dev libjpeg-dev doctest-dev nlohmann-json3-dev libglfw3-dev libimgui-dev libegl-dev libgl-dev
   libegl1-mesa-dev libgl1-mesa-dri)
 TEST_PACKAGES=(xvfb xauth xdotool zip unzip ccache)
 

@@ -46,6 +46,8 @@ endforeach()
 # test_labs runs the grader, renderlab-grade.
 target_link_libraries(test_lab_paths PRIVATE rlab_lab_impls)
 target_link_libraries(test_labs PRIVATE nlohmann_json::nlohmann_json)
+# test_jpeg_decode compares libjpeg-turbo with stb_image and encodes CMYK with libjpeg.
+target_link_libraries(test_jpeg_decode PRIVATE PkgConfig::STB JPEG::JPEG)
 add_dependencies(test_labs renderlab-grade)
 
 # The hand-out and the Gradescope autograder, built and graded as a teacher would (Release

@@ -187,17 +187,14 @@ Expected<ColorImage> read_image_linear(const std::string& path) {
   if (!bytes) return Error{bytes.error()};
   Expected<EncodedImageInfo> info = inspect_encoded_image(bytes->data(), bytes->size());
   if (!info) return make_error(path + ": " + info.error());
-  int w = 0, h = 0, channels = 0;
-  unsigned char* data = stbi_load_from_memory(bytes->data(), int(bytes->size()), &w, &h, &channels, 3);
-  if (!data) {
-    return make_error(path + ": cannot read image (" + decoder_failure_reason() + ")");
-  }
-  ColorImage image = ColorImage::uninitialized(w, h);
+  Expected<Rgb8Image> rgb8 = decode_rgb8(bytes->data(), bytes->size(), *info);
+  if (!rgb8) return make_error(path + ": cannot read image (" + rgb8.error() + ")");
+  const uint8_t* data = rgb8->rgb.data();
+  ColorImage image = ColorImage::uninitialized(rgb8->width, rgb8->height);
   float table[256];
   for (int i = 0; i < 256; ++i) table[i] = srgb_to_linear(float(i) / 255.0f);
   for (size_t i = 0; i < image.pixels.size(); ++i)
     image.pixels[i] = {table[data[3 * i]], table[data[3 * i + 1]], table[data[3 * i + 2]]};
-  stbi_image_free(data);
   return image;
 }
 
@@ -206,12 +203,11 @@ Expected<std::vector<uint8_t>> read_png_rgb8(const std::string& path, int* width
   if (!bytes) return make_error(path + ": cannot read PNG");
   Expected<EncodedImageInfo> info = inspect_encoded_image(bytes->data(), bytes->size());
   if (!info) return make_error(path + ": cannot read PNG (" + info.error() + ")");
-  int channels = 0;
-  unsigned char* data = stbi_load_from_memory(bytes->data(), int(bytes->size()), width, height, &channels, 3);
-  if (!data) return make_error(path + ": cannot read PNG");
-  std::vector<uint8_t> rgb(data, data + size_t(*width) * size_t(*height) * 3);
-  stbi_image_free(data);
-  return rgb;
+  Expected<Rgb8Image> rgb8 = decode_rgb8(bytes->data(), bytes->size(), *info);
+  if (!rgb8) return make_error(path + ": cannot read PNG");
+  *width = rgb8->width;
+  *height = rgb8->height;
+  return std::move(rgb8->rgb);
 }
 
 }  // namespace rlab

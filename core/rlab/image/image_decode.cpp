@@ -238,6 +238,7 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
   if (info.hdr) {
     if (Status s = check_hdr_runs(bytes, size); !s) return Error{s.error()};
   }
+  info.jpeg = bytes[0] == 0xFF;  // stb_image tries JPEG first, and no other format starts so
   info.sixteen_bit = stbi_is_16_bit_from_memory(bytes, int(size)) != 0;
   // A 16-bit PNM (maxval over 255): Debian's stb_image converts its channels with the 8-bit
   // routine, so the buffer it returns holds half the bytes its 16-bit result claims; both
@@ -245,6 +246,28 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
   if (info.sixteen_bit && size >= 2 && bytes[0] == 'P' && (bytes[1] == '5' || bytes[1] == '6'))
     return make_error("16-bit PNM images (maxval over 255) are not supported");
   return info;
+}
+
+Expected<Rgb8Image> decode_rgb8(const unsigned char* bytes, size_t size, const EncodedImageInfo& info) {
+  if (info.jpeg) {
+    Expected<Rgb8Image> image = decode_jpeg_rgb8(bytes, size);
+    // The sides were checked as stb_image read them; a file the two read differently is
+    // refused rather than decoded at sides no check has seen.
+    if (image && (image->width != info.width || image->height != info.height))
+      return make_error("corrupt JPEG: libjpeg reads " + std::to_string(image->width) + "x" +
+                        std::to_string(image->height) + " pixels, the header check " +
+                        std::to_string(info.width) + "x" + std::to_string(info.height));
+    return image;
+  }
+  int w = 0, h = 0, channels = 0;
+  unsigned char* data = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 3);
+  if (!data) return make_error(decoder_failure_reason());
+  Rgb8Image image;
+  image.width = w;
+  image.height = h;
+  image.rgb.assign(data, data + size_t(w) * size_t(h) * 3);
+  stbi_image_free(data);
+  return image;
 }
 
 std::string decoder_failure_reason() {

@@ -28,6 +28,7 @@
 
 #include <rlab/base/expected.h>
 #include <rlab/image/image.h>
+#include <rlab/image/jpeg_decode.h>
 
 #include <cstddef>
 #include <cstdint>
@@ -61,6 +62,7 @@ struct EncodedImageInfo {
   int channels = 0;        // as stored in the file (1..4)
   bool hdr = false;        // Radiance HDR: linear floats
   bool sixteen_bit = false;
+  bool jpeg = false;       // decoded by libjpeg-turbo (jpeg_decode.h), the rest by stb_image
 };
 
 // Errors: "not an image stb_image can read (reason)", "WxH image exceeds 16384 pixels per side",
@@ -69,6 +71,11 @@ struct EncodedImageInfo {
 // "corrupt JPEG: a scan uses the AC Huffman table 1, which no DHT defined",
 // "corrupt HDR: scanline R has a run-length count of 0 (truncated file?)".
 Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, size_t size);
+
+// The 8-bit sRGB RGB pixels of bytes inspect_encoded_image accepted as `info` (neither HDR
+// nor 16-bit): JPEG by libjpeg-turbo, the rest by stb_image. Errors (no file name): stb's
+// reason ("bad zlib header"), or "corrupt JPEG: ..." (jpeg_decode.h).
+Expected<Rgb8Image> decode_rgb8(const unsigned char* bytes, size_t size, const EncodedImageInfo& info);
 
 // stb_image's last failure reason as printable text ("unknown" when it has none). Some
 // reasons quote bytes of the file (an unknown PNG chunk's type: fuzz_image found one with a

@@ -33,13 +33,25 @@ Expected<ColorImage> decode_linear_image(const unsigned char* bytes, size_t size
     stbi_image_free(data);
     return image;
   }
-  stbi_us* data = stbi_load_16_from_memory(bytes, int(size), &w, &h, &channels, 3);  // 8-bit files widen exactly (x 257)
-  if (!data) return make_error(name + ": cannot decode the image (" + decoder_failure_reason() + ")");
-  ColorImage image = ColorImage::uninitialized(w, h);
+  if (info->sixteen_bit) {
+    stbi_us* data = stbi_load_16_from_memory(bytes, int(size), &w, &h, &channels, 3);
+    if (!data) return make_error(name + ": cannot decode the image (" + decoder_failure_reason() + ")");
+    ColorImage image = ColorImage::uninitialized(w, h);
+    for (size_t i = 0; i < image.pixels.size(); ++i)
+      image.pixels[i] = {srgb_to_linear(float(data[3 * i]) / 65535.0f), srgb_to_linear(float(data[3 * i + 1]) / 65535.0f),
+                         srgb_to_linear(float(data[3 * i + 2]) / 65535.0f)};
+    stbi_image_free(data);
+    return image;
+  }
+  // 8-bit: v / 255 is the same float as (257 v) / 65535, the 16-bit path's value for it.
+  Expected<Rgb8Image> rgb8 = decode_rgb8(bytes, size, *info);
+  if (!rgb8) return make_error(name + ": cannot decode the image (" + rgb8.error() + ")");
+  float table[256];
+  for (int i = 0; i < 256; ++i) table[i] = srgb_to_linear(float(i) / 255.0f);
+  const uint8_t* data = rgb8->rgb.data();
+  ColorImage image = ColorImage::uninitialized(rgb8->width, rgb8->height);
   for (size_t i = 0; i < image.pixels.size(); ++i)
-    image.pixels[i] = {srgb_to_linear(float(data[3 * i]) / 65535.0f), srgb_to_linear(float(data[3 * i + 1]) / 65535.0f),
-                       srgb_to_linear(float(data[3 * i + 2]) / 65535.0f)};
-  stbi_image_free(data);
+    image.pixels[i] = {table[data[3 * i]], table[data[3 * i + 1]], table[data[3 * i + 2]]};
   return image;
 }
 

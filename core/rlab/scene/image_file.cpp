@@ -1,4 +1,5 @@
-// Texture images of scene files: encoded bytes (PNG, JPEG, ... through stb_image) to
+// Texture images of scene files: encoded bytes (PNG, ... through stb_image, JPEG through
+// libjpeg-turbo: image_decode.h) to
 // the linear ColorImage a Texture holds, and the texture with its mipmaps added to a scene.
 //
 // Sources: IEC 61966-2-1 (sRGB transfer function, through srgb_to_linear in image.h);
@@ -34,16 +35,14 @@ Expected<ColorImage> decode_srgb_image(const unsigned char* bytes, size_t size, 
     stbi_image_free(data);
     return image;
   }
-  unsigned char* data = stbi_load_from_memory(bytes, int(size), &w, &h, &channels, 3);
-  if (!data) {
-    return make_error("cannot decode image (" + decoder_failure_reason() + ")");
-  }
+  Expected<Rgb8Image> rgb8 = decode_rgb8(bytes, size, *info);
+  if (!rgb8) return make_error("cannot decode image (" + rgb8.error() + ")");
+  const uint8_t* data = rgb8->rgb.data();
   float table[256];
   for (int i = 0; i < 256; ++i) table[i] = decode(float(i) / 255.0f);
-  ColorImage image = ColorImage::uninitialized(w, h);
+  ColorImage image = ColorImage::uninitialized(rgb8->width, rgb8->height);
   for (size_t i = 0; i < image.pixels.size(); ++i)
     image.pixels[i] = {table[data[3 * i]], table[data[3 * i + 1]], table[data[3 * i + 2]]};
-  stbi_image_free(data);
   return image;
 }
 int add_texture(Scene& scene, std::string name, ColorImage texels) {
