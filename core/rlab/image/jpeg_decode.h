@@ -4,8 +4,9 @@
 // scan is cut by a marker inside a block (stbi__extend_receive asks for bits the marker
 // withholds; the bit count goes negative; upstream fixed it in 2.28). fuzz_image found it
 // (tests/data/fuzz/image/jpeg_scan_cut_by_marker_shift34.jpg). libjpeg-turbo is the JPEG
-// decoder most software uses, is fuzzed continuously upstream, pads a cut scan with grey as
-// the standard's decoders do, and decodes large photospheres several times faster (SIMD).
+// decoder most software uses, is fuzzed continuously upstream, fills a cut scan as
+// the standard's decoders do, and is faster (SIMD): a 4096x2048 quality-85 file in 86 ms
+// against stb_image's 145 (medians of 5, the loaded 2-core machine, 2026-12-21).
 //
 // Sources: ITU-T T.81 (JPEG); libjpeg's libjpeg.txt (the decompression API, the error
 // manager and its longjmp recovery, the progress monitor); IJG djpeg's -maxscans.
