@@ -189,6 +189,30 @@ TEST_CASE("painter: the radix sort equals a stable comparison sort, for every di
   }
 }
 
+TEST_CASE("painter: the radix sort of more keys than a packed word can index") {
+  // Two 12-bit digits pack the high digit and the index in one word for up to 2^20 keys;
+  // beyond, the sort keeps them in two arrays. Either way: keys non-increasing, ties in
+  // index order, every index once. Keys in [1, 2) (23 bits, 2 x 12), a fifth of them tied.
+  const size_t n = (size_t(1) << 20) + 3;
+  std::vector<float> keys(n);
+  for (size_t i = 0; i < n; ++i)
+    keys[i] = i % 5 == 0 ? 1.5f : 1.0f + float((i * 7919u) & 0x7fffffu) * 0x1p-23f;
+  const std::vector<uint32_t> order = sort_descending(keys);
+  REQUIRE(order.size() == n);
+  std::vector<char> seen(n, 0);
+  bool sorted = true, stable = true, permutation = true;
+  for (size_t j = 0; j < n; ++j) {
+    permutation &= order[j] < n && !seen[order[j]];
+    if (order[j] < n) seen[order[j]] = 1;
+    if (j == 0) continue;
+    sorted &= keys[order[j - 1]] >= keys[order[j]];
+    if (keys[order[j - 1]] == keys[order[j]]) stable &= order[j - 1] < order[j];
+  }
+  CHECK(permutation);
+  CHECK(sorted);
+  CHECK(stable);
+}
+
 TEST_CASE("painter: depth and barycentrics equal the z-buffer's where both show a triangle") {
   // The painter writes some triangles' attributes per fragment and resolves the others'
   // once per pixel (rasterize.cpp, kDeferAreaBack/Front); both use the z-buffer's float
@@ -596,6 +620,7 @@ TEST_CASE("painter: keys from the scene equal the flattened world's, and so does
       const std::vector<float> a = depth_keys(scene, camera, sort), b = depth_keys(flat, camera, sort);
       REQUIRE(a.size() == b.size());
       CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+      CHECK(depth_order(scene, camera, sort) == sort_descending(a));
       for (int threads : {1, 2}) {
         RenderSettings s = settings_for("painter");
         s.painter_sort = sort;

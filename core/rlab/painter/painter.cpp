@@ -99,6 +99,33 @@ std::vector<uint32_t> depth_order(const WorldGeometry& world, const Camera& came
   return sort_descending_bits(keys);
 }
 
+std::vector<uint32_t> depth_order(const Scene& scene, const Camera& camera, PainterSort sort) {
+  const Vec3 eye = camera.position, forward = camera_forward(camera);
+  // As depth_keys(scene, ...) (the same world_position, dot products and triangle_key, so
+  // the same floats), written as the sort's bits with their range, as depth_order(world)
+  // does: the sort thread beside flatten outlasted it by its min/max pass and conversions.
+  std::vector<float, raster::UninitializedAllocator<float>> w;
+  DescendingKeys keys;
+  keys.bits.resize(triangle_count(scene));
+  uint32_t lo = ~0u, hi = 0;
+  size_t i = 0;
+  for (const Mesh& m : scene.meshes) {
+    w.resize(m.positions.size());
+    for (size_t v = 0; v < w.size(); ++v) w[v] = eye_depth(world_position(m.model, m.positions[v]), eye, forward);
+    const uint32_t* index = m.indices.data();
+    for (size_t t = 0; t + 2 < m.indices.size(); t += 3, ++i) {
+      const uint32_t k = descending_bits(triangle_key(sort, w[index[t]], w[index[t + 1]], w[index[t + 2]]));
+      keys.bits[i] = k;
+      lo = std::min(lo, k);
+      hi = std::max(hi, k);
+    }
+  }
+  keys.bits.resize(i);
+  keys.lo = lo;
+  keys.hi = hi;
+  return sort_descending_bits(keys);
+}
+
 PainterPlan plan_painter(const WorldGeometry& world, const Camera& camera,
                          const RenderSettings& settings) {
   auto t0 = Clock::now();
@@ -121,7 +148,7 @@ PainterPlan plan_painter(const Scene& scene, const Camera& camera, const RenderS
   double sort_ms = 0, flatten_ms = 0;
   auto sort = [&] {
     auto t = Clock::now();
-    sorted = sort_descending(depth_keys(scene, camera, settings.painter_sort));
+    sorted = depth_order(scene, camera, settings.painter_sort);
     sort_ms = ms_since(t);
   };
   auto flatten_scene = [&] {

@@ -25,6 +25,8 @@ std::vector<float> depth_keys(const Scene& scene, const Camera& camera, PainterS
 // fewer passes (the keys go to the sort as its bits, with their range).
 std::vector<uint32_t> depth_order(const WorldGeometry& world, const Camera& camera,
                                   PainterSort sort);
+// sort_descending(depth_keys(scene, camera, sort)), the same permutation, the same way.
+std::vector<uint32_t> depth_order(const Scene& scene, const Camera& camera, PainterSort sort);
 
 // The scene's screen triangles by decreasing key (ties in id order), projected in that
 // order: geometry.triangles is the draw order itself and `order` is 0, 1, 2, ...

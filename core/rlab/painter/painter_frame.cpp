@@ -245,6 +245,67 @@ void radix_pass(const Source& source, const KeyIn* key_in, const uint32_t* index
   if (n & 1) put(count_b, n - 1);
 }
 
+// The two passes of a 2-digit sort with the high digit and the index packed in one word
+// between them: as radix_pass, two interleaved chains, the second half's offsets after the
+// first half's in every bucket (stable). The first sorts on the low digit of source(i) - lo
+// and stores (high digit << index_bits) | i; the second sorts those words on their high
+// digit and stores the index.
+template <class Source>
+void packed_pass_low(const Source& source, uint32_t lo, size_t n, uint32_t mask, int index_bits,
+                     uint32_t* count_a, uint32_t* count_b, uint32_t* packed_out) {
+  const size_t h = n / 2, buckets = size_t(mask) + 1;
+  const int width = 32 - index_bits;
+  std::fill(count_a, count_a + buckets, 0u);
+  std::fill(count_b, count_b + buckets, 0u);
+  for (size_t i = 0; i < h; ++i) {
+    count_a[uint32_t(source(i) - lo) & mask]++;
+    count_b[uint32_t(source(h + i) - lo) & mask]++;
+  }
+  if (n & 1) count_b[uint32_t(source(n - 1) - lo) & mask]++;
+  uint32_t sum = 0;
+  for (size_t b = 0; b < buckets; ++b) {
+    const uint32_t a = count_a[b], c = count_b[b];
+    count_a[b] = sum;
+    count_b[b] = sum + a;
+    sum += a + c;
+  }
+  auto put = [&](uint32_t* count, size_t i) {
+    const uint32_t k = uint32_t(source(i) - lo);
+    packed_out[count[k & mask]++] = ((k >> width) << index_bits) | uint32_t(i);
+  };
+  for (size_t i = 0; i < h; ++i) {
+    put(count_a, i);
+    put(count_b, h + i);
+  }
+  if (n & 1) put(count_b, n - 1);
+}
+
+inline void packed_pass_high(const uint32_t* packed, size_t n, int index_bits, uint32_t* count_a,
+                             uint32_t* count_b, uint32_t* index_out) {
+  const size_t h = n / 2, buckets = size_t(1) << (32 - index_bits);
+  const uint32_t index_mask = (uint32_t(1) << index_bits) - 1u;
+  std::fill(count_a, count_a + buckets, 0u);
+  std::fill(count_b, count_b + buckets, 0u);
+  for (size_t i = 0; i < h; ++i) {
+    count_a[packed[i] >> index_bits]++;
+    count_b[packed[h + i] >> index_bits]++;
+  }
+  if (n & 1) count_b[packed[n - 1] >> index_bits]++;
+  uint32_t sum = 0;
+  for (size_t b = 0; b < buckets; ++b) {
+    const uint32_t a = count_a[b], c = count_b[b];
+    count_a[b] = sum;
+    count_b[b] = sum + a;
+    sum += a + c;
+  }
+  auto put = [&](uint32_t* count, uint32_t p) { index_out[count[p >> index_bits]++] = p & index_mask; };
+  for (size_t i = 0; i < h; ++i) {
+    put(count_a, packed[i]);
+    put(count_b, packed[h + i]);
+  }
+  if (n & 1) put(count_b, packed[n - 1]);
+}
+
 // The sort of n keys source(i) (descending_bits values) within [lo, hi].
 template <class Source>
 std::vector<uint32_t> sort_bits(const Source& source, size_t n, uint32_t lo, uint32_t hi) {
@@ -276,6 +337,15 @@ std::vector<uint32_t> sort_bits(const Source& source, size_t n, uint32_t lo, uin
     return sorted;
   }
   Scratch index_b(n);
+  const int index_bits = 32 - width;
+  if (passes == 2 && uint64_t(n) <= (uint64_t(1) << index_bits)) {
+    // The usual case (n up to 2^20 with 12-bit digits): the first pass stores each key's
+    // high digit and its index packed in one word, (digit << index_bits) | i, so it writes
+    // one array instead of two and the second pass reads one.
+    packed_pass_low(source, lo, n, mask, index_bits, count_a, count_b, index_b.data());
+    packed_pass_high(index_b.data(), n, index_bits, count_a, count_b, sorted.data());
+    return sorted;
+  }
   if (passes == 2) {  // the usual case: the second pass needs only the high digit, 16 bits
     std::vector<uint16_t, raster::UninitializedAllocator<uint16_t>> digit(n);
     radix_pass<void, uint16_t>(source, no_keys, nullptr, lo, n, 0, mask, count_a, count_b,

@@ -429,8 +429,16 @@ float clear_value(DepthFormat f) {
 // order is 0, 1, ..., order.size() - 1 (and no longer than the triangles).
 bool is_prefix_order(const std::vector<uint32_t>& order, size_t triangles) {
   if (order.size() > triangles) return false;
-  for (size_t k = 0; k < order.size(); ++k)
-    if (order[k] != k) return false;
+  // OR-ed differences, 1024 at a time (a loop the compiler vectorises, where an exit at
+  // the first mismatch kept it to one element a step): the naive painter's order is the
+  // identity, so the scan usually runs to the end.
+  constexpr size_t kBlock = 1024;
+  for (size_t k0 = 0; k0 < order.size(); k0 += kBlock) {
+    const size_t k1 = std::min(order.size(), k0 + kBlock);
+    uint32_t differ = 0;
+    for (size_t k = k0; k < k1; ++k) differ |= order[k] ^ uint32_t(k);
+    if (differ) return false;
+  }
   return true;
 }
 
