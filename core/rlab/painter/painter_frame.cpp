@@ -346,7 +346,7 @@ std::vector<uint32_t> sort_bits(const Source& source, size_t n, uint32_t lo, uin
     packed_pass_high(index_b.data(), n, index_bits, count_a, count_b, sorted.data());
     return sorted;
   }
-  if (passes == 2) {  // the usual case: the second pass needs only the high digit, 16 bits
+  if (passes == 2) {  // more keys than a packed word indexes: the high digit apart, 16 bits
     std::vector<uint16_t, raster::UninitializedAllocator<uint16_t>> digit(n);
     radix_pass<void, uint16_t>(source, no_keys, nullptr, lo, n, 0, mask, count_a, count_b,
                                digit.data(), width, index_b.data());
