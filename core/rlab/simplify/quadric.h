@@ -19,6 +19,7 @@
 #include <rlab/base/math.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace rlab::simp {
 
@@ -55,9 +56,10 @@ inline double quadric_mean_error(const Quadric& q, const glm::dvec3& x);
 // The position minimising Q on the collapse of the edge (a, b): the solution of A x = -b when
 // A is invertible (|det A| above a small fraction of its scale) and the solution lies within
 // |b - a| of the midpoint; else the best of a, b and (a + b) / 2.
-glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b);
+inline glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b);
 
-// Inline: evaluated for every candidate of every edge (simplify.cpp).
+// Inline: evaluated for every candidate of every edge (simplify.cpp); optimal_position too (a
+// call per candidate was 14 % of the small meshes' time, its operands spilled through memory).
 inline Quadric& Quadric::operator+=(const Quadric& q) {
   a00 += q.a00, a01 += q.a01, a02 += q.a02, a11 += q.a11, a12 += q.a12, a22 += q.a22;
   b0 += q.b0, b1 += q.b1, b2 += q.b2, c += q.c;
@@ -74,6 +76,34 @@ inline double quadric_error(const Quadric& q, const glm::dvec3& v) {
 
 inline double quadric_mean_error(const Quadric& q, const glm::dvec3& x) {
   return q.weight > 0 ? quadric_error(q, x) / q.weight : 0.0;
+}
+
+inline glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b) {
+  // Cramer's rule on the symmetric A x = -b (cofactors).
+  double c00 = q.a11 * q.a22 - q.a12 * q.a12;
+  double c01 = q.a02 * q.a12 - q.a01 * q.a22;
+  double c02 = q.a01 * q.a12 - q.a02 * q.a11;
+  double det = q.a00 * c00 + q.a01 * c01 + q.a02 * c02;
+  // Scale of det: the cube of A's largest diagonal (A is positive semi-definite, so its
+  // diagonal bounds every entry). Below 1e-9 of it A is treated as singular.
+  double scale = std::max({q.a00, q.a11, q.a22});
+  glm::dvec3 mid = 0.5 * (a + b);
+  if (scale > 0 && std::abs(det) > 1e-9 * scale * scale * scale) {
+    double c11 = q.a00 * q.a22 - q.a02 * q.a02;
+    double c12 = q.a01 * q.a02 - q.a00 * q.a12;
+    double c22 = q.a00 * q.a11 - q.a01 * q.a01;
+    glm::dvec3 r(-q.b0, -q.b1, -q.b2);
+    glm::dvec3 x((c00 * r.x + c01 * r.y + c02 * r.z) / det, (c01 * r.x + c11 * r.y + c12 * r.z) / det,
+                 (c02 * r.x + c12 * r.y + c22 * r.z) / det);
+    if (glm::dot(x - mid, x - mid) <= glm::dot(b - a, b - a)) return x;  // |x - mid| <= |b - a|
+  }
+  glm::dvec3 best = a;
+  double best_error = quadric_error(q, a);
+  for (const glm::dvec3& p : {b, mid}) {
+    double e = quadric_error(q, p);
+    if (e < best_error) best = p, best_error = e;
+  }
+  return best;
 }
 
 }  // namespace rlab::simp

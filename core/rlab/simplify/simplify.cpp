@@ -437,6 +437,14 @@ double collapse_by_heap(Simplifier& S, size_t target, double max_cost, size_t& c
 // arrays, sequential sweeps and one radix sort per pass instead of a heap sifted on every
 // stale entry: 1.2-1.8x less CPU time than the heap on the course meshes, with the same setup
 // (docs/simplify.md).
+// The setup's edge search: per position x, the edge (a, x) from a < x being walked.
+struct EdgeSlot {
+  uint32_t stamp = kNone;  // the a it belongs to
+  uint32_t count = 0;      // triangles on (a, x)
+  uint32_t corner = 0;     // where (a, x) starts in its first triangle
+  uint32_t other = kNone;  // its second triangle
+};
+
 struct PassEntry {
   float cost;
   uint32_t a, b;
@@ -447,7 +455,9 @@ struct PassEntry {
 // time when every call allocated its ~16 MB anew. Meshes above 4M triangles give theirs back.
 struct Workspace {
   Simplifier S;
-  std::vector<uint32_t> wedge_pos, tri_source, start, fill, half_edge_target, border_count, remap, live;
+  std::vector<uint32_t> wedge_pos, tri_source, start, fill, border_count, remap, live;
+  std::vector<uint32_t> edge_count, edge_other, found;
+  std::vector<EdgeSlot> edge_slot;
   std::vector<uint32_t> touched, hist;
   std::vector<uint64_t> keys;
   std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
@@ -681,19 +691,10 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   for (size_t v = 0; v < np; ++v) start[v + 1] += start[v];
   S.adj.reserve(6 * size_t(nt) + 64);
   S.adj.resize(3 * size_t(nt));
-  // Beside adj, for finding the edges below: the half-edges out of each position (adj's
-  // triangle, and here the next corner's position), so a search reads two short contiguous
-  // lists instead of every triangle at one end.
-  auto& half_edge_target = W.half_edge_target;
-  half_edge_target.resize(3 * size_t(nt));
   {
     auto& fill = W.fill;
     fill.assign(start.begin(), start.end() - 1);
-    for (uint32_t c = 0; c < 3 * nt; ++c) {
-      uint32_t i = fill[S.cor[c].p]++;
-      half_edge_target[i] = S.cor[c % 3 == 2 ? c - 2 : c + 1].p;
-      S.adj[i] = c / 3;
-    }
+    for (uint32_t c = 0; c < 3 * nt; ++c) S.adj[fill[S.cor[c].p]++] = c / 3;
   }
   for (uint32_t v = 0; v < np; ++v) S.vx[v].adj_begin = start[v], S.vx[v].adj_count = start[v + 1] - start[v];
   S.source_normal.resize(nt);
@@ -706,34 +707,54 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     Quadric fq = len > 0 ? plane_quadric(n / len, q[0], 0.5 * len) : Quadric{};
     for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
   }
-  // Edges: each found once, from the lowest-numbered triangle on it. The triangles on (a, b)
-  // are those running it a -> b or b -> a: found in the half-edges out of a and out of b.
   auto& border_count = W.border_count;
   auto& nonmanifold = W.nonmanifold;
   border_count.assign(np, 0);
   nonmanifold.assign(np, 0);
   const bool heap_order = options.order == CollapseOrder::heap;
   if (heap_order) S.heap.v.reserve(3 * size_t(nt) / 2 + 16);
+  // Edges: each found once, from its lower position a: the triangles at a (in triangle
+  // order) name each neighbour x > a, and the first of them on (a, x) is the edge's lowest
+  // triangle. A slot per position (stamped with a, so not cleared between positions) counts the triangles on
+  // (a, x) and keeps the first two; the count and the second triangle go to the corner of the
+  // lowest triangle where the edge starts. (Searching the half-edges out of both ends for
+  // each corner instead was a third of the setup: a branch missed about once an edge.)
+  auto& slot = W.edge_slot;
+  slot.assign(np, EdgeSlot{});
+  auto& edge_count = W.edge_count;  // per corner: the triangles on its edge, 0 unless the edge's first corner
+  auto& edge_other = W.edge_other;  // per such corner: the edge's second triangle (kNone: none)
+  edge_count.assign(3 * size_t(nt), 0);
+  edge_other.resize(3 * size_t(nt));
+  auto& found = W.found;
+  for (uint32_t a = 0; a < np; ++a) {
+    found.clear();
+    for (uint32_t j = start[a]; j < start[a + 1]; ++j) {
+      uint32_t t = S.adj[j];
+      const Simplifier::Corner* q = &S.cor[3 * t];
+      int ia = q[0].p == a ? 0 : q[1].p == a ? 1 : 2;
+      // (a, next) starts at a's corner, (prev, a) at prev's.
+      for (auto [x, c] : {std::pair{q[(ia + 1) % 3].p, 3 * t + uint32_t(ia)}, std::pair{q[(ia + 2) % 3].p, 3 * t + uint32_t(ia + 2) % 3}}) {
+        if (x < a) continue;  // found from x
+        EdgeSlot& e = slot[x];
+        if (e.stamp != a) {
+          e = {a, 1, c, kNone};
+          found.push_back(x);
+        } else {
+          if (e.count == 1) e.other = t;
+          ++e.count;
+        }
+      }
+    }
+    for (uint32_t x : found) edge_count[slot[x].corner] = slot[x].count, edge_other[slot[x].corner] = slot[x].other;
+  }
   for (uint32_t t = 0; t < nt; ++t)
     for (int i = 0; i < 3; ++i) {
+      uint32_t on_count = edge_count[3 * t + i];
+      if (on_count == 0) continue;  // found from another corner
       uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
-      // The triangles on the edge: how many, the first two (all that is read of a
-      // non-manifold edge is its count).
-      uint32_t on_edge[2], on_count = 0;
-      bool first = true;
-      auto add = [&](uint32_t u) {
-        if (on_count < 2) on_edge[on_count] = u;
-        ++on_count, first &= u >= t;
-      };
-      // The reverse half-edges (b -> a) first: an interior edge seen from its second triangle
-      // is skipped after one short list.
-      for (uint32_t j = start[b]; j < start[b + 1]; ++j)
-        if (half_edge_target[j] == a) add(S.adj[j]);
-      if (!first) continue;
-      for (uint32_t j = start[a]; j < start[a + 1]; ++j)
-        if (half_edge_target[j] == b) add(S.adj[j]);
-      if (!first) continue;
-      if (on_count == 2 && on_edge[1] < on_edge[0]) std::swap(on_edge[0], on_edge[1]);  // in triangle order, as the quadrics are summed
+      // The triangles on the edge, in triangle order (as the quadrics are summed): the first
+      // two (all that is read of a non-manifold edge is its count).
+      uint32_t on_edge[2] = {t, edge_other[3 * t + i]};
       bool border = false;
       if (on_count >= 3) {
         ++out.nonmanifold_edges;
