@@ -6,17 +6,6 @@
 
 namespace rlab::simp {
 
-Quadric plane_quadric(const glm::dvec3& n, const glm::dvec3& point, double w) {
-  double d = -glm::dot(n, point);
-  Quadric q;
-  q.a00 = w * n.x * n.x, q.a01 = w * n.x * n.y, q.a02 = w * n.x * n.z;
-  q.a11 = w * n.y * n.y, q.a12 = w * n.y * n.z, q.a22 = w * n.z * n.z;
-  q.b0 = w * n.x * d, q.b1 = w * n.y * d, q.b2 = w * n.z * d;
-  q.c = w * d * d;
-  q.weight = w;
-  return q;
-}
-
 Quadric triangle_quadric(const Vec3& p0, const Vec3& p1, const Vec3& p2) {
   glm::dvec3 a(p0), b(p1), c(p2);
   glm::dvec3 n = glm::cross(b - a, c - a);

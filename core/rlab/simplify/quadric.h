@@ -33,11 +33,13 @@ struct Quadric {
   double b0 = 0, b1 = 0, b2 = 0, c = 0;
   double weight = 0;  // sum of the plane weights
 
-  Quadric& operator+=(const Quadric& q);  // inline below: the collapse loop adds quadrics per candidate
+  // Inline below, and always: the collapse loop adds quadrics per candidate, the setup three
+  // per triangle (GCC left the setup's out of line).
+  [[gnu::always_inline]] Quadric& operator+=(const Quadric& q);
 };
 
 // weight * (plane through `point` with unit normal `normal`)^2.
-Quadric plane_quadric(const glm::dvec3& normal, const glm::dvec3& point, double weight);
+inline Quadric plane_quadric(const glm::dvec3& normal, const glm::dvec3& point, double weight);
 
 // The quadric of a triangle's plane weighted by its area; zero for a degenerate triangle.
 Quadric triangle_quadric(const Vec3& p0, const Vec3& p1, const Vec3& p2);
@@ -60,11 +62,22 @@ inline glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const 
 
 // Inline: evaluated for every candidate of every edge (simplify.cpp); optimal_position too (a
 // call per candidate was 14 % of the small meshes' time, its operands spilled through memory).
-inline Quadric& Quadric::operator+=(const Quadric& q) {
+[[gnu::always_inline]] inline Quadric& Quadric::operator+=(const Quadric& q) {
   a00 += q.a00, a01 += q.a01, a02 += q.a02, a11 += q.a11, a12 += q.a12, a22 += q.a22;
   b0 += q.b0, b1 += q.b1, b2 += q.b2, c += q.c;
   weight += q.weight;
   return *this;
+}
+
+inline Quadric plane_quadric(const glm::dvec3& n, const glm::dvec3& point, double w) {
+  double d = -glm::dot(n, point);
+  Quadric q;
+  q.a00 = w * n.x * n.x, q.a01 = w * n.x * n.y, q.a02 = w * n.x * n.z;
+  q.a11 = w * n.y * n.y, q.a12 = w * n.y * n.z, q.a22 = w * n.z * n.z;
+  q.b0 = w * n.x * d, q.b1 = w * n.y * d, q.b2 = w * n.z * d;
+  q.c = w * d * d;
+  q.weight = w;
+  return q;
 }
 
 inline double quadric_error(const Quadric& q, const glm::dvec3& v) {

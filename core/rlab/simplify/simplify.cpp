@@ -459,7 +459,7 @@ struct Workspace {
   std::vector<uint32_t> edge_count, edge_other, found;
   std::vector<EdgeSlot> edge_slot;
   std::vector<uint32_t> touched, hist;
-  std::vector<uint64_t> keys;
+  std::vector<uint64_t> keys, keys_tmp;
   std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
   std::vector<uint8_t> nonmanifold, locked;
   std::vector<int> material;
@@ -616,7 +616,19 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       uint64_t morton = spread(cell.x) | spread(cell.y) << 1 | spread(cell.z) << 2;
       keys[i] = morton << 32 | i;
     }
-    std::sort(keys.begin(), keys.end());
+    {  // sorted by code: an LSD radix sort of the 30-bit codes, 3 digits of 10 bits (stable, and
+       // the keys start in vertex order: the order of std::sort on (code, vertex), faster)
+      auto& tmp = W.keys_tmp;
+      tmp.resize(nv);
+      uint32_t hist[3][1024] = {};
+      for (uint64_t k : keys)
+        for (int d = 0; d < 3; ++d) ++hist[d][(k >> (32 + 10 * d)) & 1023u];
+      for (int d = 0; d < 3; ++d) {
+        for (uint32_t i = 0, sum = 0; i < 1024; ++i) std::swap(hist[d][i], sum), sum += hist[d][i];
+        for (uint64_t k : keys) tmp[hist[d][(k >> (32 + 10 * d)) & 1023u]++] = k;
+        std::swap(keys, tmp);
+      }
+    }
     auto bits = [&](uint64_t k) {
       std::array<uint32_t, 3> b;
       Vec3 v = p(uint32_t(k));
@@ -805,10 +817,10 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   auto& remap = W.remap;
   auto& live = W.live;
   remap.assign(mesh.positions.size(), kNone);
-  live.clear();
+  live.assign(n_in, kNone);  // per input triangle: its live triangle, in input order without a sort
   for (uint32_t t = 0; t < nt; ++t)
-    if (S.alive(t)) live.push_back(t);
-  std::sort(live.begin(), live.end(), [&](uint32_t x, uint32_t y) { return tri_source[x] < tri_source[y]; });
+    if (S.alive(t)) live[tri_source[t]] = t;
+  std::erase(live, kNone);
   out.mesh.indices.reserve(3 * live.size());
   out.source_triangle.reserve(live.size());
   out.triangle_material.reserve(live.size());
