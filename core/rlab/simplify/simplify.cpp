@@ -161,11 +161,12 @@ struct Simplifier {
   std::vector<uint32_t> mark;  // per position, the link condition's (see collapse)
   uint32_t tick = 0;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
+  std::vector<std::pair<uint32_t, uint32_t>> shared_wedges;  // per edge triangle: (r's wedge, k's)
 
   // Empty again, capacity kept (see Workspace).
   void reset() {
     for (auto* v : {&version, &merged_into, &adj, &shared, &tris_r, &tris_k, &mark}) v->clear();
-    vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear();
+    vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear(), shared_wedges.clear();
     heap.v.clear();
     alive_count = 0, tick = 0;
   }
@@ -234,8 +235,11 @@ struct Simplifier {
 
   // The live triangles at v, into out (unlinking dead corners on the way).
   void triangles_at(uint32_t v, std::vector<uint32_t>& out) {
-    out.clear();
-    each_triangle(v, [&](uint32_t t) { out.push_back(t); });
+    out.resize(vx[v].adj_count);  // at most that many (written through a pointer: no growth checks)
+    uint32_t* o = out.data();
+    uint32_t m = 0;
+    each_triangle(v, [&](uint32_t t) { o[m++] = t; });
+    out.resize(m);
   }
 
   // Would moving the triangles `tris` of v (except those on the edge with `other`) to v at x
@@ -286,18 +290,29 @@ struct Simplifier {
         if (mark[cor[3 * t + i].p] == tick) return false;  // a common neighbour off the edge
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
+    // (A wedge belongs to one position: a corner with r's wedge w is r's corner.) The edge
+    // triangles' (r's wedge, k's wedge), read once.
+    shared_wedges.clear();
+    for (uint32_t s : shared) {
+      uint32_t sr = kNone, sk = kNone;
+      for (int j = 0; j < 3; ++j) {
+        if (cor[3 * s + j].p == r) sr = cor[3 * s + j].w;
+        if (cor[3 * s + j].p == k) sk = cor[3 * s + j].w;
+      }
+      shared_wedges.push_back({sr, sk});
+    }
     wedge_map.clear();
+    uint32_t last = kNone;  // the wedge just mapped (mostly r has one wedge, or runs of one)
     for (uint32_t t : tris_r) {
       uint32_t w = cor[3 * t].p == r ? cor[3 * t].w : cor[3 * t + 1].p == r ? cor[3 * t + 1].w : cor[3 * t + 2].w;
+      if (w == last) continue;
+      last = w;
       bool known = false;
       for (auto& m : wedge_map) known |= m.first == w;
       if (known) continue;
-      uint32_t match = kNone;
-      for (uint32_t s : shared)
-        for (int j = 0; j < 3; ++j)
-          if (cor[3 * s + j].w == w)
-            for (int l = 0; l < 3; ++l)
-              if (cor[3 * s + l].p == k) match = cor[3 * s + l].w;
+      uint32_t match = kNone;  // k's wedge in the last edge triangle where r has w
+      for (auto [sr, sk] : shared_wedges)
+        if (sr == w) match = sk;
       if (match == kNone) return false;
       wedge_map.push_back({w, match});
     }
@@ -468,6 +483,35 @@ struct Workspace {
   std::vector<Vec3> normals;
 };
 
+// Sort entries[0, n) by cost: an LSD radix sort on the float's bits (non-negative floats order
+// as their bits do), bits 9 to 30: the exponent and the top 14 bits of the mantissa (costs
+// within a relative 6e-5 of each other keep the order of the sweep). Two digits of 11 bits,
+// or for fewer than 4096 entries three of 8 (tables of 256 to clear and sum instead of 2048:
+// the same stable order). The entries themselves move (12 bytes), so the walk reads them in
+// sequence; each digit's histogram is counted in one read of the entries. entries and sorted
+// may swap.
+void sort_by_cost(std::vector<PassEntry>& entries, std::vector<PassEntry>& sorted, size_t n, std::vector<uint32_t>& hist) {
+  const bool small = n < 4096;
+  const int digits = small ? 3 : 2, width = small ? 8 : 11;
+  const uint32_t buckets = 1u << width, mask = buckets - 1;
+  hist.assign(size_t(digits) * buckets, 0u);
+  auto key = [](const PassEntry& e) {
+    uint32_t bits;
+    std::memcpy(&bits, &e.cost, 4);
+    return bits >> 9;  // 22 bits (the sign bit is 0)
+  };
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t k = key(entries[i]);
+    for (int d = 0; d < digits; ++d) ++hist[size_t(d) * buckets + ((k >> (d * width)) & mask)];
+  }
+  for (int d = 0; d < digits; ++d) {
+    uint32_t* h = hist.data() + size_t(d) * buckets;
+    for (uint32_t b = 0, sum = 0; b < buckets; ++b) std::swap(h[b], sum), sum += h[b];
+    for (size_t i = 0; i < n; ++i) sorted[h[(key(entries[i]) >> (d * width)) & mask]++] = entries[i];
+    std::swap(entries, sorted);
+  }
+}
+
 double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& collapses) {
   using Entry = PassEntry;
   Simplifier& S = W.S;
@@ -477,7 +521,6 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
   auto& locked = W.locked;
   auto& hist = W.hist;
   locked.assign(S.vx.size(), 0);
-  hist.resize(2048);
   touched.clear();
   size_t nt = S.cor.size() / 3;
   // Each corner's edge's cost (to the next corner) as last evaluated, -1: no candidate. It
@@ -513,23 +556,8 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
     touched.clear();
     first_pass = false;
     if (count == 0) break;
-    // Sort by cost: LSD radix sort on the float's bits (non-negative floats order as their
-    // bits do), two digits of 11 bits: bits 9 to 30, the exponent and the top 14 bits of the
-    // mantissa (costs within a relative 6e-5 of each other keep the order of the sweep). The
-    // entries themselves move (12 bytes), so the walk below reads them in sequence.
     size_t n = count;
-    for (int shift = 9; shift < 31; shift += 11) {
-      std::fill(hist.begin(), hist.end(), 0u);
-      auto digit = [&](const Entry& e) {
-        uint32_t bits;
-        std::memcpy(&bits, &e.cost, 4);
-        return (bits >> shift) & 2047u;
-      };
-      for (size_t i = 0; i < n; ++i) ++hist[digit(entries[i])];
-      for (uint32_t d = 0, sum = 0; d < 2048; ++d) std::swap(hist[d], sum), sum += hist[d];
-      for (size_t i = 0; i < n; ++i) sorted[hist[digit(entries[i])]++] = entries[i];
-      std::swap(entries, sorted);
-    }
+    sort_by_cost(entries, sorted, n, hist);
     size_t to_remove = S.alive_count - target, removed = 0;
     size_t edge_goal = to_remove / 2;  // most collapses remove two triangles
     float cost_goal = edge_goal < n ? 1.5f * entries[edge_goal].cost : INFINITY;
