@@ -335,26 +335,23 @@ struct Simplifier {
     for (uint32_t t : shared) cor[3 * t].p = kNone, --alive_count;
     // r's corners move to k (new wedge and position); k's list becomes its live triangles
     // then r's, at the end of adj (k's list extended in place when it is already last).
+    // (Sized once and written through a pointer: no growth check per triangle.)
     Vertex& K = vx[k];
-    if (K.adj_begin + K.adj_count != adj.size()) {
-      uint32_t begin = uint32_t(adj.size());
-      for (uint32_t t : tris_k)
-        if (alive(t)) adj.push_back(t);
-      K.adj_begin = begin;
-    } else {
-      adj.resize(K.adj_begin);
-      for (uint32_t t : tris_k)
-        if (alive(t)) adj.push_back(t);
-    }
+    size_t begin = K.adj_begin + K.adj_count == adj.size() ? K.adj_begin : adj.size();
+    adj.resize(std::max(adj.size(), begin + tris_k.size() + tris_r.size()));
+    uint32_t* list = adj.data() + begin;
+    uint32_t m = 0;
+    for (uint32_t t : tris_k) list[m] = t, m += alive(t);
     for (uint32_t t : tris_r) {
       if (!alive(t)) continue;
       Corner& cr = cor[3 * t].p == r ? cor[3 * t] : cor[3 * t + 1].p == r ? cor[3 * t + 1] : cor[3 * t + 2];
       for (auto [wr, wk] : wedge_map)
         if (cr.w == wr) cr.w = wk;
       cr.p = k;
-      adj.push_back(t);
+      list[m++] = t;
     }
-    K.adj_count = uint32_t(adj.size()) - K.adj_begin;
+    adj.resize(begin + m);
+    K.adj_begin = uint32_t(begin), K.adj_count = m;
     vx[r].adj_count = 0;
     // Border bookkeeping: r's border neighbours now border k.
     if (vx[r].kind == Kind::border) {
