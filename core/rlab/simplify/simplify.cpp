@@ -274,20 +274,29 @@ struct Simplifier {
     // neighbour lists, no sort): mark == tick, a neighbour of r; tick + 1, an opposite one.
     if (tick >= 0xFFFFFFF0u) std::fill(mark.begin(), mark.end(), 0u), tick = 0;
     tick += 2;
+    // Prefetches (results unchanged): on the bunny the collapses, in cost order all over the
+    // mesh, waited on memory, mostly for the triangles (their corners, their source normals
+    // read by the fold check) and the neighbours' positions. Each is asked for a step before
+    // it is read: k's list while r's is walked, r's triangles' normals and corners' places
+    // while the link condition runs.
+    __builtin_prefetch(adj.data() + vx[k].adj_begin);
     triangles_at(r, tris_r);
     shared.clear();
     for (uint32_t t : tris_r) {
       const Corner* q = &cor[3 * t];
-      for (int i = 0; i < 3; ++i) mark[q[i].p] = tick;
+      __builtin_prefetch(&source_normal[t]);
+      for (int i = 0; i < 3; ++i) mark[q[i].p] = tick, __builtin_prefetch(&pos[q[i].p]);
       if (q[0].p == k || q[1].p == k || q[2].p == k) shared.push_back(t);
     }
     if (shared.empty()) return false;  // no longer an edge
     for (uint32_t t : shared)
       for (int i = 0; i < 3; ++i) mark[cor[3 * t + i].p] = tick + 1;  // r and k too: skipped below
     triangles_at(k, tris_k);
-    for (uint32_t t : tris_k)
+    for (uint32_t t : tris_k) {
+      if (c.move == Move::both) __builtin_prefetch(&source_normal[t]);
       for (int i = 0; i < 3; ++i)
         if (mark[cor[3 * t + i].p] == tick) return false;  // a common neighbour off the edge
+    }
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
     // (A wedge belongs to one position: a corner with r's wedge w is r's corner.) The edge
