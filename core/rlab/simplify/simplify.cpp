@@ -697,15 +697,17 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   // The triangles in the order of their lowest position (stable: input order among equals);
   // source_triangle maps them back, and the output lists them in input order again.
   auto& tri_order = W.tri_order;  // (lowest position, input triangle)
-  tri_order.clear();
+  tri_order.resize(n_in);  // (sized once, written through a pointer; the same below)
+  size_t kept = 0;
   for (size_t t = 0; t < n_in; ++t) {
     uint32_t a = wedge_pos[mesh.indices[3 * t]], b = wedge_pos[mesh.indices[3 * t + 1]], c = wedge_pos[mesh.indices[3 * t + 2]];
     if (a == b || b == c || c == a) {
       ++out.dropped_degenerate;
       continue;
     }
-    tri_order.push_back({std::min({a, b, c}), uint32_t(t)});
+    tri_order[kept++] = {std::min({a, b, c}), uint32_t(t)};
   }
+  tri_order.resize(kept);
   {  // a counting sort by the lowest position (stable)
     auto& start = W.start;
     start.assign(np + 1, 0);
@@ -714,14 +716,15 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     W.tri_sorted.resize(tri_order.size());
     for (auto e : tri_order) W.tri_sorted[start[e.first]++] = e;
   }
-  for (auto [lowest, t] : W.tri_sorted) {
+  S.cor.resize(3 * kept), tri_source.resize(kept), material.resize(kept);
+  for (size_t i = 0; i < kept; ++i) {
+    uint32_t t = W.tri_sorted[i].second;
     uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-    uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
-    S.cor.insert(S.cor.end(), {{a, w[0]}, {b, w[1]}, {c, w[2]}});
-    tri_source.push_back(uint32_t(t));
-    material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
+    for (int j = 0; j < 3; ++j) S.cor[3 * i + j] = {wedge_pos[w[j]], w[j]};
+    tri_source[i] = t;
+    material[i] = triangle_material ? (*triangle_material)[t] : mesh.material;
   }
-  uint32_t nt = uint32_t(S.cor.size() / 3);
+  uint32_t nt = uint32_t(kept);
   S.alive_count = nt;
   S.version.assign(np, 0);
   S.mark.assign(np, 0);
