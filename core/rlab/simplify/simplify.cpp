@@ -328,10 +328,11 @@ struct Simplifier {
     if (folds(tris_r, r, k, c.position)) return false;
     if (c.move == Move::both && folds(tris_k, k, r, c.position)) return false;
 
-    // Apply.
+    // Apply. s: where the new place falls along k -> r (for Move::both).
+    double s = 0;
     if (c.move == Move::both) {  // interpolate the matched wedges' attributes
       glm::dvec3 e = pos[r] - pos[k];
-      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
       for (auto [wr, wk] : wedge_map) {
         if (!normal.empty()) {
           Vec3 n = glm::mix(normal[wk], normal[wr], float(s));
@@ -375,10 +376,8 @@ struct Simplifier {
       }
     }
     if (c.move == Move::both) {
-      glm::dvec3 e = pos[r] - pos[k];
-      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
       Vec3 nn = glm::mix(vx[k].normal, vx[r].normal, float(s));
-      if (glm::length(nn) > 0) vx[k].normal = glm::normalize(nn);
+      if (glm::dot(nn, nn) > 0) vx[k].normal = glm::normalize(nn);  // (|nn| > 0, without its square root)
     }
     vx[k].quadric += vx[r].quadric;
     pos[k] = c.position;
