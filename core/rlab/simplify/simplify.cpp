@@ -161,11 +161,12 @@ struct Simplifier {
   std::vector<uint32_t> mark;  // per position, the link condition's (see collapse)
   uint32_t tick = 0;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
+  std::vector<std::pair<uint32_t, uint32_t>> shared_wedges;  // per edge triangle: (r's wedge, k's)
 
   // Empty again, capacity kept (see Workspace).
   void reset() {
     for (auto* v : {&version, &merged_into, &adj, &shared, &tris_r, &tris_k, &mark}) v->clear();
-    vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear();
+    vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear(), shared_wedges.clear();
     heap.v.clear();
     alive_count = 0, tick = 0;
   }
@@ -234,8 +235,11 @@ struct Simplifier {
 
   // The live triangles at v, into out (unlinking dead corners on the way).
   void triangles_at(uint32_t v, std::vector<uint32_t>& out) {
-    out.clear();
-    each_triangle(v, [&](uint32_t t) { out.push_back(t); });
+    out.resize(vx[v].adj_count);  // at most that many (written through a pointer: no growth checks)
+    uint32_t* o = out.data();
+    uint32_t m = 0;
+    each_triangle(v, [&](uint32_t t) { o[m++] = t; });
+    out.resize(m);
   }
 
   // Would moving the triangles `tris` of v (except those on the edge with `other`) to v at x
@@ -270,44 +274,65 @@ struct Simplifier {
     // neighbour lists, no sort): mark == tick, a neighbour of r; tick + 1, an opposite one.
     if (tick >= 0xFFFFFFF0u) std::fill(mark.begin(), mark.end(), 0u), tick = 0;
     tick += 2;
+    // Prefetches (results unchanged): on the bunny the collapses, in cost order all over the
+    // mesh, waited on memory, mostly for the triangles (their corners, their source normals
+    // read by the fold check) and the neighbours' positions. Each is asked for a step before
+    // it is read: k's list while r's is walked, r's triangles' normals and corners' places
+    // while the link condition runs.
+    __builtin_prefetch(adj.data() + vx[k].adj_begin);
     triangles_at(r, tris_r);
     shared.clear();
     for (uint32_t t : tris_r) {
       const Corner* q = &cor[3 * t];
-      for (int i = 0; i < 3; ++i) mark[q[i].p] = tick;
+      __builtin_prefetch(&source_normal[t]);
+      for (int i = 0; i < 3; ++i) mark[q[i].p] = tick, __builtin_prefetch(&pos[q[i].p]);
       if (q[0].p == k || q[1].p == k || q[2].p == k) shared.push_back(t);
     }
     if (shared.empty()) return false;  // no longer an edge
     for (uint32_t t : shared)
       for (int i = 0; i < 3; ++i) mark[cor[3 * t + i].p] = tick + 1;  // r and k too: skipped below
     triangles_at(k, tris_k);
-    for (uint32_t t : tris_k)
+    for (uint32_t t : tris_k) {
+      if (c.move == Move::both) __builtin_prefetch(&source_normal[t]);
       for (int i = 0; i < 3; ++i)
         if (mark[cor[3 * t + i].p] == tick) return false;  // a common neighbour off the edge
+    }
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
+    // (A wedge belongs to one position: a corner with r's wedge w is r's corner.) The edge
+    // triangles' (r's wedge, k's wedge), read once.
+    shared_wedges.clear();
+    for (uint32_t s : shared) {
+      uint32_t sr = kNone, sk = kNone;
+      for (int j = 0; j < 3; ++j) {
+        if (cor[3 * s + j].p == r) sr = cor[3 * s + j].w;
+        if (cor[3 * s + j].p == k) sk = cor[3 * s + j].w;
+      }
+      shared_wedges.push_back({sr, sk});
+    }
     wedge_map.clear();
+    uint32_t last = kNone;  // the wedge just mapped (mostly r has one wedge, or runs of one)
     for (uint32_t t : tris_r) {
       uint32_t w = cor[3 * t].p == r ? cor[3 * t].w : cor[3 * t + 1].p == r ? cor[3 * t + 1].w : cor[3 * t + 2].w;
+      if (w == last) continue;
+      last = w;
       bool known = false;
       for (auto& m : wedge_map) known |= m.first == w;
       if (known) continue;
-      uint32_t match = kNone;
-      for (uint32_t s : shared)
-        for (int j = 0; j < 3; ++j)
-          if (cor[3 * s + j].w == w)
-            for (int l = 0; l < 3; ++l)
-              if (cor[3 * s + l].p == k) match = cor[3 * s + l].w;
+      uint32_t match = kNone;  // k's wedge in the last edge triangle where r has w
+      for (auto [sr, sk] : shared_wedges)
+        if (sr == w) match = sk;
       if (match == kNone) return false;
       wedge_map.push_back({w, match});
     }
     if (folds(tris_r, r, k, c.position)) return false;
     if (c.move == Move::both && folds(tris_k, k, r, c.position)) return false;
 
-    // Apply.
+    // Apply. s: where the new place falls along k -> r (for Move::both).
+    double s = 0;
     if (c.move == Move::both) {  // interpolate the matched wedges' attributes
       glm::dvec3 e = pos[r] - pos[k];
-      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
+      s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
       for (auto [wr, wk] : wedge_map) {
         if (!normal.empty()) {
           Vec3 n = glm::mix(normal[wk], normal[wr], float(s));
@@ -320,26 +345,23 @@ struct Simplifier {
     for (uint32_t t : shared) cor[3 * t].p = kNone, --alive_count;
     // r's corners move to k (new wedge and position); k's list becomes its live triangles
     // then r's, at the end of adj (k's list extended in place when it is already last).
+    // (Sized once and written through a pointer: no growth check per triangle.)
     Vertex& K = vx[k];
-    if (K.adj_begin + K.adj_count != adj.size()) {
-      uint32_t begin = uint32_t(adj.size());
-      for (uint32_t t : tris_k)
-        if (alive(t)) adj.push_back(t);
-      K.adj_begin = begin;
-    } else {
-      adj.resize(K.adj_begin);
-      for (uint32_t t : tris_k)
-        if (alive(t)) adj.push_back(t);
-    }
+    size_t begin = K.adj_begin + K.adj_count == adj.size() ? K.adj_begin : adj.size();
+    adj.resize(std::max(adj.size(), begin + tris_k.size() + tris_r.size()));
+    uint32_t* list = adj.data() + begin;
+    uint32_t m = 0;
+    for (uint32_t t : tris_k) list[m] = t, m += alive(t);
     for (uint32_t t : tris_r) {
       if (!alive(t)) continue;
       Corner& cr = cor[3 * t].p == r ? cor[3 * t] : cor[3 * t + 1].p == r ? cor[3 * t + 1] : cor[3 * t + 2];
       for (auto [wr, wk] : wedge_map)
         if (cr.w == wr) cr.w = wk;
       cr.p = k;
-      adj.push_back(t);
+      list[m++] = t;
     }
-    K.adj_count = uint32_t(adj.size()) - K.adj_begin;
+    adj.resize(begin + m);
+    K.adj_begin = uint32_t(begin), K.adj_count = m;
     vx[r].adj_count = 0;
     // Border bookkeeping: r's border neighbours now border k.
     if (vx[r].kind == Kind::border) {
@@ -354,10 +376,8 @@ struct Simplifier {
       }
     }
     if (c.move == Move::both) {
-      glm::dvec3 e = pos[r] - pos[k];
-      double s = glm::dot(e, e) > 0 ? std::clamp(glm::dot(c.position - pos[k], e) / glm::dot(e, e), 0.0, 1.0) : 0.0;
       Vec3 nn = glm::mix(vx[k].normal, vx[r].normal, float(s));
-      if (glm::length(nn) > 0) vx[k].normal = glm::normalize(nn);
+      if (glm::dot(nn, nn) > 0) vx[k].normal = glm::normalize(nn);  // (|nn| > 0, without its square root)
     }
     vx[k].quadric += vx[r].quadric;
     pos[k] = c.position;
@@ -437,6 +457,14 @@ double collapse_by_heap(Simplifier& S, size_t target, double max_cost, size_t& c
 // arrays, sequential sweeps and one radix sort per pass instead of a heap sifted on every
 // stale entry: 1.2-1.8x less CPU time than the heap on the course meshes, with the same setup
 // (docs/simplify.md).
+// The setup's edge search: per position x, the edge (a, x) from a < x being walked.
+struct EdgeSlot {
+  uint32_t stamp = kNone;  // the a it belongs to
+  uint32_t count = 0;      // triangles on (a, x)
+  uint32_t corner = 0;     // where (a, x) starts in its first triangle
+  uint32_t other = kNone;  // its second triangle
+};
+
 struct PassEntry {
   float cost;
   uint32_t a, b;
@@ -447,9 +475,11 @@ struct PassEntry {
 // time when every call allocated its ~16 MB anew. Meshes above 4M triangles give theirs back.
 struct Workspace {
   Simplifier S;
-  std::vector<uint32_t> wedge_pos, tri_source, start, fill, half_edge_target, border_count, remap, live;
+  std::vector<uint32_t> wedge_pos, tri_source, start, fill, border_count, remap, live;
+  std::vector<uint32_t> edge_count, edge_other, found;
+  std::vector<EdgeSlot> edge_slot;
   std::vector<uint32_t> touched, hist;
-  std::vector<uint64_t> keys;
+  std::vector<uint64_t> keys, keys_tmp;
   std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
   std::vector<uint8_t> nonmanifold, locked;
   std::vector<int> material;
@@ -457,6 +487,35 @@ struct Workspace {
   std::vector<float> corner_cost;
   std::vector<Vec3> normals;
 };
+
+// Sort entries[0, n) by cost: an LSD radix sort on the float's bits (non-negative floats order
+// as their bits do), bits 9 to 30: the exponent and the top 14 bits of the mantissa (costs
+// within a relative 6e-5 of each other keep the order of the sweep). Two digits of 11 bits,
+// or for fewer than 4096 entries three of 8 (tables of 256 to clear and sum instead of 2048:
+// the same stable order). The entries themselves move (12 bytes), so the walk reads them in
+// sequence; each digit's histogram is counted in one read of the entries. entries and sorted
+// may swap.
+void sort_by_cost(std::vector<PassEntry>& entries, std::vector<PassEntry>& sorted, size_t n, std::vector<uint32_t>& hist) {
+  const bool small = n < 4096;
+  const int digits = small ? 3 : 2, width = small ? 8 : 11;
+  const uint32_t buckets = 1u << width, mask = buckets - 1;
+  hist.assign(size_t(digits) * buckets, 0u);
+  auto key = [](const PassEntry& e) {
+    uint32_t bits;
+    std::memcpy(&bits, &e.cost, 4);
+    return bits >> 9;  // 22 bits (the sign bit is 0)
+  };
+  for (size_t i = 0; i < n; ++i) {
+    uint32_t k = key(entries[i]);
+    for (int d = 0; d < digits; ++d) ++hist[size_t(d) * buckets + ((k >> (d * width)) & mask)];
+  }
+  for (int d = 0; d < digits; ++d) {
+    uint32_t* h = hist.data() + size_t(d) * buckets;
+    for (uint32_t b = 0, sum = 0; b < buckets; ++b) std::swap(h[b], sum), sum += h[b];
+    for (size_t i = 0; i < n; ++i) sorted[h[(key(entries[i]) >> (d * width)) & mask]++] = entries[i];
+    std::swap(entries, sorted);
+  }
+}
 
 double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& collapses) {
   using Entry = PassEntry;
@@ -467,7 +526,6 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
   auto& locked = W.locked;
   auto& hist = W.hist;
   locked.assign(S.vx.size(), 0);
-  hist.resize(2048);
   touched.clear();
   size_t nt = S.cor.size() / 3;
   // Each corner's edge's cost (to the next corner) as last evaluated, -1: no candidate. It
@@ -503,23 +561,8 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
     touched.clear();
     first_pass = false;
     if (count == 0) break;
-    // Sort by cost: LSD radix sort on the float's bits (non-negative floats order as their
-    // bits do), two digits of 11 bits: bits 9 to 30, the exponent and the top 14 bits of the
-    // mantissa (costs within a relative 6e-5 of each other keep the order of the sweep). The
-    // entries themselves move (12 bytes), so the walk below reads them in sequence.
     size_t n = count;
-    for (int shift = 9; shift < 31; shift += 11) {
-      std::fill(hist.begin(), hist.end(), 0u);
-      auto digit = [&](const Entry& e) {
-        uint32_t bits;
-        std::memcpy(&bits, &e.cost, 4);
-        return (bits >> shift) & 2047u;
-      };
-      for (size_t i = 0; i < n; ++i) ++hist[digit(entries[i])];
-      for (uint32_t d = 0, sum = 0; d < 2048; ++d) std::swap(hist[d], sum), sum += hist[d];
-      for (size_t i = 0; i < n; ++i) sorted[hist[digit(entries[i])]++] = entries[i];
-      std::swap(entries, sorted);
-    }
+    sort_by_cost(entries, sorted, n, hist);
     size_t to_remove = S.alive_count - target, removed = 0;
     size_t edge_goal = to_remove / 2;  // most collapses remove two triangles
     float cost_goal = edge_goal < n ? 1.5f * entries[edge_goal].cost : INFINITY;
@@ -606,7 +649,19 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
       uint64_t morton = spread(cell.x) | spread(cell.y) << 1 | spread(cell.z) << 2;
       keys[i] = morton << 32 | i;
     }
-    std::sort(keys.begin(), keys.end());
+    {  // sorted by code: an LSD radix sort of the 30-bit codes, 3 digits of 10 bits (stable, and
+       // the keys start in vertex order: the order of std::sort on (code, vertex), faster)
+      auto& tmp = W.keys_tmp;
+      tmp.resize(nv);
+      uint32_t hist[3][1024] = {};
+      for (uint64_t k : keys)
+        for (int d = 0; d < 3; ++d) ++hist[d][(k >> (32 + 10 * d)) & 1023u];
+      for (int d = 0; d < 3; ++d) {
+        for (uint32_t i = 0, sum = 0; i < 1024; ++i) std::swap(hist[d][i], sum), sum += hist[d][i];
+        for (uint64_t k : keys) tmp[hist[d][(k >> (32 + 10 * d)) & 1023u]++] = k;
+        std::swap(keys, tmp);
+      }
+    }
     auto bits = [&](uint64_t k) {
       std::array<uint32_t, 3> b;
       Vec3 v = p(uint32_t(k));
@@ -641,15 +696,17 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   // The triangles in the order of their lowest position (stable: input order among equals);
   // source_triangle maps them back, and the output lists them in input order again.
   auto& tri_order = W.tri_order;  // (lowest position, input triangle)
-  tri_order.clear();
+  tri_order.resize(n_in);  // (sized once, written through a pointer; the same below)
+  size_t kept = 0;
   for (size_t t = 0; t < n_in; ++t) {
     uint32_t a = wedge_pos[mesh.indices[3 * t]], b = wedge_pos[mesh.indices[3 * t + 1]], c = wedge_pos[mesh.indices[3 * t + 2]];
     if (a == b || b == c || c == a) {
       ++out.dropped_degenerate;
       continue;
     }
-    tri_order.push_back({std::min({a, b, c}), uint32_t(t)});
+    tri_order[kept++] = {std::min({a, b, c}), uint32_t(t)};
   }
+  tri_order.resize(kept);
   {  // a counting sort by the lowest position (stable)
     auto& start = W.start;
     start.assign(np + 1, 0);
@@ -658,14 +715,15 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     W.tri_sorted.resize(tri_order.size());
     for (auto e : tri_order) W.tri_sorted[start[e.first]++] = e;
   }
-  for (auto [lowest, t] : W.tri_sorted) {
+  S.cor.resize(3 * kept), tri_source.resize(kept), material.resize(kept);
+  for (size_t i = 0; i < kept; ++i) {
+    uint32_t t = W.tri_sorted[i].second;
     uint32_t w[3] = {mesh.indices[3 * t], mesh.indices[3 * t + 1], mesh.indices[3 * t + 2]};
-    uint32_t a = wedge_pos[w[0]], b = wedge_pos[w[1]], c = wedge_pos[w[2]];
-    S.cor.insert(S.cor.end(), {{a, w[0]}, {b, w[1]}, {c, w[2]}});
-    tri_source.push_back(uint32_t(t));
-    material.push_back(triangle_material ? (*triangle_material)[t] : mesh.material);
+    for (int j = 0; j < 3; ++j) S.cor[3 * i + j] = {wedge_pos[w[j]], w[j]};
+    tri_source[i] = t;
+    material[i] = triangle_material ? (*triangle_material)[t] : mesh.material;
   }
-  uint32_t nt = uint32_t(S.cor.size() / 3);
+  uint32_t nt = uint32_t(kept);
   S.alive_count = nt;
   S.version.assign(np, 0);
   S.mark.assign(np, 0);
@@ -681,19 +739,10 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   for (size_t v = 0; v < np; ++v) start[v + 1] += start[v];
   S.adj.reserve(6 * size_t(nt) + 64);
   S.adj.resize(3 * size_t(nt));
-  // Beside adj, for finding the edges below: the half-edges out of each position (adj's
-  // triangle, and here the next corner's position), so a search reads two short contiguous
-  // lists instead of every triangle at one end.
-  auto& half_edge_target = W.half_edge_target;
-  half_edge_target.resize(3 * size_t(nt));
   {
     auto& fill = W.fill;
     fill.assign(start.begin(), start.end() - 1);
-    for (uint32_t c = 0; c < 3 * nt; ++c) {
-      uint32_t i = fill[S.cor[c].p]++;
-      half_edge_target[i] = S.cor[c % 3 == 2 ? c - 2 : c + 1].p;
-      S.adj[i] = c / 3;
-    }
+    for (uint32_t c = 0; c < 3 * nt; ++c) S.adj[fill[S.cor[c].p]++] = c / 3;
   }
   for (uint32_t v = 0; v < np; ++v) S.vx[v].adj_begin = start[v], S.vx[v].adj_count = start[v + 1] - start[v];
   S.source_normal.resize(nt);
@@ -706,34 +755,54 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     Quadric fq = len > 0 ? plane_quadric(n / len, q[0], 0.5 * len) : Quadric{};
     for (int i = 0; i < 3; ++i) S.vx[S.cor[3 * t + i].p].quadric += fq;
   }
-  // Edges: each found once, from the lowest-numbered triangle on it. The triangles on (a, b)
-  // are those running it a -> b or b -> a: found in the half-edges out of a and out of b.
   auto& border_count = W.border_count;
   auto& nonmanifold = W.nonmanifold;
   border_count.assign(np, 0);
   nonmanifold.assign(np, 0);
   const bool heap_order = options.order == CollapseOrder::heap;
   if (heap_order) S.heap.v.reserve(3 * size_t(nt) / 2 + 16);
+  // Edges: each found once, from its lower position a: the triangles at a (in triangle
+  // order) name each neighbour x > a, and the first of them on (a, x) is the edge's lowest
+  // triangle. A slot per position (stamped with a, so not cleared between positions) counts the triangles on
+  // (a, x) and keeps the first two; the count and the second triangle go to the corner of the
+  // lowest triangle where the edge starts. (Searching the half-edges out of both ends for
+  // each corner instead was a third of the setup: a branch missed about once an edge.)
+  auto& slot = W.edge_slot;
+  slot.assign(np, EdgeSlot{});
+  auto& edge_count = W.edge_count;  // per corner: the triangles on its edge, 0 unless the edge's first corner
+  auto& edge_other = W.edge_other;  // per such corner: the edge's second triangle (kNone: none)
+  edge_count.assign(3 * size_t(nt), 0);
+  edge_other.resize(3 * size_t(nt));
+  auto& found = W.found;
+  for (uint32_t a = 0; a < np; ++a) {
+    found.clear();
+    for (uint32_t j = start[a]; j < start[a + 1]; ++j) {
+      uint32_t t = S.adj[j];
+      const Simplifier::Corner* q = &S.cor[3 * t];
+      int ia = q[0].p == a ? 0 : q[1].p == a ? 1 : 2;
+      // (a, next) starts at a's corner, (prev, a) at prev's.
+      for (auto [x, c] : {std::pair{q[(ia + 1) % 3].p, 3 * t + uint32_t(ia)}, std::pair{q[(ia + 2) % 3].p, 3 * t + uint32_t(ia + 2) % 3}}) {
+        if (x < a) continue;  // found from x
+        EdgeSlot& e = slot[x];
+        if (e.stamp != a) {
+          e = {a, 1, c, kNone};
+          found.push_back(x);
+        } else {
+          if (e.count == 1) e.other = t;
+          ++e.count;
+        }
+      }
+    }
+    for (uint32_t x : found) edge_count[slot[x].corner] = slot[x].count, edge_other[slot[x].corner] = slot[x].other;
+  }
   for (uint32_t t = 0; t < nt; ++t)
     for (int i = 0; i < 3; ++i) {
+      uint32_t on_count = edge_count[3 * t + i];
+      if (on_count == 0) continue;  // found from another corner
       uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
-      // The triangles on the edge: how many, the first two (all that is read of a
-      // non-manifold edge is its count).
-      uint32_t on_edge[2], on_count = 0;
-      bool first = true;
-      auto add = [&](uint32_t u) {
-        if (on_count < 2) on_edge[on_count] = u;
-        ++on_count, first &= u >= t;
-      };
-      // The reverse half-edges (b -> a) first: an interior edge seen from its second triangle
-      // is skipped after one short list.
-      for (uint32_t j = start[b]; j < start[b + 1]; ++j)
-        if (half_edge_target[j] == a) add(S.adj[j]);
-      if (!first) continue;
-      for (uint32_t j = start[a]; j < start[a + 1]; ++j)
-        if (half_edge_target[j] == b) add(S.adj[j]);
-      if (!first) continue;
-      if (on_count == 2 && on_edge[1] < on_edge[0]) std::swap(on_edge[0], on_edge[1]);  // in triangle order, as the quadrics are summed
+      // The triangles on the edge, in triangle order (as the quadrics are summed): the first
+      // two (all that is read of a non-manifold edge is its count).
+      uint32_t on_edge[2] = {t, edge_other[3 * t + i]};
       bool border = false;
       if (on_count >= 3) {
         ++out.nonmanifold_edges;
@@ -784,10 +853,10 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   auto& remap = W.remap;
   auto& live = W.live;
   remap.assign(mesh.positions.size(), kNone);
-  live.clear();
+  live.assign(n_in, kNone);  // per input triangle: its live triangle, in input order without a sort
   for (uint32_t t = 0; t < nt; ++t)
-    if (S.alive(t)) live.push_back(t);
-  std::sort(live.begin(), live.end(), [&](uint32_t x, uint32_t y) { return tri_source[x] < tri_source[y]; });
+    if (S.alive(t)) live[tri_source[t]] = t;
+  std::erase(live, kNone);
   out.mesh.indices.reserve(3 * live.size());
   out.source_triangle.reserve(live.size());
   out.triangle_material.reserve(live.size());
