@@ -176,27 +176,17 @@ struct Simplifier {
     return v;
   }
   bool alive(uint32_t t) const { return cor[3 * t].p != kNone; }
-  bool has(uint32_t t, uint32_t q) const { return cor[3 * t].p == q || cor[3 * t + 1].p == q || cor[3 * t + 2].p == q; }
+  // (| rather than ||, and indices computed rather than chosen by branches: which corner holds
+  // a position is as good as random, a missed branch each on the collapses' and the setup's
+  // walks.)
+  bool has(uint32_t t, uint32_t q) const { return (cor[3 * t].p == q) | (cor[3 * t + 1].p == q) | (cor[3 * t + 2].p == q); }
+  // The corner of triangle t at position q (t has q).
+  uint32_t corner_of(uint32_t t, uint32_t q) const { return 3 * t + (cor[3 * t + 1].p == q) + 2 * (cor[3 * t + 2].p == q); }
   bool is_border_edge(uint32_t a, uint32_t b) const {
     if (vx[a].kind == Kind::border) return vx[a].border_nbr[0] == b || vx[a].border_nbr[1] == b;
     if (vx[b].kind == Kind::border) return vx[b].border_nbr[0] == a || vx[b].border_nbr[1] == a;
     return false;  // both locked or interior: never collapsed along a border anyway
   }
-  // Calls f(t) for each live triangle at v, dropping dead ones from its list on the way
-  // (f must not touch adj).
-  template <class F>
-  void each_triangle(uint32_t v, F&& f) {
-    uint32_t* list = adj.data() + vx[v].adj_begin;
-    uint32_t n = vx[v].adj_count, m = 0;
-    for (uint32_t i = 0; i < n; ++i) {
-      uint32_t t = list[i];
-      if (!alive(t)) continue;
-      list[m++] = t;
-      f(t);
-    }
-    vx[v].adj_count = m;
-  }
-
   // The candidates of edge (a, b), cheapest first (empty: neither end may move). first_only:
   // the cheapest alone (what the passes rank by): when both ends may move that is the
   // quadric's minimiser, whose error is below either end's (optimal_position's fallback is
@@ -233,12 +223,19 @@ struct Simplifier {
     return n;
   }
 
-  // The live triangles at v, into out (unlinking dead corners on the way).
+  // The live triangles at v, into out, dropping dead ones from v's list on the way (without a
+  // branch: a dead triangle is written and not counted).
   void triangles_at(uint32_t v, std::vector<uint32_t>& out) {
     out.resize(vx[v].adj_count);  // at most that many (written through a pointer: no growth checks)
     uint32_t* o = out.data();
-    uint32_t m = 0;
-    each_triangle(v, [&](uint32_t t) { o[m++] = t; });
+    uint32_t* list = adj.data() + vx[v].adj_begin;
+    uint32_t n = vx[v].adj_count, m = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+      uint32_t t = list[i];
+      list[m] = t, o[m] = t;
+      m += alive(t);
+    }
+    vx[v].adj_count = m;
     out.resize(m);
   }
 
@@ -313,7 +310,7 @@ struct Simplifier {
     wedge_map.clear();
     uint32_t last = kNone;  // the wedge just mapped (mostly r has one wedge, or runs of one)
     for (uint32_t t : tris_r) {
-      uint32_t w = cor[3 * t].p == r ? cor[3 * t].w : cor[3 * t + 1].p == r ? cor[3 * t + 1].w : cor[3 * t + 2].w;
+      uint32_t w = cor[corner_of(t, r)].w;
       if (w == last) continue;
       last = w;
       bool known = false;
@@ -354,7 +351,7 @@ struct Simplifier {
     for (uint32_t t : tris_k) list[m] = t, m += alive(t);
     for (uint32_t t : tris_r) {
       if (!alive(t)) continue;
-      Corner& cr = cor[3 * t].p == r ? cor[3 * t] : cor[3 * t + 1].p == r ? cor[3 * t + 1] : cor[3 * t + 2];
+      Corner& cr = cor[corner_of(t, r)];
       for (auto [wr, wk] : wedge_map)
         if (cr.w == wr) cr.w = wk;
       cr.p = k;
@@ -554,7 +551,8 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
           else
             cost = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
         }
-        if (cost >= 0) entries[count++] = {cost, a, b};
+        entries[count] = {cost, a, b};
+        count += cost >= 0;  // (kept or not without a branch)
       }
     }
     for (uint32_t v : touched) locked[v] = 0;
@@ -779,7 +777,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     for (uint32_t j = start[a]; j < start[a + 1]; ++j) {
       uint32_t t = S.adj[j];
       const Simplifier::Corner* q = &S.cor[3 * t];
-      int ia = q[0].p == a ? 0 : q[1].p == a ? 1 : 2;
+      int ia = (q[1].p == a) + 2 * (q[2].p == a);
       // (a, next) starts at a's corner, (prev, a) at prev's.
       for (auto [x, c] : {std::pair{q[(ia + 1) % 3].p, 3 * t + uint32_t(ia)}, std::pair{q[(ia + 2) % 3].p, 3 * t + uint32_t(ia + 2) % 3}}) {
         if (x < a) continue;  // found from x
@@ -811,7 +809,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
         border = true;
       } else {
         uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
-        int j = S.cor[3 * u].p == a ? 0 : S.cor[3 * u + 1].p == a ? 1 : 2;
+        int j = (S.cor[3 * u + 1].p == a) + 2 * (S.cor[3 * u + 2].p == a);
         // Consistently wound neighbours run the edge in opposite directions: b -> a in u.
         bool opposite = S.cor[3 * u + (j + 2) % 3].p == b;
         int jb = opposite ? (j + 2) % 3 : (j + 1) % 3;
