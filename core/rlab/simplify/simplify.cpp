@@ -475,7 +475,7 @@ struct Workspace {
   std::vector<uint32_t> wedge_pos, tri_source, start, fill, border_count, remap, live;
   std::vector<uint32_t> edge_count, edge_other, found;
   std::vector<EdgeSlot> edge_slot;
-  std::vector<uint32_t> touched, hist;
+  std::vector<uint32_t> touched, hist, live_tris, to_evaluate;
   std::vector<uint64_t> keys, keys_tmp;
   std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
   std::vector<uint8_t> nonmanifold, locked;
@@ -531,6 +531,10 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
   auto& corner_cost = W.corner_cost;
   corner_cost.resize(3 * nt);
   bool first_pass = true;
+  auto& live_tris = W.live_tris;  // the triangles alive at the last sweep, in order
+  auto& to_evaluate = W.to_evaluate;
+  live_tris.resize(nt), to_evaluate.resize(3 * nt);
+  size_t live_count = 0;
   entries.resize(3 * nt);  // room for every corner
   sorted.resize(3 * nt);
   double worst = 0;
@@ -538,20 +542,42 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
     // Every live edge once: an interior edge from its triangle where it runs from the lower
     // position to the higher (its other triangle runs it the other way); a border edge from
     // each of its triangles (a duplicate is skipped below once either end is touched).
+    // In three walks, none with a branch on the data (which triangles died and which corners
+    // touch a touched end are as good as random; a missed branch a corner was most of the
+    // sweep): the live triangles (in triangle order, the list shrinking with them), the
+    // corners to evaluate again, then the entries in triangle and corner order.
+    size_t n_live = 0;
+    if (first_pass)
+      for (uint32_t t = 0; t < nt; ++t) live_tris[n_live++] = t;
+    else
+      for (size_t j = 0; j < live_count; ++j) live_tris[n_live] = live_tris[j], n_live += S.alive(live_tris[j]);
+    live_count = n_live;
+    size_t n_eval = 0;
+    for (size_t j = 0; j < n_live; ++j) {
+      const Simplifier::Corner* q = &S.cor[3 * live_tris[j]];
+      bool l0 = locked[q[0].p], l1 = locked[q[1].p], l2 = locked[q[2].p];
+      uint32_t c0 = 3 * live_tris[j];
+      to_evaluate[n_eval] = c0, n_eval += first_pass | l0 | l1;
+      to_evaluate[n_eval] = c0 + 1, n_eval += first_pass | l1 | l2;
+      to_evaluate[n_eval] = c0 + 2, n_eval += first_pass | l2 | l0;
+    }
+    for (size_t j = 0; j < n_eval; ++j) {
+      uint32_t corner = to_evaluate[j];
+      uint32_t a = S.cor[corner].p, b = S.cor[corner - corner % 3 + (corner % 3 + 1) % 3].p;
+      float& cost = corner_cost[corner];
+      Candidate c[3];
+      if ((a > b && !S.is_border_edge(a, b)) || (S.vx[a].kind == Kind::locked && S.vx[b].kind == Kind::locked))
+        cost = -1.0f;  // seen from the edge's other triangle, or neither end may move
+      else
+        cost = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
+    }
     size_t count = 0;  // entries[0, count) this pass
-    for (size_t t = 0; t < nt; ++t) {
-      if (!S.alive(uint32_t(t))) continue;
+    for (size_t j = 0; j < n_live; ++j) {
+      uint32_t t = live_tris[j];
+      const Simplifier::Corner* q = &S.cor[3 * t];
       for (int i = 0; i < 3; ++i) {
-        uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
-        float& cost = corner_cost[3 * t + i];
-        if (first_pass || locked[a] || locked[b]) {
-          Candidate c[3];
-          if ((a > b && !S.is_border_edge(a, b)) || (S.vx[a].kind == Kind::locked && S.vx[b].kind == Kind::locked))
-            cost = -1.0f;  // seen from the edge's other triangle, or neither end may move
-          else
-            cost = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
-        }
-        entries[count] = {cost, a, b};
+        float cost = corner_cost[3 * t + i];
+        entries[count] = {cost, q[i].p, q[(i + 1) % 3].p};
         count += cost >= 0;  // (kept or not without a branch)
       }
     }
