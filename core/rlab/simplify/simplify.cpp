@@ -479,6 +479,7 @@ struct Workspace {
   std::vector<uint64_t> keys, keys_tmp;
   std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
   std::vector<uint8_t> nonmanifold, locked;
+  std::vector<Kind> kinds;  // per position, Simplifier::Vertex::kind (fixed by the setup) in one byte
   std::vector<int> material;
   std::vector<PassEntry> entries, sorted;
   std::vector<float> corner_cost;
@@ -523,6 +524,9 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
   auto& locked = W.locked;
   auto& hist = W.hist;
   locked.assign(S.vx.size(), 0);
+  auto& kinds = W.kinds;
+  kinds.resize(S.vx.size());
+  for (size_t v = 0; v < S.vx.size(); ++v) kinds[v] = S.vx[v].kind;
   touched.clear();
   size_t nt = S.cor.size() / 3;
   // Each corner's edge's cost (to the next corner) as last evaluated, -1: no candidate. It
@@ -552,24 +556,29 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
     else
       for (size_t j = 0; j < live_count; ++j) live_tris[n_live] = live_tris[j], n_live += S.alive(live_tris[j]);
     live_count = n_live;
+    // A corner due again gets -1 (no candidate) at once when it runs its edge from the higher
+    // position to the lower and neither end is on a border (the edge is seen from its other
+    // triangle), or both ends are locked; the others are evaluated below.
     size_t n_eval = 0;
     for (size_t j = 0; j < n_live; ++j) {
       const Simplifier::Corner* q = &S.cor[3 * live_tris[j]];
-      bool l0 = locked[q[0].p], l1 = locked[q[1].p], l2 = locked[q[2].p];
       uint32_t c0 = 3 * live_tris[j];
-      to_evaluate[n_eval] = c0, n_eval += first_pass | l0 | l1;
-      to_evaluate[n_eval] = c0 + 1, n_eval += first_pass | l1 | l2;
-      to_evaluate[n_eval] = c0 + 2, n_eval += first_pass | l2 | l0;
+      for (int i = 0; i < 3; ++i) {
+        uint32_t a = q[i].p, b = q[(i + 1) % 3].p;
+        bool due = first_pass | locked[a] | locked[b];
+        Kind ka = kinds[a], kb = kinds[b];
+        bool maybe = ((a < b) | (ka == Kind::border) | (kb == Kind::border)) & !((ka == Kind::locked) & (kb == Kind::locked));
+        float& cost = corner_cost[c0 + i];
+        cost = due ? -1.0f : cost;
+        to_evaluate[n_eval] = c0 + uint32_t(i), n_eval += due & maybe;
+      }
     }
     for (size_t j = 0; j < n_eval; ++j) {
       uint32_t corner = to_evaluate[j];
       uint32_t a = S.cor[corner].p, b = S.cor[corner - corner % 3 + (corner % 3 + 1) % 3].p;
-      float& cost = corner_cost[corner];
       Candidate c[3];
-      if ((a > b && !S.is_border_edge(a, b)) || (S.vx[a].kind == Kind::locked && S.vx[b].kind == Kind::locked))
-        cost = -1.0f;  // seen from the edge's other triangle, or neither end may move
-      else
-        cost = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
+      if (a > b && !S.is_border_edge(a, b)) continue;  // (-1 already) a border vertex's edge off the border
+      corner_cost[corner] = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
     }
     size_t count = 0;  // entries[0, count) this pass
     for (size_t j = 0; j < n_live; ++j) {
