@@ -278,13 +278,15 @@ struct Simplifier {
     // while the link condition runs.
     __builtin_prefetch(adj.data() + vx[k].adj_begin);
     triangles_at(r, tris_r);
-    shared.clear();
+    shared.resize(tris_r.size());  // (written through a pointer, counted without a branch)
+    uint32_t n_shared = 0;
     for (uint32_t t : tris_r) {
       const Corner* q = &cor[3 * t];
       __builtin_prefetch(&source_normal[t]);
       for (int i = 0; i < 3; ++i) mark[q[i].p] = tick, __builtin_prefetch(&pos[q[i].p]);
-      if (q[0].p == k || q[1].p == k || q[2].p == k) shared.push_back(t);
+      shared[n_shared] = t, n_shared += has(t, k);
     }
+    shared.resize(n_shared);
     if (shared.empty()) return false;  // no longer an edge
     for (uint32_t t : shared)
       for (int i = 0; i < 3; ++i) mark[cor[3 * t + i].p] = tick + 1;  // r and k too: skipped below
@@ -300,12 +302,7 @@ struct Simplifier {
     // triangles' (r's wedge, k's wedge), read once.
     shared_wedges.clear();
     for (uint32_t s : shared) {
-      uint32_t sr = kNone, sk = kNone;
-      for (int j = 0; j < 3; ++j) {
-        if (cor[3 * s + j].p == r) sr = cor[3 * s + j].w;
-        if (cor[3 * s + j].p == k) sk = cor[3 * s + j].w;
-      }
-      shared_wedges.push_back({sr, sk});
+      shared_wedges.push_back({cor[corner_of(s, r)].w, cor[corner_of(s, k)].w});
     }
     wedge_map.clear();
     uint32_t last = kNone;  // the wedge just mapped (mostly r has one wedge, or runs of one)
