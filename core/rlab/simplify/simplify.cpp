@@ -158,6 +158,7 @@ struct Simplifier {
   MinHeap heap;
   // Scratch.
   std::vector<uint32_t> shared, tris_r, tris_k;
+  std::vector<uint32_t> only_r, only_k;  // tris_r, tris_k without the edge's triangles
   std::vector<uint32_t> mark;  // per position, the link condition's (see collapse)
   uint32_t tick = 0;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
@@ -166,7 +167,7 @@ struct Simplifier {
   // Empty again, capacity kept (see Workspace).
   void reset() {
     for (auto* v : {&version, &merged_into, &adj, &shared, &tris_r, &tris_k, &mark}) v->clear();
-    vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear(), shared_wedges.clear();
+    vx.clear(), pos.clear(), only_r.clear(), only_k.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear(), shared_wedges.clear();
     heap.v.clear();
     alive_count = 0, tick = 0;
   }
@@ -239,11 +240,10 @@ struct Simplifier {
     out.resize(m);
   }
 
-  // Would moving the triangles `tris` of v (except those on the edge with `other`) to v at x
-  // flip or degenerate one?
-  bool folds(const std::vector<uint32_t>& tris, uint32_t v, uint32_t other, const glm::dvec3& x) const {
+  // Would moving the triangles `tris` of v (none on the collapsing edge) to v at x flip or
+  // degenerate one?
+  bool folds(const std::vector<uint32_t>& tris, uint32_t v, const glm::dvec3& x) const {
     for (uint32_t t : tris) {
-      if (has(t, other)) continue;
       glm::dvec3 q[3], r[3];
       for (int i = 0; i < 3; ++i) q[i] = r[i] = pos[cor[3 * t + i].p];
       for (int i = 0; i < 3; ++i)
@@ -278,24 +278,31 @@ struct Simplifier {
     // while the link condition runs.
     __builtin_prefetch(adj.data() + vx[k].adj_begin);
     triangles_at(r, tris_r);
-    shared.resize(tris_r.size());  // (written through a pointer, counted without a branch)
-    uint32_t n_shared = 0;
+    // (shared and only_r written through pointers, counted without a branch.)
+    shared.resize(tris_r.size()), only_r.resize(tris_r.size());
+    uint32_t n_shared = 0, n_only = 0;
     for (uint32_t t : tris_r) {
       const Corner* q = &cor[3 * t];
       __builtin_prefetch(&source_normal[t]);
       for (int i = 0; i < 3; ++i) mark[q[i].p] = tick, __builtin_prefetch(&pos[q[i].p]);
-      shared[n_shared] = t, n_shared += has(t, k);
+      bool on_edge = has(t, k);
+      shared[n_shared] = t, n_shared += on_edge;
+      only_r[n_only] = t, n_only += !on_edge;
     }
-    shared.resize(n_shared);
+    shared.resize(n_shared), only_r.resize(n_only);
     if (shared.empty()) return false;  // no longer an edge
     for (uint32_t t : shared)
       for (int i = 0; i < 3; ++i) mark[cor[3 * t + i].p] = tick + 1;  // r and k too: skipped below
     triangles_at(k, tris_k);
+    only_k.resize(tris_k.size());
+    n_only = 0;
     for (uint32_t t : tris_k) {
       if (c.move == Move::both) __builtin_prefetch(&source_normal[t]);
       for (int i = 0; i < 3; ++i)
         if (mark[cor[3 * t + i].p] == tick) return false;  // a common neighbour off the edge
+      only_k[n_only] = t, n_only += !has(t, r);
     }
+    only_k.resize(n_only);
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
     // (A wedge belongs to one position: a corner with r's wedge w is r's corner.) The edge
@@ -319,8 +326,8 @@ struct Simplifier {
       if (match == kNone) return false;
       wedge_map.push_back({w, match});
     }
-    if (folds(tris_r, r, k, c.position)) return false;
-    if (c.move == Move::both && folds(tris_k, k, r, c.position)) return false;
+    if (folds(only_r, r, c.position)) return false;
+    if (c.move == Move::both && folds(only_k, k, c.position)) return false;
 
     // Apply. s: where the new place falls along k -> r (for Move::both).
     double s = 0;
@@ -342,12 +349,11 @@ struct Simplifier {
     // (Sized once and written through a pointer: no growth check per triangle.)
     Vertex& K = vx[k];
     size_t begin = K.adj_begin + K.adj_count == adj.size() ? K.adj_begin : adj.size();
-    adj.resize(std::max(adj.size(), begin + tris_k.size() + tris_r.size()));
+    adj.resize(std::max(adj.size(), begin + only_k.size() + only_r.size()));
     uint32_t* list = adj.data() + begin;
     uint32_t m = 0;
-    for (uint32_t t : tris_k) list[m] = t, m += alive(t);
-    for (uint32_t t : tris_r) {
-      if (!alive(t)) continue;
+    for (uint32_t t : only_k) list[m++] = t;
+    for (uint32_t t : only_r) {
       Corner& cr = cor[corner_of(t, r)];
       for (auto [wr, wk] : wedge_map)
         if (cr.w == wr) cr.w = wk;
