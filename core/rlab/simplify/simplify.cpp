@@ -246,8 +246,7 @@ struct Simplifier {
     for (uint32_t t : tris) {
       glm::dvec3 q[3], r[3];
       for (int i = 0; i < 3; ++i) q[i] = r[i] = pos[cor[3 * t + i].p];
-      for (int i = 0; i < 3; ++i)
-        if (cor[3 * t + i].p == v) r[i] = x;
+      r[corner_of(t, v) - 3 * t] = x;  // (v's corner computed: no branch per corner)
       glm::dvec3 n0 = glm::cross(q[1] - q[0], q[2] - q[0]);
       glm::dvec3 n1 = glm::cross(r[1] - r[0], r[2] - r[0]);
       double longest = std::max({glm::dot(r[1] - r[0], r[1] - r[0]), glm::dot(r[2] - r[1], r[2] - r[1]),
