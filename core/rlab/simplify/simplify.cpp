@@ -158,6 +158,7 @@ struct Simplifier {
   MinHeap heap;
   // Scratch.
   std::vector<uint32_t> shared, tris_r, tris_k;
+  std::vector<uint32_t> only_r, only_k;  // tris_r, tris_k without the edge's triangles
   std::vector<uint32_t> mark;  // per position, the link condition's (see collapse)
   uint32_t tick = 0;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
@@ -166,7 +167,7 @@ struct Simplifier {
   // Empty again, capacity kept (see Workspace).
   void reset() {
     for (auto* v : {&version, &merged_into, &adj, &shared, &tris_r, &tris_k, &mark}) v->clear();
-    vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear(), shared_wedges.clear();
+    vx.clear(), pos.clear(), only_r.clear(), only_k.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear(), shared_wedges.clear();
     heap.v.clear();
     alive_count = 0, tick = 0;
   }
@@ -176,27 +177,17 @@ struct Simplifier {
     return v;
   }
   bool alive(uint32_t t) const { return cor[3 * t].p != kNone; }
-  bool has(uint32_t t, uint32_t q) const { return cor[3 * t].p == q || cor[3 * t + 1].p == q || cor[3 * t + 2].p == q; }
+  // (| rather than ||, and indices computed rather than chosen by branches: which corner holds
+  // a position is as good as random, a missed branch each on the collapses' and the setup's
+  // walks.)
+  bool has(uint32_t t, uint32_t q) const { return (cor[3 * t].p == q) | (cor[3 * t + 1].p == q) | (cor[3 * t + 2].p == q); }
+  // The corner of triangle t at position q (t has q).
+  uint32_t corner_of(uint32_t t, uint32_t q) const { return 3 * t + (cor[3 * t + 1].p == q) + 2 * (cor[3 * t + 2].p == q); }
   bool is_border_edge(uint32_t a, uint32_t b) const {
     if (vx[a].kind == Kind::border) return vx[a].border_nbr[0] == b || vx[a].border_nbr[1] == b;
     if (vx[b].kind == Kind::border) return vx[b].border_nbr[0] == a || vx[b].border_nbr[1] == a;
     return false;  // both locked or interior: never collapsed along a border anyway
   }
-  // Calls f(t) for each live triangle at v, dropping dead ones from its list on the way
-  // (f must not touch adj).
-  template <class F>
-  void each_triangle(uint32_t v, F&& f) {
-    uint32_t* list = adj.data() + vx[v].adj_begin;
-    uint32_t n = vx[v].adj_count, m = 0;
-    for (uint32_t i = 0; i < n; ++i) {
-      uint32_t t = list[i];
-      if (!alive(t)) continue;
-      list[m++] = t;
-      f(t);
-    }
-    vx[v].adj_count = m;
-  }
-
   // The candidates of edge (a, b), cheapest first (empty: neither end may move). first_only:
   // the cheapest alone (what the passes rank by): when both ends may move that is the
   // quadric's minimiser, whose error is below either end's (optimal_position's fallback is
@@ -233,24 +224,29 @@ struct Simplifier {
     return n;
   }
 
-  // The live triangles at v, into out (unlinking dead corners on the way).
+  // The live triangles at v, into out, dropping dead ones from v's list on the way (without a
+  // branch: a dead triangle is written and not counted).
   void triangles_at(uint32_t v, std::vector<uint32_t>& out) {
     out.resize(vx[v].adj_count);  // at most that many (written through a pointer: no growth checks)
     uint32_t* o = out.data();
-    uint32_t m = 0;
-    each_triangle(v, [&](uint32_t t) { o[m++] = t; });
+    uint32_t* list = adj.data() + vx[v].adj_begin;
+    uint32_t n = vx[v].adj_count, m = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+      uint32_t t = list[i];
+      list[m] = t, o[m] = t;
+      m += alive(t);
+    }
+    vx[v].adj_count = m;
     out.resize(m);
   }
 
-  // Would moving the triangles `tris` of v (except those on the edge with `other`) to v at x
-  // flip or degenerate one?
-  bool folds(const std::vector<uint32_t>& tris, uint32_t v, uint32_t other, const glm::dvec3& x) const {
+  // Would moving the triangles `tris` of v (none on the collapsing edge) to v at x flip or
+  // degenerate one?
+  bool folds(const std::vector<uint32_t>& tris, uint32_t v, const glm::dvec3& x) const {
     for (uint32_t t : tris) {
-      if (has(t, other)) continue;
       glm::dvec3 q[3], r[3];
       for (int i = 0; i < 3; ++i) q[i] = r[i] = pos[cor[3 * t + i].p];
-      for (int i = 0; i < 3; ++i)
-        if (cor[3 * t + i].p == v) r[i] = x;
+      r[corner_of(t, v) - 3 * t] = x;  // (v's corner computed: no branch per corner)
       glm::dvec3 n0 = glm::cross(q[1] - q[0], q[2] - q[0]);
       glm::dvec3 n1 = glm::cross(r[1] - r[0], r[2] - r[0]);
       double longest = std::max({glm::dot(r[1] - r[0], r[1] - r[0]), glm::dot(r[2] - r[1], r[2] - r[1]),
@@ -281,39 +277,43 @@ struct Simplifier {
     // while the link condition runs.
     __builtin_prefetch(adj.data() + vx[k].adj_begin);
     triangles_at(r, tris_r);
-    shared.clear();
+    // (shared and only_r written through pointers, counted without a branch.)
+    shared.resize(tris_r.size()), only_r.resize(tris_r.size());
+    uint32_t n_shared = 0, n_only = 0;
     for (uint32_t t : tris_r) {
       const Corner* q = &cor[3 * t];
       __builtin_prefetch(&source_normal[t]);
       for (int i = 0; i < 3; ++i) mark[q[i].p] = tick, __builtin_prefetch(&pos[q[i].p]);
-      if (q[0].p == k || q[1].p == k || q[2].p == k) shared.push_back(t);
+      bool on_edge = has(t, k);
+      shared[n_shared] = t, n_shared += on_edge;
+      only_r[n_only] = t, n_only += !on_edge;
     }
+    shared.resize(n_shared), only_r.resize(n_only);
     if (shared.empty()) return false;  // no longer an edge
     for (uint32_t t : shared)
       for (int i = 0; i < 3; ++i) mark[cor[3 * t + i].p] = tick + 1;  // r and k too: skipped below
     triangles_at(k, tris_k);
+    only_k.resize(tris_k.size());
+    n_only = 0;
     for (uint32_t t : tris_k) {
       if (c.move == Move::both) __builtin_prefetch(&source_normal[t]);
       for (int i = 0; i < 3; ++i)
         if (mark[cor[3 * t + i].p] == tick) return false;  // a common neighbour off the edge
+      only_k[n_only] = t, n_only += !has(t, r);
     }
+    only_k.resize(n_only);
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
     // (A wedge belongs to one position: a corner with r's wedge w is r's corner.) The edge
     // triangles' (r's wedge, k's wedge), read once.
     shared_wedges.clear();
     for (uint32_t s : shared) {
-      uint32_t sr = kNone, sk = kNone;
-      for (int j = 0; j < 3; ++j) {
-        if (cor[3 * s + j].p == r) sr = cor[3 * s + j].w;
-        if (cor[3 * s + j].p == k) sk = cor[3 * s + j].w;
-      }
-      shared_wedges.push_back({sr, sk});
+      shared_wedges.push_back({cor[corner_of(s, r)].w, cor[corner_of(s, k)].w});
     }
     wedge_map.clear();
     uint32_t last = kNone;  // the wedge just mapped (mostly r has one wedge, or runs of one)
     for (uint32_t t : tris_r) {
-      uint32_t w = cor[3 * t].p == r ? cor[3 * t].w : cor[3 * t + 1].p == r ? cor[3 * t + 1].w : cor[3 * t + 2].w;
+      uint32_t w = cor[corner_of(t, r)].w;
       if (w == last) continue;
       last = w;
       bool known = false;
@@ -325,8 +325,8 @@ struct Simplifier {
       if (match == kNone) return false;
       wedge_map.push_back({w, match});
     }
-    if (folds(tris_r, r, k, c.position)) return false;
-    if (c.move == Move::both && folds(tris_k, k, r, c.position)) return false;
+    if (folds(only_r, r, c.position)) return false;
+    if (c.move == Move::both && folds(only_k, k, c.position)) return false;
 
     // Apply. s: where the new place falls along k -> r (for Move::both).
     double s = 0;
@@ -348,13 +348,12 @@ struct Simplifier {
     // (Sized once and written through a pointer: no growth check per triangle.)
     Vertex& K = vx[k];
     size_t begin = K.adj_begin + K.adj_count == adj.size() ? K.adj_begin : adj.size();
-    adj.resize(std::max(adj.size(), begin + tris_k.size() + tris_r.size()));
+    adj.resize(std::max(adj.size(), begin + only_k.size() + only_r.size()));
     uint32_t* list = adj.data() + begin;
     uint32_t m = 0;
-    for (uint32_t t : tris_k) list[m] = t, m += alive(t);
-    for (uint32_t t : tris_r) {
-      if (!alive(t)) continue;
-      Corner& cr = cor[3 * t].p == r ? cor[3 * t] : cor[3 * t + 1].p == r ? cor[3 * t + 1] : cor[3 * t + 2];
+    for (uint32_t t : only_k) list[m++] = t;
+    for (uint32_t t : only_r) {
+      Corner& cr = cor[corner_of(t, r)];
       for (auto [wr, wk] : wedge_map)
         if (cr.w == wr) cr.w = wk;
       cr.p = k;
@@ -478,10 +477,11 @@ struct Workspace {
   std::vector<uint32_t> wedge_pos, tri_source, start, fill, border_count, remap, live;
   std::vector<uint32_t> edge_count, edge_other, found;
   std::vector<EdgeSlot> edge_slot;
-  std::vector<uint32_t> touched, hist;
+  std::vector<uint32_t> touched, hist, live_tris, to_evaluate;
   std::vector<uint64_t> keys, keys_tmp;
   std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
   std::vector<uint8_t> nonmanifold, locked;
+  std::vector<Kind> kinds;  // per position, Simplifier::Vertex::kind (fixed by the setup) in one byte
   std::vector<int> material;
   std::vector<PassEntry> entries, sorted;
   std::vector<float> corner_cost;
@@ -526,6 +526,9 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
   auto& locked = W.locked;
   auto& hist = W.hist;
   locked.assign(S.vx.size(), 0);
+  auto& kinds = W.kinds;
+  kinds.resize(S.vx.size());
+  for (size_t v = 0; v < S.vx.size(); ++v) kinds[v] = S.vx[v].kind;
   touched.clear();
   size_t nt = S.cor.size() / 3;
   // Each corner's edge's cost (to the next corner) as last evaluated, -1: no candidate. It
@@ -534,6 +537,10 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
   auto& corner_cost = W.corner_cost;
   corner_cost.resize(3 * nt);
   bool first_pass = true;
+  auto& live_tris = W.live_tris;  // the triangles alive at the last sweep, in order
+  auto& to_evaluate = W.to_evaluate;
+  live_tris.resize(nt), to_evaluate.resize(3 * nt);
+  size_t live_count = 0;
   entries.resize(3 * nt);  // room for every corner
   sorted.resize(3 * nt);
   double worst = 0;
@@ -541,20 +548,48 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
     // Every live edge once: an interior edge from its triangle where it runs from the lower
     // position to the higher (its other triangle runs it the other way); a border edge from
     // each of its triangles (a duplicate is skipped below once either end is touched).
-    size_t count = 0;  // entries[0, count) this pass
-    for (size_t t = 0; t < nt; ++t) {
-      if (!S.alive(uint32_t(t))) continue;
+    // In three walks, none with a branch on the data (which triangles died and which corners
+    // touch a touched end are as good as random; a missed branch a corner was most of the
+    // sweep): the live triangles (in triangle order, the list shrinking with them), the
+    // corners to evaluate again, then the entries in triangle and corner order.
+    size_t n_live = 0;
+    if (first_pass)
+      for (uint32_t t = 0; t < nt; ++t) live_tris[n_live++] = t;
+    else
+      for (size_t j = 0; j < live_count; ++j) live_tris[n_live] = live_tris[j], n_live += S.alive(live_tris[j]);
+    live_count = n_live;
+    // A corner due again gets -1 (no candidate) at once when it runs its edge from the higher
+    // position to the lower and neither end is on a border (the edge is seen from its other
+    // triangle), or both ends are locked; the others are evaluated below.
+    size_t n_eval = 0;
+    for (size_t j = 0; j < n_live; ++j) {
+      const Simplifier::Corner* q = &S.cor[3 * live_tris[j]];
+      uint32_t c0 = 3 * live_tris[j];
       for (int i = 0; i < 3; ++i) {
-        uint32_t a = S.cor[3 * t + i].p, b = S.cor[3 * t + (i + 1) % 3].p;
-        float& cost = corner_cost[3 * t + i];
-        if (first_pass || locked[a] || locked[b]) {
-          Candidate c[3];
-          if ((a > b && !S.is_border_edge(a, b)) || (S.vx[a].kind == Kind::locked && S.vx[b].kind == Kind::locked))
-            cost = -1.0f;  // seen from the edge's other triangle, or neither end may move
-          else
-            cost = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
-        }
-        if (cost >= 0) entries[count++] = {cost, a, b};
+        uint32_t a = q[i].p, b = q[(i + 1) % 3].p;
+        bool due = first_pass | locked[a] | locked[b];
+        Kind ka = kinds[a], kb = kinds[b];
+        bool maybe = ((a < b) | (ka == Kind::border) | (kb == Kind::border)) & !((ka == Kind::locked) & (kb == Kind::locked));
+        float& cost = corner_cost[c0 + i];
+        cost = due ? -1.0f : cost;
+        to_evaluate[n_eval] = c0 + uint32_t(i), n_eval += due & maybe;
+      }
+    }
+    for (size_t j = 0; j < n_eval; ++j) {
+      uint32_t corner = to_evaluate[j];
+      uint32_t a = S.cor[corner].p, b = S.cor[corner - corner % 3 + (corner % 3 + 1) % 3].p;
+      Candidate c[3];
+      if (a > b && !S.is_border_edge(a, b)) continue;  // (-1 already) a border vertex's edge off the border
+      corner_cost[corner] = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
+    }
+    size_t count = 0;  // entries[0, count) this pass
+    for (size_t j = 0; j < n_live; ++j) {
+      uint32_t t = live_tris[j];
+      const Simplifier::Corner* q = &S.cor[3 * t];
+      for (int i = 0; i < 3; ++i) {
+        float cost = corner_cost[3 * t + i];
+        entries[count] = {cost, q[i].p, q[(i + 1) % 3].p};
+        count += cost >= 0;  // (kept or not without a branch)
       }
     }
     for (uint32_t v : touched) locked[v] = 0;
@@ -779,7 +814,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     for (uint32_t j = start[a]; j < start[a + 1]; ++j) {
       uint32_t t = S.adj[j];
       const Simplifier::Corner* q = &S.cor[3 * t];
-      int ia = q[0].p == a ? 0 : q[1].p == a ? 1 : 2;
+      int ia = (q[1].p == a) + 2 * (q[2].p == a);
       // (a, next) starts at a's corner, (prev, a) at prev's.
       for (auto [x, c] : {std::pair{q[(ia + 1) % 3].p, 3 * t + uint32_t(ia)}, std::pair{q[(ia + 2) % 3].p, 3 * t + uint32_t(ia + 2) % 3}}) {
         if (x < a) continue;  // found from x
@@ -811,7 +846,7 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
         border = true;
       } else {
         uint32_t u = on_edge[0] == t ? on_edge[1] : on_edge[0];
-        int j = S.cor[3 * u].p == a ? 0 : S.cor[3 * u + 1].p == a ? 1 : 2;
+        int j = (S.cor[3 * u + 1].p == a) + 2 * (S.cor[3 * u + 2].p == a);
         // Consistently wound neighbours run the edge in opposite directions: b -> a in u.
         bool opposite = S.cor[3 * u + (j + 2) % 3].p == b;
         int jb = opposite ? (j + 2) % 3 : (j + 1) % 3;
