@@ -192,6 +192,42 @@ namespace {
 // Scratch arrays left uninitialised: every element is written before it is read.
 using Scratch = std::vector<uint32_t, raster::UninitializedAllocator<uint32_t>>;
 
+// Two interleaved chains over 0..n-1 (the first half and the second), so that consecutive
+// triangles' close depths do not wait on one bucket count's previous increment. Counts
+// bucket_of(i) for each half, then makes the counts each half's first positions in every
+// bucket, the second half's after the first's: a scatter in index order within each half is
+// then stable.
+template <class BucketOf>
+inline void two_chain_offsets(size_t n, size_t buckets, const BucketOf& bucket_of, uint32_t* count_a,
+                              uint32_t* count_b) {
+  const size_t h = n / 2;
+  std::fill(count_a, count_a + buckets, 0u);
+  std::fill(count_b, count_b + buckets, 0u);
+  for (size_t i = 0; i < h; ++i) {
+    count_a[bucket_of(i)]++;
+    count_b[bucket_of(h + i)]++;
+  }
+  if (n & 1) count_b[bucket_of(n - 1)]++;
+  uint32_t sum = 0;
+  for (size_t b = 0; b < buckets; ++b) {
+    const uint32_t a = count_a[b], c = count_b[b];
+    count_a[b] = sum;
+    count_b[b] = sum + a;
+    sum += a + c;
+  }
+}
+
+// put(count, i) for every i, the two halves interleaved, with their own offsets.
+template <class Put>
+inline void two_chain_scatter(size_t n, uint32_t* count_a, uint32_t* count_b, const Put& put) {
+  const size_t h = n / 2;
+  for (size_t i = 0; i < h; ++i) {
+    put(count_a, i);
+    put(count_b, h + i);
+  }
+  if (n & 1) put(count_b, n - 1);
+}
+
 // One stable counting pass on the digit (key >> shift) & mask. The input is split into
 // two halves counted and scattered as two interleaved chains: consecutive triangles of a
 // mesh have close depths, so consecutive keys often fall in the same bucket, and one chain
@@ -217,32 +253,13 @@ void radix_pass(const Source& source, const KeyIn* key_in, const uint32_t* index
     else
       return index_in[i];
   };
-  const size_t h = n / 2, buckets = size_t(mask) + 1;
-  std::fill(count_a, count_a + buckets, 0u);
-  std::fill(count_b, count_b + buckets, 0u);
-  for (size_t i = 0; i < h; ++i) {
-    count_a[(key(i) >> shift) & mask]++;
-    count_b[(key(h + i) >> shift) & mask]++;
-  }
-  if (n & 1) count_b[(key(n - 1) >> shift) & mask]++;
-  uint32_t sum = 0;  // bucket b: the first half's keys, then the second half's
-  for (size_t b = 0; b < buckets; ++b) {
-    const uint32_t a = count_a[b], c = count_b[b];
-    count_a[b] = sum;
-    count_b[b] = sum + a;
-    sum += a + c;
-  }
-  auto put = [&](uint32_t* count, size_t i) {
+  two_chain_offsets(n, size_t(mask) + 1, [&](size_t i) { return (key(i) >> shift) & mask; }, count_a, count_b);
+  two_chain_scatter(n, count_a, count_b, [&](uint32_t* count, size_t i) {
     const uint32_t k = key(i);
     const uint32_t pos = count[(k >> shift) & mask]++;
     if constexpr (!std::is_same_v<KeyOut, void>) key_out[pos] = KeyOut(k >> store_shift);
     index_out[pos] = index(i);
-  };
-  for (size_t i = 0; i < h; ++i) {
-    put(count_a, i);
-    put(count_b, h + i);
-  }
-  if (n & 1) put(count_b, n - 1);
+  });
 }
 
 // The two passes of a 2-digit sort with the high digit and the index packed in one word
@@ -253,57 +270,22 @@ void radix_pass(const Source& source, const KeyIn* key_in, const uint32_t* index
 template <class Source>
 void packed_pass_low(const Source& source, uint32_t lo, size_t n, uint32_t mask, int index_bits,
                      uint32_t* count_a, uint32_t* count_b, uint32_t* packed_out) {
-  const size_t h = n / 2, buckets = size_t(mask) + 1;
   const int width = 32 - index_bits;
-  std::fill(count_a, count_a + buckets, 0u);
-  std::fill(count_b, count_b + buckets, 0u);
-  for (size_t i = 0; i < h; ++i) {
-    count_a[uint32_t(source(i) - lo) & mask]++;
-    count_b[uint32_t(source(h + i) - lo) & mask]++;
-  }
-  if (n & 1) count_b[uint32_t(source(n - 1) - lo) & mask]++;
-  uint32_t sum = 0;
-  for (size_t b = 0; b < buckets; ++b) {
-    const uint32_t a = count_a[b], c = count_b[b];
-    count_a[b] = sum;
-    count_b[b] = sum + a;
-    sum += a + c;
-  }
-  auto put = [&](uint32_t* count, size_t i) {
+  two_chain_offsets(n, size_t(mask) + 1, [&](size_t i) { return uint32_t(source(i) - lo) & mask; }, count_a, count_b);
+  two_chain_scatter(n, count_a, count_b, [&](uint32_t* count, size_t i) {
     const uint32_t k = uint32_t(source(i) - lo);
     packed_out[count[k & mask]++] = ((k >> width) << index_bits) | uint32_t(i);
-  };
-  for (size_t i = 0; i < h; ++i) {
-    put(count_a, i);
-    put(count_b, h + i);
-  }
-  if (n & 1) put(count_b, n - 1);
+  });
 }
 
 inline void packed_pass_high(const uint32_t* packed, size_t n, int index_bits, uint32_t* count_a,
                              uint32_t* count_b, uint32_t* index_out) {
-  const size_t h = n / 2, buckets = size_t(1) << (32 - index_bits);
   const uint32_t index_mask = (uint32_t(1) << index_bits) - 1u;
-  std::fill(count_a, count_a + buckets, 0u);
-  std::fill(count_b, count_b + buckets, 0u);
-  for (size_t i = 0; i < h; ++i) {
-    count_a[packed[i] >> index_bits]++;
-    count_b[packed[h + i] >> index_bits]++;
-  }
-  if (n & 1) count_b[packed[n - 1] >> index_bits]++;
-  uint32_t sum = 0;
-  for (size_t b = 0; b < buckets; ++b) {
-    const uint32_t a = count_a[b], c = count_b[b];
-    count_a[b] = sum;
-    count_b[b] = sum + a;
-    sum += a + c;
-  }
-  auto put = [&](uint32_t* count, uint32_t p) { index_out[count[p >> index_bits]++] = p & index_mask; };
-  for (size_t i = 0; i < h; ++i) {
-    put(count_a, packed[i]);
-    put(count_b, packed[h + i]);
-  }
-  if (n & 1) put(count_b, packed[n - 1]);
+  two_chain_offsets(n, size_t(1) << (32 - index_bits), [&](size_t i) { return packed[i] >> index_bits; }, count_a, count_b);
+  two_chain_scatter(n, count_a, count_b, [&](uint32_t* count, size_t i) {
+    const uint32_t p = packed[i];
+    index_out[count[p >> index_bits]++] = p & index_mask;
+  });
 }
 
 // The sort of n keys source(i) (descending_bits values) within [lo, hi].
