@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <array>
+#include <bit>
 #include <cmath>
 #include <cstring>
 #include <span>
@@ -490,29 +491,42 @@ struct Workspace {
 
 // Sort entries[0, n) by cost: an LSD radix sort on the float's bits (non-negative floats order
 // as their bits do), bits 9 to 30: the exponent and the top 14 bits of the mantissa (costs
-// within a relative 6e-5 of each other keep the order of the sweep). Two digits of 11 bits,
-// or for fewer than 4096 entries three of 8 (tables of 256 to clear and sum instead of 2048:
-// the same stable order). The entries themselves move (12 bytes), so the walk reads them in
-// sequence; each digit's histogram is counted in one read of the entries. entries and sorted
-// may swap.
+// within a relative 6e-5 of each other keep the order of the sweep). The keys are sorted as
+// their offsets from the smallest (the same order), in as many digits of equal width as the
+// offsets' bits need, the count of digits chosen by a cost model: a digit is a read and scatter
+// of every entry (~4 cycles each, chained where neighbours share a bucket) plus a table to
+// clear and sum (~2 cycles a bucket); large meshes keep two digits of at most 11, small ones
+// mostly use narrower or fewer digits than the fixed three of 8 before. The entries move (12
+// bytes), so the walk reads them in sequence; each digit's histogram is counted in one read
+// of the entries. entries and sorted may swap.
 void sort_by_cost(std::vector<PassEntry>& entries, std::vector<PassEntry>& sorted, size_t n, std::vector<uint32_t>& hist) {
-  const bool small = n < 4096;
-  const int digits = small ? 3 : 2, width = small ? 8 : 11;
-  const uint32_t buckets = 1u << width, mask = buckets - 1;
-  hist.assign(size_t(digits) * buckets, 0u);
   auto key = [](const PassEntry& e) {
     uint32_t bits;
     std::memcpy(&bits, &e.cost, 4);
     return bits >> 9;  // 22 bits (the sign bit is 0)
   };
+  uint32_t lo = 0xFFFFFFFFu, hi = 0;
+  for (size_t i = 0; i < n; ++i) lo = std::min(lo, key(entries[i])), hi = std::max(hi, key(entries[i]));
+  const int bits = std::max(1, int(std::bit_width(hi - lo)));  // 1 .. 22
+  int digits = 1;
+  double best = INFINITY;
+  for (int d = 1; d <= 3; ++d) {
+    int w = (bits + d - 1) / d;
+    if (w > 11) continue;  // tables of at most 2048
+    double cost = d * (4.0 * double(n) + 2.0 * double(1u << w));
+    if (cost < best) best = cost, digits = d;
+  }
+  const int width = (bits + digits - 1) / digits;
+  const uint32_t buckets = 1u << width, mask = buckets - 1;
+  hist.assign(size_t(digits) * buckets, 0u);
   for (size_t i = 0; i < n; ++i) {
-    uint32_t k = key(entries[i]);
+    uint32_t k = key(entries[i]) - lo;
     for (int d = 0; d < digits; ++d) ++hist[size_t(d) * buckets + ((k >> (d * width)) & mask)];
   }
   for (int d = 0; d < digits; ++d) {
     uint32_t* h = hist.data() + size_t(d) * buckets;
     for (uint32_t b = 0, sum = 0; b < buckets; ++b) std::swap(h[b], sum), sum += h[b];
-    for (size_t i = 0; i < n; ++i) sorted[h[(key(entries[i]) >> (d * width)) & mask]++] = entries[i];
+    for (size_t i = 0; i < n; ++i) sorted[h[((key(entries[i]) - lo) >> (d * width)) & mask]++] = entries[i];
     std::swap(entries, sorted);
   }
 }
