@@ -907,6 +907,20 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
     if (S.alive(t)) live[tri_source[t]] = t;
   std::erase(live, kNone);
   out.mesh.indices.reserve(3 * live.size());
+  {  // the used wedges, counted first: each output array sized once (no growth copies)
+    size_t used = 0;
+    for (uint32_t t : live)
+      for (int i = 0; i < 3; ++i) {
+        uint32_t w = S.cor[3 * t + i].w;
+        used += remap[w] == kNone;
+        remap[w] = 0;
+      }
+    for (uint32_t t : live)
+      for (int i = 0; i < 3; ++i) remap[S.cor[3 * t + i].w] = kNone;
+    out.mesh.positions.reserve(used);
+    if (!S.normal.empty()) out.mesh.normals.reserve(used);
+    if (!S.uv.empty()) out.mesh.uvs.reserve(used);
+  }
   out.source_triangle.reserve(live.size());
   out.triangle_material.reserve(live.size());
   for (uint32_t t : live) {
