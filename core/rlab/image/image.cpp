@@ -189,13 +189,7 @@ Expected<ColorImage> read_image_linear(const std::string& path) {
   if (!info) return make_error(path + ": " + info.error());
   Expected<Rgb8Image> rgb8 = decode_rgb8(bytes->data(), bytes->size(), *info);
   if (!rgb8) return make_error(path + ": cannot read image (" + rgb8.error() + ")");
-  const uint8_t* data = rgb8->rgb.data();
-  ColorImage image = ColorImage::uninitialized(rgb8->width, rgb8->height);
-  float table[256];
-  for (int i = 0; i < 256; ++i) table[i] = srgb_to_linear(float(i) / 255.0f);
-  for (size_t i = 0; i < image.pixels.size(); ++i)
-    image.pixels[i] = {table[data[3 * i]], table[data[3 * i + 1]], table[data[3 * i + 2]]};
-  return image;
+  return linear_from_rgb8(*rgb8, true);
 }
 
 Expected<std::vector<uint8_t>> read_png_rgb8(const std::string& path, int* width, int* height) {

@@ -270,6 +270,16 @@ Expected<Rgb8Image> decode_rgb8(const unsigned char* bytes, size_t size, const E
   return image;
 }
 
+ColorImage linear_from_rgb8(const Rgb8Image& image, bool srgb) {
+  float table[256];
+  for (int i = 0; i < 256; ++i) table[i] = srgb ? srgb_to_linear(float(i) / 255.0f) : float(i) / 255.0f;
+  const uint8_t* data = image.rgb.data();
+  ColorImage out = ColorImage::uninitialized(image.width, image.height);
+  for (size_t i = 0; i < out.pixels.size(); ++i)
+    out.pixels[i] = {table[data[3 * i]], table[data[3 * i + 1]], table[data[3 * i + 2]]};
+  return out;
+}
+
 std::string decoder_failure_reason() {
   const char* why = stbi_failure_reason();
   std::string text = why ? why : "unknown";

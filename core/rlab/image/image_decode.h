@@ -77,6 +77,10 @@ Expected<EncodedImageInfo> inspect_encoded_image(const unsigned char* bytes, siz
 // reason ("bad zlib header"), or "corrupt JPEG: ..." (jpeg_decode.h).
 Expected<Rgb8Image> decode_rgb8(const unsigned char* bytes, size_t size, const EncodedImageInfo& info);
 
+// Linear colour of 8-bit pixels: each code c as srgb_to_linear(c / 255) (srgb), or c / 255
+// (data: normal maps), through a 256-entry table.
+ColorImage linear_from_rgb8(const Rgb8Image& image, bool srgb);
+
 // stb_image's last failure reason as printable text ("unknown" when it has none). Some
 // reasons quote bytes of the file (an unknown PNG chunk's type: fuzz_image found one with a
 // newline in it); those are shown as '?', so a message stays one line.

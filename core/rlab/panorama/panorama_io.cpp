@@ -46,13 +46,7 @@ Expected<ColorImage> decode_linear_image(const unsigned char* bytes, size_t size
   // 8-bit: v / 255 is the same float as (257 v) / 65535, the 16-bit path's value for it.
   Expected<Rgb8Image> rgb8 = decode_rgb8(bytes, size, *info);
   if (!rgb8) return make_error(name + ": cannot decode the image (" + rgb8.error() + ")");
-  float table[256];
-  for (int i = 0; i < 256; ++i) table[i] = srgb_to_linear(float(i) / 255.0f);
-  const uint8_t* data = rgb8->rgb.data();
-  ColorImage image = ColorImage::uninitialized(rgb8->width, rgb8->height);
-  for (size_t i = 0; i < image.pixels.size(); ++i)
-    image.pixels[i] = {table[data[3 * i]], table[data[3 * i + 1]], table[data[3 * i + 2]]};
-  return image;
+  return linear_from_rgb8(*rgb8, true);
 }
 
 Expected<ColorImage> read_linear_image(const std::string& path) {

@@ -37,13 +37,7 @@ Expected<ColorImage> decode_srgb_image(const unsigned char* bytes, size_t size, 
   }
   Expected<Rgb8Image> rgb8 = decode_rgb8(bytes, size, *info);
   if (!rgb8) return make_error("cannot decode image (" + rgb8.error() + ")");
-  const uint8_t* data = rgb8->rgb.data();
-  float table[256];
-  for (int i = 0; i < 256; ++i) table[i] = decode(float(i) / 255.0f);
-  ColorImage image = ColorImage::uninitialized(rgb8->width, rgb8->height);
-  for (size_t i = 0; i < image.pixels.size(); ++i)
-    image.pixels[i] = {table[data[3 * i]], table[data[3 * i + 1]], table[data[3 * i + 2]]};
-  return image;
+  return linear_from_rgb8(*rgb8, srgb);
 }
 int add_texture(Scene& scene, std::string name, ColorImage texels) {
   Texture tex;
