@@ -12,7 +12,9 @@
 #include <rlab/simplify/simplify.h>
 
 #include <cmath>
+#include <cstring>
 #include <map>
+#include <random>
 #include <set>
 
 using namespace rlab;
@@ -112,6 +114,53 @@ TEST_CASE("quadric: distance to planes, optimal point of three planes, singular 
   Quadric flat = plane_quadric({0, 0, 1}, {0, 0, 0}, 1.0);
   glm::dvec3 y = optimal_position(flat, {0, 0, 2}, {1, 0, 0});
   CHECK(y == glm::dvec3(1, 0, 0));
+}
+
+TEST_CASE("edge_lanes_solve: the scalar solve and mean error to the bit, lane by lane") {
+  // Random quadrics of 1 to 4 planes (one plane: singular; two: a line, singular; three or
+  // more: mostly invertible), some planes nearly parallel (nearly singular), ends near and far
+  // from the minimiser (the |x - mid| <= |b - a| test both ways), and an empty quadric.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto unit = [&] {
+    glm::dvec3 n(u(rng), u(rng), u(rng));
+    return glm::length(n) > 1e-3 ? glm::normalize(n) : glm::dvec3(0, 0, 1);
+  };
+  int solved_count = 0, refused = 0;
+  for (int round = 0; round < 500; ++round) {
+    simp::EdgeLanes lanes;
+    Quadric q[simp::EdgeLanes::kLanes];
+    glm::dvec3 a[simp::EdgeLanes::kLanes], b[simp::EdgeLanes::kLanes];
+    for (int l = 0; l < simp::EdgeLanes::kLanes; ++l) {
+      int planes = int(rng() % 5);  // 0: the empty quadric
+      glm::dvec3 base = unit();
+      for (int i = 0; i < planes; ++i) {
+        glm::dvec3 n = rng() % 3 == 0 ? glm::normalize(base + 1e-4 * unit()) : unit();
+        q[l] += plane_quadric(n, 10.0 * glm::dvec3(u(rng), u(rng), u(rng)), 0.1 + std::abs(u(rng)));
+      }
+      double spread = rng() % 2 ? 0.01 : 20.0;
+      a[l] = spread * glm::dvec3(u(rng), u(rng), u(rng)), b[l] = spread * glm::dvec3(u(rng), u(rng), u(rng));
+      lanes.set(l, q[l], a[l], b[l]);
+    }
+    bool solved[simp::EdgeLanes::kLanes];
+    double error[simp::EdgeLanes::kLanes];
+    simp::edge_lanes_solve(lanes, solved, error);
+    for (int l = 0; l < simp::EdgeLanes::kLanes; ++l) {
+      glm::dvec3 x;
+      bool scalar_solved = simp::solve_on_edge(q[l], a[l], b[l], x);
+      REQUIRE(solved[l] == scalar_solved);
+      if (!scalar_solved) {
+        ++refused;
+        continue;
+      }
+      ++solved_count;
+      double e = quadric_mean_error(q[l], x);
+      REQUIRE(std::memcmp(&error[l], &e, sizeof e) == 0);  // the same bits
+      CHECK(x == optimal_position(q[l], a[l], b[l]));       // what the collapse then uses
+    }
+  }
+  CHECK(solved_count > 200);  // both branches well exercised (353 and 3647 when written)
+  CHECK(refused > 1000);
 }
 
 TEST_CASE("a subdivided flat square simplifies to its two triangles with error 0, outline and uvs kept") {

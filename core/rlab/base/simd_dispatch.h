@@ -18,6 +18,14 @@
 #define RLAB_VECTORISED [[gnu::flatten]]
 #endif
 
+// The same with an AVX-512 clone too (x86-64-v4: 16 floats or 8 doubles an instruction, and 32
+// vector registers, which scalar double code with many live values also gains from).
+#if defined(RLAB_SIMD_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
+#define RLAB_VECTORISED_WIDE [[gnu::target_clones("arch=x86-64-v4", "avx2", "default"), gnu::flatten]]
+#else
+#define RLAB_VECTORISED_WIDE RLAB_VECTORISED
+#endif
+
 // Whether the AVX2 clones run (the CPU has AVX2 and the clones are compiled in); for code that
 // picks an explicit AVX2 kernel the same way, and for the benches' kernel names.
 inline bool simd_avx2_active() {

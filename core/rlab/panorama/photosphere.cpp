@@ -109,11 +109,6 @@ inline float log2_fast(float x) {
 // precision at the poles, where acos's argument is near 1), and
 // log2(step / |d|) = log2(step) - log2(|d|^2) / 2.
 // Compiled for AVX-512 too where the compiler takes the clone (16 floats an instruction).
-#if defined(RLAB_SIMD_CLONES) && defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__)
-#define RLAB_VECTORISED_WIDE [[gnu::target_clones("arch=x86-64-v4", "avx2", "default"), gnu::flatten]]
-#else
-#define RLAB_VECTORISED_WIDE RLAB_VECTORISED
-#endif
 RLAB_VECTORISED_WIDE void row_coords(Vec3 base, Vec3 dx, int x0, int n, float log2_step_texels, ChunkCoords& out) {
   for (int k = 0; k < n; ++k) {
     const float fx = float(x0 + k);

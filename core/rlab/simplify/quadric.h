@@ -60,6 +60,30 @@ inline double quadric_mean_error(const Quadric& q, const glm::dvec3& x);
 // |b - a| of the midpoint; else the best of a, b and (a + b) / 2.
 inline glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b);
 
+// Many edges at once (the simplifier's sweep evaluates thousands per pass): lane l holds the
+// summed quadric of an edge and its ends a, b. edge_lanes_solve computes, per lane, exactly
+// what solve_on_edge and quadric_mean_error(q, x) compute (the same operations in the same
+// order, vectorised across lanes: SIMD add, mul, div and compares round as the scalar ones do,
+// and core is built without FMA contraction), so the results are the same bits
+// (tests/test_simplify.cpp checks them against the scalar functions). Compiled for AVX-512,
+// AVX2 and the baseline (simd_dispatch.h).
+struct EdgeLanes {
+  static constexpr int kLanes = 8;
+  double a00[kLanes], a01[kLanes], a02[kLanes], a11[kLanes], a12[kLanes], a22[kLanes];
+  double b0[kLanes], b1[kLanes], b2[kLanes], c[kLanes], weight[kLanes];
+  double ax[kLanes], ay[kLanes], az[kLanes], bx[kLanes], by[kLanes], bz[kLanes];
+  void set(int lane, const Quadric& q, const glm::dvec3& a, const glm::dvec3& b);
+};
+// solved[l]: solve_on_edge's answer; error[l]: quadric_mean_error at its x (meaningful when
+// solved).
+void edge_lanes_solve(const EdgeLanes& in, bool solved[EdgeLanes::kLanes], double error[EdgeLanes::kLanes]);
+
+inline void EdgeLanes::set(int l, const Quadric& q, const glm::dvec3& a, const glm::dvec3& b) {
+  a00[l] = q.a00, a01[l] = q.a01, a02[l] = q.a02, a11[l] = q.a11, a12[l] = q.a12, a22[l] = q.a22;
+  b0[l] = q.b0, b1[l] = q.b1, b2[l] = q.b2, c[l] = q.c, weight[l] = q.weight;
+  ax[l] = a.x, ay[l] = a.y, az[l] = a.z, bx[l] = b.x, by[l] = b.y, bz[l] = b.z;
+}
+
 // Inline: evaluated for every candidate of every edge (simplify.cpp); optimal_position too (a
 // call per candidate was 14 % of the small meshes' time, its operands spilled through memory).
 [[gnu::always_inline]] inline Quadric& Quadric::operator+=(const Quadric& q) {
@@ -91,7 +115,9 @@ inline double quadric_mean_error(const Quadric& q, const glm::dvec3& x) {
   return q.weight > 0 ? quadric_error(q, x) / q.weight : 0.0;
 }
 
-inline glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b) {
+// optimal_position's solve without its fallback, and without a branch: x = -A^-1 b, computed
+// even when A is singular (then inf or NaN, and false); true when optimal_position takes it.
+inline bool solve_on_edge(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b, glm::dvec3& x) {
   // Cramer's rule on the symmetric A x = -b (cofactors).
   double c00 = q.a11 * q.a22 - q.a12 * q.a12;
   double c01 = q.a02 * q.a12 - q.a01 * q.a22;
@@ -100,16 +126,21 @@ inline glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const 
   // Scale of det: the cube of A's largest diagonal (A is positive semi-definite, so its
   // diagonal bounds every entry). Below 1e-9 of it A is treated as singular.
   double scale = std::max({q.a00, q.a11, q.a22});
-  glm::dvec3 mid = 0.5 * (a + b);
-  if (scale > 0 && std::abs(det) > 1e-9 * scale * scale * scale) {
-    double c11 = q.a00 * q.a22 - q.a02 * q.a02;
-    double c12 = q.a01 * q.a02 - q.a00 * q.a12;
-    double c22 = q.a00 * q.a11 - q.a01 * q.a01;
-    glm::dvec3 r(-q.b0, -q.b1, -q.b2);
-    glm::dvec3 x((c00 * r.x + c01 * r.y + c02 * r.z) / det, (c01 * r.x + c11 * r.y + c12 * r.z) / det,
+  bool invertible = (scale > 0) & (std::abs(det) > 1e-9 * scale * scale * scale);
+  double c11 = q.a00 * q.a22 - q.a02 * q.a02;
+  double c12 = q.a01 * q.a02 - q.a00 * q.a12;
+  double c22 = q.a00 * q.a11 - q.a01 * q.a01;
+  glm::dvec3 r(-q.b0, -q.b1, -q.b2);
+  x = glm::dvec3((c00 * r.x + c01 * r.y + c02 * r.z) / det, (c01 * r.x + c11 * r.y + c12 * r.z) / det,
                  (c02 * r.x + c12 * r.y + c22 * r.z) / det);
-    if (glm::dot(x - mid, x - mid) <= glm::dot(b - a, b - a)) return x;  // |x - mid| <= |b - a|
-  }
+  glm::dvec3 mid = 0.5 * (a + b);
+  return invertible & (glm::dot(x - mid, x - mid) <= glm::dot(b - a, b - a));  // |x - mid| <= |b - a|
+}
+
+inline glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const glm::dvec3& b) {
+  glm::dvec3 x;
+  if (solve_on_edge(q, a, b, x)) return x;
+  glm::dvec3 mid = 0.5 * (a + b);
   glm::dvec3 best = a;
   double best_error = quadric_error(q, a);
   for (const glm::dvec3& p : {b, mid}) {

@@ -1,6 +1,7 @@
 // The collapse loop of quadric-error simplification (Garland & Heckbert 1997): see simplify.h.
 #include <rlab/simplify/simplify.h>
 
+#include <rlab/base/simd_dispatch.h>
 #include <rlab/simplify/quadric.h>
 
 #include <algorithm>
@@ -189,6 +190,18 @@ struct Simplifier {
     if (vx[b].kind == Kind::border) return vx[b].border_nbr[0] == a || vx[b].border_nbr[1] == a;
     return false;  // both locked or interior: never collapsed along a border anyway
   }
+  // The normal penalty: normal_weight |n_a - n_b|^2 |a - b|^2, a squared length like the
+  // error, large where a collapse would stretch one normal over a crease.
+  double normal_penalty(uint32_t a, uint32_t b) const {
+    glm::dvec3 e = pos[a] - pos[b];
+    Vec3 dn = vx[a].normal - vx[b].normal;
+    return normal_weight * double(glm::dot(dn, dn)) * glm::dot(e, e);
+  }
+  // Whether both ends of (a, b) may move: the candidate at the quadric's minimiser exists.
+  bool both_move(uint32_t a, uint32_t b, bool border) const {
+    auto can_move = [&](uint32_t v) { return vx[v].kind == Kind::interior || (vx[v].kind == Kind::border && border); };
+    return can_move(a) && can_move(b) && vx[a].kind == vx[b].kind;
+  }
   // The candidates of edge (a, b), cheapest first (empty: neither end may move). first_only:
   // the cheapest alone (what the passes rank by): when both ends may move that is the
   // quadric's minimiser, whose error is below either end's (optimal_position's fallback is
@@ -200,13 +213,9 @@ struct Simplifier {
     auto can_move = [&](uint32_t v) {
       return vx[v].kind == Kind::interior || (vx[v].kind == Kind::border && border);
     };
-    // The normal penalty: normal_weight |n_a - n_b|^2 |a - b|^2, a squared length like the
-    // error, large where a collapse would stretch one normal over a crease.
-    glm::dvec3 e = pos[a] - pos[b];
-    Vec3 dn = vx[a].normal - vx[b].normal;
-    double penalty = normal_weight * double(glm::dot(dn, dn)) * glm::dot(e, e);
+    double penalty = normal_penalty(a, b);
     int n = 0;
-    if (can_move(a) && can_move(b) && vx[a].kind == vx[b].kind) {
+    if (both_move(a, b, border)) {
       glm::dvec3 x = optimal_position(q, pos[a], pos[b]);
       double err = quadric_mean_error(q, x);
       out[n++] = {Move::both, x, err + penalty, err};
@@ -531,6 +540,37 @@ void sort_by_cost(std::vector<PassEntry>& entries, std::vector<PassEntry>& sorte
   }
 }
 
+// The sweep's edges whose ends both move, evaluated EdgeLanes::kLanes at a time by
+// edge_lanes_solve (quadric.h): the minimiser's cost as Simplifier::candidates computes it,
+// to the bit. A lane whose solve is refused (optimal_position's fallback: about 1 in 300) is
+// evaluated alone.
+struct EdgeBatch {
+  int n = 0;
+  uint32_t corner[EdgeLanes::kLanes], a[EdgeLanes::kLanes], b[EdgeLanes::kLanes];
+  double penalty[EdgeLanes::kLanes];
+  EdgeLanes lanes;
+  void add(const Simplifier& S, uint32_t c, uint32_t va, uint32_t vb) {
+    Quadric q = S.vx[va].quadric;
+    q += S.vx[vb].quadric;
+    lanes.set(n, q, S.pos[va], S.pos[vb]);
+    corner[n] = c, a[n] = va, b[n] = vb, penalty[n] = S.normal_penalty(va, vb);
+    ++n;
+  }
+  void evaluate(const Simplifier& S, float* corner_cost) {
+    if (n == 0) return;
+    for (int l = n; l < EdgeLanes::kLanes; ++l) lanes.set(l, Quadric{}, S.pos[a[0]], S.pos[b[0]]);  // unused lanes
+    bool solved[EdgeLanes::kLanes];
+    double error[EdgeLanes::kLanes];
+    edge_lanes_solve(lanes, solved, error);
+    for (int l = 0; l < n; ++l) {
+      Candidate c[3];
+      corner_cost[corner[l]] = solved[l] ? float(error[l] + penalty[l])
+                               : S.candidates(a[l], b[l], c, true) ? float(c[0].cost) : -1.0f;
+    }
+    n = 0;
+  }
+};
+
 double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& collapses) {
   using Entry = PassEntry;
   Simplifier& S = W.S;
@@ -589,13 +629,21 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
         to_evaluate[n_eval] = c0 + uint32_t(i), n_eval += due & maybe;
       }
     }
+    EdgeBatch batch;
     for (size_t j = 0; j < n_eval; ++j) {
       uint32_t corner = to_evaluate[j];
       uint32_t a = S.cor[corner].p, b = S.cor[corner - corner % 3 + (corner % 3 + 1) % 3].p;
+      bool border = S.is_border_edge(a, b);
+      if (a > b && !border) continue;  // (-1 already) a border vertex's edge off the border
+      if (S.both_move(a, b, border)) {  // (about 9 in 10 on the course meshes)
+        batch.add(S, corner, a, b);
+        if (batch.n == EdgeLanes::kLanes) batch.evaluate(S, corner_cost.data());
+        continue;
+      }
       Candidate c[3];
-      if (a > b && !S.is_border_edge(a, b)) continue;  // (-1 already) a border vertex's edge off the border
       corner_cost[corner] = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
     }
+    batch.evaluate(S, corner_cost.data());
     size_t count = 0;  // entries[0, count) this pass
     for (size_t j = 0; j < n_live; ++j) {
       uint32_t t = live_tris[j];
@@ -653,11 +701,12 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
   return worst;
 }
 
-}  // namespace
-
-Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& options, const std::vector<int>* triangle_material) {
-  if (Status st = check_input(mesh, options, triangle_material); !st) return make_error(st.error());
-  SimplifiedMesh out;
+// The simplification of a checked input, compiled for AVX-512, AVX2 and the baseline with
+// everything it calls in this file inlined (simd_dispatch.h): the same bits from each clone
+// (no FMA contraction, exactly rounded SIMD), 10-12 % less CPU time from the AVX-512 one on
+// suzanne, most of it from 32 vector registers for the scalar double arithmetic (fewer spills).
+RLAB_VECTORISED_WIDE void simplify_checked(const Mesh& mesh, const SimplifyOptions& options, const std::vector<int>* triangle_material,
+                                           SimplifiedMesh& out) {
   size_t n_in = mesh.indices.size() / 3;
   out.triangles_in = n_in;
   Aabb box;
@@ -962,6 +1011,14 @@ Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& optio
   }
   out.normals_recomputed = recompute && !out.mesh.normals.empty();
   if (nt > (1u << 22)) workspace = Workspace{};  // a huge mesh's arrays are not kept
+}
+
+}  // namespace
+
+Expected<SimplifiedMesh> simplify(const Mesh& mesh, const SimplifyOptions& options, const std::vector<int>* triangle_material) {
+  if (Status st = check_input(mesh, options, triangle_material); !st) return make_error(st.error());
+  SimplifiedMesh out;
+  simplify_checked(mesh, options, triangle_material, out);
   return out;
 }
 
