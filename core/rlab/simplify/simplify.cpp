@@ -254,9 +254,15 @@ struct Simplifier {
   // degenerate one?
   bool folds(const std::vector<uint32_t>& tris, uint32_t v, const glm::dvec3& x) const {
     for (uint32_t t : tris) {
+      // v's corner moved to x, by a select per corner: an index computed into r (as before)
+      // kept q and r in memory, copied through the stack in pieces the loads then waited on
+      // (a stalled store forwarding: a tenth of suzanne's time on one line).
       glm::dvec3 q[3], r[3];
-      for (int i = 0; i < 3; ++i) q[i] = r[i] = pos[cor[3 * t + i].p];
-      r[corner_of(t, v) - 3 * t] = x;  // (v's corner computed: no branch per corner)
+      for (int i = 0; i < 3; ++i) {
+        q[i] = pos[cor[3 * t + i].p];
+        bool moved = cor[3 * t + i].p == v;
+        r[i] = glm::dvec3(moved ? x.x : q[i].x, moved ? x.y : q[i].y, moved ? x.z : q[i].z);
+      }
       glm::dvec3 n0 = glm::cross(q[1] - q[0], q[2] - q[0]);
       glm::dvec3 n1 = glm::cross(r[1] - r[0], r[2] - r[0]);
       double longest = std::max({glm::dot(r[1] - r[0], r[1] - r[0]), glm::dot(r[2] - r[1], r[2] - r[1]),
