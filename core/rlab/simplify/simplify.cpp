@@ -134,6 +134,8 @@ struct Simplifier {
     Vec3 normal{0.0f};  // the normal of the position's first wedge (the normal penalty's)
   };
   double normal_weight = 0;
+  bool prefetch = false;  // whether collapse prefetches (set for meshes of kPrefetchPositions or more)
+  static constexpr size_t kPrefetchPositions = 8192;
   std::vector<Vertex> vx;
   // Apart, as a flip check reads them for every corner around a collapse: 24 bytes a
   // position, neighbours (Morton order) mostly in one cache line.
@@ -290,16 +292,20 @@ struct Simplifier {
     // mesh, waited on memory, mostly for the triangles (their corners, their source normals
     // read by the fold check) and the neighbours' positions. Each is asked for a step before
     // it is read: k's list while r's is walked, r's triangles' normals and corners' places
-    // while the link condition runs.
-    __builtin_prefetch(adj.data() + vx[k].adj_begin);
+    // while the link condition runs. Only for meshes beyond the caches (`prefetch`): on
+    // suzanne, whose working set stays in them, they were 2 % of the time for nothing.
+    if (prefetch) __builtin_prefetch(adj.data() + vx[k].adj_begin);
     triangles_at(r, tris_r);
     // (shared and only_r written through pointers, counted without a branch.)
     shared.resize(tris_r.size()), only_r.resize(tris_r.size());
     uint32_t n_shared = 0, n_only = 0;
     for (uint32_t t : tris_r) {
       const Corner* q = &cor[3 * t];
-      __builtin_prefetch(&source_normal[t]);
-      for (int i = 0; i < 3; ++i) mark[q[i].p] = tick, __builtin_prefetch(&pos[q[i].p]);
+      if (prefetch) {
+        __builtin_prefetch(&source_normal[t]);
+        for (int i = 0; i < 3; ++i) __builtin_prefetch(&pos[q[i].p]);
+      }
+      for (int i = 0; i < 3; ++i) mark[q[i].p] = tick;
       bool on_edge = has(t, k);
       shared[n_shared] = t, n_shared += on_edge;
       only_r[n_only] = t, n_only += !on_edge;
@@ -312,7 +318,7 @@ struct Simplifier {
     only_k.resize(tris_k.size());
     n_only = 0;
     for (uint32_t t : tris_k) {
-      if (c.move == Move::both) __builtin_prefetch(&source_normal[t]);
+      if (prefetch && c.move == Move::both) __builtin_prefetch(&source_normal[t]);
       for (int i = 0; i < 3; ++i)
         if (mark[cor[3 * t + i].p] == tick) return false;  // a common neighbour off the edge
       only_k[n_only] = t, n_only += !has(t, r);
@@ -789,6 +795,7 @@ RLAB_VECTORISED_WIDE void simplify_checked(const Mesh& mesh, const SimplifyOptio
     }
   }
   size_t np = S.vx.size();
+  S.prefetch = np >= Simplifier::kPrefetchPositions;
   S.normal = mesh.normals;
   S.normal_weight = mesh.normals.empty() ? 0.0 : options.normal_weight;
   S.uv = mesh.uvs;
@@ -997,18 +1004,30 @@ RLAB_VECTORISED_WIDE void simplify_checked(const Mesh& mesh, const SimplifyOptio
   bool recompute = options.normals == NormalMode::recompute;
   if (options.normals == NormalMode::automatic && !mesh.normals.empty()) {
     // compute_vertex_normals' sums (scene.cpp), without copying the mesh.
-    auto& computed = W.normals;
-    computed.assign(mesh.positions.size(), Vec3(0.0f));
-    for (size_t t = 0; t < n_in; ++t) {
+    auto face_normal = [&](size_t t) {
       uint32_t i0 = mesh.indices[3 * t], i1 = mesh.indices[3 * t + 1], i2 = mesh.indices[3 * t + 2];
-      Vec3 n = glm::cross(mesh.positions[i1] - mesh.positions[i0], mesh.positions[i2] - mesh.positions[i0]);
-      computed[i0] += n, computed[i1] += n, computed[i2] += n;
-    }
-    recompute = true;
-    for (size_t i = 0; i < mesh.normals.size() && recompute; ++i) {
-      float len = glm::length(computed[i]);
-      Vec3 n = len > 0.0f && std::isfinite(len) ? computed[i] / len : Vec3(0, 0, 1);
-      recompute = glm::dot(mesh.normals[i], n) > 0.9999f;
+      return glm::cross(mesh.positions[i1] - mesh.positions[i0], mesh.positions[i2] - mesh.positions[i0]);
+    };
+    auto matches = [&](size_t i, Vec3 sum) {
+      float len = glm::length(sum);
+      Vec3 n = len > 0.0f && std::isfinite(len) ? sum / len : Vec3(0, 0, 1);
+      return glm::dot(mesh.normals[i], n) > 0.9999f;
+    };
+    // Vertex 0 first, its sum from one scan of the indices (the same adds in the same order): a
+    // mesh with normals of its own mostly fails there, before the sums of every vertex.
+    Vec3 first(0.0f);
+    for (size_t t = 0; t < n_in; ++t)
+      for (int i = 0; i < 3; ++i)
+        if (mesh.indices[3 * t + i] == 0) first += face_normal(t);
+    recompute = matches(0, first);
+    if (recompute) {
+      auto& computed = W.normals;
+      computed.assign(mesh.positions.size(), Vec3(0.0f));
+      for (size_t t = 0; t < n_in; ++t) {
+        Vec3 n = face_normal(t);
+        for (int i = 0; i < 3; ++i) computed[mesh.indices[3 * t + i]] += n;
+      }
+      for (size_t i = 1; i < mesh.normals.size() && recompute; ++i) recompute = matches(i, computed[i]);
     }
   }
   if (recompute && !out.mesh.normals.empty()) {
