@@ -127,7 +127,7 @@ TEST_CASE("edge_lanes_solve: the scalar solve and mean error to the bit, lane by
     return glm::length(n) > 1e-3 ? glm::normalize(n) : glm::dvec3(0, 0, 1);
   };
   int solved_count = 0, refused = 0;
-  for (int round = 0; round < 500; ++round) {
+  for (int round = 0; round < 4000 / simp::EdgeLanes::kLanes; ++round) {  // 4000 edges
     simp::EdgeLanes lanes;
     Quadric q[simp::EdgeLanes::kLanes];
     glm::dvec3 a[simp::EdgeLanes::kLanes], b[simp::EdgeLanes::kLanes];

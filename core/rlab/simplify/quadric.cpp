@@ -29,7 +29,7 @@ Quadric boundary_quadric(const Vec3& p0, const Vec3& p1, const Vec3& face_normal
 }
 
 namespace {
-// GCC vector extensions: one register of 8 doubles under AVX-512, two of AVX2, four of SSE2.
+// GCC vector extensions: one register of 4 doubles under AVX-512 and AVX2, two of SSE2.
 using Lanes = double __attribute__((vector_size(8 * EdgeLanes::kLanes)));
 using Mask = long long __attribute__((vector_size(8 * EdgeLanes::kLanes)));
 void load(Lanes& v, const double* p) { std::memcpy(&v, p, sizeof v); }

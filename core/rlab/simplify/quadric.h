@@ -68,7 +68,7 @@ inline glm::dvec3 optimal_position(const Quadric& q, const glm::dvec3& a, const 
 // (tests/test_simplify.cpp checks them against the scalar functions). Compiled for AVX-512,
 // AVX2 and the baseline (simd_dispatch.h).
 struct EdgeLanes {
-  static constexpr int kLanes = 8;
+  static constexpr int kLanes = 4;  // (8 was 2 % slower: more lanes gathered and padded per batch)
   double a00[kLanes], a01[kLanes], a02[kLanes], a11[kLanes], a12[kLanes], a22[kLanes];
   double b0[kLanes], b1[kLanes], b2[kLanes], c[kLanes], weight[kLanes];
   double ax[kLanes], ay[kLanes], az[kLanes], bx[kLanes], by[kLanes], bz[kLanes];
