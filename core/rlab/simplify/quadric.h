@@ -20,6 +20,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 namespace rlab::simp {
 
@@ -86,10 +87,21 @@ inline void EdgeLanes::set(int l, const Quadric& q, const glm::dvec3& a, const g
 
 // Inline: evaluated for every candidate of every edge (simplify.cpp); optimal_position too (a
 // call per candidate was 14 % of the small meshes' time, its operands spilled through memory).
+// The eleven adds, the first eight four at a time (GCC vectors on the fields' bytes: the struct
+// is 11 doubles in a row; each field is still a + b, rounded once). Field by field, each add was
+// a load, an add and a store: the setup's three quadric adds a triangle and the sweep's one an
+// edge were limited by that count of instructions (2-3 % of the time).
 [[gnu::always_inline]] inline Quadric& Quadric::operator+=(const Quadric& q) {
-  a00 += q.a00, a01 += q.a01, a02 += q.a02, a11 += q.a11, a12 += q.a12, a22 += q.a22;
-  b0 += q.b0, b1 += q.b1, b2 += q.b2, c += q.c;
-  weight += q.weight;
+  static_assert(sizeof(Quadric) == 11 * sizeof(double), "11 doubles in a row");
+  using Four = double __attribute__((vector_size(32)));
+  Four x0, x1, y0, y1;
+  char* to = reinterpret_cast<char*>(this);
+  const char* from = reinterpret_cast<const char*>(&q);
+  std::memcpy(&x0, to, 32), std::memcpy(&x1, to + 32, 32);  // a00 a01 a02 a11 | a12 a22 b0 b1
+  std::memcpy(&y0, from, 32), std::memcpy(&y1, from + 32, 32);
+  x0 += y0, x1 += y1;
+  std::memcpy(to, &x0, 32), std::memcpy(to + 32, &x1, 32);
+  b2 += q.b2, c += q.c, weight += q.weight;
   return *this;
 }
 

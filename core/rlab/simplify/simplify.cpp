@@ -161,8 +161,22 @@ struct Simplifier {
   size_t alive_count = 0;
   MinHeap heap;
   // Scratch.
-  std::vector<uint32_t> shared, tris_r, tris_k;
-  std::vector<uint32_t> only_r, only_k;  // tris_r, tris_k without the edge's triangles
+  // A scratch list of triangles: a buffer that only grows and a count (resizing a vector to
+  // each collapse's size zero-filled it every time before it was written).
+  struct List {
+    std::vector<uint32_t> buf;
+    size_t n = 0;
+    const uint32_t* begin() const { return buf.data(); }
+    const uint32_t* end() const { return buf.data() + n; }
+    size_t size() const { return n; }
+    bool empty() const { return n == 0; }
+    uint32_t* room(size_t m) {  // at least m slots
+      if (buf.size() < m) buf.resize(std::max(m, 2 * buf.size()));
+      return buf.data();
+    }
+  };
+  List shared, tris_r, tris_k;
+  List only_r, only_k;  // tris_r, tris_k without the edge's triangles
   std::vector<uint32_t> mark;  // per position, the link condition's (see collapse)
   uint32_t tick = 0;
   std::vector<std::pair<uint32_t, uint32_t>> wedge_map;  // (removed wedge, kept wedge)
@@ -170,8 +184,9 @@ struct Simplifier {
 
   // Empty again, capacity kept (see Workspace).
   void reset() {
-    for (auto* v : {&version, &merged_into, &adj, &shared, &tris_r, &tris_k, &mark}) v->clear();
-    vx.clear(), pos.clear(), only_r.clear(), only_k.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear(), shared_wedges.clear();
+    for (auto* v : {&version, &merged_into, &adj, &mark}) v->clear();
+    for (List* l : {&shared, &tris_r, &tris_k, &only_r, &only_k}) l->n = 0;
+    vx.clear(), pos.clear(), normal.clear(), uv.clear(), cor.clear(), source_normal.clear(), wedge_map.clear(), shared_wedges.clear();
     heap.v.clear();
     alive_count = 0, tick = 0;
   }
@@ -238,9 +253,8 @@ struct Simplifier {
 
   // The live triangles at v, into out, dropping dead ones from v's list on the way (without a
   // branch: a dead triangle is written and not counted).
-  void triangles_at(uint32_t v, std::vector<uint32_t>& out) {
-    out.resize(vx[v].adj_count);  // at most that many (written through a pointer: no growth checks)
-    uint32_t* o = out.data();
+  void triangles_at(uint32_t v, List& out) {
+    uint32_t* o = out.room(vx[v].adj_count);  // at most that many
     uint32_t* list = adj.data() + vx[v].adj_begin;
     uint32_t n = vx[v].adj_count, m = 0;
     for (uint32_t i = 0; i < n; ++i) {
@@ -249,12 +263,12 @@ struct Simplifier {
       m += alive(t);
     }
     vx[v].adj_count = m;
-    out.resize(m);
+    out.n = m;
   }
 
   // Would moving the triangles `tris` of v (none on the collapsing edge) to v at x flip or
   // degenerate one?
-  bool folds(const std::vector<uint32_t>& tris, uint32_t v, const glm::dvec3& x) const {
+  bool folds(const List& tris, uint32_t v, const glm::dvec3& x) const {
     for (uint32_t t : tris) {
       // v's corner moved to x, by a select per corner: an index computed into r (as before)
       // kept q and r in memory, copied through the stack in pieces the loads then waited on
@@ -297,7 +311,8 @@ struct Simplifier {
     if (prefetch) __builtin_prefetch(adj.data() + vx[k].adj_begin);
     triangles_at(r, tris_r);
     // (shared and only_r written through pointers, counted without a branch.)
-    shared.resize(tris_r.size()), only_r.resize(tris_r.size());
+    uint32_t* to_shared = shared.room(tris_r.size());
+    uint32_t* to_only = only_r.room(tris_r.size());
     uint32_t n_shared = 0, n_only = 0;
     for (uint32_t t : tris_r) {
       const Corner* q = &cor[3 * t];
@@ -307,23 +322,23 @@ struct Simplifier {
       }
       for (int i = 0; i < 3; ++i) mark[q[i].p] = tick;
       bool on_edge = has(t, k);
-      shared[n_shared] = t, n_shared += on_edge;
-      only_r[n_only] = t, n_only += !on_edge;
+      to_shared[n_shared] = t, n_shared += on_edge;
+      to_only[n_only] = t, n_only += !on_edge;
     }
-    shared.resize(n_shared), only_r.resize(n_only);
+    shared.n = n_shared, only_r.n = n_only;
     if (shared.empty()) return false;  // no longer an edge
     for (uint32_t t : shared)
       for (int i = 0; i < 3; ++i) mark[cor[3 * t + i].p] = tick + 1;  // r and k too: skipped below
     triangles_at(k, tris_k);
-    only_k.resize(tris_k.size());
+    to_only = only_k.room(tris_k.size());
     n_only = 0;
     for (uint32_t t : tris_k) {
       if (prefetch && c.move == Move::both) __builtin_prefetch(&source_normal[t]);
       for (int i = 0; i < 3; ++i)
         if (mark[cor[3 * t + i].p] == tick) return false;  // a common neighbour off the edge
-      only_k[n_only] = t, n_only += !has(t, r);
+      to_only[n_only] = t, n_only += !has(t, r);
     }
-    only_k.resize(n_only);
+    only_k.n = n_only;
     // Every wedge of r in use must meet a wedge of k in an edge triangle (a seam vertex moves
     // along its seam, each side onto its own side).
     // (A wedge belongs to one position: a corner with r's wedge w is r's corner.) The edge
