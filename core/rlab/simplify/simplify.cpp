@@ -656,21 +656,29 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
         to_evaluate[n_eval] = c0 + uint32_t(i), n_eval += due & maybe;
       }
     }
-    EdgeBatch batch;
+    // Two batches in turn: one is solved once the other is full, so the solve's vector loads
+    // read lanes written long before (loads over a batch just written, lane by lane, waited for
+    // the stores to leave the store buffer: 2-3 % of suzanne's time).
+    EdgeBatch batches[2];
+    int filling = 0;
     for (size_t j = 0; j < n_eval; ++j) {
       uint32_t corner = to_evaluate[j];
       uint32_t a = S.cor[corner].p, b = S.cor[corner - corner % 3 + (corner % 3 + 1) % 3].p;
       bool border = S.is_border_edge(a, b);
       if (a > b && !border) continue;  // (-1 already) a border vertex's edge off the border
       if (S.both_move(a, b, border)) {  // (about 9 in 10 on the course meshes)
+        EdgeBatch& batch = batches[filling];
         batch.add(S, corner, a, b);
-        if (batch.n == EdgeLanes::kLanes) batch.evaluate(S, corner_cost.data());
+        if (batch.n == EdgeLanes::kLanes) {
+          filling ^= 1;
+          batches[filling].evaluate(S, corner_cost.data());  // the older one (empties it)
+        }
         continue;
       }
       Candidate c[3];
       corner_cost[corner] = S.candidates(a, b, c, true) ? float(c[0].cost) : -1.0f;
     }
-    batch.evaluate(S, corner_cost.data());
+    batches[0].evaluate(S, corner_cost.data()), batches[1].evaluate(S, corner_cost.data());
     size_t count = 0;  // entries[0, count) this pass
     for (size_t j = 0; j < n_live; ++j) {
       uint32_t t = live_tris[j];
