@@ -515,7 +515,7 @@ struct Workspace {
   std::vector<uint32_t> edge_count, edge_other, found;
   std::vector<EdgeSlot> edge_slot;
   std::vector<uint32_t> touched, hist, live_tris, to_evaluate;
-  std::vector<uint64_t> keys, keys_tmp;
+  std::vector<uint64_t> keys, keys_tmp;  // the Morton sort's, then each pass's sort_by_cost's
   std::vector<std::pair<uint32_t, uint32_t>> tri_order, tri_sorted;
   std::vector<uint8_t> nonmanifold, locked;
   std::vector<Kind> kinds;  // per position, Simplifier::Vertex::kind (fixed by the setup) in one byte
@@ -532,10 +532,13 @@ struct Workspace {
 // offsets' bits need, the count of digits chosen by a cost model: a digit is a read and scatter
 // of every entry (~4 cycles each, chained where neighbours share a bucket) plus a table to
 // clear and sum (~2 cycles a bucket); large meshes keep two digits of at most 11, small ones
-// mostly use narrower or fewer digits than the fixed three of 8 before. The entries move (12
-// bytes), so the walk reads them in sequence; each digit's histogram is counted in one read
-// of the entries. entries and sorted may swap.
-void sort_by_cost(std::vector<PassEntry>& entries, std::vector<PassEntry>& sorted, size_t n, std::vector<uint32_t>& hist) {
+// mostly use narrower or fewer digits than the fixed three of 8 before. What moves through the
+// digits is (offset, index) in 8 bytes, the entries (12 bytes) once at the end, so the walk
+// reads them in sequence (moving the entries through every digit was 2 % more of suzanne's
+// time); each digit's histogram is counted in one read of the entries. entries and sorted, and
+// pairs and pairs_tmp (scratch), may swap.
+void sort_by_cost(std::vector<PassEntry>& entries, std::vector<PassEntry>& sorted, size_t n, std::vector<uint32_t>& hist,
+                  std::vector<uint64_t>& pairs, std::vector<uint64_t>& pairs_tmp) {
   auto key = [](const PassEntry& e) {
     uint32_t bits;
     std::memcpy(&bits, &e.cost, 4);
@@ -555,16 +558,20 @@ void sort_by_cost(std::vector<PassEntry>& entries, std::vector<PassEntry>& sorte
   const int width = (bits + digits - 1) / digits;
   const uint32_t buckets = 1u << width, mask = buckets - 1;
   hist.assign(size_t(digits) * buckets, 0u);
+  pairs.resize(n), pairs_tmp.resize(n);
   for (size_t i = 0; i < n; ++i) {
     uint32_t k = key(entries[i]) - lo;
+    pairs[i] = uint64_t(k) << 32 | i;
     for (int d = 0; d < digits; ++d) ++hist[size_t(d) * buckets + ((k >> (d * width)) & mask)];
   }
   for (int d = 0; d < digits; ++d) {
     uint32_t* h = hist.data() + size_t(d) * buckets;
     for (uint32_t b = 0, sum = 0; b < buckets; ++b) std::swap(h[b], sum), sum += h[b];
-    for (size_t i = 0; i < n; ++i) sorted[h[((key(entries[i]) - lo) >> (d * width)) & mask]++] = entries[i];
-    std::swap(entries, sorted);
+    for (size_t i = 0; i < n; ++i) pairs_tmp[h[(pairs[i] >> (32 + d * width)) & mask]++] = pairs[i];
+    std::swap(pairs, pairs_tmp);
   }
+  for (size_t i = 0; i < n; ++i) sorted[i] = entries[uint32_t(pairs[i])];
+  std::swap(entries, sorted);
 }
 
 // The sweep's edges whose ends both move, evaluated EdgeLanes::kLanes at a time by
@@ -694,7 +701,7 @@ double collapse_by_passes(Workspace& W, size_t target, double max_cost, size_t& 
     first_pass = false;
     if (count == 0) break;
     size_t n = count;
-    sort_by_cost(entries, sorted, n, hist);
+    sort_by_cost(entries, sorted, n, hist, W.keys, W.keys_tmp);
     size_t to_remove = S.alive_count - target, removed = 0;
     size_t edge_goal = to_remove / 2;  // most collapses remove two triangles
     float cost_goal = edge_goal < n ? 1.5f * entries[edge_goal].cost : INFINITY;
