@@ -245,7 +245,7 @@ int bench_lod(const std::vector<std::string>& args) {
         if (d) row.hausdorff = d->hausdorff / d->diagonal, row.mean = d->mean / d->diagonal;
         Scene level = with_meshes(*scene, simp::split_by_material(result));
         if (!image_error(level, cams, settings, ref, row.rmse, row.silhouette)) return false;
-        std::printf("%-15s %5.2f %-8s %8zu %8.2f %9.2f %9.5f %9.6f %10.5f %8.1f\n", name.c_str(), ratio, method.c_str(),
+        std::printf("%-15s %5.2f %-8s %8zu %8.3f %9.3f %9.5f %9.6f %10.5f %8.1f\n", name.c_str(), ratio, method.c_str(),
                     row.triangles_out, row.wall_ms, row.cpu_ms, row.hausdorff, row.mean, row.rmse, row.silhouette);
         std::fflush(stdout);
         rows.push_back(row);
