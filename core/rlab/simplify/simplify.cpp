@@ -214,10 +214,11 @@ struct Simplifier {
     Vec3 dn = vx[a].normal - vx[b].normal;
     return normal_weight * double(glm::dot(dn, dn)) * glm::dot(e, e);
   }
+  // Whether v may move along an edge (border: the edge is on the border).
+  bool can_move(uint32_t v, bool border) const { return vx[v].kind == Kind::interior || (vx[v].kind == Kind::border && border); }
   // Whether both ends of (a, b) may move: the candidate at the quadric's minimiser exists.
   bool both_move(uint32_t a, uint32_t b, bool border) const {
-    auto can_move = [&](uint32_t v) { return vx[v].kind == Kind::interior || (vx[v].kind == Kind::border && border); };
-    return can_move(a) && can_move(b) && vx[a].kind == vx[b].kind;
+    return can_move(a, border) && can_move(b, border) && vx[a].kind == vx[b].kind;
   }
   // The candidates of edge (a, b), cheapest first (empty: neither end may move). first_only:
   // the cheapest alone (what the passes rank by): when both ends may move that is the
@@ -227,9 +228,6 @@ struct Simplifier {
     Quadric q = vx[a].quadric;
     q += vx[b].quadric;
     bool border = is_border_edge(a, b);
-    auto can_move = [&](uint32_t v) {
-      return vx[v].kind == Kind::interior || (vx[v].kind == Kind::border && border);
-    };
     double penalty = normal_penalty(a, b);
     int n = 0;
     if (both_move(a, b, border)) {
@@ -238,11 +236,11 @@ struct Simplifier {
       out[n++] = {Move::both, x, err + penalty, err};
       if (first_only) return 1;
     }
-    if (can_move(a)) {
+    if (can_move(a, border)) {
       double err = quadric_mean_error(q, pos[b]);
       out[n++] = {Move::a_onto_b, pos[b], err + penalty, err};
     }
-    if (can_move(b)) {
+    if (can_move(b, border)) {
       double err = quadric_mean_error(q, pos[a]);
       out[n++] = {Move::b_onto_a, pos[a], err + penalty, err};
     }
@@ -576,8 +574,8 @@ void sort_by_cost(std::vector<PassEntry>& entries, std::vector<PassEntry>& sorte
 
 // The sweep's edges whose ends both move, evaluated EdgeLanes::kLanes at a time by
 // edge_lanes_solve (quadric.h): the minimiser's cost as Simplifier::candidates computes it,
-// to the bit. A lane whose solve is refused (optimal_position's fallback: about 1 in 300) is
-// evaluated alone.
+// to the bit. A lane whose solve is refused (optimal_position's fallback: about 1 in 300 on
+// suzanne, most of them on fandisk's flat faces) is evaluated alone.
 struct EdgeBatch {
   int n = 0;
   uint32_t corner[EdgeLanes::kLanes], a[EdgeLanes::kLanes], b[EdgeLanes::kLanes];
