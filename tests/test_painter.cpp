@@ -641,6 +641,44 @@ TEST_CASE("painter: keys from the scene equal the flattened world's, and so does
   }
 }
 
+TEST_CASE("painter: an identity model's keys skip the matrix and stay the world's, signed zeros included") {
+  // depth_keys(scene) and depth_order(scene) read an identity model's positions as p + 0
+  // instead of world_position(I, p): the claim is that the two are the same bits (-0 -> +0,
+  // everything else as is), so the keys equal the flattened world's. Coordinates that test
+  // it: signed zeros, subnormals, the extremes of float's range, a camera on the axes.
+  const float values[] = {0.0f, -0.0f, 1e-40f, -1e-40f, 1.0f, -2.5f, 3.4e38f, -3.4e38f, 1e-30f};
+  std::vector<Vec3> points;
+  for (float x : values)
+    for (float y : values)
+      for (float z : values) points.push_back({x, y, z});
+  size_t different = 0;
+  for (const Vec3& p : points) {
+    const Vec3 a = world_position(Mat4(1.0f), p), b = p + Vec3(0.0f);
+    different += std::memcmp(&a, &b, sizeof a) != 0;
+  }
+  CHECK(different == 0);
+  // A mesh through the origin with -0 coordinates, seen along an axis (keys of exactly
+  // 0 and -0 where the sum of the products is zero).
+  Scene scene;
+  Mesh m;
+  m.name = "signed-zeros";
+  // (Vertex 5 seen down -z: (-0 0) + (-0 0) + (+0 -1) sums to -0 from the raw position, to +0
+  // from world_position's; triangle 4 has only zero depths, 5 first.)
+  m.positions = {{-0.0f, 0.0f, -0.0f}, {1.0f, -0.0f, 0.0f}, {-0.0f, 1.0f, -0.0f},
+                 {0.0f, -0.0f, 1.0f},  {-1.0f, -0.0f, -0.0f}, {-0.0f, -0.0f, 0.0f}};
+  m.indices = {0, 1, 2, 0, 2, 3, 0, 3, 4, 1, 3, 4, 5, 1, 2};
+  scene.meshes.push_back(m);
+  Camera camera;  // looking down -z
+  camera.position = {0.0f, 0.0f, 0.0f};
+  const WorldGeometry flat = flatten(scene);
+  for (PainterSort sort : {PainterSort::farthest, PainterSort::nearest, PainterSort::centroid}) {
+    const std::vector<float> a = depth_keys(scene, camera, sort), b = depth_keys(flat, camera, sort, 1);
+    REQUIRE(a.size() == b.size());
+    CHECK(std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
+    CHECK(depth_order(scene, camera, sort) == depth_order(flat, camera, sort));
+  }
+}
+
 TEST_CASE("painter: output does not depend on the thread count") {
   Scene scene = random_soup(51, 400, 0.6f);
   for (const char* algo : {"painter", "painter-bsp", "painter-newell"}) {
