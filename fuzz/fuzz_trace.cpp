@@ -11,7 +11,6 @@
 
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -89,17 +88,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
 
   // The samples written back as CSV (shortest exact doubles) read to the same trace.
   std::string csv = positions ? "t,w,x,y,z,px,py,pz\n" : "t,w,x,y,z\n";
-  char buf[256];
-  for (const HeadSample& s : t.samples) {
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g", s.t, s.orientation.w, s.orientation.x,
-                  s.orientation.y, s.orientation.z);
-    csv += buf;
-    if (positions) {
-      std::snprintf(buf, sizeof buf, ",%.17g,%.17g,%.17g", s.position.x, s.position.y, s.position.z);
-      csv += buf;
-    }
-    csv += '\n';
-  }
+  for (const HeadSample& s : t.samples) csv += rlab::latency::trace_csv_row(s.t, s, positions);
   rlab::Expected<rlab::latency::HeadTrace> again = rlab::latency::parse_trace_csv(csv, name);
   if (!again || again->samples.size() != t.samples.size()) std::abort();
   for (size_t i = 0; i < t.samples.size(); ++i) {

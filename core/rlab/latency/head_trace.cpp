@@ -104,7 +104,11 @@ std::string shown(const std::string& field) {
     if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
   return q;
 }
-std::string quoted(const std::string& field) { return "'" + shown(field) + "'"; }
+std::string quoted(const std::string& field) {  // (appended: GCC 12 warns falsely (-Wrestrict) on "'" + a temporary)
+  std::string q = "'";
+  q += shown(field);
+  return q += "'";
+}
 
 std::string fmt(double x) {
   char buf[32];
@@ -254,24 +258,27 @@ Expected<HeadTrace> load_trace(const std::string& name_or_path) {
   return builtin_trace(s);
 }
 
+std::string trace_csv_row(double t, const HeadSample& s, bool positions) {
+  char buf[256];
+  std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g", t, s.orientation.w, s.orientation.x, s.orientation.y,
+                s.orientation.z);
+  std::string row = buf;
+  if (positions) {
+    std::snprintf(buf, sizeof buf, ",%.17g,%.17g,%.17g", s.position.x, s.position.y, s.position.z);
+    row += buf;
+  }
+  return row + "\n";
+}
+
 std::string trace_to_csv(const HeadTrace& trace, double rate_hz, double duration_s) {
   const bool positions = trace.has_positions();
   std::string out = positions ? "t,w,x,y,z,px,py,pz\n" : "t,w,x,y,z\n";
   out += "# " + trace.name + " sampled at " + fmt(rate_hz) + " Hz\n";
   const long n = long(std::floor(duration_s * rate_hz + 1e-9));
-  char buf[256];
   for (long k = 0; k <= n; ++k) {
     const double t = trace.start_s + double(k) / rate_hz;
     if (t > trace.end_s) break;
-    const HeadSample s = trace.at(t);
-    std::snprintf(buf, sizeof buf, "%.17g,%.17g,%.17g,%.17g,%.17g", t, s.orientation.w, s.orientation.x,
-                  s.orientation.y, s.orientation.z);
-    out += buf;
-    if (positions) {
-      std::snprintf(buf, sizeof buf, ",%.17g,%.17g,%.17g", s.position.x, s.position.y, s.position.z);
-      out += buf;
-    }
-    out += "\n";
+    out += trace_csv_row(t, trace.at(t), positions);
   }
   return out;
 }

@@ -79,5 +79,8 @@ Expected<HeadTrace> load_trace(const std::string& name_or_path);
 // The trace sampled at rate_hz from its start for duration_s, as CSV text (with a header;
 // positions when the trace has them), to be read back by parse_trace_csv.
 std::string trace_to_csv(const HeadTrace& trace, double rate_hz, double duration_s);
+// One row of that CSV, its newline included: t,w,x,y,z[,px,py,pz] (the pose of s at time t),
+// each number as "%.17g" (a double reads back to the same bits).
+std::string trace_csv_row(double t, const HeadSample& s, bool positions);
 
 }  // namespace rlab::latency
