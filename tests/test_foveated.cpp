@@ -79,6 +79,76 @@ TEST_CASE("foveated: the fovea is the 16-sample grid, the ring the rotated grid,
   CHECK(f.ids.pixels == one.ids.pixels);  // the centre pass's visibility
 }
 
+TEST_CASE("foveated: the ray casters trace a grid pass only in its box, and the frame stays bit for bit") {
+  // The fovea's 12 grid passes are read only in the fovea's bounding box, the ring's 4 in the
+  // ring's (only_pixels): the ray casters trace no other ray there. The frame must not change:
+  // each region equals its pattern's full render, and the primary rays are the boxes' pixels,
+  // the boxes taken here from the rate map.
+  for (const char* algo : {"raycast", "raycast-bvh", "raycast-bvh4", "raycast-kd"}) {
+    CAPTURE(algo);
+    RenderSettings fov = small(AntiAliasing::foveated, 16);
+    fov.algorithm = algo;
+    fov.gaze = Vec2(40.0f, 20.0f);
+    fov.fovea_degrees = 6.0f;
+    fov.fovea_ring_degrees = 12.0f;
+    auto with = [&](AntiAliasing aa, int samples) {
+      RenderSettings s = fov;
+      s.aa = aa, s.samples = samples;
+      return render_with(s);
+    };
+    const Frame f = render_with(fov), g16 = with(AntiAliasing::grid, 16), r4 = with(AntiAliasing::rotated, 4),
+                one = with(AntiAliasing::none, 1);
+    const DepthImage& rate = f.maps.at("rate");
+    int fovea[4] = {fov.width, fov.height, -1, -1}, ring[4] = {fov.width, fov.height, -1, -1};
+    size_t wrong = 0;
+    for (int y = 0; y < fov.height; ++y)
+      for (int x = 0; x < fov.width; ++x) {
+        const size_t i = size_t(y) * size_t(fov.width) + size_t(x);
+        const float r = rate.pixels[i];
+        for (int* box : {fovea, ring})
+          if (r == 16.0f || (box == ring && r == 4.0f))
+            box[0] = std::min(box[0], x), box[1] = std::min(box[1], y), box[2] = std::max(box[2], x), box[3] = std::max(box[3], y);
+        const Frame& expected = r == 16.0f ? g16 : r == 4.0f ? r4 : one;
+        wrong += !same(f.color.pixels[i], expected.color.pixels[i]);
+      }
+    CHECK(wrong == 0);
+    CHECK(f.ids.pixels == one.ids.pixels);
+    const double fovea_pixels = double(fovea[2] - fovea[0] + 1) * double(fovea[3] - fovea[1] + 1);
+    const double ring_pixels = double(ring[2] - ring[0] + 1) * double(ring[3] - ring[1] + 1);
+    REQUIRE(fovea_pixels > 50);
+    REQUIRE(ring_pixels < 0.5 * fov.width * fov.height);
+    CHECK(f.extra.at("primary_rays") == 12.0 * fovea_pixels + 4.0 * ring_pixels + double(fov.width * fov.height));
+  }
+}
+
+TEST_CASE("foveated: a ray-cast pass with only_pixels is the full frame inside and background outside") {
+  RenderSettings s = small(AntiAliasing::none, 1);
+  s.algorithm = "raycast-bvh";
+  s.shade = false;
+  s.subpixel_offset = Vec2(0.125f, -0.375f);
+  const Frame full = render_with(s);
+  s.only_pixels = RenderSettings::PixelRect{13, 7, 60, 41};
+  const Frame part = render_with(s);
+  size_t inside = 0, wrong = 0;
+  for (int y = 0; y < s.height; ++y)
+    for (int x = 0; x < s.width; ++x) {
+      const size_t i = size_t(y) * size_t(s.width) + size_t(x);
+      const bool in = x >= 13 && x <= 60 && y >= 7 && y <= 41;
+      inside += in;
+      const Vec2 b = part.bary.pixels[i], fb = full.bary.pixels[i];
+      if (in)
+        wrong += part.ids.pixels[i] != full.ids.pixels[i] || std::memcmp(&b, &fb, sizeof b) != 0 ||
+                 std::memcmp(&part.depth.pixels[i], &full.depth.pixels[i], sizeof(float)) != 0;
+      else
+        wrong += part.ids.pixels[i] != kBackgroundId || b != Vec2(0.0f) || part.depth.pixels[i] != part.depth_clear;
+    }
+  CHECK(wrong == 0);
+  CHECK(part.extra.at("primary_rays") == double(inside));
+  CHECK(inside == 48 * 35);
+  s.only_pixels = RenderSettings::PixelRect{-5, -5, 500, 500};  // beyond the frame: clamped to it
+  CHECK(render_with(s).ids.pixels == full.ids.pixels);
+}
+
 TEST_CASE("foveated: samples shaded = 16 n_fovea + 4 n_ring + n_outside, counted by hand") {
   const Camera& cam = *showcase().camera;
   SUBCASE("the limits: everything fovea, everything ring, nothing but single samples") {

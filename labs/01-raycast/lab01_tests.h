@@ -11,7 +11,6 @@
 
 #include <doctest/doctest.h>
 
-#include <cstdio>
 #include <string>
 
 namespace rlab::labs::lab01 {
@@ -38,11 +37,8 @@ inline rc::Ray ray_down_z() {
 inline std::string id_text(uint32_t id) { return id == kBackgroundId ? "background" : "triangle " + std::to_string(id); }
 
 inline std::string describe(const rc::Hit& h) {
-  if (!h.valid()) return h.t == kInfinity ? "a miss" : "a miss with t = " + std::to_string(h.t) + " (expected infinity)";
-  char text[160];
-  std::snprintf(text, sizeof text, "triangle %u at t = %g, b1 = %g, b2 = %g", h.triangle, double(h.t), double(h.b1),
-                double(h.b2));
-  return text;
+  if (!h.valid()) return h.t == kInfinity ? "a miss" : "a miss with t = " + text(h.t) + " (expected infinity)";
+  return "triangle " + std::to_string(h.triangle) + " at t = " + text(h.t) + ", b1 = " + text(h.b1) + ", b2 = " + text(h.b2);
 }
 
 struct ImageComparison {

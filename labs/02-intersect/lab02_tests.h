@@ -58,26 +58,20 @@ inline Result call(lab::IntersectFunction intersect, const rc::Ray& ray, const r
   return r;
 }
 
-inline std::string vec_text(Vec3 v) {
-  char text[96];
-  std::snprintf(text, sizeof text, "(%g %g %g)", double(v.x), double(v.y), double(v.z));
-  return text;
-}
-
 inline std::string ray_text(const rc::Ray& r) {
-  char text[64];
-  std::snprintf(text, sizeof text, ", tmin = %g, tmax = %g", double(r.tmin), double(r.tmax));
-  return "ray from " + vec_text(r.origin) + " along " + vec_text(r.direction) + text;
+  char range[64];
+  std::snprintf(range, sizeof range, ", tmin = %.7g, tmax = %.7g", double(r.tmin), double(r.tmax));
+  return "ray from " + text(r.origin) + " along " + text(r.direction) + range;
 }
 
 inline std::string tri_text(const rc::TrianglePoints& t) {
-  return "triangle " + vec_text(t.p0) + " " + vec_text(t.p1) + " " + vec_text(t.p2);
+  return "triangle " + text(t.p0) + " " + text(t.p1) + " " + text(t.p2);
 }
 
 inline std::string result_text(const Result& r) {
   if (!r.hit) return "false (a miss)";
   char text[128];
-  std::snprintf(text, sizeof text, "true with t = %g, b1 = %g, b2 = %g", double(r.t), double(r.b1), double(r.b2));
+  std::snprintf(text, sizeof text, "true with t = %.7g, b1 = %.7g, b2 = %.7g", double(r.t), double(r.b1), double(r.b2));
   return text;
 }
 
@@ -149,10 +143,8 @@ inline Acne count_acne(lab::ShadowOriginFunction shadow_origin, const std::vecto
           acne.first_p = p;
           acne.first_origin = o;
           acne.first_n = nn;
-          char text[64];
-          std::snprintf(text, sizeof text, " hit its own triangle at t = %g", double(t));
-          acne.first = "shadow_origin(p = " + vec_text(p) + ", n = " + vec_text(nn) + ") returned " + vec_text(o) +
-                       "; the ray from there along " + vec_text(l) + text;
+          acne.first = "shadow_origin(p = " + text(p) + ", n = " + text(nn) + ") returned " + text(o) +
+                       "; the ray from there along " + text(l) + " hit its own triangle at t = " + text(t);
         }
       }
     }

@@ -151,8 +151,8 @@ TEST_CASE("LAB02 the lab scene with shadows: every pixel as the reference's" * d
        << c.different << " of " << c.pixels << " pixels differ from the reference's (another triangle, or a colour off by "
        << "more than 0.02: lit where it is shadowed, or the reverse)"
        << (c.different ? " (first at x = " + std::to_string(c.first_x) + ", y = " + std::to_string(c.first_y) + ": yours " +
-                             id_text(c.first_got) + " " + vec_text(c.first_got_color) + ", the reference's " +
-                             id_text(c.first_expected) + " " + vec_text(c.first_expected_color) + ")"
+                             id_text(c.first_got) + " " + text(c.first_got_color) + ", the reference's " +
+                             id_text(c.first_expected) + " " + text(c.first_expected_color) + ")"
                        : std::string()));
   INFO("expected at most " << allowed << " (0.1%: rounding exactly on an edge)");
   INFO("see it: renderlab --lab 02 (view A yours, view B the reference, and their difference)");

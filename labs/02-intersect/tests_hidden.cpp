@@ -116,7 +116,7 @@ TEST_CASE("LAB02.2 a blocker 0.001 above the surface still casts its shadow" * d
   up.tmax = kInfinity;
   float th, b1, b2;
   const bool shadowed = lab::reference_intersect(up, blocker, up.tmax, th, b1, b2);
-  INFO("shadow_origin(p = " << vec_text(p) << ", n = (0 1 0)) returned " << vec_text(o)
+  INFO("shadow_origin(p = " << text(p) << ", n = (0 1 0)) returned " << text(o)
                             << "; the ray from there straight up " << std::string(shadowed ? "hits" : "misses")
                             << " the blocker at y = 0.001 (tested with the reference's intersect)");
   INFO("expected an origin above the floor (y > 0), below the blocker, so the ray hits it");

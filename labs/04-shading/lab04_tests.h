@@ -12,7 +12,6 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 namespace rlab::labs::lab04 {
@@ -20,18 +19,6 @@ namespace rlab::labs::lab04 {
 inline Table under_test() { return require_table(table(implementation_under_test())); }
 
 inline Table reference() { return require_table(table("reference")); }
-
-inline std::string text(Vec3 v) {
-  char s[96];
-  std::snprintf(s, sizeof s, "(%g %g %g)", double(v.x), double(v.y), double(v.z));
-  return s;
-}
-
-inline std::string text(float f) {
-  char s[32];
-  std::snprintf(s, sizeof s, "%g", double(f));
-  return s;
-}
 
 // |a - b| <= tolerance in every channel (false for NaNs).
 inline bool near(Vec3 a, Vec3 b, float tolerance = 1e-5f) {

@@ -23,18 +23,6 @@ inline Table under_test() { return require_table(table(implementation_under_test
 
 inline Table reference() { return require_table(table("reference")); }
 
-inline std::string v2(Vec2 v) {
-  char text[64];
-  std::snprintf(text, sizeof text, "(%g %g)", double(v.x), double(v.y));
-  return text;
-}
-
-inline std::string v3(Vec3 v) {
-  char text[96];
-  std::snprintf(text, sizeof text, "(%g %g %g)", double(v.x), double(v.y), double(v.z));
-  return text;
-}
-
 inline std::string box_text(const lab::PixelBox& b) {
   if (b.empty()) return "an empty box (x " + std::to_string(b.x0) + ".." + std::to_string(b.x1) + ", y " +
                         std::to_string(b.y0) + ".." + std::to_string(b.y1) + ")";
@@ -153,7 +141,7 @@ inline std::string id_text(uint32_t id) { return id == kBackgroundId ? "backgrou
 
 inline std::string comparison_text(const ImageComparison& c) {
   char depths[96];
-  std::snprintf(depths, sizeof depths, " depth %g vs %g", double(c.first_got_depth), double(c.first_expected_depth));
+  std::snprintf(depths, sizeof depths, " depth %.7g vs %.7g", double(c.first_got_depth), double(c.first_expected_depth));
   return std::to_string(c.different) + " of " + std::to_string(c.pixels) + " pixels differ in triangle, depth or coverage (" +
          std::to_string(c.twice) + " painted twice where the reference paints once)" +
          (c.different ? " (first at x = " + std::to_string(c.first_x) + ", y = " + std::to_string(c.first_y) +

@@ -47,8 +47,8 @@ TEST_CASE("LAB09.1 the weights of the vertices and of a point inside" * doctest:
     if (near(got, c.want)) continue;
     ++wrong;
     if (hint.empty()) hint = weights_hint(got, c.want);
-    INFO("barycentric(p = " << v2(c.p) << ", p1 = (0 0), p2 = (4 0), p3 = (0 4)) returned " << v3(got) << "; expected "
-                            << v3(c.want) << " (the weights of p1, p2, p3; hand-computed: w2 = x / 4, w3 = y / 4)");
+    INFO("barycentric(p = " << text(c.p) << ", p1 = (0 0), p2 = (4 0), p3 = (0 4)) returned " << text(got) << "; expected "
+                            << text(c.want) << " (the weights of p1, p2, p3; hand-computed: w2 = x / 4, w3 = y / 4)");
     CHECK(near(got, c.want));
   }
   INFO(hint);
@@ -61,8 +61,8 @@ TEST_CASE("LAB09.1 a point outside has a negative weight and a point on an edge 
   const Vec2 p1(0.0f, 0.0f), p2(4.0f, 0.0f), p3(0.0f, 4.0f);
   const Vec3 beyond = t.barycentric({5.0f, 1.0f}, p1, p2, p3), left = t.barycentric({-1.0f, 1.0f}, p1, p2, p3),
              edge = t.barycentric({2.0f, 2.0f}, p1, p2, p3);
-  INFO("p1 = (0 0), p2 = (4 0), p3 = (0 4): p = (5 1) gave " << v3(beyond) << " (expected (-0.5 1.25 0.25)); p = (-1 1) gave "
-       << v3(left) << " (expected (1 -0.25 0.25)); p = (2 2), on the edge p2 p3, gave " << v3(edge)
+  INFO("p1 = (0 0), p2 = (4 0), p3 = (0 4): p = (5 1) gave " << text(beyond) << " (expected (-0.5 1.25 0.25)); p = (-1 1) gave "
+       << text(left) << " (expected (1 -0.25 0.25)); p = (2 2), on the edge p2 p3, gave " << text(edge)
        << " (expected (0 0.5 0.5), exactly 0 for p1)");
   INFO(weights_hint(edge, Vec3(0.0f, 0.5f, 0.5f)));
   CHECK(near(beyond, Vec3(-0.5f, 1.25f, 0.25f)));
@@ -90,7 +90,7 @@ TEST_CASE("LAB09.2 the pixel box of a triangle inside and across the image borde
     if (got == c.want) continue;
     ++wrong;
     half |= got.x0 == c.want.x0 + 1 || got.y0 == c.want.y0 + 1 || got.x1 == c.want.x1 + 1;
-    INFO("bounding_box(" << v2(c.a) << ", " << v2(c.b) << ", " << v2(c.c) << ", 20, 20) returned " << box_text(got)
+    INFO("bounding_box(" << text(c.a) << ", " << text(c.b) << ", " << text(c.c) << ", 20, 20) returned " << box_text(got)
                          << "; expected " << box_text(c.want) << ": " << c.why);
     CHECK(got == c.want);
   }
@@ -109,7 +109,7 @@ TEST_CASE("LAB09.2 a needle triangle thinner than a pixel keeps its column" * do
   const Vec2 a(3.3f, 1.2f), b(3.7f, 1.4f), c(3.52f, 9.1f);
   const lab::PixelBox got = t.bounding_box(a, b, c, 20, 20);
   const lab::PixelBox want{3, 1, 3, 8};
-  INFO("bounding_box(" << v2(a) << ", " << v2(b) << ", " << v2(c) << ", 20, 20) returned " << box_text(got)
+  INFO("bounding_box(" << text(a) << ", " << text(b) << ", " << text(c) << ", 20, 20) returned " << box_text(got)
                        << "; expected " << box_text(want)
                        << ": the centre 3.5 of column 3 lies in [3.3, 3.7], the row centres 1.5..8.5 in [1.2, 9.1]");
   const std::string hint = got.x0 > got.x1 && got.y0 <= got.y1 ? std::string(

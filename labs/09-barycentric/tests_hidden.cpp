@@ -38,8 +38,8 @@ TEST_CASE("LAB09.1 2000 random triangles and points: the weights of exact edge f
     // The dot-product formula in float is good to ~1e-3 on fair triangles (tests/test_raster.cpp).
     if (glm::length(glm::dvec3(got) - want) <= 1e-2) continue;
     if (!wrong++)
-      first = "barycentric(" + v2(p) + ", " + v2(a) + ", " + v2(b) + ", " + v2(c) + ") returned " + v3(got) +
-              "; expected " + v3(Vec3(want));
+      first = "barycentric(" + text(p) + ", " + text(a) + ", " + text(b) + ", " + text(c) + ") returned " + text(got) +
+              "; expected " + text(Vec3(want));
   }
   INFO(wrong << " of " << tested << " differ from the exact weights by more than 0.01" << (wrong ? "; first: " + first : std::string()));
   const std::string hint = wrong && !never_inside ? std::string(
@@ -67,7 +67,7 @@ TEST_CASE("LAB09.2 2000 random triangles across the border of a 64x48 image: the
     nonempty += !want.empty();
     if ((got.empty() && want.empty()) || got == want) continue;
     if (!wrong++)
-      first = "bounding_box(" + v2(a) + ", " + v2(b) + ", " + v2(c) + ", 64, 48) returned " + box_text(got) +
+      first = "bounding_box(" + text(a) + ", " + text(b) + ", " + text(c) + ", 64, 48) returned " + box_text(got) +
               "; expected " + box_text(want);
   }
   INFO(wrong << " of 2000 boxes differ" << (wrong ? "; first: " + first : std::string()));

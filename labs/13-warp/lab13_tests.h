@@ -53,11 +53,7 @@ inline std::string text(double x) {
   std::snprintf(s, sizeof s, "%.12g", x);
   return s;
 }
-inline std::string text(const Vec3& c) {
-  char s[96];
-  std::snprintf(s, sizeof s, "(%.7g %.7g %.7g)", c.x, c.y, c.z);
-  return s;
-}
+using labs::text;  // the framework's for Vec3 (lab_test_support.h), beside the double above
 inline std::string text(const WarpedPixel& p) { return p.hole ? std::string("a hole") : "the colour " + text(p.color); }
 
 // A view of the given size and vertical field of view, at the origin, with `orientation`.

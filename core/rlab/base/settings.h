@@ -83,6 +83,14 @@ struct RenderSettings {
   Vec2 subpixel_offset{0.0f};
   bool shade = true;
   float footprint_scale = 1.0f;
+  // Set by foveated supersampling for the passes only the fovea or the ring read, never by
+  // users: the pixels the pass will be read at (a rectangle, bounds inclusive). A renderer
+  // may compute only those and give the rest the background's ids, bary and depth (the ray
+  // casters trace no ray there); inside it the frame is the full frame's, bit for bit.
+  struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
+  };
+  std::optional<PixelRect> only_pixels;
 };
 
 inline constexpr int kMaxSamples = 256;  // 16 x 16, the reference

@@ -220,15 +220,35 @@ void trace(const Accel& a, const Scene& scene, const Camera& camera, const Rende
   tests = DepthImage::uninitialized(w, h);  // every pixel written below
   nodes = DepthImage::uninitialized(w, h);
   std::vector<RowTotals> rows(static_cast<size_t>(h));
+  // The pixels traced: settings.only_pixels (foveated supersampling's fovea and ring passes)
+  // within the frame, else all; the others get the background, with 0 tests.
+  int x_lo = 0, y_lo = 0, x_hi = w - 1, y_hi = h - 1;
+  if (settings.only_pixels) {
+    x_lo = std::max(x_lo, settings.only_pixels->x0), y_lo = std::max(y_lo, settings.only_pixels->y0);
+    x_hi = std::min(x_hi, settings.only_pixels->x1), y_hi = std::min(y_hi, settings.only_pixels->y1);
+  }
+  auto background = [&](int x, int y) {
+    frame.ids.at(x, y) = kBackgroundId;
+    frame.bary.at(x, y) = Vec2(0.0f);
+    frame.depth.at(x, y) = frame.depth_clear;
+    tests.at(x, y) = 0.0f;
+    nodes.at(x, y) = 0.0f;
+  };
 #pragma omp parallel for num_threads(threads) schedule(dynamic, 1)
   for (int y = 0; y < h; ++y) {
     // Summed on this thread's stack, stored once per row: neighbouring rows' totals share
     // cache lines, and the threads trace neighbouring rows.
     RowTotals row;
     RayData chunk[kPrimaryChunk];
+    const bool row_traced = y >= y_lo && y <= y_hi && x_lo <= x_hi;
     for (int x = 0; x < w; ++x) {
-      if (x % kPrimaryChunk == 0) primary_ray_chunk(ray_tables, y, x, std::min(kPrimaryChunk, w - x), chunk);
-      const RayData& ray = chunk[x % kPrimaryChunk];
+      if (!row_traced || x < x_lo || x > x_hi) {
+        background(x, y);
+        continue;
+      }
+      // (Chunks from x_lo: a ray is its pixel's whatever the chunk it is made in.)
+      if ((x - x_lo) % kPrimaryChunk == 0) primary_ray_chunk(ray_tables, y, x, std::min(kPrimaryChunk, x_hi + 1 - x), chunk);
+      const RayData& ray = chunk[(x - x_lo) % kPrimaryChunk];
       RayStats stats;
       TrianglePoints tri;
       const Hit hit = closest_hit<K, T>(a, ray, stats, tri);

@@ -115,15 +115,19 @@ Expected<Frame> render_foveated(const SampleRenderFunction& render_one, const Sc
     if (s < 16 && n_fovea == 0 && (n_ring == 0 || rotated_slot[size_t(s)] < 0)) continue;  // nobody needs it
     pass.subpixel_offset = s < 16 ? grid[size_t(s)] : Vec2(0.0f);
     pass.footprint_scale = s < 16 ? 0.25f : 1.0f;
+    const int slot = s < 16 ? rotated_slot[size_t(s)] : -1;
+    const int full_box[4] = {0, 0, w - 1, h - 1};
+    const int* box = s == 16 ? full_box : slot >= 0 ? ring_box : fovea_box;
+    // The pass is read only in its box: the renderer may compute only there (the ray casters
+    // do: a grid pass traces the fovea's box, not the frame).
+    pass.only_pixels.reset();
+    if (s < 16) pass.only_pixels = RenderSettings::PixelRect{box[0], box[1], box[2], box[3]};
     Expected<Frame> frame = render_one(scene, camera, pass);
     if (!frame) return frame;
     ++passes;
     add_counters(counters, frame->counters);
     for (const auto& [name, value] : frame->extra) extra[name] += value;
     const auto t_shade = Clock::now();
-    const int slot = s < 16 ? rotated_slot[size_t(s)] : -1;
-    const int full_box[4] = {0, 0, w - 1, h - 1};
-    const int* box = s == 16 ? full_box : slot >= 0 ? ring_box : fovea_box;
 #pragma omp parallel for num_threads(threads) schedule(static)
     for (int y = box[1]; y <= box[3]; ++y) {
       ShadeContext::TriangleCache cache16, cache4, cache1;
