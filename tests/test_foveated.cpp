@@ -79,12 +79,12 @@ TEST_CASE("foveated: the fovea is the 16-sample grid, the ring the rotated grid,
   CHECK(f.ids.pixels == one.ids.pixels);  // the centre pass's visibility
 }
 
-TEST_CASE("foveated: the ray casters trace a grid pass only in its box, and the frame stays bit for bit") {
+TEST_CASE("foveated: the ray casters and the z-buffer compute a grid pass only in its box, and the frame stays bit for bit") {
   // The fovea's 12 grid passes are read only in the fovea's bounding box, the ring's 4 in the
   // ring's (only_pixels): the ray casters trace no other ray there. The frame must not change:
   // each region equals its pattern's full render, and the primary rays are the boxes' pixels,
   // the boxes taken here from the rate map.
-  for (const char* algo : {"raycast", "raycast-bvh", "raycast-bvh4", "raycast-kd"}) {
+  for (const char* algo : {"raycast", "raycast-bvh", "raycast-bvh4", "raycast-kd", "zbuffer"}) {
     CAPTURE(algo);
     RenderSettings fov = small(AntiAliasing::foveated, 16);
     fov.algorithm = algo;
@@ -117,13 +117,18 @@ TEST_CASE("foveated: the ray casters trace a grid pass only in its box, and the 
     const double ring_pixels = double(ring[2] - ring[0] + 1) * double(ring[3] - ring[1] + 1);
     REQUIRE(fovea_pixels > 50);
     REQUIRE(ring_pixels < 0.5 * fov.width * fov.height);
-    CHECK(f.extra.at("primary_rays") == 12.0 * fovea_pixels + 4.0 * ring_pixels + double(fov.width * fov.height));
+    if (fov.algorithm != "zbuffer")
+      CHECK(f.extra.at("primary_rays") == 12.0 * fovea_pixels + 4.0 * ring_pixels + double(fov.width * fov.height));
+    else  // the bounding-box pixels tested: the centre pass's and the boxes', not 17 frames'
+      CHECK(f.counters.pixels_tested < 8 * one.counters.pixels_tested);  // (17 passes over the frame: about 17 times; here 4.3)
   }
 }
 
-TEST_CASE("foveated: a ray-cast pass with only_pixels is the full frame inside and background outside") {
+TEST_CASE("foveated: a pass with only_pixels is the full frame inside and background outside") {
+ for (const char* algo : {"raycast-bvh", "zbuffer"}) {
+  CAPTURE(algo);
   RenderSettings s = small(AntiAliasing::none, 1);
-  s.algorithm = "raycast-bvh";
+  s.algorithm = algo;
   s.shade = false;
   s.subpixel_offset = Vec2(0.125f, -0.375f);
   const Frame full = render_with(s);
@@ -143,10 +148,11 @@ TEST_CASE("foveated: a ray-cast pass with only_pixels is the full frame inside a
         wrong += part.ids.pixels[i] != kBackgroundId || b != Vec2(0.0f) || part.depth.pixels[i] != part.depth_clear;
     }
   CHECK(wrong == 0);
-  CHECK(part.extra.at("primary_rays") == double(inside));
+  if (s.algorithm != "zbuffer") CHECK(part.extra.at("primary_rays") == double(inside));
   CHECK(inside == 48 * 35);
   s.only_pixels = RenderSettings::PixelRect{-5, -5, 500, 500};  // beyond the frame: clamped to it
   CHECK(render_with(s).ids.pixels == full.ids.pixels);
+ }
 }
 
 TEST_CASE("foveated: samples shaded = 16 n_fovea + 4 n_ring + n_outside, counted by hand") {

@@ -86,7 +86,8 @@ struct RenderSettings {
   // Set by foveated supersampling for the passes only the fovea or the ring read, never by
   // users: the pixels the pass will be read at (a rectangle, bounds inclusive). A renderer
   // may compute only those and give the rest the background's ids, bary and depth (the ray
-  // casters trace no ray there); inside it the frame is the full frame's, bit for bit.
+  // casters trace no ray there, the z-buffer clamps the triangles' pixel boxes to it); inside
+  // it the frame is the full frame's, bit for bit.
   struct PixelRect {
     int x0 = 0, y0 = 0, x1 = -1, y1 = -1;
   };

@@ -8,6 +8,7 @@
 #include <rlab/raster/pipeline.h>
 #include <rlab/shading/shade_pass.h>
 
+#include <algorithm>
 #include <optional>
 
 namespace rlab {
@@ -17,6 +18,20 @@ Expected<Frame> render_zbuffer(const Scene& scene, const Camera& camera,
   auto t0 = Clock::now();
   WorldGeometry world = flatten(scene);
   raster::ScreenGeometry geometry = raster::project_triangles(world, camera, settings);
+  if (settings.only_pixels) {
+    // Foveated supersampling's fovea and ring passes are read only there: each triangle's
+    // pixel box is clamped to it, and a triangle left with none is dropped (scene order kept).
+    // A fragment's edge functions, depth and weights come from the vertices, not the box, so
+    // every pixel inside is the full frame's; outside, the buffers keep their clear values.
+    const RenderSettings::PixelRect& r = *settings.only_pixels;
+    size_t kept = 0;
+    for (raster::ScreenTriangle t : geometry.triangles) {
+      t.min_x = std::max(t.min_x, int32_t(r.x0)), t.max_x = std::min(t.max_x, int32_t(r.x1));
+      t.min_y = std::max(t.min_y, int32_t(r.y0)), t.max_y = std::min(t.max_y, int32_t(r.y1));
+      if (t.min_x <= t.max_x && t.min_y <= t.max_y) geometry.triangles[kept++] = t;
+    }
+    geometry.triangles.resize(kept);
+  }
   raster::RasterOptions options;
   options.inside = settings.inside;
   options.depth = settings.depth;

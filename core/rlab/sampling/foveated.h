@@ -15,7 +15,9 @@
 // footprint of its rate), so the shading work follows the rate, as on a GPU, where VRSS
 // rasterizes coverage at the full rate and shades per region. Each pixel is then bit for
 // bit what --aa grid --samples 16, --aa rotated --samples 4 or --aa none gives there (the
-// same samples, shaded by the same function, summed in the same order).
+// same samples, shaded by the same function, summed in the same order). A grid pass is read
+// only in the fovea's (or, for the rotated grid's 4, the ring's) bounding box, which it carries
+// as settings.only_pixels: the ray casters trace and the z-buffer rasterizes only there.
 // Frame: ids, barycentrics and depth of the centre pass; maps["rate"] the samples of each
 // pixel (16, 4, 1), maps["coverage"] as the driver's; extra["samples_shaded"] the shaded
 // samples (16 n_fovea + 4 n_ring + n_outside, background samples included),
