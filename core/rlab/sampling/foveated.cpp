@@ -119,7 +119,7 @@ Expected<Frame> render_foveated(const SampleRenderFunction& render_one, const Sc
     const int full_box[4] = {0, 0, w - 1, h - 1};
     const int* box = s == 16 ? full_box : slot >= 0 ? ring_box : fovea_box;
     // The pass is read only in its box: the renderer may compute only there (the ray casters
-    // do: a grid pass traces the fovea's box, not the frame).
+    // trace and the z-buffer rasterizes the fovea's box for a grid pass, not the frame).
     pass.only_pixels.reset();
     if (s < 16) pass.only_pixels = RenderSettings::PixelRect{box[0], box[1], box[2], box[3]};
     Expected<Frame> frame = render_one(scene, camera, pass);
