@@ -23,6 +23,8 @@ Expected<Frame> render_zbuffer(const Scene& scene, const Camera& camera,
     // pixel box is clamped to it, and a triangle left with none is dropped (scene order kept).
     // A fragment's edge functions, depth and weights come from the vertices, not the box, so
     // every pixel inside is the full frame's; outside, the buffers keep their clear values.
+    // (Here and not in the shared set-up's screen clamp: the painters' draw reads a box's area
+    // to choose between direct and deferred fragments.)
     const RenderSettings::PixelRect& r = *settings.only_pixels;
     size_t kept = 0;
     for (raster::ScreenTriangle t : geometry.triangles) {
